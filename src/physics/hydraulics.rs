@@ -1,0 +1,1 @@
+//! Valve-controlled unsymmetrical cylinders, per chamber (MODEL.md section 3).
