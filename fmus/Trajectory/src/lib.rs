@@ -1,0 +1,1 @@
+//! The Trajectory FMU: all of it lives in `stewart::models::trajectory`.
