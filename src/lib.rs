@@ -1,7 +1,17 @@
 //! Hydraulic 6-DOF Stewart platform and its controllers, exported as FMI 2.0
 //! Co-Simulation FMUs.
 //!
-//! - [`physics`]: the plant's equations (MODEL.md), plain Rust, no FMI.
+//! - [`fmi2`]: the generic FMI 2.0 CS layer every FMU shares (the only `unsafe`
+//!   code lives in its `boundary` module).
+//! - [`models`]: one module per FMU, declaring its variables and wiring them to
+//!   the physics.
+//! - [`physics`], [`signals`]: the equations, plain Rust, no FMI.
 #![deny(unsafe_code)]
 
+pub mod fmi2;
+pub mod models;
 pub mod physics;
+pub mod signals;
+
+/// Re-exported for [`export_fmu!`]'s expansion in the FMU crates.
+pub use fmi_sys;

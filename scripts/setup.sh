@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs everything the project needs on a fresh Debian machine with Rust and
+# Python 3, then builds and packages the FMUs. Safe to run again: each step is
+# skipped when already done. Sourced by main.sh and test.sh.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+# bindgen (through fmi-sys) needs libclang at build time.
+if ! dpkg -s libclang-dev >/dev/null 2>&1; then
+    echo "setup: installing libclang-dev"
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    apt-get install -y -qq libclang-dev >/dev/null
+fi
+
+# A private Python environment, rebuilt when requirements.txt changes.
+if [ ! -x .venv/bin/python ] || ! cmp -s requirements.txt .venv/requirements.txt; then
+    echo "setup: creating the Python environment (.venv)"
+    python3 -m venv .venv
+    .venv/bin/pip install -q --disable-pip-version-check -r requirements.txt
+    cp requirements.txt .venv/requirements.txt
+fi
+
+echo "setup: building the FMUs (release)"
+cargo build --release --workspace --quiet
+cargo run --release --quiet --bin fmu-package

@@ -1,0 +1,103 @@
+//! Packages every FMU of the project and keeps `modelDescription/` current.
+//!
+//! ```text
+//! fmu-package [--lib-dir DIR] [--out DIR] [--check]
+//! ```
+//! - writes `modelDescription/<id>.xml` (checked in, so reviews see interface changes);
+//! - zips `modelDescription.xml`, `binaries/<platform>/<id>.<ext>` and
+//!   `documentation/index.html` into `<out>/<id>.fmu` (deterministic: fixed
+//!   timestamps and order, so the same build gives the same bytes);
+//! - `--check` writes nothing and fails if a checked-in description is stale.
+
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use zip::write::SimpleFileOptions;
+
+const PLATFORM: &str = env!("FMI_PLATFORM");
+
+fn library_name(id: &str) -> String {
+    format!("{}{id}{}", env!("FMI_LIBRARY_PREFIX"), env!("FMI_LIBRARY_SUFFIX"))
+}
+
+fn package(fmu: &stewart::models::FmuDescription, lib_dir: &Path, out_dir: &Path) -> Result<PathBuf, String> {
+    let id = fmu.model_identifier;
+    let library = lib_dir.join(library_name(id));
+    let binary = fs::read(&library)
+        .map_err(|e| format!("{}: {e} (build it first: cargo build --release --workspace)", library.display()))?;
+    let path = out_dir.join(format!("{id}.fmu"));
+    let file = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let options = SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default())
+        .unix_permissions(0o644);
+    let entries: [(String, &[u8]); 3] = [
+        ("modelDescription.xml".into(), fmu.model_description_xml.as_bytes()),
+        (format!("binaries/{PLATFORM}/{}", library_name(id).trim_start_matches("lib")), &binary),
+        ("documentation/index.html".into(), fmu.documentation_html.as_bytes()),
+    ];
+    for (name, bytes) in entries {
+        let options = if name.starts_with("binaries/") { options.unix_permissions(0o755) } else { options };
+        zip.start_file(name.as_str(), options).map_err(|e| format!("{name}: {e}"))?;
+        zip.write_all(bytes).map_err(|e| format!("{name}: {e}"))?;
+    }
+    zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
+}
+
+fn main() -> ExitCode {
+    let mut lib_dir = PathBuf::from("target/release");
+    let mut out_dir = PathBuf::from("target/fmu");
+    let mut check = false;
+    let mut args = std::env::args().skip(1);
+    while let Some(arg) = args.next() {
+        match arg.as_str() {
+            "--lib-dir" => lib_dir = args.next().map(PathBuf::from).unwrap_or(lib_dir),
+            "--out" => out_dir = args.next().map(PathBuf::from).unwrap_or(out_dir),
+            "--check" => check = true,
+            "-h" | "--help" => {
+                println!("usage: fmu-package [--lib-dir DIR] [--out DIR] [--check]");
+                return ExitCode::SUCCESS;
+            }
+            other => {
+                eprintln!("fmu-package: unknown argument {other:?} (try --help)");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    let descriptions_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
+    let mut failed = false;
+    if !check {
+        if let Err(e) = fs::create_dir_all(&out_dir).and(fs::create_dir_all(&descriptions_dir)) {
+            eprintln!("fmu-package: {e}");
+            return ExitCode::FAILURE;
+        }
+    }
+    for fmu in stewart::models::all() {
+        let xml_path = descriptions_dir.join(format!("{}.xml", fmu.model_identifier));
+        if check {
+            let current = fs::read_to_string(&xml_path).unwrap_or_default();
+            if current != fmu.model_description_xml {
+                eprintln!("stale: {} (run fmu-package to regenerate)", xml_path.display());
+                failed = true;
+            }
+            continue;
+        }
+        if let Err(e) = fs::write(&xml_path, &fmu.model_description_xml) {
+            eprintln!("fmu-package: {}: {e}", xml_path.display());
+            failed = true;
+            continue;
+        }
+        match package(&fmu, &lib_dir, &out_dir) {
+            Ok(path) => println!("{} ({})", path.display(), fmu.guid),
+            Err(e) => {
+                eprintln!("fmu-package: {e}");
+                failed = true;
+            }
+        }
+    }
+    if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
+}

@@ -1,0 +1,492 @@
+//! `modelDescription.xml` and `documentation/index.html`, generated from a model's
+//! variable table, so the XML can never disagree with what the FMU does.
+//!
+//! The XML is written through serde + quick-xml from structs that mirror the FMI
+//! 2.0 schema. The GUID is a UUID v5 of the description itself (with an empty GUID
+//! attribute), so it changes exactly when the description does.
+
+use serde::Serialize;
+
+use super::logging::Category;
+use super::units::Unit;
+use super::variables::{Causality, Initial, Start, VarType, Variability, Variable};
+use super::Model;
+
+const GENERATION_TOOL: &str = concat!("stewart ", env!("CARGO_PKG_VERSION"), " (Rust FMI 2.0 CS layer)");
+
+/// Namespace for the GUIDs of this project's FMUs (a fixed, arbitrary UUID).
+const GUID_NAMESPACE: uuid::Uuid = uuid::uuid!("6f1d3c2a-8b47-4e0c-9a55-3e0d51e2f0b1");
+
+/// Numbers as the XML shows them: shortest round-trip form, exponent for the
+/// very small and very large.
+fn real(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || (1e-4..1e15).contains(&a) { format!("{x}") } else { format!("{x:e}") }
+}
+
+#[derive(Serialize)]
+#[serde(rename = "fmiModelDescription")]
+struct FmiModelDescription {
+    #[serde(rename = "@fmiVersion")]
+    fmi_version: &'static str,
+    #[serde(rename = "@modelName")]
+    model_name: &'static str,
+    #[serde(rename = "@guid")]
+    guid: String,
+    #[serde(rename = "@description")]
+    description: &'static str,
+    #[serde(rename = "@version")]
+    version: &'static str,
+    #[serde(rename = "@generationTool")]
+    generation_tool: &'static str,
+    #[serde(rename = "@variableNamingConvention")]
+    variable_naming_convention: &'static str,
+    #[serde(rename = "@numberOfEventIndicators")]
+    number_of_event_indicators: u32,
+    #[serde(rename = "CoSimulation")]
+    co_simulation: CoSimulation,
+    #[serde(rename = "UnitDefinitions")]
+    unit_definitions: UnitDefinitions,
+    #[serde(rename = "LogCategories")]
+    log_categories: LogCategories,
+    #[serde(rename = "DefaultExperiment")]
+    default_experiment: DefaultExperimentXml,
+    #[serde(rename = "ModelVariables")]
+    model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    model_structure: ModelStructure,
+}
+
+/// The capability flags: only what the layer really honours.
+#[derive(Serialize)]
+struct CoSimulation {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: &'static str,
+    #[serde(rename = "@needsExecutionTool")]
+    needs_execution_tool: bool,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+    can_handle_variable_communication_step_size: bool,
+    #[serde(rename = "@canInterpolateInputs")]
+    can_interpolate_inputs: bool,
+    #[serde(rename = "@maxOutputDerivativeOrder")]
+    max_output_derivative_order: u32,
+    #[serde(rename = "@canRunAsynchronuously")]
+    can_run_asynchronuously: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    can_be_instantiated_only_once_per_process: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
+    can_not_use_memory_management_functions: bool,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUstate")]
+    can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    provides_directional_derivative: bool,
+}
+
+#[derive(Serialize)]
+struct UnitDefinitions {
+    #[serde(rename = "Unit")]
+    units: Vec<UnitXml>,
+}
+
+#[derive(Serialize)]
+struct UnitXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "BaseUnit")]
+    base_unit: BaseUnitXml,
+    #[serde(rename = "DisplayUnit")]
+    display_units: Vec<DisplayUnitXml>,
+}
+
+#[derive(Serialize)]
+struct BaseUnitXml {
+    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
+    kg: i32,
+    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
+    m: i32,
+    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
+    s: i32,
+    #[serde(rename = "@A", skip_serializing_if = "is_zero")]
+    a: i32,
+    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
+    rad: i32,
+}
+
+fn is_zero(x: &i32) -> bool {
+    *x == 0
+}
+
+#[derive(Serialize)]
+struct DisplayUnitXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@factor")]
+    factor: String,
+}
+
+#[derive(Serialize)]
+struct LogCategories {
+    #[serde(rename = "Category")]
+    categories: Vec<CategoryXml>,
+}
+
+#[derive(Serialize)]
+struct CategoryXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@description")]
+    description: &'static str,
+}
+
+#[derive(Serialize)]
+struct DefaultExperimentXml {
+    #[serde(rename = "@startTime")]
+    start_time: String,
+    #[serde(rename = "@stopTime")]
+    stop_time: String,
+    #[serde(rename = "@stepSize")]
+    step_size: String,
+}
+
+#[derive(Serialize)]
+struct ModelVariables {
+    #[serde(rename = "ScalarVariable")]
+    variables: Vec<ScalarVariable>,
+}
+
+#[derive(Serialize)]
+struct ScalarVariable {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@valueReference")]
+    value_reference: u32,
+    #[serde(rename = "@description", skip_serializing_if = "String::is_empty")]
+    description: String,
+    #[serde(rename = "@causality")]
+    causality: &'static str,
+    #[serde(rename = "@variability")]
+    variability: &'static str,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
+    initial: Option<&'static str>,
+    #[serde(rename = "$value")]
+    type_element: TypeElement,
+}
+
+#[derive(Serialize)]
+enum TypeElement {
+    Real(RealXml),
+    Integer(IntegerXml),
+    Boolean(StartOnly),
+    String(StartOnly),
+}
+
+#[derive(Serialize)]
+struct RealXml {
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    unit: Option<&'static str>,
+    #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
+    display_unit: Option<&'static str>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    min: Option<String>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    max: Option<String>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<String>,
+}
+
+#[derive(Serialize)]
+struct IntegerXml {
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    min: Option<i64>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    max: Option<i64>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<i32>,
+}
+
+#[derive(Serialize)]
+struct StartOnly {
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<String>,
+}
+
+#[derive(Serialize)]
+struct ModelStructure {
+    #[serde(rename = "Outputs", skip_serializing_if = "Unknowns::is_empty")]
+    outputs: Unknowns,
+    #[serde(rename = "InitialUnknowns", skip_serializing_if = "Unknowns::is_empty")]
+    initial_unknowns: Unknowns,
+}
+
+#[derive(Serialize)]
+struct Unknowns {
+    #[serde(rename = "Unknown")]
+    unknowns: Vec<UnknownXml>,
+}
+
+impl Unknowns {
+    fn is_empty(&self) -> bool {
+        self.unknowns.is_empty()
+    }
+}
+
+#[derive(Serialize)]
+struct UnknownXml {
+    #[serde(rename = "@index")]
+    index: usize,
+    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
+    dependencies: Option<String>,
+}
+
+fn causality_name(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+fn variability_name(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial_name(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Approx => "approx",
+        Initial::Calculated => "calculated",
+    }
+}
+
+fn type_element(v: &Variable) -> TypeElement {
+    match v.var_type {
+        VarType::Real => TypeElement::Real(RealXml {
+            unit: v.unit.map(|u| u.name),
+            display_unit: v.unit.and_then(|u| u.default_display()),
+            min: v.min.map(real),
+            max: v.max.map(real),
+            start: match v.start {
+                Some(Start::Real(x)) => Some(real(x)),
+                _ => None,
+            },
+        }),
+        VarType::Integer => TypeElement::Integer(IntegerXml {
+            min: v.min.map(|x| x as i64),
+            max: v.max.map(|x| x as i64),
+            start: match v.start {
+                Some(Start::Integer(x)) => Some(x),
+                _ => None,
+            },
+        }),
+        VarType::Boolean => TypeElement::Boolean(StartOnly {
+            start: match v.start {
+                Some(Start::Boolean(x)) => Some(x.to_string()),
+                _ => None,
+            },
+        }),
+        VarType::String => TypeElement::String(StartOnly {
+            start: match &v.start {
+                Some(Start::String(x)) => Some(x.clone()),
+                _ => None,
+            },
+        }),
+    }
+}
+
+/// The units the variables use, each once, in order of first use.
+pub fn units_used(variables: &[Variable]) -> Vec<Unit> {
+    let mut units: Vec<Unit> = Vec::new();
+    for u in variables.iter().filter_map(|v| v.unit) {
+        if !units.iter().any(|known| known.name == u.name) {
+            units.push(u);
+        }
+    }
+    units
+}
+
+fn model_structure(variables: &[Variable]) -> ModelStructure {
+    // `<Unknown index>` is the 1-based position in ModelVariables, which is the
+    // value reference plus one (see `Declarations`).
+    let index = |vr: u32| vr as usize + 1;
+    let outputs = variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| UnknownXml {
+            index: index(v.value_reference),
+            dependencies: Some(v.depends_on.iter().map(|&d| index(d).to_string()).collect::<Vec<_>>().join(" ")),
+        })
+        .collect();
+    let initial_unknowns = variables
+        .iter()
+        .filter(|v| {
+            (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
+                || v.causality == Causality::CalculatedParameter
+        })
+        .map(|v| UnknownXml { index: index(v.value_reference), dependencies: None })
+        .collect();
+    ModelStructure {
+        outputs: Unknowns { unknowns: outputs },
+        initial_unknowns: Unknowns { unknowns: initial_unknowns },
+    }
+}
+
+fn render(description: &FmiModelDescription) -> String {
+    let mut body = String::new();
+    let mut serializer = quick_xml::se::Serializer::new(&mut body);
+    serializer.indent(' ', 2);
+    description.serialize(serializer).expect("the model description serializes");
+    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+}
+
+/// The GUID and the text of `modelDescription.xml` for model `M`.
+pub fn model_description<M: Model>(variables: &[Variable]) -> (String, String) {
+    let info = &M::INFO;
+    let mut description = FmiModelDescription {
+        fmi_version: "2.0",
+        model_name: info.model_identifier,
+        guid: String::new(),
+        description: info.description,
+        version: env!("CARGO_PKG_VERSION"),
+        generation_tool: GENERATION_TOOL,
+        variable_naming_convention: "structured",
+        number_of_event_indicators: 0,
+        co_simulation: CoSimulation {
+            model_identifier: info.model_identifier,
+            needs_execution_tool: false,
+            can_handle_variable_communication_step_size: true,
+            can_interpolate_inputs: false,
+            max_output_derivative_order: 0,
+            can_run_asynchronuously: false,
+            can_be_instantiated_only_once_per_process: false,
+            // Memory comes from Rust's allocator, never the host's callbacks.
+            can_not_use_memory_management_functions: true,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivative: false,
+        },
+        unit_definitions: UnitDefinitions {
+            units: units_used(variables)
+                .into_iter()
+                .map(|u| UnitXml {
+                    name: u.name,
+                    base_unit: BaseUnitXml { kg: u.base.kg, m: u.base.m, s: u.base.s, a: u.base.a, rad: u.base.rad },
+                    display_units: u
+                        .display
+                        .iter()
+                        .map(|d| DisplayUnitXml { name: d.name, factor: real(d.factor) })
+                        .collect(),
+                })
+                .collect(),
+        },
+        log_categories: LogCategories {
+            categories: Category::ALL
+                .iter()
+                .map(|c| CategoryXml { name: c.name(), description: c.description() })
+                .collect(),
+        },
+        default_experiment: DefaultExperimentXml {
+            start_time: real(info.default_experiment.start_time),
+            stop_time: real(info.default_experiment.stop_time),
+            step_size: real(info.default_experiment.step_size),
+        },
+        model_variables: ModelVariables {
+            variables: variables
+                .iter()
+                .map(|v| ScalarVariable {
+                    name: v.name.clone(),
+                    value_reference: v.value_reference,
+                    description: v.description.clone(),
+                    causality: causality_name(v.causality),
+                    variability: variability_name(v.variability),
+                    initial: v.initial.map(initial_name),
+                    type_element: type_element(v),
+                })
+                .collect(),
+        },
+        model_structure: model_structure(variables),
+    };
+    let without_guid = render(&description);
+    let guid = format!("{{{}}}", uuid::Uuid::new_v5(&GUID_NAMESPACE, without_guid.as_bytes()));
+    description.guid = guid.clone();
+    (guid, render(&description))
+}
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// `documentation/index.html`: the variables with their units, and the equations.
+pub fn documentation_html<M: Model>(variables: &[Variable], guid: &str) -> String {
+    let info = &M::INFO;
+    let mut rows = String::new();
+    for v in variables {
+        let start = match &v.start {
+            Some(Start::Real(x)) => real(*x),
+            Some(Start::Integer(x)) => x.to_string(),
+            Some(Start::Boolean(x)) => x.to_string(),
+            Some(Start::String(x)) => escape(x),
+            None => String::new(),
+        };
+        let range = match (v.min, v.max) {
+            (None, None) => String::new(),
+            (min, max) => format!(
+                "{} … {}",
+                min.map(real).unwrap_or_else(|| "−∞".into()),
+                max.map(real).unwrap_or_else(|| "∞".into())
+            ),
+        };
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(&v.name),
+            v.value_reference,
+            causality_name(v.causality),
+            variability_name(v.variability),
+            v.unit.map(|u| u.name).unwrap_or(""),
+            start,
+            range,
+            escape(&v.description)
+        ));
+    }
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<title>{id}</title>
+<style>
+body {{ font-family: sans-serif; max-width: 70em; margin: 2em auto; line-height: 1.4; }}
+table {{ border-collapse: collapse; font-size: 90%; }}
+td, th {{ border: 1px solid #ccc; padding: 0.2em 0.5em; text-align: left; }}
+code {{ white-space: nowrap; }}
+</style>
+</head>
+<body>
+<h1>{id}</h1>
+<p>{description}</p>
+<p>FMI 2.0 Co-Simulation, GUID <code>{guid}</code>, generated by {tool}.
+Units are SI throughout; angles in radians (display unit deg).</p>
+<h2>Equations</h2>
+{equations}
+<h2>Variables</h2>
+<table>
+<tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>range</th><th>description</th></tr>
+{rows}</table>
+</body>
+</html>
+"#,
+        id = info.model_identifier,
+        description = escape(info.description),
+        tool = GENERATION_TOOL,
+        equations = info.equations_html,
+    )
+}

@@ -1,0 +1,393 @@
+//! The one table of a model's variables.
+//!
+//! A model declares each variable once, through [`Declarations`]; the table that
+//! results drives get/set dispatch, the checks on every set, the generated
+//! `modelDescription.xml` and the HTML documentation. Value references are assigned
+//! in declaration order, one space for all types, so a value reference alone says
+//! which variable is meant.
+
+use serde::{Deserialize, Serialize};
+
+use super::units::Unit;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+/// A start value, of the variable's own type.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+/// One scalar variable, as the model description lists it.
+#[derive(Clone, Debug)]
+pub struct Variable {
+    pub name: String,
+    pub value_reference: u32,
+    pub var_type: VarType,
+    /// Position in the per-type storage of [`Values`].
+    pub slot: usize,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None` where the standard forbids the attribute (inputs).
+    pub initial: Option<Initial>,
+    pub start: Option<Start>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub unit: Option<Unit>,
+    pub description: String,
+    /// Value references of the inputs an output depends on directly (within the
+    /// same communication step); empty for outputs without direct feedthrough.
+    pub depends_on: Vec<u32>,
+}
+
+impl Variable {
+    /// May this variable be set in the given phase (FMI 2.0, section 4.2.4)?
+    pub fn settable_in(&self, phase: SetPhase) -> bool {
+        if self.variability == Variability::Constant {
+            return false;
+        }
+        let input = self.causality == Causality::Input;
+        match phase {
+            SetPhase::Instantiated => {
+                input || matches!(self.initial, Some(Initial::Exact | Initial::Approx))
+            }
+            SetPhase::Initialization => input || self.initial == Some(Initial::Exact),
+            SetPhase::Stepping => {
+                input
+                    || (self.causality == Causality::Parameter
+                        && self.variability == Variability::Tunable)
+            }
+        }
+    }
+
+    /// Check a candidate real value against this variable's declared range.
+    pub fn check_real(&self, value: f64) -> Result<(), String> {
+        if !value.is_finite() {
+            return Err(format!("{} = {value}: the value must be finite", self.name));
+        }
+        self.check_range(value)
+    }
+
+    pub fn check_range(&self, value: f64) -> Result<(), String> {
+        let unit = self.unit.map(|u| u.name).unwrap_or("");
+        if let Some(min) = self.min {
+            if value < min {
+                return Err(format!("{} = {value} {unit} is below its minimum {min}", self.name));
+            }
+        }
+        if let Some(max) = self.max {
+            if value > max {
+                return Err(format!("{} = {value} {unit} is above its maximum {max}", self.name));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The phases in which the FMI 2.0 CS state machine allows `fmi2SetXXX`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SetPhase {
+    Instantiated,
+    Initialization,
+    Stepping,
+}
+
+/// What a model says about one variable (or each element of an array) when it
+/// declares it. Built with the constructors below and the chained setters.
+#[derive(Clone, Debug)]
+pub struct Spec {
+    causality: Causality,
+    variability: Variability,
+    initial: Option<Initial>,
+    start: Option<f64>,
+    min: Option<f64>,
+    max: Option<f64>,
+    unit: Option<Unit>,
+    description: String,
+    depends_on: Vec<u32>,
+}
+
+impl Spec {
+    fn new(causality: Causality, variability: Variability, initial: Option<Initial>) -> Self {
+        Spec {
+            causality,
+            variability,
+            initial,
+            start: None,
+            min: None,
+            max: None,
+            unit: None,
+            description: String::new(),
+            depends_on: Vec::new(),
+        }
+    }
+
+    /// A fixed parameter: set before initialization, then constant.
+    pub fn parameter(start: f64) -> Self {
+        Spec::new(Causality::Parameter, Variability::Fixed, Some(Initial::Exact)).start(start)
+    }
+
+    /// A tunable parameter: may also change between communication steps.
+    pub fn tunable(start: f64) -> Self {
+        Spec::new(Causality::Parameter, Variability::Tunable, Some(Initial::Exact)).start(start)
+    }
+
+    /// A continuous input, held constant over each communication step.
+    pub fn input(start: f64) -> Self {
+        Spec::new(Causality::Input, Variability::Continuous, None).start(start)
+    }
+
+    /// A continuous output, calculated by the model.
+    pub fn output() -> Self {
+        Spec::new(Causality::Output, Variability::Continuous, Some(Initial::Calculated))
+    }
+
+    /// A discrete output (changes only at communication points, e.g. a sampled command).
+    pub fn discrete_output() -> Self {
+        Spec::new(Causality::Output, Variability::Discrete, Some(Initial::Calculated))
+    }
+
+    pub fn start(mut self, start: f64) -> Self {
+        self.start = Some(start);
+        self
+    }
+
+    pub fn unit(mut self, unit: Unit) -> Self {
+        self.unit = Some(unit);
+        self
+    }
+
+    pub fn min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
+
+    pub fn max(mut self, max: f64) -> Self {
+        self.max = Some(max);
+        self
+    }
+
+    pub fn range(self, min: f64, max: f64) -> Self {
+        self.min(min).max(max)
+    }
+
+    pub fn describe(mut self, description: impl Into<String>) -> Self {
+        self.description = description.into();
+        self
+    }
+
+    /// Direct feedthrough: the output depends on these inputs within one step.
+    pub fn depends_on(mut self, inputs: &[RealArray]) -> Self {
+        self.depends_on = inputs.iter().flat_map(|a| a.value_references()).collect();
+        self
+    }
+}
+
+/// Where a scalar Real lives in [`Values`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RealVar {
+    pub slot: usize,
+    pub value_reference: u32,
+}
+
+/// A block of consecutive Reals declared as one array `name[1..len]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RealArray {
+    pub first_slot: usize,
+    pub first_value_reference: u32,
+    pub len: usize,
+}
+
+impl RealArray {
+    pub fn value_references(&self) -> impl Iterator<Item = u32> {
+        let first = self.first_value_reference;
+        (0..self.len as u32).map(move |k| first + k)
+    }
+
+    /// Element `k`, 0-based (the FMI name is 1-based).
+    pub fn at(&self, k: usize) -> RealVar {
+        assert!(k < self.len, "array element {k} out of 0..{}", self.len);
+        RealVar {
+            slot: self.first_slot + k,
+            value_reference: self.first_value_reference + k as u32,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct IntegerVar {
+    pub slot: usize,
+    pub value_reference: u32,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BooleanVar {
+    pub slot: usize,
+    pub value_reference: u32,
+}
+
+/// Builds a model's variable table; value references follow declaration order.
+#[derive(Default)]
+pub struct Declarations {
+    variables: Vec<Variable>,
+    counts: [usize; 4],
+}
+
+impl Declarations {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    fn push(&mut self, name: String, var_type: VarType, start: Option<Start>, spec: Spec) -> (usize, u32) {
+        assert!(
+            self.variables.iter().all(|v| v.name != name),
+            "variable {name} declared twice"
+        );
+        let slot = self.counts[var_type as usize];
+        self.counts[var_type as usize] += 1;
+        let value_reference = self.variables.len() as u32;
+        self.variables.push(Variable {
+            name,
+            value_reference,
+            var_type,
+            slot,
+            causality: spec.causality,
+            variability: spec.variability,
+            initial: spec.initial,
+            start,
+            min: spec.min,
+            max: spec.max,
+            unit: spec.unit,
+            description: spec.description,
+            depends_on: spec.depends_on,
+        });
+        (slot, value_reference)
+    }
+
+    pub fn real(&mut self, name: &str, spec: Spec) -> RealVar {
+        let start = spec.start.map(Start::Real);
+        let (slot, value_reference) = self.push(name.to_string(), VarType::Real, start, spec);
+        RealVar { slot, value_reference }
+    }
+
+    /// `name[1]` .. `name[len]`; `spec(k)` gives element k (0-based).
+    pub fn real_array(&mut self, name: &str, len: usize, spec: impl Fn(usize) -> Spec) -> RealArray {
+        let first = self.real(&format!("{name}[1]"), spec(0));
+        for k in 1..len {
+            self.real(&format!("{name}[{}]", k + 1), spec(k));
+        }
+        RealArray {
+            first_slot: first.slot,
+            first_value_reference: first.value_reference,
+            len,
+        }
+    }
+
+    /// An Integer parameter (or input) with its start value and range.
+    pub fn integer(&mut self, name: &str, start: i32, spec: Spec) -> IntegerVar {
+        let (slot, value_reference) =
+            self.push(name.to_string(), VarType::Integer, Some(Start::Integer(start)), spec);
+        IntegerVar { slot, value_reference }
+    }
+
+    pub fn boolean(&mut self, name: &str, start: bool, spec: Spec) -> BooleanVar {
+        let (slot, value_reference) =
+            self.push(name.to_string(), VarType::Boolean, Some(Start::Boolean(start)), spec);
+        BooleanVar { slot, value_reference }
+    }
+
+    pub fn finish(self) -> Vec<Variable> {
+        self.variables
+    }
+}
+
+/// The current values of all variables, stored per type and indexed by slot.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Values {
+    pub real: Vec<f64>,
+    pub integer: Vec<i32>,
+    pub boolean: Vec<bool>,
+    pub string: Vec<String>,
+}
+
+impl Values {
+    /// Every variable at its start value (zero where it has none, e.g. calculated outputs).
+    pub fn from_start(variables: &[Variable]) -> Self {
+        let mut values = Values::default();
+        for v in variables {
+            match (&v.var_type, &v.start) {
+                (VarType::Real, Some(Start::Real(x))) => values.real.push(*x),
+                (VarType::Real, _) => values.real.push(0.0),
+                (VarType::Integer, Some(Start::Integer(x))) => values.integer.push(*x),
+                (VarType::Integer, _) => values.integer.push(0),
+                (VarType::Boolean, Some(Start::Boolean(x))) => values.boolean.push(*x),
+                (VarType::Boolean, _) => values.boolean.push(false),
+                (VarType::String, Some(Start::String(x))) => values.string.push(x.clone()),
+                (VarType::String, _) => values.string.push(String::new()),
+            }
+        }
+        values
+    }
+
+    pub fn get(&self, var: RealVar) -> f64 {
+        self.real[var.slot]
+    }
+
+    pub fn set(&mut self, var: RealVar, value: f64) {
+        self.real[var.slot] = value;
+    }
+
+    pub fn array(&self, array: RealArray) -> [f64; 6] {
+        assert_eq!(array.len, 6, "fixed-size access is for six-element arrays");
+        let mut out = [0.0; 6];
+        out.copy_from_slice(&self.real[array.first_slot..array.first_slot + 6]);
+        out
+    }
+
+    pub fn set_array(&mut self, array: RealArray, value: &[f64]) {
+        assert_eq!(array.len, value.len(), "array length mismatch");
+        self.real[array.first_slot..array.first_slot + array.len].copy_from_slice(value);
+    }
+
+    pub fn integer(&self, var: IntegerVar) -> i32 {
+        self.integer[var.slot]
+    }
+
+    pub fn boolean(&self, var: BooleanVar) -> bool {
+        self.boolean[var.slot]
+    }
+}
