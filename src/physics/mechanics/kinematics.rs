@@ -1,0 +1,279 @@
+//! Inverse kinematics (closed form), the leg Jacobian `J_l`, and Newton–Raphson
+//! forward kinematics (MODEL.md sections 1-2).
+
+use super::geometry::Joints;
+use super::pose::PoseState;
+use super::{MechanicsError, Result};
+use nalgebra::{Matrix3, Matrix6, RowVector6, Vector3, Vector6};
+
+/// Shorter legs than this have no usable direction.
+const MIN_LEG_LENGTH: f64 = 1e-9;
+
+/// One leg at one pose, all in L.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Leg {
+    /// Upper joint relative to the platform COM, `R a_i`.
+    pub upper_joint: Vector3<f64>,
+    /// Leg vector `L_i = c + R a_i − b_i`.
+    pub vector: Vector3<f64>,
+    /// Length `l_i = |L_i|`.
+    pub length: f64,
+    /// Unit vector `n_i = L_i / l_i`, pointing from base to platform.
+    pub unit: Vector3<f64>,
+}
+
+/// Inverse kinematics of one pose, computed once and reused by the dynamics.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LegKinematics {
+    /// Platform rotation `R` (U → L).
+    pub rotation: Matrix3<f64>,
+    pub legs: [Leg; 6],
+    /// Leg Jacobian `J_l`, rows `[n_iᵀ, ((R a_i) × n_i)ᵀ]`: `l̇ = J_l (ċ, ω)`.
+    pub jacobian: Matrix6<f64>,
+}
+
+impl LegKinematics {
+    pub fn lengths(&self) -> [f64; 6] {
+        self.legs.map(|leg| leg.length)
+    }
+
+    /// `l̇ = J_l q̄̇`.
+    pub fn length_rates(&self, twist: &Vector6<f64>) -> [f64; 6] {
+        let rates = self.jacobian * twist;
+        rates.into()
+    }
+
+    /// `q̄̇ = J_l⁻¹ l̇`; fails at a kinematic singularity.
+    pub fn twist_from_length_rates(&self, length_rates: &[f64; 6]) -> Result<Vector6<f64>> {
+        self.jacobian
+            .lu()
+            .solve(&Vector6::from(*length_rates))
+            .filter(|v| v.iter().all(|x| x.is_finite()))
+            .ok_or(MechanicsError::SingularJacobian)
+    }
+
+    /// Generalized force of the leg forces, `J_lᵀ F` (force and torque about the COM, in L).
+    pub fn wrench_from_leg_forces(&self, forces: &[f64; 6]) -> Vector6<f64> {
+        self.jacobian.transpose() * Vector6::from(*forces)
+    }
+
+    /// Leg forces `F = J_l⁻ᵀ W` that produce the wrench `W`; fails at a singularity.
+    pub fn leg_forces_from_wrench(&self, wrench: &Vector6<f64>) -> Result<[f64; 6]> {
+        self.jacobian
+            .transpose()
+            .lu()
+            .solve(wrench)
+            .filter(|v| v.iter().all(|x| x.is_finite()))
+            .map(Into::into)
+            .ok_or(MechanicsError::SingularJacobian)
+    }
+}
+
+/// Result of [`Joints::forward_kinematics`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForwardKinematics {
+    pub pose: PoseState,
+    /// Inverse kinematics at the solution (reuse it: it is already computed).
+    pub legs: LegKinematics,
+    /// Newton iterations taken (0 if the guess already met the tolerance).
+    pub iterations: usize,
+    /// `max_i |l_i(q) − l_meas,i|` at the solution, m.
+    pub residual: f64,
+}
+
+impl Joints {
+    /// Closed-form inverse kinematics: leg vectors, lengths, unit vectors and `J_l`.
+    pub fn inverse_kinematics(&self, pose: &PoseState) -> Result<LegKinematics> {
+        let rotation = pose.rotation();
+        let c = pose.position;
+        if !c.iter().chain(rotation.iter()).all(|v| v.is_finite()) {
+            return Err(MechanicsError::NonFiniteInput { what: "pose" });
+        }
+        let mut legs = [Leg { upper_joint: Vector3::zeros(), vector: Vector3::zeros(), length: 0.0, unit: Vector3::zeros() }; 6];
+        let mut jacobian = Matrix6::zeros();
+        for i in 0..6 {
+            let upper_joint = rotation * self.upper[i];
+            let vector = c + upper_joint - self.lower[i];
+            let length = vector.norm();
+            if !(length > MIN_LEG_LENGTH) {
+                return Err(MechanicsError::DegenerateLeg { leg: i + 1, length });
+            }
+            let unit = vector / length;
+            let moment = upper_joint.cross(&unit);
+            jacobian.set_row(i, &RowVector6::new(unit.x, unit.y, unit.z, moment.x, moment.y, moment.z));
+            legs[i] = Leg { upper_joint, vector, length, unit };
+        }
+        Ok(LegKinematics { rotation, legs, jacobian })
+    }
+
+    /// Pose from six measured lengths: Newton–Raphson on `l(q) − l_meas`, starting at
+    /// `guess` (use the last pose: then 1–3 iterations suffice). Steps are twists
+    /// `δq = J_l⁻¹ (l_meas − l(q))` applied with [`PoseState::displaced`].
+    ///
+    /// Errors: non-finite or non-positive lengths, bad tolerance, singular Jacobian,
+    /// a step leaving the workspace (`Diverged`), or no convergence in `max_iterations`.
+    pub fn forward_kinematics(
+        &self,
+        lengths: &[f64; 6],
+        guess: &PoseState,
+        tolerance: f64,
+        max_iterations: usize,
+    ) -> Result<ForwardKinematics> {
+        if !lengths.iter().all(|l| l.is_finite()) {
+            return Err(MechanicsError::NonFiniteInput { what: "leg lengths" });
+        }
+        if let Some(i) = lengths.iter().position(|&l| l <= MIN_LEG_LENGTH) {
+            return Err(MechanicsError::DegenerateLeg { leg: i + 1, length: lengths[i] });
+        }
+        if !(tolerance > 0.0 && tolerance.is_finite()) {
+            return Err(MechanicsError::InvalidParameter {
+                name: "tolerance",
+                value: tolerance,
+                reason: "must be positive and finite",
+            });
+        }
+        let target = Vector6::from(*lengths);
+        let mut pose = *guess;
+        let mut iteration = 0;
+        loop {
+            let legs = self.inverse_kinematics(&pose)?;
+            let error = target - Vector6::from(legs.lengths());
+            let residual = error.amax();
+            if residual <= tolerance {
+                return Ok(ForwardKinematics { pose, legs, iterations: iteration, residual });
+            }
+            if iteration >= max_iterations {
+                return Err(MechanicsError::NotConverged { iterations: iteration, residual });
+            }
+            iteration += 1;
+            let step = legs.twist_from_length_rates(&error.into())?;
+            // No step beyond a leg length or a radian is part of a converging solve
+            // inside this workspace: the lengths are unreachable or J_l near-singular.
+            let size = step.fixed_rows::<3>(0).norm().max(step.fixed_rows::<3>(3).norm() * self.l0);
+            if !(size <= self.l0) {
+                return Err(MechanicsError::Diverged { iteration, step: size });
+            }
+            pose = pose.displaced(&step);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::mechanics::geometry::Geometry;
+    use crate::physics::mechanics::test_util::Prng;
+
+    fn joints() -> Joints {
+        Geometry::default().joints().unwrap()
+    }
+
+    #[test]
+    fn home_lengths_are_l0() {
+        let j = joints();
+        let legs = j.inverse_kinematics(&PoseState::home()).unwrap();
+        for l in legs.lengths() {
+            assert!((l - j.l0).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn leg_jacobian_matches_finite_differences() {
+        let j = joints();
+        let mut rng = Prng::new(3);
+        let h = 1e-6;
+        let mut worst: f64 = 0.0;
+        for _ in 0..50 {
+            let pose = rng.pose_near_home();
+            let legs = j.inverse_kinematics(&pose).unwrap();
+            for k in 0..6 {
+                let mut e = Vector6::zeros();
+                e[k] = h;
+                let plus = j.inverse_kinematics(&pose.displaced(&e)).unwrap().lengths();
+                let minus = j.inverse_kinematics(&pose.displaced(&-e)).unwrap().lengths();
+                for i in 0..6 {
+                    let fd = (plus[i] - minus[i]) / (2.0 * h);
+                    worst = worst.max((fd - legs.jacobian[(i, k)]).abs());
+                }
+            }
+        }
+        assert!(worst < 1e-8, "worst Jacobian error {worst:e}");
+    }
+
+    #[test]
+    fn forward_kinematics_inverts_inverse_kinematics() {
+        let j = joints();
+        let mut rng = Prng::new(42);
+        let (mut worst_pose, mut worst_length, mut max_iter, mut tested) = (0.0f64, 0.0f64, 0, 0);
+        while tested < 500 {
+            let truth = rng.pose_near_home();
+            let lengths = j.inverse_kinematics(&truth).unwrap().lengths();
+            if !j.within_stroke(&lengths) {
+                continue;
+            }
+            tested += 1;
+            let fk = j.forward_kinematics(&lengths, &PoseState::home(), 1e-12, 20).unwrap();
+            let back = j.inverse_kinematics(&fk.pose).unwrap().lengths();
+            for i in 0..6 {
+                worst_length = worst_length.max((back[i] - lengths[i]).abs());
+            }
+            worst_pose = worst_pose.max((fk.pose.pose() - truth.pose()).amax());
+            max_iter = max_iter.max(fk.iterations);
+        }
+        eprintln!("FK from home: worst pose error {worst_pose:e}, length residual {worst_length:e}, max iterations {max_iter}");
+        assert!(worst_pose <= 1e-10 && worst_length <= 1e-10);
+    }
+
+    #[test]
+    fn forward_kinematics_tracks_in_few_iterations() {
+        // A controller calls FK every 1 ms from the previous pose along a fast motion
+        // (roll 5° at 1.5 Hz plus heave 10 mm at 3 Hz, the paper's largest rates).
+        let j = joints();
+        let (dt, mut previous, mut max_iter) = (1e-3, PoseState::home(), 0);
+        for step in 1..=2000 {
+            let t = step as f64 * dt;
+            let w = 2.0 * std::f64::consts::PI;
+            let q = Vector6::new(0.0, 0.0, 0.01 * (3.0 * w * t).sin(), 5f64.to_radians() * (1.5 * w * t).sin(), 0.0, 0.0);
+            let truth = PoseState::from_pose(&q).unwrap();
+            let lengths = j.inverse_kinematics(&truth).unwrap().lengths();
+            let fk = j.forward_kinematics(&lengths, &previous, 1e-10, 10).unwrap();
+            assert!((fk.pose.pose() - q).amax() < 1e-9);
+            max_iter = max_iter.max(fk.iterations);
+            previous = fk.pose;
+        }
+        eprintln!("FK tracking: max iterations {max_iter}");
+        assert!(max_iter <= 3, "took {max_iter} iterations");
+    }
+
+    #[test]
+    fn forward_kinematics_rejects_unreachable_lengths() {
+        let j = joints();
+        let unreachable = [
+            [0.05; 6],                            // far below any assembly
+            [0.5, 3.0, 1.83, 1.83, 1.83, 1.83],   // adjacent legs violate the triangle inequality
+            [10.0, 0.2, 10.0, 0.2, 10.0, 0.2],
+        ];
+        for lengths in unreachable {
+            let result = j.forward_kinematics(&lengths, &PoseState::home(), 1e-10, 50);
+            assert!(result.is_err(), "{lengths:?} gave {result:?}");
+            eprintln!("{lengths:?}: {}", result.unwrap_err());
+        }
+        assert!(matches!(
+            j.forward_kinematics(&[f64::NAN; 6], &PoseState::home(), 1e-10, 50),
+            Err(MechanicsError::NonFiniteInput { .. })
+        ));
+        assert!(j.forward_kinematics(&[-1.0; 6], &PoseState::home(), 1e-10, 50).is_err());
+        assert!(j.forward_kinematics(&[1.83; 6], &PoseState::home(), 0.0, 50).is_err());
+    }
+
+    #[test]
+    fn stroke_limit_poses_are_found() {
+        let j = joints();
+        for lengths in [[j.min_length(); 6], [j.max_length(); 6]] {
+            let fk = j.forward_kinematics(&lengths, &PoseState::home(), 1e-12, 30).unwrap();
+            let q = fk.pose.pose();
+            // Equal lengths keep the 3-fold symmetry: pure heave.
+            assert!(q.fixed_rows::<2>(0).amax() < 1e-10 && q.fixed_rows::<3>(3).amax() < 1e-10, "{q}");
+        }
+    }
+}
