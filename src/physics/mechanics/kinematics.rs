@@ -111,7 +111,8 @@ impl Joints {
     /// `δq = J_l⁻¹ (l_meas − l(q))` applied with [`PoseState::displaced`].
     ///
     /// Errors: non-finite or non-positive lengths, bad tolerance, singular Jacobian,
-    /// a step leaving the workspace (`Diverged`), or no convergence in `max_iterations`.
+    /// a non-finite step (`Diverged`), or no convergence in `max_iterations` (what
+    /// unreachable lengths give; the cost is bounded by `max_iterations`).
     pub fn forward_kinematics(
         &self,
         lengths: &[f64; 6],
@@ -147,12 +148,15 @@ impl Joints {
             }
             iteration += 1;
             let step = legs.twist_from_length_rates(&error.into())?;
-            // No step beyond a leg length or a radian is part of a converging solve
-            // inside this workspace: the lengths are unreachable or J_l near-singular.
+            // Trust region: a linearized step longer than a quarter leg (or a quarter
+            // radian) overshoots; shorten it so far guesses still converge. Tracking steps
+            // (1 ms apart) are far smaller and keep Newton's quadratic convergence.
             let size = step.fixed_rows::<3>(0).norm().max(step.fixed_rows::<3>(3).norm() * self.l0);
-            if !(size <= self.l0) {
+            if !size.is_finite() {
                 return Err(MechanicsError::Diverged { iteration, step: size });
             }
+            let limit = 0.25 * self.l0;
+            let step = if size > limit { step * (limit / size) } else { step };
             pose = pose.displaced(&step);
         }
     }
@@ -258,6 +262,12 @@ mod tests {
             assert!(result.is_err(), "{lengths:?} gave {result:?}");
             eprintln!("{lengths:?}: {}", result.unwrap_err());
         }
+        // A reachable target with too few iterations is reported, not silently accepted.
+        let far = j.inverse_kinematics(&PoseState::from_pose(&Vector6::new(0.1, 0.0, 0.1, 0.0, 0.1, 0.0)).unwrap()).unwrap();
+        assert!(matches!(
+            j.forward_kinematics(&far.lengths(), &PoseState::home(), 1e-12, 1),
+            Err(MechanicsError::NotConverged { iterations: 1, .. })
+        ));
         assert!(matches!(
             j.forward_kinematics(&[f64::NAN; 6], &PoseState::home(), 1e-10, 50),
             Err(MechanicsError::NonFiniteInput { .. })

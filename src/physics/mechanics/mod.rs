@@ -37,8 +37,7 @@ pub enum MechanicsError {
     SingularJacobian,
     /// Forward kinematics did not reach the tolerance within the allowed iterations.
     NotConverged { iterations: usize, residual: f64 },
-    /// A Newton step of forward kinematics left the plausible workspace: the lengths are
-    /// unreachable or the guess is too far away.
+    /// A Newton step of forward kinematics was not finite.
     Diverged { iteration: usize, step: f64 },
     /// The mass matrix failed its Cholesky factorization (bad mass properties).
     MassMatrixNotPositiveDefinite,
@@ -64,8 +63,7 @@ impl fmt::Display for MechanicsError {
             ),
             Self::Diverged { iteration, step } => write!(
                 f,
-                "forward kinematics diverged at iteration {iteration} (Newton step {step:e}): \
-                 lengths unreachable or guess too far"
+                "forward kinematics diverged at iteration {iteration} (Newton step {step:e})"
             ),
             Self::MassMatrixNotPositiveDefinite => {
                 write!(f, "mass matrix is not positive definite (check mass properties)")
