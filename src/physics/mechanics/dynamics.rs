@@ -714,4 +714,39 @@ mod tests {
         assert!(mech.forward_dynamics(&home, &Vector6::repeat(f64::NAN), &[0.0; 6], &Vector6::zeros()).is_err());
         assert!(mech.forward_dynamics(&home, &Vector6::zeros(), &[f64::INFINITY; 6], &Vector6::zeros()).is_err());
     }
+
+    /// Timing, not a check: `cargo test --release --lib mechanics -- --ignored --nocapture`.
+    #[test]
+    #[ignore]
+    fn timing_of_one_evaluation() {
+        use std::hint::black_box;
+        use std::time::Instant;
+        let mech = default_mechanics();
+        let pose = PoseState::from_pose(&Vector6::new(0.02, 0.01, -0.03, 0.05, 0.02, -0.04)).unwrap();
+        let twist = Vector6::new(0.1, 0.0, -0.1, 0.2, 0.1, 0.0);
+        let forces = [1500.0, 1700.0, 1600.0, 1400.0, 1550.0, 1650.0];
+        let lengths = mech.leg_kinematics(&pose).unwrap().lengths();
+        let guess = pose.displaced(&Vector6::new(1e-4, 0.0, 2e-4, 1e-4, 0.0, -1e-4));
+        let n = 200_000;
+        let median = |mut runs: Vec<f64>| {
+            runs.sort_by(f64::total_cmp);
+            runs[runs.len() / 2]
+        };
+        let mut dynamics = Vec::new();
+        let mut fk = Vec::new();
+        for _ in 0..7 {
+            let start = Instant::now();
+            for _ in 0..n {
+                black_box(mech.forward_dynamics(black_box(&pose), black_box(&twist), black_box(&forces), &Vector6::zeros()).unwrap());
+            }
+            dynamics.push(start.elapsed().as_secs_f64() / n as f64 * 1e6);
+            let start = Instant::now();
+            for _ in 0..n {
+                black_box(mech.joints.forward_kinematics(black_box(&lengths), black_box(&guess), 1e-10, 10).unwrap());
+            }
+            fk.push(start.elapsed().as_secs_f64() / n as f64 * 1e6);
+        }
+        eprintln!("forward dynamics (IK + M + C qdot + G + Cholesky): median {:.3} µs", median(dynamics));
+        eprintln!("forward kinematics from a nearby pose: median {:.3} µs", median(fk));
+    }
 }
