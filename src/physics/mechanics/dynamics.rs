@@ -60,22 +60,39 @@ impl MassProperties {
             if value.is_finite() && ok {
                 Ok(())
             } else {
-                Err(MechanicsError::InvalidParameter { name, value, reason })
+                Err(MechanicsError::InvalidParameter {
+                    name,
+                    value,
+                    reason,
+                })
             }
         };
         // The platform must have mass and inertia, or M is singular; legs may be massless.
         check("m_p", self.m_p, self.m_p > 0.0, "must be positive")?;
-        for (name, i) in [("I_p[1]", self.i_p[0]), ("I_p[2]", self.i_p[1]), ("I_p[3]", self.i_p[2])] {
+        for (name, i) in [
+            ("I_p[1]", self.i_p[0]),
+            ("I_p[2]", self.i_p[1]),
+            ("I_p[3]", self.i_p[2]),
+        ] {
             check(name, i, i > 0.0, "must be positive")?;
         }
         check("m_a", self.m_a, self.m_a >= 0.0, "must be non-negative")?;
         check("m_b", self.m_b, self.m_b >= 0.0, "must be non-negative")?;
         check("e_a", self.e_a, self.e_a >= 0.0, "must be non-negative")?;
         check("e_b", self.e_b, self.e_b >= 0.0, "must be non-negative")?;
-        for (name, i) in [("I_a[1]", self.i_a[0]), ("I_a[2]", self.i_a[1]), ("I_b[1]", self.i_b[0]), ("I_b[2]", self.i_b[1])] {
+        for (name, i) in [
+            ("I_a[1]", self.i_a[0]),
+            ("I_a[2]", self.i_a[1]),
+            ("I_b[1]", self.i_b[0]),
+            ("I_b[2]", self.i_b[1]),
+        ] {
             check(name, i, i >= 0.0, "must be non-negative")?;
         }
-        for (name, g) in [("g[1]", self.gravity.x), ("g[2]", self.gravity.y), ("g[3]", self.gravity.z)] {
+        for (name, g) in [
+            ("g[1]", self.gravity.x),
+            ("g[2]", self.gravity.y),
+            ("g[3]", self.gravity.z),
+        ] {
             check(name, g, true, "must be finite")?;
         }
         Ok(())
@@ -115,8 +132,10 @@ struct LegBodyJacobians {
 /// `J_ai = [I₃, −[R a_i]×]`: velocity of the upper joint from the twist.
 fn upper_joint_jacobian(upper_joint: &Vector3<f64>) -> Matrix3x6<f64> {
     let mut j = Matrix3x6::zeros();
-    j.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
-    j.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-upper_joint.cross_matrix()));
+    j.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&Matrix3::identity());
+    j.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&(-upper_joint.cross_matrix()));
     j
 }
 
@@ -127,13 +146,20 @@ fn at_upper_joint(upper_joint: &Vector3<f64>, force: &Vector3<f64>) -> Vector6<f
 }
 
 fn twist_parts(twist: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
-    (twist.fixed_rows::<3>(0).into(), twist.fixed_rows::<3>(3).into())
+    (
+        twist.fixed_rows::<3>(0).into(),
+        twist.fixed_rows::<3>(3).into(),
+    )
 }
 
 impl Mechanics {
     pub fn new(geometry: Geometry, mass: MassProperties) -> Result<Self> {
         mass.validate()?;
-        Ok(Self { geometry, joints: geometry.joints()?, mass })
+        Ok(Self {
+            geometry,
+            joints: geometry.joints()?,
+            mass,
+        })
     }
 
     /// Inverse kinematics at `pose` (see [`Joints::inverse_kinematics`]).
@@ -144,7 +170,9 @@ impl Mechanics {
     /// Platform inertia in L, `I_p = R I_p^U Rᵀ`.
     fn platform_inertia(&self, rotation: &Matrix3<f64>) -> Matrix3<f64> {
         let i_p = &self.mass.i_p;
-        rotation * Matrix3::from_diagonal(&Vector3::new(i_p[0], i_p[1], i_p[2])) * rotation.transpose()
+        rotation
+            * Matrix3::from_diagonal(&Vector3::new(i_p[0], i_p[1], i_p[2]))
+            * rotation.transpose()
     }
 
     fn leg_body_jacobians(&self, leg: &Leg) -> LegBodyJacobians {
@@ -168,11 +196,23 @@ impl Mechanics {
         let platform_inertia = self.platform_inertia(&legs.rotation);
 
         let mut mass_matrix = Matrix6::zeros();
-        mass_matrix.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * m.m_p));
-        mass_matrix.fixed_view_mut::<3, 3>(3, 3).copy_from(&platform_inertia);
+        mass_matrix
+            .fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Matrix3::identity() * m.m_p));
+        mass_matrix
+            .fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&platform_inertia);
         let gyroscopic = omega.cross(&(platform_inertia * omega));
-        let mut velocity_product = Vector6::new(0.0, 0.0, 0.0, gyroscopic.x, gyroscopic.y, gyroscopic.z);
-        let mut gravity = Vector6::new(m.m_p * m.gravity.x, m.m_p * m.gravity.y, m.m_p * m.gravity.z, 0.0, 0.0, 0.0);
+        let mut velocity_product =
+            Vector6::new(0.0, 0.0, 0.0, gyroscopic.x, gyroscopic.y, gyroscopic.z);
+        let mut gravity = Vector6::new(
+            m.m_p * m.gravity.x,
+            m.m_p * m.gravity.y,
+            m.m_p * m.gravity.z,
+            0.0,
+            0.0,
+            0.0,
+        );
 
         for leg in &legs.legs {
             let b = self.leg_body_jacobians(leg);
@@ -196,7 +236,8 @@ impl Mechanics {
             let n_dot = b.across * v_a / l;
             let omega_leg = b.swing * v_a;
             // n̈ = P a_a / l − 2 ṅ l̇ / l − n |ṅ|²  (from ṅ = P v_a / l).
-            let bias_n = b.across * bias_a / l - n_dot * (2.0 * length_rate / l) - n * n_dot.norm_squared();
+            let bias_n =
+                b.across * bias_a / l - n_dot * (2.0 * length_rate / l) - n * n_dot.norm_squared();
             let bias_rod = bias_a - bias_n * m.e_a;
             let bias_cylinder = bias_n * m.e_b;
             // ω̇_l = (n × a_a − 2 l̇ ω_l) / l  (ṅ × v_a = −l̇ ω_l).
@@ -207,7 +248,11 @@ impl Mechanics {
                 + b.swing.transpose() * swing_torque;
             velocity_product += at_upper_joint(&r, &bias_force);
         }
-        DynamicsTerms { mass_matrix, velocity_product, gravity }
+        DynamicsTerms {
+            mass_matrix,
+            velocity_product,
+            gravity,
+        }
     }
 
     /// Mass matrix `M(q)` (eq 13).
@@ -246,11 +291,19 @@ impl Mechanics {
         leg_forces: &[f64; 6],
         wrench: &Vector6<f64>,
     ) -> Result<Vector6<f64>> {
-        if !twist.iter().chain(leg_forces.iter()).chain(wrench.iter()).all(|v| v.is_finite()) {
-            return Err(MechanicsError::NonFiniteInput { what: "twist, leg forces or wrench" });
+        if !twist
+            .iter()
+            .chain(leg_forces.iter())
+            .chain(wrench.iter())
+            .all(|v| v.is_finite())
+        {
+            return Err(MechanicsError::NonFiniteInput {
+                what: "twist, leg forces or wrench",
+            });
         }
         let terms = self.dynamics_terms(legs, twist);
-        let rhs = legs.wrench_from_leg_forces(leg_forces) + terms.gravity - terms.velocity_product + wrench;
+        let rhs = legs.wrench_from_leg_forces(leg_forces) + terms.gravity - terms.velocity_product
+            + wrench;
         terms
             .mass_matrix
             .cholesky()
@@ -328,13 +381,29 @@ mod tests {
 
     /// A less symmetric variant, so no term hides behind z_a = 0 or e_a = e_b.
     fn variant_mechanics() -> Mechanics {
-        let geometry = Geometry { z_a: 0.15, alpha_u: 0.25, ..Geometry::default() };
-        let mass = MassProperties { e_a: 0.35, e_b: 0.6, i_a: [0.02, 0.9], i_p: [10.0, 14.0, 20.0], ..MassProperties::default() };
+        let geometry = Geometry {
+            z_a: 0.15,
+            alpha_u: 0.25,
+            ..Geometry::default()
+        };
+        let mass = MassProperties {
+            e_a: 0.35,
+            e_b: 0.6,
+            i_a: [0.02, 0.9],
+            i_p: [10.0, 14.0, 20.0],
+            ..MassProperties::default()
+        };
         Mechanics::new(geometry, mass).unwrap()
     }
 
     fn without_gravity(mechanics: Mechanics) -> Mechanics {
-        Mechanics { mass: MassProperties { gravity: Vector3::zeros(), ..mechanics.mass }, ..mechanics }
+        Mechanics {
+            mass: MassProperties {
+                gravity: Vector3::zeros(),
+                ..mechanics.mass
+            },
+            ..mechanics
+        }
     }
 
     /// Positions of the 13 bodies, computed only from the geometry (no Jacobians),
@@ -360,7 +429,13 @@ mod tests {
             cylinder[i] = lower + n * mech.mass.e_b;
             axis[i] = n;
         }
-        BodyPositions { platform: pose.position, rotation, rod, cylinder, axis }
+        BodyPositions {
+            platform: pose.position,
+            rotation,
+            rod,
+            cylinder,
+            axis,
+        }
     }
 
     /// Body velocities by central differences along `pose ⊕ t·twist`.
@@ -401,11 +476,17 @@ mod tests {
     }
 
     /// Σ ½ m v² + ½ ωᵀ I ω over the 13 bodies, with finite-difference velocities.
-    fn kinetic_energy_by_differences(mech: &Mechanics, pose: &PoseState, twist: &Vector6<f64>) -> f64 {
+    fn kinetic_energy_by_differences(
+        mech: &Mechanics,
+        pose: &PoseState,
+        twist: &Vector6<f64>,
+    ) -> f64 {
         let v = body_velocities(mech, pose, twist);
         let m = &mech.mass;
         let mut energy = 0.5 * m.m_p * v.platform.norm_squared()
-            + 0.5 * v.omega.dot(&(platform_inertia(mech, &pose.rotation()) * v.omega));
+            + 0.5
+                * v.omega
+                    .dot(&(platform_inertia(mech, &pose.rotation()) * v.omega));
         for i in 0..6 {
             let inertia = leg_inertia(&v.axis[i], m.i_a) + leg_inertia(&v.axis[i], m.i_b);
             energy += 0.5 * m.m_a * v.rod[i].norm_squared()
@@ -415,7 +496,13 @@ mod tests {
         energy
     }
 
-    fn rk4_step(mech: &Mechanics, pose: &PoseState, twist: &Vector6<f64>, forces: &[f64; 6], dt: f64) -> (PoseState, Vector6<f64>) {
+    fn rk4_step(
+        mech: &Mechanics,
+        pose: &PoseState,
+        twist: &Vector6<f64>,
+        forces: &[f64; 6],
+        dt: f64,
+    ) -> (PoseState, Vector6<f64>) {
         let wrench = Vector6::zeros();
         let f = |p: &PoseState, v: &Vector6<f64>| {
             let (rate, acc) = mech.rigid_body_derivative(p, v, forces, &wrench).unwrap();
@@ -423,8 +510,8 @@ mod tests {
         };
         let advance = |p: &PoseState, v: &Vector6<f64>, k: &([f64; 7], Vector6<f64>), h: f64| {
             let mut c = p.coordinates();
-            for j in 0..7 {
-                c[j] += h * k.0[j];
+            for (coordinate, rate) in c.iter_mut().zip(k.0) {
+                *coordinate += h * rate;
             }
             (PoseState::from_coordinates(&c).unwrap(), v + k.1 * h)
         };
@@ -462,17 +549,35 @@ mod tests {
         // of the six pose directions and random ones, the pose where the first leg
         // reaches its limit (bisection on the inverse kinematics).
         for lengths in [[mech.joints.min_length(); 6], [mech.joints.max_length(); 6]] {
-            let fk = mech.joints.forward_kinematics(&lengths, &PoseState::home(), 1e-12, 50).unwrap();
+            let fk = mech
+                .joints
+                .forward_kinematics(&lengths, &PoseState::home(), 1e-12, 50)
+                .unwrap();
             poses.push(fk.pose);
         }
         let mut rng = Prng::new(21);
         let mut directions: Vec<Vector6<f64>> = (0..12)
-            .map(|k| Vector6::from_fn(|r, _| if r == k / 2 { if k % 2 == 0 { 1.0 } else { -1.0 } } else { 0.0 }))
+            .map(|k| {
+                Vector6::from_fn(|r, _| {
+                    if r == k / 2 {
+                        if k % 2 == 0 {
+                            1.0
+                        } else {
+                            -1.0
+                        }
+                    } else {
+                        0.0
+                    }
+                })
+            })
             .collect();
         directions.extend((0..40).map(|_| rng.vector6(1.0)));
         for direction in directions {
             let at = |s: f64| PoseState::from_pose(&(direction * s)).unwrap();
-            let inside = |s: f64| mech.joints.within_stroke(&mech.leg_kinematics(&at(s)).unwrap().lengths());
+            let inside = |s: f64| {
+                mech.joints
+                    .within_stroke(&mech.leg_kinematics(&at(s)).unwrap().lengths())
+            };
             // March out to the first pose outside the stroke, then bisect that bracket.
             let (mut lo, mut hi) = (0.0, 0.01);
             while inside(hi) {
@@ -481,7 +586,11 @@ mod tests {
             }
             for _ in 0..60 {
                 let mid = 0.5 * (lo + hi);
-                if inside(mid) { lo = mid } else { hi = mid }
+                if inside(mid) {
+                    lo = mid
+                } else {
+                    hi = mid
+                }
             }
             poses.push(at(lo));
         }
@@ -489,13 +598,20 @@ mod tests {
         for pose in &poses {
             let m = mech.mass_matrix(&mech.leg_kinematics(pose).unwrap());
             let asymmetry = (m - m.transpose()).amax() / m.amax();
-            assert!(asymmetry < 1e-14, "asymmetry {asymmetry:e} at {}", pose.pose());
+            assert!(
+                asymmetry < 1e-14,
+                "asymmetry {asymmetry:e} at {}",
+                pose.pose()
+            );
             assert!(m.cholesky().is_some(), "Cholesky fails at {}", pose.pose());
             let eigen_min = m.symmetric_eigenvalues().min();
             assert!(eigen_min > 0.0);
             smallest = smallest.min(eigen_min);
         }
-        eprintln!("M over {} poses: smallest eigenvalue {smallest:.4}", poses.len());
+        eprintln!(
+            "M over {} poses: smallest eigenvalue {smallest:.4}",
+            poses.len()
+        );
         // The legs only add inertia: M is at least the bare platform's (min inertia 12 kg·m²).
         assert!(smallest >= 12.0 * (1.0 - 1e-12));
     }
@@ -531,7 +647,11 @@ mod tests {
                 let unit = |j: usize| Vector6::from_fn(|r, _| if r == j { 1.0 } else { 0.0 });
                 for j in 0..6 {
                     for k in 0..6 {
-                        let hessian = if j == k { 2.0 * ke(unit(j)) } else { ke(unit(j) + unit(k)) - ke(unit(j)) - ke(unit(k)) };
+                        let hessian = if j == k {
+                            2.0 * ke(unit(j))
+                        } else {
+                            ke(unit(j) + unit(k)) - ke(unit(j)) - ke(unit(k))
+                        };
                         worst = worst.max((hessian - m[(j, k)]).abs() / m.amax());
                     }
                 }
@@ -584,22 +704,35 @@ mod tests {
                 let minus = body_positions(&mech, &pose.displaced(&(twist * -h)));
                 let here = body_positions(&mech, &pose);
                 let v = body_velocities(&mech, &pose, &twist);
-                let second = |a: Vector3<f64>, b: Vector3<f64>, c: Vector3<f64>| (a - b * 2.0 + c) / (h * h);
-                let rod_acc: [Vector3<f64>; 6] = std::array::from_fn(|i| second(plus.rod[i], here.rod[i], minus.rod[i]));
-                let cyl_acc: [Vector3<f64>; 6] = std::array::from_fn(|i| second(plus.cylinder[i], here.cylinder[i], minus.cylinder[i]));
+                let second =
+                    |a: Vector3<f64>, b: Vector3<f64>, c: Vector3<f64>| (a - b * 2.0 + c) / (h * h);
+                let rod_acc: [Vector3<f64>; 6] =
+                    std::array::from_fn(|i| second(plus.rod[i], here.rod[i], minus.rod[i]));
+                let cyl_acc: [Vector3<f64>; 6] = std::array::from_fn(|i| {
+                    second(plus.cylinder[i], here.cylinder[i], minus.cylinder[i])
+                });
                 // d/dt (n × ṅ) = n × n̈.
-                let swing_acc: [Vector3<f64>; 6] =
-                    std::array::from_fn(|i| here.axis[i].cross(&second(plus.axis[i], here.axis[i], minus.axis[i])));
+                let swing_acc: [Vector3<f64>; 6] = std::array::from_fn(|i| {
+                    here.axis[i].cross(&second(plus.axis[i], here.axis[i], minus.axis[i]))
+                });
                 let mut expected = Vector6::zeros();
                 for j in 0..6 {
-                    let delta = body_velocities(&mech, &pose, &Vector6::from_fn(|r, _| if r == j { 1.0 } else { 0.0 }));
+                    let delta = body_velocities(
+                        &mech,
+                        &pose,
+                        &Vector6::from_fn(|r, _| if r == j { 1.0 } else { 0.0 }),
+                    );
                     let i_p = platform_inertia(&mech, &pose.rotation());
                     let mut power = delta.omega.dot(&v.omega.cross(&(i_p * v.omega)));
                     for i in 0..6 {
-                        let inertia = leg_inertia(&v.axis[i], m.i_a) + leg_inertia(&v.axis[i], m.i_b);
+                        let inertia =
+                            leg_inertia(&v.axis[i], m.i_a) + leg_inertia(&v.axis[i], m.i_b);
                         power += m.m_a * rod_acc[i].dot(&delta.rod[i])
                             + m.m_b * cyl_acc[i].dot(&delta.cylinder[i])
-                            + delta.swing[i].dot(&(inertia * swing_acc[i] + v.swing[i].cross(&(inertia * v.swing[i]))));
+                            + delta.swing[i].dot(
+                                &(inertia * swing_acc[i]
+                                    + v.swing[i].cross(&(inertia * v.swing[i]))),
+                            );
                     }
                     expected[j] = power;
                 }
@@ -612,14 +745,19 @@ mod tests {
 
     #[test]
     fn kinetic_energy_is_conserved_without_forces() {
-        for mech in [without_gravity(default_mechanics()), without_gravity(variant_mechanics())] {
-            let mut pose = PoseState::from_pose(&Vector6::new(0.03, -0.02, 0.05, 0.05, -0.04, 0.1)).unwrap();
+        for mech in [
+            without_gravity(default_mechanics()),
+            without_gravity(variant_mechanics()),
+        ] {
+            let mut pose =
+                PoseState::from_pose(&Vector6::new(0.03, -0.02, 0.05, 0.05, -0.04, 0.1)).unwrap();
             let mut twist = Vector6::new(0.1, -0.05, 0.08, 0.3, -0.2, 0.25);
             let initial = mech.kinetic_energy(&pose, &twist).unwrap();
             let (dt, mut drift) = (1e-3, 0.0f64);
             for _ in 0..1000 {
                 (pose, twist) = rk4_step(&mech, &pose, &twist, &[0.0; 6], dt);
-                drift = drift.max((mech.kinetic_energy(&pose, &twist).unwrap() - initial).abs() / initial);
+                drift = drift
+                    .max((mech.kinetic_energy(&pose, &twist).unwrap() - initial).abs() / initial);
             }
             // The motion must be non-trivial for the test to mean anything.
             let moved = (pose.pose() - Vector6::new(0.03, -0.02, 0.05, 0.05, -0.04, 0.1)).amax();
@@ -634,7 +772,9 @@ mod tests {
         let mech = default_mechanics();
         let home = PoseState::home();
         let forces = mech.static_leg_forces(&home).unwrap();
-        let acceleration = mech.forward_dynamics(&home, &Vector6::zeros(), &forces, &Vector6::zeros()).unwrap();
+        let acceleration = mech
+            .forward_dynamics(&home, &Vector6::zeros(), &forces, &Vector6::zeros())
+            .unwrap();
         assert!(acceleration.amax() < 1e-12, "{acceleration}");
 
         let (mut pose, mut twist) = (home, Vector6::zeros());
@@ -656,17 +796,26 @@ mod tests {
         let m = mech.mass;
         let sin2 = mech.joints.home_lean_angle().sin().powi(2);
         let l0 = mech.joints.l0;
-        let supported_mass = m.m_p + 6.0 * (m.m_a * (1.0 - m.e_a * sin2 / l0) + m.m_b * m.e_b * sin2 / l0);
+        let supported_mass =
+            m.m_p + 6.0 * (m.m_a * (1.0 - m.e_a * sin2 / l0) + m.m_b * m.e_b * sin2 / l0);
         let weight = 9.81 * supported_mass;
-        eprintln!("supported weight {weight:.3} N = {supported_mass:.3} kg; each leg {:.3} N", forces[0]);
+        eprintln!(
+            "supported weight {weight:.3} N = {supported_mass:.3} kg; each leg {:.3} N",
+            forces[0]
+        );
         assert!((vertical - weight).abs() < 1e-9 * weight);
         // By symmetry the six forces are equal and push (positive).
-        assert!(forces.iter().all(|f| (f - forces[0]).abs() < 1e-9 * forces[0] && *f > 0.0));
+        assert!(forces
+            .iter()
+            .all(|f| (f - forces[0]).abs() < 1e-9 * forces[0] && *f > 0.0));
 
         // Away from home the same helper must also give zero acceleration.
-        let pose = PoseState::from_pose(&Vector6::new(0.05, -0.03, 0.08, 0.1, -0.05, 0.12)).unwrap();
+        let pose =
+            PoseState::from_pose(&Vector6::new(0.05, -0.03, 0.08, 0.1, -0.05, 0.12)).unwrap();
         let forces = mech.static_leg_forces(&pose).unwrap();
-        let acceleration = mech.forward_dynamics(&pose, &Vector6::zeros(), &forces, &Vector6::zeros()).unwrap();
+        let acceleration = mech
+            .forward_dynamics(&pose, &Vector6::zeros(), &forces, &Vector6::zeros())
+            .unwrap();
         assert!(acceleration.amax() < 1e-12, "{acceleration}");
     }
 
@@ -677,10 +826,16 @@ mod tests {
             let pose = PoseState::from_pose(&Vector6::new(0.0, 0.0, z, 0.0, 0.0, 0.0)).unwrap();
             let twist = Vector6::new(0.0, 0.0, 0.3, 0.0, 0.0, 0.0);
             let forces = [mech.static_leg_forces(&pose).unwrap()[0] + 500.0; 6];
-            let acc = mech.forward_dynamics(&pose, &twist, &forces, &Vector6::zeros()).unwrap();
+            let acc = mech
+                .forward_dynamics(&pose, &twist, &forces, &Vector6::zeros())
+                .unwrap();
             assert!(acc[2].abs() > 1.0, "heave acceleration {}", acc[2]);
             for k in [0, 1, 3, 4, 5] {
-                assert!(acc[k].abs() < 1e-12 * acc[2].abs(), "component {k} = {:e} at z = {z}", acc[k]);
+                assert!(
+                    acc[k].abs() < 1e-12 * acc[2].abs(),
+                    "component {k} = {:e} at z = {z}",
+                    acc[k]
+                );
             }
         }
     }
@@ -689,30 +844,69 @@ mod tests {
     fn external_wrench_enters_like_a_force_on_the_platform() {
         // A wrench equal to J_lᵀ F must act exactly like the leg forces F.
         let mech = default_mechanics();
-        let pose = PoseState::from_pose(&Vector6::new(0.02, 0.01, -0.03, 0.05, 0.02, -0.04)).unwrap();
+        let pose =
+            PoseState::from_pose(&Vector6::new(0.02, 0.01, -0.03, 0.05, 0.02, -0.04)).unwrap();
         let twist = Vector6::new(0.1, 0.0, -0.1, 0.2, 0.1, 0.0);
         let forces = [1500.0, 1700.0, 1600.0, 1400.0, 1550.0, 1650.0];
         let legs = mech.leg_kinematics(&pose).unwrap();
-        let by_legs = mech.forward_dynamics(&pose, &twist, &forces, &Vector6::zeros()).unwrap();
-        let by_wrench = mech.forward_dynamics(&pose, &twist, &[0.0; 6], &legs.wrench_from_leg_forces(&forces)).unwrap();
+        let by_legs = mech
+            .forward_dynamics(&pose, &twist, &forces, &Vector6::zeros())
+            .unwrap();
+        let by_wrench = mech
+            .forward_dynamics(
+                &pose,
+                &twist,
+                &[0.0; 6],
+                &legs.wrench_from_leg_forces(&forces),
+            )
+            .unwrap();
         assert!((by_legs - by_wrench).amax() < 1e-12 * by_legs.amax());
     }
 
     #[test]
     fn bad_inputs_are_errors() {
         let bad = [
-            MassProperties { m_p: 0.0, ..MassProperties::default() },
-            MassProperties { i_p: [1.0, -1.0, 1.0], ..MassProperties::default() },
-            MassProperties { m_a: f64::NAN, ..MassProperties::default() },
-            MassProperties { gravity: Vector3::new(0.0, 0.0, f64::INFINITY), ..MassProperties::default() },
+            MassProperties {
+                m_p: 0.0,
+                ..MassProperties::default()
+            },
+            MassProperties {
+                i_p: [1.0, -1.0, 1.0],
+                ..MassProperties::default()
+            },
+            MassProperties {
+                m_a: f64::NAN,
+                ..MassProperties::default()
+            },
+            MassProperties {
+                gravity: Vector3::new(0.0, 0.0, f64::INFINITY),
+                ..MassProperties::default()
+            },
         ];
         for mass in bad {
-            assert!(matches!(Mechanics::new(Geometry::default(), mass), Err(MechanicsError::InvalidParameter { .. })));
+            assert!(matches!(
+                Mechanics::new(Geometry::default(), mass),
+                Err(MechanicsError::InvalidParameter { .. })
+            ));
         }
         let mech = default_mechanics();
         let home = PoseState::home();
-        assert!(mech.forward_dynamics(&home, &Vector6::repeat(f64::NAN), &[0.0; 6], &Vector6::zeros()).is_err());
-        assert!(mech.forward_dynamics(&home, &Vector6::zeros(), &[f64::INFINITY; 6], &Vector6::zeros()).is_err());
+        assert!(mech
+            .forward_dynamics(
+                &home,
+                &Vector6::repeat(f64::NAN),
+                &[0.0; 6],
+                &Vector6::zeros()
+            )
+            .is_err());
+        assert!(mech
+            .forward_dynamics(
+                &home,
+                &Vector6::zeros(),
+                &[f64::INFINITY; 6],
+                &Vector6::zeros()
+            )
+            .is_err());
     }
 
     /// Timing, not a check: `cargo test --release --lib mechanics -- --ignored --nocapture`.
@@ -722,7 +916,8 @@ mod tests {
         use std::hint::black_box;
         use std::time::Instant;
         let mech = default_mechanics();
-        let pose = PoseState::from_pose(&Vector6::new(0.02, 0.01, -0.03, 0.05, 0.02, -0.04)).unwrap();
+        let pose =
+            PoseState::from_pose(&Vector6::new(0.02, 0.01, -0.03, 0.05, 0.02, -0.04)).unwrap();
         let twist = Vector6::new(0.1, 0.0, -0.1, 0.2, 0.1, 0.0);
         let forces = [1500.0, 1700.0, 1600.0, 1400.0, 1550.0, 1650.0];
         let lengths = mech.leg_kinematics(&pose).unwrap().lengths();
@@ -737,16 +932,34 @@ mod tests {
         for _ in 0..7 {
             let start = Instant::now();
             for _ in 0..n {
-                black_box(mech.forward_dynamics(black_box(&pose), black_box(&twist), black_box(&forces), &Vector6::zeros()).unwrap());
+                black_box(
+                    mech.forward_dynamics(
+                        black_box(&pose),
+                        black_box(&twist),
+                        black_box(&forces),
+                        &Vector6::zeros(),
+                    )
+                    .unwrap(),
+                );
             }
             dynamics.push(start.elapsed().as_secs_f64() / n as f64 * 1e6);
             let start = Instant::now();
             for _ in 0..n {
-                black_box(mech.joints.forward_kinematics(black_box(&lengths), black_box(&guess), 1e-10, 10).unwrap());
+                black_box(
+                    mech.joints
+                        .forward_kinematics(black_box(&lengths), black_box(&guess), 1e-10, 10)
+                        .unwrap(),
+                );
             }
             fk.push(start.elapsed().as_secs_f64() / n as f64 * 1e6);
         }
-        eprintln!("forward dynamics (IK + M + C qdot + G + Cholesky): median {:.3} µs", median(dynamics));
-        eprintln!("forward kinematics from a nearby pose: median {:.3} µs", median(fk));
+        eprintln!(
+            "forward dynamics (IK + M + C qdot + G + Cholesky): median {:.3} µs",
+            median(dynamics)
+        );
+        eprintln!(
+            "forward kinematics from a nearby pose: median {:.3} µs",
+            median(fk)
+        );
     }
 }

@@ -41,7 +41,11 @@ fn check(name: &'static str, value: f64, ok: bool, reason: &'static str) -> Resu
     if value.is_finite() && ok {
         Ok(())
     } else {
-        Err(MechanicsError::InvalidParameter { name, value, reason })
+        Err(MechanicsError::InvalidParameter {
+            name,
+            value,
+            reason,
+        })
     }
 }
 
@@ -51,8 +55,18 @@ impl Geometry {
         check("R_u", self.r_u, self.r_u > 0.0, "must be positive")?;
         check("R_d", self.r_d, self.r_d > 0.0, "must be positive")?;
         let spacing = "must lie in [0, 60°] so the joint pairs do not swap";
-        check("alpha_u", self.alpha_u, (0.0..=PI / 3.0).contains(&self.alpha_u), spacing)?;
-        check("alpha_d", self.alpha_d, (0.0..=PI / 3.0).contains(&self.alpha_d), spacing)?;
+        check(
+            "alpha_u",
+            self.alpha_u,
+            (0.0..=PI / 3.0).contains(&self.alpha_u),
+            spacing,
+        )?;
+        check(
+            "alpha_d",
+            self.alpha_d,
+            (0.0..=PI / 3.0).contains(&self.alpha_d),
+            spacing,
+        )?;
         check("z_a", self.z_a, true, "must be finite")?;
         check("l0", self.l0, self.l0 > 0.0, "must be positive")?;
         check(
@@ -96,9 +110,17 @@ impl Geometry {
         }
         // Vertical leg extent at home is z_a + H.
         let base_height = (self.l0 * self.l0 - horizontal * horizontal).sqrt() - self.z_a;
-        let upper = upper_angle.map(|a| Vector3::new(self.r_u * a.cos(), self.r_u * a.sin(), self.z_a));
-        let lower = lower_angle.map(|b| Vector3::new(self.r_d * b.cos(), self.r_d * b.sin(), -base_height));
-        Ok(Joints { upper, lower, base_height, l0: self.l0, stroke: self.stroke })
+        let upper =
+            upper_angle.map(|a| Vector3::new(self.r_u * a.cos(), self.r_u * a.sin(), self.z_a));
+        let lower =
+            lower_angle.map(|b| Vector3::new(self.r_d * b.cos(), self.r_d * b.sin(), -base_height));
+        Ok(Joints {
+            upper,
+            lower,
+            base_height,
+            l0: self.l0,
+            stroke: self.stroke,
+        })
     }
 }
 
@@ -130,7 +152,9 @@ impl Joints {
 
     /// Whether every length is inside the stroke.
     pub fn within_stroke(&self, lengths: &[f64; 6]) -> bool {
-        lengths.iter().all(|l| (self.min_length()..=self.max_length()).contains(l))
+        lengths
+            .iter()
+            .all(|l| (self.min_length()..=self.max_length()).contains(l))
     }
 
     /// Angle of the legs from vertical at home (all legs lean equally).
@@ -149,18 +173,33 @@ mod tests {
     fn home_height_and_lean_match_model_md() {
         let joints = Geometry::default().joints().unwrap();
         // MODEL.md: H ≈ 1.620 m, lean ≈ 27.7°, both quoted to the last digit shown.
-        assert!((joints.base_height - 1.620).abs() < 0.0005, "H = {}", joints.base_height);
+        assert!(
+            (joints.base_height - 1.620).abs() < 0.0005,
+            "H = {}",
+            joints.base_height
+        );
         let lean = joints.home_lean_angle().to_degrees();
         assert!((lean - 27.7).abs() < 0.05, "lean = {lean}°");
     }
 
     #[test]
     fn every_leg_is_l0_long_at_home() {
-        for geometry in [Geometry::default(), Geometry { z_a: 0.1, alpha_u: 0.3, ..Geometry::default() }] {
+        for geometry in [
+            Geometry::default(),
+            Geometry {
+                z_a: 0.1,
+                alpha_u: 0.3,
+                ..Geometry::default()
+            },
+        ] {
             let joints = geometry.joints().unwrap();
             for i in 0..6 {
                 let length = (joints.upper[i] - joints.lower[i]).norm();
-                assert!((length - geometry.l0).abs() < 1e-12, "leg {} = {length}", i + 1);
+                assert!(
+                    (length - geometry.l0).abs() < 1e-12,
+                    "leg {} = {length}",
+                    i + 1
+                );
             }
         }
     }
@@ -194,15 +233,36 @@ mod tests {
     #[test]
     fn bad_parameters_are_rejected() {
         let bad = [
-            Geometry { r_u: -0.1, ..Geometry::default() },
-            Geometry { r_d: 0.0, ..Geometry::default() },
-            Geometry { l0: f64::NAN, ..Geometry::default() },
-            Geometry { alpha_u: 1.2, ..Geometry::default() },
-            Geometry { stroke: 4.0, ..Geometry::default() },
-            Geometry { l0: 0.5, ..Geometry::default() }, // too short to span joints
+            Geometry {
+                r_u: -0.1,
+                ..Geometry::default()
+            },
+            Geometry {
+                r_d: 0.0,
+                ..Geometry::default()
+            },
+            Geometry {
+                l0: f64::NAN,
+                ..Geometry::default()
+            },
+            Geometry {
+                alpha_u: 1.2,
+                ..Geometry::default()
+            },
+            Geometry {
+                stroke: 4.0,
+                ..Geometry::default()
+            },
+            Geometry {
+                l0: 0.5,
+                ..Geometry::default()
+            }, // too short to span joints
         ];
         for g in bad {
-            assert!(matches!(g.joints(), Err(MechanicsError::InvalidParameter { .. })), "{g:?}");
+            assert!(
+                matches!(g.joints(), Err(MechanicsError::InvalidParameter { .. })),
+                "{g:?}"
+            );
         }
     }
 }

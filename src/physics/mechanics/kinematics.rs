@@ -89,21 +89,38 @@ impl Joints {
         if !c.iter().chain(rotation.iter()).all(|v| v.is_finite()) {
             return Err(MechanicsError::NonFiniteInput { what: "pose" });
         }
-        let mut legs = [Leg { upper_joint: Vector3::zeros(), vector: Vector3::zeros(), length: 0.0, unit: Vector3::zeros() }; 6];
+        let mut legs = [Leg {
+            upper_joint: Vector3::zeros(),
+            vector: Vector3::zeros(),
+            length: 0.0,
+            unit: Vector3::zeros(),
+        }; 6];
         let mut jacobian = Matrix6::zeros();
-        for i in 0..6 {
+        for (i, leg) in legs.iter_mut().enumerate() {
             let upper_joint = rotation * self.upper[i];
             let vector = c + upper_joint - self.lower[i];
             let length = vector.norm();
-            if !(length > MIN_LEG_LENGTH) {
+            if length.is_nan() || length <= MIN_LEG_LENGTH {
                 return Err(MechanicsError::DegenerateLeg { leg: i + 1, length });
             }
             let unit = vector / length;
             let moment = upper_joint.cross(&unit);
-            jacobian.set_row(i, &RowVector6::new(unit.x, unit.y, unit.z, moment.x, moment.y, moment.z));
-            legs[i] = Leg { upper_joint, vector, length, unit };
+            jacobian.set_row(
+                i,
+                &RowVector6::new(unit.x, unit.y, unit.z, moment.x, moment.y, moment.z),
+            );
+            *leg = Leg {
+                upper_joint,
+                vector,
+                length,
+                unit,
+            };
         }
-        Ok(LegKinematics { rotation, legs, jacobian })
+        Ok(LegKinematics {
+            rotation,
+            legs,
+            jacobian,
+        })
     }
 
     /// Pose from six measured lengths: Newton–Raphson on `l(q) − l_meas`, starting at
@@ -121,10 +138,15 @@ impl Joints {
         max_iterations: usize,
     ) -> Result<ForwardKinematics> {
         if !lengths.iter().all(|l| l.is_finite()) {
-            return Err(MechanicsError::NonFiniteInput { what: "leg lengths" });
+            return Err(MechanicsError::NonFiniteInput {
+                what: "leg lengths",
+            });
         }
         if let Some(i) = lengths.iter().position(|&l| l <= MIN_LEG_LENGTH) {
-            return Err(MechanicsError::DegenerateLeg { leg: i + 1, length: lengths[i] });
+            return Err(MechanicsError::DegenerateLeg {
+                leg: i + 1,
+                length: lengths[i],
+            });
         }
         if !(tolerance > 0.0 && tolerance.is_finite()) {
             return Err(MechanicsError::InvalidParameter {
@@ -141,22 +163,40 @@ impl Joints {
             let error = target - Vector6::from(legs.lengths());
             let residual = error.amax();
             if residual <= tolerance {
-                return Ok(ForwardKinematics { pose, legs, iterations: iteration, residual });
+                return Ok(ForwardKinematics {
+                    pose,
+                    legs,
+                    iterations: iteration,
+                    residual,
+                });
             }
             if iteration >= max_iterations {
-                return Err(MechanicsError::NotConverged { iterations: iteration, residual });
+                return Err(MechanicsError::NotConverged {
+                    iterations: iteration,
+                    residual,
+                });
             }
             iteration += 1;
             let step = legs.twist_from_length_rates(&error.into())?;
             // Trust region: a linearized step longer than a quarter leg (or a quarter
             // radian) overshoots; shorten it so far guesses still converge. Tracking steps
             // (1 ms apart) are far smaller and keep Newton's quadratic convergence.
-            let size = step.fixed_rows::<3>(0).norm().max(step.fixed_rows::<3>(3).norm() * self.l0);
+            let size = step
+                .fixed_rows::<3>(0)
+                .norm()
+                .max(step.fixed_rows::<3>(3).norm() * self.l0);
             if !size.is_finite() {
-                return Err(MechanicsError::Diverged { iteration, step: size });
+                return Err(MechanicsError::Diverged {
+                    iteration,
+                    step: size,
+                });
             }
             let limit = 0.25 * self.l0;
-            let step = if size > limit { step * (limit / size) } else { step };
+            let step = if size > limit {
+                step * (limit / size)
+            } else {
+                step
+            };
             pose = pose.displaced(&step);
         }
     }
@@ -194,7 +234,10 @@ mod tests {
                 let mut e = Vector6::zeros();
                 e[k] = h;
                 let plus = j.inverse_kinematics(&pose.displaced(&e)).unwrap().lengths();
-                let minus = j.inverse_kinematics(&pose.displaced(&-e)).unwrap().lengths();
+                let minus = j
+                    .inverse_kinematics(&pose.displaced(&-e))
+                    .unwrap()
+                    .lengths();
                 for i in 0..6 {
                     let fd = (plus[i] - minus[i]) / (2.0 * h);
                     worst = worst.max((fd - legs.jacobian[(i, k)]).abs());
@@ -216,7 +259,9 @@ mod tests {
                 continue;
             }
             tested += 1;
-            let fk = j.forward_kinematics(&lengths, &PoseState::home(), 1e-12, 20).unwrap();
+            let fk = j
+                .forward_kinematics(&lengths, &PoseState::home(), 1e-12, 20)
+                .unwrap();
             let back = j.inverse_kinematics(&fk.pose).unwrap().lengths();
             for i in 0..6 {
                 worst_length = worst_length.max((back[i] - lengths[i]).abs());
@@ -237,10 +282,19 @@ mod tests {
         for step in 1..=2000 {
             let t = step as f64 * dt;
             let w = 2.0 * std::f64::consts::PI;
-            let q = Vector6::new(0.0, 0.0, 0.01 * (3.0 * w * t).sin(), 5f64.to_radians() * (1.5 * w * t).sin(), 0.0, 0.0);
+            let q = Vector6::new(
+                0.0,
+                0.0,
+                0.01 * (3.0 * w * t).sin(),
+                5f64.to_radians() * (1.5 * w * t).sin(),
+                0.0,
+                0.0,
+            );
             let truth = PoseState::from_pose(&q).unwrap();
             let lengths = j.inverse_kinematics(&truth).unwrap().lengths();
-            let fk = j.forward_kinematics(&lengths, &previous, 1e-10, 10).unwrap();
+            let fk = j
+                .forward_kinematics(&lengths, &previous, 1e-10, 10)
+                .unwrap();
             assert!((fk.pose.pose() - q).amax() < 1e-9);
             max_iter = max_iter.max(fk.iterations);
             previous = fk.pose;
@@ -253,8 +307,8 @@ mod tests {
     fn forward_kinematics_rejects_unreachable_lengths() {
         let j = joints();
         let unreachable = [
-            [0.05; 6],                            // far below any assembly
-            [0.5, 3.0, 1.83, 1.83, 1.83, 1.83],   // adjacent legs violate the triangle inequality
+            [0.05; 6],                          // far below any assembly
+            [0.5, 3.0, 1.83, 1.83, 1.83, 1.83], // adjacent legs violate the triangle inequality
             [10.0, 0.2, 10.0, 0.2, 10.0, 0.2],
         ];
         for lengths in unreachable {
@@ -263,7 +317,11 @@ mod tests {
             eprintln!("{lengths:?}: {}", result.unwrap_err());
         }
         // A reachable target with too few iterations is reported, not silently accepted.
-        let far = j.inverse_kinematics(&PoseState::from_pose(&Vector6::new(0.1, 0.0, 0.1, 0.0, 0.1, 0.0)).unwrap()).unwrap();
+        let far = j
+            .inverse_kinematics(
+                &PoseState::from_pose(&Vector6::new(0.1, 0.0, 0.1, 0.0, 0.1, 0.0)).unwrap(),
+            )
+            .unwrap();
         assert!(matches!(
             j.forward_kinematics(&far.lengths(), &PoseState::home(), 1e-12, 1),
             Err(MechanicsError::NotConverged { iterations: 1, .. })
@@ -272,18 +330,27 @@ mod tests {
             j.forward_kinematics(&[f64::NAN; 6], &PoseState::home(), 1e-10, 50),
             Err(MechanicsError::NonFiniteInput { .. })
         ));
-        assert!(j.forward_kinematics(&[-1.0; 6], &PoseState::home(), 1e-10, 50).is_err());
-        assert!(j.forward_kinematics(&[1.83; 6], &PoseState::home(), 0.0, 50).is_err());
+        assert!(j
+            .forward_kinematics(&[-1.0; 6], &PoseState::home(), 1e-10, 50)
+            .is_err());
+        assert!(j
+            .forward_kinematics(&[1.83; 6], &PoseState::home(), 0.0, 50)
+            .is_err());
     }
 
     #[test]
     fn stroke_limit_poses_are_found() {
         let j = joints();
         for lengths in [[j.min_length(); 6], [j.max_length(); 6]] {
-            let fk = j.forward_kinematics(&lengths, &PoseState::home(), 1e-12, 30).unwrap();
+            let fk = j
+                .forward_kinematics(&lengths, &PoseState::home(), 1e-12, 30)
+                .unwrap();
             let q = fk.pose.pose();
             // Equal lengths keep the 3-fold symmetry: pure heave.
-            assert!(q.fixed_rows::<2>(0).amax() < 1e-10 && q.fixed_rows::<3>(3).amax() < 1e-10, "{q}");
+            assert!(
+                q.fixed_rows::<2>(0).amax() < 1e-10 && q.fixed_rows::<3>(3).amax() < 1e-10,
+                "{q}"
+            );
         }
     }
 }

@@ -28,7 +28,11 @@ pub use pose::{PoseRate, PoseState};
 #[derive(Debug, Clone, PartialEq)]
 pub enum MechanicsError {
     /// A parameter is out of its physical range.
-    InvalidParameter { name: &'static str, value: f64, reason: &'static str },
+    InvalidParameter {
+        name: &'static str,
+        value: f64,
+        reason: &'static str,
+    },
     /// An input (pose, twist, force, length) is NaN or infinite.
     NonFiniteInput { what: &'static str },
     /// A leg has (near) zero length, so its direction is undefined.
@@ -48,15 +52,25 @@ pub enum MechanicsError {
 impl fmt::Display for MechanicsError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::InvalidParameter { name, value, reason } => {
+            Self::InvalidParameter {
+                name,
+                value,
+                reason,
+            } => {
                 write!(f, "invalid parameter {name} = {value}: {reason}")
             }
             Self::NonFiniteInput { what } => write!(f, "{what} contains NaN or infinity"),
             Self::DegenerateLeg { leg, length } => {
-                write!(f, "leg {leg} has degenerate length {length} m (direction undefined)")
+                write!(
+                    f,
+                    "leg {leg} has degenerate length {length} m (direction undefined)"
+                )
             }
             Self::SingularJacobian => write!(f, "leg Jacobian is singular at this pose"),
-            Self::NotConverged { iterations, residual } => write!(
+            Self::NotConverged {
+                iterations,
+                residual,
+            } => write!(
                 f,
                 "forward kinematics did not converge in {iterations} iterations \
                  (max length residual {residual:e} m)"
@@ -66,10 +80,16 @@ impl fmt::Display for MechanicsError {
                 "forward kinematics diverged at iteration {iteration} (Newton step {step:e})"
             ),
             Self::MassMatrixNotPositiveDefinite => {
-                write!(f, "mass matrix is not positive definite (check mass properties)")
+                write!(
+                    f,
+                    "mass matrix is not positive definite (check mass properties)"
+                )
             }
             Self::GimbalLock { pitch } => {
-                write!(f, "Euler rates undefined at pitch {pitch} rad (gimbal lock)")
+                write!(
+                    f,
+                    "Euler rates undefined at pitch {pitch} rad (gimbal lock)"
+                )
             }
         }
     }

@@ -25,7 +25,15 @@ impl PoseRate {
     /// `(ẋ, ẏ, ż, q̇_w, q̇_i, q̇_j, q̇_k)`, matching [`PoseState::coordinates`].
     pub fn coordinates(&self) -> [f64; 7] {
         let q = &self.orientation_rate;
-        [self.velocity.x, self.velocity.y, self.velocity.z, q.w, q.i, q.j, q.k]
+        [
+            self.velocity.x,
+            self.velocity.y,
+            self.velocity.z,
+            q.w,
+            q.i,
+            q.j,
+            q.k,
+        ]
     }
 }
 
@@ -38,7 +46,10 @@ impl Default for PoseState {
 impl PoseState {
     /// The home pose: COM at the origin of L, axes of U parallel to L.
     pub fn home() -> Self {
-        Self { position: Vector3::zeros(), orientation: UnitQuaternion::identity() }
+        Self {
+            position: Vector3::zeros(),
+            orientation: UnitQuaternion::identity(),
+        }
     }
 
     /// From the 6-vector `(x, y, z, roll φ, pitch θ, yaw ψ)`.
@@ -85,14 +96,24 @@ impl PoseState {
     /// `(x, y, z, q_w, q_i, q_j, q_k)`, a flat state for integrators.
     pub fn coordinates(&self) -> [f64; 7] {
         let q = self.orientation.quaternion();
-        [self.position.x, self.position.y, self.position.z, q.w, q.i, q.j, q.k]
+        [
+            self.position.x,
+            self.position.y,
+            self.position.z,
+            q.w,
+            q.i,
+            q.j,
+            q.k,
+        ]
     }
 
     /// Inverse of [`coordinates`](Self::coordinates); the quaternion is renormalized
     /// (integrators drift off the unit sphere), which fails only on a (near) zero quaternion.
     pub fn from_coordinates(coordinates: &[f64; 7]) -> Result<Self> {
         if !coordinates.iter().all(|v| v.is_finite()) {
-            return Err(MechanicsError::NonFiniteInput { what: "pose coordinates" });
+            return Err(MechanicsError::NonFiniteInput {
+                what: "pose coordinates",
+            });
         }
         let [x, y, z, w, i, j, k] = *coordinates;
         let quaternion = Quaternion::new(w, i, j, k);
@@ -125,19 +146,31 @@ fn euler_rate_matrix(euler: &Vector3<f64>) -> Matrix3<f64> {
     let (sp, cp) = euler[1].sin_cos();
     let (sy, cy) = euler[2].sin_cos();
     Matrix3::new(
-        cy * cp, -sy, 0.0, //
-        sy * cp, cy, 0.0, //
-        -sp, 0.0, 1.0,
+        cy * cp,
+        -sy,
+        0.0, //
+        sy * cp,
+        cy,
+        0.0, //
+        -sp,
+        0.0,
+        1.0,
     )
 }
 
 /// Angular velocity `ω` in L from Euler angles `(φ, θ, ψ)` and their rates.
-pub fn angular_velocity_from_euler_rates(euler: &Vector3<f64>, euler_rates: &Vector3<f64>) -> Vector3<f64> {
+pub fn angular_velocity_from_euler_rates(
+    euler: &Vector3<f64>,
+    euler_rates: &Vector3<f64>,
+) -> Vector3<f64> {
     euler_rate_matrix(euler) * euler_rates
 }
 
 /// Euler rates `(φ̇, θ̇, ψ̇)` from `ω` in L; fails at pitch ±90° (gimbal lock).
-pub fn euler_rates_from_angular_velocity(euler: &Vector3<f64>, omega: &Vector3<f64>) -> Result<Vector3<f64>> {
+pub fn euler_rates_from_angular_velocity(
+    euler: &Vector3<f64>,
+    omega: &Vector3<f64>,
+) -> Result<Vector3<f64>> {
     let (sp, cp) = euler[1].sin_cos();
     let (sy, cy) = euler[2].sin_cos();
     if cp.abs() < 1e-9 {
@@ -161,9 +194,15 @@ pub fn angular_acceleration_from_euler(
     let (sy, cy) = euler[2].sin_cos();
     let (pitch_rate, yaw_rate) = (euler_rates[1], euler_rates[2]);
     let e_dot = Matrix3::new(
-        -sy * cp * yaw_rate - cy * sp * pitch_rate, -cy * yaw_rate, 0.0, //
-        cy * cp * yaw_rate - sy * sp * pitch_rate, -sy * yaw_rate, 0.0, //
-        -cp * pitch_rate, 0.0, 0.0,
+        -sy * cp * yaw_rate - cy * sp * pitch_rate,
+        -cy * yaw_rate,
+        0.0, //
+        cy * cp * yaw_rate - sy * sp * pitch_rate,
+        -sy * yaw_rate,
+        0.0, //
+        -cp * pitch_rate,
+        0.0,
+        0.0,
     );
     euler_rate_matrix(euler) * euler_accelerations + e_dot * euler_rates
 }
@@ -172,7 +211,9 @@ pub fn angular_acceleration_from_euler(
 pub fn pose_dot(pose: &PoseState, twist: &Vector6<f64>) -> Result<Vector6<f64>> {
     let omega: Vector3<f64> = twist.fixed_rows::<3>(3).into();
     let rates = euler_rates_from_angular_velocity(&pose.euler_angles(), &omega)?;
-    Ok(Vector6::new(twist[0], twist[1], twist[2], rates[0], rates[1], rates[2]))
+    Ok(Vector6::new(
+        twist[0], twist[1], twist[2], rates[0], rates[1], rates[2],
+    ))
 }
 
 /// Twist `(ċ, ω)` from the pose 6-vector and its derivative `(ċ, φ̇, θ̇, ψ̇)`.
@@ -180,7 +221,14 @@ pub fn twist_from_pose_dot(pose: &Vector6<f64>, pose_dot: &Vector6<f64>) -> Vect
     let euler: Vector3<f64> = pose.fixed_rows::<3>(3).into();
     let rates: Vector3<f64> = pose_dot.fixed_rows::<3>(3).into();
     let omega = angular_velocity_from_euler_rates(&euler, &rates);
-    Vector6::new(pose_dot[0], pose_dot[1], pose_dot[2], omega.x, omega.y, omega.z)
+    Vector6::new(
+        pose_dot[0],
+        pose_dot[1],
+        pose_dot[2],
+        omega.x,
+        omega.y,
+        omega.z,
+    )
 }
 
 /// Twist rate `(c̈, ω̇)` from the pose 6-vector and its first two derivatives.
@@ -193,7 +241,14 @@ pub fn twist_rate_from_pose_ddot(
     let rates: Vector3<f64> = pose_dot.fixed_rows::<3>(3).into();
     let accelerations: Vector3<f64> = pose_ddot.fixed_rows::<3>(3).into();
     let alpha = angular_acceleration_from_euler(&euler, &rates, &accelerations);
-    Vector6::new(pose_ddot[0], pose_ddot[1], pose_ddot[2], alpha.x, alpha.y, alpha.z)
+    Vector6::new(
+        pose_ddot[0],
+        pose_ddot[1],
+        pose_ddot[2],
+        alpha.x,
+        alpha.y,
+        alpha.z,
+    )
 }
 
 #[cfg(test)]
