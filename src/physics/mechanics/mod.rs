@@ -22,7 +22,11 @@ pub mod pose;
 pub use dynamics::{DynamicsTerms, MassProperties, Mechanics};
 pub use geometry::{Geometry, Joints};
 pub use kinematics::{ForwardKinematics, Leg, LegKinematics};
-pub use pose::{PoseRate, PoseState};
+pub use pose::{
+    angular_acceleration_from_euler, angular_velocity_from_euler_rates,
+    euler_rates_from_angular_velocity, pose_dot, twist_from_pose_dot, twist_rate_from_pose_ddot,
+    PoseRate, PoseState,
+};
 
 /// Everything that can go wrong in this module; no function here panics on bad input.
 #[derive(Debug, Clone, PartialEq)]
