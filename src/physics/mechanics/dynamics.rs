@@ -1,0 +1,965 @@
+//! The 13-body dynamics, eqs (11)–(14) as corrected in MODEL.md section 2:
+//! `M(q) q̄̈ + C(q, q̄̇) q̄̇ − G(q) = J_lᵀ F_a + W_ext`.
+//!
+//! Each leg is a cylinder (body b, universal joint at `b_i`, COM at `e_b` from `b_i`
+//! along `n_i`) and a rod (body a, spherical joint at `a_i`, COM at `e_a` from `a_i`
+//! along `−n_i`); spin about the leg axis is neglected, `ω_li = n_i × v_ai / l_i`.
+//! Every body's velocity is a linear map of the upper joint's velocity `v_ai`,
+//! itself `J_ai q̄̇` with `J_ai = [I₃, −[R a_i]×]`. Kane's equations then give
+//! `M = Σ Jᵀ m J` and `C q̄̇ = Σ Jᵀ m (J̇ q̄̇)` (plus gyroscopic terms), where `J̇ q̄̇`
+//! is each body's bias acceleration, derived analytically below.
+
+use super::geometry::{Geometry, Joints};
+use super::kinematics::{Leg, LegKinematics};
+use super::pose::{PoseRate, PoseState};
+use super::{MechanicsError, Result};
+use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
+
+/// Masses and inertias (MODEL.md section 5). Inertias about each body's COM.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MassProperties {
+    /// Platform (with payload) mass `m_p`, kg.
+    pub m_p: f64,
+    /// Platform principal inertia `I_p^U` about its COM in U, kg·m².
+    pub i_p: [f64; 3],
+    /// Rod + piston mass `m_a`.
+    pub m_a: f64,
+    /// Rod COM distance from the upper joint `a_i`, along `−n_i`.
+    pub e_a: f64,
+    /// Rod inertia `[axial I_ax, transverse I_ay]`.
+    pub i_a: [f64; 2],
+    /// Cylinder mass `m_b`.
+    pub m_b: f64,
+    /// Cylinder COM distance from the lower joint `b_i`, along `n_i`.
+    pub e_b: f64,
+    /// Cylinder inertia `[axial I_bx, transverse I_by]`.
+    pub i_b: [f64; 2],
+    /// Gravity in L, m/s².
+    pub gravity: Vector3<f64>,
+}
+
+impl Default for MassProperties {
+    fn default() -> Self {
+        Self {
+            m_p: 137.0,
+            i_p: [12.0, 12.0, 21.0],
+            m_a: 15.0,
+            e_a: 0.5,
+            i_a: [0.004, 1.3],
+            m_b: 30.0,
+            e_b: 0.5,
+            i_b: [0.05, 2.5],
+            gravity: Vector3::new(0.0, 0.0, -9.81),
+        }
+    }
+}
+
+impl MassProperties {
+    pub fn validate(&self) -> Result<()> {
+        let check = |name, value: f64, ok: bool, reason| {
+            if value.is_finite() && ok {
+                Ok(())
+            } else {
+                Err(MechanicsError::InvalidParameter {
+                    name,
+                    value,
+                    reason,
+                })
+            }
+        };
+        // The platform must have mass and inertia, or M is singular; legs may be massless.
+        check("m_p", self.m_p, self.m_p > 0.0, "must be positive")?;
+        for (name, i) in [
+            ("I_p[1]", self.i_p[0]),
+            ("I_p[2]", self.i_p[1]),
+            ("I_p[3]", self.i_p[2]),
+        ] {
+            check(name, i, i > 0.0, "must be positive")?;
+        }
+        check("m_a", self.m_a, self.m_a >= 0.0, "must be non-negative")?;
+        check("m_b", self.m_b, self.m_b >= 0.0, "must be non-negative")?;
+        check("e_a", self.e_a, self.e_a >= 0.0, "must be non-negative")?;
+        check("e_b", self.e_b, self.e_b >= 0.0, "must be non-negative")?;
+        for (name, i) in [
+            ("I_a[1]", self.i_a[0]),
+            ("I_a[2]", self.i_a[1]),
+            ("I_b[1]", self.i_b[0]),
+            ("I_b[2]", self.i_b[1]),
+        ] {
+            check(name, i, i >= 0.0, "must be non-negative")?;
+        }
+        for (name, g) in [
+            ("g[1]", self.gravity.x),
+            ("g[2]", self.gravity.y),
+            ("g[3]", self.gravity.z),
+        ] {
+            check(name, g, true, "must be finite")?;
+        }
+        Ok(())
+    }
+}
+
+/// `M(q)`, `C(q, q̄̇) q̄̇` and `G(q)` at one state, from one pass over the bodies.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DynamicsTerms {
+    pub mass_matrix: Matrix6<f64>,
+    pub velocity_product: Vector6<f64>,
+    pub gravity: Vector6<f64>,
+}
+
+/// The platform's mechanics: joints plus mass properties.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mechanics {
+    pub geometry: Geometry,
+    pub joints: Joints,
+    pub mass: MassProperties,
+}
+
+/// Velocity maps of one leg's bodies from the upper joint velocity `v_a` (all in L).
+struct LegBodyJacobians {
+    /// `P = I − n nᵀ`, projection across the leg.
+    across: Matrix3<f64>,
+    /// Rod COM: `v_ac = [I − (e_a/l) P] v_a`.
+    rod: Matrix3<f64>,
+    /// Cylinder COM: `v_bc = (e_b/l) P v_a`.
+    cylinder: Matrix3<f64>,
+    /// Leg angular velocity: `ω_l = ([n]×/l) v_a`.
+    swing: Matrix3<f64>,
+    /// Rod + cylinder inertia in L (eqs 4–5 corrected): `(I_ax+I_bx) n nᵀ + (I_ay+I_by) P`.
+    inertia: Matrix3<f64>,
+}
+
+/// `J_ai = [I₃, −[R a_i]×]`: velocity of the upper joint from the twist.
+fn upper_joint_jacobian(upper_joint: &Vector3<f64>) -> Matrix3x6<f64> {
+    let mut j = Matrix3x6::zeros();
+    j.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&Matrix3::identity());
+    j.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&(-upper_joint.cross_matrix()));
+    j
+}
+
+/// Generalized force of a force `f` applied at the upper joint: `J_aiᵀ f = (f, R a_i × f)`.
+fn at_upper_joint(upper_joint: &Vector3<f64>, force: &Vector3<f64>) -> Vector6<f64> {
+    let torque = upper_joint.cross(force);
+    Vector6::new(force.x, force.y, force.z, torque.x, torque.y, torque.z)
+}
+
+fn twist_parts(twist: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    (
+        twist.fixed_rows::<3>(0).into(),
+        twist.fixed_rows::<3>(3).into(),
+    )
+}
+
+impl Mechanics {
+    pub fn new(geometry: Geometry, mass: MassProperties) -> Result<Self> {
+        mass.validate()?;
+        Ok(Self {
+            geometry,
+            joints: geometry.joints()?,
+            mass,
+        })
+    }
+
+    /// Inverse kinematics at `pose` (see [`Joints::inverse_kinematics`]).
+    pub fn leg_kinematics(&self, pose: &PoseState) -> Result<LegKinematics> {
+        self.joints.inverse_kinematics(pose)
+    }
+
+    /// Platform inertia in L, `I_p = R I_p^U Rᵀ`.
+    fn platform_inertia(&self, rotation: &Matrix3<f64>) -> Matrix3<f64> {
+        let i_p = &self.mass.i_p;
+        rotation
+            * Matrix3::from_diagonal(&Vector3::new(i_p[0], i_p[1], i_p[2]))
+            * rotation.transpose()
+    }
+
+    fn leg_body_jacobians(&self, leg: &Leg) -> LegBodyJacobians {
+        let (n, l) = (leg.unit, leg.length);
+        let m = &self.mass;
+        let along = n * n.transpose();
+        let across = Matrix3::identity() - along;
+        LegBodyJacobians {
+            across,
+            rod: Matrix3::identity() - across * (m.e_a / l),
+            cylinder: across * (m.e_b / l),
+            swing: n.cross_matrix() / l,
+            inertia: along * (m.i_a[0] + m.i_b[0]) + across * (m.i_a[1] + m.i_b[1]),
+        }
+    }
+
+    /// `M`, `C q̄̇` and `G` in one pass (what a computed-force controller needs).
+    pub fn dynamics_terms(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> DynamicsTerms {
+        let m = &self.mass;
+        let (velocity, omega) = twist_parts(twist);
+        let platform_inertia = self.platform_inertia(&legs.rotation);
+
+        let mut mass_matrix = Matrix6::zeros();
+        mass_matrix
+            .fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Matrix3::identity() * m.m_p));
+        mass_matrix
+            .fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&platform_inertia);
+        let gyroscopic = omega.cross(&(platform_inertia * omega));
+        let mut velocity_product =
+            Vector6::new(0.0, 0.0, 0.0, gyroscopic.x, gyroscopic.y, gyroscopic.z);
+        let mut gravity = Vector6::new(
+            m.m_p * m.gravity.x,
+            m.m_p * m.gravity.y,
+            m.m_p * m.gravity.z,
+            0.0,
+            0.0,
+            0.0,
+        );
+
+        for leg in &legs.legs {
+            let b = self.leg_body_jacobians(leg);
+            let (n, l, r) = (leg.unit, leg.length, leg.upper_joint);
+
+            // Eq (13): the leg's inertia seen at the upper joint, mapped by J_ai.
+            let at_joint = b.rod.transpose() * b.rod * m.m_a
+                + b.cylinder.transpose() * b.cylinder * m.m_b
+                + b.swing.transpose() * b.inertia * b.swing;
+            let j_a = upper_joint_jacobian(&r);
+            mass_matrix += j_a.transpose() * at_joint * j_a;
+
+            // Eq (11) with the sum over legs.
+            let weight = (b.rod.transpose() * m.m_a + b.cylinder.transpose() * m.m_b) * m.gravity;
+            gravity += at_upper_joint(&r, &weight);
+
+            // Bias accelerations (the part of each body's acceleration not ∝ q̄̈):
+            let v_a = velocity + omega.cross(&r);
+            let bias_a = omega.cross(&omega.cross(&r)); // d/dt(ω × r) at fixed ω
+            let length_rate = n.dot(&v_a);
+            let n_dot = b.across * v_a / l;
+            let omega_leg = b.swing * v_a;
+            // n̈ = P a_a / l − 2 ṅ l̇ / l − n |ṅ|²  (from ṅ = P v_a / l).
+            let bias_n =
+                b.across * bias_a / l - n_dot * (2.0 * length_rate / l) - n * n_dot.norm_squared();
+            let bias_rod = bias_a - bias_n * m.e_a;
+            let bias_cylinder = bias_n * m.e_b;
+            // ω̇_l = (n × a_a − 2 l̇ ω_l) / l  (ṅ × v_a = −l̇ ω_l).
+            let bias_swing = (n.cross(&bias_a) - omega_leg * (2.0 * length_rate)) / l;
+            let swing_torque = b.inertia * bias_swing + omega_leg.cross(&(b.inertia * omega_leg));
+            let bias_force = b.rod.transpose() * bias_rod * m.m_a
+                + b.cylinder.transpose() * bias_cylinder * m.m_b
+                + b.swing.transpose() * swing_torque;
+            velocity_product += at_upper_joint(&r, &bias_force);
+        }
+        DynamicsTerms {
+            mass_matrix,
+            velocity_product,
+            gravity,
+        }
+    }
+
+    /// Mass matrix `M(q)` (eq 13).
+    pub fn mass_matrix(&self, legs: &LegKinematics) -> Matrix6<f64> {
+        self.dynamics_terms(legs, &Vector6::zeros()).mass_matrix
+    }
+
+    /// Velocity-product term `C(q, q̄̇) q̄̇` (eq 14), centrifugal, Coriolis and gyroscopic.
+    pub fn velocity_product(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> Vector6<f64> {
+        self.dynamics_terms(legs, twist).velocity_product
+    }
+
+    /// Generalized gravity force `G(q)` (eq 11 with the sum over legs).
+    pub fn gravity(&self, legs: &LegKinematics) -> Vector6<f64> {
+        self.dynamics_terms(legs, &Vector6::zeros()).gravity
+    }
+
+    /// Forward dynamics `q̄̈ = M⁻¹ (J_lᵀ F_a + G − C q̄̇ + W_ext)`, with `W_ext`
+    /// (force, torque about the COM) in L.
+    pub fn forward_dynamics(
+        &self,
+        pose: &PoseState,
+        twist: &Vector6<f64>,
+        leg_forces: &[f64; 6],
+        wrench: &Vector6<f64>,
+    ) -> Result<Vector6<f64>> {
+        let legs = self.leg_kinematics(pose)?;
+        self.forward_dynamics_at(&legs, twist, leg_forces, wrench)
+    }
+
+    /// [`forward_dynamics`](Self::forward_dynamics) reusing an inverse kinematics.
+    pub fn forward_dynamics_at(
+        &self,
+        legs: &LegKinematics,
+        twist: &Vector6<f64>,
+        leg_forces: &[f64; 6],
+        wrench: &Vector6<f64>,
+    ) -> Result<Vector6<f64>> {
+        if !twist
+            .iter()
+            .chain(leg_forces.iter())
+            .chain(wrench.iter())
+            .all(|v| v.is_finite())
+        {
+            return Err(MechanicsError::NonFiniteInput {
+                what: "twist, leg forces or wrench",
+            });
+        }
+        let terms = self.dynamics_terms(legs, twist);
+        let rhs = legs.wrench_from_leg_forces(leg_forces) + terms.gravity - terms.velocity_product
+            + wrench;
+        terms
+            .mass_matrix
+            .cholesky()
+            .map(|cholesky| cholesky.solve(&rhs))
+            .ok_or(MechanicsError::MassMatrixNotPositiveDefinite)
+    }
+
+    /// Rigid-body state derivative for an integrator: the pose rate (`ċ` and the
+    /// quaternion rate `½ (0, ω) ⊗ q`, ω in L) and the twist rate `(c̈, ω̇)`.
+    pub fn rigid_body_derivative(
+        &self,
+        pose: &PoseState,
+        twist: &Vector6<f64>,
+        leg_forces: &[f64; 6],
+        wrench: &Vector6<f64>,
+    ) -> Result<(PoseRate, Vector6<f64>)> {
+        let twist_rate = self.forward_dynamics(pose, twist, leg_forces, wrench)?;
+        Ok((pose.rate(twist), twist_rate))
+    }
+
+    /// Leg forces `F = J_l⁻ᵀ (−G)` that hold the platform still at `pose`.
+    pub fn static_leg_forces(&self, pose: &PoseState) -> Result<[f64; 6]> {
+        let legs = self.leg_kinematics(pose)?;
+        legs.leg_forces_from_wrench(&-self.gravity(&legs))
+    }
+
+    /// Kinetic energy of all 13 bodies, summed body by body from their own velocities
+    /// (independent of `M`, so it can check it).
+    pub fn kinetic_energy(&self, pose: &PoseState, twist: &Vector6<f64>) -> Result<f64> {
+        let legs = self.leg_kinematics(pose)?;
+        let m = &self.mass;
+        let (velocity, omega) = twist_parts(twist);
+        let mut energy = 0.5 * m.m_p * velocity.norm_squared()
+            + 0.5 * omega.dot(&(self.platform_inertia(&legs.rotation) * omega));
+        let body_inertia = |n: &Vector3<f64>, [axial, transverse]: [f64; 2]| {
+            n * n.transpose() * axial + (Matrix3::identity() - n * n.transpose()) * transverse
+        };
+        for leg in &legs.legs {
+            let (n, l) = (leg.unit, leg.length);
+            let v_a = velocity + omega.cross(&leg.upper_joint);
+            let n_dot = (v_a - n * n.dot(&v_a)) / l;
+            let omega_leg = n.cross(&v_a) / l;
+            let v_rod = v_a - n_dot * m.e_a;
+            let v_cylinder = n_dot * m.e_b;
+            energy += 0.5 * m.m_a * v_rod.norm_squared()
+                + 0.5 * omega_leg.dot(&(body_inertia(&n, m.i_a) * omega_leg))
+                + 0.5 * m.m_b * v_cylinder.norm_squared()
+                + 0.5 * omega_leg.dot(&(body_inertia(&n, m.i_b) * omega_leg));
+        }
+        Ok(energy)
+    }
+
+    /// Potential energy `−g · Σ m_k p_k` of all 13 bodies (zero at the origin of L).
+    pub fn potential_energy(&self, pose: &PoseState) -> Result<f64> {
+        let legs = self.leg_kinematics(pose)?;
+        let m = &self.mass;
+        let mut weighted_position = pose.position * m.m_p;
+        for (leg, lower) in legs.legs.iter().zip(&self.joints.lower) {
+            let rod = pose.position + leg.upper_joint - leg.unit * m.e_a;
+            let cylinder = lower + leg.unit * m.e_b;
+            weighted_position += rod * m.m_a + cylinder * m.m_b;
+        }
+        Ok(-m.gravity.dot(&weighted_position))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::mechanics::test_util::Prng;
+
+    fn default_mechanics() -> Mechanics {
+        Mechanics::new(Geometry::default(), MassProperties::default()).unwrap()
+    }
+
+    /// A less symmetric variant, so no term hides behind z_a = 0 or e_a = e_b.
+    fn variant_mechanics() -> Mechanics {
+        let geometry = Geometry {
+            z_a: 0.15,
+            alpha_u: 0.25,
+            ..Geometry::default()
+        };
+        let mass = MassProperties {
+            e_a: 0.35,
+            e_b: 0.6,
+            i_a: [0.02, 0.9],
+            i_p: [10.0, 14.0, 20.0],
+            ..MassProperties::default()
+        };
+        Mechanics::new(geometry, mass).unwrap()
+    }
+
+    fn without_gravity(mechanics: Mechanics) -> Mechanics {
+        Mechanics {
+            mass: MassProperties {
+                gravity: Vector3::zeros(),
+                ..mechanics.mass
+            },
+            ..mechanics
+        }
+    }
+
+    /// Positions of the 13 bodies, computed only from the geometry (no Jacobians),
+    /// so that finite differences of them test the analytic velocity maps.
+    struct BodyPositions {
+        platform: Vector3<f64>,
+        rotation: Matrix3<f64>,
+        rod: [Vector3<f64>; 6],
+        cylinder: [Vector3<f64>; 6],
+        axis: [Vector3<f64>; 6],
+    }
+
+    fn body_positions(mech: &Mechanics, pose: &PoseState) -> BodyPositions {
+        let rotation = pose.rotation();
+        let mut rod = [Vector3::zeros(); 6];
+        let mut cylinder = [Vector3::zeros(); 6];
+        let mut axis = [Vector3::zeros(); 6];
+        for i in 0..6 {
+            let upper = pose.position + rotation * mech.joints.upper[i];
+            let lower = mech.joints.lower[i];
+            let n = (upper - lower).normalize();
+            rod[i] = upper - n * mech.mass.e_a;
+            cylinder[i] = lower + n * mech.mass.e_b;
+            axis[i] = n;
+        }
+        BodyPositions {
+            platform: pose.position,
+            rotation,
+            rod,
+            cylinder,
+            axis,
+        }
+    }
+
+    /// Body velocities by central differences along `pose ⊕ t·twist`.
+    struct BodyVelocities {
+        platform: Vector3<f64>,
+        omega: Vector3<f64>,
+        rod: [Vector3<f64>; 6],
+        cylinder: [Vector3<f64>; 6],
+        /// Leg angular velocity without spin, `n × ṅ`.
+        swing: [Vector3<f64>; 6],
+        axis: [Vector3<f64>; 6],
+    }
+
+    fn body_velocities(mech: &Mechanics, pose: &PoseState, twist: &Vector6<f64>) -> BodyVelocities {
+        let h = 1e-6;
+        let plus = body_positions(mech, &pose.displaced(&(twist * h)));
+        let minus = body_positions(mech, &pose.displaced(&(twist * -h)));
+        let here = body_positions(mech, pose);
+        let d = |a: Vector3<f64>, b: Vector3<f64>| (a - b) / (2.0 * h);
+        let skew = (plus.rotation - minus.rotation) / (2.0 * h) * here.rotation.transpose();
+        BodyVelocities {
+            platform: d(plus.platform, minus.platform),
+            omega: Vector3::new(skew[(2, 1)], skew[(0, 2)], skew[(1, 0)]),
+            rod: std::array::from_fn(|i| d(plus.rod[i], minus.rod[i])),
+            cylinder: std::array::from_fn(|i| d(plus.cylinder[i], minus.cylinder[i])),
+            swing: std::array::from_fn(|i| here.axis[i].cross(&d(plus.axis[i], minus.axis[i]))),
+            axis: here.axis,
+        }
+    }
+
+    fn leg_inertia(n: &Vector3<f64>, [axial, transverse]: [f64; 2]) -> Matrix3<f64> {
+        n * n.transpose() * axial + (Matrix3::identity() - n * n.transpose()) * transverse
+    }
+
+    fn platform_inertia(mech: &Mechanics, rotation: &Matrix3<f64>) -> Matrix3<f64> {
+        let i = mech.mass.i_p;
+        rotation * Matrix3::from_diagonal(&Vector3::new(i[0], i[1], i[2])) * rotation.transpose()
+    }
+
+    /// Σ ½ m v² + ½ ωᵀ I ω over the 13 bodies, with finite-difference velocities.
+    fn kinetic_energy_by_differences(
+        mech: &Mechanics,
+        pose: &PoseState,
+        twist: &Vector6<f64>,
+    ) -> f64 {
+        let v = body_velocities(mech, pose, twist);
+        let m = &mech.mass;
+        let mut energy = 0.5 * m.m_p * v.platform.norm_squared()
+            + 0.5
+                * v.omega
+                    .dot(&(platform_inertia(mech, &pose.rotation()) * v.omega));
+        for i in 0..6 {
+            let inertia = leg_inertia(&v.axis[i], m.i_a) + leg_inertia(&v.axis[i], m.i_b);
+            energy += 0.5 * m.m_a * v.rod[i].norm_squared()
+                + 0.5 * m.m_b * v.cylinder[i].norm_squared()
+                + 0.5 * v.swing[i].dot(&(inertia * v.swing[i]));
+        }
+        energy
+    }
+
+    fn rk4_step(
+        mech: &Mechanics,
+        pose: &PoseState,
+        twist: &Vector6<f64>,
+        forces: &[f64; 6],
+        dt: f64,
+    ) -> (PoseState, Vector6<f64>) {
+        let wrench = Vector6::zeros();
+        let f = |p: &PoseState, v: &Vector6<f64>| {
+            let (rate, acc) = mech.rigid_body_derivative(p, v, forces, &wrench).unwrap();
+            (rate.coordinates(), acc)
+        };
+        let advance = |p: &PoseState, v: &Vector6<f64>, k: &([f64; 7], Vector6<f64>), h: f64| {
+            let mut c = p.coordinates();
+            for (coordinate, rate) in c.iter_mut().zip(k.0) {
+                *coordinate += h * rate;
+            }
+            (PoseState::from_coordinates(&c).unwrap(), v + k.1 * h)
+        };
+        let k1 = f(pose, twist);
+        let (p2, v2) = advance(pose, twist, &k1, 0.5 * dt);
+        let k2 = f(&p2, &v2);
+        let (p3, v3) = advance(pose, twist, &k2, 0.5 * dt);
+        let k3 = f(&p3, &v3);
+        let (p4, v4) = advance(pose, twist, &k3, dt);
+        let k4 = f(&p4, &v4);
+        let mut sum = ([0.0; 7], (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) / 6.0);
+        for j in 0..7 {
+            sum.0[j] = (k1.0[j] + 2.0 * k2.0[j] + 2.0 * k3.0[j] + k4.0[j]) / 6.0;
+        }
+        advance(pose, twist, &sum, dt)
+    }
+
+    #[test]
+    fn mass_matrix_is_symmetric_positive_definite_over_workspace() {
+        let mech = default_mechanics();
+        let mut poses = Vec::new();
+        let deg10 = 10f64.to_radians();
+        // Every corner, edge and face centre of ±0.1 m, ±10° (3⁶ poses).
+        for code in 0..729usize {
+            let mut q = Vector6::zeros();
+            let mut rest = code;
+            for k in 0..6 {
+                let level = (rest % 3) as f64 - 1.0;
+                rest /= 3;
+                q[k] = level * if k < 3 { 0.1 } else { deg10 };
+            }
+            poses.push(PoseState::from_pose(&q).unwrap());
+        }
+        // The stroke limits: all legs at l0 ± S/2 (pure heave, by FK), and along rays
+        // of the six pose directions and random ones, the pose where the first leg
+        // reaches its limit (bisection on the inverse kinematics).
+        for lengths in [[mech.joints.min_length(); 6], [mech.joints.max_length(); 6]] {
+            let fk = mech
+                .joints
+                .forward_kinematics(&lengths, &PoseState::home(), 1e-12, 50)
+                .unwrap();
+            poses.push(fk.pose);
+        }
+        let mut rng = Prng::new(21);
+        let mut directions: Vec<Vector6<f64>> = (0..12)
+            .map(|k| {
+                Vector6::from_fn(|r, _| {
+                    if r == k / 2 {
+                        if k % 2 == 0 {
+                            1.0
+                        } else {
+                            -1.0
+                        }
+                    } else {
+                        0.0
+                    }
+                })
+            })
+            .collect();
+        directions.extend((0..40).map(|_| rng.vector6(1.0)));
+        for direction in directions {
+            let at = |s: f64| PoseState::from_pose(&(direction * s)).unwrap();
+            let inside = |s: f64| {
+                mech.joints
+                    .within_stroke(&mech.leg_kinematics(&at(s)).unwrap().lengths())
+            };
+            // March out to the first pose outside the stroke, then bisect that bracket.
+            let (mut lo, mut hi) = (0.0, 0.01);
+            while inside(hi) {
+                (lo, hi) = (hi, hi + 0.01);
+                assert!(hi < 2.0, "{direction} never leaves the stroke");
+            }
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if inside(mid) {
+                    lo = mid
+                } else {
+                    hi = mid
+                }
+            }
+            poses.push(at(lo));
+        }
+        let mut smallest = f64::INFINITY;
+        for pose in &poses {
+            let m = mech.mass_matrix(&mech.leg_kinematics(pose).unwrap());
+            let asymmetry = (m - m.transpose()).amax() / m.amax();
+            assert!(
+                asymmetry < 1e-14,
+                "asymmetry {asymmetry:e} at {}",
+                pose.pose()
+            );
+            assert!(m.cholesky().is_some(), "Cholesky fails at {}", pose.pose());
+            let eigen_min = m.symmetric_eigenvalues().min();
+            assert!(eigen_min > 0.0);
+            smallest = smallest.min(eigen_min);
+        }
+        eprintln!(
+            "M over {} poses: smallest eigenvalue {smallest:.4}",
+            poses.len()
+        );
+        // The legs only add inertia: M is at least the bare platform's (min inertia 12 kg·m²).
+        assert!(smallest >= 12.0 * (1.0 - 1e-12));
+    }
+
+    #[test]
+    fn kinetic_energy_matches_body_velocities_by_differences() {
+        for mech in [default_mechanics(), variant_mechanics()] {
+            let mut rng = Prng::new(5);
+            let mut worst: f64 = 0.0;
+            for _ in 0..50 {
+                let pose = rng.pose_near_home();
+                let twist = rng.vector6(0.5);
+                let analytic = mech.kinetic_energy(&pose, &twist).unwrap();
+                let differences = kinetic_energy_by_differences(&mech, &pose, &twist);
+                worst = worst.max((analytic - differences).abs() / analytic);
+            }
+            eprintln!("KE analytic vs differences: worst relative error {worst:e}");
+            assert!(worst < 1e-8);
+        }
+    }
+
+    #[test]
+    fn mass_matrix_is_hessian_of_kinetic_energy() {
+        for mech in [default_mechanics(), variant_mechanics()] {
+            let mut rng = Prng::new(9);
+            let mut worst: f64 = 0.0;
+            for _ in 0..50 {
+                let pose = rng.pose_near_home();
+                let m = mech.mass_matrix(&mech.leg_kinematics(&pose).unwrap());
+                // KE is quadratic in the twist, so polarization gives its Hessian exactly:
+                // M_jk = KE(e_j + e_k) − KE(e_j) − KE(e_k), and M_jj = 2 KE(e_j).
+                let ke = |v: Vector6<f64>| mech.kinetic_energy(&pose, &v).unwrap();
+                let unit = |j: usize| Vector6::from_fn(|r, _| if r == j { 1.0 } else { 0.0 });
+                for j in 0..6 {
+                    for k in 0..6 {
+                        let hessian = if j == k {
+                            2.0 * ke(unit(j))
+                        } else {
+                            ke(unit(j) + unit(k)) - ke(unit(j)) - ke(unit(k))
+                        };
+                        worst = worst.max((hessian - m[(j, k)]).abs() / m.amax());
+                    }
+                }
+            }
+            eprintln!("M vs KE Hessian: worst error {worst:e} of max |M|");
+            assert!(worst < 1e-12);
+        }
+    }
+
+    #[test]
+    fn gravity_is_minus_gradient_of_potential_energy() {
+        for mech in [default_mechanics(), variant_mechanics()] {
+            let mut rng = Prng::new(13);
+            let mut worst: f64 = 0.0;
+            for _ in 0..50 {
+                let pose = rng.pose_near_home();
+                let g = mech.gravity(&mech.leg_kinematics(&pose).unwrap());
+                let h = 1e-5;
+                for j in 0..6 {
+                    // Same twist convention: translation, then rotation about axes of L.
+                    let e = Vector6::from_fn(|r, _| if r == j { h } else { 0.0 });
+                    let gradient = (mech.potential_energy(&pose.displaced(&e)).unwrap()
+                        - mech.potential_energy(&pose.displaced(&-e)).unwrap())
+                        / (2.0 * h);
+                    worst = worst.max((g[j] + gradient).abs() / g.amax());
+                }
+            }
+            eprintln!("G vs -grad V: worst error {worst:e} of max |G|");
+            assert!(worst < 1e-8);
+        }
+    }
+
+    #[test]
+    fn velocity_product_matches_inertial_forces_by_differences() {
+        // Along a constant twist (ċ, ω fixed in L), q̄̈ = 0, so each body's acceleration is
+        // its bias acceleration. Then C q̄̇ · δq̄̇ is the power of the bodies' inertial forces
+        // over the virtual twist δq̄̇; every quantity here comes from differences of
+        // positions, independent of the analytic Jacobians.
+        for mech in [default_mechanics(), variant_mechanics()] {
+            let mut rng = Prng::new(17);
+            let m = mech.mass;
+            let mut worst: f64 = 0.0;
+            for _ in 0..20 {
+                let pose = rng.pose_near_home();
+                let twist = rng.vector6(0.6);
+                let analytic = mech.velocity_product(&mech.leg_kinematics(&pose).unwrap(), &twist);
+                // Second differences of positions along the constant twist.
+                let h = 3e-4;
+                let plus = body_positions(&mech, &pose.displaced(&(twist * h)));
+                let minus = body_positions(&mech, &pose.displaced(&(twist * -h)));
+                let here = body_positions(&mech, &pose);
+                let v = body_velocities(&mech, &pose, &twist);
+                let second =
+                    |a: Vector3<f64>, b: Vector3<f64>, c: Vector3<f64>| (a - b * 2.0 + c) / (h * h);
+                let rod_acc: [Vector3<f64>; 6] =
+                    std::array::from_fn(|i| second(plus.rod[i], here.rod[i], minus.rod[i]));
+                let cyl_acc: [Vector3<f64>; 6] = std::array::from_fn(|i| {
+                    second(plus.cylinder[i], here.cylinder[i], minus.cylinder[i])
+                });
+                // d/dt (n × ṅ) = n × n̈.
+                let swing_acc: [Vector3<f64>; 6] = std::array::from_fn(|i| {
+                    here.axis[i].cross(&second(plus.axis[i], here.axis[i], minus.axis[i]))
+                });
+                let mut expected = Vector6::zeros();
+                for j in 0..6 {
+                    let delta = body_velocities(
+                        &mech,
+                        &pose,
+                        &Vector6::from_fn(|r, _| if r == j { 1.0 } else { 0.0 }),
+                    );
+                    let i_p = platform_inertia(&mech, &pose.rotation());
+                    let mut power = delta.omega.dot(&v.omega.cross(&(i_p * v.omega)));
+                    for i in 0..6 {
+                        let inertia =
+                            leg_inertia(&v.axis[i], m.i_a) + leg_inertia(&v.axis[i], m.i_b);
+                        power += m.m_a * rod_acc[i].dot(&delta.rod[i])
+                            + m.m_b * cyl_acc[i].dot(&delta.cylinder[i])
+                            + delta.swing[i].dot(
+                                &(inertia * swing_acc[i]
+                                    + v.swing[i].cross(&(inertia * v.swing[i]))),
+                            );
+                    }
+                    expected[j] = power;
+                }
+                worst = worst.max((analytic - expected).amax() / analytic.amax());
+            }
+            eprintln!("C qdot vs differences: worst error {worst:e} of max |C qdot|");
+            assert!(worst < 1e-6);
+        }
+    }
+
+    #[test]
+    fn kinetic_energy_is_conserved_without_forces() {
+        for mech in [
+            without_gravity(default_mechanics()),
+            without_gravity(variant_mechanics()),
+        ] {
+            let mut pose =
+                PoseState::from_pose(&Vector6::new(0.03, -0.02, 0.05, 0.05, -0.04, 0.1)).unwrap();
+            let mut twist = Vector6::new(0.1, -0.05, 0.08, 0.3, -0.2, 0.25);
+            let initial = mech.kinetic_energy(&pose, &twist).unwrap();
+            let (dt, mut drift) = (1e-3, 0.0f64);
+            for _ in 0..1000 {
+                (pose, twist) = rk4_step(&mech, &pose, &twist, &[0.0; 6], dt);
+                drift = drift
+                    .max((mech.kinetic_energy(&pose, &twist).unwrap() - initial).abs() / initial);
+            }
+            // The motion must be non-trivial for the test to mean anything.
+            let moved = (pose.pose() - Vector6::new(0.03, -0.02, 0.05, 0.05, -0.04, 0.1)).amax();
+            eprintln!("energy drift over 1 s: {drift:e} (pose moved {moved:.3})");
+            assert!(moved > 0.05);
+            assert!(drift <= 1e-6);
+        }
+    }
+
+    #[test]
+    fn static_leg_forces_hold_the_platform() {
+        let mech = default_mechanics();
+        let home = PoseState::home();
+        let forces = mech.static_leg_forces(&home).unwrap();
+        let acceleration = mech
+            .forward_dynamics(&home, &Vector6::zeros(), &forces, &Vector6::zeros())
+            .unwrap();
+        assert!(acceleration.amax() < 1e-12, "{acceleration}");
+
+        let (mut pose, mut twist) = (home, Vector6::zeros());
+        for _ in 0..500 {
+            (pose, twist) = rk4_step(&mech, &pose, &twist, &forces, 1e-3);
+        }
+        let q = pose.pose();
+        eprintln!("static hold 0.5 s: max |q| {:e}", q.amax());
+        assert!(q.fixed_rows::<3>(0).amax() < 1e-6 && q.fixed_rows::<3>(3).amax() < 1e-6);
+
+        // Σ F_i n_i,z = −G_z: the platform's weight plus what the legs hang on it.
+        let legs = mech.leg_kinematics(&home).unwrap();
+        let vertical: f64 = (0..6).map(|i| forces[i] * legs.legs[i].unit.z).sum();
+        let g_z = mech.gravity(&legs)[2];
+        assert!((vertical + g_z).abs() < 1e-9 * g_z.abs());
+        // Independent share by virtual work: lifting the platform by δ lifts the rod COM
+        // (at l − e_a from b) by δ(1 − e_a sin²λ / l) and the cylinder COM by δ e_b sin²λ / l,
+        // λ the lean from vertical (ṅ = P v / l).
+        let m = mech.mass;
+        let sin2 = mech.joints.home_lean_angle().sin().powi(2);
+        let l0 = mech.joints.l0;
+        let supported_mass =
+            m.m_p + 6.0 * (m.m_a * (1.0 - m.e_a * sin2 / l0) + m.m_b * m.e_b * sin2 / l0);
+        let weight = 9.81 * supported_mass;
+        eprintln!(
+            "supported weight {weight:.3} N = {supported_mass:.3} kg; each leg {:.3} N",
+            forces[0]
+        );
+        assert!((vertical - weight).abs() < 1e-9 * weight);
+        // By symmetry the six forces are equal and push (positive).
+        assert!(forces
+            .iter()
+            .all(|f| (f - forces[0]).abs() < 1e-9 * forces[0] && *f > 0.0));
+
+        // Away from home the same helper must also give zero acceleration.
+        let pose =
+            PoseState::from_pose(&Vector6::new(0.05, -0.03, 0.08, 0.1, -0.05, 0.12)).unwrap();
+        let forces = mech.static_leg_forces(&pose).unwrap();
+        let acceleration = mech
+            .forward_dynamics(&pose, &Vector6::zeros(), &forces, &Vector6::zeros())
+            .unwrap();
+        assert!(acceleration.amax() < 1e-12, "{acceleration}");
+    }
+
+    #[test]
+    fn symmetric_forces_in_heave_give_pure_heave() {
+        let mech = default_mechanics();
+        for z in [0.0, 0.1, -0.15] {
+            let pose = PoseState::from_pose(&Vector6::new(0.0, 0.0, z, 0.0, 0.0, 0.0)).unwrap();
+            let twist = Vector6::new(0.0, 0.0, 0.3, 0.0, 0.0, 0.0);
+            let forces = [mech.static_leg_forces(&pose).unwrap()[0] + 500.0; 6];
+            let acc = mech
+                .forward_dynamics(&pose, &twist, &forces, &Vector6::zeros())
+                .unwrap();
+            assert!(acc[2].abs() > 1.0, "heave acceleration {}", acc[2]);
+            for k in [0, 1, 3, 4, 5] {
+                assert!(
+                    acc[k].abs() < 1e-12 * acc[2].abs(),
+                    "component {k} = {:e} at z = {z}",
+                    acc[k]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn external_wrench_enters_like_a_force_on_the_platform() {
+        // A wrench equal to J_lᵀ F must act exactly like the leg forces F.
+        let mech = default_mechanics();
+        let pose =
+            PoseState::from_pose(&Vector6::new(0.02, 0.01, -0.03, 0.05, 0.02, -0.04)).unwrap();
+        let twist = Vector6::new(0.1, 0.0, -0.1, 0.2, 0.1, 0.0);
+        let forces = [1500.0, 1700.0, 1600.0, 1400.0, 1550.0, 1650.0];
+        let legs = mech.leg_kinematics(&pose).unwrap();
+        let by_legs = mech
+            .forward_dynamics(&pose, &twist, &forces, &Vector6::zeros())
+            .unwrap();
+        let by_wrench = mech
+            .forward_dynamics(
+                &pose,
+                &twist,
+                &[0.0; 6],
+                &legs.wrench_from_leg_forces(&forces),
+            )
+            .unwrap();
+        assert!((by_legs - by_wrench).amax() < 1e-12 * by_legs.amax());
+    }
+
+    #[test]
+    fn bad_inputs_are_errors() {
+        let bad = [
+            MassProperties {
+                m_p: 0.0,
+                ..MassProperties::default()
+            },
+            MassProperties {
+                i_p: [1.0, -1.0, 1.0],
+                ..MassProperties::default()
+            },
+            MassProperties {
+                m_a: f64::NAN,
+                ..MassProperties::default()
+            },
+            MassProperties {
+                gravity: Vector3::new(0.0, 0.0, f64::INFINITY),
+                ..MassProperties::default()
+            },
+        ];
+        for mass in bad {
+            assert!(matches!(
+                Mechanics::new(Geometry::default(), mass),
+                Err(MechanicsError::InvalidParameter { .. })
+            ));
+        }
+        let mech = default_mechanics();
+        let home = PoseState::home();
+        assert!(mech
+            .forward_dynamics(
+                &home,
+                &Vector6::repeat(f64::NAN),
+                &[0.0; 6],
+                &Vector6::zeros()
+            )
+            .is_err());
+        assert!(mech
+            .forward_dynamics(
+                &home,
+                &Vector6::zeros(),
+                &[f64::INFINITY; 6],
+                &Vector6::zeros()
+            )
+            .is_err());
+    }
+
+    /// Timing, not a check: `cargo test --release --lib mechanics -- --ignored --nocapture`.
+    #[test]
+    #[ignore]
+    fn timing_of_one_evaluation() {
+        use std::hint::black_box;
+        use std::time::Instant;
+        let mech = default_mechanics();
+        let pose =
+            PoseState::from_pose(&Vector6::new(0.02, 0.01, -0.03, 0.05, 0.02, -0.04)).unwrap();
+        let twist = Vector6::new(0.1, 0.0, -0.1, 0.2, 0.1, 0.0);
+        let forces = [1500.0, 1700.0, 1600.0, 1400.0, 1550.0, 1650.0];
+        let lengths = mech.leg_kinematics(&pose).unwrap().lengths();
+        let guess = pose.displaced(&Vector6::new(1e-4, 0.0, 2e-4, 1e-4, 0.0, -1e-4));
+        let n = 200_000;
+        let median = |mut runs: Vec<f64>| {
+            runs.sort_by(f64::total_cmp);
+            runs[runs.len() / 2]
+        };
+        let mut dynamics = Vec::new();
+        let mut fk = Vec::new();
+        for _ in 0..7 {
+            let start = Instant::now();
+            for _ in 0..n {
+                black_box(
+                    mech.forward_dynamics(
+                        black_box(&pose),
+                        black_box(&twist),
+                        black_box(&forces),
+                        &Vector6::zeros(),
+                    )
+                    .unwrap(),
+                );
+            }
+            dynamics.push(start.elapsed().as_secs_f64() / n as f64 * 1e6);
+            let start = Instant::now();
+            for _ in 0..n {
+                black_box(
+                    mech.joints
+                        .forward_kinematics(black_box(&lengths), black_box(&guess), 1e-10, 10)
+                        .unwrap(),
+                );
+            }
+            fk.push(start.elapsed().as_secs_f64() / n as f64 * 1e6);
+        }
+        eprintln!(
+            "forward dynamics (IK + M + C qdot + G + Cholesky): median {:.3} µs",
+            median(dynamics)
+        );
+        eprintln!(
+            "forward kinematics from a nearby pose: median {:.3} µs",
+            median(fk)
+        );
+    }
+}
