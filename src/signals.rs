@@ -73,7 +73,8 @@ mod tests {
             };
             let (r1, a1) = err(1e-3);
             let (r2, a2) = err(5e-4);
-            assert!(r1 < 1e-5 && a1 < 1e-2, "t = {t}: rate error {r1}, acceleration error {a1}");
+            // Truncation error h²/6 · y‴ with y‴ ≈ A ω³ ≈ 67 m/s³ here: about 1.1e-5.
+            assert!(r1 < 3e-5 && a1 < 1e-2, "t = {t}: rate error {r1}, acceleration error {a1}");
             assert!(r2 < r1 / 3.0 || r1 < 1e-12, "rate error not second order at t = {t}");
             assert!(a2 < a1 / 3.0 || a1 < 1e-9, "acceleration error not second order at t = {t}");
         }
