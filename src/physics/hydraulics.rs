@@ -1,1 +1,0 @@
-//! Valve-controlled unsymmetrical cylinders, per chamber (MODEL.md section 3).

@@ -1,0 +1,414 @@
+//! Valve-controlled unsymmetrical cylinders, per chamber (MODEL.md section 3), and the
+//! controllers' nominal load-flow relations (MODEL.md section 4).
+//!
+//! - [`HydraulicParams`]: every hydraulic symbol of MODEL.md section 5, plus the proposed
+//!   regularization and end-stop values; [`HydraulicParams::validate`] checks them.
+//! - [`LegModel`]: one leg (servo valve + cylinder + friction), built once from validated
+//!   parameters; [`LegModel::evaluate`] gives the time derivative of a [`LegState`] and
+//!   the actuator force. No allocation, no panics, no NaN for finite inputs.
+//! - [`NominalHydraulics`]: `n`, `p_L`, `c_lc`, `c_lic`, `C_v`, `k_q`, `k_c` for controllers.
+//! - [`GaussianNoise`]: seeded, reproducible sensor noise.
+//!
+//! Pressures are gauge (Pa), the piston position `x` is measured from the retracted end
+//! (`x ∈ [0, S]`), positive `ẋ` extends the leg, positive force pushes the platform away
+//! from the base.
+
+mod cylinder;
+mod friction;
+mod noise;
+mod nominal;
+mod valve;
+
+pub use cylinder::{cushion_force, effective_bulk_modulus, relief_flow, Cylinder};
+pub use friction::Friction;
+pub use noise::GaussianNoise;
+pub use nominal::{NominalHydraulics, ValveGains};
+pub use valve::{regularized_signed_sqrt, ServoValve};
+
+use std::fmt;
+
+/// Hydraulic parameters of one leg. Field names follow MODEL.md's symbols (snake case);
+/// `Default` is MODEL.md section 5 plus the proposed values documented per field.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct HydraulicParams {
+    /// `A1`, cap-side piston area (m²).
+    pub a1: f64,
+    /// `A2`, rod-side annulus area (m²).
+    pub a2: f64,
+    /// `S`, full stroke (m).
+    pub stroke: f64,
+    /// `p_s`, supply pressure (Pa gauge).
+    pub p_s: f64,
+    /// `p_t`, tank pressure (Pa gauge).
+    pub p_t: f64,
+    /// `E`, effective bulk modulus of the oil in the chambers (Pa).
+    pub bulk_modulus: f64,
+    /// `ρ`, oil density (kg/m³).
+    pub rho: f64,
+    /// `V_0A`, dead volume of chamber A incl. its line (m³).
+    pub v_0a: f64,
+    /// `V_0B`, dead volume of chamber B incl. its line (m³).
+    pub v_0b: f64,
+    /// `C_d`, orifice discharge coefficient (–).
+    pub c_d: f64,
+    /// `w`, area gradient of each valve land (m).
+    pub w: f64,
+    /// `x_v,max`, spool travel to the mechanical limit (m).
+    pub xv_max: f64,
+    /// `k_0`, static spool gain (m/V).
+    pub k_0: f64,
+    /// `u_max`, command saturation (V).
+    pub u_max: f64,
+    /// `ω_v`, spool natural frequency (rad/s).
+    pub omega_v: f64,
+    /// `ζ_v`, spool damping ratio (–).
+    pub zeta_v: f64,
+    /// `C_ip`, internal (cross-piston) leakage coefficient (m³/(s·Pa)).
+    pub c_ip: f64,
+    /// `C_ep`, external leakage coefficient per chamber (m³/(s·Pa)).
+    pub c_ep: f64,
+    /// `F_c`, Coulomb friction (N).
+    pub f_c: f64,
+    /// `F_s`, static (breakaway) friction (N).
+    pub f_s: f64,
+    /// `v_s`, Stribeck velocity (m/s).
+    pub v_s: f64,
+    /// `v_ε`, velocity scale of the `tanh` that smooths the Coulomb sign (m/s).
+    pub v_eps: f64,
+    /// `b`, viscous friction (N·s/m).
+    pub b: f64,
+    /// Laminar-transition pressure drop of a valve land (Pa). *Proposed* 1e5 (1 bar,
+    /// 1.4 % of `p_s`): below it the orifice root is replaced by a C¹ odd cubic, so the
+    /// flow is Lipschitz at zero drop. The physical transition (Re ≈ 100 in a slot of
+    /// hydraulic diameter 2 x_v, VG46) is ~1e4 Pa at full opening and higher at small
+    /// openings; 1 bar is a conservative choice that costs < 0.1 % flow at the rated
+    /// 35 bar drop and keeps the fastest pressure eigenvalue (`E/V_0 · ∂Q/∂Δp` at zero
+    /// drop) ≈ 2.5e4 1/s instead of ~8e4 1/s at 1e4 Pa.
+    pub p_transition: f64,
+    /// Pressure at which the oil cavitates (Pa gauge). *Proposed* −1e5 (absolute
+    /// ≈ 1.3 kPa: vacuum, where dissolved air and vapour come out). The effective bulk
+    /// modulus collapses linearly to zero there (see `cavitation_band`), which makes this
+    /// value a barrier the pressure approaches but never crosses.
+    pub p_cav: f64,
+    /// Width of the pressure band above `p_cav` in which the effective bulk modulus
+    /// falls from `E` to 0 (Pa). *Proposed* 2e5: full stiffness from +1 bar gauge, i.e.
+    /// anywhere a working chamber normally is; at tank pressure (0 gauge) `E_eff = 0.75 E`,
+    /// in line with measured bulk-modulus curves of aerated oil at low pressure.
+    pub cavitation_band: f64,
+    /// Cracking pressure margin of each chamber's port relief valve above `p_s` (Pa).
+    /// *Proposed* 5e5 (relief set 7 % over supply, a usual setting). It bounds chamber
+    /// pressure when the load compresses a chamber against a closed valve (a chamber
+    /// can exceed `p_s` only that way); it never opens in normal operation.
+    pub relief_margin: f64,
+    /// Relief flow per pressure above cracking (m³/(s·Pa)). *Proposed* 1.67e-9:
+    /// 100 L/min at 10 bar override. 0 disables the relief valves.
+    pub relief_gain: f64,
+    /// Stiffness of the cushioned end stops outside `[0, S]` (N/m). *Proposed* 1e8: a
+    /// full-pressure force `p_s A1` ≈ 23 kN penetrates only 0.23 mm.
+    pub k_stop: f64,
+    /// Damping of the end-stop cushion (N·s/m). *Proposed* 2e5: ζ = c/(2√(k m)) ≈ 1.4 for
+    /// m = 50 kg (a leg with its share of the platform), 1 at 100 kg and still 0.5 if the
+    /// whole 400 kg moving mass hung on one leg: a well-damped contact with little rebound
+    /// (rebound pushes oil back through the open supply land, the only way a chamber
+    /// exceeds `p_s` there).
+    pub c_stop: f64,
+    /// Penetration over which the cushion damping fades in (m). *Proposed* 1e-4, so the
+    /// contact force starts at zero (continuous, Lipschitz) instead of jumping to `c ẋ`.
+    pub stop_damping_depth: f64,
+    /// Natural frequency of the spool's mechanical limit spring beyond `±x_v,max` (rad/s).
+    /// *Proposed* 10 ω_v = 2π·800: `k_0 u_max = x_v,max`, so the saturated command only
+    /// reaches the limit; the spring catches the ζ_v = 0.7 overshoot within ~1.5 % of
+    /// `x_v,max`, and the orifice opening itself is clamped to `±x_v,max`.
+    pub omega_spool_stop: f64,
+}
+
+impl Default for HydraulicParams {
+    fn default() -> Self {
+        let omega_v = 2.0 * std::f64::consts::PI * 80.0;
+        Self {
+            a1: 0.0031,
+            a2: 0.0015,
+            stroke: 0.74,
+            p_s: 7.3e6,
+            p_t: 0.0,
+            bulk_modulus: 7.0e8,
+            rho: 870.0,
+            v_0a: 1e-4,
+            v_0b: 1e-4,
+            c_d: 0.61,
+            w: 0.0305,
+            xv_max: 1e-3,
+            k_0: 1e-4,
+            u_max: 10.0,
+            omega_v,
+            zeta_v: 0.7,
+            c_ip: 2e-13,
+            c_ep: 0.0,
+            f_c: 150.0,
+            f_s: 250.0,
+            v_s: 0.01,
+            v_eps: 1e-3,
+            b: 800.0,
+            p_transition: 1e5,
+            p_cav: -1e5,
+            cavitation_band: 2e5,
+            relief_margin: 5e5,
+            relief_gain: 1.67e-9,
+            k_stop: 1e8,
+            c_stop: 2e5,
+            stop_damping_depth: 1e-4,
+            omega_spool_stop: 10.0 * omega_v,
+        }
+    }
+}
+
+/// A hydraulic parameter that cannot describe a working leg.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HydraulicParamError {
+    /// Field name in [`HydraulicParams`].
+    pub name: &'static str,
+    /// The offending value.
+    pub value: f64,
+    /// What it must satisfy.
+    pub requirement: &'static str,
+}
+
+impl fmt::Display for HydraulicParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "hydraulic parameter `{}` = {} is invalid: it must be {}", self.name, self.value, self.requirement)
+    }
+}
+
+impl std::error::Error for HydraulicParamError {}
+
+impl HydraulicParams {
+    /// `n = A2 / A1`.
+    pub fn area_ratio(&self) -> f64 {
+        self.a2 / self.a1
+    }
+
+    /// Orifice gain `C_d w √(2/ρ)`: a land passes `gain · x_v · √Δp`.
+    pub fn orifice_gain(&self) -> f64 {
+        self.c_d * self.w * (2.0 / self.rho).sqrt()
+    }
+
+    /// Checks every value is finite and physically meaningful; the first violation wins.
+    pub fn validate(&self) -> Result<(), HydraulicParamError> {
+        let fields: [(&'static str, f64); 32] = [
+            ("a1", self.a1),
+            ("a2", self.a2),
+            ("stroke", self.stroke),
+            ("p_s", self.p_s),
+            ("p_t", self.p_t),
+            ("bulk_modulus", self.bulk_modulus),
+            ("rho", self.rho),
+            ("v_0a", self.v_0a),
+            ("v_0b", self.v_0b),
+            ("c_d", self.c_d),
+            ("w", self.w),
+            ("xv_max", self.xv_max),
+            ("k_0", self.k_0),
+            ("u_max", self.u_max),
+            ("omega_v", self.omega_v),
+            ("zeta_v", self.zeta_v),
+            ("c_ip", self.c_ip),
+            ("c_ep", self.c_ep),
+            ("f_c", self.f_c),
+            ("f_s", self.f_s),
+            ("v_s", self.v_s),
+            ("v_eps", self.v_eps),
+            ("b", self.b),
+            ("p_transition", self.p_transition),
+            ("p_cav", self.p_cav),
+            ("cavitation_band", self.cavitation_band),
+            ("relief_margin", self.relief_margin),
+            ("relief_gain", self.relief_gain),
+            ("k_stop", self.k_stop),
+            ("c_stop", self.c_stop),
+            ("stop_damping_depth", self.stop_damping_depth),
+            ("omega_spool_stop", self.omega_spool_stop),
+        ];
+        for (name, value) in fields {
+            if !value.is_finite() {
+                return Err(HydraulicParamError { name, value, requirement: "finite" });
+            }
+        }
+        let positive = [
+            ("a1", self.a1),
+            ("a2", self.a2),
+            ("stroke", self.stroke),
+            ("bulk_modulus", self.bulk_modulus),
+            ("rho", self.rho),
+            ("v_0a", self.v_0a),
+            ("v_0b", self.v_0b),
+            ("c_d", self.c_d),
+            ("w", self.w),
+            ("xv_max", self.xv_max),
+            ("k_0", self.k_0),
+            ("u_max", self.u_max),
+            ("omega_v", self.omega_v),
+            ("zeta_v", self.zeta_v),
+            ("v_s", self.v_s),
+            ("v_eps", self.v_eps),
+            ("p_transition", self.p_transition),
+            ("cavitation_band", self.cavitation_band),
+            ("k_stop", self.k_stop),
+            ("stop_damping_depth", self.stop_damping_depth),
+            ("omega_spool_stop", self.omega_spool_stop),
+        ];
+        for (name, value) in positive {
+            if value <= 0.0 {
+                return Err(HydraulicParamError { name, value, requirement: "> 0" });
+            }
+        }
+        let non_negative = [
+            ("c_ip", self.c_ip),
+            ("c_ep", self.c_ep),
+            ("f_c", self.f_c),
+            ("f_s", self.f_s),
+            ("b", self.b),
+            ("relief_margin", self.relief_margin),
+            ("relief_gain", self.relief_gain),
+            ("c_stop", self.c_stop),
+        ];
+        for (name, value) in non_negative {
+            if value < 0.0 {
+                return Err(HydraulicParamError { name, value, requirement: ">= 0" });
+            }
+        }
+        let err = |name, value, requirement| Err(HydraulicParamError { name, value, requirement });
+        if self.a2 > self.a1 {
+            return err("a2", self.a2, "<= a1 (the rod side is the annulus A1 minus the rod)");
+        }
+        if self.p_cav < -101_325.0 {
+            return err("p_cav", self.p_cav, ">= -101325 Pa gauge (absolute vacuum)");
+        }
+        if self.p_t <= self.p_cav {
+            return err("p_t", self.p_t, "> p_cav (a tank below the cavitation pressure cannot refill a chamber)");
+        }
+        if self.p_s <= self.p_t {
+            return err("p_s", self.p_s, "> p_t");
+        }
+        if self.p_transition > 0.1 * (self.p_s - self.p_t) {
+            return err("p_transition", self.p_transition, "<= 0.1 (p_s - p_t) (it is a regularization, not the flow law)");
+        }
+        Ok(())
+    }
+}
+
+/// The hydraulic state of one leg. Also used for its time derivative (same fields, per s).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct LegState {
+    /// Spool position `x_v` (m), positive connects A to supply (extends).
+    pub x_v: f64,
+    /// Spool velocity `ẋ_v` (m/s).
+    pub v_v: f64,
+    /// Cap-side chamber pressure `p_A` (Pa gauge).
+    pub p_a: f64,
+    /// Rod-side chamber pressure `p_B` (Pa gauge).
+    pub p_b: f64,
+}
+
+impl LegState {
+    /// Order used by [`Self::to_array`] / [`Self::from_array`].
+    pub const LEN: usize = 4;
+
+    /// `[x_v, ẋ_v, p_A, p_B]`, for integrators that work on flat arrays.
+    pub fn to_array(self) -> [f64; 4] {
+        [self.x_v, self.v_v, self.p_a, self.p_b]
+    }
+
+    /// Inverse of [`Self::to_array`].
+    pub fn from_array(a: [f64; 4]) -> Self {
+        Self { x_v: a[0], v_v: a[1], p_a: a[2], p_b: a[3] }
+    }
+}
+
+/// Everything one right-hand-side evaluation of a leg yields.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LegRates {
+    /// Time derivative of the leg's [`LegState`].
+    pub d_state: LegState,
+    /// Actuator force along the leg (N), eq (18): `A1 p_A − A2 p_B − F_f(ẋ) + F_stop(x, ẋ)`.
+    pub force: f64,
+    /// Orifice flow into chamber A (m³/s).
+    pub q_a: f64,
+    /// Orifice flow into chamber B (m³/s).
+    pub q_b: f64,
+}
+
+/// One leg: servo valve, cylinder with its two chambers, friction. Built from validated
+/// parameters, so evaluation needs no checks; cheap to copy.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LegModel {
+    pub valve: ServoValve,
+    pub cylinder: Cylinder,
+    pub friction: Friction,
+}
+
+impl LegModel {
+    pub fn new(params: &HydraulicParams) -> Result<Self, HydraulicParamError> {
+        params.validate()?;
+        Ok(Self {
+            valve: ServoValve::new(params),
+            cylinder: Cylinder::new(params),
+            friction: Friction::new(params),
+        })
+    }
+
+    /// Time derivative of the leg state and the actuator force, for valve command `u` (V),
+    /// piston position `x` (m, 0 = retracted end) and velocity `x_dot` (m/s).
+    pub fn evaluate(&self, s: &LegState, u: f64, x: f64, x_dot: f64) -> LegRates {
+        let a_v = self.valve.spool_acceleration(u, s.x_v, s.v_v);
+        let (q_a, q_b) = self.valve.flows(s.x_v, s.p_a, s.p_b);
+        let (dp_a, dp_b) = self.cylinder.pressure_rates(q_a, q_b, s.p_a, s.p_b, x, x_dot);
+        LegRates {
+            d_state: LegState { x_v: s.v_v, v_v: a_v, p_a: dp_a, p_b: dp_b },
+            force: self.actuator_force(s, x, x_dot),
+            q_a,
+            q_b,
+        }
+    }
+
+    /// Time derivative of the leg state only.
+    pub fn derivative(&self, s: &LegState, u: f64, x: f64, x_dot: f64) -> LegState {
+        self.evaluate(s, u, x, x_dot).d_state
+    }
+
+    /// Actuator force (18): `A1 p_A − A2 p_B − F_f(ẋ) + F_stop(x, ẋ)` (N).
+    pub fn actuator_force(&self, s: &LegState, x: f64, x_dot: f64) -> f64 {
+        self.cylinder.pressure_force(s.p_a, s.p_b) - self.friction.force(x_dot) + self.cylinder.stop_force(x, x_dot)
+    }
+
+    /// A state at rest that holds `force` (N) with the valve centred. A real "critically
+    /// centred" valve leaks a little across all four lands at null, which pulls both
+    /// chambers towards `(p_s + p_t)/2`; so the pressures are the ones nearest to that
+    /// mid pressure (least squares) with `A1 p_A − A2 p_B = force`, limited to `[p_t, p_s]`.
+    pub fn holding_state(&self, force: f64) -> LegState {
+        let c = &self.cylinder;
+        let (p_s, p_t) = (self.valve.p_s, self.valve.p_t);
+        let mid = 0.5 * (p_s + p_t);
+        // p_A = mid + A1 λ, p_B = mid − A2 λ (the normal of the constraint line).
+        let lambda = (force - (c.a1 - c.a2) * mid) / (c.a1 * c.a1 + c.a2 * c.a2);
+        let p_a = (mid + c.a1 * lambda).max(p_t).min(p_s);
+        let p_b = (mid - c.a2 * lambda).max(p_t).min(p_s);
+        LegState { x_v: 0.0, v_v: 0.0, p_a, p_b }
+    }
+
+    /// Upper bound of the fastest rate (1/s) of the leg's own dynamics, to choose an
+    /// explicit step: RK4 is stable for `dt · rate ≲ 2.5`. It is the largest of the
+    /// pressure eigenvalue at zero land drop and full opening at the smaller dead volume
+    /// (`E/V_0 · 1.25 C_d w x_v,max √(2/ρ) / √p_tr`), the relief valve, and the spool
+    /// limit spring. (The cavitation barrier adds `2 E/(V band) · |A ẋ|` when a chamber
+    /// cavitates near its end; that mode is a pure decay towards `p_cav`.)
+    pub fn stiffest_rate(&self) -> f64 {
+        let c = &self.cylinder;
+        let e_over_v = c.bulk_modulus / c.v_0a.min(c.v_0b);
+        let orifice = e_over_v * 1.25 * self.valve.flow_gain * self.valve.xv_max / self.valve.p_transition.sqrt();
+        let relief = e_over_v * c.relief_gain;
+        orifice.max(relief).max(self.valve.omega_stop)
+    }
+}
+
+#[cfg(test)]
+mod tests;
