@@ -117,7 +117,7 @@ pub struct HydraulicParams {
     pub stop_damping_depth: f64,
     /// Natural frequency of the spool's mechanical limit spring beyond `±x_v,max` (rad/s).
     /// *Proposed* 10 ω_v = 2π·800: `k_0 u_max = x_v,max`, so the saturated command only
-    /// reaches the limit; the spring catches the ζ_v = 0.7 overshoot within ~1.5 % of
+    /// reaches the limit; the spring catches the ζ_v = 0.7 overshoot within ~2 % of
     /// `x_v,max`, and the orifice opening itself is clamped to `±x_v,max`.
     pub omega_spool_stop: f64,
 }

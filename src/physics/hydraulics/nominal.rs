@@ -251,9 +251,8 @@ mod tests {
     /// writes `c_lc p_L + c_lic p_s` on each branch's pressure relation.
     #[test]
     fn leakage_coefficients_reproduce_the_chamber_model() {
-        let mut p = HydraulicParams::default();
-        p.c_ep = 5e-14; // exercise the external-leakage term too
-        p.c_ip = 3e-12;
+        // Larger leakages than the defaults, and external leakage, to exercise every term.
+        let p = HydraulicParams { c_ep: 5e-14, c_ip: 3e-12, ..HydraulicParams::default() };
         let nh = NominalHydraulics::new(&p).unwrap();
         let leg = LegModel::new(&p).unwrap();
         let n = nh.n;
