@@ -101,6 +101,7 @@ fn hydraulic_stiffness_at_mid_stroke_is_7_8e6() {
     }
     let dx = v * 100.0 * dt;
     let k_disp = -(leg.actuator_force(&st, x + dx, 0.0) - f0) / dx;
+    eprintln!("K_h: formula {k_h}, linearized {k_lin}, displaced {k_disp}");
     assert!((k_disp / k_h - 1.0).abs() < 0.01, "{k_disp} vs {k_h}");
 }
 
@@ -129,6 +130,7 @@ fn closed_valve_natural_frequency_matches_sqrt_kh_over_m() {
     assert!(crossings.len() > 10);
     let periods = (crossings.len() - 1) as f64;
     let f_sim = periods / (crossings.last().unwrap() - crossings[0]);
+    eprintln!("closed-valve frequency: simulated {f_sim} Hz, sqrt(K_h/m)/2pi = {f_expected} Hz");
     assert!((f_sim / f_expected - 1.0).abs() < 0.02, "simulated {f_sim} Hz, expected {f_expected} Hz");
     assert!((f_expected - 62.9).abs() < 0.5);
 }
