@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::traits::{FmiImport, FmiInstance};
+use fmi::traits::FmiImport;
 use stewart::signals::FadedSinusoid;
 
 fn packaged(id: &str) -> PathBuf {
@@ -39,8 +39,8 @@ fn a_rust_master_steps_the_packaged_trajectory() {
     let heave_rate = value_reference(&import, "pose_ref_dot[3]");
     fmu.setup_experiment(None, 0.0, None).expect("setup");
     fmu.set_real(&[amplitude, frequency], &[0.01, 3.0]).expect("parameters are accepted");
-    fmu.enter_initialization_mode().expect("enter init");
-    fmu.exit_initialization_mode().expect("exit init");
+    Common::enter_initialization_mode(&mut fmu).expect("enter init");
+    Common::exit_initialization_mode(&mut fmu).expect("exit init");
 
     let reference = FadedSinusoid { amplitude: 0.01, frequency: 3.0, phase: 0.0, offset: 0.0, ramp_time: 0.5 };
     let h = 1e-3;
