@@ -260,11 +260,28 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// During initialization, outputs read by the master are the initial ones.
+    /// Outputs read by the master reflect what it set before: during
+    /// initialization they are the initial outputs; between steps, outputs with
+    /// direct feedthrough follow the inputs just set (FMI 2.0 CS allows a master
+    /// to set inputs, read outputs, then step).
     fn prepare_get(&mut self) -> Result<(), Status> {
         self.check_phase(Call::Get)?;
-        if self.state.phase == Phase::InitializationMode && !self.state.outputs_current {
-            self.initialize_model(Call::Get)?;
+        if self.state.outputs_current {
+            return Ok(());
+        }
+        match self.state.phase {
+            Phase::InitializationMode => self.initialize_model(Call::Get)?,
+            Phase::StepComplete => {
+                if let Some(model) = self.state.model.as_ref() {
+                    let mut values = self.state.values.clone();
+                    match model.update_outputs(&self.definition.io, &mut values, self.state.time, &self.logger) {
+                        Ok(()) => self.state.values = values,
+                        Err(e) => return Err(self.reject(Call::Get, e.message)),
+                    }
+                }
+                self.state.outputs_current = true;
+            }
+            _ => {}
         }
         Ok(())
     }
@@ -333,6 +350,7 @@ impl<M: Model> Instance<M> {
             Err(status) => return status,
         };
         let mut tunable_changed = false;
+        let mut input_changed = false;
         for (&vr, &value) in value_references.iter().zip(values) {
             let v = match self.variable(Call::Set, vr, var_type) {
                 Ok(v) => v,
@@ -351,14 +369,16 @@ impl<M: Model> Instance<M> {
                 return self.reject(Call::Set, format!("{why}; nothing was set"));
             }
             tunable_changed |= v.causality == super::variables::Causality::Parameter;
+            input_changed |= v.causality == super::variables::Causality::Input;
         }
         for (&vr, &value) in value_references.iter().zip(values) {
             let slot = self.definition.variables[vr as usize].slot;
             storage(&mut self.state.values)[slot] = value;
         }
-        if phase != SetPhase::Stepping {
+        if phase != SetPhase::Stepping || input_changed {
             self.state.outputs_current = false;
-        } else if tunable_changed {
+        }
+        if phase == SetPhase::Stepping && tunable_changed {
             if let Some(model) = self.state.model.as_mut() {
                 if let Err(e) = model.parameters_changed(&self.definition.io, &mut self.state.values, &self.logger) {
                     return self.reject(Call::Set, e.message);
@@ -404,7 +424,9 @@ impl<M: Model> Instance<M> {
             let slot = self.definition.variables[vr as usize].slot;
             self.state.values.string[slot] = value.clone();
         }
-        self.state.outputs_current &= phase == SetPhase::Stepping;
+        if phase != SetPhase::Stepping {
+            self.state.outputs_current = false;
+        }
         Status::Ok
     }
 
@@ -443,6 +465,7 @@ impl<M: Model> Instance<M> {
                 // Follow the master's clock, so no drift builds up between the two.
                 self.state.time = communication_point + step;
                 self.state.last_successful_time = self.state.time;
+                self.state.outputs_current = true;
                 self.warned_status()
             }
             Err(e) => {

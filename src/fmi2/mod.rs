@@ -94,6 +94,15 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
     /// the outputs at the new time.
     fn do_step(&mut self, io: &Self::Io, values: &mut Values, time: f64, step: f64, log: &Logger) -> Result<(), ModelError>;
 
+    /// Recompute the outputs that depend directly on inputs (declared with
+    /// [`Spec::depends_on`]) after the master set new inputs between steps, without
+    /// advancing the model: a master that sets inputs and reads outputs before
+    /// `fmi2DoStep` sees the same-instant value. Models without direct
+    /// feedthrough keep the default.
+    fn update_outputs(&self, _io: &Self::Io, _values: &mut Values, _time: f64, _log: &Logger) -> Result<(), ModelError> {
+        Ok(())
+    }
+
     /// A tunable parameter changed between steps; refresh whatever derives from it.
     fn parameters_changed(&mut self, _io: &Self::Io, _values: &mut Values, _log: &Logger) -> Result<(), ModelError> {
         Ok(())
