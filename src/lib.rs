@@ -6,8 +6,10 @@
 //! - [`models`]: one module per FMU, declaring its variables and wiring them to
 //!   the physics.
 //! - [`physics`], [`signals`]: the equations, plain Rust, no FMI.
+//! - [`control`]: the controllers' laws (AFLC, PDFC, TFL), plain Rust, no FMI.
 #![deny(unsafe_code)]
 
+pub mod control;
 pub mod fmi2;
 pub mod models;
 pub mod physics;

@@ -1,0 +1,295 @@
+//! AFLC, the paper's approximate feedback linearization (MODEL.md section 4):
+//!
+//! ```text
+//! u_i = (A1 / k_q) [ l̇_d,i + K_p1 e_i + h_i(t) ]                          (23)
+//! h_i(t) = k_i H_i(t − Δt)                                                 (27)
+//! H_i = [ (k_c + c_lc) p_L,i + c_lic p_s + C_v ṗ_L,i ] / A1      (m/s)     (25)
+//! k_i = exp(−(|e_i|/e_max + |ė_i|/ė_max))                                  (29)
+//! k_i = 1 if |e_i| < ε and |ė_i| < ε̇, else 0                               (28, "and")
+//! ```
+//! `e = l_d − l`, `ė = l̇_d − l̇` with `l̇` the filtered difference of the measured lengths.
+//! `H(t − Δt)` is evaluated at the previous sample, from that sample's measured pressures:
+//! `p_L = p_A − n p_B`, `ṗ_L` its filtered difference, `k_c` the slope of the controller's
+//! nominal valve law at the previous command and load pressure, `c_lic` of the branch that
+//! command was in, `C_v` at the measured piston position.
+//!
+//! The time-delay-estimation form ([`HForm::TimeDelay`], Youcef-Toumi & Ito 1990) uses
+//! the same command relation backwards, `(k_q/A1) u = l̇ + H`, over the last interval:
+//! `H(t − Δt) = (k_q/A1) u(t − Δt) − l̇(t − Δt)`, where `u(t − Δt)` is the command held over
+//! `[t − Δt, t)` and `l̇(t − Δt)` the filtered rate over that same interval (the difference
+//! `l(t) − l(t − Δt)`: the motion that command produced). It absorbs any flow-gain error
+//! (the valve's extend/retract asymmetry, a mis-tuned `k_q`) that eq (25) cannot see.
+//!
+//! Every coefficient is the controller's own nominal value (`k_q` and [`NominalHydraulics`]),
+//! not the plant's.
+
+use serde::{Deserialize, Serialize};
+
+use super::{saturate, Command, ControlError, DesiredLegs, Measurement, RateFilter, Reference, SensorMemory};
+use crate::physics::hydraulics::NominalHydraulics;
+use crate::physics::mechanics::Joints;
+
+/// Which gain factor `k_i` scales `H`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Switch {
+    /// Eq (29): `k = exp(−(|e|/e_max + |ė|/ė_max))`.
+    Continuous { e_max: f64, e_dot_max: f64 },
+    /// Eq (28) with "and": `k = 1` if `|e| < ε` and `|ė| < ε̇`, else 0.
+    Hard { eps: f64, eps_dot: f64 },
+}
+
+impl Switch {
+    #[inline]
+    pub fn factor(&self, e: f64, e_dot: f64) -> f64 {
+        match *self {
+            Switch::Continuous { e_max, e_dot_max } => (-(e.abs() / e_max + e_dot.abs() / e_dot_max)).exp(),
+            Switch::Hard { eps, eps_dot } => {
+                if e.abs() < eps && e_dot.abs() < eps_dot {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+        }
+    }
+}
+
+/// How `H(t − Δt)` is estimated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum HForm {
+    /// Eq (25) from the previous sample's measured pressures (the paper's).
+    Pressure,
+    /// Time-delay estimation: `(k_q/A1) u(t − Δt) − l̇(t − Δt)`.
+    TimeDelay,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AflcParams {
+    pub joints: Joints,
+    /// The controller's nominal hydraulics (`A1`, `n`, `p_s`, `c_lc`, `c_lic`, `C_v`, valve law).
+    pub nominal: NominalHydraulics,
+    /// Nominal flow gain `k_q` of eq (23) (m³/(s·V)).
+    pub k_q: f64,
+    /// `K_p1` (1/s), the same for every leg.
+    pub k_p1: f64,
+    pub switch: Switch,
+    pub h_form: HForm,
+    pub length_filter: RateFilter,
+    pub pressure_filter: RateFilter,
+}
+
+/// Defaults (see the FMU documentation for how they were chosen).
+pub const DEFAULT_K_P1: f64 = 60.0;
+pub const DEFAULT_E_MAX: f64 = 0.02;
+pub const DEFAULT_E_DOT_MAX: f64 = 0.2;
+pub const DEFAULT_FILTER_CORNER: f64 = 100.0;
+
+impl AflcParams {
+    /// The defaults on the given geometry and nominal hydraulics; `k_q` is the nominal valve's
+    /// extending flow gain at `p_L = 0`.
+    pub fn new(joints: Joints, nominal: NominalHydraulics) -> Self {
+        Self {
+            joints,
+            nominal,
+            k_q: nominal.k_q_extend(0.0),
+            k_p1: DEFAULT_K_P1,
+            switch: Switch::Continuous { e_max: DEFAULT_E_MAX, e_dot_max: DEFAULT_E_DOT_MAX },
+            h_form: HForm::Pressure,
+            length_filter: RateFilter { corner: DEFAULT_FILTER_CORNER },
+            pressure_filter: RateFilter { corner: DEFAULT_FILTER_CORNER },
+        }
+    }
+}
+
+/// AFLC's memory: the shared sensor memory and eq (25)'s `H` at the previous sample.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AflcMemory {
+    pub sensors: SensorMemory,
+    /// `H` of eq (25) evaluated at the previous sample (m/s).
+    pub h_pressure: [f64; 6],
+}
+
+/// One AFLC sample: the command and its diagnostics.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AflcCommand {
+    pub command: Command,
+    /// `h = k H(t − Δt)` (m/s).
+    pub h: [f64; 6],
+    /// Switch factor `k` (–).
+    pub k: [f64; 6],
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Aflc {
+    pub params: AflcParams,
+}
+
+impl Aflc {
+    pub fn new(params: AflcParams) -> Self {
+        Self { params }
+    }
+
+    /// Eq (25) at one leg: `[(k_c + c_lc) p_L + c_lic p_s + C_v ṗ_L] / A1`, with `k_c` and the
+    /// `c_lic` branch at the command `u` the valve was given, `C_v` at piston position `x`.
+    #[inline]
+    pub fn h_eq25(&self, u: f64, p_l: f64, p_l_rate: f64, x: f64) -> f64 {
+        let nh = &self.params.nominal;
+        let k_c = nh.linearize(u, p_l).k_c;
+        ((k_c + nh.c_lc) * p_l + nh.c_lic(u >= 0.0) * nh.p_s + nh.c_v(x) * p_l_rate) / nh.a1
+    }
+
+    /// The memory before the first sample: at rest with these measurements (no command yet).
+    pub fn memory_at_rest(&self, m: &Measurement) -> AflcMemory {
+        let nh = &self.params.nominal;
+        let p_l: [f64; 6] = std::array::from_fn(|i| nh.load_pressure(m.p_a[i], m.p_b[i]));
+        let x0 = self.params.joints.min_length();
+        AflcMemory {
+            sensors: SensorMemory::at_rest(m.length, p_l),
+            h_pressure: std::array::from_fn(|i| self.h_eq25(0.0, p_l[i], 0.0, m.length[i] - x0)),
+        }
+    }
+
+    /// The command for the inputs at `time` and the memory after this sample.
+    pub fn compute(
+        &self,
+        memory: &AflcMemory,
+        time: f64,
+        reference: &Reference,
+        m: &Measurement,
+    ) -> Result<(AflcCommand, AflcMemory), ControlError> {
+        let p = &self.params;
+        let nh = &p.nominal;
+        let desired = DesiredLegs::new(&p.joints, reference)?;
+        let p_l: [f64; 6] = std::array::from_fn(|i| nh.load_pressure(m.p_a[i], m.p_b[i]));
+        let (l_rate, p_l_rate) = memory.sensors.rates(time, &m.length, &p_l, p.length_filter, p.pressure_filter);
+        let to_volts = nh.a1 / p.k_q;
+        let x0 = p.joints.min_length();
+        let mut out = AflcCommand::default();
+        let mut h_pressure = [0.0; 6];
+        for i in 0..6 {
+            let e = desired.length[i] - m.length[i];
+            let e_dot = desired.rate[i] - l_rate[i];
+            let u_prev = memory.sensors.u[i];
+            let h_prev = match p.h_form {
+                HForm::Pressure => memory.h_pressure[i],
+                HForm::TimeDelay => u_prev / to_volts - l_rate[i],
+            };
+            let k = p.switch.factor(e, e_dot);
+            let h = k * h_prev;
+            let u = saturate(to_volts * (desired.rate[i] + p.k_p1 * e + h), nh.u_max);
+            h_pressure[i] = self.h_eq25(u_prev, p_l[i], p_l_rate[i], m.length[i] - x0);
+            out.command.u[i] = u;
+            out.command.e[i] = e;
+            out.h[i] = h;
+            out.k[i] = k;
+        }
+        out.command.length_ref = desired.length;
+        let sensors = SensorMemory::after(time, m.length, l_rate, p_l, p_l_rate, out.command.u);
+        Ok((out, AflcMemory { sensors, h_pressure }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::hydraulics::HydraulicParams;
+    use crate::physics::mechanics::Geometry;
+    use nalgebra::Vector6;
+
+    fn aflc(h_form: HForm) -> Aflc {
+        let joints = Geometry::default().joints().unwrap();
+        let nominal = NominalHydraulics::new(&HydraulicParams::default()).unwrap();
+        Aflc::new(AflcParams { h_form, ..AflcParams::new(joints, nominal) })
+    }
+
+    /// Hand computation of one sample at home with the reference at rest, so `l_d = 1.830`
+    /// and `l̇_d = 0` for every leg; legs 1 and 4 are displaced.
+    #[test]
+    fn first_sample_matches_eq23_by_hand() {
+        let c = aflc(HForm::Pressure);
+        let m0 = Measurement { length: [1.830; 6], p_a: [3.0e6; 6], p_b: [4.0e6; 6] };
+        let memory = c.memory_at_rest(&m0);
+        let mut m = m0;
+        m.length[0] = 1.829; // e = +1 mm
+        m.length[3] = 1.8325; // e = −2.5 mm
+        let (out, _) = c.compute(&memory, 0.0, &Reference::home(), &m).unwrap();
+        // A1/k_q with k_q = k_0 C_d w √(2 p_s/(ρ(1+n³))) (MODEL.md: ≈ 2.28e-4)
+        let n: f64 = 0.0015 / 0.0031;
+        let k_q = 1e-4 * 0.61 * 0.0305 * (2.0 * 7.3e6 / (870.0 * (1.0 + n * n * n))).sqrt();
+        let to_v = 0.0031 / k_q;
+        // H from the start pressures at rest: k_c(u = 0) = 0, ṗ_L = 0:
+        // H = [c_lc p_L + c_lic p_s]/A1, p_L = 3e6 − n 4e6.
+        let c_ip: f64 = 2e-13;
+        let c_lc = (1.0 + n) * c_ip / (1.0 + n.powi(3));
+        let c_lic = -n * n * (1.0 - n * n) * c_ip / ((1.0 + n * n) * (1.0 + n.powi(3)));
+        let big_h = (c_lc * (3e6 - n * 4e6) + c_lic * 7.3e6) / 0.0031;
+        // The first sample: ė = 0 (at rest), so k = exp(−|e|/0.02).
+        for (i, e) in [(0, 1e-3), (1, 0.0), (3, -2.5e-3)] {
+            let k = (-(f64::abs(e) / 0.02)).exp();
+            let expected = to_v * (60.0 * e + k * big_h);
+            assert!((out.command.u[i] - expected).abs() < 1e-9, "leg {i}: {} vs {expected}", out.command.u[i]);
+            assert!((out.command.e[i] - e).abs() < 1e-12);
+            assert!((out.k[i] - k).abs() < 1e-12);
+        }
+        // 1 mm at K_p1 = 60/s is 0.06 m/s, about 0.8 V.
+        assert!((out.command.u[0] - 0.816).abs() < 0.01, "{}", out.command.u[0]);
+    }
+
+    /// Second sample: the filtered rates, `H(t − Δt)` from the first sample's pressures,
+    /// and the time-delay form from the first sample's command.
+    #[test]
+    fn second_sample_uses_the_previous_pressures_and_command() {
+        let dt = 1e-3;
+        let m0 = Measurement { length: [1.830; 6], p_a: [3.0e6; 6], p_b: [4.0e6; 6] };
+        let r = Reference { pose_dot: Vector6::new(0.0, 0.0, 0.1, 0.0, 0.0, 0.0), ..Reference::home() };
+        let mut m1 = m0;
+        m1.p_a[2] = 3.2e6; // ṗ_L raw = 2e8 Pa/s on leg 3
+        m1.length[2] = 1.83005; // l̇ raw = 0.05 m/s
+        for form in [HForm::Pressure, HForm::TimeDelay] {
+            let c = aflc(form);
+            let (first, mem1) = c.compute(&c.memory_at_rest(&m0), 0.0, &r, &m0).unwrap();
+            let (second, _) = c.compute(&mem1, dt, &r, &m1).unwrap();
+            let nh = &c.params.nominal;
+            let to_v = nh.a1 / c.params.k_q;
+            let a = (-2.0 * std::f64::consts::PI * 100.0 * dt).exp();
+            let i = 2;
+            // l_d, l̇_d by the shared inverse kinematics (tested on its own).
+            let d1 = DesiredLegs::new(&c.params.joints, &r).unwrap();
+            let l_rate = (1.0 - a) * 0.05;
+            let e = d1.length[i] - m1.length[i];
+            let e_dot = d1.rate[i] - l_rate;
+            let k = (-(e.abs() / 0.02 + e_dot.abs() / 0.2)).exp();
+            let u0 = first.command.u[i];
+            let big_h = match form {
+                // H at sample 1 (t = 0): k_c at the rest command 0 and p_L(0), ṗ_L(0) = 0.
+                HForm::Pressure => (nh.c_lc * (3e6 - nh.n * 4e6) + nh.c_lic(true) * 7.3e6) / nh.a1,
+                HForm::TimeDelay => u0 / to_v - l_rate,
+            };
+            let expected = to_v * (d1.rate[i] + 60.0 * e + k * big_h);
+            assert!((second.command.u[i] - expected).abs() < 1e-9, "{form:?}: {} vs {expected}", second.command.u[i]);
+            assert!((second.h[i] - k * big_h).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn hard_switch_needs_both_small_and_output_saturates() {
+        let s = Switch::Hard { eps: 1e-3, eps_dot: 1e-2 };
+        assert_eq!(s.factor(5e-4, 5e-3), 1.0);
+        assert_eq!(s.factor(5e-4, 2e-2), 0.0); // "and", not "or"
+        assert_eq!(s.factor(2e-3, 5e-3), 0.0);
+        let c = aflc(HForm::Pressure);
+        let m = Measurement { length: [1.5; 6], p_a: [3.0e6; 6], p_b: [4.0e6; 6] };
+        let (out, _) = c.compute(&c.memory_at_rest(&m), 0.0, &Reference::home(), &m).unwrap();
+        assert_eq!(out.command.u, [10.0; 6]);
+    }
+
+    #[test]
+    fn compute_is_pure_the_same_inputs_give_the_same_command() {
+        let c = aflc(HForm::TimeDelay);
+        let m = Measurement { length: [1.8301; 6], p_a: [3.0e6; 6], p_b: [4.0e6; 6] };
+        let mem = c.memory_at_rest(&m);
+        let (a, ma) = c.compute(&mem, 0.0, &Reference::home(), &m).unwrap();
+        let (b, mb) = c.compute(&mem, 0.0, &Reference::home(), &m).unwrap();
+        assert_eq!((a, ma), (b, mb));
+    }
+}

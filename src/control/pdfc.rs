@@ -1,0 +1,187 @@
+//! PDFC, the paper's baseline: joint-space PD with friction compensation (MODEL.md section 4).
+//!
+//! ```text
+//! u_i = (A1 / k_q) [ K_p e_i + K_d ė_i + κ_ff l̇_d,i + q_f,i / A1 ]
+//! q_f,i = (k_c + c_lc) Δp_f,i + C_v (Δp_f,i(t) − Δp_f,i(t − Δt)) / Δt,   Δp_f,i = F̂_f(l̇_d,i) / A1
+//! ```
+//! `e = l_d − l`, `ė = l̇_d − l̇` (filtered difference of the lengths), `κ_ff` the velocity
+//! feed-forward weight (0 by default: the paper's baseline has none, 1 is full feed-forward).
+//!
+//! Friction compensation as a valve command: the seals take `F̂_f(l̇_d)` of the actuator
+//! force, so the load pressure must carry an extra `Δp_f = F̂_f/A1` (eq 18). A valve does not
+//! set a pressure, it sets a flow; the flow that produces and holds that extra pressure is,
+//! by the nominal load-flow relation (17)/(21), `q_f = (k_c + c_lc) Δp_f + C_v d(Δp_f)/dt`:
+//! the valve's pressure droop plus leakage, and the oil that must be compressed when the
+//! friction reverses (the lost motion `C_v ΔΔp_f / A1 ≈ 0.08 mm` at a reversal with the
+//! defaults). The derivative is the backward difference of a function of the exact
+//! reference, so it needs no filter. `F̂_f` is the controller's nominal Stribeck model,
+//! evaluated at the desired rate (the measured one would chatter at reversals).
+
+use serde::{Deserialize, Serialize};
+
+use super::{saturate, Command, ControlError, DesiredLegs, Measurement, RateFilter, Reference, SensorMemory};
+use crate::physics::hydraulics::{Friction, NominalHydraulics};
+use crate::physics::mechanics::Joints;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PdfcParams {
+    pub joints: Joints,
+    pub nominal: NominalHydraulics,
+    /// Nominal friction model `F̂_f`.
+    pub friction: Friction,
+    /// Nominal flow gain `k_q` (m³/(s·V)).
+    pub k_q: f64,
+    /// Proportional gain `K_p` (1/s).
+    pub k_p: f64,
+    /// Derivative gain `K_d` (–): `K_d ė` is a velocity.
+    pub k_d: f64,
+    /// Velocity feed-forward weight `κ_ff` (–), 0 = the paper's baseline.
+    pub velocity_feedforward: f64,
+    pub length_filter: RateFilter,
+}
+
+/// Defaults (tuning documented in the FMU's documentation and `tests/closed_loop.rs`).
+pub const DEFAULT_K_P: f64 = 60.0;
+pub const DEFAULT_K_D: f64 = 0.0;
+
+impl PdfcParams {
+    pub fn new(joints: Joints, nominal: NominalHydraulics, friction: Friction) -> Self {
+        Self {
+            joints,
+            nominal,
+            friction,
+            k_q: nominal.k_q_extend(0.0),
+            k_p: DEFAULT_K_P,
+            k_d: DEFAULT_K_D,
+            velocity_feedforward: 0.0,
+            length_filter: RateFilter { corner: super::aflc::DEFAULT_FILTER_CORNER },
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PdfcMemory {
+    pub sensors: SensorMemory,
+    /// `Δp_f = F̂_f(l̇_d)/A1` at the previous sample (Pa).
+    pub friction_pressure: [f64; 6],
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pdfc {
+    pub params: PdfcParams,
+}
+
+impl Pdfc {
+    pub fn new(params: PdfcParams) -> Self {
+        Self { params }
+    }
+
+    /// At rest: no friction before the first sample.
+    pub fn memory_at_rest(&self, m: &Measurement) -> PdfcMemory {
+        let nh = &self.params.nominal;
+        let p_l = std::array::from_fn(|i| nh.load_pressure(m.p_a[i], m.p_b[i]));
+        PdfcMemory { sensors: SensorMemory::at_rest(m.length, p_l), friction_pressure: [0.0; 6] }
+    }
+
+    pub fn compute(
+        &self,
+        memory: &PdfcMemory,
+        time: f64,
+        reference: &Reference,
+        m: &Measurement,
+    ) -> Result<(Command, PdfcMemory), ControlError> {
+        let p = &self.params;
+        let nh = &p.nominal;
+        let desired = DesiredLegs::new(&p.joints, reference)?;
+        let p_l: [f64; 6] = std::array::from_fn(|i| nh.load_pressure(m.p_a[i], m.p_b[i]));
+        // The pressure rate is not used; the length filter serves for both.
+        let (l_rate, _) = memory.sensors.rates(time, &m.length, &p_l, p.length_filter, p.length_filter);
+        let dt = memory.sensors.time.filter(|&t| time > t).map(|t| time - t);
+        let to_volts = nh.a1 / p.k_q;
+        let x0 = p.joints.min_length();
+        let mut out = Command { length_ref: desired.length, ..Command::default() };
+        let mut friction_pressure = [0.0; 6];
+        for i in 0..6 {
+            let e = desired.length[i] - m.length[i];
+            let e_dot = desired.rate[i] - l_rate[i];
+            let dp_f = p.friction.force(desired.rate[i]) / nh.a1;
+            let u_prev = memory.sensors.u[i];
+            let k_c = nh.linearize(u_prev, p_l[i]).k_c;
+            let build = match dt {
+                Some(dt) => nh.c_v(m.length[i] - x0) * (dp_f - memory.friction_pressure[i]) / dt,
+                None => 0.0,
+            };
+            let q_f = (k_c + nh.c_lc) * dp_f + build;
+            let v = p.k_p * e + p.k_d * e_dot + p.velocity_feedforward * desired.rate[i] + q_f / nh.a1;
+            out.u[i] = saturate(to_volts * v, nh.u_max);
+            out.e[i] = e;
+            friction_pressure[i] = dp_f;
+        }
+        let sensors = SensorMemory::after(time, m.length, l_rate, p_l, [0.0; 6], out.u);
+        Ok((out, PdfcMemory { sensors, friction_pressure }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::hydraulics::HydraulicParams;
+    use crate::physics::mechanics::Geometry;
+    use nalgebra::Vector6;
+
+    fn pdfc(k_d: f64, ff: f64) -> Pdfc {
+        let joints = Geometry::default().joints().unwrap();
+        let hp = HydraulicParams::default();
+        let nominal = NominalHydraulics::new(&hp).unwrap();
+        let mut p = PdfcParams::new(joints, nominal, Friction::new(&hp));
+        p.k_d = k_d;
+        p.velocity_feedforward = ff;
+        Pdfc::new(p)
+    }
+
+    /// At rest, the reference at rest: pure P on the leg error, no friction.
+    #[test]
+    fn p_part_by_hand() {
+        let c = pdfc(0.0, 0.0);
+        let m0 = Measurement { length: [1.830; 6], p_a: [3.0e6; 6], p_b: [4.0e6; 6] };
+        let mut m = m0;
+        m.length[4] = 1.8315; // e = −1.5 mm
+        let (out, _) = c.compute(&c.memory_at_rest(&m0), 0.0, &Reference::home(), &m).unwrap();
+        let n: f64 = 0.0015 / 0.0031;
+        let k_q = 1e-4 * 0.61 * 0.0305 * (2.0 * 7.3e6 / (870.0 * (1.0 + n * n * n))).sqrt();
+        let expected = 0.0031 / k_q * 60.0 * -1.5e-3;
+        assert!((out.u[4] - expected).abs() < 1e-9, "{} vs {expected}", out.u[4]);
+        assert!(out.u[0].abs() < 1e-12);
+    }
+
+    /// Second sample with a moving reference: D on the filtered rate, feed-forward, and the
+    /// friction flow (leakage part plus the pressure build-up from the rest state).
+    #[test]
+    fn pd_feedforward_and_friction_by_hand() {
+        let (k_d, ff) = (0.3, 0.5);
+        let c = pdfc(k_d, ff);
+        let dt = 1e-3;
+        let m0 = Measurement { length: [1.830; 6], p_a: [3.0e6; 6], p_b: [4.0e6; 6] };
+        let r = Reference { pose_dot: Vector6::new(0.0, 0.0, 0.05, 0.0, 0.0, 0.0), ..Reference::home() };
+        let (_, mem) = c.compute(&c.memory_at_rest(&m0), 0.0, &Reference::home(), &m0).unwrap();
+        let mut m1 = m0;
+        m1.length[0] = 1.83002; // raw rate 0.02 m/s
+        let (out, _) = c.compute(&mem, dt, &r, &m1).unwrap();
+        let nh = &c.params.nominal;
+        let i = 0;
+        let d = DesiredLegs::new(&c.params.joints, &r).unwrap();
+        let a = (-2.0 * std::f64::consts::PI * 100.0 * dt).exp();
+        let l_rate = (1.0 - a) * 0.02;
+        let e = 1.830 - 1.83002;
+        let e_dot = d.rate[i] - l_rate;
+        // Stribeck by hand: [F_c + (F_s − F_c) e^{−(v/v_s)²}] tanh(v/v_ε) + b v
+        let v = d.rate[i];
+        let f_f = (150.0 + 100.0 * (-(v / 0.01f64).powi(2)).exp()) * (v / 1e-3).tanh() + 800.0 * v;
+        let dp_f = f_f / 0.0031;
+        // k_c at the previous command (0 at rest) is 0; C_v at x = l − (l0 − S/2).
+        let c_v = nh.c_v(1.83002 - (1.830 - 0.37));
+        let q_f = nh.c_lc * dp_f + c_v * dp_f / dt;
+        let expected = nh.a1 / c.params.k_q * (60.0 * e + k_d * e_dot + ff * v + q_f / 0.0031);
+        assert!((out.u[i] - expected).abs() < 1e-9, "{} vs {expected}", out.u[i]);
+    }
+}
