@@ -1,8 +1,15 @@
 //! The FMUs' models: each declares its variables once and maps them onto the
 //! physics. One cdylib crate under `fmus/<Name>` exports each.
 
+pub mod aflc;
+pub mod controller;
+pub mod pdfc;
+pub mod tfl;
 pub mod trajectory;
 
+pub use aflc::Aflc;
+pub use pdfc::Pdfc;
+pub use tfl::Tfl;
 pub use trajectory::Trajectory;
 
 use crate::fmi2::{description, Definition, Model};
@@ -27,5 +34,5 @@ pub fn describe<M: Model>() -> FmuDescription {
 
 /// Every FMU of the project, in the order the packager builds them.
 pub fn all() -> Vec<FmuDescription> {
-    vec![describe::<Trajectory>()]
+    vec![describe::<Trajectory>(), describe::<Aflc>(), describe::<Pdfc>(), describe::<Tfl>()]
 }

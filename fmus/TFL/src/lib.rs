@@ -1,0 +1,4 @@
+//! The `TFL` FMU: its model is `stewart::models::Tfl`.
+// FMI names the library after the modelIdentifier, so the crate is upper case.
+#![allow(non_snake_case)]
+stewart::export_fmu!(stewart::models::Tfl);

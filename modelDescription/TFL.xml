@@ -1,0 +1,484 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{3d7d9433-90e5-5244-a861-6f6e9ef0d203}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+      <DisplayUnit name="cm2" factor="10000"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+      <DisplayUnit name="L" factor="1000"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m/V">
+      <BaseUnit kg="-1" m="-1" s="3" A="1"/>
+    </Unit>
+    <Unit name="m3/(s.Pa)">
+      <BaseUnit kg="-1" m="4" s="1"/>
+    </Unit>
+    <Unit name="m3/(s.V)">
+      <BaseUnit kg="-1" m="1" s="2" A="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: illegal calls, rejected values, failed steps (always logged)"/>
+    <Category name="logStatusWarning" description="Warnings from the model, e.g. a leg reaching an end stop"/>
+    <Category name="logEvents" description="Model events: initialization summary and similar notices"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="4" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="pose_ref[1]" valueReference="0" description="Reference pose, surge x" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref[2]" valueReference="1" description="Reference pose, sway y" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref[3]" valueReference="2" description="Reference pose, heave z" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref[4]" valueReference="3" description="Reference pose, roll" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref[5]" valueReference="4" description="Reference pose, pitch" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref[6]" valueReference="5" description="Reference pose, yaw" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref_dot[1]" valueReference="6" description="Reference pose rate, surge x" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref_dot[2]" valueReference="7" description="Reference pose rate, sway y" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref_dot[3]" valueReference="8" description="Reference pose rate, heave z" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref_dot[4]" valueReference="9" description="Reference pose rate, roll" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref_dot[5]" valueReference="10" description="Reference pose rate, pitch" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref_dot[6]" valueReference="11" description="Reference pose rate, yaw" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref_ddot[1]" valueReference="12" description="Reference pose acceleration, surge x" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref_ddot[2]" valueReference="13" description="Reference pose acceleration, sway y" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref_ddot[3]" valueReference="14" description="Reference pose acceleration, heave z" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref_ddot[4]" valueReference="15" description="Reference pose acceleration, roll" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref_ddot[5]" valueReference="16" description="Reference pose acceleration, pitch" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_ref_ddot[6]" valueReference="17" description="Reference pose acceleration, yaw" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="length[1]" valueReference="18" description="Measured length of leg 1" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" min="0" start="1.83"/>
+    </ScalarVariable>
+    <ScalarVariable name="length[2]" valueReference="19" description="Measured length of leg 2" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" min="0" start="1.83"/>
+    </ScalarVariable>
+    <ScalarVariable name="length[3]" valueReference="20" description="Measured length of leg 3" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" min="0" start="1.83"/>
+    </ScalarVariable>
+    <ScalarVariable name="length[4]" valueReference="21" description="Measured length of leg 4" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" min="0" start="1.83"/>
+    </ScalarVariable>
+    <ScalarVariable name="length[5]" valueReference="22" description="Measured length of leg 5" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" min="0" start="1.83"/>
+    </ScalarVariable>
+    <ScalarVariable name="length[6]" valueReference="23" description="Measured length of leg 6" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" min="0" start="1.83"/>
+    </ScalarVariable>
+    <ScalarVariable name="pA[1]" valueReference="24" description="Measured cap-side pressure of leg 1" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="2235667.50708049"/>
+    </ScalarVariable>
+    <ScalarVariable name="pA[2]" valueReference="25" description="Measured cap-side pressure of leg 2" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="2235667.50708049"/>
+    </ScalarVariable>
+    <ScalarVariable name="pA[3]" valueReference="26" description="Measured cap-side pressure of leg 3" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="2235667.50708049"/>
+    </ScalarVariable>
+    <ScalarVariable name="pA[4]" valueReference="27" description="Measured cap-side pressure of leg 4" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="2235667.50708049"/>
+    </ScalarVariable>
+    <ScalarVariable name="pA[5]" valueReference="28" description="Measured cap-side pressure of leg 5" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="2235667.50708049"/>
+    </ScalarVariable>
+    <ScalarVariable name="pA[6]" valueReference="29" description="Measured cap-side pressure of leg 6" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="2235667.50708049"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[1]" valueReference="30" description="Measured rod-side pressure of leg 1" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="4334354.432057828"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[2]" valueReference="31" description="Measured rod-side pressure of leg 2" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="4334354.432057828"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[3]" valueReference="32" description="Measured rod-side pressure of leg 3" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="4334354.432057828"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[4]" valueReference="33" description="Measured rod-side pressure of leg 4" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="4334354.432057828"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[5]" valueReference="34" description="Measured rod-side pressure of leg 5" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="4334354.432057828"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[6]" valueReference="35" description="Measured rod-side pressure of leg 6" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="4334354.432057828"/>
+    </ScalarVariable>
+    <ScalarVariable name="u[1]" valueReference="36" description="Valve command of leg 1" causality="output" variability="discrete" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="u[2]" valueReference="37" description="Valve command of leg 2" causality="output" variability="discrete" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="u[3]" valueReference="38" description="Valve command of leg 3" causality="output" variability="discrete" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="u[4]" valueReference="39" description="Valve command of leg 4" causality="output" variability="discrete" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="u[5]" valueReference="40" description="Valve command of leg 5" causality="output" variability="discrete" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="u[6]" valueReference="41" description="Valve command of leg 6" causality="output" variability="discrete" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <ScalarVariable name="length_ref[1]" valueReference="42" description="Desired length of leg 1 (inverse kinematics of the reference)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="length_ref[2]" valueReference="43" description="Desired length of leg 2 (inverse kinematics of the reference)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="length_ref[3]" valueReference="44" description="Desired length of leg 3 (inverse kinematics of the reference)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="length_ref[4]" valueReference="45" description="Desired length of leg 4 (inverse kinematics of the reference)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="length_ref[5]" valueReference="46" description="Desired length of leg 5 (inverse kinematics of the reference)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="length_ref[6]" valueReference="47" description="Desired length of leg 6 (inverse kinematics of the reference)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="e[1]" valueReference="48" description="Leg error l_d - l of leg 1" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="e[2]" valueReference="49" description="Leg error l_d - l of leg 2" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="e[3]" valueReference="50" description="Leg error l_d - l of leg 3" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="e[4]" valueReference="51" description="Leg error l_d - l of leg 4" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="e[5]" valueReference="52" description="Leg error l_d - l of leg 5" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="e[6]" valueReference="53" description="Leg error l_d - l of leg 6" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_u" valueReference="54" description="Upper joint radius (as the plant's)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.56"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_d" valueReference="55" description="Lower joint radius (as the plant's)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_u" valueReference="56" description="Upper joint pair half-spacing (as the plant's)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.17453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_d" valueReference="57" description="Lower joint pair half-spacing (as the plant's)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.17453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_a" valueReference="58" description="Upper joint plane above the platform COM (as the plant's)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="l0" valueReference="59" description="Leg length at home, mid-stroke (as the plant's)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="1.83"/>
+    </ScalarVariable>
+    <ScalarVariable name="stroke" valueReference="60" description="Full piston stroke S (as the plant's)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.74"/>
+    </ScalarVariable>
+    <ScalarVariable name="A1" valueReference="61" description="Nominal cap-side piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" min="0" start="0.0031"/>
+    </ScalarVariable>
+    <ScalarVariable name="A2" valueReference="62" description="Nominal rod-side annulus area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" min="0" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_s" valueReference="63" description="Nominal supply pressure" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" start="7300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="E" valueReference="64" description="Nominal effective bulk modulus" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" start="700000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho" valueReference="65" description="Nominal oil density" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0" start="870"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_0A" valueReference="66" description="Nominal dead volume of chamber A" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="L" min="0" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_0B" valueReference="67" description="Nominal dead volume of chamber B" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="L" min="0" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_d" valueReference="68" description="Nominal discharge coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="0.61"/>
+    </ScalarVariable>
+    <ScalarVariable name="w" valueReference="69" description="Nominal area gradient of a valve land" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.0305"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_0" valueReference="70" description="Nominal spool gain" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/V" min="0" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_max" valueReference="71" description="Command saturation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="0" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_ip" valueReference="72" description="Nominal internal leakage coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="0" start="2e-13"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_ep" valueReference="73" description="Nominal external leakage coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_q" valueReference="74" description="Nominal valve flow gain of eqs (21)-(23); default: the nominal valve's extending gain at p_L = 0, k_0 C_d w sqrt(2 p_s/(rho (1+n^3))); change it with C_d, w, k_0, p_s, or on purpose to mis-tune" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m3/(s.V)" min="0" start="0.00022842438719948284"/>
+    </ScalarVariable>
+    <ScalarVariable name="rate_filter_corner" valueReference="75" description="Corner of the first-order low-pass on the differences of measured lengths and pressures" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="Hz" min="0" start="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_ref[1]" valueReference="76" description="Desired actuator force F_Ld of leg 1" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_ref[2]" valueReference="77" description="Desired actuator force F_Ld of leg 2" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_ref[3]" valueReference="78" description="Desired actuator force F_Ld of leg 3" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_ref[4]" valueReference="79" description="Desired actuator force F_Ld of leg 4" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_ref[5]" valueReference="80" description="Desired actuator force F_Ld of leg 5" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_ref[6]" valueReference="81" description="Desired actuator force F_Ld of leg 6" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_est[1]" valueReference="82" description="Pose from forward kinematics of the measured lengths, surge x" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_est[2]" valueReference="83" description="Pose from forward kinematics of the measured lengths, sway y" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_est[3]" valueReference="84" description="Pose from forward kinematics of the measured lengths, heave z" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_est[4]" valueReference="85" description="Pose from forward kinematics of the measured lengths, roll" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_est[5]" valueReference="86" description="Pose from forward kinematics of the measured lengths, pitch" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_est[6]" valueReference="87" description="Pose from forward kinematics of the measured lengths, yaw" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_c" valueReference="88" description="Nominal Coulomb friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" min="0" start="150"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_s" valueReference="89" description="Nominal static friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" min="0" start="250"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_s" valueReference="90" description="Nominal Stribeck velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_eps" valueReference="91" description="Velocity scale of the tanh smoothing the Coulomb sign" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="b" valueReference="92" description="Nominal viscous friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="800"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_p" valueReference="93" description="Platform mass with payload" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="137"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_p[1]" valueReference="94" description="Platform principal inertia x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_p[2]" valueReference="95" description="Platform principal inertia y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_p[3]" valueReference="96" description="Platform principal inertia z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="21"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_a" valueReference="97" description="Rod + piston mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="e_a" valueReference="98" description="Rod COM distance from the upper joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_a[1]" valueReference="99" description="Rod inertia, axial" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.004"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_a[2]" valueReference="100" description="Rod inertia, transverse" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="1.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_b" valueReference="101" description="Cylinder mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="30"/>
+    </ScalarVariable>
+    <ScalarVariable name="e_b" valueReference="102" description="Cylinder COM distance from the lower joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_b[1]" valueReference="103" description="Cylinder inertia, axial" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_b[2]" valueReference="104" description="Cylinder inertia, transverse" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="2.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="105" description="Gravitational acceleration (pointing -z)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_p" valueReference="106" description="Pose error gain of eq (19)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s2" min="0" start="900"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_d" valueReference="107" description="Pose error-rate gain of eq (19)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0" start="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_f" valueReference="108" description="Pressure-loop gain" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0" start="300"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

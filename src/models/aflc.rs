@@ -1,0 +1,148 @@
+//! `AFLC`: the paper's approximate feedback linearization controller as an FMU.
+
+use crate::control::aflc::{self, Aflc as Law_, AflcMemory, AflcParams, HForm, Switch};
+use crate::control::{Command, ControlError, Measurement, Reference};
+use crate::fmi2::units::{M, M_PER_S, ONE, PER_S};
+use crate::fmi2::variables::IntegerVar;
+use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+
+use super::controller::{CommonIo, CommonParams, Controller, Law};
+
+/// The AFLC FMU's model.
+pub type Aflc = Controller<AflcLaw>;
+
+#[derive(Clone, Debug)]
+pub struct AflcLaw(Law_);
+
+pub struct AflcIo {
+    k_p1: RealVar,
+    e_max: RealVar,
+    e_dot_max: RealVar,
+    eps: RealVar,
+    eps_dot: RealVar,
+    switch: IntegerVar,
+    h_form: IntegerVar,
+    h: RealArray,
+    k: RealArray,
+}
+
+impl Law for AflcLaw {
+    type Io = AflcIo;
+    type Memory = AflcMemory;
+
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "AFLC",
+        description: "Approximate feedback linearization controller (the paper's), joint space, sampled",
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 4.0, step_size: 1e-3 },
+        equations_html: concat!(
+            r#"<p>Per leg i, eqs (23), (25), (27), (29) of the paper as corrected in MODEL.md section 4:</p>
+<pre>u_i = (A1 / k_q) [ l&#775;_d,i + K_p1 e_i + h_i ],   saturated at &plusmn;u_max      (23)
+h_i = k_i H_i(t &minus; &Delta;t)                                                  (27)
+H_i = [ (k_c + c_lc) p_L,i + c_lic p_s + C_v p&#775;_L,i ] / A1   (m/s)            (25)
+k_i = exp(&minus;(|e_i| / e_max + |e&#775;_i| / e_dot_max))        (switch = 0)   (29)
+k_i = 1 if |e_i| &lt; eps AND |e&#775;_i| &lt; eps_dot, else 0   (switch = 1)   (28)</pre>
+<p>e = l_d &minus; l, e&#775; = l&#775;_d &minus; l&#775;; l_d, l&#775;_d from the inverse kinematics of the reference
+(l&#775;_d = J_l(q_d) q&#772;&#775;_d). H(t&minus;&Delta;t) is evaluated at the previous sample from that sample's
+measured pressures: k_c is the slope of the nominal valve law
+(q_L = C_d w x_v &radic;(2&Delta;/(&rho;(1+n&sup3;))), &Delta; = p_s &minus; p_L or n p_s + p_L) at the previous command and p_L,
+c_lic = &minus;n&sup2;(1&minus;n&sup2;)C_ip/((1+n&sup2;)(1+n&sup3;)) (extending; divided by n&sup2; retracting),
+c_lc = (1+n)C_ip/(1+n&sup3;) + C_ep/(1+n&sup2;), C_v = (V_A + n&sup3;V_B)/((1+n&sup2;)(1+n&sup3;)E) at the measured stroke.</p>
+<p><code>H_form = 1</code>: time-delay estimation (Youcef-Toumi &amp; Ito 1990),
+H(t&minus;&Delta;t) = (k_q/A1) u(t&minus;&Delta;t) &minus; l&#775;(t&minus;&Delta;t), with u(t&minus;&Delta;t) the command held over the
+last interval and l&#775; the filtered rate over that interval; it also absorbs flow-gain errors
+(valve asymmetry, a mis-tuned k_q) that eq (25) cannot see.</p>
+<p>Defaults: K_p1 = 60 /s, the same loop gain as the PDFC baseline's K_p (tuned there, see PDFC), so the
+comparison isolates the feed-forward and h terms; e_max = 20 mm, e_dot_max = 0.2 m/s, several times the
+steady tracking errors of the paper's tests, so k &asymp; 1 while tracking and h fades out in transients.</p>
+"#,
+            crate::controller_timing_html!()
+        ),
+    };
+
+    fn declare(d: &mut Declarations, common: &CommonIo) -> AflcIo {
+        let inputs = common.inputs();
+        let h = d.real_array("h", 6, |k| {
+            Spec::discrete_output().unit(M_PER_S).depends_on(&inputs).describe(format!("h = k H(t - dt) of leg {}", k + 1))
+        });
+        let k = d.real_array("k", 6, |k| {
+            Spec::discrete_output().unit(ONE).depends_on(&inputs).describe(format!("Switch factor k of leg {}", k + 1))
+        });
+        AflcIo {
+            k_p1: d.real("K_p1", Spec::tunable(aflc::DEFAULT_K_P1).unit(PER_S).min(0.0).describe("Leg error gain K_p1")),
+            e_max: d.real(
+                "e_max",
+                Spec::tunable(aflc::DEFAULT_E_MAX).unit(M).min(0.0).describe("Error scale of the continuous switch (29)"),
+            ),
+            e_dot_max: d.real(
+                "e_dot_max",
+                Spec::tunable(aflc::DEFAULT_E_DOT_MAX)
+                    .unit(M_PER_S)
+                    .min(0.0)
+                    .describe("Error-rate scale of the continuous switch (29)"),
+            ),
+            eps: d.real("eps", Spec::tunable(0.005).unit(M).min(0.0).describe("Error threshold of the hard switch (28)")),
+            eps_dot: d.real(
+                "eps_dot",
+                Spec::tunable(0.05).unit(M_PER_S).min(0.0).describe("Error-rate threshold of the hard switch (28)"),
+            ),
+            switch: d.integer(
+                "switch",
+                0,
+                Spec::parameter(0.0).range(0.0, 1.0).describe("0: continuous switch (29), 1: hard switch (28)"),
+            ),
+            h_form: d.integer(
+                "H_form",
+                0,
+                Spec::parameter(0.0)
+                    .range(0.0, 1.0)
+                    .describe("0: H from pressures, eq (25); 1: time-delay estimation from the last command and rate"),
+            ),
+            h,
+            k,
+        }
+    }
+
+    fn build(io: &AflcIo, c: CommonParams, values: &Values) -> Result<Self, ModelError> {
+        let positive = |v: RealVar, name: &str| {
+            let x = values.get(v);
+            if x > 0.0 {
+                Ok(x)
+            } else {
+                Err(ModelError::error(format!("{name} = {x} must be positive")))
+            }
+        };
+        let switch = match values.integer(io.switch) {
+            0 => Switch::Continuous { e_max: positive(io.e_max, "e_max")?, e_dot_max: positive(io.e_dot_max, "e_dot_max")? },
+            _ => Switch::Hard { eps: values.get(io.eps), eps_dot: values.get(io.eps_dot) },
+        };
+        let h_form = if values.integer(io.h_form) == 0 { HForm::Pressure } else { HForm::TimeDelay };
+        Ok(AflcLaw(Law_::new(AflcParams {
+            k_q: c.k_q,
+            k_p1: values.get(io.k_p1),
+            switch,
+            h_form,
+            length_filter: c.filter,
+            pressure_filter: c.filter,
+            ..AflcParams::new(c.joints, c.nominal)
+        })))
+    }
+
+    fn memory_at_rest(&self, m: &Measurement) -> Result<AflcMemory, ControlError> {
+        Ok(self.0.memory_at_rest(m))
+    }
+
+    fn sample(
+        &self,
+        io: &AflcIo,
+        values: &mut Values,
+        memory: &AflcMemory,
+        time: f64,
+        reference: &Reference,
+        m: &Measurement,
+    ) -> Result<(Command, AflcMemory), ControlError> {
+        let (out, next) = self.0.compute(memory, time, reference, m)?;
+        values.set_array(io.h, &out.h);
+        values.set_array(io.k, &out.k);
+        Ok((out.command, next))
+    }
+}

@@ -1,0 +1,455 @@
+//! What the three controller FMUs (AFLC, PDFC, TFL) share: the one interface of
+//! INTERFACE.md, declared once here so the names cannot drift, the geometry and nominal
+//! hydraulic parameters under the plant's names, and the sampled-controller timing.
+//!
+//! # Timing (all three)
+//!
+//! A controller is sampled at the communication step Δt. `u` and `length_ref` (and the
+//! diagnostics) depend directly on the inputs. Between steps, when the master sets inputs
+//! and reads an output, the FMU computes the command for those inputs at the current time
+//! from its memory (previous sample's lengths, pressures, filter states, command) without
+//! changing the memory. `fmi2DoStep(t, Δt)` computes the same command from the inputs held
+//! at `t`, commits the memory (so the next sample sees `H(t − Δt)`, the last command, …) and
+//! writes the outputs. A Gauss–Seidel master (set inputs → get `u` → step) therefore sees no
+//! extra delay; a Jacobi master sees one step.
+
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
+
+
+use crate::control::{Command, ControlError, Measurement, RateFilter, Reference};
+use crate::fmi2::units::{self, HZ, KG_PER_M3, M, M2, M3, M3_PER_S_PA, M3_PER_S_V, M_PER_V, ONE, PA, RAD, V};
+use crate::fmi2::{Declarations, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+use crate::physics::hydraulics::{Friction, HydraulicParams, LegModel, NominalHydraulics};
+use crate::physics::mechanics::{Geometry, Joints, MassProperties, Mechanics, PoseState};
+
+pub const DOF: [&str; 6] = ["surge x", "sway y", "heave z", "roll", "pitch", "yaw"];
+
+/// The controller interface of INTERFACE.md plus the parameters every law has.
+pub struct CommonIo {
+    pub pose_ref: RealArray,
+    pub pose_ref_dot: RealArray,
+    pub pose_ref_ddot: RealArray,
+    pub length: RealArray,
+    pub p_a: RealArray,
+    pub p_b: RealArray,
+    pub u: RealArray,
+    pub length_ref: RealArray,
+    pub e: RealArray,
+    geometry: [RealVar; 7],
+    hydraulics: HydraulicIo,
+    pub k_q: RealVar,
+    pub rate_filter_corner: RealVar,
+}
+
+struct HydraulicIo {
+    a1: RealVar,
+    a2: RealVar,
+    p_s: RealVar,
+    bulk_modulus: RealVar,
+    rho: RealVar,
+    v_0a: RealVar,
+    v_0b: RealVar,
+    c_d: RealVar,
+    w: RealVar,
+    k_0: RealVar,
+    u_max: RealVar,
+    c_ip: RealVar,
+    c_ep: RealVar,
+}
+
+/// The values of the common parameters, checked.
+#[derive(Clone, Copy, Debug)]
+pub struct CommonParams {
+    pub geometry: Geometry,
+    pub joints: Joints,
+    pub hydraulics: HydraulicParams,
+    pub nominal: NominalHydraulics,
+    pub k_q: f64,
+    pub filter: RateFilter,
+}
+
+/// The plant's home state: every leg `l0` long, chambers at the pressures that hold the
+/// platform still with the valve centred (the plant's own `holding_state`), so an
+/// unconnected controller sees a platform at rest where it wants it and commands ~0.
+pub fn home_inputs() -> Measurement {
+    let hp = HydraulicParams::default();
+    let leg = LegModel::new(&hp).expect("default hydraulics are valid");
+    let mech = Mechanics::new(Geometry::default(), MassProperties::default()).expect("default mechanics are valid");
+    let forces = mech.static_leg_forces(&PoseState::home()).expect("home is regular");
+    let states = forces.map(|f| leg.holding_state(f));
+    Measurement { length: [mech.joints.l0; 6], p_a: states.map(|s| s.p_a), p_b: states.map(|s| s.p_b) }
+}
+
+impl CommonIo {
+    /// Declares the interface: inputs, then `u`, `length_ref`, `e`, then the common parameters.
+    pub fn declare(d: &mut Declarations) -> Self {
+        let home = home_inputs();
+        let pose_in = |what: &'static str, unit: fn(usize) -> units::Unit| {
+            move |k: usize| Spec::input(0.0).unit(unit(k)).describe(format!("{what}, {}", DOF[k]))
+        };
+        let pose_ref = d.real_array("pose_ref", 6, pose_in("Reference pose", units::pose));
+        let pose_ref_dot = d.real_array("pose_ref_dot", 6, pose_in("Reference pose rate", units::pose_rate));
+        let pose_ref_ddot =
+            d.real_array("pose_ref_ddot", 6, pose_in("Reference pose acceleration", units::pose_acceleration));
+        let length = d.real_array("length", 6, |k| {
+            Spec::input(home.length[k]).unit(M).min(0.0).describe(format!("Measured length of leg {}", k + 1))
+        });
+        let p_a = d.real_array("pA", 6, |k| {
+            Spec::input(home.p_a[k]).unit(PA).describe(format!("Measured cap-side pressure of leg {}", k + 1))
+        });
+        let p_b = d.real_array("pB", 6, |k| {
+            Spec::input(home.p_b[k]).unit(PA).describe(format!("Measured rod-side pressure of leg {}", k + 1))
+        });
+        let inputs = [pose_ref, pose_ref_dot, pose_ref_ddot, length, p_a, p_b];
+        let u = d.real_array("u", 6, |k| {
+            Spec::discrete_output().unit(V).depends_on(&inputs).describe(format!("Valve command of leg {}", k + 1))
+        });
+        let length_ref = d.real_array("length_ref", 6, |k| {
+            Spec::discrete_output()
+                .unit(M)
+                .depends_on(&inputs)
+                .describe(format!("Desired length of leg {} (inverse kinematics of the reference)", k + 1))
+        });
+        let e = d.real_array("e", 6, |k| {
+            Spec::discrete_output().unit(M).depends_on(&inputs).describe(format!("Leg error l_d - l of leg {}", k + 1))
+        });
+
+        let g = Geometry::default();
+        let mut geo = |name: &str, start: f64, unit, what: &str| d.real(name, Spec::parameter(start).unit(unit).describe(what));
+        let geometry = [
+            geo("R_u", g.r_u, M, "Upper joint radius (as the plant's)"),
+            geo("R_d", g.r_d, M, "Lower joint radius (as the plant's)"),
+            geo("alpha_u", g.alpha_u, RAD, "Upper joint pair half-spacing (as the plant's)"),
+            geo("alpha_d", g.alpha_d, RAD, "Lower joint pair half-spacing (as the plant's)"),
+            geo("z_a", g.z_a, M, "Upper joint plane above the platform COM (as the plant's)"),
+            geo("l0", g.l0, M, "Leg length at home, mid-stroke (as the plant's)"),
+            geo("stroke", g.stroke, M, "Full piston stroke S (as the plant's)"),
+        ];
+        let h = HydraulicParams::default();
+        let mut hyd =
+            |name: &str, start: f64, unit, what: &str| d.real(name, Spec::parameter(start).unit(unit).min(0.0).describe(what));
+        let hydraulics = HydraulicIo {
+            a1: hyd("A1", h.a1, M2, "Nominal cap-side piston area"),
+            a2: hyd("A2", h.a2, M2, "Nominal rod-side annulus area"),
+            p_s: hyd("p_s", h.p_s, PA, "Nominal supply pressure"),
+            bulk_modulus: hyd("E", h.bulk_modulus, PA, "Nominal effective bulk modulus"),
+            rho: hyd("rho", h.rho, KG_PER_M3, "Nominal oil density"),
+            v_0a: hyd("V_0A", h.v_0a, M3, "Nominal dead volume of chamber A"),
+            v_0b: hyd("V_0B", h.v_0b, M3, "Nominal dead volume of chamber B"),
+            c_d: hyd("C_d", h.c_d, ONE, "Nominal discharge coefficient"),
+            w: hyd("w", h.w, M, "Nominal area gradient of a valve land"),
+            k_0: hyd("k_0", h.k_0, M_PER_V, "Nominal spool gain"),
+            u_max: hyd("u_max", h.u_max, V, "Command saturation"),
+            c_ip: hyd("C_ip", h.c_ip, M3_PER_S_PA, "Nominal internal leakage coefficient"),
+            c_ep: hyd("C_ep", h.c_ep, M3_PER_S_PA, "Nominal external leakage coefficient"),
+        };
+        let k_q_default = NominalHydraulics::new(&h).expect("defaults").k_q_extend(0.0);
+        let k_q = d.real(
+            "k_q",
+            Spec::tunable(k_q_default).unit(M3_PER_S_V).min(0.0).describe(
+                "Nominal valve flow gain of eqs (21)-(23); default: the nominal valve's extending gain at p_L = 0, \
+                 k_0 C_d w sqrt(2 p_s/(rho (1+n^3))); change it with C_d, w, k_0, p_s, or on purpose to mis-tune",
+            ),
+        );
+        let rate_filter_corner = d.real(
+            "rate_filter_corner",
+            Spec::tunable(crate::control::aflc::DEFAULT_FILTER_CORNER)
+                .unit(HZ)
+                .min(0.0)
+                .describe("Corner of the first-order low-pass on the differences of measured lengths and pressures"),
+        );
+        CommonIo {
+            pose_ref,
+            pose_ref_dot,
+            pose_ref_ddot,
+            length,
+            p_a,
+            p_b,
+            u,
+            length_ref,
+            e,
+            geometry,
+            hydraulics,
+            k_q,
+            rate_filter_corner,
+        }
+    }
+
+    /// The six inputs, for `depends_on` of a law's own diagnostics.
+    pub fn inputs(&self) -> [RealArray; 6] {
+        [self.pose_ref, self.pose_ref_dot, self.pose_ref_ddot, self.length, self.p_a, self.p_b]
+    }
+
+    pub fn params(&self, values: &Values) -> Result<CommonParams, ModelError> {
+        let [r_u, r_d, alpha_u, alpha_d, z_a, l0, stroke] = self.geometry.map(|v| values.get(v));
+        let geometry = Geometry { r_u, r_d, alpha_u, alpha_d, z_a, l0, stroke };
+        let joints = geometry.joints().map_err(|e| ModelError::error(format!("geometry: {e}")))?;
+        let h = &self.hydraulics;
+        let hydraulics = HydraulicParams {
+            a1: values.get(h.a1),
+            a2: values.get(h.a2),
+            stroke,
+            p_s: values.get(h.p_s),
+            bulk_modulus: values.get(h.bulk_modulus),
+            rho: values.get(h.rho),
+            v_0a: values.get(h.v_0a),
+            v_0b: values.get(h.v_0b),
+            c_d: values.get(h.c_d),
+            w: values.get(h.w),
+            k_0: values.get(h.k_0),
+            u_max: values.get(h.u_max),
+            c_ip: values.get(h.c_ip),
+            c_ep: values.get(h.c_ep),
+            ..HydraulicParams::default()
+        };
+        let nominal = NominalHydraulics::new(&hydraulics).map_err(|e| ModelError::error(format!("nominal {e}")))?;
+        let k_q = values.get(self.k_q);
+        if k_q <= 0.0 {
+            return Err(ModelError::error(format!("k_q = {k_q} must be positive")));
+        }
+        let corner = values.get(self.rate_filter_corner);
+        if corner <= 0.0 {
+            return Err(ModelError::error(format!("rate_filter_corner = {corner} Hz must be positive")));
+        }
+        Ok(CommonParams { geometry, joints, hydraulics, nominal, k_q, filter: RateFilter { corner } })
+    }
+
+    pub fn reference(&self, values: &Values) -> Reference {
+        Reference {
+            pose: values.array(self.pose_ref).into(),
+            pose_dot: values.array(self.pose_ref_dot).into(),
+            pose_ddot: values.array(self.pose_ref_ddot).into(),
+        }
+    }
+
+    pub fn measurement(&self, values: &Values) -> Measurement {
+        Measurement { length: values.array(self.length), p_a: values.array(self.p_a), p_b: values.array(self.p_b) }
+    }
+
+    pub fn write(&self, values: &mut Values, c: &Command) {
+        values.set_array(self.u, &c.u);
+        values.set_array(self.length_ref, &c.length_ref);
+        values.set_array(self.e, &c.e);
+    }
+}
+
+/// The nominal friction parameters (PDFC, TFL), under the plant's names.
+pub struct FrictionIo {
+    f_c: RealVar,
+    f_s: RealVar,
+    v_s: RealVar,
+    v_eps: RealVar,
+    b: RealVar,
+}
+
+impl FrictionIo {
+    pub fn declare(d: &mut Declarations) -> Self {
+        let h = HydraulicParams::default();
+        let mut p = |name: &str, start: f64, unit, what: &str| d.real(name, Spec::parameter(start).unit(unit).min(0.0).describe(what));
+        FrictionIo {
+            f_c: p("F_c", h.f_c, units::N, "Nominal Coulomb friction"),
+            f_s: p("F_s", h.f_s, units::N, "Nominal static friction"),
+            v_s: p("v_s", h.v_s, units::M_PER_S, "Nominal Stribeck velocity"),
+            v_eps: p("v_eps", h.v_eps, units::M_PER_S, "Velocity scale of the tanh smoothing the Coulomb sign"),
+            b: p("b", h.b, units::N_S_PER_M, "Nominal viscous friction"),
+        }
+    }
+
+    pub fn friction(&self, values: &Values) -> Result<Friction, ModelError> {
+        let f = Friction {
+            f_c: values.get(self.f_c),
+            f_s: values.get(self.f_s),
+            v_s: values.get(self.v_s),
+            v_eps: values.get(self.v_eps),
+            b: values.get(self.b),
+        };
+        if f.v_s <= 0.0 || f.v_eps <= 0.0 {
+            return Err(ModelError::error("v_s and v_eps must be positive"));
+        }
+        Ok(f)
+    }
+}
+
+/// One control law as an FMU sees it.
+pub trait Law: Clone + Sized + 'static {
+    /// The law's own parameters and diagnostic outputs.
+    type Io: Send + Sync + 'static;
+    type Memory: Clone + std::fmt::Debug + Serialize + DeserializeOwned;
+    const INFO: ModelInfo;
+
+    /// Declared after the common interface.
+    fn declare(d: &mut Declarations, common: &CommonIo) -> Self::Io;
+    fn build(io: &Self::Io, common: CommonParams, values: &Values) -> Result<Self, ModelError>;
+    fn memory_at_rest(&self, m: &Measurement) -> Result<Self::Memory, ControlError>;
+    /// One sample: the command and the next memory; writes the law's own diagnostics.
+    fn sample(
+        &self,
+        io: &Self::Io,
+        values: &mut Values,
+        memory: &Self::Memory,
+        time: f64,
+        reference: &Reference,
+        m: &Measurement,
+    ) -> Result<(Command, Self::Memory), ControlError>;
+}
+
+pub struct ControllerIo<L: Law> {
+    pub common: CommonIo,
+    pub law: L::Io,
+}
+
+/// A controller FMU: its memory (serialized in FMU states) and the law rebuilt from the
+/// parameters (not serialized: it is a function of the values, which the state holds).
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct Controller<L: Law> {
+    memory: L::Memory,
+    #[serde(skip)]
+    law: Option<L>,
+}
+
+fn build<L: Law>(io: &ControllerIo<L>, values: &Values) -> Result<L, ModelError> {
+    L::build(&io.law, io.common.params(values)?, values)
+}
+
+impl<L: Law> Controller<L> {
+    fn sample(
+        law: &L,
+        io: &ControllerIo<L>,
+        values: &mut Values,
+        memory: &L::Memory,
+        time: f64,
+    ) -> Result<L::Memory, ModelError> {
+        let reference = io.common.reference(values);
+        let m = io.common.measurement(values);
+        let (command, next) = law
+            .sample(&io.law, values, memory, time, &reference, &m)
+            .map_err(|e| ModelError::discard(format!("{} at t = {time} s: {e}", L::INFO.model_identifier)))?;
+        io.common.write(values, &command);
+        Ok(next)
+    }
+}
+
+impl<L: Law> Model for Controller<L> {
+    type Io = ControllerIo<L>;
+    const INFO: ModelInfo = L::INFO;
+
+    fn declare(d: &mut Declarations) -> Self::Io {
+        let common = CommonIo::declare(d);
+        let law = L::declare(d, &common);
+        ControllerIo { common, law }
+    }
+
+    fn initialize(io: &Self::Io, values: &mut Values, start_time: f64, _log: &Logger) -> Result<Self, ModelError> {
+        let law = build(io, values)?;
+        let m = io.common.measurement(values);
+        let memory = law.memory_at_rest(&m).map_err(|e| ModelError::error(format!("initial inputs: {e}")))?;
+        // The initial outputs: the command for the start inputs, memory not yet committed.
+        Self::sample(&law, io, values, &memory, start_time)?;
+        Ok(Controller { memory, law: Some(law) })
+    }
+
+    fn do_step(&mut self, io: &Self::Io, values: &mut Values, time: f64, _step: f64, _log: &Logger) -> Result<(), ModelError> {
+        if self.law.is_none() {
+            self.law = Some(build(io, values)?);
+        }
+        let law = self.law.as_ref().expect("just built");
+        self.memory = Self::sample(law, io, values, &self.memory, time)?;
+        Ok(())
+    }
+
+    fn update_outputs(&self, io: &Self::Io, values: &mut Values, time: f64, _log: &Logger) -> Result<(), ModelError> {
+        let rebuilt;
+        let law = match &self.law {
+            Some(law) => law,
+            None => {
+                rebuilt = build(io, values)?;
+                &rebuilt
+            }
+        };
+        Self::sample(law, io, values, &self.memory, time).map(|_| ())
+    }
+
+    fn parameters_changed(&mut self, io: &Self::Io, values: &mut Values, _log: &Logger) -> Result<(), ModelError> {
+        self.law = Some(build(io, values)?);
+        Ok(())
+    }
+}
+
+/// Mass properties under the plant's names (TFL's model of the mechanics).
+pub struct MassIo {
+    m_p: RealVar,
+    i_p: RealArray,
+    m_a: RealVar,
+    e_a: RealVar,
+    i_a: RealArray,
+    m_b: RealVar,
+    e_b: RealVar,
+    i_b: RealArray,
+    g: RealVar,
+}
+
+impl MassIo {
+    pub fn declare(d: &mut Declarations) -> Self {
+        use units::{KG, KG_M2, M_PER_S2};
+        let m = MassProperties::default();
+        let p = |start: f64, unit, what: String| Spec::parameter(start).unit(unit).min(0.0).describe(what);
+        MassIo {
+            m_p: d.real("m_p", p(m.m_p, KG, "Platform mass with payload".into())),
+            i_p: d.real_array("I_p", 3, |k| p(m.i_p[k], KG_M2, format!("Platform principal inertia {}", ["x", "y", "z"][k]))),
+            m_a: d.real("m_a", p(m.m_a, KG, "Rod + piston mass".into())),
+            e_a: d.real("e_a", p(m.e_a, M, "Rod COM distance from the upper joint".into())),
+            i_a: d.real_array("I_a", 2, |k| p(m.i_a[k], KG_M2, format!("Rod inertia, {}", ["axial", "transverse"][k]))),
+            m_b: d.real("m_b", p(m.m_b, KG, "Cylinder mass".into())),
+            e_b: d.real("e_b", p(m.e_b, M, "Cylinder COM distance from the lower joint".into())),
+            i_b: d.real_array("I_b", 2, |k| {
+                p(m.i_b[k], KG_M2, format!("Cylinder inertia, {}", ["axial", "transverse"][k]))
+            }),
+            g: d.real("g", p(-m.gravity.z, M_PER_S2, "Gravitational acceleration (pointing -z)".into())),
+        }
+    }
+
+    pub fn mass(&self, values: &Values) -> MassProperties {
+        MassProperties {
+            m_p: values.get(self.m_p),
+            i_p: [values.get(self.i_p.at(0)), values.get(self.i_p.at(1)), values.get(self.i_p.at(2))],
+            m_a: values.get(self.m_a),
+            e_a: values.get(self.e_a),
+            i_a: [values.get(self.i_a.at(0)), values.get(self.i_a.at(1))],
+            m_b: values.get(self.m_b),
+            e_b: values.get(self.e_b),
+            i_b: [values.get(self.i_b.at(0)), values.get(self.i_b.at(1))],
+            gravity: nalgebra::Vector3::new(0.0, 0.0, -values.get(self.g)),
+        }
+    }
+}
+
+/// The timing paragraph every controller's documentation carries (a literal, for `concat!`).
+#[macro_export]
+#[doc(hidden)]
+macro_rules! controller_timing_html {
+    () => {
+        r#"<h3>Timing</h3>
+<p>The controller is sampled at the communication step &Delta;t (1 ms in the paper). The outputs
+<code>u</code>, <code>length_ref</code> and the diagnostics depend directly on the inputs (declared
+in <code>ModelStructure</code>). Between steps, after the master sets inputs, reading an output gives
+the command for those inputs at the current time, computed from the controller's memory (previous
+sample's lengths, pressures, filter states and command) <em>without</em> changing that memory.
+<code>fmi2DoStep(t, &Delta;t)</code> computes the same command from the inputs held at t, commits the
+memory (so the next sample has H(t&minus;&Delta;t), the last command, &hellip;) and writes the outputs.
+A Gauss&ndash;Seidel master (set inputs &rarr; get u &rarr; step) sees no extra delay; a Jacobi master
+(exchange, then step all) sees one step of delay.</p>
+<h3>Rates from measurements</h3>
+<p>l&#775; and p&#775;<sub>L</sub> are the backward differences of the measured lengths and load pressures
+p<sub>L</sub> = p<sub>A</sub> &minus; n p<sub>B</sub> (n = A2/A1) through a first-order low-pass with corner
+<code>rate_filter_corner</code> (default 100 Hz), discretized exactly for a difference held over the sample:
+y<sub>k</sub> = a y<sub>k&minus;1</sub> + (1&minus;a)(x<sub>k</sub> &minus; x<sub>k&minus;1</sub>)/&Delta;t, a = exp(&minus;2&pi; f<sub>c</sub> &Delta;t).
+It limits the noise gain of the bare difference and the hydraulic resonance in p&#775;<sub>L</sub>, at a cost
+of &asymp;1.7&deg; + half a sample at 3 Hz. Before the first sample the controller assumes rest (rates 0).
+Inputs start at the plant's home: lengths l0, chamber pressures that hold the platform with the valve centred.</p>
+<p>All hydraulic coefficients are the controller's own nominal parameters (named as the plant's where they
+mean the same thing; defaults = the plant's defaults), so they can be mis-tuned on purpose.
+If the inputs admit no command (a reference pose without inverse kinematics; for TFL, measured lengths
+without forward kinematics), the step is discarded with a message.</p>"#
+    };
+}

@@ -1,0 +1,112 @@
+//! `TFL`: traditional feedback linearization (computed force) with a pressure loop, as an FMU.
+
+use crate::control::tfl::{self, Tfl as Law_, TflMemory, TflParams};
+use crate::control::{Command, ControlError, Measurement, Reference};
+use crate::fmi2::units::{self, PER_S, PER_S2};
+use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+use crate::physics::mechanics::Mechanics;
+
+use super::controller::{CommonIo, CommonParams, Controller, FrictionIo, Law, MassIo, DOF};
+
+/// The TFL FMU's model.
+pub type Tfl = Controller<TflLaw>;
+
+#[derive(Clone, Debug)]
+pub struct TflLaw(Law_);
+
+pub struct TflIo {
+    friction: FrictionIo,
+    mass: MassIo,
+    k_p: RealVar,
+    k_d: RealVar,
+    k_f: RealVar,
+    force_ref: RealArray,
+    pose_est: RealArray,
+}
+
+impl Law for TflLaw {
+    type Io = TflIo;
+    type Memory = TflMemory;
+
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "TFL",
+        description: "Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled",
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 4.0, step_size: 1e-3 },
+        equations_html: concat!(
+            r#"<p>Eq (19) with the sign of G as in eq (12), realized by a pressure loop that inverts the nominal hydraulics (eq 22):</p>
+<pre>q = FK(l_meas)  (Newton&ndash;Raphson, warm-started from the last pose),   q&#772;&#775; = J_l&#8315;&sup1; l&#775;   (l&#775; filtered)
+e_q = (c_d &minus; c, rotvec(R_d R&#7488;)),   e&#775;_q = q&#772;&#775;_d &minus; q&#772;&#775;
+F_Ld = J_l&#8315;&#7488; [ M(q)(q&#772;&#776;_d + K_d e&#775;_q + K_p e_q) + C(q, q&#772;&#775;) q&#772;&#775; &minus; G(q) ] + F&#770;_f(l&#775;)      (19)
+p_Ld = F_Ld / A1,    p&#775;_L,cmd = K_f (p_Ld &minus; p_L)
+q_Ld = A1 l&#775; + c_lc p_L + c_lic p_s + C_v p&#775;_L,cmd                           (17)
+u = q_Ld / k_q(p_L)                                                      (22)</pre>
+<p>M, C q&#772;&#775;, G are the 13-body dynamics of the plant's mechanics module with the controller's own mass
+parameters; G is the generalized gravity force. k_q(p_L) = (k_q / k_q,0) k_0 C_d w &radic;(2&Delta;/(&rho;(1+n&sup3;))) on the branch
+of q_Ld's sign (&Delta; = p_s &minus; p_L extending, n p_s + p_L retracting): the nominal law is linear in u at fixed p_L,
+so this is eq (22)'s (k_c + c_lc)p_L form without its linearization error; k_q,0 is the default k_q, so a mis-tuned
+k_q scales it. If forward kinematics fails the step is discarded.</p>
+<p>Defaults: K_f = 300 /s (pressure-loop bandwidth &asymp;48 Hz, below the 80 Hz valve and well below the 500 Hz Nyquist
+rate of the 1 ms sample), K_p = 900 /s&sup2;, K_d = 60 /s (&omega;_n = 30 rad/s, &zeta; = 1, a decade below the pressure loop).</p>
+"#,
+            crate::controller_timing_html!()
+        ),
+    };
+
+    fn declare(d: &mut Declarations, common: &CommonIo) -> TflIo {
+        let inputs = common.inputs();
+        let force_ref = d.real_array("force_ref", 6, |k| {
+            Spec::discrete_output().unit(units::N).depends_on(&inputs).describe(format!("Desired actuator force F_Ld of leg {}", k + 1))
+        });
+        let pose_est = d.real_array("pose_est", 6, |k| {
+            Spec::discrete_output()
+                .unit(units::pose(k))
+                .depends_on(&inputs)
+                .describe(format!("Pose from forward kinematics of the measured lengths, {}", DOF[k]))
+        });
+        TflIo {
+            friction: FrictionIo::declare(d),
+            mass: MassIo::declare(d),
+            k_p: d.real("K_p", Spec::tunable(tfl::DEFAULT_K_P).unit(PER_S2).min(0.0).describe("Pose error gain of eq (19)")),
+            k_d: d.real("K_d", Spec::tunable(tfl::DEFAULT_K_D).unit(PER_S).min(0.0).describe("Pose error-rate gain of eq (19)")),
+            k_f: d.real("K_f", Spec::tunable(tfl::DEFAULT_K_F).unit(PER_S).min(0.0).describe("Pressure-loop gain")),
+            force_ref,
+            pose_est,
+        }
+    }
+
+    fn build(io: &TflIo, c: CommonParams, values: &Values) -> Result<Self, ModelError> {
+        let friction = io.friction.friction(values)?;
+        let mechanics =
+            Mechanics::new(c.geometry, io.mass.mass(values)).map_err(|e| ModelError::error(format!("mechanics: {e}")))?;
+        let default_k_q = crate::physics::hydraulics::NominalHydraulics::new(&c.hydraulics)
+            .map_err(|e| ModelError::error(e.to_string()))?
+            .k_q_extend(0.0);
+        Ok(TflLaw(Law_::new(TflParams {
+            k_q_scale: c.k_q / default_k_q,
+            k_p: values.get(io.k_p),
+            k_d: values.get(io.k_d),
+            k_f: values.get(io.k_f),
+            length_filter: c.filter,
+            ..TflParams::new(mechanics, c.nominal, friction)
+        })))
+    }
+
+    fn memory_at_rest(&self, m: &Measurement) -> Result<TflMemory, ControlError> {
+        self.0.memory_at_rest(m)
+    }
+
+    fn sample(
+        &self,
+        io: &TflIo,
+        values: &mut Values,
+        memory: &TflMemory,
+        time: f64,
+        reference: &Reference,
+        m: &Measurement,
+    ) -> Result<(Command, TflMemory), ControlError> {
+        let (out, next) = self.0.compute(memory, time, reference, m)?;
+        values.set_array(io.force_ref, &out.force_ref);
+        values.set_array(io.pose_est, &out.pose);
+        Ok((out.command, next))
+    }
+}
