@@ -1,0 +1,227 @@
+//! The C boundary itself, called as a host would call it: panics never escape,
+//! null pointers are refused, FMU states are checked. Uses a small probe model
+//! whose step panics on request, which no shipped FMU can be made to do.
+//!
+//! `unsafe` here only calls the boundary's `extern "C"`-style functions with the
+//! pointers a host would pass.
+
+use std::ffi::CString;
+use std::sync::{LazyLock, Mutex};
+
+use fmi_sys::fmi2::*;
+use serde::{Deserialize, Serialize};
+use stewart::fmi2::boundary as b;
+use stewart::fmi2::instance::Call;
+use stewart::fmi2::{
+    Declarations, DefaultExperiment, Definition, Logger, Model, ModelError, ModelInfo, RealVar, Spec, Values,
+};
+
+/// `y = x` after each step; a step with `x = 13` panics, one with `x = 7` is discarded.
+#[derive(Clone, Serialize, Deserialize)]
+struct Probe;
+
+struct ProbeIo {
+    x: RealVar,
+    y: RealVar,
+}
+
+impl Model for Probe {
+    type Io = ProbeIo;
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "Probe",
+        description: "test probe",
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 1e-3 },
+        equations_html: "",
+    };
+
+    fn declare(d: &mut Declarations) -> ProbeIo {
+        ProbeIo { x: d.real("x", Spec::input(0.0)), y: d.real("y", Spec::output()) }
+    }
+
+    fn initialize(_: &ProbeIo, _: &mut Values, _: f64, _: &Logger) -> Result<Self, ModelError> {
+        Ok(Probe)
+    }
+
+    fn do_step(&mut self, io: &ProbeIo, v: &mut Values, _: f64, _: f64, _: &Logger) -> Result<(), ModelError> {
+        let x = v.get(io.x);
+        if x == 13.0 {
+            panic!("probe asked to panic");
+        }
+        if x == 7.0 {
+            return Err(ModelError::discard("probe refuses x = 7"));
+        }
+        v.set(io.y, x);
+        Ok(())
+    }
+}
+
+static DEFINITION: LazyLock<Definition<Probe>> = LazyLock::new(Definition::new);
+
+/// Messages that reached the host's logger (through fmi-sys's C logger and `log`).
+static MESSAGES: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+struct Recorder;
+
+impl log::Log for Recorder {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+    fn log(&self, record: &log::Record) {
+        MESSAGES.lock().unwrap().push(format!("{}", record.args()));
+    }
+    fn flush(&self) {}
+}
+
+fn logged(fragment: &str) -> bool {
+    MESSAGES.lock().unwrap().iter().any(|m| m.contains(fragment))
+}
+
+fn instantiate(name: &str) -> fmi2Component {
+    let _ = log::set_logger(&Recorder).map(|()| log::set_max_level(log::LevelFilter::Trace));
+    let functions = fmi2CallbackFunctions {
+        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let name = CString::new(name).unwrap();
+    let guid = CString::new(DEFINITION.guid.as_str()).unwrap();
+    // SAFETY: valid strings and callbacks, as a host passes them.
+    unsafe {
+        b::instantiate::<Probe>(
+            &DEFINITION,
+            name.as_ptr(),
+            fmi2Type_fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &functions,
+            0,
+            1,
+        )
+    }
+}
+
+fn ready(name: &str) -> fmi2Component {
+    let c = instantiate(name);
+    assert!(!c.is_null());
+    // SAFETY: `c` is a live probe component.
+    unsafe {
+        assert_eq!(b::simple_call::<Probe>(c, Call::EnterInitializationMode), fmi2Status_fmi2OK);
+        assert_eq!(b::simple_call::<Probe>(c, Call::ExitInitializationMode), fmi2Status_fmi2OK);
+    }
+    c
+}
+
+fn set_x(c: fmi2Component, x: f64) -> fmi2Status {
+    let vr = [DEFINITION.io.x.value_reference];
+    // SAFETY: one value reference and one value.
+    unsafe { b::set_real::<Probe>(c, vr.as_ptr(), 1, [x].as_ptr()) }
+}
+
+#[test]
+fn a_panic_becomes_fmi2_fatal_with_a_message_and_the_process_lives_on() {
+    let c = ready("panicking");
+    assert_eq!(set_x(c, 13.0), fmi2Status_fmi2OK);
+    // SAFETY: `c` is live.
+    let status = unsafe { b::do_step::<Probe>(c, 0.0, 1e-3, 0) };
+    assert_eq!(status, fmi2Status_fmi2Fatal);
+    assert!(logged("internal error") && logged("probe asked to panic"));
+    // Fatal: nothing but freeing is allowed any more.
+    assert_eq!(set_x(c, 1.0), fmi2Status_fmi2Error);
+    // SAFETY: `c` is live until freed here.
+    unsafe { b::free_instance::<Probe>(c) };
+    // Another instance in the same process works.
+    let other = ready("after the panic");
+    assert_eq!(set_x(other, 1.0), fmi2Status_fmi2OK);
+    // SAFETY: `other` is live.
+    unsafe {
+        assert_eq!(b::do_step::<Probe>(other, 0.0, 1e-3, 0), fmi2Status_fmi2OK);
+        b::free_instance::<Probe>(other);
+    }
+}
+
+#[test]
+fn a_discarded_step_keeps_the_last_good_outputs_and_reports_terminated() {
+    let c = ready("discarding");
+    let y = [DEFINITION.io.y.value_reference];
+    let mut out = [0.0];
+    // SAFETY: `c` is live; arrays of one element.
+    unsafe {
+        set_x(c, 2.0);
+        assert_eq!(b::do_step::<Probe>(c, 0.0, 1e-3, 0), fmi2Status_fmi2OK);
+        set_x(c, 7.0);
+        assert_eq!(b::do_step::<Probe>(c, 1e-3, 1e-3, 0), fmi2Status_fmi2Discard);
+        assert!(logged("probe refuses x = 7"));
+        assert_eq!(b::get_real::<Probe>(c, y.as_ptr(), 1, out.as_mut_ptr()), fmi2Status_fmi2OK);
+        assert_eq!(out[0], 2.0, "a discarded step changed the outputs");
+        let mut time = 0.0;
+        let status = b::get_status::<Probe, f64>(c, "fmi2GetRealStatus", fmi2StatusKind_fmi2LastSuccessfulTime, &mut time, b::real_status);
+        assert_eq!((status, time), (fmi2Status_fmi2OK, 1e-3));
+        let mut terminated = 0;
+        let status = b::get_status::<Probe, fmi2Boolean>(c, "fmi2GetBooleanStatus", fmi2StatusKind_fmi2Terminated, &mut terminated, b::boolean_status);
+        assert_eq!((status, terminated), (fmi2Status_fmi2OK, 1));
+        b::free_instance::<Probe>(c);
+    }
+}
+
+#[test]
+fn null_pointers_and_foreign_handles_are_refused() {
+    let c = ready("nulls");
+    // SAFETY: deliberately null pointers where the standard wants arrays.
+    unsafe {
+        assert_eq!(b::get_real::<Probe>(c, std::ptr::null(), 1, std::ptr::null_mut()), fmi2Status_fmi2Error);
+        assert!(logged("null pointer"));
+        assert_eq!(b::do_step::<Probe>(std::ptr::null_mut(), 0.0, 1e-3, 0), fmi2Status_fmi2Error);
+        assert_eq!(b::set_fmu_state::<Probe>(c, std::ptr::null_mut()), fmi2Status_fmi2Error);
+        // A "state" that is some other object is recognised by its tag and refused.
+        let mut not_a_state: [*const (); 4] = [std::ptr::null(); 4];
+        assert_eq!(b::set_fmu_state::<Probe>(c, not_a_state.as_mut_ptr() as fmi2FMUstate), fmi2Status_fmi2Error);
+        assert!(logged("belongs to another model"));
+        b::free_instance::<Probe>(c);
+    }
+}
+
+#[test]
+fn instantiate_refuses_a_wrong_guid_model_exchange_or_no_name() {
+    let _ = log::set_logger(&Recorder).map(|()| log::set_max_level(log::LevelFilter::Trace));
+    let functions = fmi2CallbackFunctions {
+        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let name = CString::new("x").unwrap();
+    let good = CString::new(DEFINITION.guid.as_str()).unwrap();
+    let bad = CString::new("{not-the-guid}").unwrap();
+    let empty = CString::new("").unwrap();
+    let make = |name: &CString, kind, guid: &CString| {
+        // SAFETY: valid strings and callbacks.
+        unsafe { b::instantiate::<Probe>(&DEFINITION, name.as_ptr(), kind, guid.as_ptr(), std::ptr::null(), &functions, 0, 0) }
+    };
+    assert!(make(&name, fmi2Type_fmi2CoSimulation, &bad).is_null());
+    assert!(logged("does not match"));
+    assert!(make(&name, fmi2Type_fmi2ModelExchange, &good).is_null());
+    assert!(logged("Model Exchange is not provided"));
+    assert!(make(&empty, fmi2Type_fmi2CoSimulation, &good).is_null());
+    let c = make(&name, fmi2Type_fmi2CoSimulation, &good);
+    assert!(!c.is_null());
+    // SAFETY: live.
+    unsafe { b::free_instance::<Probe>(c) };
+}
+
+#[test]
+fn log_messages_with_percent_signs_arrive_verbatim() {
+    let c = ready("percent %s %d %n");
+    // An unknown category whose name has format specifiers: the message must reach
+    // the host unformatted (the layer passes it through "%s").
+    let category = CString::new("log%s%n%d").unwrap();
+    let categories = [category.as_ptr()];
+    // SAFETY: one valid category string.
+    let status = unsafe { b::set_debug_logging::<Probe>(c, 1, 1, categories.as_ptr()) };
+    assert_eq!(status, fmi2Status_fmi2Error);
+    assert!(logged("unknown log category \"log%s%n%d\""));
+    // SAFETY: live.
+    unsafe { b::free_instance::<Probe>(c) };
+}
