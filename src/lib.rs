@@ -6,9 +6,11 @@
 //! - [`models`]: one module per FMU, declaring its variables and wiring them to
 //!   the physics.
 //! - [`physics`], [`signals`]: the equations, plain Rust, no FMI.
+//! - [`analysis`]: phase lag and amplitude ratio of a tracking run (DFT over whole periods).
 //! - [`control`]: the controllers' laws (AFLC, PDFC, TFL), plain Rust, no FMI.
 #![deny(unsafe_code)]
 
+pub mod analysis;
 pub mod control;
 pub mod fmi2;
 pub mod models;
