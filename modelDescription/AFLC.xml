@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AFLC" guid="{81cfcbbf-36bf-5c1c-9fc7-7e468a3cb540}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AFLC" guid="{7c42c57b-4429-5dfd-bc21-ad1520cf0a0f}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AFLC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -336,7 +336,7 @@
       <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="K_p1" valueReference="88" description="Leg error gain K_p1" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0" start="60"/>
+      <Real unit="1/s" min="0" start="12"/>
     </ScalarVariable>
     <ScalarVariable name="e_max" valueReference="89" description="Error scale of the continuous switch (29)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" start="0.02"/>
@@ -350,10 +350,13 @@
     <ScalarVariable name="eps_dot" valueReference="92" description="Error-rate threshold of the hard switch (28)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" displayUnit="mm/s" min="0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="switch" valueReference="93" description="0: continuous switch (29), 1: hard switch (28)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h_filter" valueReference="93" description="Corner of the low-pass on the estimate H(t - dt); 0 = none (the paper's exact form)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="Hz" min="0" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="switch" valueReference="94" description="0: continuous switch (29), 1: hard switch (28)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="H_form" valueReference="94" description="0: H from pressures, eq (25); 1: time-delay estimation from the last command and rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H_form" valueReference="95" description="0: H from pressures, eq (25); 1: time-delay estimation from the last command and rate" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PDFC" guid="{e72cb9f3-c180-5557-b795-a6b39167db3d}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PDFC" guid="{29272724-7af8-5661-84c6-1e14042ebe10}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PDFC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -322,7 +322,7 @@
       <Real unit="N.s/m" min="0" start="800"/>
     </ScalarVariable>
     <ScalarVariable name="K_p" valueReference="81" description="Proportional gain on the leg error" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0" start="60"/>
+      <Real unit="1/s" min="0" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="K_d" valueReference="82" description="Derivative gain on the leg error rate" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" start="0"/>

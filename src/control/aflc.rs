@@ -22,6 +22,23 @@
 //!
 //! Every coefficient is the controller's own nominal value (`k_q` and [`NominalHydraulics`]),
 //! not the plant's.
+//!
+//! # The low-pass on `H` (a finding, not in the paper)
+//!
+//! Used as printed (`h = k H(t − Δt)`, `h_filter = ∞`), both forms destabilize the plant of
+//! MODEL.md at 1 ms within a second on surge, sway, roll and pitch, for any `K_p1` from 6 to
+//! 25 /s (closed-loop scan, `tests/closed_loop.rs`, `scan`): eq (25)'s `k_c p_L` term cancels
+//! the valve's flow–pressure droop, which is the main damping of the lightly damped
+//! hydraulic modes (the surge/pitch modes are the softest: PDFC alone goes unstable there at
+//! `K_p` ≈ 25 /s), and its `C_v ṗ_L` term cancels the oil compliance one sample late; the
+//! time-delay form is a velocity integrator of gain `1/Δt` acting through the 80 Hz valve.
+//! `H` is therefore passed through a first-order low-pass (`h_filter`, exact discretization,
+//! default 2 Hz): the tracking-relevant, slowly varying part of `H` (load pressure, leakage,
+//! flow-gain error) survives; what would feed the hydraulic resonance back does not. 5 Hz
+//! was still unstable on pitch (pressure form) and surge/pitch (time-delay form); 2 Hz is
+//! stable on all six tests in both forms. The price: the time-delay estimate now adapts
+//! to a flow-gain error at ≈ 2 Hz, not within one sample, so it only partly removes it at
+//! the 2.5–3 Hz drive frequencies.
 
 use serde::{Deserialize, Serialize};
 
@@ -76,13 +93,17 @@ pub struct AflcParams {
     pub h_form: HForm,
     pub length_filter: RateFilter,
     pub pressure_filter: RateFilter,
+    /// Low-pass on the estimate `H(t − Δt)` before it is used (corner in Hz; `∞` = none,
+    /// the paper's exact form). See the module docs for why it is needed.
+    pub h_filter: RateFilter,
 }
 
 /// Defaults (see the FMU documentation for how they were chosen).
-pub const DEFAULT_K_P1: f64 = 60.0;
+pub const DEFAULT_K_P1: f64 = 12.0;
 pub const DEFAULT_E_MAX: f64 = 0.02;
 pub const DEFAULT_E_DOT_MAX: f64 = 0.2;
 pub const DEFAULT_FILTER_CORNER: f64 = 100.0;
+pub const DEFAULT_H_FILTER_CORNER: f64 = 2.0;
 
 impl AflcParams {
     /// The defaults on the given geometry and nominal hydraulics; `k_q` is the nominal valve's
@@ -97,6 +118,7 @@ impl AflcParams {
             h_form: HForm::Pressure,
             length_filter: RateFilter { corner: DEFAULT_FILTER_CORNER },
             pressure_filter: RateFilter { corner: DEFAULT_FILTER_CORNER },
+            h_filter: RateFilter { corner: DEFAULT_H_FILTER_CORNER },
         }
     }
 }
@@ -107,6 +129,8 @@ pub struct AflcMemory {
     pub sensors: SensorMemory,
     /// `H` of eq (25) evaluated at the previous sample (m/s).
     pub h_pressure: [f64; 6],
+    /// The low-passed estimate of `H` used at the previous sample (m/s).
+    pub h_filtered: [f64; 6],
 }
 
 /// One AFLC sample: the command and its diagnostics.
@@ -143,10 +167,12 @@ impl Aflc {
         let nh = &self.params.nominal;
         let p_l: [f64; 6] = std::array::from_fn(|i| nh.load_pressure(m.p_a[i], m.p_b[i]));
         let x0 = self.params.joints.min_length();
-        AflcMemory {
-            sensors: SensorMemory::at_rest(m.length, p_l),
-            h_pressure: std::array::from_fn(|i| self.h_eq25(0.0, p_l[i], 0.0, m.length[i] - x0)),
-        }
+        let h_pressure = std::array::from_fn(|i| self.h_eq25(0.0, p_l[i], 0.0, m.length[i] - x0));
+        let h_filtered = match self.params.h_form {
+            HForm::Pressure => h_pressure,
+            HForm::TimeDelay => [0.0; 6],
+        };
+        AflcMemory { sensors: SensorMemory::at_rest(m.length, p_l), h_pressure, h_filtered }
     }
 
     /// The command for the inputs at `time` and the memory after this sample.
@@ -166,16 +192,24 @@ impl Aflc {
         let x0 = p.joints.min_length();
         let mut out = AflcCommand::default();
         let mut h_pressure = [0.0; 6];
+        let mut h_filtered = [0.0; 6];
+        // The H filter's pole for this sample; before the first sample the estimate is
+        // taken as steady (the filter state equals it).
+        let h_pole = match memory.sensors.time {
+            Some(t) if time > t && p.h_filter.corner.is_finite() => p.h_filter.pole(time - t),
+            _ => 0.0,
+        };
         for i in 0..6 {
             let e = desired.length[i] - m.length[i];
             let e_dot = desired.rate[i] - l_rate[i];
             let u_prev = memory.sensors.u[i];
-            let h_prev = match p.h_form {
+            let h_raw = match p.h_form {
                 HForm::Pressure => memory.h_pressure[i],
                 HForm::TimeDelay => u_prev / to_volts - l_rate[i],
             };
+            h_filtered[i] = h_pole * memory.h_filtered[i] + (1.0 - h_pole) * h_raw;
             let k = p.switch.factor(e, e_dot);
-            let h = k * h_prev;
+            let h = k * h_filtered[i];
             let u = saturate(to_volts * (desired.rate[i] + p.k_p1 * e + h), nh.u_max);
             h_pressure[i] = self.h_eq25(u_prev, p_l[i], p_l_rate[i], m.length[i] - x0);
             out.command.u[i] = u;
@@ -185,7 +219,7 @@ impl Aflc {
         }
         out.command.length_ref = desired.length;
         let sensors = SensorMemory::after(time, m.length, l_rate, p_l, p_l_rate, out.command.u);
-        Ok((out, AflcMemory { sensors, h_pressure }))
+        Ok((out, AflcMemory { sensors, h_pressure, h_filtered }))
     }
 }
 
@@ -226,13 +260,13 @@ mod tests {
         // The first sample: ė = 0 (at rest), so k = exp(−|e|/0.02).
         for (i, e) in [(0, 1e-3), (1, 0.0), (3, -2.5e-3)] {
             let k = (-(f64::abs(e) / 0.02)).exp();
-            let expected = to_v * (60.0 * e + k * big_h);
+            let expected = to_v * (12.0 * e + k * big_h);
             assert!((out.command.u[i] - expected).abs() < 1e-9, "leg {i}: {} vs {expected}", out.command.u[i]);
             assert!((out.command.e[i] - e).abs() < 1e-12);
             assert!((out.k[i] - k).abs() < 1e-12);
         }
-        // 1 mm at K_p1 = 60/s is 0.06 m/s, about 0.8 V.
-        assert!((out.command.u[0] - 0.816).abs() < 0.01, "{}", out.command.u[0]);
+        // 1 mm at K_p1 = 12/s is 0.012 m/s, about 0.16 V.
+        assert!((out.command.u[0] - 0.163).abs() < 0.002, "{}", out.command.u[0]);
     }
 
     /// Second sample: the filtered rates, `H(t − Δt)` from the first sample's pressures,
@@ -260,12 +294,16 @@ mod tests {
             let e_dot = d1.rate[i] - l_rate;
             let k = (-(e.abs() / 0.02 + e_dot.abs() / 0.2)).exp();
             let u0 = first.command.u[i];
+            // The H low-pass (2 Hz): h uses a_h H_f(prev) + (1 − a_h) H_raw.
+            let a_h = (-2.0 * std::f64::consts::PI * 2.0 * dt).exp();
             let big_h = match form {
-                // H at sample 1 (t = 0): k_c at the rest command 0 and p_L(0), ṗ_L(0) = 0.
+                // H at sample 1 (t = 0): k_c at the rest command 0 and p_L(0), ṗ_L(0) = 0;
+                // the filter state was that same value (steady at rest), so it passes.
                 HForm::Pressure => (nh.c_lc * (3e6 - nh.n * 4e6) + nh.c_lic(true) * 7.3e6) / nh.a1,
-                HForm::TimeDelay => u0 / to_v - l_rate,
+                // The first sample's estimate was 0 (at rest, no command yet).
+                HForm::TimeDelay => a_h * 0.0 + (1.0 - a_h) * (u0 / to_v - l_rate),
             };
-            let expected = to_v * (d1.rate[i] + 60.0 * e + k * big_h);
+            let expected = to_v * (d1.rate[i] + 12.0 * e + k * big_h);
             assert!((second.command.u[i] - expected).abs() < 1e-9, "{form:?}: {} vs {expected}", second.command.u[i]);
             assert!((second.h[i] - k * big_h).abs() < 1e-12);
         }

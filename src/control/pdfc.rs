@@ -40,8 +40,10 @@ pub struct PdfcParams {
     pub length_filter: RateFilter,
 }
 
-/// Defaults (tuning documented in the FMU's documentation and `tests/closed_loop.rs`).
-pub const DEFAULT_K_P: f64 = 60.0;
+/// Defaults: `K_p` from a closed-loop gain scan (documented in the PDFC FMU's documentation
+/// and `tests/closed_loop.rs`): the largest gain with margin before the surge/pitch hydraulic
+/// mode goes unstable (≈ 25 /s).
+pub const DEFAULT_K_P: f64 = 20.0;
 pub const DEFAULT_K_D: f64 = 0.0;
 
 impl PdfcParams {
@@ -149,7 +151,7 @@ mod tests {
         let (out, _) = c.compute(&c.memory_at_rest(&m0), 0.0, &Reference::home(), &m).unwrap();
         let n: f64 = 0.0015 / 0.0031;
         let k_q = 1e-4 * 0.61 * 0.0305 * (2.0 * 7.3e6 / (870.0 * (1.0 + n * n * n))).sqrt();
-        let expected = 0.0031 / k_q * 60.0 * -1.5e-3;
+        let expected = 0.0031 / k_q * 20.0 * -1.5e-3;
         assert!((out.u[4] - expected).abs() < 1e-9, "{} vs {expected}", out.u[4]);
         assert!(out.u[0].abs() < 1e-12);
     }
@@ -181,7 +183,7 @@ mod tests {
         // k_c at the previous command (0 at rest) is 0; C_v at x = l − (l0 − S/2).
         let c_v = nh.c_v(1.83002 - (1.830 - 0.37));
         let q_f = nh.c_lc * dp_f + c_v * dp_f / dt;
-        let expected = nh.a1 / c.params.k_q * (60.0 * e + k_d * e_dot + ff * v + q_f / 0.0031);
+        let expected = nh.a1 / c.params.k_q * (20.0 * e + k_d * e_dot + ff * v + q_f / 0.0031);
         assert!((out.u[i] - expected).abs() < 1e-9, "{} vs {expected}", out.u[i]);
     }
 }

@@ -2,7 +2,8 @@
 
 use crate::control::aflc::{self, Aflc as Law_, AflcMemory, AflcParams, HForm, Switch};
 use crate::control::{Command, ControlError, Measurement, Reference};
-use crate::fmi2::units::{M, M_PER_S, ONE, PER_S};
+use crate::control::RateFilter;
+use crate::fmi2::units::{HZ, M, M_PER_S, ONE, PER_S};
 use crate::fmi2::variables::IntegerVar;
 use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 
@@ -20,6 +21,7 @@ pub struct AflcIo {
     e_dot_max: RealVar,
     eps: RealVar,
     eps_dot: RealVar,
+    h_filter: RealVar,
     switch: IntegerVar,
     h_form: IntegerVar,
     h: RealArray,
@@ -51,9 +53,16 @@ c_lc = (1+n)C_ip/(1+n&sup3;) + C_ep/(1+n&sup2;), C_v = (V_A + n&sup3;V_B)/((1+n&
 H(t&minus;&Delta;t) = (k_q/A1) u(t&minus;&Delta;t) &minus; l&#775;(t&minus;&Delta;t), with u(t&minus;&Delta;t) the command held over the
 last interval and l&#775; the filtered rate over that interval; it also absorbs flow-gain errors
 (valve asymmetry, a mis-tuned k_q) that eq (25) cannot see.</p>
-<p>Defaults: K_p1 = 60 /s, the same loop gain as the PDFC baseline's K_p (tuned there, see PDFC), so the
-comparison isolates the feed-forward and h terms; e_max = 20 mm, e_dot_max = 0.2 m/s, several times the
-steady tracking errors of the paper's tests, so k &asymp; 1 while tracking and h fades out in transients.</p>
+<p><code>h_filter</code> (not in the paper, default 2 Hz, 0 = off): H(t&minus;&Delta;t) passes a first-order low-pass
+(exact discretization) before use. Without it both forms destabilize the plant at 1 ms on surge, sway, roll and
+pitch for every K_p1 tried (6&ndash;25 /s): the k_c p_L term of eq (25) cancels the valve's flow&ndash;pressure droop,
+the main damping of the lightly damped hydraulic modes, C_v p&#775;_L cancels the oil compliance a sample late, and the
+time-delay form is a velocity integrator of gain 1/&Delta;t behind the 80 Hz valve. 5 Hz was still unstable on pitch;
+2 Hz is stable on all six paper tests in both forms.</p>
+<p>Defaults: K_p1 = 12 /s, about half the loop gain at which the softest (surge/pitch) hydraulic mode goes unstable
+under pure proportional control (&asymp;25 /s, see PDFC): a 6 dB gain margin, enough since l&#775;_d is fed forward;
+e_max = 20 mm, e_dot_max = 0.2 m/s, several times the tracking errors of the paper's tests, so k &asymp; 1 while tracking
+and h fades out in large transients.</p>
 "#,
             crate::controller_timing_html!()
         ),
@@ -84,6 +93,13 @@ steady tracking errors of the paper's tests, so k &asymp; 1 while tracking and h
             eps_dot: d.real(
                 "eps_dot",
                 Spec::tunable(0.05).unit(M_PER_S).min(0.0).describe("Error-rate threshold of the hard switch (28)"),
+            ),
+            h_filter: d.real(
+                "h_filter",
+                Spec::tunable(aflc::DEFAULT_H_FILTER_CORNER)
+                    .unit(HZ)
+                    .min(0.0)
+                    .describe("Corner of the low-pass on the estimate H(t - dt); 0 = none (the paper's exact form)"),
             ),
             switch: d.integer(
                 "switch",
@@ -123,6 +139,7 @@ steady tracking errors of the paper's tests, so k &asymp; 1 while tracking and h
             h_form,
             length_filter: c.filter,
             pressure_filter: c.filter,
+            h_filter: RateFilter { corner: if values.get(io.h_filter) > 0.0 { values.get(io.h_filter) } else { f64::INFINITY } },
             ..AflcParams::new(c.joints, c.nominal)
         })))
     }

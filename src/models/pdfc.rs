@@ -40,12 +40,15 @@ pressure droop plus leakage, (k_c + c_lc)&Delta;p_f, plus the oil compressed whe
 C_v d&Delta;p_f/dt (the lost motion at a reversal, &asymp;0.08 mm with the defaults). F&#770;_f is evaluated at the desired
 rate, a function of the exact reference, so its difference needs no filter.</p>
 <p>Velocity feed-forward is off by default (the paper's baseline has none); 1 gives full feed-forward.</p>
-<p>Tuning of the defaults (K_p = 60 /s, K_d = 0): the loop is a velocity-controlled actuator, so K_p is the
-loop's crossover (1/s); its limit is the lightly damped hydraulic resonance (&asymp;60 Hz, &zeta;_h of a few %) behind the
-80 Hz valve and the 1 ms sample. Criterion, on the closed loop with the plant at 1 ms: the largest K_p on a 10 % grid
-whose step response of a 1 mm heave step has no sustained oscillation and &le; 10 % overshoot, then halved for a 6 dB
-gain margin. K_d was scanned and any K_d &gt; 0 lowers the stable K_p more than it helps
-(derivative of position is velocity feedback, which excites the resonance), hence 0.</p>
+<p>Tuning of the defaults (K_p = 20 /s, K_d = 0): the loop is a velocity-controlled actuator, so K_p is the loop's
+crossover (1/s), limited by the lightly damped hydraulic modes behind the 80 Hz valve and the 1 ms sample. Criterion:
+on the closed loop with the plant at 1 ms (the paper's six tests, <code>tests/closed_loop.rs</code>, <code>scan</code>), the
+largest K_p on the scan 5, 10, 15, 20, 22, 25, 27, 30, 40 /s at which all six tests stay stable and no test's worst leg
+error grows with K_p. Pitch goes unstable at 25 /s (the surge/pitch mode is the softest), sway's and surge's errors
+start rising at 27&ndash;30 /s; 22 /s is stable but within 1 dB of the limit, so 20 /s (&asymp;2 dB margin). A well-tuned
+industrial PD pushes the gain that far because, without feed-forward, its lag is atan(&omega;/K_p). K_d was scanned
+at K_p = 15 and 20: 0.05 changes the lags by &lt; 5&deg; either way (surge worse), 0.2 makes pitch unstable even at
+K_p = 15 (velocity feedback excites the hydraulic mode), hence 0.</p>
 "#,
             crate::controller_timing_html!()
         ),
