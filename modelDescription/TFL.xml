@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{3d7d9433-90e5-5244-a861-6f6e9ef0d203}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{61ee1a97-b16d-5028-8fe2-a23868e2ccd2}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -406,13 +406,13 @@
       <Real unit="m/s2" min="0" start="9.81"/>
     </ScalarVariable>
     <ScalarVariable name="K_p" valueReference="106" description="Pose error gain of eq (19)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s2" min="0" start="900"/>
+      <Real unit="1/s2" min="0" start="14400"/>
     </ScalarVariable>
     <ScalarVariable name="K_d" valueReference="107" description="Pose error-rate gain of eq (19)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0" start="60"/>
+      <Real unit="1/s" min="0" start="240"/>
     </ScalarVariable>
     <ScalarVariable name="K_f" valueReference="108" description="Pressure-loop gain" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0" start="300"/>
+      <Real unit="1/s" min="0" start="250"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -45,9 +45,11 @@ pub struct TflParams {
     pub fk_max_iterations: usize,
 }
 
-pub const DEFAULT_K_P: f64 = 900.0;
-pub const DEFAULT_K_D: f64 = 60.0;
-pub const DEFAULT_K_F: f64 = 300.0;
+/// Defaults from the closed-loop scan (see the TFL FMU's documentation): ω_n = 120 rad/s,
+/// ζ = 1, pressure loop 250 /s.
+pub const DEFAULT_K_P: f64 = 14400.0;
+pub const DEFAULT_K_D: f64 = 240.0;
+pub const DEFAULT_K_F: f64 = 250.0;
 
 impl TflParams {
     pub fn new(mechanics: Mechanics, nominal: NominalHydraulics, friction: Friction) -> Self {
@@ -191,7 +193,7 @@ mod tests {
             assert!((out.force_ref[i] - statics[i]).abs() < 1e-6 * statics[i].abs(), "{}", out.force_ref[i]);
             let p_l = 3.0e6 - nh.n * 4.0e6;
             let c_v = nh.c_v(0.37);
-            let dp = 300.0 * (statics[i] / 0.0031 - p_l);
+            let dp = 250.0 * (statics[i] / 0.0031 - p_l);
             let q = nh.c_lc * p_l + nh.c_lic(dp >= 0.0) * 7.3e6 + c_v * dp;
             let n: f64 = nh.n;
             let drop = if q >= 0.0 { 7.3e6 - p_l } else { n * 7.3e6 + p_l };
