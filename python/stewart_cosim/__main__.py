@@ -1,88 +1,178 @@
-"""Command line: ``python -m stewart_cosim [--out DIR] [--stop-time S]``.
+"""The paper's experiment through fmpy: SSP systems, protocol, frequency sweep, report.
 
-For now the main job runs the Trajectory FMU through fmpy with the paper's six
-reference sinusoids and writes a small report (markdown, PNG, CSV).
+Default (no option): packs target/ssp/stewart_<CONTROLLER>.ssp for PDFC, AFLC and TFL,
+runs the paper's protocol (each of the six sinusoids alone, then all six at once) and the
+frequency sweep (0.5–10 Hz, each DOF alone) for every controller through the fmpy
+master (Gauss–Seidel, 1 ms), and writes OUT/report.md with its figures and CSV files.
+Controllers whose FMU is not packaged yet are listed as waiting.
 """
 
+from __future__ import annotations
+
 import argparse
-import csv
 import math
+import os
 import pathlib
+import platform
+import statistics
+import sys
+import time
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from fmpy import simulate_fmu  # noqa: E402
-
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-FMU_DIR = ROOT / "target" / "fmu"
-
-# MODEL.md section 6: the paper's single-DOF tests (amplitude in m or rad, Hz).
-PAPER_TESTS = {
-    "surge": (1, 0.010, 2.5),
-    "sway": (2, 0.010, 1.0),
-    "heave": (3, 0.010, 3.0),
-    "roll": (4, math.radians(5.0), 1.5),
-    "pitch": (5, math.radians(2.0), 1.0),
-    "yaw": (6, math.radians(5.0), 2.0),
-}
+from . import experiments as X
+from . import report as R
+from .demo import trajectory_demo
+from .master import Master
+from .ssp import CONTROLLERS, FMU_DIR, ROOT, SSP_DIR, build_ssp, load_system
 
 
-def trajectory_demo(out: pathlib.Path, stop_time: float) -> pathlib.Path:
-    start_values = {}
-    for index, amplitude, frequency in PAPER_TESTS.values():
-        start_values[f"amplitude[{index}]"] = amplitude
-        start_values[f"frequency[{index}]"] = frequency
-    result = simulate_fmu(
-        str(FMU_DIR / "Trajectory.fmu"),
-        stop_time=stop_time,
-        output_interval=1e-3,
-        start_values=start_values,
+def _args(argv):
+    p = argparse.ArgumentParser(
+        prog="python -m stewart_cosim",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    out.mkdir(parents=True, exist_ok=True)
-    with open(out / "trajectory.csv", "w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(result.dtype.names)
-        writer.writerows(result.tolist())
+    p.add_argument("--controller", action="append", choices=CONTROLLERS, metavar="NAME",
+                   help="controller to run: PDFC, AFLC or TFL (repeatable; default: all three)")
+    p.add_argument("--dof", action="append", choices=list(X.DOFS) + ["all"], metavar="DOF",
+                   help="test to run: surge, sway, heave, roll, pitch, yaw, or 'all' (the six at once); "
+                        "repeatable; default: the six alone and all six at once. The sweep follows the DOFs chosen.")
+    p.add_argument("--duration", type=float, default=X.PAPER_DURATION,
+                   help=f"simulated time of each protocol run in s (default {X.PAPER_DURATION:g}: "
+                        f"{X.RAMP_TIME:g} s fade-in, {X.SETTLE:g} s settling, then the analysis window of whole periods)")
+    p.add_argument("--out", type=pathlib.Path, default=ROOT / "out", help="output folder (default: out/)")
+    p.add_argument("--no-sweep", action="store_true", help="skip the frequency sweep")
+    p.add_argument("--frequencies", type=lambda s: tuple(float(x) for x in s.split(",")),
+                   default=X.SWEEP_FREQUENCIES, help="sweep frequencies in Hz, comma-separated "
+                   f"(default {','.join(f'{f:g}' for f in X.SWEEP_FREQUENCIES)})")
+    p.add_argument("--sweep-scale", type=float, default=1.0,
+                   help="sweep amplitude relative to the paper's (which falls as 1/f above the paper's frequency)")
+    p.add_argument("--processes", type=int, default=os.cpu_count() or 1, help="worker processes (default: cores)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return p.parse_args(argv)
 
-    fig, axes = plt.subplots(6, 1, figsize=(8, 10), sharex=True)
-    for ax, (name, (index, amplitude, frequency)) in zip(axes, PAPER_TESTS.items()):
-        scale, unit = (1e3, "mm") if index <= 3 else (180 / math.pi, "deg")
-        ax.plot(result["time"], scale * result[f"pose_ref[{index}]"])
-        ax.set_ylabel(f"{name} [{unit}]")
-        ax.grid(True)
-    axes[-1].set_xlabel("time [s]")
-    fig.suptitle("Trajectory FMU: the paper's reference sinusoids (with 0.5 s fade-in)")
-    fig.tight_layout()
-    fig.savefig(out / "trajectory.png", dpi=100)
-    plt.close(fig)
 
-    rows = []
-    for name, (index, amplitude, frequency) in PAPER_TESTS.items():
-        steady = result["time"] >= 0.5
-        peak = max(abs(result[f"pose_ref[{index}]"][steady]))
-        scale, unit = (1e3, "mm") if index <= 3 else (180 / math.pi, "deg")
-        rows.append(f"| {name} | {amplitude * scale:.3g} {unit} | {frequency} Hz | {peak * scale:.4g} {unit} |")
-    report = out / "report.md"
-    report.write_text(
-        "# Trajectory demo\n\n"
-        "The Trajectory FMU run by fmpy (`simulate_fmu`, 1 ms communication step) with the\n"
-        "paper's six reference sinusoids (MODEL.md section 6).\n\n"
-        "| DOF | amplitude | frequency | peak after fade-in |\n|---|---|---|---|\n"
-        + "\n".join(rows)
-        + "\n\n![reference](trajectory.png)\n\nData: `trajectory.csv`.\n"
-    )
-    return report
+def _timing_section(ssps: dict) -> tuple[str, dict]:
+    """Where a step's time goes: one heave run per controller with a clock on every FMI call."""
+    lines = []
+    info = {}
+    for ctrl, path in ssps.items():
+        samples = []
+        for _ in range(3):
+            run = X.single(ctrl, "heave", duration=2.0)
+            system = X.system_for(ctrl)
+            m = Master(system, 1e-3, record=X.RECORD, parameters={"trajectory": run.trajectory_parameters()})
+            res_plain = m.run(run.duration)
+            res = m.run(run.duration, timing=True)
+            samples.append((res_plain.loop_time / run.steps, res.timing, res.loop_time / run.steps))
+        plain = statistics.median(s[0] for s in samples)
+        tim = samples[1][1] if len(samples) > 1 else samples[0][1]
+        n = tim["steps"]
+        per = {c: (tim["io_s"][c] + tim["step_s"][c]) / n for c in tim["io_s"]}
+        in_fmus = sum(per.values())
+        info[ctrl] = dict(per_step=plain, in_fmus=in_fmus, per=per, step={c: tim["step_s"][c] / n for c in per})
+    if not info:
+        return "", info
+    lines += ["| controller | loop per step [µs] | inside FMI calls [µs] | master (Python, fmpy, ctypes) [µs] | "
+              "plant doStep [µs] | controller doStep + get/set [µs] | trajectory [µs] |", "|---|---|---|---|---|---|---|"]
+    for ctrl, v in info.items():
+        lines.append(f"| {ctrl} | {1e6 * v['per_step']:.1f} | {1e6 * v['in_fmus']:.1f} | "
+                     f"{1e6 * max(v['per_step'] - v['in_fmus'], 0):.1f} | {1e6 * v['step']['platform']:.1f} | "
+                     f"{1e6 * v['per']['controller']:.1f} | {1e6 * v['per']['trajectory']:.1f} |")
+    return "\n".join(lines), info
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="stewart_cosim", description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=pathlib.Path, default=ROOT / "out", help="output folder (default: out/)")
-    parser.add_argument("--stop-time", type=float, default=4.0, help="simulated time in s (default: 4)")
-    args = parser.parse_args(argv)
-    report = trajectory_demo(args.out, args.stop_time)
-    print(f"report: {report}")
+    args = _args(argv)
+    out: pathlib.Path = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    wall0 = time.perf_counter()
+    controllers = args.controller or list(CONTROLLERS)
+    tests = args.dof or (list(X.DOFS) + ["all"])
+
+    sections = ["# The paper's experiment through fmpy", "",
+                f"Generated by `python -m stewart_cosim {' '.join(argv if argv is not None else sys.argv[1:])}`"
+                f" on {platform.node() or 'this machine'} ({os.cpu_count()} cores, Python {platform.python_version()}).",
+                ""]
+    ssps, waiting = {}, []
+    for ctrl in controllers:
+        try:
+            ssps[ctrl] = build_ssp(ctrl)
+        except FileNotFoundError as e:
+            waiting.append(f"- {ctrl}: {e}")
+    if waiting:
+        sections += ["## Waiting", "",
+                     "The closed loop needs `StewartPlatform.fmu` and each controller's FMU in `target/fmu/`; "
+                     "these are not packaged yet, so their runs are skipped:", ""] + waiting + [""]
+
+    results, sweep_rows, rows = [], [], []
+    n_runs = 0
+    if ssps:
+        for ctrl in ssps:
+            load_system(ssps[ctrl])  # fail early, with the SSP's own message
+        csv_dir = out / "runs"
+        csv_dir.mkdir(exist_ok=True)
+        runs = []
+        for ctrl in ssps:
+            runs += [X.single(ctrl, d, duration=args.duration) for d in tests if d != "all"]
+            if "all" in tests:
+                runs.append(X.all_six(ctrl, duration=args.duration))
+        sweep_dofs = [d for d in tests if d != "all"] or list(X.DOFS)
+        sweep_runs = [] if args.no_sweep else X.sweep(list(ssps), sweep_dofs, args.frequencies, args.sweep_scale)
+        n_runs = len(runs) + len(sweep_runs)
+        all_results = X.run_many(runs + sweep_runs, csv_dir=csv_dir, processes=args.processes,
+                                 progress=not args.no_progress)
+        results = all_results[: len(runs)]
+        for r in results:
+            rows += r["rows"]
+        for r in all_results[len(runs):]:
+            sweep_rows += r["rows"]
+        sim_time = time.perf_counter() - wall0
+        R.write_rows(out / "protocol.csv", rows)
+        if sweep_rows:
+            R.write_rows(out / "sweep.csv", sweep_rows)
+        figs = []
+        if any(r["run"]["test"] != "all" for r in results):
+            figs.append(R.fig4(results, out, "single"))
+        if any(r["run"]["test"] == "all" for r in results):
+            figs.append(R.fig4(results, out, "all"))
+        if sweep_rows:
+            figs.append(R.bode(sweep_rows, out))
+        sections += ["## The paper's protocol", "",
+                     "Master: `stewart_cosim.master` on fmpy's `FMU2Slave`, fixed 1 ms communication step, "
+                     "Gauss–Seidel order (Trajectory and plant outputs at t_k → controller inputs → controller "
+                     "`u(t_k)` → plant input → every component steps): no delay on the loop beyond the "
+                     "zero-order hold of `u`. A Jacobi master (fmpy's `simulate_ssp`, libcosim) adds one "
+                     "step (1 ms) of delay on the controller path.", "",
+                     f"Each run: {X.RAMP_TIME:g} s fade-in of the reference (`ramp_time`), {X.SETTLE:g} s "
+                     f"settling, then a DFT at the drive frequency over whole periods to the end of the run "
+                     f"(duration {args.duration:g} s).", "",
+                     R.protocol_tables(rows)]
+        for f in figs:
+            if f.name.startswith("fig4"):
+                sections += [f"![{f.stem}]({f.name})", ""]
+        if sweep_rows:
+            sections += ["## Frequency response", "",
+                         f"Each DOF alone at {', '.join(f'{f:g}' for f in args.frequencies)} Hz; amplitude = the "
+                         f"paper's amplitude of that DOF × {args.sweep_scale:g} up to the paper's frequency, then "
+                         "falling as 1/f (the peak velocity stays at most that of the paper's test). "
+                         "Saturated points are marked in the plot and listed below.", "",
+                         R.sweep_summary(sweep_rows), "", "![bode](bode.png)", ""]
+        timing_md, timing = _timing_section(ssps)
+        total_steps = sum(r["steps"] for r in all_results)
+        total = time.perf_counter() - wall0
+        sections += ["## Runtime", "",
+                     f"{n_runs} runs, {total_steps} communication steps in {sim_time:.1f} s of wall time "
+                     f"({args.processes} worker processes); whole command (with figures and CSV) "
+                     f"{total:.1f} s so far.", ""]
+        if timing_md:
+            sections += ["Where one step's time goes (heave, one process, a clock around every FMI call; "
+                         "median of 3 for the loop):", "", timing_md, ""]
+        sections += ["Data: `protocol.csv` (the table), `sweep.csv`, `runs/<controller>_<test>.csv` "
+                     "(every signal of every protocol run, 1 ms).", ""]
+    sections.append(trajectory_demo(out, 4.0))
+    report = out / "report.md"
+    report.write_text("\n".join(sections) + "\n")
+    print(f"report: {report} ({time.perf_counter() - wall0:.1f} s)")
     return 0
 
 

@@ -1,0 +1,234 @@
+"""The paper's protocol (MODEL.md section 6) and the frequency sweep, run through the master.
+
+A `Run` is one simulation: a controller and the six sinusoids of the Trajectory. It is
+run by `run_one` in this process or a worker process (`run_many`, a process pool over the
+machine's cores); the SSP of each controller is read once per process.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import pathlib
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from . import metrics as M
+from .master import Master
+from .ssp import SSP_DIR, load_system
+
+DOFS = M.DOF_NAMES
+# MODEL.md section 6: (amplitude in m or rad, frequency in Hz) per DOF.
+PAPER = {
+    "surge": (0.010, 2.5),
+    "sway": (0.010, 1.0),
+    "heave": (0.010, 3.0),
+    "roll": (math.radians(5.0), 1.5),
+    "pitch": (math.radians(2.0), 1.0),
+    "yaw": (math.radians(5.0), 2.0),
+}
+# The paper's reported maxima (Fig. 4 text): lag linear/angular (deg), fading (dB).
+PAPER_MAXIMA = {
+    "PDFC": {"lag_lin": 44.0, "lag_ang": 28.8, "fade_lin": 1.7, "fade_ang": 1.08},
+    "AFLC": {"lag_lin": 15.0, "lag_ang": 12.0, "fade_lin": 0.88, "fade_ang": 0.80},
+}
+SWEEP_FREQUENCIES = (0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0)
+
+RAMP_TIME = 0.5  # s, the Trajectory's fade-in
+SETTLE = 0.5  # s after the fade-in before the analysis window opens
+PAPER_DURATION = RAMP_TIME + SETTLE + 2.0  # a 2 s window: whole periods of all six
+
+# What the master records besides the connected signals.
+RECORD = {"platform": [f"{s}[{i}]" for s in ("pose", "spool", "force") for i in range(1, 7)],
+          "controller": [f"length_ref[{i}]" for i in range(1, 7)]}
+
+
+@dataclass
+class Run:
+    controller: str
+    test: str  # "surge".."yaw", "all", or "sweep"
+    amplitude: tuple  # six values, m or rad
+    frequency: tuple  # six values, Hz (0 where not driven)
+    duration: float
+    ramp_time: float = RAMP_TIME
+    settle: float = SETTLE
+    kind: str = "paper"  # "paper" or "sweep"
+    keep: bool = True  # return the signals (paper runs: CSV and figures)
+    order: str = "gauss-seidel"
+
+    @property
+    def driven(self) -> list[int]:
+        return [j for j in range(6) if self.amplitude[j] != 0 and self.frequency[j] > 0]
+
+    @property
+    def name(self) -> str:
+        if self.kind == "sweep":
+            j = self.driven[0]
+            return f"{self.controller}_sweep_{DOFS[j]}_{self.frequency[j]:g}Hz"
+        return f"{self.controller}_{self.test}"
+
+    @property
+    def steps(self) -> int:
+        return int(round(self.duration / 1e-3))
+
+    def trajectory_parameters(self) -> dict:
+        p = {"ramp_time": self.ramp_time}
+        for j in range(6):
+            p[f"amplitude[{j + 1}]"] = float(self.amplitude[j])
+            p[f"frequency[{j + 1}]"] = float(self.frequency[j]) if self.frequency[j] > 0 else 1.0
+            p[f"phase[{j + 1}]"] = 0.0
+            p[f"offset[{j + 1}]"] = 0.0
+        return p
+
+
+def single(controller: str, dof: str, amplitude=None, frequency=None, duration=None, **kw) -> Run:
+    a0, f0 = PAPER[dof]
+    a = [0.0] * 6
+    f = [0.0] * 6
+    j = DOFS.index(dof)
+    a[j] = a0 if amplitude is None else amplitude
+    f[j] = f0 if frequency is None else frequency
+    return Run(controller, dof, tuple(a), tuple(f), duration or PAPER_DURATION, **kw)
+
+
+def all_six(controller: str, duration=None, **kw) -> Run:
+    return Run(controller, "all", tuple(PAPER[d][0] for d in DOFS), tuple(PAPER[d][1] for d in DOFS),
+               duration or PAPER_DURATION, **kw)
+
+
+def sweep_amplitude(dof: str, f: float, scale: float = 1.0) -> float:
+    """The paper's amplitude up to its frequency, then falling as 1/f: the peak
+    velocity never exceeds that of the paper's test of that DOF."""
+    a0, f0 = PAPER[dof]
+    return scale * a0 * min(1.0, f0 / f)
+
+
+def sweep_run(controller: str, dof: str, f: float, scale: float = 1.0) -> Run:
+    # The analysis window: the shortest of 1, 2, 4 s that holds whole periods.
+    window = next(w for w in (1.0, 2.0, 4.0) if w * f >= 1 and abs(w * f - round(w * f)) < 1e-9)
+    ramp = min(RAMP_TIME, 2.0 / f)
+    settle = 0.3
+    return single(controller, dof, sweep_amplitude(dof, f, scale), f, duration=round(ramp + settle + window, 3),
+                  ramp_time=ramp, settle=settle, kind="sweep", keep=False)
+
+
+def paper_protocol(controllers, dofs=DOFS, duration=None, include_all=True) -> list[Run]:
+    runs = []
+    for c in controllers:
+        runs += [single(c, d, duration=duration) for d in dofs]
+        if include_all:
+            runs.append(all_six(c, duration=duration))
+    return runs
+
+
+def sweep(controllers, dofs=DOFS, frequencies=SWEEP_FREQUENCIES, scale: float = 1.0) -> list[Run]:
+    return [sweep_run(c, d, f, scale) for c in controllers for d in dofs for f in frequencies]
+
+
+# ------------------------------------------------------------------------- running
+
+_SYSTEMS: dict = {}
+
+
+def system_for(controller: str, ssp_dir=SSP_DIR):
+    key = (controller, str(ssp_dir))
+    if key not in _SYSTEMS:
+        _SYSTEMS[key] = load_system(pathlib.Path(ssp_dir) / f"stewart_{controller}.ssp")
+    return _SYSTEMS[key]
+
+
+def analyse(run: Run, res, u_max: float) -> list[dict]:
+    """One row per analysed DOF (the driven one, or all six for the all-six run)."""
+    t = res.time
+    ref = res.block("trajectory", "pose_ref")
+    pose = res.block("platform", "pose")
+    spool = res.block("platform", "spool")
+    u = res.block("controller", "u")
+    lref = res.block("controller", "length_ref")
+    length = res.block("platform", "length")
+    h = float(t[1] - t[0])
+    sat_total, sat_legs = M.saturation_time(spool, u, h, u_max)
+    rows = []
+    t_start = run.ramp_time + run.settle
+    for j in run.driven:
+        f = run.frequency[j]
+        w = M.whole_period_window(t, f, t_start)
+        db, lag = M.gain_phase(ref[:, j], pose[:, j], t, f, w)
+        rms, peak = M.tracking_error(ref[:, j], pose[:, j], w)
+        leg_rms = float(np.sqrt(np.mean((lref[w] - length[w]) ** 2, axis=0)).max())
+        row = dict(
+            controller=run.controller, test=run.test, kind=run.kind, dof=DOFS[j], frequency=f,
+            amplitude=run.amplitude[j], gain_db=db, lag_deg=lag, err_rms=rms, err_peak=peak,
+            leg_err_rms=leg_rms, saturation_s=sat_total, saturation_frac=sat_total / (t[-1] - t[0]),
+            window_s=(w.stop - w.start) * h, duration=run.duration,
+        )
+        if len(run.driven) == 1:
+            c = M.coupling(pose, j, run.amplitude[j], w)
+            k = int(np.nanargmax(c))
+            row.update(coupling_max=float(c[k]), coupling_dof=DOFS[k])
+            rms_all = M.rms_coupling(pose, w)
+            for i in range(6):
+                row[f"rms_{DOFS[i]}"] = float(rms_all[i])
+        else:
+            row.update(coupling_max=math.nan, coupling_dof="")
+        rows.append(row)
+    return rows
+
+
+def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False) -> dict:
+    system = system_for(run.controller, ssp_dir)
+    master = Master(system, 1e-3, order=run.order, record=RECORD,
+                    parameters={"trajectory": run.trajectory_parameters()})
+    res = master.run(run.duration, timing=timing)
+    u_max = float(system.components["platform"].variables["u_max"].start) \
+        if "u_max" in system.components["platform"].variables else 10.0
+    out = {"run": asdict(run), "name": run.name, "rows": analyse(run, res, u_max),
+           "wall_time": res.wall_time, "steps": run.steps, "timing": getattr(res, "timing", None)}
+    if csv_dir is not None and run.kind == "paper":
+        cols = [c for c in res.columns if not c.startswith("trajectory.pose_ref_")]
+        res.to_csv(pathlib.Path(csv_dir) / f"{run.name}.csv", cols)
+    if run.keep:
+        out["time"] = res.time
+        out["ref"] = res.block("trajectory", "pose_ref")
+        out["pose"] = res.block("platform", "pose")
+        out["u"] = res.block("controller", "u")
+    return out
+
+
+def _worker(args):
+    run, ssp_dir, csv_dir = args
+    return run_one(run, ssp_dir, csv_dir)
+
+
+def run_many(runs, ssp_dir=SSP_DIR, csv_dir=None, processes=None, progress=True):
+    """Run every `Run`, in a pool of worker processes; returns the results in run order."""
+    from tqdm import tqdm
+
+    processes = processes or min(len(runs), os.cpu_count() or 1)
+    total = sum(r.steps for r in runs)
+    bar = tqdm(total=total, unit="step", unit_scale=True, desc="co-simulation", disable=not progress,
+               smoothing=0.05)
+    results = [None] * len(runs)
+    jobs = [(r, ssp_dir, csv_dir) for r in runs]
+    if processes <= 1:
+        for i, job in enumerate(jobs):
+            results[i] = _worker(job)
+            bar.update(runs[i].steps)
+    else:
+        import multiprocessing as mp
+
+        # Longest first: the pool stays busy to the end.
+        order = sorted(range(len(runs)), key=lambda i: -runs[i].steps)
+        with mp.get_context("fork").Pool(processes) as pool:
+            it = pool.imap_unordered(_indexed, [(i, jobs[i]) for i in order], chunksize=1)
+            for i, res in it:
+                results[i] = res
+                bar.update(runs[i].steps)
+    bar.close()
+    return results
+
+
+def _indexed(item):
+    i, job = item
+    return i, _worker(job)

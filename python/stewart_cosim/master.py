@@ -1,0 +1,522 @@
+"""A fixed-step FMI 2.0 co-simulation master on ``fmpy.fmi2.FMU2Slave``.
+
+fmpy loads each FMU and instantiates it (``FMU2Slave``); the stepping loop then calls the
+FMU's own ``fmi2GetReal`` / ``fmi2SetReal`` / ``fmi2DoStep`` through ctypes prototypes made
+once per instance, with value-reference arrays made once and the values read and
+written in place, in one preallocated numpy matrix (the *bus*: row k holds every
+recorded or connected output at t_k). fmpy's Python wrappers cost ~4 µs per
+set+step+get; the bare calls ~2 µs (MASTERS.md).
+
+Stepping order (``order="gauss-seidel"``, the default). At each communication point t_k:
+
+1. read the outputs of the components without direct feedthrough (Trajectory: the
+   reference at t_k; StewartPlatform: lengths and pressures at t_k);
+2. for each component with direct feedthrough (the controller), in the order of their
+   connections: set its inputs, read its outputs (``u(t_k)`` from the t_k measurements);
+3. set the inputs of the components without feedthrough (the plant's ``u``);
+4. ``fmi2DoStep(t_k, h)`` on every component.
+
+So the controller's command at t_k uses the measurement at t_k: no delay beyond the
+zero-order hold of ``u`` over [t_k, t_k + h] (an ideal sampled controller with no
+computation time). The plant's outputs do not depend on its inputs, so reading them
+first is exact.
+
+``order="jacobi"`` is what fmpy's ``simulate_ssp`` and libcosim do: every component
+steps from values exchanged at the previous communication point; outputs are read
+after the step, before the new inputs are set. The controller's output read at t_k
+then still reflects its inputs of t_{k-1}, so the command that reaches the plant over
+[t_k, t_k+h] comes from the measurement and reference at t_{k-1}: one step (1 ms) of
+extra delay on the loop. Component order does not matter in Jacobi.
+
+Initialization: parameters (the SSP's ParameterBindings, then the caller's overrides)
+are set in the Instantiated state; in Initialization Mode the values are propagated
+along the connections (one Gauss–Seidel pass; for Jacobi the three Jacobi
+iterations libcosim makes); then every component leaves Initialization Mode at t0.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import itertools
+import pathlib
+import shutil
+import tempfile
+import time as _time
+from ctypes import byref, c_double, c_int, c_size_t, c_uint, c_void_p
+from dataclasses import dataclass
+
+import numpy as np
+from fmpy import calloc, extract, free
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+from fmpy.logging import addLoggerProxy
+
+from .ssp import SSPError, System
+
+STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+
+
+class SimulationError(RuntimeError):
+    pass
+
+
+# ------------------------------------------------------------------ logging callbacks
+
+_LOGS: dict[int, list] = {}
+_env_ids = itertools.count(1000001)
+
+
+def _dispatch(env, instance_name, status, category, message):
+    log = _LOGS.get(env)
+    if log is not None and len(log) < 1000:
+        log.append(
+            (
+                int(status),
+                (category or b"").decode("utf-8", "replace"),
+                (message or b"").decode("utf-8", "replace"),
+            )
+        )
+
+
+_LOGGER = fmi2CallbackLoggerTYPE(_dispatch)
+_ALLOCATE = fmi2CallbackAllocateMemoryTYPE(calloc)
+_FREE = fmi2CallbackFreeMemoryTYPE(free)
+_ALIVE: list = []  # the FMU may keep the callbacks' address until it is freed
+
+
+def _callbacks():
+    env = next(_env_ids)
+    cb = fmi2CallbackFunctions()
+    cb.logger = _LOGGER
+    cb.allocateMemory = _ALLOCATE
+    cb.freeMemory = _FREE
+    cb.componentEnvironment = env
+    addLoggerProxy(byref(cb))
+    _ALIVE.append(cb)
+    log: list = []
+    _LOGS[env] = log
+    return cb, log
+
+
+# --------------------------------------------------------------------- FMU extraction
+
+_UNZIPPED: dict = {}
+_UNZIP_ROOT: list = []
+
+
+def unzipped(fmu: pathlib.Path) -> str:
+    fmu = pathlib.Path(fmu).resolve()
+    key = (str(fmu), fmu.stat().st_mtime_ns)
+    if key not in _UNZIPPED:
+        if not _UNZIP_ROOT:
+            _UNZIP_ROOT.append(tempfile.mkdtemp(prefix="stewart_fmus_"))
+        d = pathlib.Path(_UNZIP_ROOT[0]) / f"{fmu.stem}_{len(_UNZIPPED)}"
+        extract(str(fmu), unzipdir=str(d))
+        _UNZIPPED[key] = str(d)
+    return _UNZIPPED[key]
+
+
+def cleanup():
+    for d in _UNZIP_ROOT:
+        shutil.rmtree(d, ignore_errors=True)
+    _UNZIP_ROOT.clear()
+    _UNZIPPED.clear()
+
+
+# ------------------------------------------------------------------------- instances
+
+
+def _raw(dll, name, argtypes):
+    """A private ctypes prototype of one FMI function (fmpy's own keeps its checks)."""
+    f = type(dll.fmi2DoStep)((name, dll))
+    f.argtypes = argtypes
+    f.restype = c_int
+    return f
+
+
+class Instance:
+    def __init__(self, comp, instance_name: str):
+        self.comp = comp
+        self.name = instance_name
+        md = comp.model
+        self.slave = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=unzipped(comp.fmu),
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=instance_name,
+        )
+        self.callbacks, self.log = _callbacks()
+        self.slave.instantiate(callbacks=self.callbacks, loggingOn=False)
+        self.c = self.slave.component if isinstance(self.slave.component, int) else self.slave.component.value
+        dll = self.slave.dll
+        vp = c_void_p
+        self.get_real = _raw(dll, "fmi2GetReal", [vp, vp, c_size_t, vp])
+        self.set_real = _raw(dll, "fmi2SetReal", [vp, vp, c_size_t, vp])
+        self.do_step = _raw(dll, "fmi2DoStep", [vp, c_double, c_double, c_int])
+        self.alive = True
+        v = comp.variables
+        self.feedthrough = False
+        inputs = {x.name for x in md.modelVariables if x.causality == "input"}
+        for u in md.outputs:
+            if u.dependencies is None:
+                self.feedthrough = self.feedthrough or bool(inputs)
+            elif any(d.name in inputs for d in u.dependencies):
+                self.feedthrough = True
+        self._v = v
+
+    def messages(self, min_status=1) -> str:
+        return "; ".join(f"[{STATUS[s] if s < 6 else s}] {m}" for s, c, m in self.log if s >= min_status)
+
+    def fail(self, what: str, status: int | None = None):
+        st = f" returned {STATUS[status] if status is not None and status < 6 else status}" if status is not None else ""
+        msgs = self.messages()
+        raise SimulationError(f"{self.comp.name} ({self.comp.fmu.name}): {what}{st}" + (f": {msgs}" if msgs else ""))
+
+    def set_value(self, name: str, value):
+        if name not in self._v:
+            raise SSPError(f"component {self.comp.name!r} ({self.comp.fmu.name}) has no variable {name!r}")
+        var = self._v[name]
+        vr = (c_uint * 1)(var.valueReference)
+        s = self.slave
+        if var.type == "Real":
+            st = s.dll.fmi2SetReal(c_void_p(self.c), vr, c_size_t(1), (c_double * 1)(float(value)))
+        elif var.type in ("Integer", "Enumeration"):
+            st = s.dll.fmi2SetInteger(c_void_p(self.c), vr, c_size_t(1), (c_int * 1)(int(value)))
+        elif var.type == "Boolean":
+            st = s.dll.fmi2SetBoolean(c_void_p(self.c), vr, c_size_t(1), (c_int * 1)(1 if value else 0))
+        elif var.type == "String":
+            st = s.dll.fmi2SetString(c_void_p(self.c), vr, c_size_t(1), (ctypes.c_char_p * 1)(str(value).encode()))
+        else:
+            raise SSPError(f"{self.comp.name}.{name}: cannot set a {var.type}")
+        if st > 1:
+            self.fail(f"setting {name} = {value!r}", st)
+
+    def call(self, what: str, st: int):
+        if st > 1:
+            self.fail(what, st)
+
+    def free(self):
+        if self.alive:
+            self.alive = False
+            try:
+                self.slave.freeInstance()
+            except Exception:
+                pass
+
+
+# ---------------------------------------------------------------------------- result
+
+
+@dataclass
+class Result:
+    time: np.ndarray
+    data: np.ndarray  # (n+1, ncols): row k = values at time[k]
+    columns: list
+    wall_time: float = 0.0
+    order: str = "gauss-seidel"
+
+    def __post_init__(self):
+        self.index = {c: i for i, c in enumerate(self.columns)}
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        try:
+            return self.data[:, self.index[name]]
+        except KeyError:
+            raise KeyError(f"{name!r} was not recorded (recorded: {', '.join(self.columns[:8])}, ...)") from None
+
+    def __contains__(self, name):
+        return name in self.index
+
+    def block(self, comp: str, signal: str, n: int = 6) -> np.ndarray:
+        """The (rows, n) matrix of comp.signal[1..n]."""
+        return np.column_stack([self[f"{comp}.{signal}[{i}]"] for i in range(1, n + 1)])
+
+    def to_csv(self, path, columns=None):
+        cols = columns or self.columns
+        idx = [self.index[c] for c in cols]
+        arr = np.column_stack([self.time, self.data[:, idx]])
+        np.savetxt(path, arr, delimiter=",", header=",".join(["time"] + list(cols)), comments="", fmt="%.9g")
+
+
+# ---------------------------------------------------------------------------- master
+
+
+class Master:
+    """Instantiates, wires and steps the components of an SSP system.
+
+    `record`: {component: [variable names]} of outputs (or other readable Real
+    variables) to record besides the connected outputs; ``"all_outputs"`` records
+    every Real output of every component.
+    `parameters`: {component: {name: value}} set after the SSP's ParameterBindings."""
+
+    def __init__(
+        self,
+        system: System,
+        step: float = 1e-3,
+        order: str = "gauss-seidel",
+        record: dict | str | None = "all_outputs",
+        parameters: dict | None = None,
+    ):
+        if order not in ("gauss-seidel", "jacobi"):
+            raise ValueError(f"order must be 'gauss-seidel' or 'jacobi', not {order!r}")
+        self.system = system
+        self.step = float(step)
+        self.order = order
+        self.parameters = parameters or {}
+        for comp in self.parameters:
+            if comp not in system.components:
+                raise SSPError(f"parameters given for {comp!r}: no such component (components: {', '.join(system.components)})")
+        comps = system.components
+        # Every output to read: connected ones, then the recorded ones.
+        outs: dict[str, list[str]] = {n: [] for n in comps}
+        for k in system.connections:
+            if k.start_connector not in outs[k.start_element]:
+                outs[k.start_element].append(k.start_connector)
+        if record == "all_outputs":
+            record = {
+                n: [v.name for v in c.model.modelVariables if v.causality == "output" and v.type == "Real"]
+                for n, c in comps.items()
+            }
+        for n, names in (record or {}).items():
+            if n not in comps:
+                raise SSPError(f"record: no component {n!r}")
+            for name in names:
+                v = comps[n].variables.get(name)
+                if v is None:
+                    raise SSPError(f"record: component {n!r} ({comps[n].fmu.name}) has no variable {name!r}")
+                if v.type != "Real":
+                    raise SSPError(f"record: {n}.{name} is not Real")
+                if name not in outs[n]:
+                    outs[n].append(name)
+        self.outputs = outs
+
+    # -- wiring -----------------------------------------------------------------------
+
+    def _plan(self, insts: dict):
+        comps = self.system.components
+        non_ft = [n for n in comps if not insts[n].feedthrough]
+        ft = [n for n in comps if insts[n].feedthrough]
+        # Topological order of the feedthrough components along their connections.
+        deps = {n: set() for n in ft}
+        for k in self.system.connections:
+            if k.start_element in deps and k.end_element in deps and k.start_element != k.end_element:
+                deps[k.end_element].add(k.start_element)
+            elif k.start_element == k.end_element and k.start_element in deps:
+                raise SimulationError(f"algebraic loop: {k} feeds a direct-feedthrough component back into itself")
+        ordered_ft = []
+        while deps:
+            ready = [n for n, d in deps.items() if not d]
+            if not ready:
+                raise SimulationError(f"algebraic loop among the direct-feedthrough components {', '.join(deps)}")
+            for n in ready:
+                ordered_ft.append(n)
+                del deps[n]
+            for d in deps.values():
+                d.difference_update(ready)
+        sequence = (non_ft + ordered_ft) if self.order == "gauss-seidel" else list(comps)
+        # Bus layout: each component's outputs as one contiguous block, in that order.
+        columns, col = [], {}
+        blocks = {}
+        for n in sequence:
+            start = len(columns)
+            for name in self.outputs[n]:
+                col[(n, name)] = len(columns)
+                columns.append(f"{n}.{name}")
+            blocks[n] = (start, len(columns) - start)
+        width = len(columns)
+        # Inputs: (vr, source column), sorted by column so that a contiguous run of
+        # columns needs no copy.
+        inputs = {}
+        for n in comps:
+            pairs = sorted(
+                (col[(k.start_element, k.start_connector)], comps[n].variables[k.end_connector].valueReference)
+                for k in self.system.connections
+                if k.end_element == n
+            )
+            if not pairs:
+                continue
+            cols = [p[0] for p in pairs]
+            vr = (c_uint * len(pairs))(*[p[1] for p in pairs])
+            contiguous = cols == list(range(cols[0], cols[0] + len(cols)))
+            inputs[n] = (vr, len(pairs), cols[0] if contiguous else np.array(cols, dtype=np.intp))
+        out_vrs = {}
+        for n in comps:
+            names = self.outputs[n]
+            if names:
+                out_vrs[n] = ((c_uint * len(names))(*[comps[n].variables[x].valueReference for x in names]), len(names))
+        return sequence, non_ft, ordered_ft, columns, width, blocks, inputs, out_vrs
+
+    # -- running ----------------------------------------------------------------------
+
+    def run(self, stop_time: float | None = None, progress=None, start_time: float | None = None,
+            timing: bool = False) -> Result:
+        """Simulate from start_time to stop_time; `progress(n_steps_done)` is called every 250 steps.
+
+        `timing`: also measure the time spent inside each component's FMI calls
+        (``Result.timing``: seconds per component for get/set and for doStep, and the
+        loop's total), at the price of a slower loop."""
+        system = self.system
+        t0 = system.start_time if start_time is None else float(start_time)
+        t_end = stop_time if stop_time is not None else system.stop_time
+        if t_end is None:
+            raise ValueError("no stop time: give one (the SSP has no DefaultExperiment stopTime)")
+        h = self.step
+        n_steps = int(round((t_end - t0) / h))
+        if n_steps < 1 or abs(n_steps * h - (t_end - t0)) > 1e-9 * max(1.0, abs(t_end)):
+            raise ValueError(f"the run {t0}..{t_end} s is not a whole number of {h} s steps")
+        wall0 = _time.perf_counter()
+        insts = {}
+        try:
+            for n, comp in system.components.items():
+                insts[n] = Instance(comp, n)
+            plan = self._plan(insts)
+            sequence, non_ft, ordered_ft, columns, width, blocks, inputs, out_vrs = plan
+            for n, inst in insts.items():
+                values = {k: v for k, (typ, v) in inst.comp.parameters.items()}
+                values.update(self.parameters.get(n, {}))
+                for name, value in values.items():
+                    inst.set_value(name, value)
+                inst.call("fmi2SetupExperiment", inst.slave.fmi2SetupExperiment(
+                    inst.slave.component, 0, 0.0, t0, 1, t_end))
+            for inst in insts.values():
+                inst.call("fmi2EnterInitializationMode", inst.slave.fmi2EnterInitializationMode(inst.slave.component))
+
+            bus = np.zeros((n_steps + 1, max(width, 1)))
+            row_bytes = bus.strides[0]
+            base = bus.ctypes.data
+            scratch = {n: np.zeros(k[1]) for n, k in inputs.items() if not isinstance(k[2], int)}
+
+            def getter(n):
+                inst = insts[n]
+                vr, cnt = out_vrs[n]
+                return (0, inst.get_real, inst.c, vr, cnt, blocks[n][0] * 8, None, n)
+
+            def setter(n):
+                inst = insts[n]
+                vr, cnt, src = inputs[n]
+                if isinstance(src, int):
+                    return (1, inst.set_real, inst.c, vr, cnt, src * 8, None, n)
+                buf = scratch[n]
+                return (2, inst.set_real, inst.c, vr, cnt, buf.ctypes.data, (src, buf), n)
+
+            if self.order == "gauss-seidel":
+                ops = [getter(n) for n in non_ft if n in out_vrs]
+                for n in ordered_ft:
+                    if n in inputs:
+                        ops.append(setter(n))
+                    if n in out_vrs:
+                        ops.append(getter(n))
+                ops += [setter(n) for n in non_ft if n in inputs]
+                init_passes = 1
+            else:
+                ops = [getter(n) for n in sequence if n in out_vrs]
+                ops += [setter(n) for n in sequence if n in inputs]
+                init_passes = 3
+            steppers = [(insts[n].do_step, insts[n].c, n) for n in sequence]
+
+            def exchange(k):
+                addr = base + k * row_bytes
+                row = bus[k]
+                for kind, f, c, vr, cnt, off, extra, n in ops:
+                    if kind == 0:
+                        st = f(c, vr, cnt, addr + off)
+                    elif kind == 1:
+                        st = f(c, vr, cnt, addr + off)
+                    else:
+                        np.take(row, extra[0], out=extra[1])
+                        st = f(c, vr, cnt, off)
+                    if st > 1:
+                        insts[n].fail("fmi2GetReal" if kind == 0 else "fmi2SetReal", st)
+
+            for _ in range(init_passes):
+                exchange(0)
+            for n in sequence:
+                inst = insts[n]
+                inst.call("fmi2ExitInitializationMode", inst.slave.fmi2ExitInitializationMode(inst.slave.component))
+
+            # The loop: kept flat, it is the master's whole per-step overhead.
+            get_ops = [o for o in ops if o[0] == 0]
+            plain = all(o[0] != 2 for o in ops)
+            every = 250
+            loop0 = _time.perf_counter()
+            if timing:
+                self._timed_loop(n_steps, t0, h, base, row_bytes, ops, steppers, insts, exchange, bus)
+            else:
+                for k in range(n_steps):
+                    t = t0 + k * h
+                    addr = base + k * row_bytes
+                    if plain:
+                        st = 0
+                        for kind, f, c, vr, cnt, off, extra, n in ops:
+                            st |= f(c, vr, cnt, addr + off)
+                        if st > 1:
+                            exchange(k)  # find and name the failing call
+                    else:
+                        exchange(k)
+                    for f, c, n in steppers:
+                        if f(c, t, h, 1) > 1:
+                            insts[n].fail(f"fmi2DoStep at t = {t:.6g} s")
+                    if progress is not None and (k + 1) % every == 0:
+                        progress(every)
+            loop_time = _time.perf_counter() - loop0
+            # Final row: the values at t_end.
+            if self.order == "gauss-seidel":
+                exchange(n_steps)
+            else:
+                addr = base + n_steps * row_bytes
+                for kind, f, c, vr, cnt, off, extra, n in get_ops:
+                    insts[n].call("fmi2GetReal", f(c, vr, cnt, addr + off))
+            if progress is not None and n_steps % every:
+                progress(n_steps % every)
+            for inst in insts.values():
+                inst.slave.fmi2Terminate(inst.slave.component)
+            self.logs = {n: list(i.log) for n, i in insts.items()}
+        finally:
+            for inst in insts.values():
+                inst.free()
+        times = t0 + h * np.arange(n_steps + 1)
+        res = Result(times, bus[:, :width], columns, _time.perf_counter() - wall0, self.order)
+        res.loop_time = loop_time
+        res.timing = getattr(self, "_timing", None) if timing else None
+        return res
+
+    def _timed_loop(self, n_steps, t0, h, base, row_bytes, ops, steppers, insts, exchange, bus):
+        """The same loop with a clock around every FMI call (perf_counter_ns costs ~50 ns,
+        measured and subtracted)."""
+        clock = _time.perf_counter_ns
+        calib0 = clock()
+        for _ in range(10000):
+            clock()
+        tick = (clock() - calib0) / 10001  # one clock() call
+        io = {n: 0 for n in insts}
+        step = {n: 0 for n in insts}
+        calls_io = len(ops)
+        for k in range(n_steps):
+            t = t0 + k * h
+            addr = base + k * row_bytes
+            for kind, f, c, vr, cnt, off, extra, n in ops:
+                if kind == 2:
+                    np.take(bus[k], extra[0], out=extra[1])
+                a = clock()
+                st = f(c, vr, cnt, addr + off) if kind != 2 else f(c, vr, cnt, off)
+                io[n] += clock() - a
+                if st > 1:
+                    exchange(k)
+            for f, c, n in steppers:
+                a = clock()
+                st = f(c, t, h, 1)
+                step[n] += clock() - a
+                if st > 1:
+                    insts[n].fail(f"fmi2DoStep at t = {t:.6g} s")
+        corr = tick * n_steps
+        self._timing = {
+            "io_s": {n: max(v - corr * sum(1 for o in ops if o[7] == n), 0) * 1e-9 for n, v in io.items()},
+            "step_s": {n: max(v - corr, 0) * 1e-9 for n, v in step.items()},
+            "calls_per_step": calls_io + len(steppers),
+            "steps": n_steps,
+        }

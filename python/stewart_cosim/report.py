@@ -1,0 +1,190 @@
+"""The report: markdown page, PNG figures (Fig. 4-like, Bode), CSV tables."""
+
+from __future__ import annotations
+
+import csv
+import math
+import pathlib
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .experiments import DOFS, PAPER, PAPER_MAXIMA  # noqa: E402
+from .metrics import ANGULAR, LINEAR  # noqa: E402
+
+COLORS = {"PDFC": "tab:red", "AFLC": "tab:blue", "TFL": "tab:green"}
+
+
+def unit(j):
+    return (1e3, "mm") if j in LINEAR else (180 / math.pi, "deg")
+
+
+def write_rows(path: pathlib.Path, rows: list[dict]):
+    keys = []
+    for r in rows:
+        for k in r:
+            if k not in keys:
+                keys.append(k)
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+
+
+def fig4(results: list[dict], out: pathlib.Path, test: str = "single", last: float = 1.0) -> pathlib.Path:
+    """Reference and each controller's response, one panel per DOF (like the paper's Fig. 4).
+
+    test="single": panel j shows the run that drives DOF j alone; "all": the all-six run."""
+    fig, axes = plt.subplots(3, 2, figsize=(11, 9))
+    for j, ax in enumerate(axes.T.flatten()):
+        scale, u = unit(j)
+        ref_drawn = False
+        for r in results:
+            run = r["run"]
+            if "time" not in r:
+                continue
+            if (test == "single" and run["test"] != DOFS[j]) or (test == "all" and run["test"] != "all"):
+                continue
+            t = r["time"]
+            sel = t >= t[-1] - last
+            if not ref_drawn:
+                ax.plot(t[sel], scale * r["ref"][sel, j], "k--", lw=1.5, label="reference")
+                ref_drawn = True
+            ax.plot(t[sel], scale * r["pose"][sel, j], color=COLORS.get(run["controller"]), lw=1.1,
+                    label=run["controller"])
+        a, f = PAPER[DOFS[j]]
+        ax.set_title(f"{DOFS[j]}: {a * scale:.3g} {u}, {f:g} Hz")
+        ax.set_ylabel(f"{DOFS[j]} [{u}]")
+        ax.grid(True, alpha=0.4)
+        if j in (2, 5):
+            ax.set_xlabel("time [s]")
+    axes[0, 0].legend(loc="upper right", fontsize=8)
+    what = "each DOF driven alone" if test == "single" else "all six DOFs driven at once"
+    fig.suptitle(f"Reference and response, {what} (last {last:g} s of the run)")
+    fig.tight_layout()
+    path = out / f"fig4_{test}.png"
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
+
+
+def bode(rows: list[dict], out: pathlib.Path) -> pathlib.Path:
+    fig, axes = plt.subplots(2, 6, figsize=(18, 6.5), sharex=True)
+    for j, dof in enumerate(DOFS):
+        for ctrl in COLORS:
+            pts = sorted((r["frequency"], r["gain_db"], r["lag_deg"], r["saturation_s"]) for r in rows
+                         if r["controller"] == ctrl and r["dof"] == dof)
+            if not pts:
+                continue
+            f, g, lag, sat = map(np.array, zip(*pts))
+            axes[0, j].semilogx(f, g, "o-", color=COLORS[ctrl], ms=3, label=ctrl)
+            axes[1, j].semilogx(f, -lag, "o-", color=COLORS[ctrl], ms=3, label=ctrl)
+            s = sat > 0
+            if s.any():
+                axes[0, j].plot(f[s], g[s], "x", color="k", ms=7)
+        axes[0, j].set_title(dof)
+        axes[0, j].grid(True, which="both", alpha=0.4)
+        axes[1, j].grid(True, which="both", alpha=0.4)
+        axes[1, j].set_xlabel("frequency [Hz]")
+    axes[0, 0].set_ylabel("amplitude ratio [dB]")
+    axes[1, 0].set_ylabel("phase [deg]")
+    axes[0, 0].legend(fontsize=8)
+    fig.suptitle("Frequency response of each DOF (pose / reference), driven alone; x = a valve saturated")
+    fig.tight_layout()
+    path = out / "bode.png"
+    fig.savefig(path, dpi=80)
+    plt.close(fig)
+    return path
+
+
+def _fmt(v, spec=".2f"):
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return "–"
+    return format(v, spec)
+
+
+def maxima(rows: list[dict]) -> dict:
+    out = {}
+    for ctrl in sorted({r["controller"] for r in rows}, key=list(COLORS).index):
+        single = [r for r in rows if r["controller"] == ctrl and r["kind"] == "paper" and r["test"] != "all"]
+        lin = [r for r in single if DOFS.index(r["dof"]) in LINEAR]
+        ang = [r for r in single if DOFS.index(r["dof"]) in ANGULAR]
+        if not lin or not ang:
+            continue
+        out[ctrl] = {
+            "lag_lin": max(r["lag_deg"] for r in lin), "lag_ang": max(r["lag_deg"] for r in ang),
+            "fade_lin": max(-r["gain_db"] for r in lin), "fade_ang": max(-r["gain_db"] for r in ang),
+        }
+    return out
+
+
+def protocol_tables(rows: list[dict]) -> str:
+    lines = []
+    single = [r for r in rows if r["kind"] == "paper" and r["test"] != "all"]
+    both = [r for r in rows if r["kind"] == "paper" and r["test"] == "all"]
+    m = maxima(rows)
+    if m:
+        lines += ["### Maxima over the six single-DOF runs, beside the paper's", "",
+                  "| controller | lag linear [deg] | lag angular [deg] | fading linear [dB] | fading angular [dB] |",
+                  "|---|---|---|---|---|"]
+        for ctrl, v in m.items():
+            p = PAPER_MAXIMA.get(ctrl)
+            cell = lambda k, s=".1f": (f"{v[k]:{s}}" + (f" (paper {p[k]:g})" if p else ""))  # noqa: E731
+            lines.append(f"| {ctrl} | {cell('lag_lin')} | {cell('lag_ang')} | {cell('fade_lin', '.2f')} | "
+                         f"{cell('fade_ang', '.2f')} |")
+        lines.append("")
+    if single:
+        lines += ["### Each DOF driven alone (MODEL.md section 6)", "",
+                  "Amplitude ratio and phase lag of the driven DOF at the drive frequency; coupling = the "
+                  "largest RMS motion of another DOF over the driven reference amplitude (angles × R_u = "
+                  "0.56 m); tracking error of the driven DOF over the analysis window; time with a valve "
+                  "saturated (|spool| ≥ 0.99 or |u| ≥ u_max) over the whole run.", "",
+                  "| controller | DOF | ratio [dB] | lag [deg] | coupling [%] (into) | RMS error | peak error | "
+                  "leg error RMS [mm] | saturated [s] |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        for r in single:
+            j = DOFS.index(r["dof"])
+            s, u = unit(j)
+            lines.append(
+                f"| {r['controller']} | {r['dof']} | {r['gain_db']:+.2f} | {r['lag_deg']:.1f} | "
+                f"{_fmt(100 * r['coupling_max'], '.2f')} ({r['coupling_dof']}) | {s * r['err_rms']:.3f} {u} | "
+                f"{s * r['err_peak']:.3f} {u} | {1e3 * r['leg_err_rms']:.3f} | {r['saturation_s']:.3f} |")
+        lines.append("")
+    if both:
+        lines += ["### All six DOFs at once", "",
+                  "| controller | DOF | ratio [dB] | lag [deg] | RMS error | peak error | saturated [s] |",
+                  "|---|---|---|---|---|---|---|"]
+        for r in both:
+            j = DOFS.index(r["dof"])
+            s, u = unit(j)
+            lines.append(f"| {r['controller']} | {r['dof']} | {r['gain_db']:+.2f} | {r['lag_deg']:.1f} | "
+                         f"{s * r['err_rms']:.3f} {u} | {s * r['err_peak']:.3f} {u} | {r['saturation_s']:.3f} |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def sweep_summary(rows: list[dict]) -> str:
+    if not rows:
+        return ""
+    freqs = sorted({r["frequency"] for r in rows})
+    pick = [f for f in (1.0, 3.0, 5.0, 10.0) if f in freqs]
+    lines = ["| controller | DOF | −3 dB at [Hz] | " + " | ".join(f"{f:g} Hz: dB / lag" for f in pick)
+             + " | saturated at [Hz] |", "|---|---|---|" + "---|" * len(pick) + "---|"]
+    for ctrl in [c for c in COLORS if any(r["controller"] == c for r in rows)]:
+        for dof in DOFS:
+            rs = sorted((r for r in rows if r["controller"] == ctrl and r["dof"] == dof), key=lambda r: r["frequency"])
+            if not rs:
+                continue
+            bw = next((r["frequency"] for r in rs if r["gain_db"] <= -3.0), None)
+            cells = []
+            for f in pick:
+                r = next(r for r in rs if r["frequency"] == f)
+                cells.append(f"{r['gain_db']:+.2f} / {r['lag_deg']:.0f}°")
+            sat = [f"{r['frequency']:g}" for r in rs if r["saturation_s"] > 0]
+            lines.append(f"| {ctrl} | {dof} | {'> %g' % freqs[-1] if bw is None else '≤ %g' % bw} | "
+                         + " | ".join(cells) + f" | {', '.join(sat) or 'none'} |")
+    return "\n".join(lines)
