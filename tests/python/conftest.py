@@ -1,0 +1,88 @@
+"""Fixtures of the FMI 2.0 CS test suite.
+
+Generic tests take the `fmu` fixture and run once per `target/fmu/*.fmu`; the
+Trajectory tests take `trajectory`. With no FMU packaged, every test FAILS (in its
+call phase, so it is reported as failed, not as a setup error or a skip) and says to
+run scripts/setup.sh. An empty parametrization would only have skipped.
+"""
+
+from __future__ import annotations
+
+import pathlib
+import sys
+
+import pytest
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+
+import fmu_harness as h  # noqa: E402
+
+
+def pytest_generate_tests(metafunc):
+    if "fmu_path" in metafunc.fixturenames:
+        paths = h.fmu_paths()
+        if paths:
+            metafunc.parametrize("fmu_path", paths, ids=[p.stem for p in paths])
+        else:
+            metafunc.parametrize("fmu_path", [None], ids=["no-FMU-packaged"])
+
+
+_NEEDS_ANY_FMU = {"fmu", "all_fmus"}
+_NEEDS_TRAJECTORY = {"trajectory", "simulated"}
+
+
+def _missing(item) -> str | None:
+    names = set(getattr(item, "fixturenames", ()))
+    if names & _NEEDS_ANY_FMU and not h.fmu_paths():
+        return h.SETUP_HINT
+    if names & _NEEDS_TRAJECTORY and not (h.FMU_DIR / "Trajectory.fmu").is_file():
+        return f"{h.FMU_DIR / 'Trajectory.fmu'} is missing: {h.RUN_SETUP}"
+    return None
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_pyfunc_call(pyfuncitem):
+    why = _missing(pyfuncitem)
+    if why:
+        pytest.fail(why, pytrace=False)
+
+
+@pytest.fixture(scope="session")
+def workdir(tmp_path_factory) -> pathlib.Path:
+    return tmp_path_factory.mktemp("fmus")
+
+
+@pytest.fixture
+def fmu(fmu_path, workdir) -> h.FmuInfo:
+    if fmu_path is None:
+        return None  # the test fails in pytest_pyfunc_call
+    return h.load_info(fmu_path, workdir)
+
+
+@pytest.fixture
+def all_fmus(workdir) -> list[h.FmuInfo]:
+    paths = h.fmu_paths()
+    return [h.load_info(p, workdir) for p in paths]
+
+
+@pytest.fixture
+def trajectory(workdir) -> h.FmuInfo:
+    path = h.FMU_DIR / "Trajectory.fmu"
+    if not path.is_file():
+        return None  # the test fails in pytest_pyfunc_call
+    return h.load_info(path, workdir)
+
+
+@pytest.fixture
+def slaves():
+    """Factory of instances; whatever a test leaves alive is freed afterwards."""
+    created: list[h.Slave] = []
+
+    def make(info: h.FmuInfo, **kwargs) -> h.Slave:
+        slave = h.Slave(info, **kwargs)
+        created.append(slave)
+        return slave
+
+    yield make
+    for slave in reversed(created):
+        slave.free()
