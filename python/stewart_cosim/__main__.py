@@ -10,7 +10,6 @@ Controllers whose FMU is not packaged yet are listed as waiting.
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import pathlib
 import platform
@@ -22,7 +21,9 @@ from . import experiments as X
 from . import report as R
 from .demo import trajectory_demo
 from .master import Master
-from .ssp import CONTROLLERS, FMU_DIR, ROOT, SSP_DIR, build_ssp, load_system
+from .master import cleanup as master_cleanup
+from .ssp import CONTROLLERS, ROOT, build_ssp, load_system
+from .ssp import cleanup as ssp_cleanup
 
 
 def _args(argv):
@@ -52,32 +53,45 @@ def _args(argv):
 
 
 def _timing_section(ssps: dict) -> tuple[str, dict]:
-    """Where a step's time goes: one heave run per controller with a clock on every FMI call."""
-    lines = []
+    """Where a step's time goes: heave runs per controller, plain and with a clock on every FMI call."""
+    from .master import call_floor
+
     info = {}
-    for ctrl, path in ssps.items():
-        samples = []
-        for _ in range(3):
-            run = X.single(ctrl, "heave", duration=2.0)
-            system = X.system_for(ctrl)
-            m = Master(system, 1e-3, record=X.RECORD, parameters={"trajectory": run.trajectory_parameters()})
-            res_plain = m.run(run.duration)
-            res = m.run(run.duration, timing=True)
-            samples.append((res_plain.loop_time / run.steps, res.timing, res.loop_time / run.steps))
-        plain = statistics.median(s[0] for s in samples)
-        tim = samples[1][1] if len(samples) > 1 else samples[0][1]
-        n = tim["steps"]
-        per = {c: (tim["io_s"][c] + tim["step_s"][c]) / n for c in tim["io_s"]}
-        in_fmus = sum(per.values())
-        info[ctrl] = dict(per_step=plain, in_fmus=in_fmus, per=per, step={c: tim["step_s"][c] / n for c in per})
+    floor = None
+    for ctrl in ssps:
+        system = X.system_for(ctrl)
+        if floor is None:
+            floor = call_floor(system)
+        run = X.single(ctrl, "heave", duration=2.0)
+        m = Master(system, 1e-3, record=X.RECORD, parameters={"trajectory": run.trajectory_parameters()})
+        plain = statistics.median(m.run(run.duration).loop_time / run.steps for _ in range(3))
+        timed = [m.run(run.duration, timing=True).timing for _ in range(3)]
+        n = timed[0]["steps"]
+        calls = timed[0]["calls_per_step"]
+        per = {c: statistics.median((t["io_s"][c] + t["step_s"][c]) / n for t in timed) for c in timed[0]["io_s"]}
+        step = {c: statistics.median(t["step_s"][c] / n for t in timed) for c in per}
+        in_calls = sum(per.values())
+        compute = max(in_calls - calls * floor["ctypes_noop"], 0.0)
+        info[ctrl] = dict(per_step=plain, in_calls=in_calls, compute=compute, calls=calls, per=per, step=step)
     if not info:
         return "", info
-    lines += ["| controller | loop per step [µs] | inside FMI calls [µs] | master (Python, fmpy, ctypes) [µs] | "
-              "plant doStep [µs] | controller doStep + get/set [µs] | trajectory [µs] |", "|---|---|---|---|---|---|---|"]
+    us = 1e6
+    lines = [
+        f"One FMI call through ctypes costs {us * floor['ctypes_noop']:.2f} µs by itself (a no-op C call with "
+        f"the same arguments), the cheapest FMI call (fmi2GetReal of 0 values) {us * floor['get_real_0']:.2f} µs, "
+        f"a Trajectory doStep {us * floor['do_step']:.2f} µs. The master makes "
+        f"{next(iter(info.values()))['calls']} FMI calls per step; fmpy itself is only used to load and "
+        "instantiate (its per-call wrappers are bypassed).", "",
+        "| controller | step, total [µs] | inside the FMUs' calls [µs] | of which computation [µs] | "
+        "master overhead (Python loop + ctypes) [µs] | plant doStep [µs] | controller (set, get, doStep) [µs] | "
+        "trajectory [µs] |",
+        "|---|---|---|---|---|---|---|---|"]
     for ctrl, v in info.items():
-        lines.append(f"| {ctrl} | {1e6 * v['per_step']:.1f} | {1e6 * v['in_fmus']:.1f} | "
-                     f"{1e6 * max(v['per_step'] - v['in_fmus'], 0):.1f} | {1e6 * v['step']['platform']:.1f} | "
-                     f"{1e6 * v['per']['controller']:.1f} | {1e6 * v['per']['trajectory']:.1f} |")
+        lines.append(f"| {ctrl} | {us * v['per_step']:.1f} | {us * v['in_calls']:.1f} | {us * v['compute']:.1f} | "
+                     f"{us * max(v['per_step'] - v['compute'], 0):.1f} "
+                     f"({100 * max(v['per_step'] - v['compute'], 0) / v['per_step']:.0f} %) | "
+                     f"{us * v['step']['platform']:.1f} | {us * v['per']['controller']:.2f} | "
+                     f"{us * v['per']['trajectory']:.2f} |")
     return "\n".join(lines), info
 
 
@@ -165,13 +179,15 @@ def main(argv=None) -> int:
                      f"({args.processes} worker processes); whole command (with figures and CSV) "
                      f"{total:.1f} s so far.", ""]
         if timing_md:
-            sections += ["Where one step's time goes (heave, one process, a clock around every FMI call; "
-                         "median of 3 for the loop):", "", timing_md, ""]
+            sections += ["Where one step's time goes (heave, 2 s, one process; medians of 3 runs plain and 3 "
+                         "with a clock around every FMI call):", "", timing_md, ""]
         sections += ["Data: `protocol.csv` (the table), `sweep.csv`, `runs/<controller>_<test>.csv` "
                      "(every signal of every protocol run, 1 ms).", ""]
     sections.append(trajectory_demo(out, 4.0))
     report = out / "report.md"
     report.write_text("\n".join(sections) + "\n")
+    master_cleanup()
+    ssp_cleanup()
     print(f"report: {report} ({time.perf_counter() - wall0:.1f} s)")
     return 0
 

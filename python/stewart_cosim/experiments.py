@@ -10,12 +10,12 @@ from __future__ import annotations
 import math
 import os
 import pathlib
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from . import metrics as M
-from .master import Master
+from .master import Master, unzipped
 from .ssp import SSP_DIR, load_system
 
 DOFS = M.DOF_NAMES
@@ -205,7 +205,11 @@ def run_many(runs, ssp_dir=SSP_DIR, csv_dir=None, processes=None, progress=True)
     """Run every `Run`, in a pool of worker processes; returns the results in run order."""
     from tqdm import tqdm
 
-    processes = processes or min(len(runs), os.cpu_count() or 1)
+    processes = min(processes or os.cpu_count() or 1, len(runs)) or 1
+    # Read each SSP and unpack its FMUs here, once: the forked workers inherit both.
+    for c in dict.fromkeys(r.controller for r in runs):
+        for comp in system_for(c, ssp_dir).components.values():
+            unzipped(comp.fmu)
     total = sum(r.steps for r in runs)
     bar = tqdm(total=total, unit="step", unit_scale=True, desc="co-simulation", disable=not progress,
                smoothing=0.05)

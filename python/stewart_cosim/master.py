@@ -520,3 +520,43 @@ class Master:
             "calls_per_step": calls_io + len(steppers),
             "steps": n_steps,
         }
+
+
+def call_floor(system: System, component: str | None = None, n: int = 100_000) -> dict:
+    """The bare cost of one FMI call through ctypes from Python, on the cheapest calls an
+    FMU has: fmi2GetReal of zero values and fmi2DoStep of a trivial FMU (the first
+    component without inputs, e.g. Trajectory). Returns seconds per call."""
+    name = component or next(n_ for n_, c in system.components.items()
+                             if not any(v.causality == "input" for v in c.model.modelVariables))
+    inst = Instance(system.components[name], name)
+    try:
+        inst.slave.setupExperiment(startTime=0.0)
+        inst.slave.enterInitializationMode()
+        inst.slave.exitInitializationMode()
+        vr = (c_uint * 1)(0)
+        buf = np.zeros(1)
+        addr = buf.ctypes.data
+        f, c = inst.get_real, inst.c
+        t0 = _time.perf_counter()
+        for _ in range(n):
+            f(c, vr, 0, addr)
+        get0 = (_time.perf_counter() - t0) / n
+        f = inst.do_step
+        h = 1e-3
+        t0 = _time.perf_counter()
+        for k in range(n):
+            f(c, k * h, h, 1)
+        step = (_time.perf_counter() - t0) / n
+        # Bare ctypes: a C function that does nothing useful (memcpy of 0 bytes), called
+        # with the same kind of arguments: the cost of the Python -> C transition alone.
+        libc = ctypes.CDLL(None)
+        noop = libc.memcpy
+        noop.argtypes = [c_void_p, c_void_p, c_size_t]
+        noop.restype = c_void_p
+        t0 = _time.perf_counter()
+        for _ in range(n):
+            noop(addr, addr, 0)
+        bare = (_time.perf_counter() - t0) / n
+        return {"component": name, "get_real_0": get0, "do_step": step, "ctypes_noop": bare}
+    finally:
+        inst.free()
