@@ -653,7 +653,7 @@ pub fn real_status<M: Model>(instance: &Instance<M>, kind: fmi2StatusKind) -> Re
     if kind == fmi2StatusKind_fmi2LastSuccessfulTime {
         instance.last_successful_time()
     } else {
-        Err(instance.reject(Call::GetStatus, format!("fmi2GetRealStatus: status kind {kind} is not available")))
+        no_status(instance, kind)
     }
 }
 
@@ -662,16 +662,18 @@ pub fn boolean_status<M: Model>(instance: &Instance<M>, kind: fmi2StatusKind) ->
     if kind == fmi2StatusKind_fmi2Terminated {
         instance.terminated().map(|t| t as fmi2Boolean)
     } else {
-        Err(instance.reject(Call::GetStatus, format!("fmi2GetBooleanStatus: status kind {kind} is not available")))
+        no_status(instance, kind)
     }
 }
 
-/// Status kinds that a synchronous slave never has.
+/// A status the slave cannot give is `fmi2Discard` (FMI 2.0, section 4.2.3):
+/// a synchronous slave never has a pending step to report on.
 pub fn no_status<M: Model, T>(instance: &Instance<M>, kind: fmi2StatusKind) -> Result<T, Status> {
-    Err(instance.reject(
-        Call::GetStatus,
-        format!("status kind {kind} is not available: this slave runs synchronously (no fmi2Pending)"),
-    ))
+    instance.check_phase(Call::GetStatus)?;
+    instance.logger.error(&format!(
+        "fmi2GetXXXStatus: status kind {kind} is not available: this slave runs synchronously (no fmi2Pending)"
+    ));
+    Err(Status::Discard)
 }
 
 /// Export the 34 FMI 2.0 Co-Simulation functions for one model. Use once, in the

@@ -243,7 +243,8 @@ impl<M: Model> Instance<M> {
         if let Err(status) = self.check_phase(Call::Reset) {
             return status;
         }
-        let logger = std::mem::replace(&mut self.logger, Logger::new(Box::new(super::logging::NoSink), false));
+        let mut logger = std::mem::replace(&mut self.logger, Logger::new(Box::new(super::logging::NoSink), false));
+        logger.reset();
         *self = Instance::new(self.definition, logger);
         Status::Ok
     }
@@ -340,7 +341,7 @@ impl<M: Model> Instance<M> {
     fn set<T: Copy>(
         &mut self,
         value_references: &[u32],
-        values: &[T],
+        values_in: &[T],
         var_type: VarType,
         check: fn(&Variable, T) -> Result<(), String>,
         storage: fn(&mut Values) -> &mut [T],
@@ -351,7 +352,7 @@ impl<M: Model> Instance<M> {
         };
         let mut tunable_changed = false;
         let mut input_changed = false;
-        for (&vr, &value) in value_references.iter().zip(values) {
+        for (&vr, &value) in value_references.iter().zip(values_in) {
             let v = match self.variable(Call::Set, vr, var_type) {
                 Ok(v) => v,
                 Err(status) => return status,
@@ -371,19 +372,28 @@ impl<M: Model> Instance<M> {
             tunable_changed |= v.causality == super::variables::Causality::Parameter;
             input_changed |= v.causality == super::variables::Causality::Input;
         }
-        for (&vr, &value) in value_references.iter().zip(values) {
-            let slot = self.definition.variables[vr as usize].slot;
-            storage(&mut self.state.values)[slot] = value;
+        let store = |values: &mut Values| {
+            for (&vr, &value) in value_references.iter().zip(values_in) {
+                let slot = self.definition.variables[vr as usize].slot;
+                storage(values)[slot] = value;
+            }
+        };
+        if phase == SetPhase::Stepping && tunable_changed {
+            // The model may refuse the new parameters: try them on copies first.
+            if let Some(model) = self.state.model.as_ref() {
+                let (mut model, mut values) = (model.clone(), self.state.values.clone());
+                store(&mut values);
+                if let Err(e) = model.parameters_changed(&self.definition.io, &mut values, &self.logger) {
+                    return self.reject(Call::Set, format!("{}; nothing was set", e.message));
+                }
+                self.state.model = Some(model);
+                self.state.values = values;
+            }
+        } else {
+            store(&mut self.state.values);
         }
         if phase != SetPhase::Stepping || input_changed {
             self.state.outputs_current = false;
-        }
-        if phase == SetPhase::Stepping && tunable_changed {
-            if let Some(model) = self.state.model.as_mut() {
-                if let Err(e) = model.parameters_changed(&self.definition.io, &mut self.state.values, &self.logger) {
-                    return self.reject(Call::Set, e.message);
-                }
-            }
         }
         Status::Ok
     }

@@ -68,19 +68,28 @@ pub struct Logger {
     enabled: [bool; 4],
     /// Set when a warning was logged since the last [`Logger::take_warned`].
     warned: Cell<bool>,
+    /// `loggingOn` of `fmi2Instantiate`, restored by `fmi2Reset`.
+    logging_on_at_instantiation: bool,
 }
 
 impl Logger {
     pub fn new(sink: Box<dyn LogSink>, logging_on: bool) -> Self {
-        let mut logger = Logger { sink, enabled: [false; 4], warned: Cell::new(false) };
+        let mut logger =
+            Logger { sink, enabled: [false; 4], warned: Cell::new(false), logging_on_at_instantiation: logging_on };
         logger.enable_all(logging_on);
         logger
     }
 
-    /// `fmi2SetDebugLogging(loggingOn, 0, NULL)`: all categories but the verbose
-    /// call trace. Errors stay on regardless.
+    /// `fmi2SetDebugLogging(loggingOn, 0, NULL)`: every category on or off
+    /// (FMI 2.0, section 2.1.5). Errors stay on regardless.
     pub fn enable_all(&mut self, on: bool) {
-        self.enabled = [true, on, on, false];
+        self.enabled = [true, on, on, on];
+    }
+
+    /// Back to the settings `fmi2Instantiate` gave, as `fmi2Reset` requires.
+    pub fn reset(&mut self) {
+        self.enable_all(self.logging_on_at_instantiation);
+        self.warned.set(false);
     }
 
     pub fn set(&mut self, category: Category, on: bool) {
