@@ -76,15 +76,20 @@ fn logged(fragment: &str) -> bool {
     MESSAGES.lock().unwrap().iter().any(|m| m.contains(fragment))
 }
 
-fn instantiate(name: &str) -> fmi2Component {
+/// The host's callbacks: fmi-sys's C logger, which forwards to `log` (recorded here).
+fn callbacks() -> fmi2CallbackFunctions {
     let _ = log::set_logger(&Recorder).map(|()| log::set_max_level(log::LevelFilter::Trace));
-    let functions = fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
         logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,
         componentEnvironment: std::ptr::null_mut(),
-    };
+    }
+}
+
+fn instantiate(name: &str) -> fmi2Component {
+    let functions = callbacks();
     let name = CString::new(name).unwrap();
     let guid = CString::new(DEFINITION.guid.as_str()).unwrap();
     // SAFETY: valid strings and callbacks, as a host passes them.
@@ -184,14 +189,7 @@ fn null_pointers_and_foreign_handles_are_refused() {
 
 #[test]
 fn instantiate_refuses_a_wrong_guid_model_exchange_or_no_name() {
-    let _ = log::set_logger(&Recorder).map(|()| log::set_max_level(log::LevelFilter::Trace));
-    let functions = fmi2CallbackFunctions {
-        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let functions = callbacks();
     let name = CString::new("x").unwrap();
     let good = CString::new(DEFINITION.guid.as_str()).unwrap();
     let bad = CString::new("{not-the-guid}").unwrap();
