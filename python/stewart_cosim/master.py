@@ -369,6 +369,13 @@ class Master:
         n_steps = int(round((t_end - t0) / h))
         if n_steps < 1 or abs(n_steps * h - (t_end - t0)) > 1e-9 * max(1.0, abs(t_end)):
             raise ValueError(f"the run {t0}..{t_end} s is not a whole number of {h} s steps")
+        # The time grid in integer nanoseconds, as libcosim keeps it: t_k = (t0 + k·h) ns
+        # / 1e9, each step h_k = t_{k+1} − t_k in double. (k·0.001 in double drifts by
+        # an ulp from the correctly rounded k/1000, which an error-controlled integrator
+        # or the reference's sin(2πft) turns into visible differences between masters.)
+        t0_ns, h_ns = int(round(t0 * 1e9)), int(round(h * 1e9))
+        grid = [(t0_ns + k * h_ns) / 1e9 for k in range(n_steps + 1)]
+        steps = [grid[k + 1] - grid[k] for k in range(n_steps)]
         wall0 = _time.perf_counter()
         insts = {}
         try:
@@ -445,10 +452,11 @@ class Master:
             every = 250
             loop0 = _time.perf_counter()
             if timing:
-                self._timed_loop(n_steps, t0, h, base, row_bytes, ops, steppers, insts, exchange, bus)
+                self._timed_loop(n_steps, grid, steps, base, row_bytes, ops, steppers, insts, exchange, bus)
             else:
                 for k in range(n_steps):
-                    t = t0 + k * h
+                    t = grid[k]
+                    h = steps[k]
                     addr = base + k * row_bytes
                     if plain:
                         st = 0
@@ -479,13 +487,13 @@ class Master:
         finally:
             for inst in insts.values():
                 inst.free()
-        times = t0 + h * np.arange(n_steps + 1)
+        times = np.array(grid)
         res = Result(times, bus[:, :width], columns, _time.perf_counter() - wall0, self.order)
         res.loop_time = loop_time
         res.timing = getattr(self, "_timing", None) if timing else None
         return res
 
-    def _timed_loop(self, n_steps, t0, h, base, row_bytes, ops, steppers, insts, exchange, bus):
+    def _timed_loop(self, n_steps, grid, steps, base, row_bytes, ops, steppers, insts, exchange, bus):
         """The same loop with a clock around every FMI call (perf_counter_ns costs ~50 ns,
         measured and subtracted)."""
         clock = _time.perf_counter_ns
@@ -497,7 +505,7 @@ class Master:
         step = {n: 0 for n in insts}
         calls_io = len(ops)
         for k in range(n_steps):
-            t = t0 + k * h
+            t, h = grid[k], steps[k]
             addr = base + k * row_bytes
             for kind, f, c, vr, cnt, off, extra, n in ops:
                 if kind == 2:

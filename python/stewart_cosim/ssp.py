@@ -36,8 +36,10 @@ from dataclasses import dataclass, field
 from lxml import etree
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-FMU_DIR = ROOT / "target" / "fmu"
-SSP_DIR = ROOT / "target" / "ssp"
+# Where the packaged FMUs are read and the SSPs written (overridable, e.g. to try FMUs
+# built elsewhere): STEWART_FMU_DIR, STEWART_SSP_DIR.
+FMU_DIR = pathlib.Path(os.environ.get("STEWART_FMU_DIR", ROOT / "target" / "fmu"))
+SSP_DIR = pathlib.Path(os.environ.get("STEWART_SSP_DIR", ROOT / "target" / "ssp"))
 TEMPLATE = ROOT / "ssp" / "stewart.ssd"
 
 CONTROLLERS = ("PDFC", "AFLC", "TFL")

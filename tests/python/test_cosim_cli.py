@@ -9,9 +9,10 @@ import pytest
 REPO = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "python"))
 
+from stewart_cosim import ssp  # noqa: E402
 from stewart_cosim.__main__ import main  # noqa: E402
 
-FMU_DIR = REPO / "target" / "fmu"
+FMU_DIR = ssp.FMU_DIR
 
 
 def test_help_lists_the_options():

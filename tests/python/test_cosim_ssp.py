@@ -18,7 +18,7 @@ sys.path.insert(0, str(REPO / "python"))
 from stewart_cosim import ssp  # noqa: E402
 from stewart_cosim.master import Master  # noqa: E402
 
-FMU_DIR = REPO / "target" / "fmu"
+FMU_DIR = ssp.FMU_DIR
 LOOP_FMUS = ["Trajectory", "StewartPlatform", "AFLC", "PDFC", "TFL"]
 
 
