@@ -53,45 +53,49 @@ def _args(argv):
 
 
 def _timing_section(ssps: dict) -> tuple[str, dict]:
-    """Where a step's time goes: heave runs per controller, plain and with a clock on every FMI call."""
-    from .master import call_floor
+    """Where a step's time goes, per controller (heave, 2 s, in this process):
+    - the loop as run (median of 3);
+    - the same loop with every FMI call replaced by a C no-op: the master's own cost;
+    - the same loop with a clock around every FMI call: the share of each FMU;
+    - the loop written with fmpy's FMU2Slave methods, for comparison."""
+    from .master import fmpy_api_loop
 
     info = {}
-    floor = None
     for ctrl in ssps:
         system = X.system_for(ctrl)
-        if floor is None:
-            floor = call_floor(system)
         run = X.single(ctrl, "heave", duration=2.0)
-        m = Master(system, 1e-3, record=X.RECORD, parameters={"trajectory": run.trajectory_parameters()})
-        plain = statistics.median(m.run(run.duration).loop_time / run.steps for _ in range(3))
+        params = {"trajectory": run.trajectory_parameters()}
+        m = Master(system, 1e-3, record=X.RECORD, parameters=params)
+        med = lambda f: statistics.median(f() for _ in range(3))  # noqa: E731
+        plain = med(lambda: m.run(run.duration).loop_time / run.steps)
+        null = med(lambda: m.run(run.duration, null_calls=True).loop_time / run.steps)
         timed = [m.run(run.duration, timing=True).timing for _ in range(3)]
         n = timed[0]["steps"]
-        calls = timed[0]["calls_per_step"]
-        per = {c: statistics.median((t["io_s"][c] + t["step_s"][c]) / n for t in timed) for c in timed[0]["io_s"]}
-        step = {c: statistics.median(t["step_s"][c] / n for t in timed) for c in per}
-        in_calls = sum(per.values())
-        compute = max(in_calls - calls * floor["ctypes_noop"], 0.0)
-        info[ctrl] = dict(per_step=plain, in_calls=in_calls, compute=compute, calls=calls, per=per, step=step)
+        share = {c: statistics.median((t["io_s"][c] + t["step_s"][c]) / n for t in timed) for c in timed[0]["io_s"]}
+        total_share = sum(share.values()) or 1.0
+        fmus = max(plain - null, 0.0)
+        api = fmpy_api_loop(system, run.duration, params)
+        info[ctrl] = dict(per_step=plain, master=null, fmus=fmus, calls=timed[0]["calls_per_step"],
+                          share={c: fmus * v / total_share for c, v in share.items()}, fmpy_api=api)
     if not info:
         return "", info
     us = 1e6
+    calls = next(iter(info.values()))["calls"]
     lines = [
-        f"One FMI call through ctypes costs {us * floor['ctypes_noop']:.2f} µs by itself (a no-op C call with "
-        f"the same arguments), the cheapest FMI call (fmi2GetReal of 0 values) {us * floor['get_real_0']:.2f} µs, "
-        f"a Trajectory doStep {us * floor['do_step']:.2f} µs. The master makes "
-        f"{next(iter(info.values()))['calls']} FMI calls per step; fmpy itself is only used to load and "
-        "instantiate (its per-call wrappers are bypassed).", "",
-        "| controller | step, total [µs] | inside the FMUs' calls [µs] | of which computation [µs] | "
-        "master overhead (Python loop + ctypes) [µs] | plant doStep [µs] | controller (set, get, doStep) [µs] | "
-        "trajectory [µs] |",
+        f"The master makes {calls} FMI calls per step (3 getReal, 2 setReal, 3 doStep) through ctypes "
+        "prototypes of the FMUs' own functions; fmpy loads and instantiates the FMUs, its per-call wrappers "
+        "are not in the loop. *Master* = the same loop with every FMI call replaced by a C function that "
+        "returns at once (Python loop + ctypes marshalling); *FMUs* = the rest, split by a clock around each "
+        "call. *fmpy API loop* = the same stepping written with `FMU2Slave.getReal/setReal/doStep`.", "",
+        "| controller | per step [µs] | master [µs] | FMUs [µs] | plant [µs] | controller [µs] | trajectory [µs] "
+        "| fmpy API loop [µs] |",
         "|---|---|---|---|---|---|---|---|"]
     for ctrl, v in info.items():
-        lines.append(f"| {ctrl} | {us * v['per_step']:.1f} | {us * v['in_calls']:.1f} | {us * v['compute']:.1f} | "
-                     f"{us * max(v['per_step'] - v['compute'], 0):.1f} "
-                     f"({100 * max(v['per_step'] - v['compute'], 0) / v['per_step']:.0f} %) | "
-                     f"{us * v['step']['platform']:.1f} | {us * v['per']['controller']:.2f} | "
-                     f"{us * v['per']['trajectory']:.2f} |")
+        sh = v["share"]
+        lines.append(f"| {ctrl} | {us * v['per_step']:.1f} | {us * v['master']:.1f} "
+                     f"({100 * v['master'] / v['per_step']:.0f} %) | {us * v['fmus']:.1f} | "
+                     f"{us * sh['platform']:.1f} | {us * sh['controller']:.1f} | {us * sh['trajectory']:.1f} | "
+                     f"{us * v['fmpy_api']:.1f} |")
     return "\n".join(lines), info
 
 
@@ -179,8 +183,8 @@ def main(argv=None) -> int:
                      f"({args.processes} worker processes); whole command (with figures and CSV) "
                      f"{total:.1f} s so far.", ""]
         if timing_md:
-            sections += ["Where one step's time goes (heave, 2 s, one process; medians of 3 runs plain and 3 "
-                         "with a clock around every FMI call):", "", timing_md, ""]
+            sections += ["Where one step's time goes (heave, 2 s, one process, medians of 3 runs):", "",
+                         timing_md, ""]
         sections += ["Data: `protocol.csv` (the table), `sweep.csv`, `runs/<controller>_<test>.csv` "
                      "(every signal of every protocol run, 1 ms).", ""]
     sections.append(trajectory_demo(out, 4.0))

@@ -157,11 +157,13 @@ def analyse(run: Run, res, u_max: float) -> list[dict]:
         db, lag = M.gain_phase(ref[:, j], pose[:, j], t, f, w)
         rms, peak = M.tracking_error(ref[:, j], pose[:, j], w)
         leg_rms = float(np.sqrt(np.mean((lref[w] - length[w]) ** 2, axis=0)).max())
+        # Growth of the joint-space error over the window (all six legs, one scale).
+        grow = M.growth(lref - length, t, f, w)
         row = dict(
             controller=run.controller, test=run.test, kind=run.kind, dof=DOFS[j], frequency=f,
             amplitude=run.amplitude[j], gain_db=db, lag_deg=lag, err_rms=rms, err_peak=peak,
             leg_err_rms=leg_rms, saturation_s=sat_total, saturation_frac=sat_total / (t[-1] - t[0]),
-            window_s=(w.stop - w.start) * h, duration=run.duration,
+            window_s=(w.stop - w.start) * h, duration=run.duration, growth=grow,
         )
         if len(run.driven) == 1:
             c = M.coupling(pose, j, run.amplitude[j], w)
@@ -211,8 +213,10 @@ def run_many(runs, ssp_dir=SSP_DIR, csv_dir=None, processes=None, progress=True)
         for comp in system_for(c, ssp_dir).components.values():
             unzipped(comp.fmu)
     total = sum(r.steps for r in runs)
-    bar = tqdm(total=total, unit="step", unit_scale=True, desc="co-simulation", disable=not progress,
-               smoothing=0.05)
+    import sys
+
+    bar = tqdm(total=total, unit="step", unit_scale=True, desc=f"{len(runs)} runs", disable=not progress,
+               smoothing=0.05, mininterval=0.2 if sys.stderr.isatty() else 5.0)
     results = [None] * len(runs)
     jobs = [(r, ssp_dir, csv_dir) for r in runs]
     if processes <= 1:

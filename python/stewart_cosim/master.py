@@ -354,12 +354,16 @@ class Master:
     # -- running ----------------------------------------------------------------------
 
     def run(self, stop_time: float | None = None, progress=None, start_time: float | None = None,
-            timing: bool = False) -> Result:
+            timing: bool = False, null_calls: bool = False) -> Result:
         """Simulate from start_time to stop_time; `progress(n_steps_done)` is called every 250 steps.
 
         `timing`: also measure the time spent inside each component's FMI calls
         (``Result.timing``: seconds per component for get/set and for doStep, and the
-        loop's total), at the price of a slower loop."""
+        loop's total), at the price of a slower loop.
+        `null_calls`: run the very same loop with every FMI call replaced by a C function
+        that returns 0 at once (libc ``abs(0)``, same ctypes argument types): what is
+        left is the master's own cost per step (Python loop, ctypes marshalling);
+        the FMUs are instantiated and initialized but never stepped."""
         system = self.system
         t0 = system.start_time if start_time is None else float(start_time)
         t_end = stop_time if stop_time is not None else system.stop_time
@@ -450,6 +454,11 @@ class Master:
             get_ops = [o for o in ops if o[0] == 0]
             plain = all(o[0] != 2 for o in ops)
             every = 250
+            if null_calls:
+                ops = [(kind, _null(f), 0, vr, cnt, off, extra, n) for kind, f, c, vr, cnt, off, extra, n in ops]
+                ops = [o if o[0] != 2 else (1,) + o[1:] for o in ops]
+                steppers = [(_null(f), 0, n) for f, c, n in steppers]
+                plain = True
             loop0 = _time.perf_counter()
             if timing:
                 self._timed_loop(n_steps, grid, steps, base, row_bytes, ops, steppers, insts, exchange, bus)
@@ -530,6 +539,22 @@ class Master:
         }
 
 
+_NULLS: dict = {}
+
+
+def _null(f):
+    """A prototype of libc's abs with the argument types of FMI function `f`: called with
+    a component pointer of 0 it returns 0 (fmi2OK) without touching anything."""
+    key = tuple(f.argtypes)
+    if key not in _NULLS:
+        libc = ctypes.CDLL(None)
+        g = type(libc.abs)(("abs", libc))
+        g.argtypes = list(f.argtypes)
+        g.restype = c_int
+        _NULLS[key] = g
+    return _NULLS[key]
+
+
 def call_floor(system: System, component: str | None = None, n: int = 100_000) -> dict:
     """The bare cost of one FMI call through ctypes from Python, on the cheapest calls an
     FMU has: fmi2GetReal of zero values and fmi2DoStep of a trivial FMU (the first
@@ -568,3 +593,46 @@ def call_floor(system: System, component: str | None = None, n: int = 100_000) -
         return {"component": name, "get_real_0": get0, "do_step": step, "ctypes_noop": bare}
     finally:
         inst.free()
+
+
+def fmpy_api_loop(system: System, stop_time: float, parameters: dict | None = None, step: float = 1e-3) -> float:
+    """The same Gauss–Seidel loop written with fmpy's own ``FMU2Slave`` methods
+    (getReal / setReal / doStep with Python lists), for comparison: seconds per step.
+    Nothing is recorded; it only answers what fmpy's convenience layer would cost."""
+    comps = system.components
+    insts = {n: Instance(c, n) for n, c in comps.items()}
+    try:
+        for n, inst in insts.items():
+            values = {k: v for k, (typ, v) in inst.comp.parameters.items()}
+            values.update((parameters or {}).get(n, {}))
+            for name, value in values.items():
+                inst.set_value(name, value)
+            inst.slave.setupExperiment(startTime=0.0)
+            inst.slave.enterInitializationMode()
+            inst.slave.exitInitializationMode()
+        non_ft = [n for n in comps if not insts[n].feedthrough]
+        ft = [n for n in comps if insts[n].feedthrough]
+        outs = {n: [] for n in comps}
+        ins = {n: [] for n in comps}
+        for k in system.connections:
+            outs[k.start_element].append(comps[k.start_element].variables[k.start_connector].valueReference)
+            ins[k.end_element].append((comps[k.end_element].variables[k.end_connector].valueReference,
+                                       k.start_element, len(outs[k.start_element]) - 1))
+        values = {}
+        n_steps = int(round(stop_time / step))
+        t0 = _time.perf_counter()
+        for k in range(n_steps):
+            t = k * step
+            for n in non_ft:
+                values[n] = insts[n].slave.getReal(outs[n])
+            for n in ft + non_ft:
+                if ins[n]:
+                    insts[n].slave.setReal([vr for vr, _, _ in ins[n]], [values[s][i] for _, s, i in ins[n]])
+                if n in ft:
+                    values[n] = insts[n].slave.getReal(outs[n])
+            for inst in insts.values():
+                inst.slave.doStep(t, step)
+        return (_time.perf_counter() - t0) / n_steps
+    finally:
+        for inst in insts.values():
+            inst.free()

@@ -110,3 +110,19 @@ def saturation_time(spool: np.ndarray, u: np.ndarray, h: float, u_max: float = 1
     `spool` and `u` are (n, 6); sample k counts for h seconds (the hold interval)."""
     sat = (np.abs(np.asarray(spool)) >= spool_limit) | (np.abs(np.asarray(u)) >= u_max * (1 - 1e-12))
     return float(np.count_nonzero(sat.any(axis=1)) * h), sat.sum(axis=0) * h
+
+
+def growth(error: np.ndarray, t: np.ndarray, frequency: float, window: slice) -> float:
+    """RMS of `error` (n, k) over the last period of the window over its RMS over the
+    first period: ≈ 1 in a periodic steady state, > 1 while an oscillation grows (an
+    unstable loop), < 1 while a transient still decays."""
+    h = float(t[1] - t[0])
+    n = int(round(1.0 / (frequency * h)))
+    e = np.asarray(error)[window]
+    if e.ndim == 1:
+        e = e[:, None]
+    if len(e) < 2 * n:
+        return math.nan
+    first = np.sqrt(np.mean(e[:n] ** 2))
+    last = np.sqrt(np.mean(e[-n:] ** 2))
+    return float(last / first) if first > 0 else (math.inf if last > 0 else 1.0)

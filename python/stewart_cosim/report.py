@@ -107,6 +107,14 @@ def _fmt(v, spec=".2f"):
     return format(v, spec)
 
 
+def _steady(r) -> str:
+    g = r.get("growth", math.nan)
+    if isinstance(g, float) and math.isnan(g):
+        return " –"
+    lost = r["err_rms"] > abs(r["amplitude"])  # the error exceeds the motion: tracking is lost
+    return f" {'yes' if g < 1.5 and not lost else '**no**'} ({g:.2f}{', error > amplitude' if lost else ''})"
+
+
 def maxima(rows: list[dict]) -> dict:
     out = {}
     for ctrl in sorted({r["controller"] for r in rows}, key=list(COLORS).index):
@@ -139,30 +147,35 @@ def protocol_tables(rows: list[dict]) -> str:
         lines.append("")
     if single:
         lines += ["### Each DOF driven alone (MODEL.md section 6)", "",
-                  "Amplitude ratio and phase lag of the driven DOF at the drive frequency; coupling = the "
+                  "Amplitude ratio and phase lag of the driven DOF at the drive frequency; steady? = whether the "
+                  "joint-space error's RMS over the last period of the window stays below 1.5 × that over its first "
+                  "period (in brackets: the ratio; **no** = the oscillation still grows, the loop is unstable "
+                  "or limit-cycling, and its gain and lag are not meaningful); coupling = the "
                   "largest RMS motion of another DOF over the driven reference amplitude (angles × R_u = "
                   "0.56 m); tracking error of the driven DOF over the analysis window; time with a valve "
                   "saturated (|spool| ≥ 0.99 or |u| ≥ u_max) over the whole run.", "",
                   "| controller | DOF | ratio [dB] | lag [deg] | coupling [%] (into) | RMS error | peak error | "
-                  "leg error RMS [mm] | saturated [s] |",
-                  "|---|---|---|---|---|---|---|---|---|"]
+                  "leg error RMS [mm] | saturated [s] | steady? |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
         for r in single:
             j = DOFS.index(r["dof"])
             s, u = unit(j)
             lines.append(
                 f"| {r['controller']} | {r['dof']} | {r['gain_db']:+.2f} | {r['lag_deg']:.1f} | "
                 f"{_fmt(100 * r['coupling_max'], '.2f')} ({r['coupling_dof']}) | {s * r['err_rms']:.3f} {u} | "
-                f"{s * r['err_peak']:.3f} {u} | {1e3 * r['leg_err_rms']:.3f} | {r['saturation_s']:.3f} |")
+                f"{s * r['err_peak']:.3f} {u} | {1e3 * r['leg_err_rms']:.3f} | {r['saturation_s']:.3f} |"
+                f"{_steady(r)} |")
         lines.append("")
     if both:
         lines += ["### All six DOFs at once", "",
-                  "| controller | DOF | ratio [dB] | lag [deg] | RMS error | peak error | saturated [s] |",
-                  "|---|---|---|---|---|---|---|"]
+                  "| controller | DOF | ratio [dB] | lag [deg] | RMS error | peak error | saturated [s] | steady? |",
+                  "|---|---|---|---|---|---|---|---|"]
         for r in both:
             j = DOFS.index(r["dof"])
             s, u = unit(j)
             lines.append(f"| {r['controller']} | {r['dof']} | {r['gain_db']:+.2f} | {r['lag_deg']:.1f} | "
-                         f"{s * r['err_rms']:.3f} {u} | {s * r['err_peak']:.3f} {u} | {r['saturation_s']:.3f} |")
+                         f"{s * r['err_rms']:.3f} {u} | {s * r['err_peak']:.3f} {u} | {r['saturation_s']:.3f} |"
+                         f"{_steady(r)} |")
         lines.append("")
     return "\n".join(lines)
 
