@@ -57,6 +57,11 @@ def fig4(results: list[dict], out: pathlib.Path, test: str = "single", last: flo
             ax.plot(t[sel], scale * r["pose"][sel, j], color=COLORS.get(run["controller"]), lw=1.1,
                     label=run["controller"])
         a, f = PAPER[DOFS[j]]
+        lim = 2.0 * a * scale
+        lo, hi = ax.get_ylim()
+        if lo < -lim or hi > lim:  # a run that lost tracking: keep the reference readable
+            ax.set_ylim(-lim, lim)
+            ax.text(0.01, 0.02, "some responses off scale", transform=ax.transAxes, fontsize=7, color="gray")
         ax.set_title(f"{DOFS[j]}: {a * scale:.3g} {u}, {f:g} Hz")
         ax.set_ylabel(f"{DOFS[j]} [{u}]")
         ax.grid(True, alpha=0.4)
@@ -76,16 +81,21 @@ def bode(rows: list[dict], out: pathlib.Path) -> pathlib.Path:
     fig, axes = plt.subplots(2, 6, figsize=(18, 6.5), sharex=True)
     for j, dof in enumerate(DOFS):
         for ctrl in COLORS:
-            pts = sorted((r["frequency"], r["gain_db"], r["lag_deg"], r["saturation_s"]) for r in rows
+            pts = sorted((r["frequency"], r["gain_db"], r["lag_deg"], r["saturation_s"], steady(r)) for r in rows
                          if r["controller"] == ctrl and r["dof"] == dof)
             if not pts:
                 continue
-            f, g, lag, sat = map(np.array, zip(*pts))
+            f, g, lag, sat, ok = map(np.array, zip(*pts))
             axes[0, j].semilogx(f, g, "o-", color=COLORS[ctrl], ms=3, label=ctrl)
             axes[1, j].semilogx(f, -lag, "o-", color=COLORS[ctrl], ms=3, label=ctrl)
             s = sat > 0
             if s.any():
                 axes[0, j].plot(f[s], g[s], "x", color="k", ms=7)
+            bad = ~ok.astype(bool)
+            if bad.any():
+                for row in (0, 1):
+                    y = g if row == 0 else -lag
+                    axes[row, j].plot(f[bad], y[bad], "o", mfc="white", mec=COLORS[ctrl], ms=7)
         axes[0, j].set_title(dof)
         axes[0, j].grid(True, which="both", alpha=0.4)
         axes[1, j].grid(True, which="both", alpha=0.4)
@@ -93,7 +103,8 @@ def bode(rows: list[dict], out: pathlib.Path) -> pathlib.Path:
     axes[0, 0].set_ylabel("amplitude ratio [dB]")
     axes[1, 0].set_ylabel("phase [deg]")
     axes[0, 0].legend(fontsize=8)
-    fig.suptitle("Frequency response of each DOF (pose / reference), driven alone; x = a valve saturated")
+    fig.suptitle("Frequency response of each DOF (pose / reference), driven alone; "
+                 "x = a valve saturated, open circle = no steady state")
     fig.tight_layout()
     path = out / "bode.png"
     fig.savefig(path, dpi=80)
@@ -105,6 +116,11 @@ def _fmt(v, spec=".2f"):
     if v is None or (isinstance(v, float) and math.isnan(v)):
         return "–"
     return format(v, spec)
+
+
+def steady(r) -> bool:
+    g = r.get("growth", math.nan)
+    return bool(g < 1.5 and r["err_rms"] <= abs(r["amplitude"])) if not math.isnan(g) else True
 
 
 def _steady(r) -> str:
