@@ -96,6 +96,11 @@ def _timing_section(ssps: dict) -> tuple[str, dict]:
                      f"({100 * v['master'] / v['per_step']:.0f} %) | {us * v['fmus']:.1f} | "
                      f"{us * sh['platform']:.1f} | {us * sh['controller']:.1f} | {us * sh['trajectory']:.1f} | "
                      f"{us * v['fmpy_api']:.1f} |")
+    if "AFLC" in info and "TFL" in info:
+        a, t = info["AFLC"]["share"]["controller"], info["TFL"]["share"]["controller"]
+        lines += ["", f"The paper's claim that AFLC runs faster than model-based control: the AFLC FMU takes "
+                      f"{us * a:.1f} µs per step (set inputs, get u, doStep), the computed-force TFL {us * t:.1f} µs "
+                      f"({t / a:.1f}×)."]
     return "\n".join(lines), info
 
 

@@ -196,6 +196,15 @@ def protocol_tables(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def _crossing(f, g, level):
+    """First frequency where g falls to `level`, interpolated linearly in log f."""
+    for i in range(1, len(f)):
+        if g[i] <= level < g[i - 1]:
+            a = (level - g[i - 1]) / (g[i] - g[i - 1])
+            return math.exp(math.log(f[i - 1]) + a * (math.log(f[i]) - math.log(f[i - 1])))
+    return f[0] if g and g[0] <= level else None
+
+
 def sweep_summary(rows: list[dict]) -> str:
     if not rows:
         return ""
@@ -208,12 +217,12 @@ def sweep_summary(rows: list[dict]) -> str:
             rs = sorted((r for r in rows if r["controller"] == ctrl and r["dof"] == dof), key=lambda r: r["frequency"])
             if not rs:
                 continue
-            bw = next((r["frequency"] for r in rs if r["gain_db"] <= -3.0), None)
+            bw = _crossing([r["frequency"] for r in rs], [r["gain_db"] for r in rs], -3.0)
             cells = []
             for f in pick:
                 r = next(r for r in rs if r["frequency"] == f)
                 cells.append(f"{r['gain_db']:+.2f} / {r['lag_deg']:.0f}°")
             sat = [f"{r['frequency']:g}" for r in rs if r["saturation_s"] > 0]
-            lines.append(f"| {ctrl} | {dof} | {'> %g' % freqs[-1] if bw is None else '≤ %g' % bw} | "
+            lines.append(f"| {ctrl} | {dof} | {'> %g' % freqs[-1] if bw is None else '%.2g' % bw} | "
                          + " | ".join(cells) + f" | {', '.join(sat) or 'none'} |")
     return "\n".join(lines)
