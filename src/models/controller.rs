@@ -453,3 +453,77 @@ If the inputs admit no command (a reference pose without inverse kinematics; for
 without forward kinematics), the step is discarded with a message.</p>"#
     };
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::logging::NoSink;
+    use crate::fmi2::Definition;
+    use crate::models::{Aflc, Pdfc, Tfl};
+
+    /// The timing contract on the model, for each law: `update_outputs` gives the command for
+    /// the inputs just set without touching the memory (asking twice, or asking and then
+    /// stepping, gives the same numbers), and `do_step` commits it, so the next sample uses it.
+    fn timing_contract<M: Model<Io = ControllerIo<L>>, L: Law>() {
+        let def = Definition::<M>::new();
+        let io = &def.io;
+        let log = Logger::new(Box::new(NoSink), false);
+        let mut values = Values::from_start(&def.variables);
+        let mut model = M::initialize(io, &mut values, 0.0, &log).unwrap();
+        // Unconnected at the start values (the plant's home at rest): a benign command.
+        let u0 = values.array(io.common.u);
+        assert!(u0.iter().all(|u| u.abs() < 0.05), "{} at home: {u0:?}", M::INFO.model_identifier);
+        let mut t = 0.0;
+        model.do_step(io, &mut values, t, 1e-3, &log).unwrap();
+        t += 1e-3;
+        for k in 0..3 {
+            // New inputs at t: leg 2 longer, a pressure change, a reference rate.
+            let mut length = values.array(io.common.length);
+            length[1] += 2e-4 * (k + 1) as f64;
+            values.set_array(io.common.length, &length);
+            let mut p_a = values.array(io.common.p_a);
+            p_a[1] += 1e4;
+            values.set_array(io.common.p_a, &p_a);
+            values.set(io.common.pose_ref_dot.at(2), 0.01);
+            let mut asked = values.clone();
+            model.update_outputs(io, &mut asked, t, &log).unwrap();
+            let mut again = values.clone();
+            model.update_outputs(io, &mut again, t, &log).unwrap();
+            assert_eq!(asked.real, again.real, "asking twice gives the same outputs");
+            model.do_step(io, &mut values, t, 1e-3, &log).unwrap();
+            assert_eq!(values.array(io.common.u), asked.array(io.common.u), "do_step sends what was read before it");
+            t += 1e-3;
+        }
+        // After the commits, the same inputs at the next time give a different command
+        // (the memory moved on: rates, H(t − Δt), the last command).
+        let mut next = values.clone();
+        model.update_outputs(io, &mut next, t, &log).unwrap();
+        assert_ne!(next.array(io.common.u), values.array(io.common.u));
+    }
+
+    #[test]
+    fn update_outputs_does_not_commit_and_do_step_sends_the_same_command() {
+        timing_contract::<Aflc, crate::models::aflc::AflcLaw>();
+        timing_contract::<Pdfc, crate::models::pdfc::PdfcLaw>();
+        timing_contract::<Tfl, crate::models::tfl::TflLaw>();
+    }
+
+    #[test]
+    fn the_three_controllers_share_the_interface_names() {
+        fn names<M: Model>() -> Vec<String> {
+            Definition::<M>::new().variables.into_iter().map(|v| v.name).collect()
+        }
+        let contract: Vec<String> = ["pose_ref", "pose_ref_dot", "pose_ref_ddot", "length", "pA", "pB", "u", "length_ref", "e"]
+            .iter()
+            .flat_map(|n| (1..=6).map(move |k| format!("{n}[{k}]")))
+            .chain(["R_u", "R_d", "alpha_u", "alpha_d", "z_a", "l0", "stroke"].map(String::from))
+            .collect();
+        for all in [names::<Aflc>(), names::<Pdfc>(), names::<Tfl>()] {
+            // Same names, same order (so also the same value references).
+            assert_eq!(all[..contract.len() - 7], contract[..contract.len() - 7]);
+            for name in &contract {
+                assert!(all.contains(name), "{name} missing");
+            }
+        }
+    }
+}
