@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AFLC" guid="{7c42c57b-4429-5dfd-bc21-ad1520cf0a0f}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AFLC" guid="{a88d6f75-455f-5e1a-a6c1-bd661a8f2c7a}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AFLC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -61,6 +61,9 @@
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m/(s.Pa)">
+      <BaseUnit kg="-1" m="2" s="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -336,7 +339,7 @@
       <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="K_p1" valueReference="88" description="Leg error gain K_p1" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0" start="12"/>
+      <Real unit="1/s" min="0" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="e_max" valueReference="89" description="Error scale of the continuous switch (29)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" start="0.02"/>
@@ -351,12 +354,18 @@
       <Real unit="m/s" displayUnit="mm/s" min="0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="h_filter" valueReference="93" description="Corner of the low-pass on the estimate H(t - dt); 0 = none (the paper's exact form)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="Hz" min="0" start="2"/>
+      <Real unit="Hz" min="0" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="switch" valueReference="94" description="0: continuous switch (29), 1: hard switch (28)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="K_pf" valueReference="94" description="Active damping: -K_pf (p_L - lowpass(p_L)) in the bracket of eq (23); 0 = off (the paper's law)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/(s.Pa)" min="0" start="1e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_filter" valueReference="95" description="Corner of the low-pass whose output the damping term subtracts from p_L" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="Hz" min="0" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="switch" valueReference="96" description="0: continuous switch (29), 1: hard switch (28)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="H_form" valueReference="95" description="0: H from pressures, eq (25); 1: time-delay estimation from the last command and rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="H_form" valueReference="97" description="0: H from pressures, eq (25); 1: time-delay estimation from the last command and rate" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>

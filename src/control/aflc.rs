@@ -23,22 +23,29 @@
 //! Every coefficient is the controller's own nominal value (`k_q` and [`NominalHydraulics`]),
 //! not the plant's.
 //!
-//! # The low-pass on `H` (a finding, not in the paper)
+//! # Two additions the plant needs at 1 ms (findings, not in the paper; 0 turns each off)
 //!
-//! Used as printed (`h = k H(t − Δt)`, `h_filter = ∞`), both forms destabilize the plant of
-//! MODEL.md at 1 ms within a second on surge, sway, roll and pitch, for any `K_p1` from 6 to
-//! 25 /s (closed-loop scan, `tests/closed_loop.rs`, `scan`): eq (25)'s `k_c p_L` term cancels
-//! the valve's flow–pressure droop, which is the main damping of the lightly damped
-//! hydraulic modes (the surge/pitch modes are the softest: PDFC alone goes unstable there at
-//! `K_p` ≈ 25 /s), and its `C_v ṗ_L` term cancels the oil compliance one sample late; the
-//! time-delay form is a velocity integrator of gain `1/Δt` acting through the 80 Hz valve.
-//! `H` is therefore passed through a first-order low-pass (`h_filter`, exact discretization,
-//! default 2 Hz): the tracking-relevant, slowly varying part of `H` (load pressure, leakage,
-//! flow-gain error) survives; what would feed the hydraulic resonance back does not. 5 Hz
-//! was still unstable on pitch (pressure form) and surge/pitch (time-delay form); 2 Hz is
-//! stable on all six tests in both forms. The price: the time-delay estimate now adapts
-//! to a flow-gain error at ≈ 2 Hz, not within one sample, so it only partly removes it at
-//! the 2.5–3 Hz drive frequencies.
+//! Used as printed (`h = k H(t − Δt)`), both forms destabilize the plant of MODEL.md at
+//! 1 ms within a second on surge, sway, roll and pitch, for any `K_p1` from 6 to 25 /s
+//! (closed-loop scan, `tests/closed_loop.rs`, `scan`). Eq (25)'s `k_c p_L` term cancels the
+//! valve's flow–pressure droop, which is the main damping of the lightly damped hydraulic
+//! modes (the surge/pitch modes are the softest: PDFC alone goes unstable there at
+//! `K_p` ≈ 25 /s), and `C_v ṗ_L` cancels the oil compliance a sample late; the time-delay
+//! form is a velocity integrator of gain `1/Δt` behind the 80 Hz valve. Hence:
+//!
+//! - `h_filter`: `H` passes a first-order low-pass (exact discretization, default 20 Hz):
+//!   the slowly varying part of `H` (load pressure, leakage, flow-gain error) survives, the
+//!   part at the hydraulic modes does not;
+//! - `pressure_damping` `K_pf` (default 1e-7 (m/s)/Pa, with its 5 Hz high-pass): active
+//!   damping, `−K_pf (p_L − p̄_L)` inside the bracket of eq (23): the classical dynamic
+//!   pressure feedback, a larger `k_c` at high frequency only. 1e-7 is ≈ `ζ_h` 0.3 by the
+//!   linear estimate `k_c = 2 ζ A1² / √(K_h m)` with `K_pf = k_c/A1`; 3e-7 overdamps
+//!   (errors of tens of mm).
+//!
+//! With the low-pass alone, 2 Hz is needed for stability, and then the time-delay estimate
+//! adapts to a flow-gain error too slowly for the 2.5–3 Hz drives (a +20 % `k_q` error moved
+//! the lag by 6.5°). With the damping, 20 Hz is stable on all six tests in both forms and
+//! the time-delay form keeps its lag within 2° under a ±20 % `k_q` error.
 
 use serde::{Deserialize, Serialize};
 
@@ -96,14 +103,22 @@ pub struct AflcParams {
     /// Low-pass on the estimate `H(t − Δt)` before it is used (corner in Hz; `∞` = none,
     /// the paper's exact form). See the module docs for why it is needed.
     pub h_filter: RateFilter,
+    /// Optional active damping (not in the paper): `−K_pf (p_L − p̄_L)` added to the bracket
+    /// of eq (23), `p̄_L` a first-order low-pass of `p_L` at `damping_filter` (so only the
+    /// fast part of the load pressure feeds back, like a valve with a larger `k_c` at high
+    /// frequency). `K_pf` in (m/s)/Pa; 0 = off (the paper's law).
+    pub pressure_damping: f64,
+    pub damping_filter: RateFilter,
 }
 
 /// Defaults (see the FMU documentation for how they were chosen).
-pub const DEFAULT_K_P1: f64 = 12.0;
+pub const DEFAULT_K_P1: f64 = 20.0;
 pub const DEFAULT_E_MAX: f64 = 0.02;
 pub const DEFAULT_E_DOT_MAX: f64 = 0.2;
 pub const DEFAULT_FILTER_CORNER: f64 = 100.0;
-pub const DEFAULT_H_FILTER_CORNER: f64 = 2.0;
+pub const DEFAULT_H_FILTER_CORNER: f64 = 20.0;
+pub const DEFAULT_PRESSURE_DAMPING: f64 = 1e-7;
+pub const DEFAULT_DAMPING_FILTER_CORNER: f64 = 5.0;
 
 impl AflcParams {
     /// The defaults on the given geometry and nominal hydraulics; `k_q` is the nominal valve's
@@ -119,6 +134,8 @@ impl AflcParams {
             length_filter: RateFilter { corner: DEFAULT_FILTER_CORNER },
             pressure_filter: RateFilter { corner: DEFAULT_FILTER_CORNER },
             h_filter: RateFilter { corner: DEFAULT_H_FILTER_CORNER },
+            pressure_damping: DEFAULT_PRESSURE_DAMPING,
+            damping_filter: RateFilter { corner: DEFAULT_DAMPING_FILTER_CORNER },
         }
     }
 }
@@ -131,6 +148,8 @@ pub struct AflcMemory {
     pub h_pressure: [f64; 6],
     /// The low-passed estimate of `H` used at the previous sample (m/s).
     pub h_filtered: [f64; 6],
+    /// Low-passed load pressure `p̄_L` of the optional damping term (Pa).
+    pub p_l_slow: [f64; 6],
 }
 
 /// One AFLC sample: the command and its diagnostics.
@@ -172,7 +191,7 @@ impl Aflc {
             HForm::Pressure => h_pressure,
             HForm::TimeDelay => [0.0; 6],
         };
-        AflcMemory { sensors: SensorMemory::at_rest(m.length, p_l), h_pressure, h_filtered }
+        AflcMemory { sensors: SensorMemory::at_rest(m.length, p_l), h_pressure, h_filtered, p_l_slow: p_l }
     }
 
     /// The command for the inputs at `time` and the memory after this sample.
@@ -199,10 +218,17 @@ impl Aflc {
             Some(t) if time > t && p.h_filter.corner.is_finite() => p.h_filter.pole(time - t),
             _ => 0.0,
         };
+        let d_pole = match memory.sensors.time {
+            Some(t) if time > t => p.damping_filter.pole(time - t),
+            _ => 1.0,
+        };
+        let mut p_l_slow = [0.0; 6];
         for i in 0..6 {
             let e = desired.length[i] - m.length[i];
             let e_dot = desired.rate[i] - l_rate[i];
             let u_prev = memory.sensors.u[i];
+            p_l_slow[i] = d_pole * memory.p_l_slow[i] + (1.0 - d_pole) * p_l[i];
+            let damping = p.pressure_damping * (p_l[i] - p_l_slow[i]);
             let h_raw = match p.h_form {
                 HForm::Pressure => memory.h_pressure[i],
                 HForm::TimeDelay => u_prev / to_volts - l_rate[i],
@@ -210,7 +236,7 @@ impl Aflc {
             h_filtered[i] = h_pole * memory.h_filtered[i] + (1.0 - h_pole) * h_raw;
             let k = p.switch.factor(e, e_dot);
             let h = k * h_filtered[i];
-            let u = saturate(to_volts * (desired.rate[i] + p.k_p1 * e + h), nh.u_max);
+            let u = saturate(to_volts * (desired.rate[i] + p.k_p1 * e + h - damping), nh.u_max);
             h_pressure[i] = self.h_eq25(u_prev, p_l[i], p_l_rate[i], m.length[i] - x0);
             out.command.u[i] = u;
             out.command.e[i] = e;
@@ -219,7 +245,7 @@ impl Aflc {
         }
         out.command.length_ref = desired.length;
         let sensors = SensorMemory::after(time, m.length, l_rate, p_l, p_l_rate, out.command.u);
-        Ok((out, AflcMemory { sensors, h_pressure, h_filtered }))
+        Ok((out, AflcMemory { sensors, h_pressure, h_filtered, p_l_slow }))
     }
 }
 
@@ -260,13 +286,13 @@ mod tests {
         // The first sample: ė = 0 (at rest), so k = exp(−|e|/0.02).
         for (i, e) in [(0, 1e-3), (1, 0.0), (3, -2.5e-3)] {
             let k = (-(f64::abs(e) / 0.02)).exp();
-            let expected = to_v * (12.0 * e + k * big_h);
+            let expected = to_v * (20.0 * e + k * big_h);
             assert!((out.command.u[i] - expected).abs() < 1e-9, "leg {i}: {} vs {expected}", out.command.u[i]);
             assert!((out.command.e[i] - e).abs() < 1e-12);
             assert!((out.k[i] - k).abs() < 1e-12);
         }
-        // 1 mm at K_p1 = 12/s is 0.012 m/s, about 0.16 V.
-        assert!((out.command.u[0] - 0.163).abs() < 0.002, "{}", out.command.u[0]);
+        // 1 mm at K_p1 = 20/s is 0.02 m/s, about 0.27 V.
+        assert!((out.command.u[0] - 0.272).abs() < 0.002, "{}", out.command.u[0]);
     }
 
     /// Second sample: the filtered rates, `H(t − Δt)` from the first sample's pressures,
@@ -294,8 +320,12 @@ mod tests {
             let e_dot = d1.rate[i] - l_rate;
             let k = (-(e.abs() / 0.02 + e_dot.abs() / 0.2)).exp();
             let u0 = first.command.u[i];
-            // The H low-pass (2 Hz): h uses a_h H_f(prev) + (1 − a_h) H_raw.
-            let a_h = (-2.0 * std::f64::consts::PI * 2.0 * dt).exp();
+            // The H low-pass (20 Hz): h uses a_h H_f(prev) + (1 − a_h) H_raw.
+            let a_h = (-2.0 * std::f64::consts::PI * 20.0 * dt).exp();
+            // The damping: K_pf (p_L − p̄_L), p̄_L low-passed at 5 Hz from its rest value;
+            // p_L moved by 2e5 Pa on this leg.
+            let a_d = (-2.0 * std::f64::consts::PI * 5.0 * dt).exp();
+            let damping = 1e-7 * (2e5 - (1.0 - a_d) * 2e5);
             let big_h = match form {
                 // H at sample 1 (t = 0): k_c at the rest command 0 and p_L(0), ṗ_L(0) = 0;
                 // the filter state was that same value (steady at rest), so it passes.
@@ -303,7 +333,7 @@ mod tests {
                 // The first sample's estimate was 0 (at rest, no command yet).
                 HForm::TimeDelay => a_h * 0.0 + (1.0 - a_h) * (u0 / to_v - l_rate),
             };
-            let expected = to_v * (d1.rate[i] + 12.0 * e + k * big_h);
+            let expected = to_v * (d1.rate[i] + 20.0 * e + k * big_h - damping);
             assert!((second.command.u[i] - expected).abs() < 1e-9, "{form:?}: {} vs {expected}", second.command.u[i]);
             assert!((second.h[i] - k * big_h).abs() < 1e-12);
         }

@@ -3,7 +3,10 @@
 use crate::control::aflc::{self, Aflc as Law_, AflcMemory, AflcParams, HForm, Switch};
 use crate::control::{Command, ControlError, Measurement, Reference};
 use crate::control::RateFilter;
-use crate::fmi2::units::{HZ, M, M_PER_S, ONE, PER_S};
+use crate::fmi2::units::{Unit, HZ, M, M_PER_S, ONE, PER_S};
+
+/// (m/s)/Pa, the unit of the damping gain.
+const M_PER_S_PA: Unit = Unit { name: "m/(s.Pa)", base: crate::fmi2::units::BaseExponents { kg: -1, m: 2, s: 1, a: 0, rad: 0 }, display: &[] };
 use crate::fmi2::variables::IntegerVar;
 use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 
@@ -22,6 +25,8 @@ pub struct AflcIo {
     eps: RealVar,
     eps_dot: RealVar,
     h_filter: RealVar,
+    pressure_damping: RealVar,
+    damping_filter: RealVar,
     switch: IntegerVar,
     h_form: IntegerVar,
     h: RealArray,
@@ -53,16 +58,20 @@ c_lc = (1+n)C_ip/(1+n&sup3;) + C_ep/(1+n&sup2;), C_v = (V_A + n&sup3;V_B)/((1+n&
 H(t&minus;&Delta;t) = (k_q/A1) u(t&minus;&Delta;t) &minus; l&#775;(t&minus;&Delta;t), with u(t&minus;&Delta;t) the command held over the
 last interval and l&#775; the filtered rate over that interval; it also absorbs flow-gain errors
 (valve asymmetry, a mis-tuned k_q) that eq (25) cannot see.</p>
-<p><code>h_filter</code> (not in the paper, default 2 Hz, 0 = off): H(t&minus;&Delta;t) passes a first-order low-pass
-(exact discretization) before use. Without it both forms destabilize the plant at 1 ms on surge, sway, roll and
-pitch for every K_p1 tried (6&ndash;25 /s): the k_c p_L term of eq (25) cancels the valve's flow&ndash;pressure droop,
-the main damping of the lightly damped hydraulic modes, C_v p&#775;_L cancels the oil compliance a sample late, and the
-time-delay form is a velocity integrator of gain 1/&Delta;t behind the 80 Hz valve. 5 Hz was still unstable on pitch;
-2 Hz is stable on all six paper tests in both forms.</p>
-<p>Defaults: K_p1 = 12 /s, about half the loop gain at which the softest (surge/pitch) hydraulic mode goes unstable
-under pure proportional control (&asymp;25 /s, see PDFC): a 6 dB gain margin, enough since l&#775;_d is fed forward;
-e_max = 20 mm, e_dot_max = 0.2 m/s, several times the tracking errors of the paper's tests, so k &asymp; 1 while tracking
-and h fades out in large transients.</p>
+<p>Two additions the plant needs at 1 ms (not in the paper; 0 turns each off, giving the paper's law exactly):
+<code>h_filter</code> (default 20 Hz): H(t&minus;&Delta;t) passes a first-order low-pass (exact discretization);
+<code>K_pf</code> (default 1e-7 (m/s)/Pa) with <code>damping_filter</code> (5 Hz): active damping,
+u_i = (A1/k_q)[l&#775;_d + K_p1 e + h &minus; K_pf (p_L &minus; p&#772;_L)], p&#772;_L the low-passed p_L (dynamic pressure feedback).
+As printed, both forms of h destabilize the plant on surge, sway, roll and pitch for every K_p1 tried (6&ndash;25 /s):
+the k_c p_L term of eq (25) cancels the valve's flow&ndash;pressure droop, the main damping of the lightly damped
+hydraulic modes, C_v p&#775;_L cancels the oil compliance a sample late, and the time-delay form is a velocity integrator
+of gain 1/&Delta;t behind the 80 Hz valve. A low-pass alone needs &le; 2 Hz, too slow for the time-delay estimate to absorb a
+flow-gain error at the 2.5&ndash;3 Hz drives; with the damping, 20 Hz is stable on all six paper tests in both forms, and
+the time-delay form keeps its lag within 2&deg; under &plusmn;20 % k_q error. K_pf = 1e-7 is &zeta;_h &asymp; 0.3 by
+k_c = 2&zeta;A1&sup2;/&radic;(K_h m), K_pf = k_c/A1; 3e-7 overdamps.</p>
+<p>Defaults: K_p1 = 20 /s, the PDFC baseline's K_p (so the comparison isolates feed-forward, h and damping);
+e_max = 20 mm, e_dot_max = 0.2 m/s, several times the tracking errors of the paper's tests, so k &asymp; 1 while
+tracking and h fades out in large transients.</p>
 "#,
             crate::controller_timing_html!()
         ),
@@ -100,6 +109,20 @@ and h fades out in large transients.</p>
                     .unit(HZ)
                     .min(0.0)
                     .describe("Corner of the low-pass on the estimate H(t - dt); 0 = none (the paper's exact form)"),
+            ),
+            pressure_damping: d.real(
+                "K_pf",
+                Spec::tunable(aflc::DEFAULT_PRESSURE_DAMPING)
+                    .unit(M_PER_S_PA)
+                    .min(0.0)
+                    .describe("Active damping: -K_pf (p_L - lowpass(p_L)) in the bracket of eq (23); 0 = off (the paper's law)"),
+            ),
+            damping_filter: d.real(
+                "damping_filter",
+                Spec::tunable(aflc::DEFAULT_DAMPING_FILTER_CORNER)
+                    .unit(HZ)
+                    .min(0.0)
+                    .describe("Corner of the low-pass whose output the damping term subtracts from p_L"),
             ),
             switch: d.integer(
                 "switch",
@@ -139,6 +162,8 @@ and h fades out in large transients.</p>
             h_form,
             length_filter: c.filter,
             pressure_filter: c.filter,
+            pressure_damping: values.get(io.pressure_damping),
+            damping_filter: RateFilter { corner: values.get(io.damping_filter).max(1e-9) },
             h_filter: RateFilter { corner: if values.get(io.h_filter) > 0.0 { values.get(io.h_filter) } else { f64::INFINITY } },
             ..AflcParams::new(c.joints, c.nominal)
         })))
