@@ -2,3 +2,4 @@
 
 pub mod hydraulics;
 pub mod mechanics;
+pub mod plant;

@@ -1,0 +1,326 @@
+//! The integrator inside `fmi2DoStep`: multirate, error-controlled Dormand–Prince 5(4).
+//!
+//! # What is stiff, and what limits the step
+//!
+//! At the defaults the plant's modes are: rigid-body motion (the drive, ≤ a few Hz),
+//! the hydraulic mode (platform mass on the oil columns, ≈ 380 rad/s), the spool
+//! (500 rad/s, ζ = 0.7), and three stiff but *local* effects: the friction `tanh` near
+//! zero piston speed (slope `F_s/v_ε` = 2.5e5 N·s/m on a leg's share of the mass, a real
+//! eigenvalue of a few 10³ 1/s, active only while |ẋ| ≲ v_ε), the orifice near zero land
+//! drop (≤ 2.5e4 1/s, only with a wide-open valve and a nearly blocked piston, e.g.
+//! against an end stop) and the end-stop cushion (≈ 1.4e3 rad/s, only in contact).
+//!
+//! None of them is stiff in the sense that matters, *accuracy-limited vs
+//! stability-limited*: a friction reversal swings the force by ≈ 2 F_s = 500 N within
+//! ≈ 0.5 ms, which through the hydraulic compliance (7.8e6 N/m) moves the leg by
+//! tens of µm. Meeting 1 µm requires resolving that transient in time, which needs steps
+//! of ~0.1 ms there whatever the method, implicit or not; an implicit method's large
+//! step would be stable but would smear the reversal by more than the accuracy bound.
+//! Away from reversals the fastest modes have `|λ| h ≈ 0.5` at h = 1 ms, where an
+//! explicit 5th-order method is both stable and accurate. So the right tool is an
+//! explicit embedded pair with step-size control, which takes ≈ 1 ms steps in smooth
+//! motion, shrinks automatically at each reversal, end-stop contact or valve slam, and
+//! never needs a Jacobian. Dormand–Prince 5(4) (FSAL, 6 evaluations per step) is used.
+//!
+//! # Multirate: the mechanics' expensive terms once per macro step
+//!
+//! One 13-body pass (`M`, `C q̄̇`, `G`) plus its Cholesky factorization costs ≈ 1.5 µs,
+//! ten times the rest of a right-hand side (inverse kinematics, six legs, two 6×6
+//! products). Those terms vary on the time scale of the motion, not of the hydraulics:
+//! `M(q)` changes by ≈ |q̄̇|·H/(1 m) ≈ 4e-4 relative over a 1 ms macro step. So per macro
+//! step H (≤ `macro_step`, 1 ms by default, aligned with the communication step) the
+//! integrator evaluates `M⁻¹` and `G − C q̄̇` once, at the macro step's start, and the
+//! sub-steps use them frozen, while the kinematics (`l`, `J_l`, hence `x`, `ẋ` and
+//! `J_lᵀ F`) and the hydraulics are exact at every stage. Freezing is an O(H) error in
+//! the acceleration, but it acts like a small force error against the stiff oil columns:
+//! δF ≈ δM·q̈ ≈ 0.2 N gives a deflection δF/K_h ≈ 3e-8 µm, far below the bound. The
+//! force mode has no oil column to absorb it and is pure mechanics, so it evaluates the
+//! full dynamics at every stage (energy conservation needs that).
+//!
+//! # Convergence study (tests `plant::tests::convergence_*`, numbers at the defaults)
+//!
+//! See the crate's test output (`cargo test --release -- --nocapture convergence`) and
+//! the table in `PLANT_NOTES` below, filled from those runs.
+//!
+//! Every sub-step ends exactly on the macro grid, and the macro grid depends only on
+//! the communication step's length (`ceil(Δt / macro_step)` equal parts), so a 1 s
+//! communication step integrates the same way as a thousand 1 ms steps.
+
+use super::{component_name, Actuation, Flat, Inputs, MechanicsTerms, Plant, PlantError, LEGS, N_STATE, POSE, TWIST};
+
+/// Integrator settings.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Settings {
+    /// Local error tolerance, relative to each component's scale (see [`scales`]).
+    pub tolerance: f64,
+    /// Longest macro step (s): the mechanics' `M⁻¹`, `G − C q̄̇` are refreshed this often.
+    pub macro_step: f64,
+    /// Smallest sub-step before the integrator gives up (s).
+    pub min_step: f64,
+    /// Freeze the mechanics terms over each macro step (hydraulic mode only).
+    pub multirate: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self { tolerance: DEFAULT_TOLERANCE, macro_step: 1e-3, min_step: 1e-10, multirate: true }
+    }
+}
+
+/// Default local tolerance: the value at which the roll test meets 1 µm / 0.1 % with
+/// margin (see the convergence study).
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// Work counters (for the convergence study and the benchmark).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct Stats {
+    pub accepted: u64,
+    pub rejected: u64,
+    /// Cheap right-hand sides (mechanics terms frozen) or full ones (force mode).
+    pub rhs: u64,
+    /// Evaluations of the 13-body terms (`M⁻¹`, `G − C q̄̇`), inside the RHS or not.
+    pub mechanics_terms: u64,
+}
+
+/// What the integrator carries from one call to the next (part of the FMU state).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Stepper {
+    /// Proposed next sub-step (s).
+    pub step: f64,
+    pub stats: Stats,
+}
+
+impl Default for Stepper {
+    fn default() -> Self {
+        Self { step: 1e-4, stats: Stats::default() }
+    }
+}
+
+/// Error scale of each component: an error of `tolerance · scale` is acceptable per step.
+/// Positions 1 m, quaternion 1, velocities 1 m/s or rad/s, spool `x_v,max` and
+/// `ω_v x_v,max`, pressures `p_s`.
+pub fn scales(plant: &Plant) -> Flat {
+    let mut w = [1.0; N_STATE];
+    let v = &plant.leg.valve;
+    for i in 0..6 {
+        let k = LEGS + 4 * i;
+        w[k] = v.xv_max;
+        w[k + 1] = v.xv_max * v.omega;
+        w[k + 2] = v.p_s.max(1e5);
+        w[k + 3] = v.p_s.max(1e5);
+    }
+    let _ = (POSE, TWIST);
+    w
+}
+
+// Dormand–Prince 5(4) tableau.
+const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
+    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
+    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+];
+/// 5th-order weights minus 4th-order weights (the error estimate).
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+
+/// One right-hand side, counting the work.
+fn rhs(plant: &Plant, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, stats: &mut Stats) -> Result<Flat, PlantError> {
+    stats.rhs += 1;
+    if terms.is_none() {
+        stats.mechanics_terms += 1;
+    }
+    plant.derivative(y, inputs, terms)
+}
+
+/// One Dormand–Prince step of size `h` from `y` with `k1 = f(y)`: the 5th-order solution,
+/// its derivative there (FSAL) and the error estimate vector.
+fn dp_step(
+    plant: &Plant,
+    y: &Flat,
+    k1: &Flat,
+    h: f64,
+    inputs: &Inputs,
+    terms: Option<&MechanicsTerms>,
+    stats: &mut Stats,
+) -> Result<(Flat, Flat, Flat), PlantError> {
+    let mut k = [[0.0; N_STATE]; 7];
+    k[0] = *k1;
+    for s in 1..7 {
+        let mut ys = *y;
+        for (j, kj) in k.iter().enumerate().take(s) {
+            let a = A[s][j] * h;
+            if a != 0.0 {
+                for i in 0..N_STATE {
+                    ys[i] += a * kj[i];
+                }
+            }
+        }
+        k[s] = rhs(plant, &ys, inputs, terms, stats)?;
+        if s == 6 {
+            // Stage 7 is evaluated at the 5th-order solution (FSAL).
+            let mut err = [0.0; N_STATE];
+            for (j, kj) in k.iter().enumerate() {
+                for i in 0..N_STATE {
+                    err[i] += E[j] * h * kj[i];
+                }
+            }
+            let _ = C;
+            return Ok((ys, k[6], err));
+        }
+    }
+    unreachable!("the loop returns at its last stage")
+}
+
+fn normalize_quaternion(y: &mut Flat) {
+    let q = &mut y[POSE + 3..POSE + 7];
+    let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if n > 0.0 && n.is_finite() {
+        q.iter_mut().for_each(|v| *v /= n);
+    }
+}
+
+/// Number of equal macro steps for a communication step of length `duration`.
+pub fn macro_steps(duration: f64, macro_step: f64) -> usize {
+    ((duration / macro_step) * (1.0 - 1e-12)).ceil().max(1.0) as usize
+}
+
+/// Advances `y` by `duration` with inputs held constant: equal macro steps of at most
+/// `settings.macro_step`, each sub-stepped with error control.
+pub fn advance(
+    plant: &Plant,
+    y: &mut Flat,
+    inputs: &Inputs,
+    duration: f64,
+    settings: &Settings,
+    stepper: &mut Stepper,
+) -> Result<(), PlantError> {
+    let n = macro_steps(duration, settings.macro_step);
+    let big_h = duration / n as f64;
+    let w = scales(plant);
+    let multirate = settings.multirate && inputs.actuation == Actuation::Hydraulic;
+    for _ in 0..n {
+        let terms = if multirate {
+            stepper.stats.mechanics_terms += 1;
+            Some(plant.mechanics_terms_at(y)?)
+        } else {
+            None
+        };
+        macro_step(plant, y, inputs, big_h, terms.as_ref(), settings, &w, stepper)?;
+    }
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn macro_step(
+    plant: &Plant,
+    y: &mut Flat,
+    inputs: &Inputs,
+    big_h: f64,
+    terms: Option<&MechanicsTerms>,
+    settings: &Settings,
+    w: &Flat,
+    stepper: &mut Stepper,
+) -> Result<(), PlantError> {
+    let mut t = 0.0;
+    let mut k1 = rhs(plant, y, inputs, terms, &mut stepper.stats)?;
+    let mut h = stepper.step.min(big_h).max(settings.min_step);
+    loop {
+        let remaining = big_h - t;
+        let last = h >= remaining * (1.0 - 1e-9);
+        let h_try = if last { remaining } else { h };
+        let outcome = dp_step(plant, y, &k1, h_try, inputs, terms, &mut stepper.stats);
+        let (factor, accepted) = match outcome {
+            Ok((y_new, k_new, err)) => {
+                let (mut worst, mut at) = (0.0f64, 0);
+                for i in 0..N_STATE {
+                    let e = (err[i] / (settings.tolerance * w[i])).abs();
+                    if !(e <= worst) {
+                        worst = e;
+                        at = i;
+                    }
+                }
+                if worst <= 1.0 {
+                    *y = y_new;
+                    normalize_quaternion(y);
+                    k1 = k_new;
+                    // The quaternion was projected: its rate is unchanged to first order, so
+                    // the FSAL derivative is still valid for the error estimate.
+                    let f = if worst == 0.0 { 5.0 } else { (0.9 * worst.powf(-0.2)).clamp(0.2, 5.0) };
+                    (f, Some(at))
+                } else {
+                    if h_try <= settings.min_step {
+                        return Err(PlantError::StepTooSmall { time: t, step: h_try, worst: component_name(at) });
+                    }
+                    let f = if worst.is_finite() { (0.9 * worst.powf(-0.2)).clamp(0.1, 0.9) } else { 0.1 };
+                    (f, None)
+                }
+            }
+            Err(e) => {
+                // A too-long trial step can throw a stage out of the domain (a non-finite
+                // rate, a degenerate leg): retry shorter; give up at the minimum step.
+                if h_try <= settings.min_step {
+                    return Err(e);
+                }
+                (0.1, None)
+            }
+        };
+        match accepted {
+            Some(_) => {
+                stepper.stats.accepted += 1;
+                t += h_try;
+                // A step clipped to hit the macro grid says nothing about the next one.
+                h = if last { h.max(h_try * factor) } else { h_try * factor };
+                if last {
+                    stepper.step = h;
+                    return Ok(());
+                }
+            }
+            None => {
+                stepper.stats.rejected += 1;
+                h = (h_try * factor).max(settings.min_step);
+            }
+        }
+    }
+}
+
+/// Fixed-step Dormand–Prince (its 5th-order solution, no error control), for the
+/// convergence study: `n` steps over `duration`, the mechanics terms frozen over each
+/// macro step of `macro_step` if given (which must divide the sub-step grid).
+pub fn fixed_steps(
+    plant: &Plant,
+    y: &mut Flat,
+    inputs: &Inputs,
+    duration: f64,
+    n: usize,
+    substeps_per_macro: Option<usize>,
+    stats: &mut Stats,
+) -> Result<(), PlantError> {
+    let h = duration / n as f64;
+    let mut terms = None;
+    for step in 0..n {
+        if let Some(m) = substeps_per_macro {
+            if step % m == 0 {
+                stats.mechanics_terms += 1;
+                terms = Some(plant.mechanics_terms_at(y)?);
+            }
+        }
+        let k1 = rhs(plant, y, inputs, terms.as_ref(), stats)?;
+        let (y_new, _, _) = dp_step(plant, y, &k1, h, inputs, terms.as_ref(), stats)?;
+        *y = y_new;
+        normalize_quaternion(y);
+        stats.accepted += 1;
+    }
+    Ok(())
+}

@@ -1,0 +1,312 @@
+//! The whole plant: the 13-body mechanics driven by six valve-controlled cylinders
+//! (MODEL.md sections 1–3), and the integrator that advances it ([`integrator`]).
+//!
+//! State (37 numbers, [`PlantState`]): pose `(c, q)` with a unit quaternion, twist
+//! `(ċ, ω)`, and per leg `(x_v, ẋ_v, p_A, p_B)`. The piston position and velocity come
+//! from the mechanics, never from separate states, so they cannot drift apart:
+//! `x_i = l_i − (l0 − S/2)`, `ẋ_i = l̇_i = J_l,i q̄̇`.
+//!
+//! Right-hand side, [`Plant::derivative`]:
+//! - hydraulic mode: each leg's [`LegModel::evaluate`] at `(x_i, ẋ_i, u_i)` gives its
+//!   state rate and the actuator force `F_i = A1 p_A − A2 p_B − F_f(ẋ) + F_stop(x, ẋ)`;
+//! - force mode: `F_i = force_cmd_i + F_stop(x_i, ẋ_i)` (the commanded forces act
+//!   directly; hydraulics and friction are bypassed and their states held; the end-stop
+//!   cushion stays, since no force command can pull a rod out of its barrel);
+//! - mechanics: `M q̄̈ = J_lᵀ F + G − C q̄̇ + W_ext`, pose rate `(ċ, ½ (0, ω) ⊗ q)`.
+//!
+//! [`MechanicsTerms`] is the expensive part of that (M⁻¹, `G − C q̄̇`); the integrator may
+//! evaluate it once per macro step and reuse it (see [`integrator`] for why that is
+//! accurate here).
+
+pub mod integrator;
+
+use nalgebra::{Matrix6, Vector6};
+
+use super::hydraulics::{HydraulicParams, LegModel, LegState};
+use super::mechanics::{Geometry, LegKinematics, MassProperties, Mechanics, MechanicsError, PoseState};
+
+/// Number of scalar states.
+pub const N_STATE: usize = 37;
+/// Flat state layout: `[c (3), q (4: w, i, j, k), ċ (3), ω (3), leg 1 (x_v, ẋ_v, p_A, p_B), … leg 6]`.
+pub const POSE: usize = 0;
+pub const TWIST: usize = 7;
+pub const LEGS: usize = 13;
+
+pub type Flat = [f64; N_STATE];
+
+/// How the leg forces are produced.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Actuation {
+    /// Servo valves and chambers produce the force (the default).
+    Hydraulic,
+    /// The commanded forces drive the mechanics directly.
+    Force,
+}
+
+/// Inputs, held constant over a communication step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    /// Valve commands (V).
+    pub u: [f64; 6],
+    /// Actuator forces for [`Actuation::Force`] (N).
+    pub force_cmd: [f64; 6],
+    /// External force and torque on the platform at its COM, in L.
+    pub wrench: Vector6<f64>,
+    pub actuation: Actuation,
+}
+
+impl Inputs {
+    pub fn hydraulic(u: [f64; 6]) -> Self {
+        Self { u, force_cmd: [0.0; 6], wrench: Vector6::zeros(), actuation: Actuation::Hydraulic }
+    }
+
+    pub fn force(force_cmd: [f64; 6]) -> Self {
+        Self { u: [0.0; 6], force_cmd, wrench: Vector6::zeros(), actuation: Actuation::Force }
+    }
+}
+
+/// Everything that can go wrong in the plant.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PlantError {
+    Mechanics(MechanicsError),
+    /// A state component became NaN or infinite.
+    NonFinite { quantity: String },
+    /// The integrator could not meet its tolerance with the smallest allowed step.
+    StepTooSmall { time: f64, step: f64, worst: String },
+}
+
+impl std::fmt::Display for PlantError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PlantError::Mechanics(e) => write!(f, "mechanics: {e}"),
+            PlantError::NonFinite { quantity } => write!(f, "{quantity} is not finite"),
+            PlantError::StepTooSmall { time, step, worst } => write!(
+                f,
+                "integrator step fell to {step:e} s at t = {time} s without meeting the tolerance (worst component: {worst})"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for PlantError {}
+
+impl From<MechanicsError> for PlantError {
+    fn from(e: MechanicsError) -> Self {
+        PlantError::Mechanics(e)
+    }
+}
+
+/// Human name of flat state component `k` (for error messages).
+pub fn component_name(k: usize) -> String {
+    const POSE_NAMES: [&str; 7] = ["position x", "position y", "position z", "quaternion w", "quaternion i", "quaternion j", "quaternion k"];
+    const TWIST_NAMES: [&str; 6] = ["velocity x", "velocity y", "velocity z", "angular velocity x", "angular velocity y", "angular velocity z"];
+    const LEG_NAMES: [&str; 4] = ["spool position x_v", "spool velocity", "pressure pA", "pressure pB"];
+    match k {
+        0..=6 => format!("platform {}", POSE_NAMES[k]),
+        7..=12 => format!("platform {}", TWIST_NAMES[k - 7]),
+        _ if k < N_STATE => format!("leg {} {}", (k - LEGS) / 4 + 1, LEG_NAMES[(k - LEGS) % 4]),
+        _ => format!("state {k}"),
+    }
+}
+
+/// The plant's state in structured form.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlantState {
+    pub pose: PoseState,
+    pub twist: Vector6<f64>,
+    pub legs: [LegState; 6],
+}
+
+impl PlantState {
+    pub fn to_flat(&self) -> Flat {
+        let mut y = [0.0; N_STATE];
+        y[POSE..POSE + 7].copy_from_slice(&self.pose.coordinates());
+        y[TWIST..TWIST + 6].copy_from_slice(self.twist.as_slice());
+        for (i, leg) in self.legs.iter().enumerate() {
+            y[LEGS + 4 * i..LEGS + 4 * i + 4].copy_from_slice(&leg.to_array());
+        }
+        y
+    }
+
+    pub fn from_flat(y: &Flat) -> Result<Self, PlantError> {
+        if let Some(k) = y.iter().position(|v| !v.is_finite()) {
+            return Err(PlantError::NonFinite { quantity: component_name(k) });
+        }
+        let mut c = [0.0; 7];
+        c.copy_from_slice(&y[POSE..POSE + 7]);
+        Ok(Self {
+            pose: PoseState::from_coordinates(&c)?,
+            twist: Vector6::from_column_slice(&y[TWIST..TWIST + 6]),
+            legs: std::array::from_fn(|i| {
+                let mut a = [0.0; 4];
+                a.copy_from_slice(&y[LEGS + 4 * i..LEGS + 4 * i + 4]);
+                LegState::from_array(a)
+            }),
+        })
+    }
+}
+
+/// The expensive, slowly varying part of the mechanics at one state: `M⁻¹` and
+/// `G − C q̄̇` (N, N·m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MechanicsTerms {
+    pub mass_inverse: Matrix6<f64>,
+    pub bias: Vector6<f64>,
+}
+
+/// Everything derived from one state that outputs need.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Observation {
+    pub lengths: [f64; 6],
+    pub length_rates: [f64; 6],
+    /// Piston positions `x_i` (m, 0 = retracted end).
+    pub pistons: [f64; 6],
+    pub forces: [f64; 6],
+}
+
+/// Mechanics + six identical legs, built from validated parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Plant {
+    pub mechanics: Mechanics,
+    pub leg: LegModel,
+    /// `l0 − S/2`: the leg length at which the piston is at its retracted end.
+    pub retracted_length: f64,
+}
+
+/// Parameter sets of the plant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlantParams {
+    pub geometry: Geometry,
+    pub mass: MassProperties,
+    pub hydraulics: HydraulicParams,
+}
+
+impl Default for PlantParams {
+    fn default() -> Self {
+        Self { geometry: Geometry::default(), mass: MassProperties::default(), hydraulics: HydraulicParams::default() }
+    }
+}
+
+impl Plant {
+    /// Validates the parameters (mechanics and hydraulics) and that both agree on the stroke.
+    pub fn new(p: &PlantParams) -> Result<Self, String> {
+        let mechanics = Mechanics::new(p.geometry, p.mass).map_err(|e| e.to_string())?;
+        let leg = LegModel::new(&p.hydraulics).map_err(|e| e.to_string())?;
+        if p.geometry.stroke != p.hydraulics.stroke {
+            return Err(format!(
+                "stroke: the geometry's {} m and the cylinder's {} m differ",
+                p.geometry.stroke, p.hydraulics.stroke
+            ));
+        }
+        Ok(Self { mechanics, leg, retracted_length: mechanics.joints.min_length() })
+    }
+
+    /// `M⁻¹` and `G − C q̄̇` at this state (one 13-body pass and a Cholesky factorization).
+    pub fn mechanics_terms(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> Result<MechanicsTerms, PlantError> {
+        let t = self.mechanics.dynamics_terms(legs, twist);
+        let mass_inverse = t
+            .mass_matrix
+            .cholesky()
+            .ok_or(MechanicsError::MassMatrixNotPositiveDefinite)?
+            .inverse();
+        Ok(MechanicsTerms { mass_inverse, bias: t.gravity - t.velocity_product })
+    }
+
+    /// [`Self::mechanics_terms`] from a flat state.
+    pub fn mechanics_terms_at(&self, y: &Flat) -> Result<MechanicsTerms, PlantError> {
+        let s = PlantState::from_flat(y)?;
+        let legs = self.mechanics.leg_kinematics(&s.pose)?;
+        self.mechanics_terms(&legs, &s.twist)
+    }
+
+    /// Leg forces and leg-state rates at one state (hydraulic or force mode).
+    fn leg_forces(&self, s: &PlantState, legs: &LegKinematics, inputs: &Inputs, dy: &mut Flat) -> Observation {
+        let length_rates = legs.length_rates(&s.twist);
+        let mut obs = Observation { lengths: legs.lengths(), length_rates, pistons: [0.0; 6], forces: [0.0; 6] };
+        for i in 0..6 {
+            let x = obs.lengths[i] - self.retracted_length;
+            let x_dot = length_rates[i];
+            obs.pistons[i] = x;
+            match inputs.actuation {
+                Actuation::Hydraulic => {
+                    let r = self.leg.evaluate(&s.legs[i], inputs.u[i], x, x_dot);
+                    obs.forces[i] = r.force;
+                    dy[LEGS + 4 * i..LEGS + 4 * i + 4].copy_from_slice(&r.d_state.to_array());
+                }
+                Actuation::Force => {
+                    obs.forces[i] = inputs.force_cmd[i] + self.leg.cylinder.stop_force(x, x_dot);
+                    dy[LEGS + 4 * i..LEGS + 4 * i + 4].fill(0.0);
+                }
+            }
+        }
+        obs
+    }
+
+    /// Time derivative of the flat state. With `terms`, the mechanics' `M⁻¹` and
+    /// `G − C q̄̇` are taken from there (evaluated earlier); without, they are evaluated
+    /// here, exactly. Kinematics (`l`, `J_l`) and hydraulics are always exact.
+    pub fn derivative(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>) -> Result<Flat, PlantError> {
+        let s = PlantState::from_flat(y)?;
+        let legs = self.mechanics.leg_kinematics(&s.pose)?;
+        let mut dy = [0.0; N_STATE];
+        let obs = self.leg_forces(&s, &legs, inputs, &mut dy);
+        let generalized = legs.wrench_from_leg_forces(&obs.forces) + inputs.wrench;
+        let twist_rate = match terms {
+            Some(t) => t.mass_inverse * (generalized + t.bias),
+            None => {
+                let t = self.mechanics_terms(&legs, &s.twist)?;
+                t.mass_inverse * (generalized + t.bias)
+            }
+        };
+        dy[POSE..POSE + 7].copy_from_slice(&s.pose.rate(&s.twist).coordinates());
+        dy[TWIST..TWIST + 6].copy_from_slice(twist_rate.as_slice());
+        if let Some(k) = dy.iter().position(|v| !v.is_finite()) {
+            return Err(PlantError::NonFinite { quantity: format!("rate of {}", component_name(k)) });
+        }
+        Ok(dy)
+    }
+
+    /// Lengths, rates, piston positions and actuator forces at a state.
+    pub fn observe(&self, y: &Flat, inputs: &Inputs) -> Result<Observation, PlantError> {
+        let s = PlantState::from_flat(y)?;
+        let legs = self.mechanics.leg_kinematics(&s.pose)?;
+        let mut scratch = [0.0; N_STATE];
+        Ok(self.leg_forces(&s, &legs, inputs, &mut scratch))
+    }
+
+    /// At rest at `pose`, valves centred, chamber pressures that statically hold the
+    /// platform there (`static_leg_forces` + `holding_state`, external wrench included).
+    /// Fails, naming the leg, if a leg is outside its stroke or cannot hold its load
+    /// within `[p_t, p_s]`.
+    pub fn holding_state(&self, pose: &PoseState, wrench: &Vector6<f64>) -> Result<PlantState, String> {
+        let legs = self.mechanics.leg_kinematics(pose).map_err(|e| e.to_string())?;
+        let (lo, hi) = (self.mechanics.joints.min_length(), self.mechanics.joints.max_length());
+        for (i, leg) in legs.legs.iter().enumerate() {
+            if !(lo..=hi).contains(&leg.length) {
+                return Err(format!(
+                    "leg {} would be {:.4} m long at this pose, outside its stroke [{lo:.4}, {hi:.4}] m",
+                    i + 1,
+                    leg.length
+                ));
+            }
+        }
+        let g = self.mechanics.gravity(&legs);
+        let forces = legs.leg_forces_from_wrench(&-(g + wrench)).map_err(|e| e.to_string())?;
+        let mut states = [LegState::default(); 6];
+        for i in 0..6 {
+            states[i] = self.leg.holding_state(forces[i]);
+            let held = self.leg.cylinder.pressure_force(states[i].p_a, states[i].p_b);
+            if (held - forces[i]).abs() > 1e-6 * forces[i].abs().max(1.0) {
+                return Err(format!(
+                    "leg {} must carry {:.1} N at this pose, beyond what pressures in [p_t, p_s] can hold",
+                    i + 1,
+                    forces[i]
+                ));
+            }
+        }
+        Ok(PlantState { pose: *pose, twist: Vector6::zeros(), legs: states })
+    }
+}
+
+#[cfg(test)]
+mod tests;
