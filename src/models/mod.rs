@@ -1,8 +1,10 @@
 //! The FMUs' models: each declares its variables once and maps them onto the
 //! physics. One cdylib crate under `fmus/<Name>` exports each.
 
+pub mod stewart_platform;
 pub mod trajectory;
 
+pub use stewart_platform::StewartPlatform;
 pub use trajectory::Trajectory;
 
 use crate::fmi2::{description, Definition, Model};
@@ -27,5 +29,5 @@ pub fn describe<M: Model>() -> FmuDescription {
 
 /// Every FMU of the project, in the order the packager builds them.
 pub fn all() -> Vec<FmuDescription> {
-    vec![describe::<Trajectory>()]
+    vec![describe::<Trajectory>(), describe::<StewartPlatform>()]
 }

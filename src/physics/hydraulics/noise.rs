@@ -6,7 +6,8 @@
 //! (`rand` documents that `StdRng`'s algorithm may change between versions).
 
 /// Zero-mean Gaussian noise of standard deviation `sigma`, reproducible from its seed.
-#[derive(Clone, Debug, PartialEq)]
+/// Serializable, so a generator's position is part of an FMU state.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct GaussianNoise {
     state: u64,
     sigma: f64,

@@ -1,0 +1,574 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="StewartPlatform" guid="{ed9f9177-2031-5585-b330-6344eb060038}" description="Hydraulic 6-DOF Stewart platform: 13-body mechanics and six valve-controlled unsymmetrical cylinders" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="StewartPlatform" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+      <DisplayUnit name="cm2" factor="10000"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+      <DisplayUnit name="L" factor="1000"/>
+    </Unit>
+    <Unit name="m/V">
+      <BaseUnit kg="-1" m="-1" s="3" A="1"/>
+    </Unit>
+    <Unit name="m3/(s.Pa)">
+      <BaseUnit kg="-1" m="4" s="1"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: illegal calls, rejected values, failed steps (always logged)"/>
+    <Category name="logStatusWarning" description="Warnings from the model, e.g. a leg reaching an end stop"/>
+    <Category name="logEvents" description="Model events: initialization summary and similar notices"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="2" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="u[1]" valueReference="0" description="Servo-valve command, leg 1 (saturates at ±u_max)" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u[2]" valueReference="1" description="Servo-valve command, leg 2 (saturates at ±u_max)" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u[3]" valueReference="2" description="Servo-valve command, leg 3 (saturates at ±u_max)" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u[4]" valueReference="3" description="Servo-valve command, leg 4 (saturates at ±u_max)" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u[5]" valueReference="4" description="Servo-valve command, leg 5 (saturates at ±u_max)" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u[6]" valueReference="5" description="Servo-valve command, leg 6 (saturates at ±u_max)" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_cmd[1]" valueReference="6" description="Actuator force along leg 1, used when actuation = 1" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_cmd[2]" valueReference="7" description="Actuator force along leg 2, used when actuation = 1" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_cmd[3]" valueReference="8" description="Actuator force along leg 3, used when actuation = 1" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_cmd[4]" valueReference="9" description="Actuator force along leg 4, used when actuation = 1" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_cmd[5]" valueReference="10" description="Actuator force along leg 5, used when actuation = 1" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="force_cmd[6]" valueReference="11" description="Actuator force along leg 6, used when actuation = 1" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_ext[1]" valueReference="12" description="External force x on the platform at its COM, in L" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_ext[2]" valueReference="13" description="External force y on the platform at its COM, in L" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_ext[3]" valueReference="14" description="External force z on the platform at its COM, in L" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_ext[4]" valueReference="15" description="External torque x on the platform at its COM, in L" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_ext[5]" valueReference="16" description="External torque y on the platform at its COM, in L" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wrench_ext[6]" valueReference="17" description="External torque z on the platform at its COM, in L" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="length[1]" valueReference="18" description="Joint-to-joint leg length (LVDT sensor value), leg 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="length[2]" valueReference="19" description="Joint-to-joint leg length (LVDT sensor value), leg 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="length[3]" valueReference="20" description="Joint-to-joint leg length (LVDT sensor value), leg 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="length[4]" valueReference="21" description="Joint-to-joint leg length (LVDT sensor value), leg 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="length[5]" valueReference="22" description="Joint-to-joint leg length (LVDT sensor value), leg 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="length[6]" valueReference="23" description="Joint-to-joint leg length (LVDT sensor value), leg 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="length_dot[1]" valueReference="24" description="Leg length rate, leg 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="length_dot[2]" valueReference="25" description="Leg length rate, leg 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="length_dot[3]" valueReference="26" description="Leg length rate, leg 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="length_dot[4]" valueReference="27" description="Leg length rate, leg 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="length_dot[5]" valueReference="28" description="Leg length rate, leg 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="length_dot[6]" valueReference="29" description="Leg length rate, leg 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pA[1]" valueReference="30" description="Cap-side chamber pressure (sensor value), leg 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pA[2]" valueReference="31" description="Cap-side chamber pressure (sensor value), leg 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pA[3]" valueReference="32" description="Cap-side chamber pressure (sensor value), leg 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pA[4]" valueReference="33" description="Cap-side chamber pressure (sensor value), leg 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pA[5]" valueReference="34" description="Cap-side chamber pressure (sensor value), leg 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pA[6]" valueReference="35" description="Cap-side chamber pressure (sensor value), leg 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[1]" valueReference="36" description="Rod-side chamber pressure (sensor value), leg 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[2]" valueReference="37" description="Rod-side chamber pressure (sensor value), leg 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[3]" valueReference="38" description="Rod-side chamber pressure (sensor value), leg 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[4]" valueReference="39" description="Rod-side chamber pressure (sensor value), leg 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[5]" valueReference="40" description="Rod-side chamber pressure (sensor value), leg 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[6]" valueReference="41" description="Rod-side chamber pressure (sensor value), leg 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="force[1]" valueReference="42" description="Actuator force along the leg (positive pushes the platform away), leg 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="force[2]" valueReference="43" description="Actuator force along the leg (positive pushes the platform away), leg 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="force[3]" valueReference="44" description="Actuator force along the leg (positive pushes the platform away), leg 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="force[4]" valueReference="45" description="Actuator force along the leg (positive pushes the platform away), leg 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="force[5]" valueReference="46" description="Actuator force along the leg (positive pushes the platform away), leg 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="force[6]" valueReference="47" description="Actuator force along the leg (positive pushes the platform away), leg 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <ScalarVariable name="spool[1]" valueReference="48" description="Spool position / xv_max, leg 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="spool[2]" valueReference="49" description="Spool position / xv_max, leg 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="spool[3]" valueReference="50" description="Spool position / xv_max, leg 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="spool[4]" valueReference="51" description="Spool position / xv_max, leg 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="spool[5]" valueReference="52" description="Spool position / xv_max, leg 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="spool[6]" valueReference="53" description="Spool position / xv_max, leg 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose[1]" valueReference="54" description="True platform pose, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose[2]" valueReference="55" description="True platform pose, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose[3]" valueReference="56" description="True platform pose, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose[4]" valueReference="57" description="True platform pose, roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose[5]" valueReference="58" description="True platform pose, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose[6]" valueReference="59" description="True platform pose, yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_dot[1]" valueReference="60" description="True platform pose rate, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_dot[2]" valueReference="61" description="True platform pose rate, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_dot[3]" valueReference="62" description="True platform pose rate, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_dot[4]" valueReference="63" description="True platform pose rate, roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_dot[5]" valueReference="64" description="True platform pose rate, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_dot[6]" valueReference="65" description="True platform pose rate, yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuation" valueReference="66" description="0: hydraulic (valves drive the legs); 1: force_cmd drives the mechanics directly, bypassing hydraulics and friction" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_u" valueReference="67" description="Upper joint radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="100" start="0.56"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_d" valueReference="68" description="Lower joint radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="100" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_u" valueReference="69" description="Upper joint pair half-spacing" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965979" start="0.17453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_d" valueReference="70" description="Lower joint pair half-spacing" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965979" start="0.17453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_a" valueReference="71" description="Upper joint plane above the platform COM" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="l0" valueReference="72" description="Joint-to-joint leg length at home (mid-stroke)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="100" start="1.83"/>
+    </ScalarVariable>
+    <ScalarVariable name="stroke" valueReference="73" description="Full piston stroke (legs range over l0 ± stroke/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="100" start="0.74"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_p" valueReference="74" description="Platform mass with payload" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000000" start="137"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_p[1]" valueReference="75" description="Platform principal inertia about U x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-6" max="1000000" start="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_p[2]" valueReference="76" description="Platform principal inertia about U y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-6" max="1000000" start="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_p[3]" valueReference="77" description="Platform principal inertia about U z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-6" max="1000000" start="21"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_a" valueReference="78" description="Rod + piston mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="100000" start="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="e_a" valueReference="79" description="Rod COM distance from the upper joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="100" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_a[1]" valueReference="80" description="Rod inertia, axial" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="100000" start="0.004"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_a[2]" valueReference="81" description="Rod inertia, transverse" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="100000" start="1.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_b" valueReference="82" description="Cylinder (barrel + valve) mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="100000" start="30"/>
+    </ScalarVariable>
+    <ScalarVariable name="e_b" valueReference="83" description="Cylinder COM distance from the lower joint" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="100" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_b[1]" valueReference="84" description="Cylinder inertia, axial" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="100000" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_b[2]" valueReference="85" description="Cylinder inertia, transverse" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="100000" start="2.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="86" description="Gravitational acceleration, acting along −z of L" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" max="100" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="A1" valueReference="87" description="Cap-side piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" min="1e-6" max="1" start="0.0031"/>
+    </ScalarVariable>
+    <ScalarVariable name="A2" valueReference="88" description="Rod-side annulus area (&lt;= A1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" min="1e-6" max="1" start="0.0015"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_s" valueReference="89" description="Supply pressure (gauge)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="100000" max="100000000" start="7300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_t" valueReference="90" description="Tank pressure (gauge)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="-100000" max="10000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="E" valueReference="91" description="Effective bulk modulus of the oil" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="10000000" max="10000000000" start="700000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho" valueReference="92" description="Oil density" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="500" max="1500" start="870"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_0A" valueReference="93" description="Dead volume of chamber A incl. line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="L" min="1e-7" max="1" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_0B" valueReference="94" description="Dead volume of chamber B incl. line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="L" min="1e-7" max="1" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_d" valueReference="95" description="Orifice discharge coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.1" max="1" start="0.61"/>
+    </ScalarVariable>
+    <ScalarVariable name="w" valueReference="96" description="Area gradient of each valve land" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.0001" max="1" start="0.0305"/>
+    </ScalarVariable>
+    <ScalarVariable name="xv_max" valueReference="97" description="Spool travel to its limit" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-5" max="0.1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_0" valueReference="98" description="Static spool gain" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/V" min="1e-7" max="0.1" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_max" valueReference="99" description="Valve command saturation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="0.1" max="100" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_v" valueReference="100" description="Spool natural frequency" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="1" max="100000" start="502.6548245743669"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta_v" valueReference="101" description="Spool damping ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.01" max="10" start="0.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_ip" valueReference="102" description="Internal (cross-piston) leakage coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="0" max="1e-9" start="2e-13"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_ep" valueReference="103" description="External leakage coefficient per chamber" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="0" max="1e-9" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_c" valueReference="104" description="Coulomb friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" min="0" max="100000" start="150"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_s" valueReference="105" description="Static (breakaway) friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" displayUnit="kN" min="0" max="100000" start="250"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_s" valueReference="106" description="Stribeck velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="mm/s" min="1e-5" max="10" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_eps" valueReference="107" description="Velocity scale of the tanh smoothing the Coulomb sign" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="mm/s" min="1e-6" max="1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="b" valueReference="108" description="Viscous friction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" max="1000000" start="800"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_transition" valueReference="109" description="Laminar-transition pressure drop of a valve land (orifice root regularized below it; proposed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="100" max="1000000" start="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cav" valueReference="110" description="Cavitation pressure (gauge): the bulk modulus vanishes there (proposed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="-101325" max="0" start="-100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="cavitation_band" valueReference="111" description="Band above p_cav in which the bulk modulus falls from E to 0 (proposed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="1000" max="1000000" start="200000"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_margin" valueReference="112" description="Port relief valves crack at p_s + relief_margin (proposed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" max="10000000" start="500000"/>
+    </ScalarVariable>
+    <ScalarVariable name="relief_gain" valueReference="113" description="Relief flow per pressure above cracking; 0 disables (proposed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="0" max="1e-6" start="1.67e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_stop" valueReference="114" description="End-stop cushion stiffness outside [0, stroke] (proposed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="100000" max="10000000000" start="100000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_stop" valueReference="115" description="End-stop cushion damping (proposed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" max="100000000" start="200000"/>
+    </ScalarVariable>
+    <ScalarVariable name="stop_damping_depth" valueReference="116" description="Penetration over which the cushion damping fades in (proposed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="1e-6" max="0.01" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_spool_stop" valueReference="117" description="Natural frequency of the spool's limit spring beyond xv_max (proposed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="1" max="1000000" start="5026.548245743669"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_start[1]" valueReference="118" description="Initial pose (at rest, statically held), x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_start[2]" valueReference="119" description="Initial pose (at rest, statically held), y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_start[3]" valueReference="120" description="Initial pose (at rest, statically held), z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_start[4]" valueReference="121" description="Initial pose (at rest, statically held), roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_start[5]" valueReference="122" description="Initial pose (at rest, statically held), pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pose_start[6]" valueReference="123" description="Initial pose (at rest, statically held), yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma_length" valueReference="124" description="Standard deviation of the length sensor noise (0: ideal)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma_pressure" valueReference="125" description="Standard deviation of the pressure sensor noise (0: ideal)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="noise_seed" valueReference="126" description="Seed of the sensor noise: same seed, same noise" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tolerance" valueReference="127" description="Integrator local error tolerance, relative to 1 m, 1 m/s, xv_max, p_s (1e-6 meets 1 µm / 0.1 % on the roll test with ≈ 30× margin)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-12" max="0.01" start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="macro_step" valueReference="128" description="Longest interval over which the 13-body mass matrix, Coriolis and gravity terms are held (hydraulic mode)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="ms" min="1e-5" max="0.01" start="0.001"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

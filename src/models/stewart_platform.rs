@@ -1,0 +1,533 @@
+//! `StewartPlatform`: the plant FMU, 13-body mechanics + six valve-controlled
+//! unsymmetrical cylinders (MODEL.md sections 1–3, 5; INTERFACE.md).
+
+use nalgebra::Vector6;
+use serde::{Deserialize, Serialize};
+
+use crate::fmi2::units::{self, Unit};
+use crate::fmi2::variables::IntegerVar;
+use crate::fmi2::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
+use crate::physics::mechanics::{pose_dot, Geometry, MassProperties, PoseState};
+use crate::physics::plant::integrator::{self, Settings, Stepper};
+use crate::physics::plant::{Actuation, Flat, Inputs, Plant, PlantParams, LEGS, N_STATE};
+
+const DOF: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
+
+/// One hydraulic parameter: FMI name, field name in [`HydraulicParams`], unit, range, text.
+struct HydraulicSpec {
+    name: &'static str,
+    field: &'static str,
+    unit: Unit,
+    min: f64,
+    max: f64,
+    description: &'static str,
+}
+
+macro_rules! hyd {
+    ($name:literal, $field:ident, $unit:expr, $min:expr, $max:expr, $desc:literal) => {
+        HydraulicSpec { name: $name, field: stringify!($field), unit: $unit, min: $min, max: $max, description: $desc }
+    };
+}
+
+/// Every hydraulic parameter except `stroke` (shared with the geometry), in the order
+/// [`hydraulic_params`] reads them.
+const HYDRAULIC: [HydraulicSpec; 31] = [
+    hyd!("A1", a1, units::M2, 1e-6, 1.0, "Cap-side piston area"),
+    hyd!("A2", a2, units::M2, 1e-6, 1.0, "Rod-side annulus area (<= A1)"),
+    hyd!("p_s", p_s, units::PA, 1e5, 1e8, "Supply pressure (gauge)"),
+    hyd!("p_t", p_t, units::PA, -1e5, 1e7, "Tank pressure (gauge)"),
+    hyd!("E", bulk_modulus, units::PA, 1e7, 1e10, "Effective bulk modulus of the oil"),
+    hyd!("rho", rho, units::KG_PER_M3, 500.0, 1500.0, "Oil density"),
+    hyd!("V_0A", v_0a, units::M3, 1e-7, 1.0, "Dead volume of chamber A incl. line"),
+    hyd!("V_0B", v_0b, units::M3, 1e-7, 1.0, "Dead volume of chamber B incl. line"),
+    hyd!("C_d", c_d, units::ONE, 0.1, 1.0, "Orifice discharge coefficient"),
+    hyd!("w", w, units::M, 1e-4, 1.0, "Area gradient of each valve land"),
+    hyd!("xv_max", xv_max, units::M, 1e-5, 0.1, "Spool travel to its limit"),
+    hyd!("k_0", k_0, units::M_PER_V, 1e-7, 0.1, "Static spool gain"),
+    hyd!("u_max", u_max, units::V, 0.1, 100.0, "Valve command saturation"),
+    hyd!("omega_v", omega_v, units::RAD_PER_S, 1.0, 1e5, "Spool natural frequency"),
+    hyd!("zeta_v", zeta_v, units::ONE, 0.01, 10.0, "Spool damping ratio"),
+    hyd!("C_ip", c_ip, units::M3_PER_S_PA, 0.0, 1e-9, "Internal (cross-piston) leakage coefficient"),
+    hyd!("C_ep", c_ep, units::M3_PER_S_PA, 0.0, 1e-9, "External leakage coefficient per chamber"),
+    hyd!("F_c", f_c, units::N, 0.0, 1e5, "Coulomb friction"),
+    hyd!("F_s", f_s, units::N, 0.0, 1e5, "Static (breakaway) friction"),
+    hyd!("v_s", v_s, units::M_PER_S, 1e-5, 10.0, "Stribeck velocity"),
+    hyd!("v_eps", v_eps, units::M_PER_S, 1e-6, 1.0, "Velocity scale of the tanh smoothing the Coulomb sign"),
+    hyd!("b", b, units::N_S_PER_M, 0.0, 1e6, "Viscous friction"),
+    hyd!("p_transition", p_transition, units::PA, 1e2, 1e6, "Laminar-transition pressure drop of a valve land (orifice root regularized below it; proposed)"),
+    hyd!("p_cav", p_cav, units::PA, -101325.0, 0.0, "Cavitation pressure (gauge): the bulk modulus vanishes there (proposed)"),
+    hyd!("cavitation_band", cavitation_band, units::PA, 1e3, 1e6, "Band above p_cav in which the bulk modulus falls from E to 0 (proposed)"),
+    hyd!("relief_margin", relief_margin, units::PA, 0.0, 1e7, "Port relief valves crack at p_s + relief_margin (proposed)"),
+    hyd!("relief_gain", relief_gain, units::M3_PER_S_PA, 0.0, 1e-6, "Relief flow per pressure above cracking; 0 disables (proposed)"),
+    hyd!("k_stop", k_stop, units::N_PER_M, 1e5, 1e10, "End-stop cushion stiffness outside [0, stroke] (proposed)"),
+    hyd!("c_stop", c_stop, units::N_S_PER_M, 0.0, 1e8, "End-stop cushion damping (proposed)"),
+    hyd!("stop_damping_depth", stop_damping_depth, units::M, 1e-6, 1e-2, "Penetration over which the cushion damping fades in (proposed)"),
+    hyd!("omega_spool_stop", omega_spool_stop, units::RAD_PER_S, 1.0, 1e6, "Natural frequency of the spool's limit spring beyond xv_max (proposed)"),
+];
+
+fn hydraulic_default(field: &str) -> f64 {
+    let p = HydraulicParams::default();
+    match field {
+        "a1" => p.a1,
+        "a2" => p.a2,
+        "p_s" => p.p_s,
+        "p_t" => p.p_t,
+        "bulk_modulus" => p.bulk_modulus,
+        "rho" => p.rho,
+        "v_0a" => p.v_0a,
+        "v_0b" => p.v_0b,
+        "c_d" => p.c_d,
+        "w" => p.w,
+        "xv_max" => p.xv_max,
+        "k_0" => p.k_0,
+        "u_max" => p.u_max,
+        "omega_v" => p.omega_v,
+        "zeta_v" => p.zeta_v,
+        "c_ip" => p.c_ip,
+        "c_ep" => p.c_ep,
+        "f_c" => p.f_c,
+        "f_s" => p.f_s,
+        "v_s" => p.v_s,
+        "v_eps" => p.v_eps,
+        "b" => p.b,
+        "p_transition" => p.p_transition,
+        "p_cav" => p.p_cav,
+        "cavitation_band" => p.cavitation_band,
+        "relief_margin" => p.relief_margin,
+        "relief_gain" => p.relief_gain,
+        "k_stop" => p.k_stop,
+        "c_stop" => p.c_stop,
+        "stop_damping_depth" => p.stop_damping_depth,
+        "omega_spool_stop" => p.omega_spool_stop,
+        _ => unreachable!("unknown hydraulic field {field}"),
+    }
+}
+
+/// The FMI name of a [`HydraulicParams`] field, for error messages.
+fn hydraulic_fmi_name(field: &str) -> &'static str {
+    if field == "stroke" {
+        return "stroke";
+    }
+    HYDRAULIC.iter().find(|s| s.field == field).map(|s| s.name).unwrap_or("a hydraulic parameter")
+}
+
+pub struct Io {
+    u: RealArray,
+    force_cmd: RealArray,
+    wrench_ext: RealArray,
+    length: RealArray,
+    length_dot: RealArray,
+    p_a: RealArray,
+    p_b: RealArray,
+    force: RealArray,
+    spool: RealArray,
+    pose: RealArray,
+    pose_dot: RealArray,
+    actuation: IntegerVar,
+    // Geometry.
+    r_u: RealVar,
+    r_d: RealVar,
+    alpha_u: RealVar,
+    alpha_d: RealVar,
+    z_a: RealVar,
+    l0: RealVar,
+    stroke: RealVar,
+    // Mass properties.
+    m_p: RealVar,
+    i_p: RealArray,
+    m_a: RealVar,
+    e_a: RealVar,
+    i_a: RealArray,
+    m_b: RealVar,
+    e_b: RealVar,
+    i_b: RealArray,
+    g: RealVar,
+    hydraulic: Vec<RealVar>,
+    pose_start: RealArray,
+    sigma_length: RealVar,
+    sigma_pressure: RealVar,
+    noise_seed: IntegerVar,
+    tolerance: RealVar,
+    macro_step: RealVar,
+}
+
+/// Plain-number copy of the parameters: serializable, rebuilds the [`Plant`].
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Config {
+    geometry: [f64; 7],
+    /// m_p, I_p[1..3], m_a, e_a, I_a[1..2], m_b, e_b, I_b[1..2], g.
+    mass: [f64; 13],
+    hydraulics: HydraulicParams,
+}
+
+impl Config {
+    fn params(&self) -> PlantParams {
+        let [r_u, r_d, alpha_u, alpha_d, z_a, l0, stroke] = self.geometry;
+        let m = self.mass;
+        PlantParams {
+            geometry: Geometry { r_u, r_d, alpha_u, alpha_d, z_a, l0, stroke },
+            mass: MassProperties {
+                m_p: m[0],
+                i_p: [m[1], m[2], m[3]],
+                m_a: m[4],
+                e_a: m[5],
+                i_a: [m[6], m[7]],
+                m_b: m[8],
+                e_b: m[9],
+                i_b: [m[10], m[11]],
+                gravity: nalgebra::Vector3::new(0.0, 0.0, -m[12]),
+            },
+            hydraulics: self.hydraulics,
+        }
+    }
+
+    fn plant(&self) -> Result<Plant, String> {
+        let p = self.params();
+        p.hydraulics.validate().map_err(|e| {
+            format!("parameter {} = {} is invalid: it must be {}", hydraulic_fmi_name(e.name), e.value, e.requirement)
+        })?;
+        Plant::new(&p)
+    }
+}
+
+/// The FMU's internal state: the plant's 37 states, the integrator's step proposal, the
+/// sensor-noise generators and which legs have already hit an end stop.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct StewartPlatform {
+    config: Config,
+    #[serde(skip)]
+    plant: Option<Plant>,
+    actuation: Actuation,
+    settings: Settings,
+    /// Pose and twist (13 numbers) and the legs (24), split for serde.
+    rigid: [f64; 13],
+    legs: [f64; 24],
+    stepper: Stepper,
+    length_noise: GaussianNoise,
+    pressure_noise: GaussianNoise,
+    end_stop_warned: [bool; 6],
+}
+
+impl StewartPlatform {
+    fn flat(&self) -> Flat {
+        let mut y = [0.0; N_STATE];
+        y[..LEGS].copy_from_slice(&self.rigid);
+        y[LEGS..].copy_from_slice(&self.legs);
+        y
+    }
+
+    fn store(&mut self, y: &Flat) {
+        self.rigid.copy_from_slice(&y[..LEGS]);
+        self.legs.copy_from_slice(&y[LEGS..]);
+    }
+
+    /// The plant (rebuilt after an FMU state was deserialized: only parameters are stored).
+    fn plant(&mut self) -> Result<Plant, ModelError> {
+        if let Some(p) = self.plant {
+            return Ok(p);
+        }
+        let p = self.config.plant().map_err(ModelError::error)?;
+        self.plant = Some(p);
+        Ok(p)
+    }
+
+    fn inputs(&self, io: &Io, values: &Values) -> Inputs {
+        Inputs {
+            u: values.array(io.u),
+            force_cmd: values.array(io.force_cmd),
+            wrench: Vector6::from(values.array(io.wrench_ext)),
+            actuation: self.actuation,
+        }
+    }
+
+    /// Sensor values and the true pose into the outputs; refuses to output NaN.
+    fn write_outputs(&mut self, plant: &Plant, io: &Io, values: &mut Values, inputs: &Inputs) -> Result<(), ModelError> {
+        let y = self.flat();
+        let obs = plant.observe(&y, inputs).map_err(|e| ModelError::error(format!("outputs: {e}")))?;
+        let s = crate::physics::plant::PlantState::from_flat(&y).map_err(|e| ModelError::error(e.to_string()))?;
+        let pose = s.pose.pose();
+        let rates = pose_dot(&s.pose, &s.twist).map_err(|e| ModelError::discard(format!("pose_dot: {e}")))?;
+        let xv_max = plant.leg.valve.xv_max;
+        let mut length = [0.0; 6];
+        let mut p_a = [0.0; 6];
+        let mut p_b = [0.0; 6];
+        let mut spool = [0.0; 6];
+        for i in 0..6 {
+            length[i] = self.length_noise.measure(obs.lengths[i]);
+            let leg = &y[LEGS + 4 * i..LEGS + 4 * i + 4];
+            p_a[i] = self.pressure_noise.measure(leg[2]);
+            p_b[i] = self.pressure_noise.measure(leg[3]);
+            spool[i] = leg[0] / xv_max;
+        }
+        let all: [(&str, &[f64]); 8] = [
+            ("length", &length),
+            ("length_dot", &obs.length_rates),
+            ("pA", &p_a),
+            ("pB", &p_b),
+            ("force", &obs.forces),
+            ("spool", &spool),
+            ("pose", pose.as_slice()),
+            ("pose_dot", rates.as_slice()),
+        ];
+        for (name, v) in all {
+            if let Some(k) = v.iter().position(|x| !x.is_finite()) {
+                return Err(ModelError::error(format!("output {name}[{}] is not finite", k + 1)));
+            }
+        }
+        values.set_array(io.length, &length);
+        values.set_array(io.length_dot, &obs.length_rates);
+        values.set_array(io.p_a, &p_a);
+        values.set_array(io.p_b, &p_b);
+        values.set_array(io.force, &obs.forces);
+        values.set_array(io.spool, &spool);
+        values.set_array(io.pose, pose.as_slice());
+        values.set_array(io.pose_dot, rates.as_slice());
+        Ok(())
+    }
+
+    /// Warn once per leg the first time its piston leaves `[0, S]`.
+    fn check_end_stops(&mut self, plant: &Plant, y: &Flat, inputs: &Inputs, time: f64, log: &Logger) -> Result<(), ModelError> {
+        let obs = plant.observe(y, inputs).map_err(|e| ModelError::discard(e.to_string()))?;
+        let stroke = plant.leg.cylinder.stroke;
+        for i in 0..6 {
+            let x = obs.pistons[i];
+            if !self.end_stop_warned[i] && !(0.0..=stroke).contains(&x) {
+                self.end_stop_warned[i] = true;
+                let which = if x < 0.0 { "retracted" } else { "extended" };
+                log.warning(&format!(
+                    "leg {} reached its {which} end stop at t = {time:.4} s (piston at {x:.5} m, stroke {stroke} m)",
+                    i + 1
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Model for StewartPlatform {
+    type Io = Io;
+
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "StewartPlatform",
+        description: "Hydraulic 6-DOF Stewart platform: 13-body mechanics and six valve-controlled unsymmetrical cylinders",
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 2.0, step_size: 1e-3 },
+        equations_html: r#"<p>State: platform pose (COM position, unit quaternion), twist (ċ, ω), and per leg
+spool position and velocity and both chamber pressures. Piston position
+<code>x_i = l_i − (l0 − stroke/2)</code>, velocity <code>ẋ_i = J_l,i q̄̇</code>.</p>
+<pre>M(q) q̄̈ + C(q, q̄̇) q̄̇ − G(q) = J_lᵀ F + wrench_ext
+ẍ_v = ω_v² (k_0 u_sat − x_v) − 2 ζ_v ω_v ẋ_v
+ṗ_A = E/V_A (Q_A − A1 ẋ − C_ip (p_A − p_B) − C_ep p_A),  V_A = V_0A + A1 x
+ṗ_B = E/V_B (Q_B + A2 ẋ + C_ip (p_A − p_B) − C_ep p_B),  V_B = V_0B + A2 (stroke − x)
+F = A1 p_A − A2 p_B − F_f(ẋ) + F_stop(x, ẋ)           (actuation = 0)
+F = force_cmd + F_stop(x, ẋ)                           (actuation = 1)</pre>
+<p>Orifice flows of a critically centred four-way valve with a regularized root, smooth
+Stribeck friction, cushioned end stops, cavitation barrier and port relief valves as in
+MODEL.md section 3. Integrated inside each communication step by an error-controlled
+Dormand–Prince 5(4) with the 13-body terms refreshed every <code>macro_step</code>
+(any communication step works). Starts at rest at <code>pose_start</code> with chamber
+pressures that hold it there. Outputs length, pA, pB are sensor values (seeded Gaussian
+noise if its standard deviation is set).</p>"#,
+    };
+
+    fn declare(d: &mut Declarations) -> Io {
+        use units::*;
+        let p = |v: f64, unit: Unit, min: f64, max: f64, text: &str| Spec::parameter(v).unit(unit).range(min, max).describe(text);
+        let geo = Geometry::default();
+        let mass = MassProperties::default();
+        let u = d.real_array("u", 6, |k| {
+            Spec::input(0.0).unit(V).describe(format!("Servo-valve command, leg {} (saturates at ±u_max)", k + 1))
+        });
+        let force_cmd = d.real_array("force_cmd", 6, |k| {
+            Spec::input(0.0).unit(N).describe(format!("Actuator force along leg {}, used when actuation = 1", k + 1))
+        });
+        let wrench_ext = d.real_array("wrench_ext", 6, |k| {
+            let what = ["force x", "force y", "force z", "torque x", "torque y", "torque z"][k];
+            Spec::input(0.0).unit(wrench(k)).describe(format!("External {what} on the platform at its COM, in L"))
+        });
+        let out = |text: &'static str, unit: fn(usize) -> Unit| {
+            move |k: usize| Spec::output().unit(unit(k)).describe(format!("{text}, leg {}", k + 1))
+        };
+        Io {
+            u,
+            force_cmd,
+            wrench_ext,
+            length: d.real_array("length", 6, out("Joint-to-joint leg length (LVDT sensor value)", |_| M)),
+            length_dot: d.real_array("length_dot", 6, out("Leg length rate", |_| M_PER_S)),
+            p_a: d.real_array("pA", 6, out("Cap-side chamber pressure (sensor value)", |_| PA)),
+            p_b: d.real_array("pB", 6, out("Rod-side chamber pressure (sensor value)", |_| PA)),
+            force: d.real_array("force", 6, out("Actuator force along the leg (positive pushes the platform away)", |_| N)),
+            spool: d.real_array("spool", 6, out("Spool position / xv_max", |_| ONE)),
+            pose: d.real_array("pose", 6, |k| Spec::output().unit(pose(k)).describe(format!("True platform pose, {}", DOF[k]))),
+            pose_dot: d.real_array("pose_dot", 6, |k| {
+                Spec::output().unit(pose_rate(k)).describe(format!("True platform pose rate, {}", DOF[k]))
+            }),
+            actuation: d.integer(
+                "actuation",
+                0,
+                Spec::parameter(0.0).range(0.0, 1.0).describe("0: hydraulic (valves drive the legs); 1: force_cmd drives the mechanics directly, bypassing hydraulics and friction"),
+            ),
+            r_u: d.real("R_u", p(geo.r_u, M, 1e-3, 100.0, "Upper joint radius")),
+            r_d: d.real("R_d", p(geo.r_d, M, 1e-3, 100.0, "Lower joint radius")),
+            alpha_u: d.real("alpha_u", p(geo.alpha_u, RAD, 0.0, std::f64::consts::FRAC_PI_3, "Upper joint pair half-spacing")),
+            alpha_d: d.real("alpha_d", p(geo.alpha_d, RAD, 0.0, std::f64::consts::FRAC_PI_3, "Lower joint pair half-spacing")),
+            z_a: d.real("z_a", p(geo.z_a, M, -10.0, 10.0, "Upper joint plane above the platform COM")),
+            l0: d.real("l0", p(geo.l0, M, 1e-3, 100.0, "Joint-to-joint leg length at home (mid-stroke)")),
+            stroke: d.real("stroke", p(geo.stroke, M, 1e-3, 100.0, "Full piston stroke (legs range over l0 ± stroke/2)")),
+            m_p: d.real("m_p", p(mass.m_p, KG, 1e-3, 1e6, "Platform mass with payload")),
+            i_p: d.real_array("I_p", 3, |k| {
+                p(mass.i_p[k], KG_M2, 1e-6, 1e6, ["Platform principal inertia about U x", "Platform principal inertia about U y", "Platform principal inertia about U z"][k])
+            }),
+            m_a: d.real("m_a", p(mass.m_a, KG, 0.0, 1e5, "Rod + piston mass")),
+            e_a: d.real("e_a", p(mass.e_a, M, 0.0, 100.0, "Rod COM distance from the upper joint")),
+            i_a: d.real_array("I_a", 2, |k| p(mass.i_a[k], KG_M2, 0.0, 1e5, ["Rod inertia, axial", "Rod inertia, transverse"][k])),
+            m_b: d.real("m_b", p(mass.m_b, KG, 0.0, 1e5, "Cylinder (barrel + valve) mass")),
+            e_b: d.real("e_b", p(mass.e_b, M, 0.0, 100.0, "Cylinder COM distance from the lower joint")),
+            i_b: d.real_array("I_b", 2, |k| {
+                p(mass.i_b[k], KG_M2, 0.0, 1e5, ["Cylinder inertia, axial", "Cylinder inertia, transverse"][k])
+            }),
+            g: d.real("g", p(9.81, M_PER_S2, 0.0, 100.0, "Gravitational acceleration, acting along −z of L")),
+            hydraulic: HYDRAULIC
+                .iter()
+                .map(|s| d.real(s.name, p(hydraulic_default(s.field), s.unit, s.min, s.max, s.description)))
+                .collect(),
+            pose_start: d.real_array("pose_start", 6, |k| {
+                let limit = if k < 3 { 10.0 } else { std::f64::consts::PI };
+                p(0.0, pose(k), -limit, limit, &format!("Initial pose (at rest, statically held), {}", DOF[k]))
+            }),
+            sigma_length: d.real("sigma_length", p(0.0, M, 0.0, 1e-2, "Standard deviation of the length sensor noise (0: ideal)")),
+            sigma_pressure: d.real("sigma_pressure", p(0.0, PA, 0.0, 1e6, "Standard deviation of the pressure sensor noise (0: ideal)")),
+            noise_seed: d.integer(
+                "noise_seed",
+                1,
+                Spec::parameter(1.0).range(0.0, i32::MAX as f64).describe("Seed of the sensor noise: same seed, same noise"),
+            ),
+            tolerance: d.real(
+                "tolerance",
+                p(integrator::DEFAULT_TOLERANCE, ONE, 1e-12, 1e-2, "Integrator local error tolerance, relative to 1 m, 1 m/s, xv_max, p_s (1e-6 meets 1 µm / 0.1 % on the roll test with ≈ 30× margin)"),
+            ),
+            macro_step: d.real(
+                "macro_step",
+                p(1e-3, S, 1e-5, 1e-2, "Longest interval over which the 13-body mass matrix, Coriolis and gravity terms are held (hydraulic mode)"),
+            ),
+        }
+    }
+
+    fn initialize(io: &Io, values: &mut Values, _start_time: f64, log: &Logger) -> Result<Self, ModelError> {
+        let v = |r: RealVar| values.get(r);
+        let arr = |a: RealArray, k: usize| values.get(a.at(k));
+        let h = |k: usize| values.get(io.hydraulic[k]);
+        let stroke = v(io.stroke);
+        let hydraulics = HydraulicParams {
+            a1: h(0),
+            a2: h(1),
+            stroke,
+            p_s: h(2),
+            p_t: h(3),
+            bulk_modulus: h(4),
+            rho: h(5),
+            v_0a: h(6),
+            v_0b: h(7),
+            c_d: h(8),
+            w: h(9),
+            xv_max: h(10),
+            k_0: h(11),
+            u_max: h(12),
+            omega_v: h(13),
+            zeta_v: h(14),
+            c_ip: h(15),
+            c_ep: h(16),
+            f_c: h(17),
+            f_s: h(18),
+            v_s: h(19),
+            v_eps: h(20),
+            b: h(21),
+            p_transition: h(22),
+            p_cav: h(23),
+            cavitation_band: h(24),
+            relief_margin: h(25),
+            relief_gain: h(26),
+            k_stop: h(27),
+            c_stop: h(28),
+            stop_damping_depth: h(29),
+            omega_spool_stop: h(30),
+        };
+        let config = Config {
+            geometry: [v(io.r_u), v(io.r_d), v(io.alpha_u), v(io.alpha_d), v(io.z_a), v(io.l0), stroke],
+            mass: [
+                v(io.m_p),
+                arr(io.i_p, 0),
+                arr(io.i_p, 1),
+                arr(io.i_p, 2),
+                v(io.m_a),
+                v(io.e_a),
+                arr(io.i_a, 0),
+                arr(io.i_a, 1),
+                v(io.m_b),
+                v(io.e_b),
+                arr(io.i_b, 0),
+                arr(io.i_b, 1),
+                v(io.g),
+            ],
+            hydraulics,
+        };
+        let plant = config.plant().map_err(|e| ModelError::error(format!("initialization: {e}")))?;
+        let actuation = match values.integer(io.actuation) {
+            0 => Actuation::Hydraulic,
+            1 => Actuation::Force,
+            other => return Err(ModelError::error(format!("actuation = {other}: must be 0 (hydraulic) or 1 (force)"))),
+        };
+        let pose_start = Vector6::from(values.array(io.pose_start));
+        let start = PoseState::from_pose(&pose_start).map_err(|e| ModelError::error(format!("pose_start: {e}")))?;
+        let wrench = Vector6::from(values.array(io.wrench_ext));
+        let held = plant
+            .holding_state(&start, &wrench)
+            .map_err(|e| ModelError::error(format!("pose_start cannot be held: {e}")))?;
+        let seed = values.integer(io.noise_seed) as u64;
+        let settings = Settings { tolerance: v(io.tolerance), macro_step: v(io.macro_step), ..Settings::default() };
+        let mut model = StewartPlatform {
+            config,
+            plant: Some(plant),
+            actuation,
+            settings,
+            rigid: [0.0; 13],
+            legs: [0.0; 24],
+            stepper: Stepper::default(),
+            // Two independent streams, so switching one noise on leaves the other unchanged.
+            length_noise: GaussianNoise::new(seed.wrapping_mul(2), v(io.sigma_length)),
+            pressure_noise: GaussianNoise::new(seed.wrapping_mul(2).wrapping_add(1), v(io.sigma_pressure)),
+            end_stop_warned: [false; 6],
+        };
+        model.store(&held.to_flat());
+        let inputs = model.inputs(io, values);
+        model.write_outputs(&plant, io, values, &inputs)?;
+        let p_a: Vec<String> = held.legs.iter().map(|l| format!("{:.2}", l.p_a * 1e-5)).collect();
+        log.event(&format!(
+            "StewartPlatform initialized: {} actuation, base height H = {:.4} m, holding pA = [{}] bar",
+            if actuation == Actuation::Hydraulic { "hydraulic" } else { "force" },
+            plant.mechanics.joints.base_height,
+            p_a.join(", ")
+        ));
+        Ok(model)
+    }
+
+    fn do_step(&mut self, io: &Io, values: &mut Values, time: f64, step: f64, log: &Logger) -> Result<(), ModelError> {
+        let plant = self.plant()?;
+        let inputs = self.inputs(io, values);
+        if let Some(k) = inputs.u.iter().chain(&inputs.force_cmd).chain(inputs.wrench.iter()).position(|x| !x.is_finite()) {
+            return Err(ModelError::discard(format!("input {k} (u, force_cmd, wrench_ext in order) is not finite")));
+        }
+        let mut y = self.flat();
+        // Macro step by macro step (the grid `advance` would use), so end stops are
+        // noticed within one macro step of the contact.
+        let n = integrator::macro_steps(step, self.settings.macro_step);
+        let h = step / n as f64;
+        for k in 0..n {
+            integrator::advance(&plant, &mut y, &inputs, h, &self.settings, &mut self.stepper)
+                .map_err(|e| ModelError::discard(format!("at t = {:.6} s: {e}", time + k as f64 * h)))?;
+            self.check_end_stops(&plant, &y, &inputs, time + (k + 1) as f64 * h, log)?;
+        }
+        self.store(&y);
+        self.write_outputs(&plant, io, values, &inputs)
+    }
+}
