@@ -1,0 +1,196 @@
+"""The paper's experiment through fmpy: SSP systems, protocol, frequency sweep, report.
+
+Default (no option): packs target/ssp/stewart_<CONTROLLER>.ssp for PDFC, AFLC and TFL,
+runs the paper's protocol (each of the six sinusoids alone, then all six at once) and the
+frequency sweep (0.5–10 Hz, each DOF alone) for every controller through the fmpy
+master (Gauss–Seidel, 1 ms), and writes OUT/report.md with its figures and CSV files.
+Controllers whose FMU is not packaged yet are listed as waiting.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import pathlib
+import platform
+import statistics
+import sys
+import time
+
+from . import experiments as X
+from . import report as R
+from .demo import trajectory_demo
+from .master import Master
+from .master import cleanup as master_cleanup
+from .ssp import CONTROLLERS, ROOT, build_ssp, load_system
+from .ssp import cleanup as ssp_cleanup
+
+
+def _args(argv):
+    p = argparse.ArgumentParser(
+        prog="python -m stewart_cosim",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("--controller", action="append", choices=CONTROLLERS, metavar="NAME",
+                   help="controller to run: PDFC, AFLC or TFL (repeatable; default: all three)")
+    p.add_argument("--dof", action="append", choices=list(X.DOFS) + ["all"], metavar="DOF",
+                   help="test to run: surge, sway, heave, roll, pitch, yaw, or 'all' (the six at once); "
+                        "repeatable; default: the six alone and all six at once. The sweep follows the DOFs chosen.")
+    p.add_argument("--duration", type=float, default=X.PAPER_DURATION,
+                   help=f"simulated time of each protocol run in s (default {X.PAPER_DURATION:g}: "
+                        f"{X.RAMP_TIME:g} s fade-in, {X.SETTLE:g} s settling, then the analysis window of whole periods)")
+    p.add_argument("--out", type=pathlib.Path, default=ROOT / "out", help="output folder (default: out/)")
+    p.add_argument("--no-sweep", action="store_true", help="skip the frequency sweep")
+    p.add_argument("--frequencies", type=lambda s: tuple(float(x) for x in s.split(",")),
+                   default=X.SWEEP_FREQUENCIES, help="sweep frequencies in Hz, comma-separated "
+                   f"(default {','.join(f'{f:g}' for f in X.SWEEP_FREQUENCIES)})")
+    p.add_argument("--sweep-scale", type=float, default=1.0,
+                   help="sweep amplitude relative to the paper's (which falls as 1/f above the paper's frequency)")
+    p.add_argument("--processes", type=int, default=os.cpu_count() or 1, help="worker processes (default: cores)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return p.parse_args(argv)
+
+
+def _timing_section(ssps: dict) -> tuple[str, dict]:
+    """Where a step's time goes: heave runs per controller, plain and with a clock on every FMI call."""
+    from .master import call_floor
+
+    info = {}
+    floor = None
+    for ctrl in ssps:
+        system = X.system_for(ctrl)
+        if floor is None:
+            floor = call_floor(system)
+        run = X.single(ctrl, "heave", duration=2.0)
+        m = Master(system, 1e-3, record=X.RECORD, parameters={"trajectory": run.trajectory_parameters()})
+        plain = statistics.median(m.run(run.duration).loop_time / run.steps for _ in range(3))
+        timed = [m.run(run.duration, timing=True).timing for _ in range(3)]
+        n = timed[0]["steps"]
+        calls = timed[0]["calls_per_step"]
+        per = {c: statistics.median((t["io_s"][c] + t["step_s"][c]) / n for t in timed) for c in timed[0]["io_s"]}
+        step = {c: statistics.median(t["step_s"][c] / n for t in timed) for c in per}
+        in_calls = sum(per.values())
+        compute = max(in_calls - calls * floor["ctypes_noop"], 0.0)
+        info[ctrl] = dict(per_step=plain, in_calls=in_calls, compute=compute, calls=calls, per=per, step=step)
+    if not info:
+        return "", info
+    us = 1e6
+    lines = [
+        f"One FMI call through ctypes costs {us * floor['ctypes_noop']:.2f} µs by itself (a no-op C call with "
+        f"the same arguments), the cheapest FMI call (fmi2GetReal of 0 values) {us * floor['get_real_0']:.2f} µs, "
+        f"a Trajectory doStep {us * floor['do_step']:.2f} µs. The master makes "
+        f"{next(iter(info.values()))['calls']} FMI calls per step; fmpy itself is only used to load and "
+        "instantiate (its per-call wrappers are bypassed).", "",
+        "| controller | step, total [µs] | inside the FMUs' calls [µs] | of which computation [µs] | "
+        "master overhead (Python loop + ctypes) [µs] | plant doStep [µs] | controller (set, get, doStep) [µs] | "
+        "trajectory [µs] |",
+        "|---|---|---|---|---|---|---|---|"]
+    for ctrl, v in info.items():
+        lines.append(f"| {ctrl} | {us * v['per_step']:.1f} | {us * v['in_calls']:.1f} | {us * v['compute']:.1f} | "
+                     f"{us * max(v['per_step'] - v['compute'], 0):.1f} "
+                     f"({100 * max(v['per_step'] - v['compute'], 0) / v['per_step']:.0f} %) | "
+                     f"{us * v['step']['platform']:.1f} | {us * v['per']['controller']:.2f} | "
+                     f"{us * v['per']['trajectory']:.2f} |")
+    return "\n".join(lines), info
+
+
+def main(argv=None) -> int:
+    args = _args(argv)
+    out: pathlib.Path = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    wall0 = time.perf_counter()
+    controllers = args.controller or list(CONTROLLERS)
+    tests = args.dof or (list(X.DOFS) + ["all"])
+
+    sections = ["# The paper's experiment through fmpy", "",
+                f"Generated by `python -m stewart_cosim {' '.join(argv if argv is not None else sys.argv[1:])}`"
+                f" on {platform.node() or 'this machine'} ({os.cpu_count()} cores, Python {platform.python_version()}).",
+                ""]
+    ssps, waiting = {}, []
+    for ctrl in controllers:
+        try:
+            ssps[ctrl] = build_ssp(ctrl)
+        except FileNotFoundError as e:
+            waiting.append(f"- {ctrl}: {e}")
+    if waiting:
+        sections += ["## Waiting", "",
+                     "The closed loop needs `StewartPlatform.fmu` and each controller's FMU in `target/fmu/`; "
+                     "these are not packaged yet, so their runs are skipped:", ""] + waiting + [""]
+
+    results, sweep_rows, rows = [], [], []
+    n_runs = 0
+    if ssps:
+        for ctrl in ssps:
+            load_system(ssps[ctrl])  # fail early, with the SSP's own message
+        csv_dir = out / "runs"
+        csv_dir.mkdir(exist_ok=True)
+        runs = []
+        for ctrl in ssps:
+            runs += [X.single(ctrl, d, duration=args.duration) for d in tests if d != "all"]
+            if "all" in tests:
+                runs.append(X.all_six(ctrl, duration=args.duration))
+        sweep_dofs = [d for d in tests if d != "all"] or list(X.DOFS)
+        sweep_runs = [] if args.no_sweep else X.sweep(list(ssps), sweep_dofs, args.frequencies, args.sweep_scale)
+        n_runs = len(runs) + len(sweep_runs)
+        all_results = X.run_many(runs + sweep_runs, csv_dir=csv_dir, processes=args.processes,
+                                 progress=not args.no_progress)
+        results = all_results[: len(runs)]
+        for r in results:
+            rows += r["rows"]
+        for r in all_results[len(runs):]:
+            sweep_rows += r["rows"]
+        sim_time = time.perf_counter() - wall0
+        R.write_rows(out / "protocol.csv", rows)
+        if sweep_rows:
+            R.write_rows(out / "sweep.csv", sweep_rows)
+        figs = []
+        if any(r["run"]["test"] != "all" for r in results):
+            figs.append(R.fig4(results, out, "single"))
+        if any(r["run"]["test"] == "all" for r in results):
+            figs.append(R.fig4(results, out, "all"))
+        if sweep_rows:
+            figs.append(R.bode(sweep_rows, out))
+        sections += ["## The paper's protocol", "",
+                     "Master: `stewart_cosim.master` on fmpy's `FMU2Slave`, fixed 1 ms communication step, "
+                     "Gauss–Seidel order (Trajectory and plant outputs at t_k → controller inputs → controller "
+                     "`u(t_k)` → plant input → every component steps): no delay on the loop beyond the "
+                     "zero-order hold of `u`. A Jacobi master (fmpy's `simulate_ssp`, libcosim) adds one "
+                     "step (1 ms) of delay on the controller path.", "",
+                     f"Each run: {X.RAMP_TIME:g} s fade-in of the reference (`ramp_time`), {X.SETTLE:g} s "
+                     f"settling, then a DFT at the drive frequency over whole periods to the end of the run "
+                     f"(duration {args.duration:g} s).", "",
+                     R.protocol_tables(rows)]
+        for f in figs:
+            if f.name.startswith("fig4"):
+                sections += [f"![{f.stem}]({f.name})", ""]
+        if sweep_rows:
+            sections += ["## Frequency response", "",
+                         f"Each DOF alone at {', '.join(f'{f:g}' for f in args.frequencies)} Hz; amplitude = the "
+                         f"paper's amplitude of that DOF × {args.sweep_scale:g} up to the paper's frequency, then "
+                         "falling as 1/f (the peak velocity stays at most that of the paper's test). "
+                         "Saturated points are marked in the plot and listed below.", "",
+                         R.sweep_summary(sweep_rows), "", "![bode](bode.png)", ""]
+        timing_md, timing = _timing_section(ssps)
+        total_steps = sum(r["steps"] for r in all_results)
+        total = time.perf_counter() - wall0
+        sections += ["## Runtime", "",
+                     f"{n_runs} runs, {total_steps} communication steps in {sim_time:.1f} s of wall time "
+                     f"({args.processes} worker processes); whole command (with figures and CSV) "
+                     f"{total:.1f} s so far.", ""]
+        if timing_md:
+            sections += ["Where one step's time goes (heave, 2 s, one process; medians of 3 runs plain and 3 "
+                         "with a clock around every FMI call):", "", timing_md, ""]
+        sections += ["Data: `protocol.csv` (the table), `sweep.csv`, `runs/<controller>_<test>.csv` "
+                     "(every signal of every protocol run, 1 ms).", ""]
+    sections.append(trajectory_demo(out, 4.0))
+    report = out / "report.md"
+    report.write_text("\n".join(sections) + "\n")
+    master_cleanup()
+    ssp_cleanup()
+    print(f"report: {report} ({time.perf_counter() - wall0:.1f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
