@@ -123,3 +123,178 @@ fn convergence_study_error_vs_tolerance_and_cost() {
     }
 }
 
+
+fn frictionless(p: &mut PlantParams) {
+    p.hydraulics.f_c = 0.0;
+    p.hydraulics.f_s = 0.0;
+    p.hydraulics.b = 0.0;
+}
+
+/// Max over lengths (m) and pressures (scaled by p_s) of the difference of two states.
+fn state_error(plant: &Plant, a: &Flat, b: &Flat) -> (f64, f64) {
+    let inputs = Inputs::hydraulic([0.0; 6]);
+    let (la, lb) = (plant.observe(a, &inputs).unwrap().lengths, plant.observe(b, &inputs).unwrap().lengths);
+    let dl = (0..6).map(|i| (la[i] - lb[i]).abs()).fold(0.0, f64::max);
+    let dp = (0..6)
+        .flat_map(|i| [2, 3].map(|j| (a[LEGS + 4 * i + j] - b[LEGS + 4 * i + j]).abs()))
+        .fold(0.0, f64::max);
+    (dl, dp / plant.leg.valve.p_s)
+}
+
+#[test]
+fn convergence_observed_orders_match_theory() {
+    // Fixed-step Dormand–Prince (5th order) on a smooth transient: six different valve
+    // steps from rest, frictionless (the order is the method's; friction only sets where
+    // the asymptotic regime starts).
+    let plant = plant_with(frictionless);
+    let inputs = Inputs::hydraulic([2.0, -1.5, 1.0, 2.5, -2.0, 1.5]);
+    let duration = 0.02;
+    let run = |n: usize, per_macro: Option<usize>| {
+        let mut y = home_state(&plant);
+        let mut stats = Stats::default();
+        fixed_steps(&plant, &mut y, &inputs, duration, n, per_macro, &mut stats).unwrap();
+        y
+    };
+    let reference = run(3200, None);
+    let mut last: Option<(f64, f64)> = None;
+    let mut orders = vec![];
+    println!("full-rate DP5, fixed h: h (ms)  |Δl| (m)  |Δp|/p_s  observed order");
+    for n in [100, 200, 400] {
+        let (dl, dp) = state_error(&plant, &run(n, None), &reference);
+        let order = last.map(|(l, _)| (l / dl).log2());
+        println!("  {:.3}  {dl:.3e}  {dp:.3e}  {order:?}", duration / n as f64 * 1e3);
+        if let Some(o) = order {
+            orders.push(o);
+        }
+        last = Some((dl, dp));
+    }
+    assert!(orders.iter().all(|&o| (o - 5.0).abs() < 0.7), "DP5 observed orders {orders:?}, theory 5");
+
+    // Multirate: the 13-body terms frozen over a macro step H (sub-steps fixed at 25 µs,
+    // so the sub-step error is negligible): the freezing error is O(H) (theory: a
+    // first-order hold of M⁻¹ and G − C q̄̇), its constant tiny.
+    let fine = run(800, None);
+    let mut last: Option<f64> = None;
+    let mut orders = vec![];
+    println!("multirate freezing error vs macro step: H (ms)  |Δl| (m)  |Δp|/p_s  observed order");
+    for per_macro in [160, 80, 40] {
+        let (dl, dp) = state_error(&plant, &run(800, Some(per_macro)), &fine);
+        let order = last.map(|l| (l / dl).log2());
+        println!("  {:.1}  {dl:.3e}  {dp:.3e}  {order:?}", per_macro as f64 * 0.025);
+        if let Some(o) = order {
+            orders.push(o);
+        }
+        last = Some(dl);
+        assert!(dl < 1e-6, "freezing error {dl} at H = {} ms", per_macro as f64 * 0.025);
+    }
+    assert!(orders.iter().all(|&o| o > 0.7), "multirate observed orders {orders:?}, theory ≥ 1");
+}
+
+#[test]
+fn statics_at_home_only_leakage_moves_the_platform() {
+    // Without leakage the valve-centred holding state is an exact equilibrium.
+    let plant = plant_with(|p| p.hydraulics.c_ip = 0.0);
+    let mut y = home_state(&plant);
+    let mut stepper = Stepper::default();
+    advance(&plant, &mut y, &Inputs::hydraulic([0.0; 6]), 0.5, &Settings::default(), &mut stepper).unwrap();
+    let drift = [0, 1, 2, 4, 5, 6].iter().map(|&k| y[k].abs()).fold(0.0, f64::max);
+    println!("statics without leakage: max |pose| after 0.5 s = {drift:e}");
+    assert!(drift < 1e-9, "{drift}");
+
+    // With the default C_ip the cross-piston leak (p_B > p_A at the holding pressures)
+    // extends every leg at the quasi-static rate of a closed cylinder:
+    // ẋ = (Q − V_A A2 k/E)/A1, k = E Q (n − 1)/(V_B A1 + V_A A2 n), Q = C_ip (p_B − p_A).
+    // (Frictionless here: at the leak speed ≈ 0.17 v_ε the seals' tanh friction, ≈ 40 N,
+    // holds each leg back by a further F_f/K_h ≈ 5 µm, which the formula leaves out.)
+    let plant = plant_with(frictionless);
+    let mut y = home_state(&plant);
+    let c = plant.leg.cylinder;
+    let (p_a, p_b) = (y[LEGS + 2], y[LEGS + 3]);
+    let (v_a, v_b) = c.volumes(0.5 * c.stroke);
+    let (q, n, e) = (c.c_ip * (p_b - p_a), c.a2 / c.a1, c.bulk_modulus);
+    let k = e * q * (n - 1.0) / (v_b * c.a1 + v_a * c.a2 * n);
+    let x_dot = (q - v_a * c.a2 * k / e) / c.a1;
+    let n_z = plant.mechanics.leg_kinematics(&PoseState::home()).unwrap().legs[0].unit.z;
+    let predicted = x_dot / n_z * 0.5;
+    advance(&plant, &mut y, &Inputs::hydraulic([0.0; 6]), 0.5, &Settings::default(), &mut Stepper::default()).unwrap();
+    let lateral = [0, 1, 4, 5, 6].iter().map(|&k| y[k].abs()).fold(0.0, f64::max);
+    println!("statics with leakage: heave after 0.5 s {:.3e} m, predicted {predicted:.3e} m; lateral {lateral:.1e}", y[2]);
+    assert!((y[2] / predicted - 1.0).abs() < 0.03, "heave drift {} vs leakage prediction {predicted}", y[2]);
+    assert!(lateral < 1e-9, "symmetric leakage moved the platform sideways: {lateral}");
+}
+
+#[test]
+fn heave_natural_frequency_matches_sqrt_kh_over_m_eff() {
+    // Valves closed, no leakage, no friction: a small heave velocity rings the oil columns.
+    // K_heave = Σ K_h,i n_z,i² (the leg stiffness K_h = E (A1²/V_A + A2²/V_B) at mid-stroke
+    // mapped through the leg Jacobian), m_eff = M_zz, the heave entry of the 13-body mass
+    // matrix at home (heave decouples from the other DOFs by the D3 symmetry).
+    let plant = plant_with(|p| {
+        frictionless(p);
+        p.hydraulics.c_ip = 0.0;
+    });
+    let legs = plant.mechanics.leg_kinematics(&PoseState::home()).unwrap();
+    let k_h = plant.leg.cylinder.hydraulic_stiffness(0.5 * plant.leg.cylinder.stroke);
+    let k_heave: f64 = legs.legs.iter().map(|l| k_h * l.unit.z * l.unit.z).sum();
+    let m_eff = plant.mechanics.mass_matrix(&legs)[(2, 2)];
+    let f_theory = (k_heave / m_eff).sqrt() / std::f64::consts::TAU;
+    let mut y = home_state(&plant);
+    y[TWIST + 2] = 0.01;
+    let dt = 1e-5;
+    let mut crossings = vec![];
+    let mut prev = y[TWIST + 2];
+    let mut stepper = Stepper::default();
+    let s = Settings { tolerance: 1e-9, ..Settings::default() };
+    for k in 0..10_000 {
+        advance(&plant, &mut y, &Inputs::hydraulic([0.0; 6]), dt, &s, &mut stepper).unwrap();
+        let v = y[TWIST + 2];
+        if prev > 0.0 && v <= 0.0 {
+            crossings.push((k as f64 + prev / (prev - v)) * dt);
+        }
+        prev = v;
+    }
+    let periods = crossings.len() - 1;
+    let f = periods as f64 / (crossings[periods] - crossings[0]);
+    println!("heave: K = {k_heave:.4e} N/m, m_eff = M_zz = {m_eff:.2} kg, theory {f_theory:.3} Hz, simulated {f:.3} Hz");
+    assert!((55.0..70.0).contains(&f), "{f} Hz outside MODEL.md's 60–65 Hz neighbourhood");
+    assert!((f / f_theory - 1.0).abs() < 0.02, "{f} vs {f_theory}");
+}
+
+#[test]
+fn force_mode_conserves_kinetic_energy_without_forces_gravity_or_friction() {
+    let plant = plant_with(|p| p.mass.gravity = Vector3::zeros());
+    let mut y = home_state(&plant);
+    let twist = Vector6::new(0.02, -0.01, 0.03, 0.05, -0.04, 0.06);
+    y[TWIST..TWIST + 6].copy_from_slice(twist.as_slice());
+    let energy = |y: &Flat| {
+        let s = PlantState::from_flat(y).unwrap();
+        plant.mechanics.kinetic_energy(&s.pose, &s.twist).unwrap()
+    };
+    let e0 = energy(&y);
+    let mut stepper = Stepper::default();
+    for _ in 0..1000 {
+        advance(&plant, &mut y, &Inputs::force([0.0; 6]), 1e-3, &Settings::default(), &mut stepper).unwrap();
+    }
+    let drift = (energy(&y) / e0 - 1.0).abs();
+    println!("force mode: kinetic energy {e0:.6e} J, relative drift over 1 s {drift:.2e}; {:?}", stepper.stats);
+    assert!(drift < 1e-6, "{drift}");
+    assert!((y[TWIST + 3] - twist[3]).abs() > 1e-6, "the twist never changed: no dynamics happened");
+}
+
+#[test]
+fn one_ms_and_one_s_communication_steps_agree() {
+    let plant = plant_with(|_| {});
+    let inputs = Inputs::hydraulic([0.4, -0.3, 0.2, 0.5, -0.1, 0.3]);
+    let s = Settings::default();
+    let mut a = home_state(&plant);
+    let mut b = a;
+    let mut sa = Stepper::default();
+    for _ in 0..1000 {
+        advance(&plant, &mut a, &inputs, 1e-3, &s, &mut sa).unwrap();
+    }
+    advance(&plant, &mut b, &inputs, 1.0, &s, &mut Stepper::default()).unwrap();
+    let (dl, dp) = state_error(&plant, &a, &b);
+    let moved = a[2].abs();
+    println!("1 ms vs 1 s steps: |Δl| = {dl:e} m, |Δp|/p_s = {dp:e}; heave moved {moved:.4} m");
+    assert!(dl < 1e-6 && dp < 1e-3, "{dl} {dp}");
+}
