@@ -531,3 +531,144 @@ noise if its standard deviation is set).</p>"#,
         self.write_outputs(&plant, io, values, &inputs)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::instance::Instance;
+    use crate::fmi2::logging::{Category, LogSink};
+    use crate::fmi2::{Definition, Status};
+    use std::cell::RefCell;
+    use std::rc::Rc;
+    use std::sync::LazyLock;
+
+    static DEFINITION: LazyLock<Definition<StewartPlatform>> = LazyLock::new(Definition::new);
+
+    struct Capture(Rc<RefCell<Vec<(Status, String)>>>);
+
+    impl LogSink for Capture {
+        fn log(&self, status: Status, _: Category, message: &str) {
+            self.0.borrow_mut().push((status, message.to_string()));
+        }
+    }
+
+    fn vr(name: &str) -> u32 {
+        DEFINITION.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{name}")).value_reference
+    }
+
+    fn instance(reals: &[(&str, f64)]) -> (Instance<StewartPlatform>, Rc<RefCell<Vec<(Status, String)>>>) {
+        let log = Rc::new(RefCell::new(vec![]));
+        let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(Capture(log.clone())), true));
+        assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
+        for (name, value) in reals {
+            assert_eq!(inst.set_real(&[vr(name)], &[*value]), Status::Ok, "{name}");
+        }
+        assert_eq!(inst.enter_initialization_mode(), Status::Ok);
+        assert_eq!(inst.exit_initialization_mode(), Status::Ok, "{:?}", log.borrow());
+        (inst, log)
+    }
+
+    fn get(inst: &mut Instance<StewartPlatform>, name: &str) -> f64 {
+        let mut out = [0.0];
+        assert_eq!(inst.get_real(&[vr(name)], &mut out), Status::Ok);
+        out[0]
+    }
+
+    #[test]
+    fn every_interface_variable_is_declared() {
+        for base in ["u", "force_cmd", "wrench_ext", "length", "length_dot", "pA", "pB", "force", "spool", "pose", "pose_dot", "pose_start"] {
+            for k in 1..=6 {
+                vr(&format!("{base}[{k}]"));
+            }
+        }
+        for name in "R_u R_d alpha_u alpha_d z_a l0 stroke m_p I_p[1] I_p[2] I_p[3] m_a e_a I_a[1] I_a[2] m_b e_b I_b[1] I_b[2] A1 A2 p_s p_t E rho V_0A V_0B C_d w xv_max k_0 u_max omega_v zeta_v C_ip C_ep F_c F_s v_s v_eps b g actuation".split(' ') {
+            vr(name);
+        }
+    }
+
+    #[test]
+    fn valve_slammed_open_against_the_end_stop_keeps_pressures_in_bounds_and_warns_once() {
+        let (mut inst, log) = instance(&[]);
+        let p = HydraulicParams::default();
+        let dt = 1e-3;
+        let (mut p_min, mut p_max) = (f64::INFINITY, f64::NEG_INFINITY);
+        let mut warnings = 0;
+        for k in 0..1500 {
+            assert_eq!(inst.set_real(&[vr("u[1]")], &[p.u_max]), Status::Ok);
+            let status = inst.do_step(k as f64 * dt, dt);
+            assert!(matches!(status, Status::Ok | Status::Warning), "step {k}: {status:?} {:?}", log.borrow());
+            if status == Status::Warning {
+                warnings += 1;
+            }
+            for name in ["pA[1]", "pB[1]"] {
+                let v = get(&mut inst, name);
+                p_min = p_min.min(v);
+                p_max = p_max.max(v);
+            }
+        }
+        let length = get(&mut inst, "length[1]");
+        let max_length = 1.830 + 0.5 * p.stroke;
+        let messages: Vec<_> = log.borrow().iter().filter(|(s, _)| *s == Status::Warning).map(|(_, m)| m.clone()).collect();
+        println!("slam: leg 1 at {length:.5} m (max {max_length}), pressures in [{p_min:.4e}, {p_max:.4e}] Pa; warnings {messages:?}");
+        assert!(length > max_length - 1e-3, "leg 1 never reached its end stop ({length} m)");
+        assert!(p_min >= p.p_cav, "pressure {p_min} below the cavitation limit");
+        assert!(p_max <= p.p_s + p.relief_margin + 1e5, "pressure {p_max} beyond supply + relief");
+        assert_eq!(warnings, 1, "{messages:?}");
+        assert_eq!(messages.len(), 1);
+        assert!(messages[0].contains("leg 1") && messages[0].contains("extended"), "{}", messages[0]);
+    }
+
+    #[test]
+    fn force_mode_with_the_static_forces_stays_put() {
+        let plant = Plant::new(&PlantParams::default()).unwrap();
+        let forces = plant.mechanics.static_leg_forces(&PoseState::home()).unwrap();
+        let (mut inst, _) = instance(&[]);
+        // actuation is an Integer: rebuild with it set.
+        let log = Rc::new(RefCell::new(vec![]));
+        inst = Instance::new(&DEFINITION, Logger::new(Box::new(Capture(log.clone())), true));
+        inst.setup_experiment(None, 0.0, None);
+        assert_eq!(inst.set_integer(&[vr("actuation")], &[1]), Status::Ok);
+        inst.enter_initialization_mode();
+        assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+        let refs: Vec<u32> = (1..=6).map(|k| vr(&format!("force_cmd[{k}]"))).collect();
+        for k in 0..500 {
+            assert_eq!(inst.set_real(&refs, &forces), Status::Ok);
+            assert_eq!(inst.do_step(k as f64 * 1e-3, 1e-3), Status::Ok);
+        }
+        let drift = (1..=6).map(|k| get(&mut inst, &format!("pose[{k}]")).abs()).fold(0.0, f64::max);
+        println!("force mode, static forces: max |pose| after 0.5 s = {drift:e}");
+        assert!(drift < 1e-9, "{drift}");
+    }
+
+    #[test]
+    fn bad_parameters_are_named_and_noise_is_reproducible() {
+        let log = Rc::new(RefCell::new(vec![]));
+        let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(Capture(log.clone())), true));
+        inst.setup_experiment(None, 0.0, None);
+        inst.set_real(&[vr("A2")], &[0.005]);
+        inst.enter_initialization_mode();
+        assert_ne!(inst.exit_initialization_mode(), Status::Ok);
+        assert!(log.borrow().iter().any(|(_, m)| m.contains("A2")), "{:?}", log.borrow());
+
+        let log = Rc::new(RefCell::new(vec![]));
+        let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(Capture(log.clone())), true));
+        inst.setup_experiment(None, 0.0, None);
+        inst.set_real(&[vr("pose_start[3]")], &[0.5]);
+        inst.enter_initialization_mode();
+        assert_ne!(inst.exit_initialization_mode(), Status::Ok);
+        assert!(log.borrow().iter().any(|(_, m)| m.contains("pose_start") && m.contains("stroke")), "{:?}", log.borrow());
+
+        let noisy = || {
+            let (mut inst, _) = instance(&[("sigma_length", 1e-5), ("sigma_pressure", 1e4)]);
+            (0..5)
+                .map(|k| {
+                    inst.do_step(k as f64 * 1e-3, 1e-3);
+                    (get(&mut inst, "length[2]"), get(&mut inst, "pB[4]"))
+                })
+                .collect::<Vec<_>>()
+        };
+        let (a, b) = (noisy(), noisy());
+        assert_eq!(a, b);
+        assert!((a[0].0 - a[1].0).abs() > 1e-7, "no length noise: {a:?}");
+    }
+}
