@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="StewartPlatform" guid="{ed9f9177-2031-5585-b330-6344eb060038}" description="Hydraulic 6-DOF Stewart platform: 13-body mechanics and six valve-controlled unsymmetrical cylinders" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="StewartPlatform" guid="{4f18b6bb-1cba-53ef-bf0d-803509ec5f00}" description="Hydraulic 6-DOF Stewart platform: 13-body mechanics and six valve-controlled unsymmetrical cylinders" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="StewartPlatform" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -388,10 +388,10 @@
       <Real unit="1" min="0.01" max="10" start="0.7"/>
     </ScalarVariable>
     <ScalarVariable name="C_ip" valueReference="102" description="Internal (cross-piston) leakage coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" min="0" max="1e-9" start="2e-13"/>
+      <Real unit="m3/(s.Pa)" min="0" max="1e-6" start="2e-13"/>
     </ScalarVariable>
     <ScalarVariable name="C_ep" valueReference="103" description="External leakage coefficient per chamber" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" min="0" max="1e-9" start="0"/>
+      <Real unit="m3/(s.Pa)" min="0" max="1e-6" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="F_c" valueReference="104" description="Coulomb friction" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" min="0" max="100000" start="150"/>
