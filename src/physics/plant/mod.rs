@@ -20,7 +20,7 @@
 
 pub mod integrator;
 
-use nalgebra::{Matrix6, Vector6};
+use nalgebra::{Cholesky, Vector6, U6};
 
 use super::hydraulics::{HydraulicParams, LegModel, LegState};
 use super::mechanics::{Geometry, LegKinematics, MassProperties, Mechanics, MechanicsError, PoseState};
@@ -146,12 +146,20 @@ impl PlantState {
     }
 }
 
-/// The expensive, slowly varying part of the mechanics at one state: `M⁻¹` and
-/// `G − C q̄̇` (N, N·m).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The expensive, slowly varying part of the mechanics at one state: the Cholesky
+/// factor of `M` and `G − C q̄̇` (N, N·m). (Solving with the factor costs ≈ 50 ns; forming
+/// `M⁻¹` explicitly cost 1.4 µs, more than the 13-body pass itself.)
+#[derive(Clone, Debug)]
 pub struct MechanicsTerms {
-    pub mass_inverse: Matrix6<f64>,
+    pub mass_cholesky: Cholesky<f64, U6>,
     pub bias: Vector6<f64>,
+}
+
+impl MechanicsTerms {
+    /// `q̄̈ = M⁻¹ (generalized force + G − C q̄̇)`.
+    pub fn acceleration(&self, generalized: &Vector6<f64>) -> Vector6<f64> {
+        self.mass_cholesky.solve(&(generalized + self.bias))
+    }
 }
 
 /// Everything derived from one state that outputs need.
@@ -204,12 +212,8 @@ impl Plant {
     /// `M⁻¹` and `G − C q̄̇` at this state (one 13-body pass and a Cholesky factorization).
     pub fn mechanics_terms(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> Result<MechanicsTerms, PlantError> {
         let t = self.mechanics.dynamics_terms(legs, twist);
-        let mass_inverse = t
-            .mass_matrix
-            .cholesky()
-            .ok_or(MechanicsError::MassMatrixNotPositiveDefinite)?
-            .inverse();
-        Ok(MechanicsTerms { mass_inverse, bias: t.gravity - t.velocity_product })
+        let mass_cholesky = t.mass_matrix.cholesky().ok_or(MechanicsError::MassMatrixNotPositiveDefinite)?;
+        Ok(MechanicsTerms { mass_cholesky, bias: t.gravity - t.velocity_product })
     }
 
     /// [`Self::mechanics_terms`] from a flat state.
@@ -252,11 +256,8 @@ impl Plant {
         let obs = self.leg_forces(&s, &legs, inputs, &mut dy);
         let generalized = legs.wrench_from_leg_forces(&obs.forces) + inputs.wrench;
         let twist_rate = match terms {
-            Some(t) => t.mass_inverse * (generalized + t.bias),
-            None => {
-                let t = self.mechanics_terms(&legs, &s.twist)?;
-                t.mass_inverse * (generalized + t.bias)
-            }
+            Some(t) => t.acceleration(&generalized),
+            None => self.mechanics_terms(&legs, &s.twist)?.acceleration(&generalized),
         };
         dy[POSE..POSE + 7].copy_from_slice(&s.pose.rate(&s.twist).coordinates());
         dy[TWIST..TWIST + 6].copy_from_slice(twist_rate.as_slice());
