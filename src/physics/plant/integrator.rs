@@ -37,10 +37,38 @@
 //! force mode has no oil column to absorb it and is pure mechanics, so it evaluates the
 //! full dynamics at every stage (energy conservation needs that).
 //!
-//! # Convergence study (tests `plant::tests::convergence_*`, numbers at the defaults)
+//! # Convergence study (tests `plant::tests::convergence_*`, `roll_test_*`; defaults)
 //!
-//! See the crate's test output (`cargo test --release -- --nocapture convergence`) and
-//! the table in `PLANT_NOTES` below, filled from those runs.
+//! Observed order, fixed steps, frictionless valve-step transient over 20 ms, against
+//! h = 6.25 µs: DP5 at h = 0.2 / 0.1 / 0.05 ms gives |Δl| = 1.8e-12 / 5.7e-14 / 1.8e-15 m,
+//! observed order 4.97 and 5.01 (theory 5). Freezing the 13-body terms over a macro step
+//! H = 4 / 2 / 1 ms (25 µs sub-steps) gives |Δl| = 8.5e-8 / 4.4e-8 / 2.2e-8 m, observed
+//! order 0.95 and 1.00 (theory 1: a zero-order hold of `M`, `G − C q̄̇`), i.e. 22 nm at
+//! the default 1 ms, 45× below the bound.
+//!
+//! Error vs tolerance and cost, roll test (5°, 1.5 Hz, P loop u = 100 V/m·(l_d − l)
+//! sampled at 1 ms), 1 s, against full-rate DP5 at tolerance 1e-10:
+//!
+//! | tolerance | multirate | max abs(Δl) | max abs(Δp)/p | RHS / ms | 13-body terms / ms |
+//! |---|---|---|---|---|---|
+//! | 1e-5 | yes | 4.4e-7 m | 4.4e-4 | 9.5 | 1 |
+//! | **1e-6** (default) | yes | **3.3e-8 m** | **4.4e-5** | 10.9 | 1 |
+//! | 1e-6 | no | 3.3e-8 m | 4.4e-5 | 10.9 | 10.9 |
+//! | 1e-7 | yes | 5.6e-9 m | 6.9e-6 | 17.0 | 1 |
+//! | 1e-8 | yes | 4.0e-9 m | 4.6e-6 | 21.0 | 1 |
+//!
+//! The default meets 1 µm / 0.1 % with margins 30× / 22× (2 s run: see the test log).
+//! The multirate error floor (≈ 4 nm) only shows below tolerance 1e-7. About 7 of the
+//! 10.9 evaluations per ms are the floor of one DP5 step per 1 ms communication step
+//! (FSAL is lost at each step, since inputs and frozen terms change); the rest are the
+//! friction reversals (18 per second in this test) and rejected steps.
+//!
+//! Cost (criterion, this 2-core machine shared with other builds): cheap RHS ≈ 0.6 µs,
+//! 13-body terms ≈ 1.1 µs, so ≈ 7.2 µs per simulated ms in hydraulic mode: 140× real
+//! time, short of the 5 µs target. What bounds it: the cheap RHS (inverse kinematics and
+//! six leg evaluations with their `tanh`, `exp` and square roots) times the ≈ 11
+//! evaluations per ms that a 5th-order step per communication step plus the reversals
+//! need. Force mode evaluates the full dynamics at every stage (≈ 1.6 µs × 7).
 //!
 //! Every sub-step ends exactly on the macro grid, and the macro grid depends only on
 //! the communication step's length (`ceil(Δt / macro_step)` equal parts), so a 1 s
