@@ -57,7 +57,8 @@
 //! | 1e-7 | yes | 5.6e-9 m | 6.9e-6 | 17.0 | 1 |
 //! | 1e-8 | yes | 4.0e-9 m | 4.6e-6 | 21.0 | 1 |
 //!
-//! The default meets 1 µm / 0.1 % with margins 30× / 22× (2 s run: see the test log).
+//! The default meets 1 µm / 0.1 % with margins 30× / 22× over 1 s, and over the 2 s of
+//! `roll_test_*` (three full periods): abs(Δl) = 1.0e-7 m, abs(Δp)/p = 1.4e-4 (9.6× / 7×).
 //! The multirate error floor (≈ 4 nm) only shows below tolerance 1e-7. About 7 of the
 //! 10.9 evaluations per ms are the floor of one DP5 step per 1 ms communication step
 //! (FSAL is lost at each step, since inputs and frozen terms change); the rest are the
