@@ -75,7 +75,7 @@ fn reference_settings() -> Settings {
 }
 
 #[test]
-fn roll_test_meets_1um_and_0_1_percent_against_a_1000x_tighter_full_rate_reference() {
+fn roll_test_meets_1um_and_0_1_percent_against_a_10000x_tighter_full_rate_reference() {
     let plant = plant_with(|_| {});
     let duration = 2.0;
     let reference = roll_run(&plant, &reference_settings(), duration);
