@@ -4,11 +4,13 @@
 pub mod aflc;
 pub mod controller;
 pub mod pdfc;
+pub mod stewart_platform;
 pub mod tfl;
 pub mod trajectory;
 
 pub use aflc::Aflc;
 pub use pdfc::Pdfc;
+pub use stewart_platform::StewartPlatform;
 pub use tfl::Tfl;
 pub use trajectory::Trajectory;
 
@@ -34,5 +36,11 @@ pub fn describe<M: Model>() -> FmuDescription {
 
 /// Every FMU of the project, in the order the packager builds them.
 pub fn all() -> Vec<FmuDescription> {
-    vec![describe::<Trajectory>(), describe::<Aflc>(), describe::<Pdfc>(), describe::<Tfl>()]
+    vec![
+        describe::<Trajectory>(),
+        describe::<StewartPlatform>(),
+        describe::<Aflc>(),
+        describe::<Pdfc>(),
+        describe::<Tfl>(),
+    ]
 }
