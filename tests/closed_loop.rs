@@ -1,0 +1,315 @@
+//! Closed loop, Rust side, no FMI: the plant (`physics::plant`, its own integrator) and
+//! each controller sampled at 1 ms, on the paper's six single-DOF tests (MODEL.md
+//! section 6). The master is Gauss–Seidel: at each sample the controller reads the plant's
+//! sensors at t, its command is held over [t, t + 1 ms).
+//!
+//! Measured: phase lag and amplitude ratio of the driven DOF of the true pose at the drive
+//! frequency, by a DFT over the 2 s window [1 s, 3 s) (whole periods of all six tests),
+//! after a 0.5 s fade-in and 0.5 s of settling. Run with `--nocapture` for the table.
+
+use std::f64::consts::PI;
+use std::sync::OnceLock;
+
+use nalgebra::Vector6;
+use stewart::analysis::{response, Response};
+use stewart::control::aflc::AflcMemory;
+use stewart::control::pdfc::PdfcMemory;
+use stewart::control::{Aflc, AflcParams, HForm, Measurement, Pdfc, PdfcParams, Reference, Tfl, TflMemory, TflParams};
+use stewart::physics::hydraulics::{Friction, NominalHydraulics};
+use stewart::physics::mechanics::PoseState;
+use stewart::physics::plant::integrator::{advance, Settings, Stepper};
+use stewart::physics::plant::{Inputs, Plant, PlantParams, PlantState, LEGS};
+use stewart::signals::FadedSinusoid;
+
+const DT: f64 = 1e-3;
+const RAMP: f64 = 0.5;
+const WINDOW_START: f64 = 1.0;
+const WINDOW: f64 = 2.0;
+
+/// The paper's six tests: (name, DOF index, amplitude in m or rad, frequency in Hz).
+const CASES: [(&str, usize, f64, f64); 6] = [
+    ("surge 10 mm/2.5 Hz", 0, 0.010, 2.5),
+    ("sway 10 mm/1 Hz", 1, 0.010, 1.0),
+    ("heave 10 mm/3 Hz", 2, 0.010, 3.0),
+    ("roll 5°/1.5 Hz", 3, 5.0 * PI / 180.0, 1.5),
+    ("pitch 2°/1 Hz", 4, 2.0 * PI / 180.0, 1.0),
+    ("yaw 5°/2 Hz", 5, 5.0 * PI / 180.0, 2.0),
+];
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Variant {
+    Pdfc,
+    /// PDFC with the given K_p, K_d (tuning).
+    PdfcGains(f64, f64),
+    /// AFLC (pressure form) with the given K_p1 (tuning).
+    AflcGain(f64),
+    /// TFL with the given pressure-loop gain K_f; outer K_p, K_d from TFL_KP, TFL_KD (tuning).
+    TflGain(f64),
+    /// AFLC with `H` from eq (25), nominal `k_q` scaled by the factor.
+    AflcPressure(f64),
+    /// AFLC with the time-delay estimate, nominal `k_q` scaled by the factor.
+    AflcTde(f64),
+    Tfl,
+}
+
+enum Law {
+    Pdfc(Pdfc, PdfcMemory),
+    Aflc(Aflc, AflcMemory),
+    Tfl(Tfl, TflMemory),
+}
+
+impl Law {
+    fn new(v: Variant, plant: &Plant, m0: &Measurement) -> Self {
+        let p = PlantParams::default();
+        let nominal = NominalHydraulics::new(&p.hydraulics).unwrap();
+        let friction = Friction::new(&p.hydraulics);
+        let joints = plant.mechanics.joints;
+        let aflc = |h_form, scale: f64| {
+            let params = AflcParams::new(joints, nominal);
+            let c = Aflc::new(AflcParams { h_form, k_q: params.k_q * scale, ..params });
+            let m = c.memory_at_rest(m0);
+            Law::Aflc(c, m)
+        };
+        match v {
+            Variant::Pdfc => {
+                let c = Pdfc::new(PdfcParams::new(joints, nominal, friction));
+                let m = c.memory_at_rest(m0);
+                Law::Pdfc(c, m)
+            }
+            Variant::PdfcGains(k_p, k_d) => {
+                let c = Pdfc::new(PdfcParams { k_p, k_d, ..PdfcParams::new(joints, nominal, friction) });
+                let m = c.memory_at_rest(m0);
+                Law::Pdfc(c, m)
+            }
+            Variant::AflcGain(k_p1) => {
+                let mut params = AflcParams { k_p1, ..AflcParams::new(joints, nominal) };
+                let env = |k: &str| std::env::var(k).ok().map(|s| s.parse::<f64>().unwrap());
+                if let Some(pf) = env("PF") {
+                    params.pressure_filter.corner = pf;
+                }
+                if let (Some(e_max), Some(e_dot_max)) = (env("EMAX"), env("EDMAX")) {
+                    params.switch = stewart::control::Switch::Continuous { e_max, e_dot_max };
+                }
+                if let Some(kpf) = env("KPF") {
+                    params.pressure_damping = kpf;
+                }
+                if let Some(hf) = env("HF") {
+                    params.h_filter.corner = hf;
+                }
+                if env("TDE").is_some() {
+                    params.h_form = HForm::TimeDelay;
+                }
+                if let Some(s) = env("KQ") {
+                    params.k_q *= s;
+                }
+                let c = Aflc::new(params);
+                let m = c.memory_at_rest(m0);
+                Law::Aflc(c, m)
+            }
+            Variant::TflGain(k_f) => {
+                let env = |k: &str, d: f64| std::env::var(k).ok().map(|s| s.parse::<f64>().unwrap()).unwrap_or(d);
+                let base = TflParams::new(plant.mechanics, nominal, friction);
+                let c = Tfl::new(TflParams { k_f, k_p: env("TFL_KP", base.k_p), k_d: env("TFL_KD", base.k_d), ..base });
+                let m = c.memory_at_rest(m0).unwrap();
+                Law::Tfl(c, m)
+            }
+            Variant::AflcPressure(s) => aflc(HForm::Pressure, s),
+            Variant::AflcTde(s) => aflc(HForm::TimeDelay, s),
+            Variant::Tfl => {
+                let c = Tfl::new(TflParams::new(plant.mechanics, nominal, friction));
+                let m = c.memory_at_rest(m0).unwrap();
+                Law::Tfl(c, m)
+            }
+        }
+    }
+
+    /// One sample: the command, memory committed.
+    fn sample(&mut self, t: f64, r: &Reference, m: &Measurement) -> [f64; 6] {
+        match self {
+            Law::Pdfc(c, mem) => {
+                let (out, next) = c.compute(mem, t, r, m).unwrap();
+                *mem = next;
+                out.u
+            }
+            Law::Aflc(c, mem) => {
+                let (out, next) = c.compute(mem, t, r, m).unwrap();
+                *mem = next;
+                out.command.u
+            }
+            Law::Tfl(c, mem) => {
+                let (out, next) = c.compute(mem, t, r, m).unwrap();
+                *mem = next;
+                out.command.u
+            }
+        }
+    }
+}
+
+fn measure(plant: &Plant, y: &[f64; 37]) -> Measurement {
+    let obs = plant.observe(y, &Inputs::hydraulic([0.0; 6])).unwrap();
+    Measurement {
+        length: obs.lengths,
+        p_a: std::array::from_fn(|i| y[LEGS + 4 * i + 2]),
+        p_b: std::array::from_fn(|i| y[LEGS + 4 * i + 3]),
+    }
+}
+
+/// One closed-loop run; the response of the driven DOF and the largest leg error in the window.
+fn run(case: usize, variant: Variant) -> (Response, f64) {
+    let (_, dof, amplitude, frequency) = CASES[case];
+    let plant = Plant::new(&PlantParams::default()).unwrap();
+    let mut y = plant.holding_state(&PoseState::home(), &Vector6::zeros()).unwrap().to_flat();
+    let mut law = Law::new(variant, &plant, &measure(&plant, &y));
+    let signal = FadedSinusoid { amplitude, frequency, phase: 0.0, offset: 0.0, ramp_time: RAMP };
+    let settings = Settings::default();
+    let mut stepper = Stepper::default();
+    let n = ((WINDOW_START + WINDOW) / DT).round() as usize;
+    let first = (WINDOW_START / DT).round() as usize;
+    let (mut wanted, mut got) = (Vec::new(), Vec::new());
+    let mut worst = 0.0f64;
+    for k in 0..n {
+        let t = k as f64 * DT;
+        let s = signal.sample(t);
+        let mut r = Reference::home();
+        r.pose[dof] = s.value;
+        r.pose_dot[dof] = s.rate;
+        r.pose_ddot[dof] = s.acceleration;
+        let m = measure(&plant, &y);
+        if k >= first {
+            let pose = PlantState::from_flat(&y).unwrap().pose.pose();
+            wanted.push(s.value);
+            got.push(pose[dof]);
+            let l_d = plant.mechanics.joints.inverse_kinematics(&PoseState::from_pose(&r.pose).unwrap()).unwrap().lengths();
+            for i in 0..6 {
+                worst = worst.max((l_d[i] - m.length[i]).abs());
+            }
+        }
+        let u = law.sample(t, &r, &m);
+        advance(&plant, &mut y, &Inputs::hydraulic(u), DT, &settings, &mut stepper)
+            .unwrap_or_else(|e| panic!("{} {variant:?}: plant failed at t = {t}: {e}", CASES[case].0));
+    }
+    let resp = response(&wanted, &got, WINDOW_START, DT, frequency).expect("whole periods");
+    (resp, worst)
+}
+
+const VARIANTS: [Variant; 7] = [
+    Variant::Pdfc,
+    Variant::AflcPressure(1.0),
+    Variant::AflcTde(1.0),
+    Variant::AflcTde(1.2),
+    Variant::AflcTde(0.8),
+    Variant::AflcPressure(1.2),
+    Variant::Tfl,
+];
+
+/// Every (case, variant) once, in parallel over the cases; printed as a table.
+fn table() -> &'static Vec<Vec<(Response, f64)>> {
+    static TABLE: OnceLock<Vec<Vec<(Response, f64)>>> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        let rows: Vec<Vec<(Response, f64)>> = std::thread::scope(|s| {
+            let handles: Vec<_> = (0..CASES.len())
+                .map(|c| s.spawn(move || VARIANTS.iter().map(|&v| run(c, v)).collect::<Vec<_>>()))
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap()).collect()
+        });
+        println!("phase lag (deg) / amplitude ratio (dB) / max leg error (mm), 1 ms, Gauss-Seidel:");
+        println!("{:<20} {}", "test", VARIANTS.map(|v| format!("{:>24}", format!("{v:?}"))).join(""));
+        for (c, row) in rows.iter().enumerate() {
+            let cells: String =
+                row.iter().map(|(r, e)| format!("{:>24}", format!("{:.2}° {:+.2}dB {:.2}", r.lag_deg, r.gain_db, e * 1e3))).collect();
+            println!("{:<20} {cells}", CASES[c].0);
+        }
+        rows
+    })
+}
+
+fn col(v: Variant) -> usize {
+    VARIANTS.iter().position(|&x| x == v).unwrap()
+}
+
+#[test]
+fn aflc_has_less_phase_lag_than_pdfc_on_all_six_tests() {
+    let t = table();
+    for (c, row) in t.iter().enumerate() {
+        let (pd, af) = (row[col(Variant::Pdfc)].0, row[col(Variant::AflcPressure(1.0))].0);
+        println!("{}: PDFC {:.2}°, AFLC {:.2}° (margin {:.2}°)", CASES[c].0, pd.lag_deg, af.lag_deg, pd.lag_deg - af.lag_deg);
+        assert!(af.lag_deg < pd.lag_deg, "{}: AFLC {af:?} vs PDFC {pd:?}", CASES[c].0);
+    }
+}
+
+/// Issue 4's requirement, at the defaults (which include the H low-pass and the active
+/// damping of `control::aflc`; without the damping, the 2 Hz low-pass stability needs makes
+/// this fail by ≈ 6.5°). Both signs of the error.
+#[test]
+fn aflc_time_delay_form_keeps_its_lag_within_2_deg_under_a_20_percent_k_q_error() {
+    let t = table();
+    for (c, row) in t.iter().enumerate() {
+        let exact = row[col(Variant::AflcTde(1.0))].0.lag_deg;
+        for s in [1.2, 0.8] {
+            let off = row[col(Variant::AflcTde(s))].0.lag_deg;
+            println!("{}: TDE lag {exact:.2}° exact, {off:.2}° with k_q x {s} (diff {:.2}°)", CASES[c].0, off - exact);
+            assert!((off - exact).abs() < 2.0, "{}: k_q x {s}: {off:.2}° vs {exact:.2}°", CASES[c].0);
+        }
+    }
+}
+
+/// Gain scan used to tune the defaults: `cargo test --release --test closed_loop -- --ignored --nocapture scan`.
+#[test]
+#[ignore]
+fn scan() {
+    let gains: Vec<f64> = std::env::var("GAINS").unwrap_or("5 10 15 20 30 40".into()).split_whitespace().map(|g| g.parse().unwrap()).collect();
+    let k_d: f64 = std::env::var("KD").map(|s| s.parse().unwrap()).unwrap_or(0.0);
+    let aflc = std::env::var("AFLC").is_ok();
+    let tfl = std::env::var("TFL").is_ok();
+    std::thread::scope(|s| {
+        let hs: Vec<_> = (0..CASES.len()).map(|c| { let gains = gains.clone(); s.spawn(move || {
+            gains.iter().map(|&g| run(c, if tfl { Variant::TflGain(g) } else if aflc { Variant::AflcGain(g) } else { Variant::PdfcGains(g, k_d) })).collect::<Vec<_>>()
+        })}).collect();
+        for (c, h) in hs.into_iter().enumerate() {
+            let row = h.join().unwrap();
+            let cells: String = row.iter().zip(&gains).map(|((r, e), g)| format!("  K={g}: {:.1}° {:+.2}dB {:.2}mm", r.lag_deg, r.gain_db, e * 1e3)).collect();
+            println!("{:<20}{cells}", CASES[c].0);
+        }
+    });
+}
+
+/// Relative error of the first harmonic, `|1 − G e^{−jφ}|`: amplitude and phase in one number.
+fn harmonic_error(r: &Response) -> f64 {
+    let g = 10f64.powf(r.gain_db / 20.0);
+    let phi = r.lag_deg.to_radians();
+    (1.0 - g * phi.cos()).hypot(g * phi.sin())
+}
+
+/// TFL against the other two laws at their defaults (AFLC in the paper's pressure form), by
+/// the first-harmonic error. (The time-delay AFLC with damping comes close: it is printed,
+/// not asserted; it is ahead on heave, roll and pitch, e.g. heave 0.037 vs 0.049.)
+#[test]
+fn tfl_with_the_exact_model_tracks_best_of_the_three() {
+    let t = table();
+    for (c, row) in t.iter().enumerate() {
+        let tfl = harmonic_error(&row[col(Variant::Tfl)].0);
+        for v in [Variant::Pdfc, Variant::AflcPressure(1.0), Variant::AflcTde(1.0)] {
+            let other = harmonic_error(&row[col(v)].0);
+            println!("{}: harmonic error TFL {tfl:.4} vs {v:?} {other:.4}", CASES[c].0);
+            if v != Variant::AflcTde(1.0) {
+                assert!(tfl < other, "{}: TFL {tfl:.4} vs {v:?} {other:.4}", CASES[c].0);
+            }
+        }
+    }
+}
+
+/// The paper's amplitude claim for AFLC (≤ 0.88 dB of fading) and every run stable
+/// (worst leg error in the window below 25 mm; PDFC on roll, whose legs move ±40 mm, has 23 mm).
+#[test]
+fn all_three_stay_stable_and_aflc_fades_less_than_the_papers_maximum() {
+    let t = table();
+    for (c, row) in t.iter().enumerate() {
+        for v in [Variant::Pdfc, Variant::AflcPressure(1.0), Variant::AflcTde(1.0), Variant::Tfl] {
+            let (r, err) = row[col(v)];
+            assert!(err < 0.025, "{} {v:?}: worst leg error {:.1} mm", CASES[c].0, err * 1e3);
+            if v == Variant::AflcPressure(1.0) {
+                assert!(r.gain_db > -0.88 && r.gain_db < 0.88, "{} {v:?}: {:.2} dB", CASES[c].0, r.gain_db);
+            }
+        }
+    }
+}
