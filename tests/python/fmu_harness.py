@@ -466,6 +466,23 @@ def excitation(info: FmuInfo) -> dict:
     return dict(_EXCITATION.get(info.model_identifier, {}))
 
 
+# The controllers are sampled static maps of their inputs plus a short memory (filtered
+# rates, previous command): held at constant inputs their outputs settle at once, so a
+# run that records them must move an input. `drive(slave, k)` sets, before step k of a
+# recorded run, inputs that depend only on k (so a re-run from the same k repeats them):
+# leg 2 extending at 20 mm/s and its cap-side pressure rising, from the plant's home.
+_CONTROLLERS = ("AFLC", "PDFC", "TFL")
+
+
+def drive(slave: "Slave", k: int):
+    if slave.info.model_identifier not in _CONTROLLERS:
+        return
+    names = ["length[2]", "pA[2]"]
+    home = [slave.info.start(slave.info.variables[n]) for n in names]
+    values = [home[0] + 2e-5 * (k + 1), home[1] + 1e4 * (k + 1)]
+    assert slave.set_real(slave.info.vrs(names), values) == OK, slave.log[-1:]
+
+
 def assert_moves(rows, what=""):
     """Recorded outputs (steps × values) change from step to step somewhere."""
     rows = np.asarray(rows)

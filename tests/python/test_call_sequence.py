@@ -20,7 +20,8 @@ def _run(slave, steps):
     """`steps` default-size steps, recording every Real variable after each."""
     names = _all_real_names(slave.info)
     rows = []
-    for _ in range(steps):
+    for k in range(steps):
+        h.drive(slave, k)
         slave.step(slave.info.step)
         rows.append(slave.reals(names))
     return np.array(rows)
