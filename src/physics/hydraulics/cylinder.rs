@@ -24,6 +24,30 @@ pub fn effective_bulk_modulus(e: f64, p: f64, p_cav: f64, band: f64) -> f64 {
     }
 }
 
+/// Net inflow (m³/s) above which a chamber in the cavitation band is stiff again.
+///
+/// Why: the band's softened modulus stands for vapour and released gas. They limit
+/// how far the pressure falls while a chamber expands, but a chamber being filled
+/// (net inflow) collapses its vapour at once and builds pressure with the oil's own
+/// modulus. Without this, `E_eff(p_cav) = 0` would make `p_cav` absorbing: a chamber
+/// that ever reached it could never build pressure again, and a leg with both
+/// chambers there would slide freely. Small against working flows (≈ 1e-3 m³/s).
+pub const REFILL_FLOW: f64 = 1e-6;
+
+/// The bulk modulus a chamber at pressure `p` with net inflow `net` (m³/s) responds
+/// with: [`effective_bulk_modulus`] while it expands or holds (`net ≤ 0`), blending to
+/// the full `E` as the inflow reaches [`REFILL_FLOW`] (a C¹ smoothstep in `net`).
+#[inline]
+pub fn chamber_bulk_modulus(e: f64, p: f64, net: f64, p_cav: f64, band: f64) -> f64 {
+    let softened = effective_bulk_modulus(e, p, p_cav, band);
+    if net <= 0.0 {
+        return softened;
+    }
+    let s = (net / REFILL_FLOW).min(1.0);
+    let refill = s * s * (3.0 - 2.0 * s);
+    softened + (e - softened) * refill
+}
+
 /// Flow (m³/s) through a port relief valve to tank at chamber pressure `p`:
 /// `gain · (p − p_crack)` above cracking, with a quadratic fade-in of width `width`, so
 /// the flow is C¹ in `p`.
@@ -116,8 +140,8 @@ impl Cylinder {
         let relief = |p| relief_flow(p, self.p_relief, self.relief_gain, self.relief_width);
         let net_a = q_a - self.a1 * x_dot - internal - self.c_ep * p_a - relief(p_a);
         let net_b = q_b + self.a2 * x_dot + internal - self.c_ep * p_b - relief(p_b);
-        let e = |p| effective_bulk_modulus(self.bulk_modulus, p, self.p_cav, self.cavitation_band);
-        (e(p_a) / v_a * net_a, e(p_b) / v_b * net_b)
+        let e = |p, net| chamber_bulk_modulus(self.bulk_modulus, p, net, self.p_cav, self.cavitation_band);
+        (e(p_a, net_a) / v_a * net_a, e(p_b, net_b) / v_b * net_b)
     }
 
     /// Net pressure force on the piston `A1 p_A − A2 p_B` (N).
@@ -164,6 +188,31 @@ mod tests {
         assert!(slope_below.abs() < 1e-3 * e / band);
         let slope_bottom = effective_bulk_modulus(e, p_cav + 1.0, p_cav, band);
         assert!((slope_bottom - 2.0 * e / band).abs() < 1e-3 * e / band);
+    }
+
+    #[test]
+    fn a_cavitated_chamber_that_is_filled_builds_pressure_again() {
+        let (e, p_cav, band) = (7e8, -1e5, 2e5);
+        // Expanding or holding at the bound: the barrier stays (no pressure change).
+        assert_eq!(chamber_bulk_modulus(e, p_cav, -1e-3, p_cav, band), 0.0);
+        assert_eq!(chamber_bulk_modulus(e, p_cav, 0.0, p_cav, band), 0.0);
+        // Filled: the full modulus once the inflow reaches REFILL_FLOW, continuously.
+        assert_eq!(chamber_bulk_modulus(e, p_cav, REFILL_FLOW, p_cav, band), e);
+        let half = chamber_bulk_modulus(e, p_cav, 0.5 * REFILL_FLOW, p_cav, band);
+        assert!((half - 0.5 * e).abs() < 1e-6 * e, "{half}");
+        assert!(chamber_bulk_modulus(e, p_cav, 1e-3 * REFILL_FLOW, p_cav, band) < 1e-5 * e);
+        // Outside the band nothing changes.
+        assert_eq!(chamber_bulk_modulus(e, 5e6, 1e-3, p_cav, band), e);
+        assert_eq!(chamber_bulk_modulus(e, 5e6, -1e-3, p_cav, band), e);
+
+        // A closed leg whose two chambers sit at p_cav: pushing the piston in must build
+        // pressure in A (compressed) and so resist, not slide freely.
+        let p = HydraulicParams::default();
+        let c = Cylinder::new(&p);
+        let (dp_a, dp_b) = c.pressure_rates(0.0, 0.0, p.p_cav, p.p_cav, 0.5 * p.stroke, -0.01);
+        let (v_a, _) = c.volumes(0.5 * p.stroke);
+        assert!((dp_a - e * c.a1 * 0.01 / v_a).abs() < 1e-6 * dp_a, "compressed chamber: {dp_a}");
+        assert_eq!(dp_b, 0.0, "the expanding chamber stays at the bound");
     }
 
     #[test]

@@ -19,7 +19,7 @@ mod noise;
 mod nominal;
 mod valve;
 
-pub use cylinder::{cushion_force, effective_bulk_modulus, relief_flow, Cylinder};
+pub use cylinder::{chamber_bulk_modulus, cushion_force, effective_bulk_modulus, relief_flow, Cylinder, REFILL_FLOW};
 pub use friction::Friction;
 pub use noise::GaussianNoise;
 pub use nominal::{NominalHydraulics, ValveGains};
@@ -378,6 +378,19 @@ impl LegModel {
     /// Actuator force (18): `A1 p_A − A2 p_B − F_f(ẋ) + F_stop(x, ẋ)` (N).
     pub fn actuator_force(&self, s: &LegState, x: f64, x_dot: f64) -> f64 {
         self.cylinder.pressure_force(s.p_a, s.p_b) - self.friction.force(x_dot) + self.cylinder.stop_force(x, x_dot)
+    }
+
+    /// The state at rest, valve centred, that this model itself settles in while
+    /// holding `force` (N): the cross-piston leak vanishes only at `p_A = p_B`, so
+    /// `p_A = p_B = force / (A1 − A2)`. It exists when nothing leaks to the drain
+    /// (`C_ep = 0`) and that pressure lies above the cavitation band and below supply;
+    /// otherwise `None` (use [`LegModel::holding_state`]). Starting here, an
+    /// uncommanded plant stays put instead of creeping at the leak rate.
+    pub fn equilibrium_holding_state(&self, force: f64) -> Option<LegState> {
+        let c = &self.cylinder;
+        let p = force / (c.a1 - c.a2);
+        let feasible = c.c_ep == 0.0 && c.a1 > c.a2 && p >= c.p_cav + c.cavitation_band && p <= self.valve.p_s;
+        feasible.then_some(LegState { x_v: 0.0, v_v: 0.0, p_a: p, p_b: p })
     }
 
     /// A state at rest that holds `force` (N) with the valve centred. A real "critically

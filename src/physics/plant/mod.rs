@@ -276,7 +276,8 @@ impl Plant {
     }
 
     /// At rest at `pose`, valves centred, chamber pressures that statically hold the
-    /// platform there (`static_leg_forces` + `holding_state`, external wrench included).
+    /// platform there (`static_leg_forces`, external wrench included): the leak-free
+    /// equilibrium `p_A = p_B` where it exists, else the pressures nearest mid-supply.
     /// Fails, naming the leg, if a leg is outside its stroke or cannot hold its load
     /// within `[p_t, p_s]`.
     pub fn holding_state(&self, pose: &PoseState, wrench: &Vector6<f64>) -> Result<PlantState, String> {
@@ -295,7 +296,7 @@ impl Plant {
         let forces = legs.leg_forces_from_wrench(&-(g + wrench)).map_err(|e| e.to_string())?;
         let mut states = [LegState::default(); 6];
         for i in 0..6 {
-            states[i] = self.leg.holding_state(forces[i]);
+            states[i] = self.leg.equilibrium_holding_state(forces[i]).unwrap_or_else(|| self.leg.holding_state(forces[i]));
             let held = self.leg.cylinder.pressure_force(states[i].p_a, states[i].p_b);
             if (held - forces[i]).abs() > 1e-6 * forces[i].abs().max(1.0) {
                 return Err(format!(

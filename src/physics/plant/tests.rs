@@ -16,6 +16,20 @@ fn home_state(plant: &Plant) -> Flat {
     plant.holding_state(&PoseState::home(), &Vector6::zeros()).unwrap().to_flat()
 }
 
+/// Home, held with the pressures nearest mid-supply instead of the low equal-pressure
+/// equilibrium: the orifices then work far from their laminar regularization and
+/// the cavitation band, where the right-hand side is smooth.
+fn mid_pressure_home_state(plant: &Plant) -> Flat {
+    let mut y = home_state(plant);
+    let forces = plant.mechanics.static_leg_forces(&PoseState::home()).unwrap();
+    for (i, &f) in forces.iter().enumerate() {
+        let mid = plant.leg.holding_state(f);
+        y[LEGS + 4 * i + 2] = mid.p_a;
+        y[LEGS + 4 * i + 3] = mid.p_b;
+    }
+    y
+}
+
 /// The paper's roll test (5°, 1.5 Hz, faded in over 0.5 s) driven by a proportional loop
 /// in leg space, `u = K (l_d − l)`, sampled every 1 ms from the reference's inverse
 /// kinematics. Returns the per-sample lengths and pressures, and the work done.
@@ -150,7 +164,7 @@ fn convergence_observed_orders_match_theory() {
     let inputs = Inputs::hydraulic([2.0, -1.5, 1.0, 2.5, -2.0, 1.5]);
     let duration = 0.02;
     let run = |n: usize, per_macro: Option<usize>| {
-        let mut y = home_state(&plant);
+        let mut y = mid_pressure_home_state(&plant);
         let mut stats = Stats::default();
         fixed_steps(&plant, &mut y, &inputs, duration, n, per_macro, &mut stats).unwrap();
         y
@@ -201,13 +215,22 @@ fn statics_at_home_only_leakage_moves_the_platform() {
     println!("statics without leakage: max |pose| after 0.5 s = {drift:e}");
     assert!(drift < 1e-9, "{drift}");
 
-    // With the default C_ip the cross-piston leak (p_B > p_A at the holding pressures)
+    // With the default C_ip the start is the leak-free equilibrium p_A = p_B: still put.
+    let plant = plant_with(|_| {});
+    let mut y = home_state(&plant);
+    assert_eq!(y[LEGS + 2], y[LEGS + 3], "the default start is not the equal-pressure equilibrium");
+    advance(&plant, &mut y, &Inputs::hydraulic([0.0; 6]), 0.5, &Settings::default(), &mut Stepper::default()).unwrap();
+    let drift = [0, 1, 2, 4, 5, 6].iter().map(|&k| y[k].abs()).fold(0.0, f64::max);
+    println!("statics at the leak-free equilibrium: max |pose| after 0.5 s = {drift:e}");
+    assert!(drift < 1e-6, "{drift}");
+
+    // From the pressures nearest mid-supply (p_B > p_A) the cross-piston leak
     // extends every leg at the quasi-static rate of a closed cylinder:
     // ẋ = (Q − V_A A2 k/E)/A1, k = E Q (n − 1)/(V_B A1 + V_A A2 n), Q = C_ip (p_B − p_A).
     // (Frictionless here: at the leak speed ≈ 0.17 v_ε the seals' tanh friction, ≈ 40 N,
     // holds each leg back by a further F_f/K_h ≈ 5 µm, which the formula leaves out.)
     let plant = plant_with(frictionless);
-    let mut y = home_state(&plant);
+    let mut y = mid_pressure_home_state(&plant);
     let c = plant.leg.cylinder;
     let (p_a, p_b) = (y[LEGS + 2], y[LEGS + 3]);
     let (v_a, v_b) = c.volumes(0.5 * c.stroke);
