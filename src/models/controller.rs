@@ -19,8 +19,9 @@ use serde::{de::DeserializeOwned, Deserialize, Serialize};
 use crate::control::{Command, ControlError, Measurement, RateFilter, Reference};
 use crate::fmi2::units::{self, HZ, KG_PER_M3, M, M2, M3, M3_PER_S_PA, M3_PER_S_V, M_PER_V, ONE, PA, RAD, V};
 use crate::fmi2::{Declarations, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
-use crate::physics::hydraulics::{Friction, HydraulicParams, LegModel, NominalHydraulics};
-use crate::physics::mechanics::{Geometry, Joints, MassProperties, Mechanics, PoseState};
+use crate::physics::hydraulics::{Friction, HydraulicParams, NominalHydraulics};
+use crate::physics::plant::{Plant, PlantParams};
+use crate::physics::mechanics::{Geometry, Joints, MassProperties, PoseState};
 
 pub const DOF: [&str; 6] = ["surge x", "sway y", "heave z", "roll", "pitch", "yaw"];
 
@@ -68,16 +69,18 @@ pub struct CommonParams {
     pub filter: RateFilter,
 }
 
-/// The plant's home state: every leg `l0` long, chambers at the pressures that hold the
-/// platform still with the valve centred (the plant's own `holding_state`), so an
-/// unconnected controller sees a platform at rest where it wants it and commands ~0.
+/// The plant's home state, from the plant's own `holding_state`: every leg `l0` long,
+/// chambers at the pressures the plant starts in to hold the platform still with the valves
+/// centred, so an unconnected controller sees a platform at rest where it wants it and
+/// commands ~0.
 pub fn home_inputs() -> Measurement {
-    let hp = HydraulicParams::default();
-    let leg = LegModel::new(&hp).expect("default hydraulics are valid");
-    let mech = Mechanics::new(Geometry::default(), MassProperties::default()).expect("default mechanics are valid");
-    let forces = mech.static_leg_forces(&PoseState::home()).expect("home is regular");
-    let states = forces.map(|f| leg.holding_state(f));
-    Measurement { length: [mech.joints.l0; 6], p_a: states.map(|s| s.p_a), p_b: states.map(|s| s.p_b) }
+    let plant = Plant::new(&PlantParams::default()).expect("default plant is valid");
+    let home = plant.holding_state(&PoseState::home(), &nalgebra::Vector6::zeros()).expect("home holds");
+    Measurement {
+        length: [plant.mechanics.joints.l0; 6],
+        p_a: home.legs.map(|s| s.p_a),
+        p_b: home.legs.map(|s| s.p_b),
+    }
 }
 
 impl CommonIo {
