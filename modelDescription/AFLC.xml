@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AFLC" guid="{7ba11237-ffa2-571e-b242-e9077248ac01}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AFLC" guid="{aa0bd430-7d8c-5104-9a24-098e622f86ac}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AFLC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -236,65 +236,65 @@
     <ScalarVariable name="e[6]" valueReference="53" description="Leg error l_d - l of leg 6" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="R_u" valueReference="54" description="Upper joint radius (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.56"/>
+    <ScalarVariable name="R_u" valueReference="54" description="Upper joint radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="100" start="0.56"/>
     </ScalarVariable>
-    <ScalarVariable name="R_d" valueReference="55" description="Lower joint radius (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="1.2"/>
+    <ScalarVariable name="R_d" valueReference="55" description="Lower joint radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="100" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_u" valueReference="56" description="Upper joint pair half-spacing (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.17453292519943295"/>
+    <ScalarVariable name="alpha_u" valueReference="56" description="Upper joint pair half-spacing" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965979" start="0.17453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_d" valueReference="57" description="Lower joint pair half-spacing (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.17453292519943295"/>
+    <ScalarVariable name="alpha_d" valueReference="57" description="Lower joint pair half-spacing" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965979" start="0.17453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="z_a" valueReference="58" description="Upper joint plane above the platform COM (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="z_a" valueReference="58" description="Upper joint plane above the platform COM" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="l0" valueReference="59" description="Leg length at home, mid-stroke (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="1.83"/>
+    <ScalarVariable name="l0" valueReference="59" description="Joint-to-joint leg length at home (mid-stroke)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="100" start="1.83"/>
     </ScalarVariable>
-    <ScalarVariable name="stroke" valueReference="60" description="Full piston stroke S (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.74"/>
+    <ScalarVariable name="stroke" valueReference="60" description="Full piston stroke (legs range over l0 ± stroke/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="100" start="0.74"/>
     </ScalarVariable>
-    <ScalarVariable name="A1" valueReference="61" description="Nominal cap-side piston area" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" displayUnit="cm2" min="0" start="0.0031"/>
+    <ScalarVariable name="A1" valueReference="61" description="Controller's nominal value: Cap-side piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" min="1e-6" max="1" start="0.0031"/>
     </ScalarVariable>
-    <ScalarVariable name="A2" valueReference="62" description="Nominal rod-side annulus area" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" displayUnit="cm2" min="0" start="0.0015"/>
+    <ScalarVariable name="A2" valueReference="62" description="Controller's nominal value: Rod-side annulus area (&lt;= A1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" min="1e-6" max="1" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="p_s" valueReference="63" description="Nominal supply pressure" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="7300000"/>
+    <ScalarVariable name="p_s" valueReference="63" description="Controller's nominal value: Supply pressure (gauge)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="100000" max="100000000" start="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="E" valueReference="64" description="Nominal effective bulk modulus" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="700000000"/>
+    <ScalarVariable name="E" valueReference="64" description="Controller's nominal value: Effective bulk modulus of the oil" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="10000000" max="10000000000" start="700000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rho" valueReference="65" description="Nominal oil density" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="0" start="870"/>
+    <ScalarVariable name="rho" valueReference="65" description="Controller's nominal value: Oil density" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="500" max="1500" start="870"/>
     </ScalarVariable>
-    <ScalarVariable name="V_0A" valueReference="66" description="Nominal dead volume of chamber A" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="L" min="0" start="0.0001"/>
+    <ScalarVariable name="V_0A" valueReference="66" description="Controller's nominal value: Dead volume of chamber A incl. line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="L" min="1e-7" max="1" start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="V_0B" valueReference="67" description="Nominal dead volume of chamber B" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="L" min="0" start="0.0001"/>
+    <ScalarVariable name="V_0B" valueReference="67" description="Controller's nominal value: Dead volume of chamber B incl. line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="L" min="1e-7" max="1" start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="C_d" valueReference="68" description="Nominal discharge coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="0.61"/>
+    <ScalarVariable name="C_d" valueReference="68" description="Controller's nominal value: Orifice discharge coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.1" max="1" start="0.61"/>
     </ScalarVariable>
-    <ScalarVariable name="w" valueReference="69" description="Nominal area gradient of a valve land" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0305"/>
+    <ScalarVariable name="w" valueReference="69" description="Controller's nominal value: Area gradient of each valve land" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.0001" max="1" start="0.0305"/>
     </ScalarVariable>
-    <ScalarVariable name="k_0" valueReference="70" description="Nominal spool gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/V" min="0" start="0.0001"/>
+    <ScalarVariable name="k_0" valueReference="70" description="Controller's nominal value: Static spool gain" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/V" min="1e-7" max="0.1" start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="u_max" valueReference="71" description="Command saturation" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" min="0" start="10"/>
+    <ScalarVariable name="u_max" valueReference="71" description="Controller's nominal value: Valve command saturation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="0.1" max="100" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="C_ip" valueReference="72" description="Nominal internal leakage coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" min="0" start="2e-13"/>
+    <ScalarVariable name="C_ip" valueReference="72" description="Controller's nominal value: Internal (cross-piston) leakage coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="0" max="1e-6" start="2e-13"/>
     </ScalarVariable>
-    <ScalarVariable name="C_ep" valueReference="73" description="Nominal external leakage coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" min="0" start="0"/>
+    <ScalarVariable name="C_ep" valueReference="73" description="Controller's nominal value: External leakage coefficient per chamber" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="0" max="1e-6" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_q" valueReference="74" description="Nominal valve flow gain of eqs (21)-(23); default: the nominal valve's extending gain at p_L = 0, k_0 C_d w sqrt(2 p_s/(rho (1+n^3))); change it with C_d, w, k_0, p_s, or on purpose to mis-tune" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m3/(s.V)" min="0" start="0.00022842438719948284"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{76c48c19-90fc-563a-a9c5-e4bfd7e88340}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{4e7a521d-526f-5fa0-b525-14be142c65f5}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -249,65 +249,65 @@
     <ScalarVariable name="e[6]" valueReference="53" description="Leg error l_d - l of leg 6" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="R_u" valueReference="54" description="Upper joint radius (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.56"/>
+    <ScalarVariable name="R_u" valueReference="54" description="Upper joint radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="100" start="0.56"/>
     </ScalarVariable>
-    <ScalarVariable name="R_d" valueReference="55" description="Lower joint radius (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="1.2"/>
+    <ScalarVariable name="R_d" valueReference="55" description="Lower joint radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="100" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_u" valueReference="56" description="Upper joint pair half-spacing (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.17453292519943295"/>
+    <ScalarVariable name="alpha_u" valueReference="56" description="Upper joint pair half-spacing" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965979" start="0.17453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_d" valueReference="57" description="Lower joint pair half-spacing (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.17453292519943295"/>
+    <ScalarVariable name="alpha_d" valueReference="57" description="Lower joint pair half-spacing" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.0471975511965979" start="0.17453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="z_a" valueReference="58" description="Upper joint plane above the platform COM (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0"/>
+    <ScalarVariable name="z_a" valueReference="58" description="Upper joint plane above the platform COM" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="-10" max="10" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="l0" valueReference="59" description="Leg length at home, mid-stroke (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="1.83"/>
+    <ScalarVariable name="l0" valueReference="59" description="Joint-to-joint leg length at home (mid-stroke)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="100" start="1.83"/>
     </ScalarVariable>
-    <ScalarVariable name="stroke" valueReference="60" description="Full piston stroke S (as the plant's)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.74"/>
+    <ScalarVariable name="stroke" valueReference="60" description="Full piston stroke (legs range over l0 ± stroke/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.001" max="100" start="0.74"/>
     </ScalarVariable>
-    <ScalarVariable name="A1" valueReference="61" description="Nominal cap-side piston area" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" displayUnit="cm2" min="0" start="0.0031"/>
+    <ScalarVariable name="A1" valueReference="61" description="Controller's nominal value: Cap-side piston area" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" min="1e-6" max="1" start="0.0031"/>
     </ScalarVariable>
-    <ScalarVariable name="A2" valueReference="62" description="Nominal rod-side annulus area" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" displayUnit="cm2" min="0" start="0.0015"/>
+    <ScalarVariable name="A2" valueReference="62" description="Controller's nominal value: Rod-side annulus area (&lt;= A1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" displayUnit="cm2" min="1e-6" max="1" start="0.0015"/>
     </ScalarVariable>
-    <ScalarVariable name="p_s" valueReference="63" description="Nominal supply pressure" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="7300000"/>
+    <ScalarVariable name="p_s" valueReference="63" description="Controller's nominal value: Supply pressure (gauge)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="100000" max="100000000" start="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="E" valueReference="64" description="Nominal effective bulk modulus" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" displayUnit="bar" min="0" start="700000000"/>
+    <ScalarVariable name="E" valueReference="64" description="Controller's nominal value: Effective bulk modulus of the oil" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="10000000" max="10000000000" start="700000000"/>
     </ScalarVariable>
-    <ScalarVariable name="rho" valueReference="65" description="Nominal oil density" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="0" start="870"/>
+    <ScalarVariable name="rho" valueReference="65" description="Controller's nominal value: Oil density" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="500" max="1500" start="870"/>
     </ScalarVariable>
-    <ScalarVariable name="V_0A" valueReference="66" description="Nominal dead volume of chamber A" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="L" min="0" start="0.0001"/>
+    <ScalarVariable name="V_0A" valueReference="66" description="Controller's nominal value: Dead volume of chamber A incl. line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="L" min="1e-7" max="1" start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="V_0B" valueReference="67" description="Nominal dead volume of chamber B" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="L" min="0" start="0.0001"/>
+    <ScalarVariable name="V_0B" valueReference="67" description="Controller's nominal value: Dead volume of chamber B incl. line" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="L" min="1e-7" max="1" start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="C_d" valueReference="68" description="Nominal discharge coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0" start="0.61"/>
+    <ScalarVariable name="C_d" valueReference="68" description="Controller's nominal value: Orifice discharge coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.1" max="1" start="0.61"/>
     </ScalarVariable>
-    <ScalarVariable name="w" valueReference="69" description="Nominal area gradient of a valve land" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.0305"/>
+    <ScalarVariable name="w" valueReference="69" description="Controller's nominal value: Area gradient of each valve land" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" min="0.0001" max="1" start="0.0305"/>
     </ScalarVariable>
-    <ScalarVariable name="k_0" valueReference="70" description="Nominal spool gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/V" min="0" start="0.0001"/>
+    <ScalarVariable name="k_0" valueReference="70" description="Controller's nominal value: Static spool gain" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/V" min="1e-7" max="0.1" start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="u_max" valueReference="71" description="Command saturation" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="V" min="0" start="10"/>
+    <ScalarVariable name="u_max" valueReference="71" description="Controller's nominal value: Valve command saturation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="0.1" max="100" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="C_ip" valueReference="72" description="Nominal internal leakage coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" min="0" start="2e-13"/>
+    <ScalarVariable name="C_ip" valueReference="72" description="Controller's nominal value: Internal (cross-piston) leakage coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="0" max="1e-6" start="2e-13"/>
     </ScalarVariable>
-    <ScalarVariable name="C_ep" valueReference="73" description="Nominal external leakage coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/(s.Pa)" min="0" start="0"/>
+    <ScalarVariable name="C_ep" valueReference="73" description="Controller's nominal value: External leakage coefficient per chamber" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="0" max="1e-6" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_q" valueReference="74" description="Nominal valve flow gain of eqs (21)-(23); default: the nominal valve's extending gain at p_L = 0, k_0 C_d w sqrt(2 p_s/(rho (1+n^3))); change it with C_d, w, k_0, p_s, or on purpose to mis-tune" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m3/(s.V)" min="0" start="0.00022842438719948284"/>
@@ -367,43 +367,43 @@
       <Real unit="N.s/m" min="0" start="800"/>
     </ScalarVariable>
     <ScalarVariable name="m_p" valueReference="93" description="Platform mass with payload" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="137"/>
+      <Real unit="kg" min="0.001" max="1000000" start="137"/>
     </ScalarVariable>
-    <ScalarVariable name="I_p[1]" valueReference="94" description="Platform principal inertia x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="12"/>
+    <ScalarVariable name="I_p[1]" valueReference="94" description="Platform principal inertia about U x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-6" max="1000000" start="12"/>
     </ScalarVariable>
-    <ScalarVariable name="I_p[2]" valueReference="95" description="Platform principal inertia y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="12"/>
+    <ScalarVariable name="I_p[2]" valueReference="95" description="Platform principal inertia about U y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-6" max="1000000" start="12"/>
     </ScalarVariable>
-    <ScalarVariable name="I_p[3]" valueReference="96" description="Platform principal inertia z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="21"/>
+    <ScalarVariable name="I_p[3]" valueReference="96" description="Platform principal inertia about U z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-6" max="1000000" start="21"/>
     </ScalarVariable>
     <ScalarVariable name="m_a" valueReference="97" description="Rod + piston mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="15"/>
+      <Real unit="kg" min="0" max="100000" start="15"/>
     </ScalarVariable>
     <ScalarVariable name="e_a" valueReference="98" description="Rod COM distance from the upper joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.5"/>
+      <Real unit="m" displayUnit="mm" min="0" max="100" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="I_a[1]" valueReference="99" description="Rod inertia, axial" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="0.004"/>
+      <Real unit="kg.m2" min="0" max="100000" start="0.004"/>
     </ScalarVariable>
     <ScalarVariable name="I_a[2]" valueReference="100" description="Rod inertia, transverse" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="1.3"/>
+      <Real unit="kg.m2" min="0" max="100000" start="1.3"/>
     </ScalarVariable>
-    <ScalarVariable name="m_b" valueReference="101" description="Cylinder mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="30"/>
+    <ScalarVariable name="m_b" valueReference="101" description="Cylinder (barrel + valve) mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="100000" start="30"/>
     </ScalarVariable>
     <ScalarVariable name="e_b" valueReference="102" description="Cylinder COM distance from the lower joint" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" min="0" start="0.5"/>
+      <Real unit="m" displayUnit="mm" min="0" max="100" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="I_b[1]" valueReference="103" description="Cylinder inertia, axial" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="0.05"/>
+      <Real unit="kg.m2" min="0" max="100000" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="I_b[2]" valueReference="104" description="Cylinder inertia, transverse" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="2.5"/>
+      <Real unit="kg.m2" min="0" max="100000" start="2.5"/>
     </ScalarVariable>
-    <ScalarVariable name="g" valueReference="105" description="Gravitational acceleration (pointing -z)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" start="9.81"/>
+    <ScalarVariable name="g" valueReference="105" description="Gravitational acceleration, acting along −z of L" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0" max="100" start="9.81"/>
     </ScalarVariable>
     <ScalarVariable name="K_p" valueReference="106" description="Pose error gain of eq (19)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s2" min="0" start="14400"/>

@@ -17,11 +17,13 @@ use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
 
 use crate::control::{Command, ControlError, Measurement, RateFilter, Reference};
-use crate::fmi2::units::{self, HZ, KG_PER_M3, M, M2, M3, M3_PER_S_PA, M3_PER_S_V, M_PER_V, ONE, PA, RAD, V};
+use crate::fmi2::units::{self, HZ, M, M3_PER_S_V, PA, V};
 use crate::fmi2::{Declarations, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::hydraulics::{Friction, HydraulicParams, NominalHydraulics};
 use crate::physics::plant::{Plant, PlantParams};
-use crate::physics::mechanics::{Geometry, Joints, MassProperties, PoseState};
+use crate::physics::mechanics::{Geometry, Joints, PoseState};
+
+use super::parameters::{declare_hydraulic, GeometryIo};
 
 pub const DOF: [&str; 6] = ["surge x", "sway y", "heave z", "roll", "pitch", "yaw"];
 
@@ -36,7 +38,7 @@ pub struct CommonIo {
     pub u: RealArray,
     pub length_ref: RealArray,
     pub e: RealArray,
-    geometry: [RealVar; 7],
+    geometry: GeometryIo,
     hydraulics: HydraulicIo,
     pub k_q: RealVar,
     pub rate_filter_corner: RealVar,
@@ -117,35 +119,24 @@ impl CommonIo {
             Spec::discrete_output().unit(M).depends_on(&inputs).describe(format!("Leg error l_d - l of leg {}", k + 1))
         });
 
-        let g = Geometry::default();
-        let mut geo = |name: &str, start: f64, unit, what: &str| d.real(name, Spec::parameter(start).unit(unit).describe(what));
-        let geometry = [
-            geo("R_u", g.r_u, M, "Upper joint radius (as the plant's)"),
-            geo("R_d", g.r_d, M, "Lower joint radius (as the plant's)"),
-            geo("alpha_u", g.alpha_u, RAD, "Upper joint pair half-spacing (as the plant's)"),
-            geo("alpha_d", g.alpha_d, RAD, "Lower joint pair half-spacing (as the plant's)"),
-            geo("z_a", g.z_a, M, "Upper joint plane above the platform COM (as the plant's)"),
-            geo("l0", g.l0, M, "Leg length at home, mid-stroke (as the plant's)"),
-            geo("stroke", g.stroke, M, "Full piston stroke S (as the plant's)"),
-        ];
-        let h = HydraulicParams::default();
-        let mut hyd =
-            |name: &str, start: f64, unit, what: &str| d.real(name, Spec::parameter(start).unit(unit).min(0.0).describe(what));
+        let geometry = GeometryIo::declare(d);
+        let mut hyd = |name: &str| declare_hydraulic(d, name, "Controller's nominal value");
         let hydraulics = HydraulicIo {
-            a1: hyd("A1", h.a1, M2, "Nominal cap-side piston area"),
-            a2: hyd("A2", h.a2, M2, "Nominal rod-side annulus area"),
-            p_s: hyd("p_s", h.p_s, PA, "Nominal supply pressure"),
-            bulk_modulus: hyd("E", h.bulk_modulus, PA, "Nominal effective bulk modulus"),
-            rho: hyd("rho", h.rho, KG_PER_M3, "Nominal oil density"),
-            v_0a: hyd("V_0A", h.v_0a, M3, "Nominal dead volume of chamber A"),
-            v_0b: hyd("V_0B", h.v_0b, M3, "Nominal dead volume of chamber B"),
-            c_d: hyd("C_d", h.c_d, ONE, "Nominal discharge coefficient"),
-            w: hyd("w", h.w, M, "Nominal area gradient of a valve land"),
-            k_0: hyd("k_0", h.k_0, M_PER_V, "Nominal spool gain"),
-            u_max: hyd("u_max", h.u_max, V, "Command saturation"),
-            c_ip: hyd("C_ip", h.c_ip, M3_PER_S_PA, "Nominal internal leakage coefficient"),
-            c_ep: hyd("C_ep", h.c_ep, M3_PER_S_PA, "Nominal external leakage coefficient"),
+            a1: hyd("A1"),
+            a2: hyd("A2"),
+            p_s: hyd("p_s"),
+            bulk_modulus: hyd("E"),
+            rho: hyd("rho"),
+            v_0a: hyd("V_0A"),
+            v_0b: hyd("V_0B"),
+            c_d: hyd("C_d"),
+            w: hyd("w"),
+            k_0: hyd("k_0"),
+            u_max: hyd("u_max"),
+            c_ip: hyd("C_ip"),
+            c_ep: hyd("C_ep"),
         };
+        let h = HydraulicParams::default();
         let k_q_default = NominalHydraulics::new(&h).expect("defaults").k_q_extend(0.0);
         let k_q = d.real(
             "k_q",
@@ -184,8 +175,8 @@ impl CommonIo {
     }
 
     pub fn params(&self, values: &Values) -> Result<CommonParams, ModelError> {
-        let [r_u, r_d, alpha_u, alpha_d, z_a, l0, stroke] = self.geometry.map(|v| values.get(v));
-        let geometry = Geometry { r_u, r_d, alpha_u, alpha_d, z_a, l0, stroke };
+        let geometry = self.geometry.read(values);
+        let stroke = geometry.stroke;
         let joints = geometry.joints().map_err(|e| ModelError::error(format!("geometry: {e}")))?;
         let h = &self.hydraulics;
         let hydraulics = HydraulicParams {
@@ -376,54 +367,6 @@ impl<L: Law> Model for Controller<L> {
     fn parameters_changed(&mut self, io: &Self::Io, values: &mut Values, _log: &Logger) -> Result<(), ModelError> {
         self.law = Some(build(io, values)?);
         Ok(())
-    }
-}
-
-/// Mass properties under the plant's names (TFL's model of the mechanics).
-pub struct MassIo {
-    m_p: RealVar,
-    i_p: RealArray,
-    m_a: RealVar,
-    e_a: RealVar,
-    i_a: RealArray,
-    m_b: RealVar,
-    e_b: RealVar,
-    i_b: RealArray,
-    g: RealVar,
-}
-
-impl MassIo {
-    pub fn declare(d: &mut Declarations) -> Self {
-        use units::{KG, KG_M2, M_PER_S2};
-        let m = MassProperties::default();
-        let p = |start: f64, unit, what: String| Spec::parameter(start).unit(unit).min(0.0).describe(what);
-        MassIo {
-            m_p: d.real("m_p", p(m.m_p, KG, "Platform mass with payload".into())),
-            i_p: d.real_array("I_p", 3, |k| p(m.i_p[k], KG_M2, format!("Platform principal inertia {}", ["x", "y", "z"][k]))),
-            m_a: d.real("m_a", p(m.m_a, KG, "Rod + piston mass".into())),
-            e_a: d.real("e_a", p(m.e_a, M, "Rod COM distance from the upper joint".into())),
-            i_a: d.real_array("I_a", 2, |k| p(m.i_a[k], KG_M2, format!("Rod inertia, {}", ["axial", "transverse"][k]))),
-            m_b: d.real("m_b", p(m.m_b, KG, "Cylinder mass".into())),
-            e_b: d.real("e_b", p(m.e_b, M, "Cylinder COM distance from the lower joint".into())),
-            i_b: d.real_array("I_b", 2, |k| {
-                p(m.i_b[k], KG_M2, format!("Cylinder inertia, {}", ["axial", "transverse"][k]))
-            }),
-            g: d.real("g", p(-m.gravity.z, M_PER_S2, "Gravitational acceleration (pointing -z)".into())),
-        }
-    }
-
-    pub fn mass(&self, values: &Values) -> MassProperties {
-        MassProperties {
-            m_p: values.get(self.m_p),
-            i_p: [values.get(self.i_p.at(0)), values.get(self.i_p.at(1)), values.get(self.i_p.at(2))],
-            m_a: values.get(self.m_a),
-            e_a: values.get(self.e_a),
-            i_a: [values.get(self.i_a.at(0)), values.get(self.i_a.at(1))],
-            m_b: values.get(self.m_b),
-            e_b: values.get(self.e_b),
-            i_b: [values.get(self.i_b.at(0)), values.get(self.i_b.at(1))],
-            gravity: nalgebra::Vector3::new(0.0, 0.0, -values.get(self.g)),
-        }
     }
 }
 

@@ -3,6 +3,7 @@
 
 pub mod aflc;
 pub mod controller;
+pub mod parameters;
 pub mod pdfc;
 pub mod stewart_platform;
 pub mod tfl;

@@ -4,113 +4,17 @@
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
-use crate::fmi2::units::{self, Unit};
+use crate::fmi2::units;
 use crate::fmi2::variables::IntegerVar;
 use crate::fmi2::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
-use crate::physics::mechanics::{pose_dot, Geometry, MassProperties, PoseState};
+use crate::physics::mechanics::{pose_dot, Geometry, PoseState};
+
+use super::parameters::{hydraulic_default, hydraulic_fmi_name, mass_properties, GeometryIo, MassIo, HYDRAULIC};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
 use crate::physics::plant::{Actuation, Flat, Inputs, Plant, PlantParams, LEGS, N_STATE};
 
 const DOF: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
-
-/// One hydraulic parameter: FMI name, field name in [`HydraulicParams`], unit, range, text.
-struct HydraulicSpec {
-    name: &'static str,
-    field: &'static str,
-    unit: Unit,
-    min: f64,
-    max: f64,
-    description: &'static str,
-}
-
-macro_rules! hyd {
-    ($name:literal, $field:ident, $unit:expr, $min:expr, $max:expr, $desc:literal) => {
-        HydraulicSpec { name: $name, field: stringify!($field), unit: $unit, min: $min, max: $max, description: $desc }
-    };
-}
-
-/// Every hydraulic parameter except `stroke` (shared with the geometry), in the order
-/// [`hydraulic_params`] reads them.
-const HYDRAULIC: [HydraulicSpec; 31] = [
-    hyd!("A1", a1, units::M2, 1e-6, 1.0, "Cap-side piston area"),
-    hyd!("A2", a2, units::M2, 1e-6, 1.0, "Rod-side annulus area (<= A1)"),
-    hyd!("p_s", p_s, units::PA, 1e5, 1e8, "Supply pressure (gauge)"),
-    hyd!("p_t", p_t, units::PA, -1e5, 1e7, "Tank pressure (gauge)"),
-    hyd!("E", bulk_modulus, units::PA, 1e7, 1e10, "Effective bulk modulus of the oil"),
-    hyd!("rho", rho, units::KG_PER_M3, 500.0, 1500.0, "Oil density"),
-    hyd!("V_0A", v_0a, units::M3, 1e-7, 1.0, "Dead volume of chamber A incl. line"),
-    hyd!("V_0B", v_0b, units::M3, 1e-7, 1.0, "Dead volume of chamber B incl. line"),
-    hyd!("C_d", c_d, units::ONE, 0.1, 1.0, "Orifice discharge coefficient"),
-    hyd!("w", w, units::M, 1e-4, 1.0, "Area gradient of each valve land"),
-    hyd!("xv_max", xv_max, units::M, 1e-5, 0.1, "Spool travel to its limit"),
-    hyd!("k_0", k_0, units::M_PER_V, 1e-7, 0.1, "Static spool gain"),
-    hyd!("u_max", u_max, units::V, 0.1, 100.0, "Valve command saturation"),
-    hyd!("omega_v", omega_v, units::RAD_PER_S, 1.0, 1e5, "Spool natural frequency"),
-    hyd!("zeta_v", zeta_v, units::ONE, 0.01, 10.0, "Spool damping ratio"),
-    hyd!("C_ip", c_ip, units::M3_PER_S_PA, 0.0, 1e-6, "Internal (cross-piston) leakage coefficient"),
-    hyd!("C_ep", c_ep, units::M3_PER_S_PA, 0.0, 1e-6, "External leakage coefficient per chamber"),
-    hyd!("F_c", f_c, units::N, 0.0, 1e5, "Coulomb friction"),
-    hyd!("F_s", f_s, units::N, 0.0, 1e5, "Static (breakaway) friction"),
-    hyd!("v_s", v_s, units::M_PER_S, 1e-5, 10.0, "Stribeck velocity"),
-    hyd!("v_eps", v_eps, units::M_PER_S, 1e-6, 1.0, "Velocity scale of the tanh smoothing the Coulomb sign"),
-    hyd!("b", b, units::N_S_PER_M, 0.0, 1e6, "Viscous friction"),
-    hyd!("p_transition", p_transition, units::PA, 1e2, 1e6, "Laminar-transition pressure drop of a valve land (orifice root regularized below it; proposed)"),
-    hyd!("p_cav", p_cav, units::PA, -101325.0, 0.0, "Cavitation pressure (gauge): the bulk modulus vanishes there (proposed)"),
-    hyd!("cavitation_band", cavitation_band, units::PA, 1e3, 1e6, "Band above p_cav in which the bulk modulus falls from E to 0 (proposed)"),
-    hyd!("relief_margin", relief_margin, units::PA, 0.0, 1e7, "Port relief valves crack at p_s + relief_margin (proposed)"),
-    hyd!("relief_gain", relief_gain, units::M3_PER_S_PA, 0.0, 1e-6, "Relief flow per pressure above cracking; 0 disables (proposed)"),
-    hyd!("k_stop", k_stop, units::N_PER_M, 1e5, 1e10, "End-stop cushion stiffness outside [0, stroke] (proposed)"),
-    hyd!("c_stop", c_stop, units::N_S_PER_M, 0.0, 1e8, "End-stop cushion damping (proposed)"),
-    hyd!("stop_damping_depth", stop_damping_depth, units::M, 1e-6, 1e-2, "Penetration over which the cushion damping fades in (proposed)"),
-    hyd!("omega_spool_stop", omega_spool_stop, units::RAD_PER_S, 1.0, 1e6, "Natural frequency of the spool's limit spring beyond xv_max (proposed)"),
-];
-
-fn hydraulic_default(field: &str) -> f64 {
-    let p = HydraulicParams::default();
-    match field {
-        "a1" => p.a1,
-        "a2" => p.a2,
-        "p_s" => p.p_s,
-        "p_t" => p.p_t,
-        "bulk_modulus" => p.bulk_modulus,
-        "rho" => p.rho,
-        "v_0a" => p.v_0a,
-        "v_0b" => p.v_0b,
-        "c_d" => p.c_d,
-        "w" => p.w,
-        "xv_max" => p.xv_max,
-        "k_0" => p.k_0,
-        "u_max" => p.u_max,
-        "omega_v" => p.omega_v,
-        "zeta_v" => p.zeta_v,
-        "c_ip" => p.c_ip,
-        "c_ep" => p.c_ep,
-        "f_c" => p.f_c,
-        "f_s" => p.f_s,
-        "v_s" => p.v_s,
-        "v_eps" => p.v_eps,
-        "b" => p.b,
-        "p_transition" => p.p_transition,
-        "p_cav" => p.p_cav,
-        "cavitation_band" => p.cavitation_band,
-        "relief_margin" => p.relief_margin,
-        "relief_gain" => p.relief_gain,
-        "k_stop" => p.k_stop,
-        "c_stop" => p.c_stop,
-        "stop_damping_depth" => p.stop_damping_depth,
-        "omega_spool_stop" => p.omega_spool_stop,
-        _ => unreachable!("unknown hydraulic field {field}"),
-    }
-}
-
-/// The FMI name of a [`HydraulicParams`] field, for error messages.
-fn hydraulic_fmi_name(field: &str) -> &'static str {
-    if field == "stroke" {
-        return "stroke";
-    }
-    HYDRAULIC.iter().find(|s| s.field == field).map(|s| s.name).unwrap_or("a hydraulic parameter")
-}
 
 pub struct Io {
     u: RealArray,
@@ -126,23 +30,8 @@ pub struct Io {
     pose_dot: RealArray,
     actuation: IntegerVar,
     // Geometry.
-    r_u: RealVar,
-    r_d: RealVar,
-    alpha_u: RealVar,
-    alpha_d: RealVar,
-    z_a: RealVar,
-    l0: RealVar,
-    stroke: RealVar,
-    // Mass properties.
-    m_p: RealVar,
-    i_p: RealArray,
-    m_a: RealVar,
-    e_a: RealVar,
-    i_a: RealArray,
-    m_b: RealVar,
-    e_b: RealVar,
-    i_b: RealArray,
-    g: RealVar,
+    geometry: GeometryIo,
+    mass: MassIo,
     hydraulic: Vec<RealVar>,
     pose_start: RealArray,
     sigma_length: RealVar,
@@ -164,20 +53,9 @@ struct Config {
 impl Config {
     fn params(&self) -> PlantParams {
         let [r_u, r_d, alpha_u, alpha_d, z_a, l0, stroke] = self.geometry;
-        let m = self.mass;
         PlantParams {
             geometry: Geometry { r_u, r_d, alpha_u, alpha_d, z_a, l0, stroke },
-            mass: MassProperties {
-                m_p: m[0],
-                i_p: [m[1], m[2], m[3]],
-                m_a: m[4],
-                e_a: m[5],
-                i_a: [m[6], m[7]],
-                m_b: m[8],
-                e_b: m[9],
-                i_b: [m[10], m[11]],
-                gravity: nalgebra::Vector3::new(0.0, 0.0, -m[12]),
-            },
+            mass: mass_properties(&self.mass),
             hydraulics: self.hydraulics,
         }
     }
@@ -333,8 +211,6 @@ noise if its standard deviation is set).</p>"#,
     fn declare(d: &mut Declarations) -> Io {
         use units::*;
         let p = |v: f64, unit: Unit, min: f64, max: f64, text: &str| Spec::parameter(v).unit(unit).range(min, max).describe(text);
-        let geo = Geometry::default();
-        let mass = MassProperties::default();
         let u = d.real_array("u", 6, |k| {
             Spec::input(0.0).unit(V).describe(format!("Servo-valve command, leg {} (saturates at ±u_max)", k + 1))
         });
@@ -367,26 +243,8 @@ noise if its standard deviation is set).</p>"#,
                 0,
                 Spec::parameter(0.0).range(0.0, 1.0).describe("0: hydraulic (valves drive the legs); 1: force_cmd drives the mechanics directly, bypassing hydraulics and friction"),
             ),
-            r_u: d.real("R_u", p(geo.r_u, M, 1e-3, 100.0, "Upper joint radius")),
-            r_d: d.real("R_d", p(geo.r_d, M, 1e-3, 100.0, "Lower joint radius")),
-            alpha_u: d.real("alpha_u", p(geo.alpha_u, RAD, 0.0, std::f64::consts::FRAC_PI_3, "Upper joint pair half-spacing")),
-            alpha_d: d.real("alpha_d", p(geo.alpha_d, RAD, 0.0, std::f64::consts::FRAC_PI_3, "Lower joint pair half-spacing")),
-            z_a: d.real("z_a", p(geo.z_a, M, -10.0, 10.0, "Upper joint plane above the platform COM")),
-            l0: d.real("l0", p(geo.l0, M, 1e-3, 100.0, "Joint-to-joint leg length at home (mid-stroke)")),
-            stroke: d.real("stroke", p(geo.stroke, M, 1e-3, 100.0, "Full piston stroke (legs range over l0 ± stroke/2)")),
-            m_p: d.real("m_p", p(mass.m_p, KG, 1e-3, 1e6, "Platform mass with payload")),
-            i_p: d.real_array("I_p", 3, |k| {
-                p(mass.i_p[k], KG_M2, 1e-6, 1e6, ["Platform principal inertia about U x", "Platform principal inertia about U y", "Platform principal inertia about U z"][k])
-            }),
-            m_a: d.real("m_a", p(mass.m_a, KG, 0.0, 1e5, "Rod + piston mass")),
-            e_a: d.real("e_a", p(mass.e_a, M, 0.0, 100.0, "Rod COM distance from the upper joint")),
-            i_a: d.real_array("I_a", 2, |k| p(mass.i_a[k], KG_M2, 0.0, 1e5, ["Rod inertia, axial", "Rod inertia, transverse"][k])),
-            m_b: d.real("m_b", p(mass.m_b, KG, 0.0, 1e5, "Cylinder (barrel + valve) mass")),
-            e_b: d.real("e_b", p(mass.e_b, M, 0.0, 100.0, "Cylinder COM distance from the lower joint")),
-            i_b: d.real_array("I_b", 2, |k| {
-                p(mass.i_b[k], KG_M2, 0.0, 1e5, ["Cylinder inertia, axial", "Cylinder inertia, transverse"][k])
-            }),
-            g: d.real("g", p(9.81, M_PER_S2, 0.0, 100.0, "Gravitational acceleration, acting along −z of L")),
+            geometry: GeometryIo::declare(d),
+            mass: MassIo::declare(d),
             hydraulic: HYDRAULIC
                 .iter()
                 .map(|s| d.real(s.name, p(hydraulic_default(s.field), s.unit, s.min, s.max, s.description)))
@@ -415,9 +273,9 @@ noise if its standard deviation is set).</p>"#,
 
     fn initialize(io: &Io, values: &mut Values, _start_time: f64, log: &Logger) -> Result<Self, ModelError> {
         let v = |r: RealVar| values.get(r);
-        let arr = |a: RealArray, k: usize| values.get(a.at(k));
         let h = |k: usize| values.get(io.hydraulic[k]);
-        let stroke = v(io.stroke);
+        let geometry = io.geometry.values(values);
+        let stroke = geometry[6];
         let hydraulics = HydraulicParams {
             a1: h(0),
             a2: h(1),
@@ -453,22 +311,8 @@ noise if its standard deviation is set).</p>"#,
             omega_spool_stop: h(30),
         };
         let config = Config {
-            geometry: [v(io.r_u), v(io.r_d), v(io.alpha_u), v(io.alpha_d), v(io.z_a), v(io.l0), stroke],
-            mass: [
-                v(io.m_p),
-                arr(io.i_p, 0),
-                arr(io.i_p, 1),
-                arr(io.i_p, 2),
-                v(io.m_a),
-                v(io.e_a),
-                arr(io.i_a, 0),
-                arr(io.i_a, 1),
-                v(io.m_b),
-                v(io.e_b),
-                arr(io.i_b, 0),
-                arr(io.i_b, 1),
-                v(io.g),
-            ],
+            geometry,
+            mass: io.mass.values(values),
             hydraulics,
         };
         let plant = config.plant().map_err(|e| ModelError::error(format!("initialization: {e}")))?;

@@ -6,7 +6,8 @@ use crate::fmi2::units::{self, PER_S, PER_S2};
 use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::mechanics::Mechanics;
 
-use super::controller::{CommonIo, CommonParams, Controller, FrictionIo, Law, MassIo, DOF};
+use super::controller::{CommonIo, CommonParams, Controller, FrictionIo, Law, DOF};
+use super::parameters::MassIo;
 
 /// The TFL FMU's model.
 pub type Tfl = Controller<TflLaw>;
@@ -81,7 +82,7 @@ K_f above &asymp;300 /s meets the valve (80 Hz) and the sample rate and worsens 
     fn build(io: &TflIo, c: CommonParams, values: &Values) -> Result<Self, ModelError> {
         let friction = io.friction.friction(values)?;
         let mechanics =
-            Mechanics::new(c.geometry, io.mass.mass(values)).map_err(|e| ModelError::error(format!("mechanics: {e}")))?;
+            Mechanics::new(c.geometry, io.mass.read(values)).map_err(|e| ModelError::error(format!("mechanics: {e}")))?;
         let default_k_q = crate::physics::hydraulics::NominalHydraulics::new(&c.hydraulics)
             .map_err(|e| ModelError::error(e.to_string()))?
             .k_q_extend(0.0);
