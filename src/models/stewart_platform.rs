@@ -466,10 +466,9 @@ mod tests {
     fn force_mode_with_the_static_forces_stays_put() {
         let plant = Plant::new(&PlantParams::default()).unwrap();
         let forces = plant.mechanics.static_leg_forces(&PoseState::home()).unwrap();
-        let (mut inst, _) = instance(&[]);
-        // actuation is an Integer: rebuild with it set.
+        // actuation is an Integer, which `instance` does not set: build this one by hand.
         let log = Rc::new(RefCell::new(vec![]));
-        inst = Instance::new(&DEFINITION, Logger::new(Box::new(Capture(log.clone())), true));
+        let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(Capture(log.clone())), true));
         inst.setup_experiment(None, 0.0, None);
         assert_eq!(inst.set_integer(&[vr("actuation")], &[1]), Status::Ok);
         inst.enter_initialization_mode();

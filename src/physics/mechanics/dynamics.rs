@@ -9,7 +9,7 @@
 //! `M = Σ Jᵀ m J` and `C q̄̇ = Σ Jᵀ m (J̇ q̄̇)` (plus gyroscopic terms), where `J̇ q̄̇`
 //! is each body's bias acceleration, derived analytically below.
 
-use super::geometry::{Geometry, Joints};
+use super::geometry::{check, Geometry, Joints};
 use super::kinematics::{Leg, LegKinematics};
 use super::pose::{PoseRate, PoseState};
 use super::{MechanicsError, Result};
@@ -56,17 +56,6 @@ impl Default for MassProperties {
 
 impl MassProperties {
     pub fn validate(&self) -> Result<()> {
-        let check = |name, value: f64, ok: bool, reason| {
-            if value.is_finite() && ok {
-                Ok(())
-            } else {
-                Err(MechanicsError::InvalidParameter {
-                    name,
-                    value,
-                    reason,
-                })
-            }
-        };
         // The platform must have mass and inertia, or M is singular; legs may be massless.
         check("m_p", self.m_p, self.m_p > 0.0, "must be positive")?;
         for (name, i) in [

@@ -37,7 +37,8 @@ impl Default for Geometry {
     }
 }
 
-fn check(name: &'static str, value: f64, ok: bool, reason: &'static str) -> Result<()> {
+/// `Ok` if `value` is finite and `ok`, else the error naming the parameter.
+pub(super) fn check(name: &'static str, value: f64, ok: bool, reason: &'static str) -> Result<()> {
     if value.is_finite() && ok {
         Ok(())
     } else {
