@@ -18,6 +18,14 @@ from .metrics import ANGULAR, LINEAR  # noqa: E402
 COLORS = {"PDFC": "tab:red", "AFLC": "tab:blue", "TFL": "tab:green"}
 
 
+
+def _legend(axes, **kwargs):
+    """Legend on the first panel that has labelled lines (a run may drive one DOF only)."""
+    for ax in axes.flat:
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(**kwargs)
+            return
+
 def unit(j):
     return (1e3, "mm") if j in LINEAR else (180 / math.pi, "deg")
 
@@ -67,7 +75,7 @@ def fig4(results: list[dict], out: pathlib.Path, test: str = "single", last: flo
         ax.grid(True, alpha=0.4)
         if j in (2, 5):
             ax.set_xlabel("time [s]")
-    axes[0, 0].legend(loc="upper right", fontsize=8)
+    _legend(axes, loc="upper right", fontsize=8)
     what = "each DOF driven alone" if test == "single" else "all six DOFs driven at once"
     fig.suptitle(f"Reference and response, {what} (last {last:g} s of the run)")
     fig.tight_layout()
@@ -102,7 +110,7 @@ def bode(rows: list[dict], out: pathlib.Path) -> pathlib.Path:
         axes[1, j].set_xlabel("frequency [Hz]")
     axes[0, 0].set_ylabel("amplitude ratio [dB]")
     axes[1, 0].set_ylabel("phase [deg]")
-    axes[0, 0].legend(fontsize=8)
+    _legend(axes, fontsize=8)
     fig.suptitle("Frequency response of each DOF (pose / reference), driven alone; "
                  "x = a valve saturated, open circle = no steady state")
     fig.tight_layout()
