@@ -194,87 +194,55 @@ impl HydraulicParams {
 
     /// Checks every value is finite and physically meaningful; the first violation wins.
     pub fn validate(&self) -> Result<(), HydraulicParamError> {
-        let fields: [(&'static str, f64); 32] = [
-            ("a1", self.a1),
-            ("a2", self.a2),
-            ("stroke", self.stroke),
-            ("p_s", self.p_s),
-            ("p_t", self.p_t),
-            ("bulk_modulus", self.bulk_modulus),
-            ("rho", self.rho),
-            ("v_0a", self.v_0a),
-            ("v_0b", self.v_0b),
-            ("c_d", self.c_d),
-            ("w", self.w),
-            ("xv_max", self.xv_max),
-            ("k_0", self.k_0),
-            ("u_max", self.u_max),
-            ("omega_v", self.omega_v),
-            ("zeta_v", self.zeta_v),
-            ("c_ip", self.c_ip),
-            ("c_ep", self.c_ep),
-            ("f_c", self.f_c),
-            ("f_s", self.f_s),
-            ("v_s", self.v_s),
-            ("v_eps", self.v_eps),
-            ("b", self.b),
-            ("p_transition", self.p_transition),
-            ("p_cav", self.p_cav),
-            ("cavitation_band", self.cavitation_band),
-            ("relief_margin", self.relief_margin),
-            ("relief_gain", self.relief_gain),
-            ("k_stop", self.k_stop),
-            ("c_stop", self.c_stop),
-            ("stop_damping_depth", self.stop_damping_depth),
-            ("omega_spool_stop", self.omega_spool_stop),
-        ];
-        for (name, value) in fields {
-            if !value.is_finite() {
-                return Err(HydraulicParamError { name, value, requirement: "finite" });
-            }
+        // Every field once, with the least it must satisfy.
+        enum Rule {
+            Finite,
+            Positive,
+            NonNegative,
         }
-        let positive = [
-            ("a1", self.a1),
-            ("a2", self.a2),
-            ("stroke", self.stroke),
-            ("bulk_modulus", self.bulk_modulus),
-            ("rho", self.rho),
-            ("v_0a", self.v_0a),
-            ("v_0b", self.v_0b),
-            ("c_d", self.c_d),
-            ("w", self.w),
-            ("xv_max", self.xv_max),
-            ("k_0", self.k_0),
-            ("u_max", self.u_max),
-            ("omega_v", self.omega_v),
-            ("zeta_v", self.zeta_v),
-            ("v_s", self.v_s),
-            ("v_eps", self.v_eps),
-            ("p_transition", self.p_transition),
-            ("cavitation_band", self.cavitation_band),
-            ("k_stop", self.k_stop),
-            ("stop_damping_depth", self.stop_damping_depth),
-            ("omega_spool_stop", self.omega_spool_stop),
+        use Rule::*;
+        let fields: [(&'static str, f64, Rule); 32] = [
+            ("a1", self.a1, Positive),
+            ("a2", self.a2, Positive),
+            ("stroke", self.stroke, Positive),
+            ("p_s", self.p_s, Finite),
+            ("p_t", self.p_t, Finite),
+            ("bulk_modulus", self.bulk_modulus, Positive),
+            ("rho", self.rho, Positive),
+            ("v_0a", self.v_0a, Positive),
+            ("v_0b", self.v_0b, Positive),
+            ("c_d", self.c_d, Positive),
+            ("w", self.w, Positive),
+            ("xv_max", self.xv_max, Positive),
+            ("k_0", self.k_0, Positive),
+            ("u_max", self.u_max, Positive),
+            ("omega_v", self.omega_v, Positive),
+            ("zeta_v", self.zeta_v, Positive),
+            ("c_ip", self.c_ip, NonNegative),
+            ("c_ep", self.c_ep, NonNegative),
+            ("f_c", self.f_c, NonNegative),
+            ("f_s", self.f_s, NonNegative),
+            ("v_s", self.v_s, Positive),
+            ("v_eps", self.v_eps, Positive),
+            ("b", self.b, NonNegative),
+            ("p_transition", self.p_transition, Positive),
+            ("p_cav", self.p_cav, Finite),
+            ("cavitation_band", self.cavitation_band, Positive),
+            ("relief_margin", self.relief_margin, NonNegative),
+            ("relief_gain", self.relief_gain, NonNegative),
+            ("k_stop", self.k_stop, Positive),
+            ("c_stop", self.c_stop, NonNegative),
+            ("stop_damping_depth", self.stop_damping_depth, Positive),
+            ("omega_spool_stop", self.omega_spool_stop, Positive),
         ];
-        for (name, value) in positive {
-            if value <= 0.0 {
-                return Err(HydraulicParamError { name, value, requirement: "> 0" });
-            }
-        }
-        let non_negative = [
-            ("c_ip", self.c_ip),
-            ("c_ep", self.c_ep),
-            ("f_c", self.f_c),
-            ("f_s", self.f_s),
-            ("b", self.b),
-            ("relief_margin", self.relief_margin),
-            ("relief_gain", self.relief_gain),
-            ("c_stop", self.c_stop),
-        ];
-        for (name, value) in non_negative {
-            if value < 0.0 {
-                return Err(HydraulicParamError { name, value, requirement: ">= 0" });
-            }
+        for (name, value, rule) in fields {
+            let requirement = match rule {
+                _ if !value.is_finite() => "finite",
+                Positive if value <= 0.0 => "> 0",
+                NonNegative if value < 0.0 => ">= 0",
+                _ => continue,
+            };
+            return Err(HydraulicParamError { name, value, requirement });
         }
         let err = |name, value, requirement| Err(HydraulicParamError { name, value, requirement });
         if self.a2 > self.a1 {
