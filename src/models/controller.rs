@@ -23,7 +23,7 @@ use crate::physics::hydraulics::{Friction, HydraulicParams, NominalHydraulics};
 use crate::physics::plant::{Plant, PlantParams};
 use crate::physics::mechanics::{Geometry, Joints, PoseState};
 
-use super::parameters::{declare_hydraulic, GeometryIo};
+use super::parameters::{GeometryIo, HydraulicIo};
 
 pub const DOF: [&str; 6] = ["surge x", "sway y", "heave z", "roll", "pitch", "yaw"];
 
@@ -42,22 +42,6 @@ pub struct CommonIo {
     hydraulics: HydraulicIo,
     pub k_q: RealVar,
     pub rate_filter_corner: RealVar,
-}
-
-struct HydraulicIo {
-    a1: RealVar,
-    a2: RealVar,
-    p_s: RealVar,
-    bulk_modulus: RealVar,
-    rho: RealVar,
-    v_0a: RealVar,
-    v_0b: RealVar,
-    c_d: RealVar,
-    w: RealVar,
-    k_0: RealVar,
-    u_max: RealVar,
-    c_ip: RealVar,
-    c_ep: RealVar,
 }
 
 /// The values of the common parameters, checked.
@@ -120,22 +104,11 @@ impl CommonIo {
         });
 
         let geometry = GeometryIo::declare(d);
-        let mut hyd = |name: &str| declare_hydraulic(d, name, "Controller's nominal value");
-        let hydraulics = HydraulicIo {
-            a1: hyd("A1"),
-            a2: hyd("A2"),
-            p_s: hyd("p_s"),
-            bulk_modulus: hyd("E"),
-            rho: hyd("rho"),
-            v_0a: hyd("V_0A"),
-            v_0b: hyd("V_0B"),
-            c_d: hyd("C_d"),
-            w: hyd("w"),
-            k_0: hyd("k_0"),
-            u_max: hyd("u_max"),
-            c_ip: hyd("C_ip"),
-            c_ep: hyd("C_ep"),
-        };
+        let hydraulics = HydraulicIo::declare(
+            d,
+            &["A1", "A2", "p_s", "E", "rho", "V_0A", "V_0B", "C_d", "w", "k_0", "u_max", "C_ip", "C_ep"],
+            "Controller's nominal value",
+        );
         let h = HydraulicParams::default();
         let k_q_default = NominalHydraulics::new(&h).expect("defaults").k_q_extend(0.0);
         let k_q = d.real(
@@ -178,24 +151,7 @@ impl CommonIo {
         let geometry = self.geometry.read(values);
         let stroke = geometry.stroke;
         let joints = geometry.joints().map_err(|e| ModelError::error(format!("geometry: {e}")))?;
-        let h = &self.hydraulics;
-        let hydraulics = HydraulicParams {
-            a1: values.get(h.a1),
-            a2: values.get(h.a2),
-            stroke,
-            p_s: values.get(h.p_s),
-            bulk_modulus: values.get(h.bulk_modulus),
-            rho: values.get(h.rho),
-            v_0a: values.get(h.v_0a),
-            v_0b: values.get(h.v_0b),
-            c_d: values.get(h.c_d),
-            w: values.get(h.w),
-            k_0: values.get(h.k_0),
-            u_max: values.get(h.u_max),
-            c_ip: values.get(h.c_ip),
-            c_ep: values.get(h.c_ep),
-            ..HydraulicParams::default()
-        };
+        let hydraulics = self.hydraulics.read(values, stroke);
         let nominal = NominalHydraulics::new(&hydraulics).map_err(|e| ModelError::error(format!("nominal {e}")))?;
         let k_q = values.get(self.k_q);
         if k_q <= 0.0 {

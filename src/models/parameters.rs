@@ -167,42 +167,46 @@ pub const HYDRAULIC: [HydraulicSpec; 31] = [
     hyd!("omega_spool_stop", omega_spool_stop, units::RAD_PER_S, 1.0, 1e6, "Natural frequency of the spool's limit spring beyond xv_max (proposed)"),
 ];
 
-pub fn hydraulic_default(field: &str) -> f64 {
-    let p = HydraulicParams::default();
+/// The one place that maps a [`HydraulicSpec::field`] name onto [`HydraulicParams`].
+fn hydraulic_field<'a>(p: &'a mut HydraulicParams, field: &str) -> &'a mut f64 {
     match field {
-        "a1" => p.a1,
-        "a2" => p.a2,
-        "p_s" => p.p_s,
-        "p_t" => p.p_t,
-        "bulk_modulus" => p.bulk_modulus,
-        "rho" => p.rho,
-        "v_0a" => p.v_0a,
-        "v_0b" => p.v_0b,
-        "c_d" => p.c_d,
-        "w" => p.w,
-        "xv_max" => p.xv_max,
-        "k_0" => p.k_0,
-        "u_max" => p.u_max,
-        "omega_v" => p.omega_v,
-        "zeta_v" => p.zeta_v,
-        "c_ip" => p.c_ip,
-        "c_ep" => p.c_ep,
-        "f_c" => p.f_c,
-        "f_s" => p.f_s,
-        "v_s" => p.v_s,
-        "v_eps" => p.v_eps,
-        "b" => p.b,
-        "p_transition" => p.p_transition,
-        "p_cav" => p.p_cav,
-        "cavitation_band" => p.cavitation_band,
-        "relief_margin" => p.relief_margin,
-        "relief_gain" => p.relief_gain,
-        "k_stop" => p.k_stop,
-        "c_stop" => p.c_stop,
-        "stop_damping_depth" => p.stop_damping_depth,
-        "omega_spool_stop" => p.omega_spool_stop,
+        "a1" => &mut p.a1,
+        "a2" => &mut p.a2,
+        "p_s" => &mut p.p_s,
+        "p_t" => &mut p.p_t,
+        "bulk_modulus" => &mut p.bulk_modulus,
+        "rho" => &mut p.rho,
+        "v_0a" => &mut p.v_0a,
+        "v_0b" => &mut p.v_0b,
+        "c_d" => &mut p.c_d,
+        "w" => &mut p.w,
+        "xv_max" => &mut p.xv_max,
+        "k_0" => &mut p.k_0,
+        "u_max" => &mut p.u_max,
+        "omega_v" => &mut p.omega_v,
+        "zeta_v" => &mut p.zeta_v,
+        "c_ip" => &mut p.c_ip,
+        "c_ep" => &mut p.c_ep,
+        "f_c" => &mut p.f_c,
+        "f_s" => &mut p.f_s,
+        "v_s" => &mut p.v_s,
+        "v_eps" => &mut p.v_eps,
+        "b" => &mut p.b,
+        "p_transition" => &mut p.p_transition,
+        "p_cav" => &mut p.p_cav,
+        "cavitation_band" => &mut p.cavitation_band,
+        "relief_margin" => &mut p.relief_margin,
+        "relief_gain" => &mut p.relief_gain,
+        "k_stop" => &mut p.k_stop,
+        "c_stop" => &mut p.c_stop,
+        "stop_damping_depth" => &mut p.stop_damping_depth,
+        "omega_spool_stop" => &mut p.omega_spool_stop,
         _ => unreachable!("unknown hydraulic field {field}"),
     }
+}
+
+pub fn hydraulic_default(field: &str) -> f64 {
+    *hydraulic_field(&mut HydraulicParams::default(), field)
 }
 
 /// The FMI name of a [`HydraulicParams`] field, for error messages.
@@ -214,10 +218,41 @@ pub fn hydraulic_fmi_name(field: &str) -> &'static str {
 }
 
 
-/// The hydraulic parameter `name` of [`HYDRAULIC`], declared with its unit and range;
-/// `role` prefixes the description (the controllers' copies are nominal values).
-pub fn declare_hydraulic(d: &mut Declarations, name: &str, role: &str) -> RealVar {
-    let spec = HYDRAULIC.iter().find(|s| s.name == name).unwrap_or_else(|| panic!("no hydraulic parameter {name}"));
-    let text = if role.is_empty() { spec.description.to_string() } else { format!("{role}: {}", spec.description) };
-    d.real(spec.name, Spec::parameter(hydraulic_default(spec.field)).unit(spec.unit).range(spec.min, spec.max).describe(text))
+/// Hydraulic parameters of [`HYDRAULIC`], declared with their units and ranges: all
+/// of them for the plant, the nominal subset a controller needs for a controller.
+pub struct HydraulicIo(Vec<(&'static str, RealVar)>);
+
+impl HydraulicIo {
+    /// Declare the parameters `names` (FMI names), in that order; `role` prefixes the
+    /// descriptions (the controllers' copies are nominal values).
+    pub fn declare(d: &mut Declarations, names: &[&str], role: &str) -> Self {
+        HydraulicIo(
+            names
+                .iter()
+                .map(|&name| {
+                    let spec = HYDRAULIC
+                        .iter()
+                        .find(|s| s.name == name)
+                        .unwrap_or_else(|| panic!("no hydraulic parameter {name}"));
+                    let text = if role.is_empty() { spec.description.to_string() } else { format!("{role}: {}", spec.description) };
+                    let start = hydraulic_default(spec.field);
+                    (spec.field, d.real(spec.name, Spec::parameter(start).unit(spec.unit).range(spec.min, spec.max).describe(text)))
+                })
+                .collect(),
+        )
+    }
+
+    /// Every name of [`HYDRAULIC`], in its order.
+    pub fn all_names() -> Vec<&'static str> {
+        HYDRAULIC.iter().map(|s| s.name).collect()
+    }
+
+    /// The declared parameters over the defaults, with the geometry's `stroke`.
+    pub fn read(&self, values: &Values, stroke: f64) -> HydraulicParams {
+        let mut p = HydraulicParams { stroke, ..HydraulicParams::default() };
+        for &(field, var) in &self.0 {
+            *hydraulic_field(&mut p, field) = values.get(var);
+        }
+        p
+    }
 }

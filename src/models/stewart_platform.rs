@@ -10,7 +10,7 @@ use crate::fmi2::{Declarations, DefaultExperiment, Logger, Model, ModelError, Mo
 use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
 use crate::physics::mechanics::{pose_dot, Geometry, PoseState};
 
-use super::parameters::{hydraulic_default, hydraulic_fmi_name, mass_properties, GeometryIo, MassIo, HYDRAULIC};
+use super::parameters::{hydraulic_fmi_name, mass_properties, GeometryIo, HydraulicIo, MassIo};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
 use crate::physics::plant::{Actuation, Flat, Inputs, Plant, PlantParams, LEGS, N_STATE};
 
@@ -32,7 +32,7 @@ pub struct Io {
     // Geometry.
     geometry: GeometryIo,
     mass: MassIo,
-    hydraulic: Vec<RealVar>,
+    hydraulic: HydraulicIo,
     pose_start: RealArray,
     sigma_length: RealVar,
     sigma_pressure: RealVar,
@@ -245,10 +245,7 @@ noise if its standard deviation is set).</p>"#,
             ),
             geometry: GeometryIo::declare(d),
             mass: MassIo::declare(d),
-            hydraulic: HYDRAULIC
-                .iter()
-                .map(|s| d.real(s.name, p(hydraulic_default(s.field), s.unit, s.min, s.max, s.description)))
-                .collect(),
+            hydraulic: HydraulicIo::declare(d, &HydraulicIo::all_names(), ""),
             pose_start: d.real_array("pose_start", 6, |k| {
                 let limit = if k < 3 { 10.0 } else { std::f64::consts::PI };
                 p(0.0, pose(k), -limit, limit, &format!("Initial pose (at rest, statically held), {}", DOF[k]))
@@ -273,43 +270,9 @@ noise if its standard deviation is set).</p>"#,
 
     fn initialize(io: &Io, values: &mut Values, _start_time: f64, log: &Logger) -> Result<Self, ModelError> {
         let v = |r: RealVar| values.get(r);
-        let h = |k: usize| values.get(io.hydraulic[k]);
         let geometry = io.geometry.values(values);
         let stroke = geometry[6];
-        let hydraulics = HydraulicParams {
-            a1: h(0),
-            a2: h(1),
-            stroke,
-            p_s: h(2),
-            p_t: h(3),
-            bulk_modulus: h(4),
-            rho: h(5),
-            v_0a: h(6),
-            v_0b: h(7),
-            c_d: h(8),
-            w: h(9),
-            xv_max: h(10),
-            k_0: h(11),
-            u_max: h(12),
-            omega_v: h(13),
-            zeta_v: h(14),
-            c_ip: h(15),
-            c_ep: h(16),
-            f_c: h(17),
-            f_s: h(18),
-            v_s: h(19),
-            v_eps: h(20),
-            b: h(21),
-            p_transition: h(22),
-            p_cav: h(23),
-            cavitation_band: h(24),
-            relief_margin: h(25),
-            relief_gain: h(26),
-            k_stop: h(27),
-            c_stop: h(28),
-            stop_damping_depth: h(29),
-            omega_spool_stop: h(30),
-        };
+        let hydraulics = io.hydraulic.read(values, stroke);
         let config = Config {
             geometry,
             mass: io.mass.values(values),
