@@ -1,4 +1,4 @@
-//! The plant's physics, as in `../shared/MODEL.md`: no FMI knowledge here.
+//! The plant's physics, as in `docs/MODEL.md`: no FMI knowledge here.
 
 pub mod hydraulics;
 pub mod mechanics;
