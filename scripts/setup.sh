@@ -21,6 +21,9 @@ if [ ! -x .venv/bin/python ] || ! cmp -s requirements.txt .venv/requirements.txt
     cp requirements.txt .venv/requirements.txt
 fi
 
+# The 3D view's script: three.js from npm, bundled at build time (out/view.html is offline).
+source scripts/setup-view.sh bundle
+
 echo "setup: building the FMUs (release)"
 cargo build --release --workspace --quiet
 cargo run --release --quiet --bin fmu-package

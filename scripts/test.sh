@@ -11,5 +11,9 @@ cargo test --release --workspace
 echo "test: modelDescription/ is current"
 cargo run --release --quiet --bin fmu-package -- --check
 
+echo "test: the 3D view in headless chromium (node --test tests/viewer/)"
+source scripts/setup-view.sh browser
+node --test --test-reporter=spec tests/viewer/
+
 echo "test: pytest"
 .venv/bin/python -m pytest tests/python -q

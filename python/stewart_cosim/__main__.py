@@ -4,7 +4,12 @@ Default (no option): packs target/ssp/stewart_<CONTROLLER>.ssp for PDFC, AFLC an
 runs the paper's protocol (each of the six sinusoids alone, then all six at once) and the
 frequency sweep (0.5–10 Hz, each DOF alone) for every controller through the fmpy
 master (Gauss–Seidel, 1 ms), and writes OUT/report.md with its figures and CSV files.
-Controllers whose FMU is not packaged yet are listed as waiting.
+Controllers whose FMU is not packaged yet are listed as waiting. It also records a
+slam run (the plant alone, valves held open into the end stops: OUT/runs/plant_slam.csv) and
+writes OUT/view.html, the 3D view that replays every recorded run.
+
+`python -m stewart_cosim view RUN.csv [...]` writes (`--open`: opens) the 3D view of the
+runs given (see `view --help`).
 """
 
 from __future__ import annotations
@@ -104,7 +109,27 @@ def _timing_section(ssps: dict) -> tuple[str, dict]:
     return "\n".join(lines), info
 
 
+def _view_section(out: pathlib.Path, run_csvs: list) -> str:
+    """Record the slam run and write view.html with it and every protocol run."""
+    from .slam import SLAM_COMMAND, SLAM_DURATION, slam
+    from .view import write_page
+
+    slam_csv = slam(out / "runs" / "plant_slam.csv")
+    page = write_page(run_csvs + [slam_csv], out / "view.html")
+    return "\n".join([
+        "## 3D view", "",
+        f"`view.html` ({page.stat().st_size / 2**20:.1f} MiB, works offline) replays the {len(run_csvs)} protocol "
+        f"runs and `runs/plant_slam.csv`: the plant alone with its valves held at {list(SLAM_COMMAND)} × u_max for "
+        f"{SLAM_DURATION:g} s, so that legs run into their end stops. `python -m stewart_cosim view RUN.csv` "
+        "writes the view of any recorded run."])
+
+
 def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ["view"]:
+        from .view import main as view_main
+
+        return view_main(argv[1:])
     args = _args(argv)
     out: pathlib.Path = args.out
     out.mkdir(parents=True, exist_ok=True)
@@ -197,6 +222,7 @@ def main(argv=None) -> int:
                          timing_md, ""]
         sections += ["Data: `protocol.csv` (the table), `sweep.csv`, `runs/<controller>_<test>.csv` "
                      "(every signal of every protocol run, 1 ms).", ""]
+        sections += [_view_section(out, [csv_dir / f"{r['name']}.csv" for r in results]), ""]
     sections.append(trajectory_demo(out, 4.0))
     report = out / "report.md"
     report.write_text("\n".join(sections) + "\n")

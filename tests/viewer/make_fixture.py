@@ -1,0 +1,26 @@
+"""Runs for the browser test of the 3D view, recorded with the packaged FMUs through the
+master as the main job records them: two short closed-loop runs (PDFC heave, AFLC
+yaw) and the slam run, then the page of all three.
+
+    python tests/viewer/make_fixture.py OUT_DIR   ->  OUT_DIR/runs/*.csv, OUT_DIR/view.html
+"""
+
+import pathlib
+import sys
+
+from stewart_cosim import experiments as X
+from stewart_cosim.slam import slam
+from stewart_cosim.ssp import build_ssp
+from stewart_cosim.view import write_page
+
+out = pathlib.Path(sys.argv[1])
+runs = out / "runs"
+runs.mkdir(parents=True, exist_ok=True)
+csvs = []
+for controller, dof in (("PDFC", "heave"), ("AFLC", "yaw")):
+    build_ssp(controller)
+    run = X.single(controller, dof, duration=2.0)
+    X.run_one(run, csv_dir=runs)
+    csvs.append(runs / f"{run.name}.csv")
+csvs.append(slam(runs / "plant_slam.csv"))
+print(write_page(csvs, out / "view.html"))
