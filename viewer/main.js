@@ -38,6 +38,7 @@ document.body.innerHTML = `
     <select id="run" title="run"></select>
     <button id="play" type="button">play</button>
     <select id="speed" title="playback speed"></select>
+    <select id="scale" title="motion shown magnified about the home pose (1× is true to scale)"></select>
     <input id="time" type="range" min="0" max="0" step="1" value="0">
     <span id="clock"></span>
   </div>
@@ -46,6 +47,7 @@ const $ = (id) => document.getElementById(id);
 
 for (const [i, r] of RUNS.entries()) $('run').add(new Option(r.label, String(i)));
 for (const s of [0.05, 0.1, 0.25, 0.5, 1, 2]) $('speed').add(new Option(`${s}×`, String(s), s === 0.25, s === 0.25));
+for (const s of [1, 5, 20]) $('scale').add(new Option(`motion ${s}×`, String(s)));
 for (let i = 1; i <= 6; i++) $('leg').add(new Option(`leg ${i}`, String(i - 1)));
 const tbody = $('legs').querySelector('tbody');
 for (let i = 0; i < 6; i++) {
@@ -66,9 +68,9 @@ const scene = new THREE.Scene();
 scene.background = new THREE.Color(0xf4f5f7);
 const camera = new THREE.PerspectiveCamera(35, 1, 0.05, 50);
 camera.up.set(0, 0, 1);
-camera.position.set(4.3, -5.0, 0.9);
+camera.position.set(4.4, -5.2, 1.3);
 const controls = new OrbitControls(camera, renderer.domElement);
-controls.target.set(0, 0, -0.85);
+controls.target.set(0, 0, -0.95);
 controls.addEventListener('change', () => requestRender());
 scene.add(new THREE.HemisphereLight(0xffffff, 0x8a8a8a, 2.2));
 const sun = new THREE.DirectionalLight(0xffffff, 1.6);
@@ -162,14 +164,16 @@ for (let i = 0; i < 6; i++) {
 }
 
 // ------------------------------------------------------------------------ state
-const state = { run: 0, k: 0, playing: false, leg: 0, time: 0, renders: 0 };
+const state = { run: 0, k: 0, playing: false, leg: 0, time: 0, renders: 0, magnify: 1 };
 window.__view = state; // read by the headless-browser test
 const tmp = { q: new THREE.Quaternion(), e: new THREE.Euler(), n: new THREE.Vector3(), a: new THREE.Vector3() };
 
+// The pose is about the home pose (origin at the platform's COM at home), so magnifying
+// the motion scales the pose itself; the legs follow the drawn platform.
 function poseTo(obj, run, ch, k) {
-  const p = run.ch[ch];
-  obj.position.set(p[0][k], p[1][k], p[2][k]);
-  obj.rotation.set(p[3][k], p[4][k], p[5][k], 'ZYX'); // R = Rz(yaw)·Ry(pitch)·Rx(roll)
+  const p = run.ch[ch], m = state.magnify;
+  obj.position.set(m * p[0][k], m * p[1][k], m * p[2][k]);
+  obj.rotation.set(m * p[3][k], m * p[4][k], m * p[5][k], 'ZYX'); // R = Rz(yaw)·Ry(pitch)·Rx(roll)
   obj.updateMatrixWorld(true);
 }
 
@@ -248,10 +252,10 @@ function buildPlots() {
   const el = $('plots');
   const width = Math.max(260, el.clientWidth || 320);
   const common = (title, unit) => ({
-    title, width, height: 125, legend: { show: true, live: false },
+    title, width, height: 112, legend: { show: true, live: false },
     cursor: { drag: { x: false, y: false } }, hooks: { draw: [cursorHook] },
     scales: { x: { time: false } },
-    axes: [{ size: 28 }, { label: unit, size: 52, labelSize: 14 }],
+    axes: [{ size: 26 }, { label: unit, size: 50, labelSize: 14, space: 18 }],
   });
   const t = run.time;
   plots.push(new uPlot({
@@ -298,6 +302,7 @@ function selectRun(index) {
 }
 
 $('run').addEventListener('change', (e) => selectRun(Number(e.target.value)));
+$('scale').addEventListener('change', (e) => { state.magnify = Number(e.target.value); showFrame(); });
 $('leg').addEventListener('change', (e) => { state.leg = Number(e.target.value); buildPlots(); showFrame(); });
 $('time').addEventListener('input', (e) => {
   const run = RUNS[state.run];
@@ -317,9 +322,10 @@ let last = 0;
 function tick(now) {
   if (!state.playing) return;
   const run = RUNS[state.run];
-  state.time += ((now - last) / 1000) * Number($('speed').value);
-  last = now;
-  const k = Math.min(run.n - 1, Math.floor(state.time / run.dt));
+  // A frame's timestamp is its start, which can precede the click that started playing.
+  state.time += (Math.max(0, now - last) / 1000) * Number($('speed').value);
+  last = Math.max(last, now);
+  const k = Math.max(0, Math.min(run.n - 1, Math.floor(state.time / run.dt)));
   if (k !== state.k) { state.k = k; showFrame(); }
   if (k >= run.n - 1) { $('play').click(); return; }
   requestAnimationFrame(tick);

@@ -38,5 +38,6 @@ def test_a_short_run_writes_the_report(tmp_path):
         assert "| AFLC | heave |" in text
         assert (tmp_path / "fig4_single.png").is_file() and (tmp_path / "bode.png").is_file()
         assert (tmp_path / "runs" / "AFLC_heave.csv").is_file() and (tmp_path / "protocol.csv").is_file()
+        assert "AFLC_heave.csv" in (tmp_path / "view.html").read_text() and "## 3D view" in text
     else:
         assert "## Waiting" in text and "AFLC" in text

@@ -52,3 +52,11 @@ export async function slide(page, k) {
   }, k);
   await settled(page);
 }
+
+// The page's data block, as the page itself reads it.
+export function pageData(file) {
+  const html = fs.readFileSync(file, 'utf8');
+  const m = html.match(/<script type="application\/json" id="view-data">([\s\S]*?)<\/script>/);
+  return JSON.parse(m[1].replaceAll('<\\/', '</'));
+}
+

@@ -8,19 +8,12 @@ import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { PNG } from 'pngjs';
-import { launch, open, settled, slide } from './browser.mjs';
+import { launch, open, pageData, settled, slide } from './browser.mjs';
 
 const ROOT = path.resolve(import.meta.dirname, '../..');
 const OUT = path.join(ROOT, 'target', 'view-test');
 const PAGE = path.join(OUT, 'view.html');
 let browser, view, data;
-
-// The page's data block, as the page itself reads it.
-function pageData(file) {
-  const html = fs.readFileSync(file, 'utf8');
-  const m = html.match(/<script type="application\/json" id="view-data">([\s\S]*?)<\/script>/);
-  return JSON.parse(m[1].replaceAll('<\\/', '</'));
-}
 
 // A start value of the plant's checked-in modelDescription.xml: independent of the page.
 function plantStart(name) {
@@ -191,4 +184,9 @@ test('a screenshot of the page', async () => {
   const file = path.join(OUT, 'view.png');
   await page.screenshot({ path: file });
   assert.ok(fs.statSync(file).size > 10000);
+});
+
+test('no console error and no request during all of the above', () => {
+  assert.deepEqual(view.log.errors, []);
+  assert.deepEqual(view.log.requests, [view.url]);
 });
