@@ -254,8 +254,8 @@ def write_page(paths, out: pathlib.Path, params: dict | None = None, title: str 
         raise ViewError(f"{bundle} is missing: bash scripts/setup.sh bundles viewer/ with three.js")
     css = bundle.with_suffix(".css")
     data = page_data(paths, params or plant_parameters(), display_step)
-    # "</" cannot appear inside the script elements: JSON escapes it as "<\/".
-    blob = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
+    # No "<" inside the data's script element ("</script", "<!--"): JSON spells it \u003c.
+    blob = json.dumps(data, separators=(",", ":")).replace("<", "\\u003c")
     script = bundle.read_text().replace("</script", "<\\/script")
     page = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8">

@@ -6,9 +6,13 @@ import os from 'node:os';
 import path from 'node:path';
 
 export const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+// WebGL runs on SwiftShader (ANGLE on Vulkan, software): chromium 156 falls back to it
+// by itself with --disable-gpu; --enable-unsafe-swiftshader keeps that so where the
+// automatic fallback is removed.
 export const FLAGS = [
   '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  '--enable-unsafe-swiftshader',
 ];
 
 // A browser context with its own new profile directory; close() removes the profile.
@@ -57,6 +61,6 @@ export async function slide(page, k) {
 export function pageData(file) {
   const html = fs.readFileSync(file, 'utf8');
   const m = html.match(/<script type="application\/json" id="view-data">([\s\S]*?)<\/script>/);
-  return JSON.parse(m[1].replaceAll('<\\/', '</'));
+  return JSON.parse(m[1]);
 }
 

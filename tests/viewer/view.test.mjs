@@ -162,6 +162,25 @@ test('a leg in its end stop in the slam run shows its marker; the others do not'
   assert.match(await page.textContent('#legend-info'), new RegExp(`end stop: leg ${hit.join(', ')}`));
 });
 
+test('the plot cursor follows the time slider', async () => {
+  const { page } = view;
+  await selectRun(page, 'PDFC_heave');
+  const run = data.runs[runIndex('PDFC_heave')];
+  // The columns of the first plot's canvas that hold the cursor's red (#d0021b).
+  const cursorX = async () => {
+    const png = PNG.sync.read(await page.locator('#plots .uplot').first().locator('canvas').screenshot());
+    const m = mask(png, (r, g, b) => r > 180 && g < 40 && b < 60);
+    return m.n ? m.cx / png.width : null;
+  };
+  await slide(page, Math.round(0.25 * (run.n - 1)));
+  const a = await cursorX();
+  await slide(page, Math.round(0.75 * (run.n - 1)));
+  const b = await cursorX();
+  assert.ok(a !== null && b !== null, 'no cursor drawn');
+  // Half the run apart: about half the plot's width apart (the axis takes some room).
+  assert.ok(b - a > 0.3 && b - a < 0.6, `cursor at ${a?.toFixed(2)} then ${b?.toFixed(2)} of the width`);
+});
+
 test('play advances the time slider; pause stops it', async () => {
   const { page } = view;
   await selectRun(page, 'PDFC_heave');
