@@ -75,3 +75,79 @@ fn every_unit_used_is_defined_with_its_display_units() {
         }
     }
 }
+
+/// The `<ScalarVariable>` names and causalities in order (index k + 1), and the
+/// `<InitialUnknowns>` as (index, dependencies), read back from the generated XML.
+fn variables_and_initial_unknowns(xml: &str) -> (Vec<(String, String)>, Vec<(usize, Option<Vec<usize>>)>) {
+    let attr = |tag: &str, name: &str| -> Option<String> {
+        let start = tag.find(&format!(" {name}=\""))? + name.len() + 3;
+        Some(tag[start..].split('"').next()?.to_string())
+    };
+    let variables = xml
+        .split("<ScalarVariable ")
+        .skip(1)
+        .map(|t| {
+            let tag = &t[..t.find('>').unwrap()];
+            let tag = format!(" {tag}");
+            (attr(&tag, "name").unwrap(), attr(&tag, "causality").unwrap_or_else(|| "local".into()))
+        })
+        .collect();
+    let section = &xml[xml.find("<InitialUnknowns>").expect("no InitialUnknowns")..xml.find("</InitialUnknowns>").unwrap()];
+    let unknowns = section
+        .split("<Unknown ")
+        .skip(1)
+        .map(|t| {
+            let tag = format!(" {}", &t[..t.find("/>").unwrap()]);
+            let index = attr(&tag, "index").unwrap().parse().unwrap();
+            let deps = attr(&tag, "dependencies").map(|d| d.split_whitespace().map(|x| x.parse().unwrap()).collect());
+            (index, deps)
+        })
+        .collect();
+    (variables, unknowns)
+}
+
+#[test]
+fn initial_unknowns_name_their_knowns_so_the_loop_has_no_initialization_cycle() {
+    for fmu in models::all() {
+        let (vars, unknowns) = variables_and_initial_unknowns(&fmu.model_description_xml);
+        let id = fmu.model_identifier;
+        assert!(!unknowns.is_empty(), "{id}: no InitialUnknowns");
+        let name = |k: usize| vars[k - 1].0.as_str();
+        for (index, deps) in &unknowns {
+            // Absent means "depends on every known, inputs included" (FMI 2.0): a master
+            // then sees a loop through every FMU with inputs.
+            let deps = deps.as_ref().unwrap_or_else(|| panic!("{id}: {} has no dependencies attribute", name(*index)));
+            for &d in deps {
+                let causality = vars[d - 1].1.as_str();
+                assert!(
+                    causality == "input" || causality == "parameter",
+                    "{id}: {} depends on {} ({causality}), not a known of Initialization Mode",
+                    name(*index),
+                    name(d)
+                );
+            }
+            let inputs: Vec<&str> = deps.iter().map(|&d| name(d)).filter(|n| vars.iter().any(|v| v.0 == *n && v.1 == "input")).collect();
+            match id {
+                // The plant has no feedthrough: its start state reads only the load inputs.
+                "StewartPlatform" => assert!(
+                    inputs.iter().all(|n| n.starts_with("wrench_ext[") || n.starts_with("force_cmd[")),
+                    "{id}: {} depends on {inputs:?} at initialization",
+                    name(*index)
+                ),
+                "Trajectory" => assert!(inputs.is_empty()),
+                // The controllers' command follows every input of INTERFACE.md.
+                _ if name(*index).starts_with("u[") => {
+                    for s in ["pose_ref[1]", "pose_ref_dot[3]", "pose_ref_ddot[6]", "length[2]", "pA[4]", "pB[5]"] {
+                        assert!(inputs.contains(&s), "{id}: {} does not depend on {s}", name(*index));
+                    }
+                }
+                _ => {}
+            }
+        }
+        if id == "StewartPlatform" {
+            let p_a1 = vars.iter().position(|v| v.0 == "pA[1]").unwrap() + 1;
+            let deps = unknowns.iter().find(|u| u.0 == p_a1).and_then(|u| u.1.clone()).unwrap();
+            assert!(deps.iter().any(|&d| name(d) == "wrench_ext[3]"), "the held pressure must depend on the load");
+        }
+    }
+}

@@ -326,13 +326,33 @@ fn model_structure(variables: &[Variable]) -> ModelStructure {
             dependencies: Some(v.depends_on.iter().map(|&d| index(d).to_string()).collect::<Vec<_>>().join(" ")),
         })
         .collect();
+    // Initial unknowns depend on the knowns of Initialization Mode (FMI 2.0, 2.2.8):
+    // inputs (those of direct feedthrough and those read only at initialization) and
+    // the variables with initial="exact", i.e. every parameter. The tables do not say
+    // which parameter an output reads, so all are listed (a superset is allowed; what
+    // matters to a master is that an output without feedthrough names no input, so no
+    // algebraic loop appears at initialization).
+    let parameters: Vec<u32> = variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter && v.initial != Some(Initial::Calculated))
+        .map(|v| v.value_reference)
+        .collect();
     let initial_unknowns = variables
         .iter()
         .filter(|v| {
             (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
                 || v.causality == Causality::CalculatedParameter
         })
-        .map(|v| UnknownXml { index: index(v.value_reference), dependencies: None })
+        .map(|v| {
+            let mut knowns: Vec<u32> =
+                v.depends_on.iter().chain(&v.initial_depends_on).chain(&parameters).copied().collect();
+            knowns.sort_unstable();
+            knowns.dedup();
+            UnknownXml {
+                index: index(v.value_reference),
+                dependencies: Some(knowns.iter().map(|&d| index(d).to_string()).collect::<Vec<_>>().join(" ")),
+            }
+        })
         .collect();
     ModelStructure {
         outputs: Unknowns { unknowns: outputs },

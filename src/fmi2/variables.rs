@@ -72,6 +72,9 @@ pub struct Variable {
     /// Value references of the inputs an output depends on directly (within the
     /// same communication step); empty for outputs without direct feedthrough.
     pub depends_on: Vec<u32>,
+    /// Value references of further inputs the output's *initial* value depends on
+    /// (read in Initialization Mode only, e.g. a load the start state must hold).
+    pub initial_depends_on: Vec<u32>,
 }
 
 impl Variable {
@@ -139,6 +142,7 @@ pub struct Spec {
     unit: Option<Unit>,
     description: String,
     depends_on: Vec<u32>,
+    initial_depends_on: Vec<u32>,
 }
 
 impl Spec {
@@ -153,6 +157,7 @@ impl Spec {
             unit: None,
             description: String::new(),
             depends_on: Vec::new(),
+            initial_depends_on: Vec::new(),
         }
     }
 
@@ -213,6 +218,13 @@ impl Spec {
     /// Direct feedthrough: the output depends on these inputs within one step.
     pub fn depends_on(mut self, inputs: &[RealArray]) -> Self {
         self.depends_on = inputs.iter().flat_map(|a| a.value_references()).collect();
+        self
+    }
+
+    /// The output's initial value (in Initialization Mode) also depends on these
+    /// inputs, which it does not follow during steps.
+    pub fn initial_depends_on(mut self, inputs: &[RealArray]) -> Self {
+        self.initial_depends_on = inputs.iter().flat_map(|a| a.value_references()).collect();
         self
     }
 }
@@ -294,6 +306,7 @@ impl Declarations {
             unit: spec.unit,
             description: spec.description,
             depends_on: spec.depends_on,
+            initial_depends_on: spec.initial_depends_on,
         });
         (slot, value_reference)
     }

@@ -221,8 +221,12 @@ noise if its standard deviation is set).</p>"#,
             let what = ["force x", "force y", "force z", "torque x", "torque y", "torque z"][k];
             Spec::input(0.0).unit(wrench(k)).describe(format!("External {what} on the platform at its COM, in L"))
         });
+        // No output follows an input within a step, but the start state holds the load
+        // (wrench_ext) and, in force mode, the force outputs are force_cmd.
+        let at_init = [force_cmd, wrench_ext];
+        let output = move || Spec::output().initial_depends_on(&at_init);
         let out = |text: &'static str, unit: fn(usize) -> Unit| {
-            move |k: usize| Spec::output().unit(unit(k)).describe(format!("{text}, leg {}", k + 1))
+            move |k: usize| output().unit(unit(k)).describe(format!("{text}, leg {}", k + 1))
         };
         Io {
             u,
@@ -234,9 +238,9 @@ noise if its standard deviation is set).</p>"#,
             p_b: d.real_array("pB", 6, out("Rod-side chamber pressure (sensor value)", |_| PA)),
             force: d.real_array("force", 6, out("Actuator force along the leg (positive pushes the platform away)", |_| N)),
             spool: d.real_array("spool", 6, out("Spool position / xv_max", |_| ONE)),
-            pose: d.real_array("pose", 6, |k| Spec::output().unit(pose(k)).describe(format!("True platform pose, {}", DOF[k]))),
+            pose: d.real_array("pose", 6, |k| output().unit(pose(k)).describe(format!("True platform pose, {}", DOF[k]))),
             pose_dot: d.real_array("pose_dot", 6, |k| {
-                Spec::output().unit(pose_rate(k)).describe(format!("True platform pose rate, {}", DOF[k]))
+                output().unit(pose_rate(k)).describe(format!("True platform pose rate, {}", DOF[k]))
             }),
             actuation: d.integer(
                 "actuation",
