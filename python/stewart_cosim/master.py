@@ -122,10 +122,58 @@ def unzipped(fmu: pathlib.Path) -> str:
 
 
 def cleanup():
+    release_libraries()
     for d in _UNZIP_ROOT:
         shutil.rmtree(d, ignore_errors=True)
     _UNZIP_ROOT.clear()
     _UNZIPPED.clear()
+
+
+# ------------------------------------------------------------ libraries kept loaded
+#
+# fmpy's FMU2Slave loads the FMU's shared library when it is made and unloads it in
+# freeInstance, so a sweep of N runs would load and unload every library N times (and
+# pay, each time, the library's start-up, fmpy's ~40 ctypes prototypes and whatever
+# the FMU keeps per loaded library). Instead a freed slave goes back to a pool, its
+# library still loaded; the next run of the same FMU instantiates on it again
+# (fmi2FreeInstance, then fmi2Instantiate: FMI 2.0 allows any number of instances of a
+# loaded library over its life). `release_libraries()` unloads them (cleanup() does).
+
+KEEP_LIBRARIES_LOADED = True
+_POOL: dict[tuple, list] = {}
+
+
+def _slave(unzip_dir: str, guid: str, model_identifier: str, instance_name: str) -> FMU2Slave:
+    key = (unzip_dir, guid, model_identifier)
+    free = _POOL.get(key)
+    if KEEP_LIBRARIES_LOADED and free:
+        slave = free.pop()
+        slave.instanceName = instance_name
+        return slave
+    return FMU2Slave(guid=guid, unzipDirectory=unzip_dir, modelIdentifier=model_identifier, instanceName=instance_name)
+
+
+def _release(slave: FMU2Slave):
+    """Free the instance; keep its library loaded for the next run (or unload it)."""
+    slave.fmi2FreeInstance(slave.component)
+    slave.component = None
+    if KEEP_LIBRARIES_LOADED:
+        _POOL.setdefault((slave.unzipDirectory, slave.guid, slave.modelIdentifier), []).append(slave)
+    else:
+        slave.freeLibrary()
+
+
+def release_libraries():
+    """Unload every library kept loaded between runs."""
+    for slaves in _POOL.values():
+        for slave in slaves:
+            slave.freeLibrary()
+    _POOL.clear()
+
+
+def loaded_libraries() -> int:
+    """How many FMU libraries the pool holds loaded now (one per FMU and concurrent use)."""
+    return sum(len(v) for v in _POOL.values())
 
 
 # ------------------------------------------------------------------------- instances
@@ -144,12 +192,7 @@ class Instance:
         self.comp = comp
         self.name = instance_name
         md = comp.model
-        self.slave = FMU2Slave(
-            guid=md.guid,
-            unzipDirectory=unzipped(comp.fmu),
-            modelIdentifier=md.coSimulation.modelIdentifier,
-            instanceName=instance_name,
-        )
+        self.slave = _slave(unzipped(comp.fmu), md.guid, md.coSimulation.modelIdentifier, instance_name)
         self.callbacks, self.log = _callbacks()
         self.slave.instantiate(callbacks=self.callbacks, loggingOn=False)
         self.c = self.slave.component if isinstance(self.slave.component, int) else self.slave.component.value
@@ -204,7 +247,7 @@ class Instance:
         if self.alive:
             self.alive = False
             try:
-                self.slave.freeInstance()
+                _release(self.slave)
             except Exception:
                 pass
 
