@@ -50,6 +50,12 @@ NS = {
     "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
 }
 FMU_TYPE = "application/x-fmu-sharedlibrary"
+# OpenModelica's annotation namespace (its schema, oms.xsd, names it so).
+OMS_NS = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"
+# Every component's inline ParameterSet carries this one name: ecos applies the sets
+# of one name per run (`ecos simulate --parameterSet default`).
+PARAMETER_SET = "default"
+STEP_SIZE = 1e-3
 
 
 class SSPError(Exception):
@@ -86,6 +92,7 @@ def render_ssd(
     controller_params: dict | None = None,
     stop_time: float = 4.0,
     name: str | None = None,
+    step_size: float = STEP_SIZE,
 ) -> str:
     """The SystemStructure.ssd text of the closed loop with `controller`."""
     traj_params = dict(DEFAULT_TRAJECTORY if trajectory is None else trajectory)
@@ -137,7 +144,7 @@ def render_ssd(
             pbs = etree.SubElement(c, f"{{{NS['ssd']}}}ParameterBindings")
             pb = etree.SubElement(pbs, f"{{{NS['ssd']}}}ParameterBinding")
             pv = etree.SubElement(pb, f"{{{NS['ssd']}}}ParameterValues")
-            ps = etree.SubElement(pv, f"{{{NS['ssv']}}}ParameterSet", version="1.0", name=f"{comp}_parameters")
+            ps = etree.SubElement(pv, f"{{{NS['ssv']}}}ParameterSet", version="1.0", name=PARAMETER_SET)
             plist = etree.SubElement(ps, f"{{{NS['ssv']}}}Parameters")
             for pname, value in params.items():
                 p = etree.SubElement(plist, f"{{{NS['ssv']}}}Parameter", name=pname)
@@ -152,16 +159,37 @@ def render_ssd(
         etree.SubElement(
             conns, f"{{{NS['ssd']}}}Connection", startElement=a, startConnector=va, endElement=b, endConnector=vb
         )
-    etree.SubElement(root, f"{{{NS['ssd']}}}DefaultExperiment", startTime="0", stopTime=repr(float(stop_time)))
+    # OMSimulator's command line runs a system only with its master named in a tool
+    # annotation (SSP allows them; other tools skip them): fixed steps, "oms-ma", the
+    # stepping it also uses from its Python API.
+    oms = lambda parent, tag, **attrs: etree.SubElement(parent, f"{{{OMS_NS}}}{tag}", **attrs)
+
+    def oms_annotation(parent):
+        anns = etree.SubElement(parent, f"{{{NS['ssd']}}}Annotations")
+        ann = etree.SubElement(anns, f"{{{NS['ssc']}}}Annotation", type="org.openmodelica")
+        return oms(ann, "Annotations", nsmap={"oms": OMS_NS})
+
+    info = oms(oms_annotation(system), "SimulationInformation")
+    oms(info, "FixedStepMaster", description="oms-ma", stepSize=repr(float(step_size)), relativeTolerance="1e-06")
+    de = etree.SubElement(root, f"{{{NS['ssd']}}}DefaultExperiment", startTime="0", stopTime=repr(float(stop_time)))
+    # Its result settings, where OMSimulator looks for them (a plain DefaultExperiment
+    # draws "Wrong/deprecated content detected").
+    oms(oms_annotation(de), "SimulationInformation", resultFile=f"{name or f'stewart_{controller}'}_res.csv",
+        loggingInterval="0", bufferSize="10")
     return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True).decode()
 
 
-def set_source(ssd_text: str, component: str, source: str) -> str:
-    """The SSD with the `source` of one component replaced (the controller swap)."""
+def set_source(ssd_text: str, component: str, source: str, name: str | None = None) -> str:
+    """The SSD with the `source` of one component replaced (the controller swap), and
+    the description renamed to `name` when given (with its result file)."""
     root = etree.fromstring(ssd_text.encode())
     for c in root.iterfind(".//ssd:Component", NS):
         if c.get("name") == component:
             c.set("source", source)
+            if name is not None:
+                root.set("name", name)
+                for info in root.iterfind(f"ssd:DefaultExperiment//{{{OMS_NS}}}SimulationInformation", NS):
+                    info.set("resultFile", f"{name}_res.csv")
             return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True).decode()
     raise SSPError(f"no component {component!r} in the SSD")
 
@@ -184,7 +212,8 @@ def build_ssp(
         if render_kwargs or not TEMPLATE.is_file():
             ssd_text = render_ssd(controller, **render_kwargs)
         else:
-            ssd_text = set_source(TEMPLATE.read_text(), "controller", f"resources/{controller}.fmu")
+            ssd_text = set_source(TEMPLATE.read_text(), "controller", f"resources/{controller}.fmu",
+                                  name=f"stewart_{controller}")
     root = etree.fromstring(ssd_text.encode())
     sources = [c.get("source") for c in root.iterfind(".//ssd:Component", NS)]
     missing = [pathlib.Path(src).name for src in sources if not (pathlib.Path(fmu_dir) / pathlib.Path(src).name).is_file()]

@@ -49,8 +49,10 @@ def trajectory_only(ssd_text: str) -> str:
 def add_connection(ssd_text, a, va, b, vb):
     def add(root):
         conns = root.find(".//ssd:Connections", ssp.NS)
-        if conns is None:
-            conns = etree.SubElement(root.find("ssd:System", ssp.NS), f"{{{ssp.NS['ssd']}}}Connections")
+        if conns is None:  # where the schema wants it: after Elements, before Annotations
+            system = root.find("ssd:System", ssp.NS)
+            conns = etree.Element(f"{{{ssp.NS['ssd']}}}Connections")
+            system.insert(list(system).index(system.find("ssd:Elements", ssp.NS)) + 1, conns)
         etree.SubElement(conns, f"{{{ssp.NS['ssd']}}}Connection", startElement=a, startConnector=va,
                          endElement=b, endConnector=vb)
 
