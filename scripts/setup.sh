@@ -20,6 +20,7 @@ if [ ! -x .venv/bin/python ] || ! cmp -s requirements.txt .venv/requirements.txt
     .venv/bin/pip install -q --disable-pip-version-check -r requirements.txt
     cp requirements.txt .venv/requirements.txt
 fi
+source scripts/masters.sh
 
 echo "setup: building the FMUs (release)"
 cargo build --release --workspace --quiet

@@ -12,4 +12,4 @@ echo "test: modelDescription/ is current"
 cargo run --release --quiet --bin fmu-package -- --check
 
 echo "test: pytest"
-.venv/bin/python -m pytest tests/python -q
+.venv/bin/python -m pytest tests/python -q -rs  # -rs: say why a test skipped (e.g. ../shared/tools absent)

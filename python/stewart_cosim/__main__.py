@@ -127,6 +127,11 @@ def main(argv=None) -> int:
             ssps[ctrl] = build_ssp(ctrl)
         except FileNotFoundError as e:
             waiting.append(f"- {ctrl}: {e}")
+    # The whole loop as one FMU per controller, for tools that import a single FMU.
+    from .loop_fmu import build_loop_fmu
+    loops = [build_loop_fmu(ctrl) for ctrl in ssps]
+    if loops:
+        print(f"one-FMU loops: {', '.join(str(p.relative_to(ROOT)) for p in loops)}")
     if waiting:
         sections += ["## Waiting", "",
                      "The closed loop needs `StewartPlatform.fmu` and each controller's FMU in `target/fmu/`; "

@@ -65,7 +65,8 @@ fmi2Terminated = 3
 
 
 def fmu_paths() -> list[pathlib.Path]:
-    return sorted(FMU_DIR.glob("*.fmu"))
+    """The project's own FMUs (not the StewartLoop_* containers packed from them)."""
+    return sorted(p for p in FMU_DIR.glob("*.fmu") if not p.name.startswith("StewartLoop_"))
 
 
 # --------------------------------------------------------------------------- logging
