@@ -26,7 +26,12 @@ steps from values exchanged at the previous communication point; outputs are rea
 after the step, before the new inputs are set. The controller's output read at t_k
 then still reflects its inputs of t_{k-1}, so the command that reaches the plant over
 [t_k, t_k+h] comes from the measurement and reference at t_{k-1}: one step (1 ms) of
-extra delay on the loop. Component order does not matter in Jacobi.
+extra delay on the loop. Component order does not matter in Jacobi. On the same time
+grid this is bit for bit the plain loop (read every output at t_k, set every input, step
+every FMU; tests/python/test_third_party_masters.py). TFL under Jacobi stepping is
+ill-conditioned (the extra delay drives its loop into valve saturation): masters whose
+time grids differ by an ulp (k·h in double, t += h) part by tenths of a millimetre on
+TFL, by 1e-16 m on AFLC and PDFC.
 
 Initialization: parameters (the SSP's ParameterBindings, then the caller's overrides)
 are set in the Instantiated state; in Initialization Mode the values are propagated
