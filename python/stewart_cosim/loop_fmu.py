@@ -22,6 +22,7 @@ The container:
 
 from __future__ import annotations
 
+import hashlib
 import json
 import pathlib
 import shutil
@@ -82,6 +83,15 @@ def build_loop_fmu(controller: str, out_dir: pathlib.Path = FMU_DIR, fmu_dir: pa
         raise FileNotFoundError(f"{', '.join(missing)} not in {fmu_dir} (run `bash scripts/setup.sh`)")
     out_dir = pathlib.Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
+    target = out_dir / desc["name"]
+    # Packing takes seconds: skip it when the description and the three FMUs (packaged
+    # byte for byte reproducibly) are those of the container already there.
+    inputs = hashlib.sha256(json.dumps(desc, sort_keys=True).encode())
+    for f in desc["fmu"]:
+        inputs.update((pathlib.Path(fmu_dir) / f).read_bytes())
+    stamp = out_dir / f".{desc['name']}.inputs"
+    if target.is_file() and stamp.is_file() and stamp.read_text() == inputs.hexdigest():
+        return target
     with tempfile.TemporaryDirectory(prefix="stewart_loop_") as tmp:
         tmp = pathlib.Path(tmp)
         for f in desc["fmu"]:
@@ -95,8 +105,8 @@ def build_loop_fmu(controller: str, out_dir: pathlib.Path = FMU_DIR, fmu_dir: pa
             errors = [ln for ln in (done.stdout + done.stderr).splitlines() if "ERROR" in ln or "CRITICAL" in ln]
             raise RuntimeError(f"fmucontainer failed for {controller} (exit {done.returncode}): "
                                + ("; ".join(errors) or (done.stdout + done.stderr)[-2000:]))
-        target = out_dir / desc["name"]
         shutil.move(str(built), target)
+    stamp.write_text(inputs.hexdigest())
     return target
 
 

@@ -219,10 +219,10 @@ PENDING_ITEM_4 = pytest.mark.xfail(strict=True, reason="issue 8 item 4: controll
 
 
 @pytest.fixture(scope="module")
-def loop_fmus(tmp_path_factory):
+def loop_fmus():
+    """target/fmu/StewartLoop_<CTRL>.fmu, packed now unless the main job's are current."""
     need(*LOOP_FMUS, *CONTROLLERS)
-    out = tmp_path_factory.mktemp("loops")
-    return {c: loop_fmu.build_loop_fmu(c, out_dir=out) for c in CONTROLLERS}
+    return {c: loop_fmu.build_loop_fmu(c) for c in CONTROLLERS}
 
 
 # What the container's own runtime logs with a Warning/Error status at every start.
@@ -241,17 +241,26 @@ def test_compliance_checker_runs_the_loop_fmu(ctrl, loop_fmus, tmp_path):
     assert all(any(b in ln for b in CONTAINER_BANNER) for ln in reported), reported
 
 
+_RUNS: dict = {}  # the same run is asked for by several tests: made once
+
+
 def run_loop(path, start_values=None, stop=2.0):
     from fmpy import simulate_fmu
 
-    r = simulate_fmu(str(path), stop_time=stop, output_interval=1e-3, start_values=start_values or {},
-                     output=["pose[3]", "length[1]", "pA[1]", "pB[1]", "u[1]"])
-    return r
+    key = ("loop", str(path), tuple(sorted((start_values or {}).items())), stop)
+    if key not in _RUNS:
+        _RUNS[key] = simulate_fmu(str(path), stop_time=stop, output_interval=1e-3, start_values=start_values or {},
+                                  output=["pose[3]", "length[1]", "pA[1]", "pB[1]", "u[1]"])
+    return _RUNS[key]
 
 
 def gauss_seidel(ctrl, parameters=None, stop=2.0):
-    system = ssp.load_system(ssp.build_ssp(ctrl))
-    return Master(system, step=1e-3, record={"platform": ["pose[3]"]}, parameters=parameters).run(stop)["platform.pose[3]"]
+    key = ("master", ctrl, repr(parameters), stop)
+    if key not in _RUNS:
+        system = ssp.load_system(ssp.build_ssp(ctrl))
+        _RUNS[key] = Master(system, step=1e-3, record={"platform": ["pose[3]"]},
+                            parameters=parameters).run(stop)["platform.pose[3]"]
+    return _RUNS[key]
 
 
 
