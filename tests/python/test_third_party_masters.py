@@ -86,6 +86,20 @@ def horizon(ctrl: str, order: str) -> int:
     return int(round(TFL_JACOBI_HORIZON / 1e-3)) + 1 if (ctrl, order) == ("TFL", "jacobi") else None
 
 
+def test_each_ssp_is_named_after_its_controller_and_has_one_parameter_set_name(ssps):
+    import zipfile
+
+    from lxml import etree
+
+    for ctrl, path in ssps.items():
+        root = etree.fromstring(zipfile.ZipFile(path).read("SystemStructure.ssd"))
+        assert root.get("name") == f"stewart_{ctrl}"
+        assert path.name == f"stewart_{ctrl}.ssp"
+        assert root.find(".//ssd:Component[@name='controller']", ssp.NS).get("source") == f"resources/{ctrl}.fmu"
+        names = {ps.get("name") for ps in root.iterfind(".//ssv:ParameterSet", ssp.NS)}
+        assert names == {ssp.PARAMETER_SET}
+
+
 # ------------------------------------------------------------ FMU Compliance Checker
 
 
