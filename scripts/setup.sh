@@ -20,6 +20,7 @@ if [ ! -x .venv/bin/python ] || ! cmp -s requirements.txt .venv/requirements.txt
     .venv/bin/pip install -q --disable-pip-version-check -r requirements.txt
     cp requirements.txt .venv/requirements.txt
 fi
+source scripts/masters.sh
 
 # The 3D view's script: three.js from npm, bundled at build time (out/view.html is offline).
 source scripts/setup-view.sh bundle

@@ -16,4 +16,4 @@ source scripts/setup-view.sh browser
 node --test --test-reporter=spec tests/viewer/
 
 echo "test: pytest"
-.venv/bin/python -m pytest tests/python -q
+.venv/bin/python -m pytest tests/python -q -rs  # -rs: say why a test skipped (e.g. ../shared/tools absent)
