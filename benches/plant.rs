@@ -16,7 +16,7 @@ use stewart::physics::mechanics::PoseState;
 use stewart::physics::plant::{Inputs, Plant, PlantParams};
 use stewart::signals::FadedSinusoid;
 
-static DEFINITION: LazyLock<Definition<StewartPlatform>> = LazyLock::new(Definition::new);
+static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(Default::default);
 
 fn vr(name: &str) -> u32 {
     DEFINITION.variables.iter().find(|v| v.name == name).expect(name).value_reference

@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/setup.sh
+source scripts/install_valgrind.sh
 
 echo "test: cargo test (release: the physics tests integrate seconds of motion)"
 cargo test --release --workspace
@@ -13,3 +14,6 @@ cargo run --release --quiet --bin fmu-package -- --check
 
 echo "test: pytest"
 .venv/bin/python -m pytest tests/python -q
+
+echo "test: memory across unloads (valgrind and RSS over load/free cycles)"
+bash tests/memory/run.sh

@@ -95,7 +95,6 @@ fn instantiate(name: &str) -> fmi2Component {
     // SAFETY: valid strings and callbacks, as a host passes them.
     unsafe {
         b::instantiate::<Probe>(
-            &DEFINITION,
             name.as_ptr(),
             fmi2Type_fmi2CoSimulation,
             guid.as_ptr(),
@@ -179,10 +178,21 @@ fn null_pointers_and_foreign_handles_are_refused() {
         assert!(logged("null pointer"));
         assert_eq!(b::do_step::<Probe>(std::ptr::null_mut(), 0.0, 1e-3, 0), fmi2Status_fmi2Error);
         assert_eq!(b::set_fmu_state::<Probe>(c, std::ptr::null_mut()), fmi2Status_fmi2Error);
-        // A "state" that is some other object is recognised by its tag and refused.
+        // A "state" that is some other object is not among the instance's states:
+        // refused without being read.
         let mut not_a_state: [*const (); 4] = [std::ptr::null(); 4];
         assert_eq!(b::set_fmu_state::<Probe>(c, not_a_state.as_mut_ptr() as fmi2FMUstate), fmi2Status_fmi2Error);
-        assert!(logged("belongs to another model"));
+        assert!(logged("not made by this instance"));
+        // Nor is a state of another instance of the same model, or one already freed.
+        let other = ready("nulls, other");
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(b::get_fmu_state::<Probe>(other, &mut state), fmi2Status_fmi2OK);
+        assert_eq!(b::set_fmu_state::<Probe>(c, state), fmi2Status_fmi2Error);
+        let stale = state;
+        assert_eq!(b::free_fmu_state::<Probe>(other, &mut state), fmi2Status_fmi2OK);
+        assert!(state.is_null());
+        assert_eq!(b::set_fmu_state::<Probe>(other, stale), fmi2Status_fmi2Error);
+        b::free_instance::<Probe>(other);
         b::free_instance::<Probe>(c);
     }
 }
@@ -196,7 +206,7 @@ fn instantiate_refuses_a_wrong_guid_model_exchange_or_no_name() {
     let empty = CString::new("").unwrap();
     let make = |name: &CString, kind, guid: &CString| {
         // SAFETY: valid strings and callbacks.
-        unsafe { b::instantiate::<Probe>(&DEFINITION, name.as_ptr(), kind, guid.as_ptr(), std::ptr::null(), &functions, 0, 0) }
+        unsafe { b::instantiate::<Probe>(name.as_ptr(), kind, guid.as_ptr(), std::ptr::null(), &functions, 0, 0) }
     };
     assert!(make(&name, fmi2Type_fmi2CoSimulation, &bad).is_null());
     assert!(logged("does not match"));

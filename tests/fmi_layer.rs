@@ -3,14 +3,14 @@
 
 use std::cell::RefCell;
 use std::rc::Rc;
-use std::sync::LazyLock;
+use std::sync::{Arc, LazyLock};
 
 use stewart::fmi2::instance::{Call, Instance, Phase};
 use stewart::fmi2::logging::{Category, LogSink, Logger};
 use stewart::fmi2::{Definition, Status};
 use stewart::models::Trajectory;
 
-static DEFINITION: LazyLock<Definition<Trajectory>> = LazyLock::new(Definition::new);
+static DEFINITION: LazyLock<Arc<Definition<Trajectory>>> = LazyLock::new(|| Arc::new(Definition::new()));
 
 #[derive(Clone, Default)]
 struct Recorder(Rc<RefCell<Vec<(Status, Category, String)>>>);

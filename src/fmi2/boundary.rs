@@ -10,6 +10,7 @@
 
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::Arc;
 
 use fmi_sys::fmi2::*;
 
@@ -65,21 +66,29 @@ pub struct Component<M: Model> {
     pub instance: Instance<M>,
     /// Keeps the strings `fmi2GetString` returned alive until the next call.
     strings: Vec<CString>,
+    /// Every FMU state this instance handed out and the master has not freed. A state
+    /// pointer is only ever dereferenced after it is found here, so a foreign, stale or
+    /// already freed one is refused without being read; `fmi2FreeInstance` frees what is
+    /// left (FMI 2.0: freeing the instance frees everything the FMU allocated for it).
+    states: Vec<*mut StateBox<M>>,
 }
 
-/// What `fmi2FMUstate` points to. The definition pointer comes first, at the same
-/// offset for every model, so a state from another FMU is recognised and refused.
-#[repr(C)]
+impl<M: Model> Drop for Component<M> {
+    fn drop(&mut self) {
+        for state in self.states.drain(..) {
+            // SAFETY: every pointer in `states` came from `Box::into_raw` in
+            // `store_state` and was removed from the list when freed.
+            drop(unsafe { Box::from_raw(state) });
+        }
+    }
+}
+
+/// What `fmi2FMUstate` points to.
 struct StateBox<M: Model> {
-    definition: *const (),
     snapshot: Snapshot<M>,
     /// The serialized bytes, cached between `fmi2SerializedFMUstateSize` and
     /// `fmi2SerializeFMUstate`.
     serialized: Option<Vec<u8>>,
-}
-
-fn definition_tag<M: Model>(definition: &'static Definition<M>) -> *const () {
-    definition as *const Definition<M> as *const ()
 }
 
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
@@ -178,7 +187,6 @@ pub fn get_version() -> *const c_char {
 /// The arguments follow `fmi2Instantiate`'s contract.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate<M: Model>(
-    definition: &'static Definition<M>,
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
@@ -213,6 +221,10 @@ pub unsafe fn instantiate<M: Model>(
             ));
             return std::ptr::null_mut();
         }
+        // Built per instance and owned by it, never kept in a static: a static in a
+        // library that the host unloads (fmpy does, at fmi2FreeInstance) is never
+        // dropped, so its heap would be lost at every unload.
+        let definition = Arc::new(Definition::<M>::new());
         let guid = unsafe { text(fmu_guid) }.unwrap_or_default();
         if guid != definition.guid {
             logger.error(&format!(
@@ -221,7 +233,8 @@ pub unsafe fn instantiate<M: Model>(
             ));
             return std::ptr::null_mut();
         }
-        let component = Box::new(Component { instance: Instance::new(definition, logger), strings: Vec::new() });
+        let component =
+            Box::new(Component { instance: Instance::new(&definition, logger), strings: Vec::new(), states: Vec::new() });
         Box::into_raw(component) as fmi2Component
     }));
     created.unwrap_or(std::ptr::null_mut())
@@ -445,7 +458,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
                 Ok(s) => s,
                 Err(status) => return status,
             };
-            store_state(&comp.instance, state, snapshot)
+            store_state(comp, state, snapshot)
         })
     }
 }
@@ -454,15 +467,16 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
 /// there (FMI 2.0: the FMU reuses a state it allocated before).
 ///
 /// # Safety
-/// `*state` is null or a state this FMU allocated and has not freed.
-unsafe fn store_state<M: Model>(instance: &Instance<M>, state: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> Status {
-    let tag = definition_tag(instance.definition());
+/// `state` points to a writable `fmi2FMUstate`.
+unsafe fn store_state<M: Model>(comp: &mut Component<M>, state: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> Status {
     unsafe {
         if (*state).is_null() {
-            *state = Box::into_raw(Box::new(StateBox { definition: tag, snapshot, serialized: None })) as fmi2FMUstate;
+            let fresh = Box::into_raw(Box::new(StateBox { snapshot, serialized: None }));
+            comp.states.push(fresh);
+            *state = fresh as fmi2FMUstate;
             return Status::Ok;
         }
-        match state_box::<M>(instance, *state, Call::GetFmuState) {
+        match state_box::<M>(comp, *state, Call::GetFmuState) {
             Ok(existing) => {
                 existing.snapshot = snapshot;
                 existing.serialized = None;
@@ -473,29 +487,27 @@ unsafe fn store_state<M: Model>(instance: &Instance<M>, state: *mut fmi2FMUstate
     }
 }
 
-/// # Safety
-/// `state` is null or points to a state allocated by an FMU of this project.
-unsafe fn state_box<'a, M: Model>(
-    instance: &Instance<M>,
-    state: fmi2FMUstate,
-    call: Call,
-) -> Result<&'a mut StateBox<M>, Status> {
+/// The state behind `state`, if this instance made it and it is not freed.
+fn state_box<'a, M: Model>(comp: &Component<M>, state: fmi2FMUstate, call: Call) -> Result<&'a mut StateBox<M>, Status> {
     if state.is_null() {
-        return Err(null_argument(instance, call, "FMUstate"));
+        return Err(null_argument(&comp.instance, call, "FMUstate"));
     }
-    // The tag is the first field of every `StateBox`, whatever the model.
-    let tag = unsafe { *(state as *const *const ()) };
-    if tag != definition_tag(instance.definition()) {
-        return Err(instance.reject(call, "the FMU state belongs to another model"));
+    let state = state as *mut StateBox<M>;
+    if !comp.states.contains(&state) {
+        return Err(comp.instance.reject(
+            call,
+            "the FMU state was not made by this instance (it belongs to another model or instance, or was freed)",
+        ));
     }
-    Ok(unsafe { &mut *(state as *mut StateBox<M>) })
+    // SAFETY: found among the live states this instance allocated.
+    Ok(unsafe { &mut *state })
 }
 
 /// # Safety
 /// `fmi2SetFMUstate`'s contract.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     unsafe {
-        with_component::<M>(c, "fmi2SetFMUstate", |comp| match state_box::<M>(&comp.instance, state, Call::SetFmuState) {
+        with_component::<M>(c, "fmi2SetFMUstate", |comp| match state_box::<M>(comp, state, Call::SetFmuState) {
             Ok(b) => {
                 let snapshot = b.snapshot.clone();
                 comp.instance.restore(&snapshot)
@@ -516,9 +528,11 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
             if state.is_null() || (*state).is_null() {
                 return Status::Ok; // freeing nothing is a no-op, like free(NULL)
             }
-            match state_box::<M>(&comp.instance, *state, Call::FreeFmuState) {
+            match state_box::<M>(comp, *state, Call::FreeFmuState) {
                 Ok(b) => {
-                    drop(Box::from_raw(b as *mut StateBox<M>));
+                    let b = b as *mut StateBox<M>;
+                    comp.states.retain(|&s| s != b);
+                    drop(Box::from_raw(b));
                     *state = std::ptr::null_mut();
                     Status::Ok
                 }
@@ -536,7 +550,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2F
             if size.is_null() {
                 return null_argument(&comp.instance, Call::SerializeFmuState, "size");
             }
-            let b = match state_box::<M>(&comp.instance, state, Call::SerializeFmuState) {
+            let b = match state_box::<M>(comp, state, Call::SerializeFmuState) {
                 Ok(b) => b,
                 Err(status) => return status,
             };
@@ -562,7 +576,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     unsafe {
         with_component::<M>(c, "fmi2SerializeFMUstate", |comp| {
-            let b = match state_box::<M>(&comp.instance, state, Call::SerializeFmuState) {
+            let b = match state_box::<M>(comp, state, Call::SerializeFmuState) {
                 Ok(b) => b,
                 Err(status) => return status,
             };
@@ -600,12 +614,11 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     unsafe {
         with_component::<M>(c, "fmi2DeSerializeFMUstate", |comp| {
-            let instance = &comp.instance;
             let (Some(bytes), false) = (slice(serialized_state as *const u8, size), state.is_null()) else {
-                return null_argument(instance, Call::DeserializeFmuState, "serializedState or FMUstate");
+                return null_argument(&comp.instance, Call::DeserializeFmuState, "serializedState or FMUstate");
             };
-            match instance.deserialize_snapshot(bytes) {
-                Ok(snapshot) => store_state(instance, state, snapshot),
+            match comp.instance.deserialize_snapshot(bytes) {
+                Ok(snapshot) => store_state(comp, state, snapshot),
                 Err(status) => status,
             }
         })
@@ -688,9 +701,6 @@ macro_rules! export_fmu {
             use $crate::fmi_sys::fmi2::*;
             type M = $model;
 
-            static DEFINITION: ::std::sync::LazyLock<$crate::fmi2::Definition<M>> =
-                ::std::sync::LazyLock::new($crate::fmi2::Definition::new);
-
             // Each `const _: fmi2XTYPE = Some(fmi2X)` below fails to compile unless the
             // exported function has exactly the type of the standard's header.
 
@@ -727,8 +737,7 @@ macro_rules! export_fmu {
                 visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
-                let definition: &'static $crate::fmi2::Definition<M> = &DEFINITION;
-                unsafe { b::instantiate::<M>(definition, name, fmu_type, guid, resources, functions, visible, logging_on) }
+                unsafe { b::instantiate::<M>(name, fmu_type, guid, resources, functions, visible, logging_on) }
             }
             const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
 

@@ -6,6 +6,8 @@
 //! why, leaving the instance as it was; a rejected `set` stores nothing; a step
 //! that fails leaves the instance at its last good time with its last good outputs.
 
+use std::sync::Arc;
+
 use serde::{Deserialize, Serialize};
 
 use super::fmu_state::{self, StateError};
@@ -101,7 +103,9 @@ pub struct Snapshot<M> {
 
 /// An instance of model `M`, behind the FMI handle.
 pub struct Instance<M: Model> {
-    definition: &'static Definition<M>,
+    /// The variable table and GUID, shared by the instance and nothing static: the
+    /// last instance freed frees it, so unloading the library leaves nothing behind.
+    definition: Arc<Definition<M>>,
     pub logger: Logger,
     state: Snapshot<M>,
     /// Reused buffers for the trial step, so a failed step loses nothing and a
@@ -116,10 +120,10 @@ fn time_tolerance(time: f64) -> f64 {
 }
 
 impl<M: Model> Instance<M> {
-    pub fn new(definition: &'static Definition<M>, logger: Logger) -> Self {
+    pub fn new(definition: &Arc<Definition<M>>, logger: Logger) -> Self {
         let values = Values::from_start(&definition.variables);
         Instance {
-            definition,
+            definition: Arc::clone(definition),
             logger,
             trial_values: values.clone(),
             state: Snapshot {
@@ -143,8 +147,8 @@ impl<M: Model> Instance<M> {
         self.state.time
     }
 
-    pub fn definition(&self) -> &'static Definition<M> {
-        self.definition
+    pub fn definition(&self) -> &Definition<M> {
+        &self.definition
     }
 
     pub fn values(&self) -> &Values {
@@ -245,12 +249,12 @@ impl<M: Model> Instance<M> {
         }
         let mut logger = std::mem::replace(&mut self.logger, Logger::new(Box::new(super::logging::NoSink), false));
         logger.reset();
-        *self = Instance::new(self.definition, logger);
+        *self = Instance::new(&self.definition.clone(), logger);
         Status::Ok
     }
 
     /// Look up a value reference of the expected type.
-    fn variable(&self, call: Call, value_reference: u32, var_type: VarType) -> Result<&'static Variable, Status> {
+    fn variable(&self, call: Call, value_reference: u32, var_type: VarType) -> Result<&Variable, Status> {
         match self.definition.variable(value_reference) {
             Some(v) if v.var_type == var_type => Ok(v),
             Some(v) => Err(self.reject(

@@ -349,7 +349,7 @@ mod tests {
     use std::rc::Rc;
     use std::sync::LazyLock;
 
-    static DEFINITION: LazyLock<Definition<StewartPlatform>> = LazyLock::new(Definition::new);
+    static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(Default::default);
 
     struct Capture(Rc<RefCell<Vec<(Status, String)>>>);
 
