@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PDFC" guid="{d9126942-9d24-5ff0-bd7f-f22a5f1c5514}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PDFC" guid="{d0abf143-87e9-5df4-a0a9-7b0c51f4bc45}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PDFC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -72,7 +72,7 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Errors: illegal calls, rejected values, failed steps (always logged)"/>
-    <Category name="logStatusWarning" description="Warnings from the model, e.g. a leg reaching an end stop"/>
+    <Category name="logStatusWarning" description="Warnings from the model, e.g. a leg reaching an end stop (always logged)"/>
     <Category name="logEvents" description="Model events: initialization summary and similar notices"/>
     <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
   </LogCategories>

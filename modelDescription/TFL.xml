@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{4e7a521d-526f-5fa0-b525-14be142c65f5}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{360fb7e4-c26e-5e2e-9dbe-dd1765cdaab6}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -81,7 +81,7 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Errors: illegal calls, rejected values, failed steps (always logged)"/>
-    <Category name="logStatusWarning" description="Warnings from the model, e.g. a leg reaching an end stop"/>
+    <Category name="logStatusWarning" description="Warnings from the model, e.g. a leg reaching an end stop (always logged)"/>
     <Category name="logEvents" description="Model events: initialization summary and similar notices"/>
     <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
   </LogCategories>

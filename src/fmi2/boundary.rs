@@ -683,7 +683,7 @@ pub fn boolean_status<M: Model>(instance: &Instance<M>, kind: fmi2StatusKind) ->
 /// a synchronous slave never has a pending step to report on.
 pub fn no_status<M: Model, T>(instance: &Instance<M>, kind: fmi2StatusKind) -> Result<T, Status> {
     instance.check_phase(Call::GetStatus)?;
-    instance.logger.error(&format!(
+    instance.logger.failure(Status::Discard, &format!(
         "fmi2GetXXXStatus: status kind {kind} is not available: this slave runs synchronously (no fmi2Pending)"
     ));
     Err(Status::Discard)

@@ -484,9 +484,10 @@ impl<M: Model> Instance<M> {
             }
             Err(e) => {
                 let at = format!("step from t = {communication_point} s by {step} s");
-                self.logger.error(&format!("fmi2DoStep: {at}: {}", e.message));
-                self.state.phase = if e.status == Status::Discard { Phase::StepFailed } else { Phase::Error };
-                e.status.max(Status::Discard)
+                let status = e.status.max(Status::Discard);
+                self.logger.failure(status, &format!("fmi2DoStep: {at}: {}", e.message));
+                self.state.phase = if status == Status::Discard { Phase::StepFailed } else { Phase::Error };
+                status
             }
         }
     }

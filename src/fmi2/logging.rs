@@ -2,6 +2,11 @@
 //!
 //! The host's callback sits behind [`LogSink`] so the state machine and the models
 //! stay free of C types; the FMI boundary supplies the sink that calls the host.
+//!
+//! Every status worse than `fmi2OK` that a call returns comes with a message at that
+//! status: errors, discards and warnings are always logged, whatever
+//! `fmi2SetDebugLogging` says, since a master cannot explain a status it got without
+//! one. The debug categories switch only the rest (events, the call trace).
 
 use std::cell::Cell;
 
@@ -12,7 +17,7 @@ use super::Status;
 pub enum Category {
     /// Errors: always logged, whatever `fmi2SetDebugLogging` says.
     Error,
-    /// Warnings from the model (an end stop reached, a valve saturating, ...).
+    /// Warnings from the model (an end stop reached, a valve saturating, ...): always logged.
     Warning,
     /// Model events worth knowing in a normal run (initialization summary, ...).
     Events,
@@ -35,7 +40,7 @@ impl Category {
     pub fn description(self) -> &'static str {
         match self {
             Category::Error => "Errors: illegal calls, rejected values, failed steps (always logged)",
-            Category::Warning => "Warnings from the model, e.g. a leg reaching an end stop",
+            Category::Warning => "Warnings from the model, e.g. a leg reaching an end stop (always logged)",
             Category::Events => "Model events: initialization summary and similar notices",
             Category::Calls => "Every FMI function call with its arguments (verbose)",
         }
@@ -81,9 +86,9 @@ impl Logger {
     }
 
     /// `fmi2SetDebugLogging(loggingOn, 0, NULL)`: every category on or off
-    /// (FMI 2.0, section 2.1.5). Errors stay on regardless.
+    /// (FMI 2.0, section 2.1.5). Errors and warnings stay on regardless.
     pub fn enable_all(&mut self, on: bool) {
-        self.enabled = [true, on, on, on];
+        self.enabled = [true, true, on, on];
     }
 
     /// Back to the settings `fmi2Instantiate` gave, as `fmi2Reset` requires.
@@ -93,7 +98,12 @@ impl Logger {
     }
 
     pub fn set(&mut self, category: Category, on: bool) {
-        self.enabled[category.index()] = on || category == Category::Error;
+        self.enabled[category.index()] = on || Self::always_on(category);
+    }
+
+    /// The categories that carry the reason of a non-OK status.
+    fn always_on(category: Category) -> bool {
+        matches!(category, Category::Error | Category::Warning)
     }
 
     pub fn is_enabled(&self, category: Category) -> bool {
@@ -104,6 +114,11 @@ impl Logger {
         self.sink.log(Status::Error, Category::Error, message);
     }
 
+    /// The reason of a call that returns `status` (`Discard`, `Error`, `Fatal`).
+    pub fn failure(&self, status: Status, message: &str) {
+        self.sink.log(status, Category::Error, message);
+    }
+
     pub fn fatal(&self, message: &str) {
         self.sink.log(Status::Fatal, Category::Error, message);
     }
@@ -111,9 +126,7 @@ impl Logger {
     /// A warning from the model; the call that logged it returns fmi2Warning.
     pub fn warning(&self, message: &str) {
         self.warned.set(true);
-        if self.is_enabled(Category::Warning) {
-            self.sink.log(Status::Warning, Category::Warning, message);
-        }
+        self.sink.log(Status::Warning, Category::Warning, message);
     }
 
     pub fn event(&self, message: &str) {

@@ -268,8 +268,19 @@ class Slave:
 
     # -- raw calls
     def call(self, fname: str, *args) -> int:
+        """Every call of the suite goes through here, so every test also checks
+        that a status worse than fmi2OK comes with a message at that status
+        through the logger, whatever the debug logging settings."""
         assert not self.freed, "call on a freed instance"
-        return self._fn[fname](self.c, *args)
+        mark = len(self.log)
+        status = self._fn[fname](self.c, *args)
+        if status != OK:
+            explained = [r for r in self.log[mark:] if r.status == status]
+            assert explained, (
+                f"{fname} returned fmi2{STATUS_NAME[status] if 0 <= status < 6 else status} with no message at that"
+                f" status; log since the call: {[str(r) for r in self.log[mark:]]}"
+            )
+        return status
 
     def free(self):
         if not self.freed:
