@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="StewartPlatform" guid="{52f43b49-1f87-528c-8aa3-42eb38d3fd5a}" description="Hydraulic 6-DOF Stewart platform: 13-body mechanics and six valve-controlled unsymmetrical cylinders" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="StewartPlatform" guid="{b916a3a6-932c-551d-9600-aaf26550d3fc}" description="Hydraulic 6-DOF Stewart platform: 13-body mechanics and six valve-controlled unsymmetrical cylinders" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="StewartPlatform" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -82,58 +82,58 @@
   <DefaultExperiment startTime="0" stopTime="2" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="u[1]" valueReference="0" description="Servo-valve command, leg 1 (saturates at ±u_max)" causality="input" variability="continuous">
-      <Real unit="V" start="0"/>
+      <Real unit="V" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="u[2]" valueReference="1" description="Servo-valve command, leg 2 (saturates at ±u_max)" causality="input" variability="continuous">
-      <Real unit="V" start="0"/>
+      <Real unit="V" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="u[3]" valueReference="2" description="Servo-valve command, leg 3 (saturates at ±u_max)" causality="input" variability="continuous">
-      <Real unit="V" start="0"/>
+      <Real unit="V" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="u[4]" valueReference="3" description="Servo-valve command, leg 4 (saturates at ±u_max)" causality="input" variability="continuous">
-      <Real unit="V" start="0"/>
+      <Real unit="V" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="u[5]" valueReference="4" description="Servo-valve command, leg 5 (saturates at ±u_max)" causality="input" variability="continuous">
-      <Real unit="V" start="0"/>
+      <Real unit="V" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="u[6]" valueReference="5" description="Servo-valve command, leg 6 (saturates at ±u_max)" causality="input" variability="continuous">
-      <Real unit="V" start="0"/>
+      <Real unit="V" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="force_cmd[1]" valueReference="6" description="Actuator force along leg 1, used when actuation = 1" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+      <Real unit="N" displayUnit="kN" min="-100000000" max="100000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="force_cmd[2]" valueReference="7" description="Actuator force along leg 2, used when actuation = 1" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+      <Real unit="N" displayUnit="kN" min="-100000000" max="100000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="force_cmd[3]" valueReference="8" description="Actuator force along leg 3, used when actuation = 1" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+      <Real unit="N" displayUnit="kN" min="-100000000" max="100000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="force_cmd[4]" valueReference="9" description="Actuator force along leg 4, used when actuation = 1" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+      <Real unit="N" displayUnit="kN" min="-100000000" max="100000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="force_cmd[5]" valueReference="10" description="Actuator force along leg 5, used when actuation = 1" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+      <Real unit="N" displayUnit="kN" min="-100000000" max="100000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="force_cmd[6]" valueReference="11" description="Actuator force along leg 6, used when actuation = 1" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+      <Real unit="N" displayUnit="kN" min="-100000000" max="100000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="wrench_ext[1]" valueReference="12" description="External force x on the platform at its COM, in L" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+      <Real unit="N" displayUnit="kN" min="-1000000000" max="1000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="wrench_ext[2]" valueReference="13" description="External force y on the platform at its COM, in L" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+      <Real unit="N" displayUnit="kN" min="-1000000000" max="1000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="wrench_ext[3]" valueReference="14" description="External force z on the platform at its COM, in L" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="0"/>
+      <Real unit="N" displayUnit="kN" min="-1000000000" max="1000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="wrench_ext[4]" valueReference="15" description="External torque x on the platform at its COM, in L" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
+      <Real unit="N.m" min="-100000000000" max="100000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="wrench_ext[5]" valueReference="16" description="External torque y on the platform at its COM, in L" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
+      <Real unit="N.m" min="-100000000000" max="100000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="wrench_ext[6]" valueReference="17" description="External torque z on the platform at its COM, in L" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
+      <Real unit="N.m" min="-100000000000" max="100000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="length[1]" valueReference="18" description="Joint-to-joint leg length (LVDT sensor value), leg 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{360fb7e4-c26e-5e2e-9dbe-dd1765cdaab6}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{b00e53fe-6bd4-53ab-b487-8d9fa26c3e8b}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -88,130 +88,130 @@
   <DefaultExperiment startTime="0" stopTime="4" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="pose_ref[1]" valueReference="0" description="Reference pose, surge x" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref[2]" valueReference="1" description="Reference pose, sway y" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref[3]" valueReference="2" description="Reference pose, heave z" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" start="0"/>
+      <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref[4]" valueReference="3" description="Reference pose, roll" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref[5]" valueReference="4" description="Reference pose, pitch" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref[6]" valueReference="5" description="Reference pose, yaw" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref_dot[1]" valueReference="6" description="Reference pose rate, surge x" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="mm/s" start="0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref_dot[2]" valueReference="7" description="Reference pose rate, sway y" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="mm/s" start="0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref_dot[3]" valueReference="8" description="Reference pose rate, heave z" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="mm/s" start="0"/>
+      <Real unit="m/s" displayUnit="mm/s" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref_dot[4]" valueReference="9" description="Reference pose rate, roll" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref_dot[5]" valueReference="10" description="Reference pose rate, pitch" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref_dot[6]" valueReference="11" description="Reference pose rate, yaw" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref_ddot[1]" valueReference="12" description="Reference pose acceleration, surge x" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0"/>
+      <Real unit="m/s2" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref_ddot[2]" valueReference="13" description="Reference pose acceleration, sway y" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0"/>
+      <Real unit="m/s2" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref_ddot[3]" valueReference="14" description="Reference pose acceleration, heave z" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0"/>
+      <Real unit="m/s2" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref_ddot[4]" valueReference="15" description="Reference pose acceleration, roll" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref_ddot[5]" valueReference="16" description="Reference pose acceleration, pitch" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="pose_ref_ddot[6]" valueReference="17" description="Reference pose acceleration, yaw" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="length[1]" valueReference="18" description="Measured length of leg 1" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0" start="1.83"/>
+      <Real unit="m" displayUnit="mm" min="0" max="150" start="1.83"/>
     </ScalarVariable>
     <ScalarVariable name="length[2]" valueReference="19" description="Measured length of leg 2" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0" start="1.83"/>
+      <Real unit="m" displayUnit="mm" min="0" max="150" start="1.83"/>
     </ScalarVariable>
     <ScalarVariable name="length[3]" valueReference="20" description="Measured length of leg 3" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0" start="1.83"/>
+      <Real unit="m" displayUnit="mm" min="0" max="150" start="1.83"/>
     </ScalarVariable>
     <ScalarVariable name="length[4]" valueReference="21" description="Measured length of leg 4" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0" start="1.83"/>
+      <Real unit="m" displayUnit="mm" min="0" max="150" start="1.83"/>
     </ScalarVariable>
     <ScalarVariable name="length[5]" valueReference="22" description="Measured length of leg 5" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0" start="1.83"/>
+      <Real unit="m" displayUnit="mm" min="0" max="150" start="1.83"/>
     </ScalarVariable>
     <ScalarVariable name="length[6]" valueReference="23" description="Measured length of leg 6" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0" start="1.83"/>
+      <Real unit="m" displayUnit="mm" min="0" max="150" start="1.83"/>
     </ScalarVariable>
     <ScalarVariable name="pA[1]" valueReference="24" description="Measured cap-side pressure of leg 1" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="268148.5149142342"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142342"/>
     </ScalarVariable>
     <ScalarVariable name="pA[2]" valueReference="25" description="Measured cap-side pressure of leg 2" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="268148.5149142343"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142343"/>
     </ScalarVariable>
     <ScalarVariable name="pA[3]" valueReference="26" description="Measured cap-side pressure of leg 3" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="268148.51491423434"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.51491423434"/>
     </ScalarVariable>
     <ScalarVariable name="pA[4]" valueReference="27" description="Measured cap-side pressure of leg 4" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="268148.51491423417"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.51491423417"/>
     </ScalarVariable>
     <ScalarVariable name="pA[5]" valueReference="28" description="Measured cap-side pressure of leg 5" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="268148.51491423446"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.51491423446"/>
     </ScalarVariable>
     <ScalarVariable name="pA[6]" valueReference="29" description="Measured cap-side pressure of leg 6" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="268148.5149142343"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142343"/>
     </ScalarVariable>
     <ScalarVariable name="pB[1]" valueReference="30" description="Measured rod-side pressure of leg 1" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="268148.5149142342"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142342"/>
     </ScalarVariable>
     <ScalarVariable name="pB[2]" valueReference="31" description="Measured rod-side pressure of leg 2" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="268148.5149142343"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142343"/>
     </ScalarVariable>
     <ScalarVariable name="pB[3]" valueReference="32" description="Measured rod-side pressure of leg 3" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="268148.51491423434"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.51491423434"/>
     </ScalarVariable>
     <ScalarVariable name="pB[4]" valueReference="33" description="Measured rod-side pressure of leg 4" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="268148.51491423417"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.51491423417"/>
     </ScalarVariable>
     <ScalarVariable name="pB[5]" valueReference="34" description="Measured rod-side pressure of leg 5" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="268148.51491423446"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.51491423446"/>
     </ScalarVariable>
     <ScalarVariable name="pB[6]" valueReference="35" description="Measured rod-side pressure of leg 6" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="268148.5149142343"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142343"/>
     </ScalarVariable>
     <ScalarVariable name="u[1]" valueReference="36" description="Valve command of leg 1" causality="output" variability="discrete" initial="calculated">
-      <Real unit="V"/>
+      <Real unit="V" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="u[2]" valueReference="37" description="Valve command of leg 2" causality="output" variability="discrete" initial="calculated">
-      <Real unit="V"/>
+      <Real unit="V" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="u[3]" valueReference="38" description="Valve command of leg 3" causality="output" variability="discrete" initial="calculated">
-      <Real unit="V"/>
+      <Real unit="V" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="u[4]" valueReference="39" description="Valve command of leg 4" causality="output" variability="discrete" initial="calculated">
-      <Real unit="V"/>
+      <Real unit="V" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="u[5]" valueReference="40" description="Valve command of leg 5" causality="output" variability="discrete" initial="calculated">
-      <Real unit="V"/>
+      <Real unit="V" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="u[6]" valueReference="41" description="Valve command of leg 6" causality="output" variability="discrete" initial="calculated">
-      <Real unit="V"/>
+      <Real unit="V" min="-100" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="length_ref[1]" valueReference="42" description="Desired length of leg 1 (inverse kinematics of the reference)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" displayUnit="mm"/>

@@ -23,7 +23,7 @@ use crate::physics::hydraulics::{Friction, HydraulicParams, NominalHydraulics};
 use crate::physics::plant::{Plant, PlantParams};
 use crate::physics::mechanics::{Geometry, Joints, PoseState};
 
-use super::parameters::{GeometryIo, HydraulicIo};
+use super::parameters::{hydraulic_range, GeometryIo, HydraulicIo};
 
 pub const DOF: [&str; 6] = ["surge x", "sway y", "heave z", "roll", "pitch", "yaw"];
 
@@ -73,25 +73,51 @@ impl CommonIo {
     /// Declares the interface: inputs, then `u`, `length_ref`, `e`, then the common parameters.
     pub fn declare(d: &mut Declarations) -> Self {
         let home = home_inputs();
-        let pose_in = |what: &'static str, unit: fn(usize) -> units::Unit| {
-            move |k: usize| Spec::input(0.0).unit(unit(k)).describe(format!("{what}, {}", DOF[k]))
+        // Input ranges: bounds no parameter set makes physical, so a master gets a
+        // refusal with a reason for a wrong value (a unit slip, garbage) instead of a
+        // command computed from it. Reference positions within the largest geometry the
+        // parameters accept (100 m), angles within ±2π, rates and accelerations far above
+        // any the Trajectory source makes at its 1 kHz frequency limit; lengths up to
+        // l0 + stroke/2 at their maxima; pressures within ten times the largest supply
+        // pressure (sensor noise and the relief valves stay far inside).
+        const POSE_LIMIT: [f64; 3] = [100.0, 1e3, 1e6];
+        const ANGLE_LIMIT: [f64; 3] = [std::f64::consts::TAU, 1e3, 1e6];
+        let pressure_limit = 10.0 * hydraulic_range("p_s").1;
+        let pose_in = |what: &'static str, unit: fn(usize) -> units::Unit, order: usize| {
+            move |k: usize| {
+                let limit = if k < 3 { POSE_LIMIT[order] } else { ANGLE_LIMIT[order] };
+                Spec::input(0.0).unit(unit(k)).range(-limit, limit).describe(format!("{what}, {}", DOF[k]))
+            }
         };
-        let pose_ref = d.real_array("pose_ref", 6, pose_in("Reference pose", units::pose));
-        let pose_ref_dot = d.real_array("pose_ref_dot", 6, pose_in("Reference pose rate", units::pose_rate));
+        let pose_ref = d.real_array("pose_ref", 6, pose_in("Reference pose", units::pose, 0));
+        let pose_ref_dot = d.real_array("pose_ref_dot", 6, pose_in("Reference pose rate", units::pose_rate, 1));
         let pose_ref_ddot =
-            d.real_array("pose_ref_ddot", 6, pose_in("Reference pose acceleration", units::pose_acceleration));
+            d.real_array("pose_ref_ddot", 6, pose_in("Reference pose acceleration", units::pose_acceleration, 2));
         let length = d.real_array("length", 6, |k| {
-            Spec::input(home.length[k]).unit(M).min(0.0).describe(format!("Measured length of leg {}", k + 1))
+            Spec::input(home.length[k]).unit(M).range(0.0, 150.0).describe(format!("Measured length of leg {}", k + 1))
         });
         let p_a = d.real_array("pA", 6, |k| {
-            Spec::input(home.p_a[k]).unit(PA).describe(format!("Measured cap-side pressure of leg {}", k + 1))
+            Spec::input(home.p_a[k])
+                .unit(PA)
+                .range(-pressure_limit, pressure_limit)
+                .describe(format!("Measured cap-side pressure of leg {}", k + 1))
         });
         let p_b = d.real_array("pB", 6, |k| {
-            Spec::input(home.p_b[k]).unit(PA).describe(format!("Measured rod-side pressure of leg {}", k + 1))
+            Spec::input(home.p_b[k])
+                .unit(PA)
+                .range(-pressure_limit, pressure_limit)
+                .describe(format!("Measured rod-side pressure of leg {}", k + 1))
         });
         let inputs = [pose_ref, pose_ref_dot, pose_ref_ddot, length, p_a, p_b];
+        // Saturated at the controller's own u_max, at most the largest u_max accepted:
+        // the same range as the plant's input `u`.
+        let (_, u_limit) = hydraulic_range("u_max");
         let u = d.real_array("u", 6, |k| {
-            Spec::discrete_output().unit(V).depends_on(&inputs).describe(format!("Valve command of leg {}", k + 1))
+            Spec::discrete_output()
+                .unit(V)
+                .range(-u_limit, u_limit)
+                .depends_on(&inputs)
+                .describe(format!("Valve command of leg {}", k + 1))
         });
         let length_ref = d.real_array("length_ref", 6, |k| {
             Spec::discrete_output()

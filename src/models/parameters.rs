@@ -218,6 +218,20 @@ pub fn hydraulic_fmi_name(field: &str) -> &'static str {
 }
 
 
+/// The declared range of the hydraulic parameter `name` (FMI name), so an input whose
+/// physical range follows from a parameter's (the valve command from `u_max`'s) is
+/// declared from the same numbers.
+pub fn hydraulic_range(name: &str) -> (f64, f64) {
+    let spec = HYDRAULIC.iter().find(|s| s.name == name).unwrap_or_else(|| panic!("no hydraulic parameter {name}"));
+    (spec.min, spec.max)
+}
+
+/// The largest leg force the parameter ranges allow, `A1 p_s` at both maxima (N): the
+/// declared range of a commanded leg force, and the scale of the external wrench's.
+pub fn largest_leg_force() -> f64 {
+    hydraulic_range("A1").1 * hydraulic_range("p_s").1
+}
+
 /// Hydraulic parameters of [`HYDRAULIC`], declared with their units and ranges: all
 /// of them for the plant, the nominal subset a controller needs for a controller.
 pub struct HydraulicIo(Vec<(&'static str, RealVar)>);

@@ -10,7 +10,7 @@ use crate::fmi2::{Declarations, DefaultExperiment, Logger, Model, ModelError, Mo
 use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
 use crate::physics::mechanics::{pose_dot, Geometry, PoseState};
 
-use super::parameters::{hydraulic_fmi_name, mass_properties, GeometryIo, HydraulicIo, MassIo};
+use super::parameters::{hydraulic_fmi_name, hydraulic_range, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
 use crate::physics::plant::{Actuation, Flat, Inputs, Plant, PlantParams, LEGS, N_STATE};
 
@@ -211,15 +211,32 @@ noise if its standard deviation is set).</p>"#,
     fn declare(d: &mut Declarations) -> Io {
         use units::*;
         let p = |v: f64, unit: Unit, min: f64, max: f64, text: &str| Spec::parameter(v).unit(unit).range(min, max).describe(text);
+        // Input ranges: what the model can mean, so a master gets a refusal with a reason
+        // (not a silent saturation) for a value no parameter set makes physical. A valve
+        // command up to the largest `u_max` accepted (the model saturates at the actual
+        // `u_max`); a leg force up to the largest A1 p_s; an external wrench up to ten
+        // such leg forces, its torques at the largest joint radius (100 m).
+        let (_, u_limit) = hydraulic_range("u_max");
+        let force_limit = largest_leg_force();
         let u = d.real_array("u", 6, |k| {
-            Spec::input(0.0).unit(V).describe(format!("Servo-valve command, leg {} (saturates at ±u_max)", k + 1))
+            Spec::input(0.0)
+                .unit(V)
+                .range(-u_limit, u_limit)
+                .describe(format!("Servo-valve command, leg {} (saturates at ±u_max)", k + 1))
         });
         let force_cmd = d.real_array("force_cmd", 6, |k| {
-            Spec::input(0.0).unit(N).describe(format!("Actuator force along leg {}, used when actuation = 1", k + 1))
+            Spec::input(0.0)
+                .unit(N)
+                .range(-force_limit, force_limit)
+                .describe(format!("Actuator force along leg {}, used when actuation = 1", k + 1))
         });
         let wrench_ext = d.real_array("wrench_ext", 6, |k| {
             let what = ["force x", "force y", "force z", "torque x", "torque y", "torque z"][k];
-            Spec::input(0.0).unit(wrench(k)).describe(format!("External {what} on the platform at its COM, in L"))
+            let limit = 10.0 * force_limit * if k < 3 { 1.0 } else { 100.0 };
+            Spec::input(0.0)
+                .unit(wrench(k))
+                .range(-limit, limit)
+                .describe(format!("External {what} on the platform at its COM, in L"))
         });
         let out = |text: &'static str, unit: fn(usize) -> Unit| {
             move |k: usize| Spec::output().unit(unit(k)).describe(format!("{text}, leg {}", k + 1))

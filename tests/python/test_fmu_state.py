@@ -20,10 +20,11 @@ def _inputs(fmu, k):
     values = []
     for j, v in enumerate(fmu.real_inputs):
         start = fmu.start(v)
+        # Small: a declared range is a bound of validity, not an operating range
+        # (1 % of the plant's wrench range would be 10^4 times its legs' force).
+        amp = 1e-3 * max(1.0, abs(start))
         if v.min is not None and v.max is not None:
-            amp = 0.01 * (float(v.max) - float(v.min))
-        else:
-            amp = 1e-3 * max(1.0, abs(start))
+            amp = min(amp, 0.01 * (float(v.max) - float(v.min)))
         x = start + amp * np.sin(0.7 * k + j)
         if v.min is not None:
             x = max(x, float(v.min))
