@@ -276,10 +276,32 @@ pub struct ControllerIo<L: Law> {
 
 /// A controller FMU: its memory (serialized in FMU states) and the law rebuilt from the
 /// parameters (not serialized: it is a function of the values, which the state holds).
+///
+/// # Start-up: the memory comes from the first sample after initialization
+///
+/// The memory (previous lengths and pressures, filter states, last command) is `None`
+/// until the first sample in Step Mode, which takes it "at rest" from the inputs set
+/// then: the first `fmi2GetReal` of an output after `fmi2ExitInitializationMode`, or the
+/// first `fmi2DoStep`, whichever comes first (both see the same inputs, so both give the
+/// same command). The inputs seen in Initialization Mode give the initial outputs
+/// only. Why: FMI 2.0 lets a master leave inputs at their start values, set zeros or
+/// propagate the loop there, and masters differ (fmpy-based ones propagate, container
+/// and SSP tools often do not); a memory taken from those values started AFLC and PDFC
+/// with a transient (0.2–1 mm of heave, gone after ≈ 1.3 s) that depended on the master.
+/// The inputs at the first sample are the first that a master must have set from the
+/// plant, so the trajectory no longer depends on what it did before.
+///
+/// Until that first sample the command is `u = 0`: the initial value of the zero-order
+/// hold, and the command that holds the plant, which starts at rest with its valves
+/// centred. A Jacobi master reads `u` at t_0 before it sets the controller's inputs, so
+/// a command computed from the values of Initialization Mode (zeros, say: a full-open
+/// valve for the first step, ≈ 1 mm of heave) would reach the plant; `u = 0` is what
+/// every master gets there, whatever it set. `length_ref`, `e` and the law's
+/// diagnostics are computed from the inputs held, as after any sample.
 #[derive(Clone, Serialize, Deserialize)]
 #[serde(bound = "")]
 pub struct Controller<L: Law> {
-    memory: L::Memory,
+    memory: Option<L::Memory>,
     #[serde(skip)]
     law: Option<L>,
 }
@@ -289,6 +311,17 @@ fn build<L: Law>(io: &ControllerIo<L>, values: &Values) -> Result<L, ModelError>
 }
 
 impl<L: Law> Controller<L> {
+    /// The memory of the previous sample, or, before the first one, the memory at rest
+    /// at the inputs held now (see the type's docs).
+    fn memory_or_rest(&self, law: &L, io: &ControllerIo<L>, values: &Values) -> Result<L::Memory, ModelError> {
+        match &self.memory {
+            Some(memory) => Ok(memory.clone()),
+            None => law.memory_at_rest(&io.common.measurement(values)).map_err(|e| {
+                ModelError::discard(format!("{}: the first inputs after initialization: {e}", L::INFO.model_identifier))
+            }),
+        }
+    }
+
     fn sample(
         law: &L,
         io: &ControllerIo<L>,
@@ -316,13 +349,30 @@ impl<L: Law> Model for Controller<L> {
         ControllerIo { common, law }
     }
 
-    fn initialize(io: &Self::Io, values: &mut Values, start_time: f64, _log: &Logger) -> Result<Self, ModelError> {
+    fn initialize(io: &Self::Io, values: &mut Values, start_time: f64, log: &Logger) -> Result<Self, ModelError> {
         let law = build(io, values)?;
-        let m = io.common.measurement(values);
-        let memory = law.memory_at_rest(&m).map_err(|e| ModelError::error(format!("initial inputs: {e}")))?;
-        // The initial outputs: the command for the start inputs, memory not yet committed.
-        Self::sample(&law, io, values, &memory, start_time)?;
-        Ok(Controller { memory, law: Some(law) })
+        let controller = Controller { memory: None, law: Some(law) };
+        // The initial outputs: u = 0 before the first sample (see the type's docs), the
+        // diagnostics for the inputs held now, at rest; no memory is kept from them.
+        // Inputs a master left unset or zero may admit no diagnostics (TFL's forward
+        // kinematics of zero lengths): then they are 0 too, and the master is told why.
+        let law = controller.law.as_ref().expect("just built");
+        let mut trial = values.clone();
+        match controller.memory_or_rest(law, io, &trial).and_then(|m| Self::sample(law, io, &mut trial, &m, start_time)) {
+            Ok(_) => {
+                trial.set_array(io.common.u, &[0.0; 6]);
+                *values = trial;
+            }
+            Err(e) => {
+                io.common.write(values, &Command::default());
+                log.warning(&format!(
+                    "initial outputs not computed from the inputs set in Initialization Mode ({}); \
+                     they are 0 until the first sample after initialization",
+                    e.message
+                ));
+            }
+        }
+        Ok(controller)
     }
 
     fn do_step(&mut self, io: &Self::Io, values: &mut Values, time: f64, _step: f64, _log: &Logger) -> Result<(), ModelError> {
@@ -330,7 +380,8 @@ impl<L: Law> Model for Controller<L> {
             self.law = Some(build(io, values)?);
         }
         let law = self.law.as_ref().expect("just built");
-        self.memory = Self::sample(law, io, values, &self.memory, time)?;
+        let memory = self.memory_or_rest(law, io, values)?;
+        self.memory = Some(Self::sample(law, io, values, &memory, time)?);
         Ok(())
     }
 
@@ -343,7 +394,8 @@ impl<L: Law> Model for Controller<L> {
                 &rebuilt
             }
         };
-        Self::sample(law, io, values, &self.memory, time).map(|_| ())
+        let memory = self.memory_or_rest(law, io, values)?;
+        Self::sample(law, io, values, &memory, time).map(|_| ())
     }
 
     fn parameters_changed(&mut self, io: &Self::Io, values: &mut Values, _log: &Logger) -> Result<(), ModelError> {
@@ -375,6 +427,15 @@ y<sub>k</sub> = a y<sub>k&minus;1</sub> + (1&minus;a)(x<sub>k</sub> &minus; x<su
 It limits the noise gain of the bare difference and the hydraulic resonance in p&#775;<sub>L</sub>, at a cost
 of &asymp;1.7&deg; + half a sample at 3 Hz. Before the first sample the controller assumes rest (rates 0).
 Inputs start at the plant's home: lengths l0, chamber pressures that hold the platform with the valve centred.</p>
+<h3>Start-up</h3>
+<p>The memory is taken at rest from the inputs of the first sample after
+<code>fmi2ExitInitializationMode</code> (the first read of an output after an input was set, or the first
+<code>fmi2DoStep</code>), not from the inputs seen in Initialization Mode. Until that sample the command is
+<code>u</code> = 0, the zero-order hold's initial value and the command that holds the plant (it starts at rest
+with its valves centred); <code>length_ref</code>, <code>e</code> and the diagnostics follow the inputs held. So
+the trajectory is the same whether a master propagates the loop during initialization, leaves the start values
+or sets zeros, Gauss&ndash;Seidel or Jacobi. If the inputs of Initialization Mode admit no diagnostics, those are 0
+too and a warning says why.</p>
 <p>All hydraulic coefficients are the controller's own nominal parameters (named as the plant's where they
 mean the same thing; defaults = the plant's defaults), so they can be mis-tuned on purpose.
 If the inputs admit no command (a reference pose without inverse kinematics; for TFL, measured lengths
