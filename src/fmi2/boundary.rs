@@ -355,7 +355,7 @@ macro_rules! getter {
                     };
                     let mut buffer: Vec<$rust> = vec![Default::default(); nvr];
                     let status = instance.$method(vr, &mut buffer);
-                    if status == Status::Ok {
+                    if status <= Status::Warning {
                         for (out, x) in value.iter_mut().zip(buffer) {
                             *out = $to_c(x);
                         }
@@ -385,12 +385,12 @@ pub unsafe fn get_string<M: Model>(
                 return null_argument(&comp.instance, Call::Get, "vr or value");
             };
             match comp.instance.get_string(vr) {
-                Ok(texts) => {
+                Ok((texts, status)) => {
                     comp.strings = texts.iter().map(|t| c_text(t)).collect();
                     for (out, s) in value.iter_mut().zip(&comp.strings) {
                         *out = s.as_ptr();
                     }
-                    Status::Ok
+                    status
                 }
                 Err(status) => status,
             }

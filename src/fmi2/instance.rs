@@ -206,8 +206,19 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
+    /// The one form of a parameter refusal, for every model and call.
+    fn invalid_parameters(why: &str) -> String {
+        format!("{}: invalid parameters: {why}", M::INFO.model_identifier)
+    }
+
     /// Build the model from the current parameters and write the initial outputs.
     /// On failure nothing changes and the master may correct a parameter and retry.
+    ///
+    /// Parameters are refused in one place for every FMU: `fmi2ExitInitializationMode`.
+    /// A get in Initialization Mode (`call` = `Get`) that finds them invalid leaves the
+    /// outputs at their present values and answers `fmi2Warning`, saying that the exit
+    /// will refuse them: whether a master reads outputs before exiting does not move the
+    /// error to another call.
     fn initialize_model(&mut self, call: Call) -> Result<(), Status> {
         let mut values = self.state.values.clone();
         match M::initialize(&self.definition.io, &mut values, self.state.start_time, &self.logger) {
@@ -217,7 +228,22 @@ impl<M: Model> Instance<M> {
                 self.state.outputs_current = true;
                 Ok(())
             }
-            Err(e) => Err(self.reject(call, format!("initialization failed: {}", e.message))),
+            Err(e) if call == Call::Get => {
+                self.logger.warning(&format!(
+                    "{}: outputs not computed: {}; fmi2ExitInitializationMode will refuse them",
+                    call.name(),
+                    Self::invalid_parameters(&e.message)
+                ));
+                Ok(())
+            }
+            Err(e) => Err(self.reject(
+                call,
+                format!(
+                    "{}; nothing changed: correct them and call {} again",
+                    Self::invalid_parameters(&e.message),
+                    call.name()
+                ),
+            )),
         }
     }
 
@@ -269,10 +295,11 @@ impl<M: Model> Instance<M> {
     /// initialization they are the initial outputs; between steps, outputs with
     /// direct feedthrough follow the inputs just set (FMI 2.0 CS allows a master
     /// to set inputs, read outputs, then step).
-    fn prepare_get(&mut self) -> Result<(), Status> {
+    /// `Ok(Warning)` when computing the outputs logged a warning.
+    fn prepare_get(&mut self) -> Result<Status, Status> {
         self.check_phase(Call::Get)?;
         if self.state.outputs_current {
-            return Ok(());
+            return Ok(Status::Ok);
         }
         match self.state.phase {
             Phase::InitializationMode => self.initialize_model(Call::Get)?,
@@ -288,7 +315,7 @@ impl<M: Model> Instance<M> {
             }
             _ => {}
         }
-        Ok(())
+        Ok(self.warned_status())
     }
 
     fn get<T: Copy>(
@@ -298,16 +325,17 @@ impl<M: Model> Instance<M> {
         var_type: VarType,
         storage: fn(&Values) -> &[T],
     ) -> Status {
-        if let Err(status) = self.prepare_get() {
-            return status;
-        }
+        let status = match self.prepare_get() {
+            Ok(status) => status,
+            Err(status) => return status,
+        };
         for (k, &vr) in value_references.iter().enumerate() {
             match self.variable(Call::Get, vr, var_type) {
                 Ok(v) => out[k] = storage(&self.state.values)[v.slot],
                 Err(status) => return status,
             }
         }
-        Status::Ok
+        status
     }
 
     pub fn get_real(&mut self, value_references: &[u32], out: &mut [f64]) -> Status {
@@ -322,14 +350,15 @@ impl<M: Model> Instance<M> {
         self.get(value_references, out, VarType::Boolean, |v| &v.boolean)
     }
 
-    pub fn get_string(&mut self, value_references: &[u32]) -> Result<Vec<&str>, Status> {
-        self.prepare_get()?;
+    /// The strings, and `Warning` or `Ok` as for the other getters.
+    pub fn get_string(&mut self, value_references: &[u32]) -> Result<(Vec<&str>, Status), Status> {
+        let status = self.prepare_get()?;
         let mut out = Vec::with_capacity(value_references.len());
         for &vr in value_references {
             let v = self.variable(Call::Get, vr, VarType::String)?;
             out.push(self.state.values.string[v.slot].as_str());
         }
-        Ok(out)
+        Ok((out, status))
     }
 
     fn set_phase(&self) -> Result<SetPhase, Status> {
@@ -388,7 +417,7 @@ impl<M: Model> Instance<M> {
                 let (mut model, mut values) = (model.clone(), self.state.values.clone());
                 store(&mut values);
                 if let Err(e) = model.parameters_changed(&self.definition.io, &mut values, &self.logger) {
-                    return self.reject(Call::Set, format!("{}; nothing was set", e.message));
+                    return self.reject(Call::Set, format!("{}; nothing was set", Self::invalid_parameters(&e.message)));
                 }
                 self.state.model = Some(model);
                 self.state.values = values;

@@ -11,6 +11,7 @@ use crate::fmi2::variables::IntegerVar;
 use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 
 use super::controller::{CommonIo, CommonParams, Controller, Law};
+use super::parameters::positive;
 
 /// The AFLC FMU's model.
 pub type Aflc = Controller<AflcLaw>;
@@ -142,14 +143,7 @@ tracking and h fades out in large transients.</p>
     }
 
     fn build(io: &AflcIo, c: CommonParams, values: &Values) -> Result<Self, ModelError> {
-        let positive = |v: RealVar, name: &str| {
-            let x = values.get(v);
-            if x > 0.0 {
-                Ok(x)
-            } else {
-                Err(ModelError::error(format!("{name} = {x} must be positive")))
-            }
-        };
+        let positive = |v: RealVar, name: &str| positive(name, values.get(v));
         let switch = match values.integer(io.switch) {
             0 => Switch::Continuous { e_max: positive(io.e_max, "e_max")?, e_dot_max: positive(io.e_dot_max, "e_dot_max")? },
             _ => Switch::Hard { eps: values.get(io.eps), eps_dot: values.get(io.eps_dot) },

@@ -23,9 +23,15 @@ use crate::physics::hydraulics::{Friction, HydraulicParams, NominalHydraulics};
 use crate::physics::plant::{Plant, PlantParams};
 use crate::physics::mechanics::{Geometry, Joints, PoseState};
 
-use super::parameters::{hydraulic_range, GeometryIo, HydraulicIo};
+use super::parameters::{hydraulic_error, hydraulic_range, mechanics_error, positive, GeometryIo, HydraulicIo};
 
 pub const DOF: [&str; 6] = ["surge x", "sway y", "heave z", "roll", "pitch", "yaw"];
+
+/// The declared range (±) of the reference inputs `pose_ref`, `pose_ref_dot`,
+/// `pose_ref_ddot`: `[positions, angles][order]`. Positions within the largest geometry
+/// the parameters accept (100 m), angles within ±2π, rates and accelerations far above
+/// any the Trajectory source makes at its 1 kHz frequency limit.
+pub const REFERENCE_LIMIT: [[f64; 3]; 2] = [[100.0, 1e3, 1e6], [std::f64::consts::TAU, 1e3, 1e6]];
 
 /// The controller interface of INTERFACE.md plus the parameters every law has.
 pub struct CommonIo {
@@ -75,17 +81,13 @@ impl CommonIo {
         let home = home_inputs();
         // Input ranges: bounds no parameter set makes physical, so a master gets a
         // refusal with a reason for a wrong value (a unit slip, garbage) instead of a
-        // command computed from it. Reference positions within the largest geometry the
-        // parameters accept (100 m), angles within ±2π, rates and accelerations far above
-        // any the Trajectory source makes at its 1 kHz frequency limit; lengths up to
+        // command computed from it: the reference within REFERENCE_LIMIT; lengths up to
         // l0 + stroke/2 at their maxima; pressures within ten times the largest supply
         // pressure (sensor noise and the relief valves stay far inside).
-        const POSE_LIMIT: [f64; 3] = [100.0, 1e3, 1e6];
-        const ANGLE_LIMIT: [f64; 3] = [std::f64::consts::TAU, 1e3, 1e6];
         let pressure_limit = 10.0 * hydraulic_range("p_s").1;
         let pose_in = |what: &'static str, unit: fn(usize) -> units::Unit, order: usize| {
             move |k: usize| {
-                let limit = if k < 3 { POSE_LIMIT[order] } else { ANGLE_LIMIT[order] };
+                let limit = REFERENCE_LIMIT[usize::from(k >= 3)][order];
                 Spec::input(0.0).unit(unit(k)).range(-limit, limit).describe(format!("{what}, {}", DOF[k]))
             }
         };
@@ -176,17 +178,11 @@ impl CommonIo {
     pub fn params(&self, values: &Values) -> Result<CommonParams, ModelError> {
         let geometry = self.geometry.read(values);
         let stroke = geometry.stroke;
-        let joints = geometry.joints().map_err(|e| ModelError::error(format!("geometry: {e}")))?;
+        let joints = geometry.joints().map_err(mechanics_error)?;
         let hydraulics = self.hydraulics.read(values, stroke);
-        let nominal = NominalHydraulics::new(&hydraulics).map_err(|e| ModelError::error(format!("nominal {e}")))?;
-        let k_q = values.get(self.k_q);
-        if k_q <= 0.0 {
-            return Err(ModelError::error(format!("k_q = {k_q} must be positive")));
-        }
-        let corner = values.get(self.rate_filter_corner);
-        if corner <= 0.0 {
-            return Err(ModelError::error(format!("rate_filter_corner = {corner} Hz must be positive")));
-        }
+        let nominal = NominalHydraulics::new(&hydraulics).map_err(hydraulic_error)?;
+        let k_q = positive("k_q", values.get(self.k_q))?;
+        let corner = positive("rate_filter_corner", values.get(self.rate_filter_corner))?;
         Ok(CommonParams { geometry, joints, hydraulics, nominal, k_q, filter: RateFilter { corner } })
     }
 
@@ -239,9 +235,8 @@ impl FrictionIo {
             v_eps: values.get(self.v_eps),
             b: values.get(self.b),
         };
-        if f.v_s <= 0.0 || f.v_eps <= 0.0 {
-            return Err(ModelError::error("v_s and v_eps must be positive"));
-        }
+        positive("v_s", f.v_s)?;
+        positive("v_eps", f.v_eps)?;
         Ok(f)
     }
 }

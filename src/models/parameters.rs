@@ -4,8 +4,37 @@
 
 use crate::fmi2::units::{self, Unit, KG, KG_M2, M, M_PER_S2, RAD};
 use crate::fmi2::{Declarations, RealArray, RealVar, Spec, Values};
-use crate::physics::hydraulics::HydraulicParams;
-use crate::physics::mechanics::{Geometry, MassProperties};
+use crate::fmi2::ModelError;
+use crate::physics::hydraulics::{HydraulicParamError, HydraulicParams};
+use crate::physics::mechanics::{Geometry, MassProperties, MechanicsError};
+
+/// The one form of a refused parameter, in every FMU: `name = value is invalid: why`
+/// (the FMI layer adds where and which FMU; see `Instance::invalid_parameters`).
+pub fn parameter_error(name: &str, value: f64, why: &str) -> ModelError {
+    ModelError::error(format!("{name} = {value} is invalid: {why}"))
+}
+
+/// A positive parameter, or its refusal.
+pub fn positive(name: &str, value: f64) -> Result<f64, ModelError> {
+    if value > 0.0 {
+        Ok(value)
+    } else {
+        Err(parameter_error(name, value, "it must be > 0"))
+    }
+}
+
+/// A refused hydraulic parameter, under its FMI name.
+pub fn hydraulic_error(e: HydraulicParamError) -> ModelError {
+    parameter_error(hydraulic_fmi_name(e.name), e.value, &format!("it must be {}", e.requirement))
+}
+
+/// A refused geometry or mass parameter; other mechanics errors as they are.
+pub fn mechanics_error(e: MechanicsError) -> ModelError {
+    match e {
+        MechanicsError::InvalidParameter { name, value, reason } => parameter_error(name, value, reason),
+        other => ModelError::error(other.to_string()),
+    }
+}
 
 fn parameter(start: f64, unit: Unit, min: f64, max: f64, text: &str) -> Spec {
     Spec::parameter(start).unit(unit).range(min, max).describe(text)

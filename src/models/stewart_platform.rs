@@ -8,9 +8,9 @@ use crate::fmi2::units;
 use crate::fmi2::variables::IntegerVar;
 use crate::fmi2::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
-use crate::physics::mechanics::{pose_dot, Geometry, PoseState};
+use crate::physics::mechanics::{pose_dot, Geometry, Mechanics, PoseState};
 
-use super::parameters::{hydraulic_fmi_name, hydraulic_range, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo};
+use super::parameters::{hydraulic_error, hydraulic_range, mechanics_error, parameter_error, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
 use crate::physics::plant::{Actuation, Flat, Inputs, Plant, PlantParams, LEGS, N_STATE};
 
@@ -60,12 +60,12 @@ impl Config {
         }
     }
 
-    fn plant(&self) -> Result<Plant, String> {
+    /// The plant, or the refused parameter in the form every FMU uses.
+    fn plant(&self) -> Result<Plant, ModelError> {
         let p = self.params();
-        p.hydraulics.validate().map_err(|e| {
-            format!("parameter {} = {} is invalid: it must be {}", hydraulic_fmi_name(e.name), e.value, e.requirement)
-        })?;
-        Plant::new(&p)
+        p.hydraulics.validate().map_err(hydraulic_error)?;
+        Mechanics::new(p.geometry, p.mass).map_err(mechanics_error)?;
+        Plant::new(&p).map_err(ModelError::error)
     }
 }
 
@@ -105,7 +105,7 @@ impl StewartPlatform {
         if let Some(p) = self.plant {
             return Ok(p);
         }
-        let p = self.config.plant().map_err(ModelError::error)?;
+        let p = self.config.plant()?;
         self.plant = Some(p);
         Ok(p)
     }
@@ -295,11 +295,11 @@ noise if its standard deviation is set).</p>"#,
             mass: io.mass.values(values),
             hydraulics,
         };
-        let plant = config.plant().map_err(|e| ModelError::error(format!("initialization: {e}")))?;
+        let plant = config.plant()?;
         let actuation = match values.integer(io.actuation) {
             0 => Actuation::Hydraulic,
             1 => Actuation::Force,
-            other => return Err(ModelError::error(format!("actuation = {other}: must be 0 (hydraulic) or 1 (force)"))),
+            other => return Err(parameter_error("actuation", other.into(), "it must be 0 (hydraulic) or 1 (force)")),
         };
         let pose_start = Vector6::from(values.array(io.pose_start));
         let start = PoseState::from_pose(&pose_start).map_err(|e| ModelError::error(format!("pose_start: {e}")))?;

@@ -7,7 +7,7 @@ use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealAr
 use crate::physics::mechanics::Mechanics;
 
 use super::controller::{CommonIo, CommonParams, Controller, FrictionIo, Law, DOF};
-use super::parameters::MassIo;
+use super::parameters::{hydraulic_error, mechanics_error, MassIo};
 
 /// The TFL FMU's model.
 pub type Tfl = Controller<TflLaw>;
@@ -81,11 +81,9 @@ K_f above &asymp;300 /s meets the valve (80 Hz) and the sample rate and worsens 
 
     fn build(io: &TflIo, c: CommonParams, values: &Values) -> Result<Self, ModelError> {
         let friction = io.friction.friction(values)?;
-        let mechanics =
-            Mechanics::new(c.geometry, io.mass.read(values)).map_err(|e| ModelError::error(format!("mechanics: {e}")))?;
-        let default_k_q = crate::physics::hydraulics::NominalHydraulics::new(&c.hydraulics)
-            .map_err(|e| ModelError::error(e.to_string()))?
-            .k_q_extend(0.0);
+        let mechanics = Mechanics::new(c.geometry, io.mass.read(values)).map_err(mechanics_error)?;
+        let default_k_q =
+            crate::physics::hydraulics::NominalHydraulics::new(&c.hydraulics).map_err(hydraulic_error)?.k_q_extend(0.0);
         Ok(TflLaw(Law_::new(TflParams {
             k_q_scale: c.k_q / default_k_q,
             k_p: values.get(io.k_p),

@@ -6,6 +6,9 @@ use crate::fmi2::units::{self, HZ, RAD, S};
 use crate::fmi2::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::signals::FadedSinusoid;
 
+use super::controller::REFERENCE_LIMIT;
+use super::parameters::parameter_error;
+
 const DOF: [&str; 6] = ["surge x", "sway y", "heave z", "roll", "pitch", "yaw"];
 
 /// The paper's drive frequencies (MODEL.md section 6), so setting one amplitude
@@ -93,6 +96,19 @@ ends, so the reference starts at rest.</p>"#,
     }
 
     fn initialize(io: &Io, values: &mut Values, start_time: f64, _log: &Logger) -> Result<Self, ModelError> {
+        // The reference must stay inside the range the controllers' pose_ref accepts, or
+        // the master's first set of it would fail mid-run: refuse it here instead.
+        for k in 0..6 {
+            let peak = values.get(io.offset.at(k)).abs() + values.get(io.amplitude.at(k));
+            let limit = REFERENCE_LIMIT[usize::from(k >= 3)][0];
+            if peak > limit {
+                return Err(parameter_error(
+                    &format!("amplitude[{0}] + |offset[{0}]|", k + 1),
+                    peak,
+                    &format!("it must be <= {limit}, the range of the controllers' input pose_ref[{}]", k + 1),
+                ));
+            }
+        }
         let ramp_time = values.get(io.ramp_time);
         let signals = std::array::from_fn(|k| FadedSinusoid {
             amplitude: values.get(io.amplitude.at(k)),
