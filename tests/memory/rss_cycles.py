@@ -59,10 +59,10 @@ def one_cycle(md, unzipdir: str, k: int) -> None:
     fmu.freeInstance()  # fmi2FreeInstance, then the library is unloaded
 
 
-def measure(path: pathlib.Path, workdir: pathlib.Path, cycles: int) -> tuple[float, float, float]:
+def measure(path: pathlib.Path, workdir: pathlib.Path, cycles: int, warmup: int) -> tuple[float, float, float]:
     md = read_model_description(str(path))
     unzipdir = extract(str(path), unzipdir=str(workdir / path.stem))
-    for k in range(WARMUP):
+    for k in range(warmup):
         one_cycle(md, unzipdir, k)
     before = rss_mb()
     start = time.perf_counter()
@@ -76,6 +76,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--cycles", type=int, default=1000)
     parser.add_argument("--limit-mb", type=float, default=2.0)
+    parser.add_argument("--warmup", type=int, default=WARMUP, help="cycles run before the first RSS reading")
     parser.add_argument("fmus", nargs="*", type=pathlib.Path)
     args = parser.parse_args()
     fmus = args.fmus or sorted((REPO / "target" / "fmu").glob("*.fmu"))
@@ -85,11 +86,11 @@ def main() -> int:
     failed = []
     with tempfile.TemporaryDirectory(prefix="rss_cycles_") as tmp:
         for path in fmus:
-            before, growth, seconds = measure(path, pathlib.Path(tmp), args.cycles)
+            before, growth, seconds = measure(path, pathlib.Path(tmp), args.cycles, args.warmup)
             verdict = "ok" if growth <= args.limit_mb else f"FAIL (limit {args.limit_mb} MB)"
             print(
                 f"rss_cycles: {path.stem:16s} RSS growth over {args.cycles} cycles: {growth:7.2f} MB "
-                f"(from {before:.1f} MB; {1e3 * seconds / args.cycles:.2f} ms/cycle) {verdict}"
+                f"(from {before:.1f} MB after {args.warmup} cycles; {1e3 * seconds / args.cycles:.2f} ms/cycle) {verdict}"
             )
             if growth > args.limit_mb:
                 failed.append(path.stem)

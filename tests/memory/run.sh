@@ -16,7 +16,7 @@ cycles=3
 for fmu in target/fmu/*.fmu; do
     name=$(basename "$fmu" .fmu)
     rm -rf "${work:?}/$name" && mkdir -p "$work/$name"
-    unzip -q -o "$fmu" -d "$work/$name"
+    .venv/bin/python -m zipfile -e "$fmu" "$work/$name"
     guid=$(grep -o -m1 'guid="[^"]*"' "$work/$name/modelDescription.xml" | cut -d'"' -f2)
     log="$work/$name.valgrind.log"
     if ! valgrind --leak-check=full --show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect \
