@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Trajectory" guid="{080c2a8d-4e28-5c0b-8b07-fa7b5214e47d}" description="Reference pose for the Stewart platform: one sinusoid per DOF with a smooth fade-in" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Trajectory" guid="{b5798625-3c11-5f5c-a4a8-7d062372e72a}" description="Reference pose for the Stewart platform: one sinusoid per DOF with a smooth fade-in" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Trajectory" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -35,7 +35,7 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Errors: illegal calls, rejected values, failed steps (always logged)"/>
-    <Category name="logStatusWarning" description="Warnings from the model, e.g. a leg reaching an end stop"/>
+    <Category name="logStatusWarning" description="Warnings from the model, e.g. a leg reaching an end stop (always logged)"/>
     <Category name="logEvents" description="Model events: initialization summary and similar notices"/>
     <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
   </LogCategories>

@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/setup.sh
+source scripts/install_valgrind.sh
 
 echo "test: cargo test (release: the physics tests integrate seconds of motion)"
 cargo test --release --workspace
@@ -14,6 +15,9 @@ cargo run --release --quiet --bin fmu-package -- --check
 echo "test: the 3D view in headless chromium (node --test tests/viewer/)"
 source scripts/setup-view.sh browser
 node --test --test-reporter=spec tests/viewer/
+
+echo "test: memory across unloads (valgrind and RSS over load/free cycles)"
+bash tests/memory/run.sh
 
 echo "test: pytest"
 .venv/bin/python -m pytest tests/python -q -rs  # -rs: say why a test skipped (e.g. ../shared/tools absent)

@@ -6,6 +6,8 @@
 //! why, leaving the instance as it was; a rejected `set` stores nothing; a step
 //! that fails leaves the instance at its last good time with its last good outputs.
 
+use std::sync::Arc;
+
 use serde::{Deserialize, Serialize};
 
 use super::fmu_state::{self, StateError};
@@ -101,7 +103,9 @@ pub struct Snapshot<M> {
 
 /// An instance of model `M`, behind the FMI handle.
 pub struct Instance<M: Model> {
-    definition: &'static Definition<M>,
+    /// The variable table and GUID, shared by the instance and nothing static: the
+    /// last instance freed frees it, so unloading the library leaves nothing behind.
+    definition: Arc<Definition<M>>,
     pub logger: Logger,
     state: Snapshot<M>,
     /// Reused buffers for the trial step, so a failed step loses nothing and a
@@ -116,10 +120,10 @@ fn time_tolerance(time: f64) -> f64 {
 }
 
 impl<M: Model> Instance<M> {
-    pub fn new(definition: &'static Definition<M>, logger: Logger) -> Self {
+    pub fn new(definition: &Arc<Definition<M>>, logger: Logger) -> Self {
         let values = Values::from_start(&definition.variables);
         Instance {
-            definition,
+            definition: Arc::clone(definition),
             logger,
             trial_values: values.clone(),
             state: Snapshot {
@@ -143,8 +147,8 @@ impl<M: Model> Instance<M> {
         self.state.time
     }
 
-    pub fn definition(&self) -> &'static Definition<M> {
-        self.definition
+    pub fn definition(&self) -> &Definition<M> {
+        &self.definition
     }
 
     pub fn values(&self) -> &Values {
@@ -202,8 +206,19 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
+    /// The one form of a parameter refusal, for every model and call.
+    fn invalid_parameters(why: &str) -> String {
+        format!("{}: invalid parameters: {why}", M::INFO.model_identifier)
+    }
+
     /// Build the model from the current parameters and write the initial outputs.
     /// On failure nothing changes and the master may correct a parameter and retry.
+    ///
+    /// Parameters are refused in one place for every FMU: `fmi2ExitInitializationMode`.
+    /// A get in Initialization Mode (`call` = `Get`) that finds them invalid leaves the
+    /// outputs at their present values and answers `fmi2Warning`, saying that the exit
+    /// will refuse them: whether a master reads outputs before exiting does not move the
+    /// error to another call.
     fn initialize_model(&mut self, call: Call) -> Result<(), Status> {
         let mut values = self.state.values.clone();
         match M::initialize(&self.definition.io, &mut values, self.state.start_time, &self.logger) {
@@ -213,7 +228,22 @@ impl<M: Model> Instance<M> {
                 self.state.outputs_current = true;
                 Ok(())
             }
-            Err(e) => Err(self.reject(call, format!("initialization failed: {}", e.message))),
+            Err(e) if call == Call::Get => {
+                self.logger.warning(&format!(
+                    "{}: outputs not computed: {}; fmi2ExitInitializationMode will refuse them",
+                    call.name(),
+                    Self::invalid_parameters(&e.message)
+                ));
+                Ok(())
+            }
+            Err(e) => Err(self.reject(
+                call,
+                format!(
+                    "{}; nothing changed: correct them and call {} again",
+                    Self::invalid_parameters(&e.message),
+                    call.name()
+                ),
+            )),
         }
     }
 
@@ -245,12 +275,12 @@ impl<M: Model> Instance<M> {
         }
         let mut logger = std::mem::replace(&mut self.logger, Logger::new(Box::new(super::logging::NoSink), false));
         logger.reset();
-        *self = Instance::new(self.definition, logger);
+        *self = Instance::new(&self.definition.clone(), logger);
         Status::Ok
     }
 
     /// Look up a value reference of the expected type.
-    fn variable(&self, call: Call, value_reference: u32, var_type: VarType) -> Result<&'static Variable, Status> {
+    fn variable(&self, call: Call, value_reference: u32, var_type: VarType) -> Result<&Variable, Status> {
         match self.definition.variable(value_reference) {
             Some(v) if v.var_type == var_type => Ok(v),
             Some(v) => Err(self.reject(
@@ -265,10 +295,11 @@ impl<M: Model> Instance<M> {
     /// initialization they are the initial outputs; between steps, outputs with
     /// direct feedthrough follow the inputs just set (FMI 2.0 CS allows a master
     /// to set inputs, read outputs, then step).
-    fn prepare_get(&mut self) -> Result<(), Status> {
+    /// `Ok(Warning)` when computing the outputs logged a warning.
+    fn prepare_get(&mut self) -> Result<Status, Status> {
         self.check_phase(Call::Get)?;
         if self.state.outputs_current {
-            return Ok(());
+            return Ok(Status::Ok);
         }
         match self.state.phase {
             Phase::InitializationMode => self.initialize_model(Call::Get)?,
@@ -284,7 +315,7 @@ impl<M: Model> Instance<M> {
             }
             _ => {}
         }
-        Ok(())
+        Ok(self.warned_status())
     }
 
     fn get<T: Copy>(
@@ -294,16 +325,17 @@ impl<M: Model> Instance<M> {
         var_type: VarType,
         storage: fn(&Values) -> &[T],
     ) -> Status {
-        if let Err(status) = self.prepare_get() {
-            return status;
-        }
+        let status = match self.prepare_get() {
+            Ok(status) => status,
+            Err(status) => return status,
+        };
         for (k, &vr) in value_references.iter().enumerate() {
             match self.variable(Call::Get, vr, var_type) {
                 Ok(v) => out[k] = storage(&self.state.values)[v.slot],
                 Err(status) => return status,
             }
         }
-        Status::Ok
+        status
     }
 
     pub fn get_real(&mut self, value_references: &[u32], out: &mut [f64]) -> Status {
@@ -318,14 +350,15 @@ impl<M: Model> Instance<M> {
         self.get(value_references, out, VarType::Boolean, |v| &v.boolean)
     }
 
-    pub fn get_string(&mut self, value_references: &[u32]) -> Result<Vec<&str>, Status> {
-        self.prepare_get()?;
+    /// The strings, and `Warning` or `Ok` as for the other getters.
+    pub fn get_string(&mut self, value_references: &[u32]) -> Result<(Vec<&str>, Status), Status> {
+        let status = self.prepare_get()?;
         let mut out = Vec::with_capacity(value_references.len());
         for &vr in value_references {
             let v = self.variable(Call::Get, vr, VarType::String)?;
             out.push(self.state.values.string[v.slot].as_str());
         }
-        Ok(out)
+        Ok((out, status))
     }
 
     fn set_phase(&self) -> Result<SetPhase, Status> {
@@ -384,7 +417,7 @@ impl<M: Model> Instance<M> {
                 let (mut model, mut values) = (model.clone(), self.state.values.clone());
                 store(&mut values);
                 if let Err(e) = model.parameters_changed(&self.definition.io, &mut values, &self.logger) {
-                    return self.reject(Call::Set, format!("{}; nothing was set", e.message));
+                    return self.reject(Call::Set, format!("{}; nothing was set", Self::invalid_parameters(&e.message)));
                 }
                 self.state.model = Some(model);
                 self.state.values = values;
@@ -480,9 +513,10 @@ impl<M: Model> Instance<M> {
             }
             Err(e) => {
                 let at = format!("step from t = {communication_point} s by {step} s");
-                self.logger.error(&format!("fmi2DoStep: {at}: {}", e.message));
-                self.state.phase = if e.status == Status::Discard { Phase::StepFailed } else { Phase::Error };
-                e.status.max(Status::Discard)
+                let status = e.status.max(Status::Discard);
+                self.logger.failure(status, &format!("fmi2DoStep: {at}: {}", e.message));
+                self.state.phase = if status == Status::Discard { Phase::StepFailed } else { Phase::Error };
+                status
             }
         }
     }

@@ -4,8 +4,37 @@
 
 use crate::fmi2::units::{self, Unit, KG, KG_M2, M, M_PER_S2, RAD};
 use crate::fmi2::{Declarations, RealArray, RealVar, Spec, Values};
-use crate::physics::hydraulics::HydraulicParams;
-use crate::physics::mechanics::{Geometry, MassProperties};
+use crate::fmi2::ModelError;
+use crate::physics::hydraulics::{HydraulicParamError, HydraulicParams};
+use crate::physics::mechanics::{Geometry, MassProperties, MechanicsError};
+
+/// The one form of a refused parameter, in every FMU: `name = value is invalid: why`
+/// (the FMI layer adds where and which FMU; see `Instance::invalid_parameters`).
+pub fn parameter_error(name: &str, value: f64, why: &str) -> ModelError {
+    ModelError::error(format!("{name} = {value} is invalid: {why}"))
+}
+
+/// A positive parameter, or its refusal.
+pub fn positive(name: &str, value: f64) -> Result<f64, ModelError> {
+    if value > 0.0 {
+        Ok(value)
+    } else {
+        Err(parameter_error(name, value, "it must be > 0"))
+    }
+}
+
+/// A refused hydraulic parameter, under its FMI name.
+pub fn hydraulic_error(e: HydraulicParamError) -> ModelError {
+    parameter_error(hydraulic_fmi_name(e.name), e.value, &format!("it must be {}", e.requirement))
+}
+
+/// A refused geometry or mass parameter; other mechanics errors as they are.
+pub fn mechanics_error(e: MechanicsError) -> ModelError {
+    match e {
+        MechanicsError::InvalidParameter { name, value, reason } => parameter_error(name, value, reason),
+        other => ModelError::error(other.to_string()),
+    }
+}
 
 fn parameter(start: f64, unit: Unit, min: f64, max: f64, text: &str) -> Spec {
     Spec::parameter(start).unit(unit).range(min, max).describe(text)
@@ -217,6 +246,20 @@ pub fn hydraulic_fmi_name(field: &str) -> &'static str {
     HYDRAULIC.iter().find(|s| s.field == field).map(|s| s.name).unwrap_or("a hydraulic parameter")
 }
 
+
+/// The declared range of the hydraulic parameter `name` (FMI name), so an input whose
+/// physical range follows from a parameter's (the valve command from `u_max`'s) is
+/// declared from the same numbers.
+pub fn hydraulic_range(name: &str) -> (f64, f64) {
+    let spec = HYDRAULIC.iter().find(|s| s.name == name).unwrap_or_else(|| panic!("no hydraulic parameter {name}"));
+    (spec.min, spec.max)
+}
+
+/// The largest leg force the parameter ranges allow, `A1 p_s` at both maxima (N): the
+/// declared range of a commanded leg force, and the scale of the external wrench's.
+pub fn largest_leg_force() -> f64 {
+    hydraulic_range("A1").1 * hydraulic_range("p_s").1
+}
 
 /// Hydraulic parameters of [`HYDRAULIC`], declared with their units and ranges: all
 /// of them for the plant, the nominal subset a controller needs for a controller.

@@ -8,9 +8,9 @@ use crate::fmi2::units;
 use crate::fmi2::variables::IntegerVar;
 use crate::fmi2::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
-use crate::physics::mechanics::{pose_dot, Geometry, PoseState};
+use crate::physics::mechanics::{pose_dot, Geometry, Mechanics, PoseState};
 
-use super::parameters::{hydraulic_fmi_name, mass_properties, GeometryIo, HydraulicIo, MassIo};
+use super::parameters::{hydraulic_error, hydraulic_range, mechanics_error, parameter_error, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
 use crate::physics::plant::{Actuation, Flat, Inputs, Plant, PlantParams, LEGS, N_STATE};
 
@@ -60,12 +60,12 @@ impl Config {
         }
     }
 
-    fn plant(&self) -> Result<Plant, String> {
+    /// The plant, or the refused parameter in the form every FMU uses.
+    fn plant(&self) -> Result<Plant, ModelError> {
         let p = self.params();
-        p.hydraulics.validate().map_err(|e| {
-            format!("parameter {} = {} is invalid: it must be {}", hydraulic_fmi_name(e.name), e.value, e.requirement)
-        })?;
-        Plant::new(&p)
+        p.hydraulics.validate().map_err(hydraulic_error)?;
+        Mechanics::new(p.geometry, p.mass).map_err(mechanics_error)?;
+        Plant::new(&p).map_err(ModelError::error)
     }
 }
 
@@ -105,7 +105,7 @@ impl StewartPlatform {
         if let Some(p) = self.plant {
             return Ok(p);
         }
-        let p = self.config.plant().map_err(ModelError::error)?;
+        let p = self.config.plant()?;
         self.plant = Some(p);
         Ok(p)
     }
@@ -211,15 +211,32 @@ noise if its standard deviation is set).</p>"#,
     fn declare(d: &mut Declarations) -> Io {
         use units::*;
         let p = |v: f64, unit: Unit, min: f64, max: f64, text: &str| Spec::parameter(v).unit(unit).range(min, max).describe(text);
+        // Input ranges: what the model can mean, so a master gets a refusal with a reason
+        // (not a silent saturation) for a value no parameter set makes physical. A valve
+        // command up to the largest `u_max` accepted (the model saturates at the actual
+        // `u_max`); a leg force up to the largest A1 p_s; an external wrench up to ten
+        // such leg forces, its torques at the largest joint radius (100 m).
+        let (_, u_limit) = hydraulic_range("u_max");
+        let force_limit = largest_leg_force();
         let u = d.real_array("u", 6, |k| {
-            Spec::input(0.0).unit(V).describe(format!("Servo-valve command, leg {} (saturates at ±u_max)", k + 1))
+            Spec::input(0.0)
+                .unit(V)
+                .range(-u_limit, u_limit)
+                .describe(format!("Servo-valve command, leg {} (saturates at ±u_max)", k + 1))
         });
         let force_cmd = d.real_array("force_cmd", 6, |k| {
-            Spec::input(0.0).unit(N).describe(format!("Actuator force along leg {}, used when actuation = 1", k + 1))
+            Spec::input(0.0)
+                .unit(N)
+                .range(-force_limit, force_limit)
+                .describe(format!("Actuator force along leg {}, used when actuation = 1", k + 1))
         });
         let wrench_ext = d.real_array("wrench_ext", 6, |k| {
             let what = ["force x", "force y", "force z", "torque x", "torque y", "torque z"][k];
-            Spec::input(0.0).unit(wrench(k)).describe(format!("External {what} on the platform at its COM, in L"))
+            let limit = 10.0 * force_limit * if k < 3 { 1.0 } else { 100.0 };
+            Spec::input(0.0)
+                .unit(wrench(k))
+                .range(-limit, limit)
+                .describe(format!("External {what} on the platform at its COM, in L"))
         });
         // No output follows an input within a step, but the start state holds the load
         // (wrench_ext) and, in force mode, the force outputs are force_cmd.
@@ -282,11 +299,11 @@ noise if its standard deviation is set).</p>"#,
             mass: io.mass.values(values),
             hydraulics,
         };
-        let plant = config.plant().map_err(|e| ModelError::error(format!("initialization: {e}")))?;
+        let plant = config.plant()?;
         let actuation = match values.integer(io.actuation) {
             0 => Actuation::Hydraulic,
             1 => Actuation::Force,
-            other => return Err(ModelError::error(format!("actuation = {other}: must be 0 (hydraulic) or 1 (force)"))),
+            other => return Err(parameter_error("actuation", other.into(), "it must be 0 (hydraulic) or 1 (force)")),
         };
         let pose_start = Vector6::from(values.array(io.pose_start));
         let start = PoseState::from_pose(&pose_start).map_err(|e| ModelError::error(format!("pose_start: {e}")))?;
@@ -353,7 +370,7 @@ mod tests {
     use std::rc::Rc;
     use std::sync::LazyLock;
 
-    static DEFINITION: LazyLock<Definition<StewartPlatform>> = LazyLock::new(Definition::new);
+    static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(Default::default);
 
     struct Capture(Rc<RefCell<Vec<(Status, String)>>>);
 

@@ -222,14 +222,10 @@ def test_ecos_api_equals_jacobi_stepping_to_full_precision(ctrl, ssps, masters, 
 # ------------------------------------------------------------- one FMU for the loop
 
 
-# The container gives its controller zeros in Initialization Mode (it does not propagate
-# the loop there); until the controllers ignore what they see there (issue 8, item 4),
-# AFLC starts with a transient (≈ 0.17 mm, gone after ≈ 1.3 s; PDFC's start does not
-# depend on them) and TFL refuses zero leg lengths. After the transient the stepping
-# must agree exactly.
+# The container gives its controllers zeros in Initialization Mode (it does not propagate
+# the loop there); the controllers take their memory from the first sample in Step Mode
+# (issue 8, item 4), so the loop FMU must agree with the master from the first step.
 SETTLED = 1.5
-PENDING_ITEM_4 = pytest.mark.xfail(strict=True, reason="issue 8 item 4: controllers take their Initialization-Mode "
-                                                       "inputs as memory; remove this mark once it is merged")
 
 
 @pytest.fixture(scope="module")
@@ -243,7 +239,7 @@ def loop_fmus():
 CONTAINER_BANNER = ("FMUContainer 'V2.0'", "Solver configure....", "Container use SEQUENTIAL mode.")
 
 
-@pytest.mark.parametrize("ctrl", ["AFLC", "PDFC", pytest.param("TFL", marks=PENDING_ITEM_4)])
+@pytest.mark.parametrize("ctrl", CONTROLLERS)
 def test_compliance_checker_runs_the_loop_fmu(ctrl, loop_fmus, tmp_path):
     checker = tool(FMUCHECK)
     done = subprocess.run([str(checker), "-h", "1e-3", "-s", "3", "-l", "4", "-o", str(tmp_path / "out.csv"),
@@ -279,31 +275,22 @@ def gauss_seidel(ctrl, parameters=None, stop=2.0):
 
 
 
-@pytest.mark.parametrize("ctrl", ["AFLC", "PDFC"])
-def test_loop_fmu_equals_the_gauss_seidel_master_once_started(ctrl, loop_fmus):
-    """(PDFC agrees from the start already: see the next test.)"""
+@pytest.mark.parametrize("ctrl", CONTROLLERS)
+def test_loop_fmu_equals_the_gauss_seidel_master_from_the_start(ctrl, loop_fmus):
     r = run_loop(loop_fmus[ctrl])
     ref = gauss_seidel(ctrl)
     assert len(r) == len(ref)
-    k = int(SETTLED / 1e-3)
     assert np.ptp(ref) > 5e-3
-    assert np.abs(r["pose[3]"][k:] - ref[k:]).max() <= 1e-9
+    assert np.abs(r["pose[3]"] - ref).max() <= 1e-9
     # lengths and pressures come out as the plant's
     assert 1.0 < r["length[1]"].min() < r["length[1]"].max() < 3.0
     assert r["pA[1]"].min() > 0 and r["pB[1]"].min() > 0
 
 
-@pytest.mark.parametrize("ctrl", [pytest.param("AFLC", marks=PENDING_ITEM_4), "PDFC",
-                                  pytest.param("TFL", marks=PENDING_ITEM_4)])
-def test_loop_fmu_equals_the_gauss_seidel_master_from_the_start(ctrl, loop_fmus):
-    r = run_loop(loop_fmus[ctrl])
-    assert np.abs(r["pose[3]"] - gauss_seidel(ctrl)).max() <= 1e-9
-
-
 HEAVY_PLATFORM = 1.3 * 137.0  # kg: 30 % above the plant's default m_p, unknown to the controller
 
 
-@pytest.mark.parametrize("ctrl", ["AFLC", "PDFC"])
+@pytest.mark.parametrize("ctrl", CONTROLLERS)
 def test_loop_fmu_takes_trajectory_and_plant_parameters(ctrl, loop_fmus):
     half = run_loop(loop_fmus[ctrl], {"trajectory.amplitude[3]": 0.005})
     full = run_loop(loop_fmus[ctrl])
@@ -312,7 +299,7 @@ def test_loop_fmu_takes_trajectory_and_plant_parameters(ctrl, loop_fmus):
     assert 0.4 < ratio < 0.6, ratio
     heavy = run_loop(loop_fmus[ctrl], {"stewartplatform.m_p": HEAVY_PLATFORM})
     ref = gauss_seidel(ctrl, parameters={"platform": {"m_p": HEAVY_PLATFORM}})
-    assert np.abs(heavy["pose[3]"][k:] - ref[k:]).max() <= 1e-9
+    assert np.abs(heavy["pose[3]"] - ref).max() <= 1e-9
     assert np.abs(heavy["pose[3]"][k:] - full["pose[3]"][k:]).max() > 1e-7, "the plant parameter changed nothing"
 
 
