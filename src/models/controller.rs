@@ -350,7 +350,11 @@ impl<L: Law> Model for Controller<L> {
         // The initial outputs: u = 0 before the first sample (see the type's docs), the
         // diagnostics for the inputs held now, at rest; no memory is kept from them.
         // Inputs a master left unset or zero may admit no diagnostics (TFL's forward
-        // kinematics of zero lengths): then they are 0 too, and the master is told why.
+        // kinematics of zero lengths): then they are 0 too. That is no fault (a master
+        // need not propagate the loop during initialization, and the first sample does
+        // not use these inputs), so the call stays OK and says why as an event: a warning
+        // would stop masters that treat any non-OK status at start-up as a failure
+        // (fmucontainer's does).
         let law = controller.law.as_ref().expect("just built");
         let mut trial = values.clone();
         match controller.memory_or_rest(law, io, &trial).and_then(|m| Self::sample(law, io, &mut trial, &m, start_time)) {
@@ -360,7 +364,7 @@ impl<L: Law> Model for Controller<L> {
             }
             Err(e) => {
                 io.common.write(values, &Command::default());
-                log.warning(&format!(
+                log.event(&format!(
                     "initial outputs not computed from the inputs set in Initialization Mode ({}); \
                      they are 0 until the first sample after initialization",
                     e.message

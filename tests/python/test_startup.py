@@ -30,7 +30,7 @@ import pytest
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import fmu_harness as h  # noqa: E402
-from fmu_harness import OK, WARNING  # noqa: E402
+from fmu_harness import OK  # noqa: E402
 
 CONTROLLERS = ("AFLC", "PDFC", "TFL")
 VARIANTS = ("propagate", "start values", "zeros")
@@ -60,9 +60,9 @@ def closed_loop(infos: dict, controller: str, variant: str, order: str = "gauss-
         elif variant == "zeros":
             assert ctrl.set_real(controller_inputs, [0.0] * len(controller_inputs)) == OK
             status, u = ctrl.get_real(ctrl.info.vrs(U))  # a master may read, or not
-            assert status <= WARNING
+            assert status == OK, ctrl.log[-2:]  # zeros are no fault: masters that stop at a warning must start
         for s in (traj, ctrl, plant):
-            assert s.exit_init() <= WARNING, s.log[-2:]
+            assert s.exit_init() == OK, s.log[-2:]
             s.time = 0.0
         heave = []
         for _ in range(STEPS):

@@ -81,6 +81,14 @@ def masters(ssps):
     return out
 
 
+# Two masters whose communication points differ by an ulp (integer nanoseconds, k·h in
+# double, t += h) perturb the reference by ~1e-16 relative. Under Jacobi, AFLC's loop
+# (since its memory starts from the first sample, issue 8 item 4) carries that to a blip
+# of 4e-11 m at 0.145 s of the heave test that decays to ~1e-16 m by 1 s; PDFC stays
+# below 1e-16 m. 1e-10 m bounds it and is still 1e-8 of the 10 mm motion.
+ULP_GRID_AGREEMENT = 1e-10
+
+
 def horizon(ctrl: str, order: str) -> int:
     """Rows to compare: all, except TFL under Jacobi (ill-conditioned, see above)."""
     return int(round(TFL_JACOBI_HORIZON / 1e-3)) + 1 if (ctrl, order) == ("TFL", "jacobi") else None
@@ -216,7 +224,8 @@ def test_ecos_api_equals_jacobi_stepping_to_full_precision(ctrl, ssps, masters, 
     ref = masters[(ctrl, "jacobi")]
     n = horizon(ctrl, "jacobi")
     assert np.ptp(ref) > 5e-3
-    assert np.abs(np.array(heave)[:n] - ref[:n]).max() <= 1e-12
+    # ecos keeps time as t += h, one ulp off the master's grid; see ULP_GRID_AGREEMENT.
+    assert np.abs(np.array(heave)[:n] - ref[:n]).max() <= ULP_GRID_AGREEMENT
 
 
 # ------------------------------------------------------------- one FMU for the loop
@@ -359,4 +368,4 @@ def test_jacobi_order_is_the_plain_jacobi_loop(ctrl, ssps, masters):
     np.testing.assert_array_equal(same_grid, ref)
     other_grid = plain_jacobi(system, [k * 1e-3 for k in range(n + 1)])
     m = horizon(ctrl, "jacobi")
-    assert np.abs(other_grid[:m] - ref[:m]).max() <= 1e-12
+    assert np.abs(other_grid[:m] - ref[:m]).max() <= ULP_GRID_AGREEMENT
