@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Instructions per simulated ms of the plant's 1 ms doStep in each scenario of
+# benches/scenarios.rs, counted by valgrind's callgrind (independent of machine load).
+# Each scenario runs twice, with measured windows of N/2 and N ms after the same
+# warm-up; the difference over N/2 ms is the steady cost per ms, without start-up.
+# Usage: bash scripts/callgrind_plant.sh [scenario ...]   (needs valgrind)
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+command -v valgrind >/dev/null || { echo "callgrind_plant: valgrind not installed (apt-get install valgrind)"; exit 1; }
+bin=$(cargo bench --bench scenarios --no-run --message-format=json 2>/dev/null \
+  | sed -n 's/.*"executable":"\([^"]*scenarios[^"]*\)".*/\1/p' | tail -1)
+[ -x "$bin" ] || { echo "callgrind_plant: could not build benches/scenarios.rs"; exit 1; }
+out=$(mktemp -d)
+count() { # scenario ms -> instructions
+  valgrind --tool=callgrind --callgrind-out-file="$out/cg.$1.$2" "$bin" "$1" "$2" 2>&1 \
+    | sed -n 's/.*refs: *\([0-9,]*\).*/\1/p' | tr -d ,
+}
+echo "| scenario | instructions per simulated ms |"
+echo "|---|---|"
+for s in "${@:-roll sines slam force}"; do
+  for name in $s; do
+    n=$([ "$name" = slam ] && echo 1500 || echo 2000)
+    a=$(count "$name" $((n / 2))); b=$(count "$name" "$n")
+    echo "| $name | $(( (b - a) / (n / 2) )) |"
+  done
+done
+echo "(profiles: $out/cg.<scenario>.<ms>; callgrind_annotate --inclusive=yes <file>)"
