@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="StewartPlatform" guid="{4f18b6bb-1cba-53ef-bf0d-803509ec5f00}" description="Hydraulic 6-DOF Stewart platform: 13-body mechanics and six valve-controlled unsymmetrical cylinders" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="StewartPlatform" guid="{5f740816-2893-5675-bb43-0fda1a8368f4}" description="Hydraulic 6-DOF Stewart platform: 13-body mechanics and six valve-controlled unsymmetrical cylinders" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="StewartPlatform" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="V">
@@ -467,6 +467,9 @@
     </ScalarVariable>
     <ScalarVariable name="macro_step" valueReference="128" description="Longest interval over which the 13-body mass matrix, Coriolis and gravity terms are held (hydraulic mode)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="1e-5" max="0.01" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_rhs_per_ms" valueReference="129" description="Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="100" max="2147483647" start="10000"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

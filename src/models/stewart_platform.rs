@@ -39,6 +39,7 @@ pub struct Io {
     noise_seed: IntegerVar,
     tolerance: RealVar,
     macro_step: RealVar,
+    max_rhs_per_ms: IntegerVar,
 }
 
 /// Plain-number copy of the parameters: serializable, rebuilds the [`Plant`].
@@ -265,6 +266,11 @@ noise if its standard deviation is set).</p>"#,
                 "macro_step",
                 p(1e-3, S, 1e-5, 1e-2, "Longest interval over which the 13-body mass matrix, Coriolis and gravity terms are held (hydraulic mode)"),
             ),
+            max_rhs_per_ms: d.integer(
+                "max_rhs_per_ms",
+                integrator::DEFAULT_MAX_RHS_PER_MS as i32,
+                Spec::parameter(integrator::DEFAULT_MAX_RHS_PER_MS as f64).range(100.0, i32::MAX as f64).describe("Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it"),
+            ),
         }
     }
 
@@ -291,7 +297,12 @@ noise if its standard deviation is set).</p>"#,
             .holding_state(&start, &wrench)
             .map_err(|e| ModelError::error(format!("pose_start cannot be held: {e}")))?;
         let seed = values.integer(io.noise_seed) as u64;
-        let settings = Settings { tolerance: v(io.tolerance), macro_step: v(io.macro_step), ..Settings::default() };
+        let settings = Settings {
+            tolerance: v(io.tolerance),
+            macro_step: v(io.macro_step),
+            max_rhs_per_ms: values.integer(io.max_rhs_per_ms) as u64,
+            ..Settings::default()
+        };
         let mut model = StewartPlatform {
             config,
             plant: Some(plant),

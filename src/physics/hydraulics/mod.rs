@@ -383,11 +383,22 @@ impl LegModel {
     /// limit spring. (The cavitation barrier adds `2 E/(V band) · |A ẋ|` when a chamber
     /// cavitates near its end; that mode is a pure decay towards `p_cav`.)
     pub fn stiffest_rate(&self) -> f64 {
+        self.stiffest_mode().0
+    }
+
+    /// [`Self::stiffest_rate`] and which parameters set it (for messages).
+    pub fn stiffest_mode(&self) -> (f64, &'static str) {
         let c = &self.cylinder;
         let e_over_v = c.bulk_modulus / c.v_0a.min(c.v_0b);
         let orifice = e_over_v * 1.25 * self.valve.flow_gain * self.valve.xv_max / self.valve.p_transition.sqrt();
         let relief = e_over_v * c.relief_gain;
-        orifice.max(relief).max(self.valve.omega_stop)
+        let dead_volume = if c.v_0a <= c.v_0b { "V_0A" } else { "V_0B" };
+        let modes = [
+            (orifice, if dead_volume == "V_0A" { "the orifice at zero land drop on the dead volume V_0A (E, C_d, w, xv_max, p_transition)" } else { "the orifice at zero land drop on the dead volume V_0B (E, C_d, w, xv_max, p_transition)" }),
+            (relief, "the port relief valve on the smaller dead volume (relief_gain, E, V_0A/V_0B)"),
+            (self.valve.omega_stop, "the spool's limit spring (omega_spool_stop)"),
+        ];
+        modes.into_iter().fold((0.0, ""), |best, m| if m.0 > best.0 { m } else { best })
     }
 }
 

@@ -88,13 +88,29 @@ pub struct Settings {
     pub min_step: f64,
     /// Freeze the mechanics terms over each macro step (hydraulic mode only).
     pub multirate: bool,
+    /// Work budget: right-hand sides allowed per millisecond of the interval one call of
+    /// [`advance`] covers (at least one millisecond's worth). Past it, [`advance`] stops
+    /// with [`PlantError::WorkBudget`], naming what held the sub-steps down.
+    pub max_rhs_per_ms: u64,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Self { tolerance: DEFAULT_TOLERANCE, macro_step: 1e-3, min_step: 1e-10, multirate: true }
+        Self {
+            tolerance: DEFAULT_TOLERANCE,
+            macro_step: 1e-3,
+            min_step: 1e-10,
+            multirate: true,
+            max_rhs_per_ms: DEFAULT_MAX_RHS_PER_MS,
+        }
     }
 }
+
+/// Default work budget per simulated millisecond. Normal operation needs 8–40 (see the
+/// module doc, "Cost"), a tolerance of 1e-10 about 60; 10⁴ is ≈ 5 ms of one core per
+/// simulated ms, 250× the worst normal case, and 50× below what a needlessly stiff
+/// plant would spend (issue 8: ≈ 5·10⁵ per ms against an end stop).
+pub const DEFAULT_MAX_RHS_PER_MS: u64 = 10_000;
 
 /// Default local tolerance: the value at which the roll test meets 1 µm / 0.1 % with
 /// margin (see the convergence study).
@@ -239,16 +255,50 @@ pub fn advance(
     let big_h = duration / n as f64;
     let w = scales(plant);
     let multirate = settings.multirate && inputs.actuation == Actuation::Hydraulic;
-    for _ in 0..n {
+    let mut budget = Budget {
+        limit: settings.max_rhs_per_ms.saturating_mul(macro_steps(duration, 1e-3) as u64),
+        start: stepper.stats.rhs,
+        duration,
+        macro_start: 0.0,
+    };
+    for m in 0..n {
+        budget.macro_start = m as f64 * big_h;
         let terms = if multirate {
             stepper.stats.mechanics_terms += 1;
             Some(plant.mechanics_terms_at(y)?)
         } else {
             None
         };
-        macro_step(plant, y, inputs, big_h, terms.as_ref(), settings, &w, stepper)?;
+        macro_step(plant, y, inputs, big_h, terms.as_ref(), settings, &w, stepper, &budget)?;
     }
     Ok(())
+}
+
+/// The right-hand sides one call of [`advance`] may spend, and where it is.
+struct Budget {
+    limit: u64,
+    /// `stats.rhs` when the call began.
+    start: u64,
+    duration: f64,
+    /// Start of the current macro step, relative to the call's start (s).
+    macro_start: f64,
+}
+
+impl Budget {
+    /// `Err` if one more trial step (6 right-hand sides) would exceed the budget.
+    fn check(&self, stats: &Stats, t: f64, h: f64, limiter: Option<usize>) -> Result<(), PlantError> {
+        let spent = stats.rhs - self.start;
+        if spent + 6 <= self.limit {
+            return Ok(());
+        }
+        Err(PlantError::WorkBudget {
+            spent,
+            reached: self.macro_start + t,
+            duration: self.duration,
+            step: h,
+            limiter: limiter.map_or_else(|| "no component yet".to_string(), component_name),
+        })
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -261,14 +311,18 @@ fn macro_step(
     settings: &Settings,
     w: &Flat,
     stepper: &mut Stepper,
+    budget: &Budget,
 ) -> Result<(), PlantError> {
     let mut t = 0.0;
     let mut k1 = rhs(plant, y, inputs, terms, &mut stepper.stats)?;
     let mut h = stepper.step.min(big_h).max(settings.min_step);
+    // The component whose error estimate last set the step (for the budget's message).
+    let mut limiter = None;
     loop {
         let remaining = big_h - t;
         let last = h >= remaining * (1.0 - 1e-9);
         let h_try = if last { remaining } else { h };
+        budget.check(&stepper.stats, t, h_try, limiter)?;
         let outcome = dp_step(plant, y, &k1, h_try, inputs, terms, &mut stepper.stats);
         let (factor, accepted) = match outcome {
             Ok((y_new, k_new, err)) => {
@@ -280,6 +334,7 @@ fn macro_step(
                         at = i;
                     }
                 }
+                limiter = Some(at);
                 if worst <= 1.0 {
                     *y = y_new;
                     normalize_quaternion(y);

@@ -73,6 +73,10 @@ pub enum PlantError {
     NonFinite { quantity: String },
     /// The integrator could not meet its tolerance with the smallest allowed step.
     StepTooSmall { time: f64, step: f64, worst: String },
+    /// The work budget (`Settings::max_rhs_per_ms`) ran out: `spent` right-hand sides
+    /// had brought the state `reached` s into the `duration` s interval, with sub-steps
+    /// down to `step` s, set by the error estimate of `limiter`.
+    WorkBudget { spent: u64, reached: f64, duration: f64, step: f64, limiter: String },
 }
 
 impl std::fmt::Display for PlantError {
@@ -83,6 +87,13 @@ impl std::fmt::Display for PlantError {
             PlantError::StepTooSmall { time, step, worst } => write!(
                 f,
                 "integrator step fell to {step:e} s at t = {time} s without meeting the tolerance (worst component: {worst})"
+            ),
+            PlantError::WorkBudget { spent, reached, duration, step, limiter } => write!(
+                f,
+                "work budget exhausted: {spent} right-hand sides took the plant only {reached:.3e} s into the \
+                 {duration:e} s step; sub-steps were down to {step:.2e} s, limited by the error of {limiter}. \
+                 The plant is stiff there (a small dead volume or a fast mode against an end stop); \
+                 retry with a shorter step, or raise max_rhs_per_ms"
             ),
         }
     }
@@ -172,6 +183,15 @@ pub struct Observation {
     pub forces: [f64; 6],
 }
 
+/// The fastest local rate of a leg ([`LegModel::stiffest_rate`], 1/s) that [`Plant::new`]
+/// accepts. Above it the explicit sub-steps a wide-open valve against a blocked piston
+/// needs (≤ 3.3/rate = 33 ns) mean ≥ 2·10⁵ right-hand sides per simulated ms, 20× the
+/// default work budget: the plant could not hold an end-stop contact at all, so it is
+/// refused at initialization with the reason instead of discarding its first such step.
+/// (At the defaults the rate is 2.5·10⁴ 1/s; the issue-8 case, V_0B = 1.6e-7 m³ with a
+/// 3.8 mm stroke, is 1.5·10⁷ 1/s: accepted, and bounded by the work budget.)
+pub const MAX_STIFFEST_RATE: f64 = 1e8;
+
 /// Mechanics + six identical legs, built from validated parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Plant {
@@ -204,6 +224,17 @@ impl Plant {
             return Err(format!(
                 "stroke: the geometry's {} m and the cylinder's {} m differ",
                 p.geometry.stroke, p.hydraulics.stroke
+            ));
+        }
+        let (rate, mode) = leg.stiffest_mode();
+        if rate > MAX_STIFFEST_RATE {
+            let dead = leg.cylinder.v_0a.min(leg.cylinder.v_0b);
+            return Err(format!(
+                "needlessly stiff parameters: {mode} has a rate of {rate:.2e} 1/s (at most {MAX_STIFFEST_RATE:.0e} 1/s \
+                 accepted): an explicit integrator needs sub-steps of {:.1e} s wherever a valve is wide open against \
+                 a blocked piston. Dead volumes of real lines are cm³ (1e-6 m³ and more; smallest dead volume here \
+                 {dead:.3e} m³)",
+                3.3 / rate
             ));
         }
         Ok(Self { mechanics, leg, retracted_length: mechanics.joints.min_length() })
