@@ -10,10 +10,14 @@
 //! is each body's bias acceleration, derived analytically below.
 
 use super::geometry::{check, Geometry, Joints};
-use super::kinematics::{Leg, LegKinematics};
+use super::kinematics::LegKinematics;
+#[cfg(test)]
+use super::kinematics::Leg;
 use super::pose::{PoseRate, PoseState};
 use super::{MechanicsError, Result};
-use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+#[cfg(test)]
+use nalgebra::Matrix3x6;
 
 /// Masses and inertias (MODEL.md section 5). Inertias about each body's COM.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -105,6 +109,7 @@ pub struct Mechanics {
 }
 
 /// Velocity maps of one leg's bodies from the upper joint velocity `v_a` (all in L).
+#[cfg(test)]
 struct LegBodyJacobians {
     /// `P = I − n nᵀ`, projection across the leg.
     across: Matrix3<f64>,
@@ -119,6 +124,7 @@ struct LegBodyJacobians {
 }
 
 /// `J_ai = [I₃, −[R a_i]×]`: velocity of the upper joint from the twist.
+#[cfg(test)]
 fn upper_joint_jacobian(upper_joint: &Vector3<f64>) -> Matrix3x6<f64> {
     let mut j = Matrix3x6::zeros();
     j.fixed_view_mut::<3, 3>(0, 0)
@@ -164,6 +170,7 @@ impl Mechanics {
             * rotation.transpose()
     }
 
+    #[cfg(test)]
     fn leg_body_jacobians(&self, leg: &Leg) -> LegBodyJacobians {
         let (n, l) = (leg.unit, leg.length);
         let m = &self.mass;
@@ -179,7 +186,96 @@ impl Mechanics {
     }
 
     /// `M`, `C q̄̇` and `G` in one pass (what a computed-force controller needs).
+    ///
+    /// Per leg in closed form, with `P = I − n nᵀ`: the rod, cylinder and swing maps of
+    /// [`LegBodyJacobians`] are all `α I + β P` or `[n]×/l`, so the leg's inertia at its
+    /// upper joint is `m_a I + c P`, `c = m_a (k_a² − 2 k_a) + m_b k_b² + (I_ay + I_by)/l²`
+    /// (`k = e/l`; the swing term `−[n]× I_leg [n]×/l² = (I_ay + I_by) P/l²`), and mapped
+    /// by `J_ai = [I₃, −[R a_i]×]` it is `(m_a + c) J_aiᵀ J_ai − c j jᵀ` with `j = J_aiᵀ n`,
+    /// the leg's Jacobian row. Same terms as the body-by-body products (tested against
+    /// them), at a fifth of the cost.
     pub fn dynamics_terms(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> DynamicsTerms {
+        let m = &self.mass;
+        let (velocity, omega) = twist_parts(twist);
+        let platform_inertia = self.platform_inertia(&legs.rotation);
+
+        let mut mass_matrix = Matrix6::zeros();
+        mass_matrix
+            .fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Matrix3::identity() * m.m_p));
+        mass_matrix
+            .fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&platform_inertia);
+        let gyroscopic = omega.cross(&(platform_inertia * omega));
+        let mut velocity_product =
+            Vector6::new(0.0, 0.0, 0.0, gyroscopic.x, gyroscopic.y, gyroscopic.z);
+        let mut gravity = Vector6::new(
+            m.m_p * m.gravity.x,
+            m.m_p * m.gravity.y,
+            m.m_p * m.gravity.z,
+            0.0,
+            0.0,
+            0.0,
+        );
+        let (axial, transverse) = (m.i_a[0] + m.i_b[0], m.i_a[1] + m.i_b[1]);
+
+        for leg in &legs.legs {
+            let (n, l, r) = (leg.unit, leg.length, leg.upper_joint);
+            let inv_l = 1.0 / l;
+            let (k_a, k_b) = (m.e_a * inv_l, m.e_b * inv_l);
+            let across = |v: &Vector3<f64>| v - n * n.dot(v);
+            let inertia = |v: &Vector3<f64>| n * (axial * n.dot(v)) + across(v) * transverse;
+
+            // Eq (13): (m_a + c) J_aᵀ J_a − c j jᵀ.
+            let c = m.m_a * (k_a * k_a - 2.0 * k_a) + m.m_b * k_b * k_b + transverse * inv_l * inv_l;
+            let a = m.m_a + c;
+            let moment = r.cross(&n);
+            let j = Vector6::new(n.x, n.y, n.z, moment.x, moment.y, moment.z);
+            mass_matrix -= (j * j.transpose()) * c;
+            let r_cross = r.cross_matrix() * a;
+            for d in 0..3 {
+                mass_matrix[(d, d)] += a;
+            }
+            let mut upper_right = mass_matrix.fixed_view_mut::<3, 3>(0, 3);
+            upper_right -= &r_cross;
+            let mut lower_left = mass_matrix.fixed_view_mut::<3, 3>(3, 0);
+            lower_left += &r_cross;
+            let mut rotational = mass_matrix.fixed_view_mut::<3, 3>(3, 3);
+            rotational += (Matrix3::identity() * r.norm_squared() - r * r.transpose()) * a;
+
+            // Eq (11) with the sum over legs: (rodᵀ m_a + cylinderᵀ m_b) g.
+            let weight = m.gravity * m.m_a + across(&m.gravity) * ((m.m_b * m.e_b - m.m_a * m.e_a) * inv_l);
+            gravity += at_upper_joint(&r, &weight);
+
+            // Bias accelerations (the part of each body's acceleration not ∝ q̄̈):
+            let v_a = velocity + omega.cross(&r);
+            let bias_a = omega.cross(&omega.cross(&r)); // d/dt(ω × r) at fixed ω
+            let length_rate = n.dot(&v_a);
+            let n_dot = across(&v_a) * inv_l;
+            let omega_leg = n.cross(&v_a) * inv_l;
+            // n̈ = P a_a / l − 2 ṅ l̇ / l − n |ṅ|²  (from ṅ = P v_a / l).
+            let bias_n = across(&bias_a) * inv_l - n_dot * (2.0 * length_rate * inv_l) - n * n_dot.norm_squared();
+            let bias_rod = bias_a - bias_n * m.e_a;
+            let bias_cylinder = bias_n * m.e_b;
+            // ω̇_l = (n × a_a − 2 l̇ ω_l) / l  (ṅ × v_a = −l̇ ω_l).
+            let bias_swing = (n.cross(&bias_a) - omega_leg * (2.0 * length_rate)) * inv_l;
+            let swing_torque = inertia(&bias_swing) + omega_leg.cross(&inertia(&omega_leg));
+            // rodᵀ = I − k_a P, cylinderᵀ = k_b P, swingᵀ τ = −n × τ / l.
+            let bias_force = (bias_rod - across(&bias_rod) * k_a) * m.m_a + across(&bias_cylinder) * (k_b * m.m_b)
+                - n.cross(&swing_torque) * inv_l;
+            velocity_product += at_upper_joint(&r, &bias_force);
+        }
+        DynamicsTerms {
+            mass_matrix,
+            velocity_product,
+            gravity,
+        }
+    }
+
+#[cfg(test)]
+    /// The body-by-body products of [`LegBodyJacobians`]: the reference the closed form
+    /// of [`Mechanics::dynamics_terms`] is tested against.
+    pub(crate) fn dynamics_terms_by_body_jacobians(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> DynamicsTerms {
         let m = &self.mass;
         let (velocity, omega) = twist_parts(twist);
         let platform_inertia = self.platform_inertia(&legs.rotation);
@@ -603,6 +699,27 @@ mod tests {
         );
         // The legs only add inertia: M is at least the bare platform's (min inertia 12 kg·m²).
         assert!(smallest >= 12.0 * (1.0 - 1e-12));
+    }
+
+    #[test]
+    fn closed_form_terms_equal_the_body_by_body_products() {
+        let mut rng = Prng::new(14);
+        for mech in [default_mechanics(), variant_mechanics()] {
+            for _ in 0..50 {
+                let pose = rng.pose_near_home();
+                let twist = rng.vector6(0.5);
+                let legs = mech.leg_kinematics(&pose).unwrap();
+                let fast = mech.dynamics_terms(&legs, &twist);
+                let reference = mech.dynamics_terms_by_body_jacobians(&legs, &twist);
+                let close = |a: &[f64], b: &[f64]| {
+                    let scale = b.iter().fold(1e-300f64, |s, v| s.max(v.abs()));
+                    a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-12 * scale)
+                };
+                assert!(close(fast.mass_matrix.as_slice(), reference.mass_matrix.as_slice()), "{} vs {}", fast.mass_matrix, reference.mass_matrix);
+                assert!(close(fast.velocity_product.as_slice(), reference.velocity_product.as_slice()));
+                assert!(close(fast.gravity.as_slice(), reference.gravity.as_slice()));
+            }
+        }
     }
 
     #[test]
