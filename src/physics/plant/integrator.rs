@@ -75,7 +75,7 @@
 //! the communication step's length (`ceil(Δt / macro_step)` equal parts), so a 1 s
 //! communication step integrates the same way as a thousand 1 ms steps.
 
-use super::{component_name, Actuation, Flat, Inputs, MechanicsTerms, Plant, PlantError, LEGS, N_STATE, POSE, TWIST};
+use super::{component_name, Actuation, Flat, Inputs, MechanicsTerms, Plant, PlantError, StateDerivative, LEGS, N_STATE, POSE, TWIST};
 
 /// Integrator settings.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -128,16 +128,24 @@ pub struct Stats {
 }
 
 /// What the integrator carries from one call to the next (part of the FMU state).
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct Stepper {
     /// Proposed next sub-step (s).
     pub step: f64,
     pub stats: Stats,
+    /// The derivative at the last accepted state (first-same-as-last across macro steps
+    /// and calls): the next macro step starts from it under its new inputs and frozen
+    /// terms instead of a new evaluation. Not serialized: it equals a new evaluation bit
+    /// for bit ([`StateDerivative::with_inputs`]), so a restored state integrates the same.
+    /// (Written by every trial step's last stage; valid only while its state is the
+    /// integrator's.)
+    #[serde(skip)]
+    pub last: StateDerivative,
 }
 
 impl Default for Stepper {
     fn default() -> Self {
-        Self { step: 1e-4, stats: Stats::default() }
+        Self { step: 1e-4, stats: Stats::default(), last: StateDerivative::default() }
     }
 }
 
@@ -189,8 +197,11 @@ fn rhs(plant: &Plant, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>,
     plant.derivative(y, inputs, terms)
 }
 
-/// One Dormand–Prince step of size `h` from `y` with `k1 = f(y)`: the 5th-order solution,
-/// its derivative there (FSAL) and the error estimate vector.
+/// One Dormand–Prince step of size `h` from `y` with `k1 = f(y)`: the error estimate
+/// vector; into `last`, the 5th-order solution (its quaternion renormalized) and the
+/// derivative there (FSAL, evaluated after the projection, so it is exactly the next
+/// step's `f(y)`).
+#[allow(clippy::too_many_arguments)]
 fn dp_step(
     plant: &Plant,
     y: &Flat,
@@ -199,7 +210,8 @@ fn dp_step(
     inputs: &Inputs,
     terms: Option<&MechanicsTerms>,
     stats: &mut Stats,
-) -> Result<(Flat, Flat, Flat), PlantError> {
+    last: &mut StateDerivative,
+) -> Result<Flat, PlantError> {
     let mut k = [[0.0; N_STATE]; 7];
     k[0] = *k1;
     for s in 1..7 {
@@ -212,18 +224,27 @@ fn dp_step(
                 }
             }
         }
-        k[s] = rhs(plant, &ys, inputs, terms, stats)?;
-        if s == 6 {
-            // Stage 7 is evaluated at the 5th-order solution (FSAL).
-            let mut err = [0.0; N_STATE];
-            for (j, kj) in k.iter().enumerate() {
-                for i in 0..N_STATE {
-                    err[i] += E[j] * h * kj[i];
-                }
-            }
-            let _ = C;
-            return Ok((ys, k[6], err));
+        if s < 6 {
+            k[s] = rhs(plant, &ys, inputs, terms, stats)?;
+            continue;
         }
+        // Stage 7 is evaluated at the 5th-order solution (FSAL). The projection onto
+        // unit quaternions moves it by the quaternion's drift, O(tolerance), which
+        // changes the error estimate by far less than the tolerance.
+        normalize_quaternion(&mut ys);
+        stats.rhs += 1;
+        if terms.is_none() {
+            stats.mechanics_terms += 1;
+        }
+        k[6] = plant.derivative_keeping(&ys, inputs, terms, last)?;
+        let mut err = [0.0; N_STATE];
+        for (j, kj) in k.iter().enumerate() {
+            for i in 0..N_STATE {
+                err[i] += E[j] * h * kj[i];
+            }
+        }
+        let _ = C;
+        return Ok(err);
     }
     unreachable!("the loop returns at its last stage")
 }
@@ -314,7 +335,13 @@ fn macro_step(
     budget: &Budget,
 ) -> Result<(), PlantError> {
     let mut t = 0.0;
-    let mut k1 = rhs(plant, y, inputs, terms, &mut stepper.stats)?;
+    // First same as last across macro steps: the previous step's last stage under the
+    // new inputs and terms, equal to a new evaluation (see `Stepper::last`).
+    let reused = if stepper.last.state == *y { stepper.last.with_inputs(plant, inputs, terms) } else { None };
+    let mut k1 = match reused {
+        Some(k1) => k1?,
+        None => rhs(plant, y, inputs, terms, &mut stepper.stats)?,
+    };
     let mut h = stepper.step.min(big_h).max(settings.min_step);
     // The component whose error estimate last set the step (for the budget's message).
     let mut limiter = None;
@@ -323,9 +350,9 @@ fn macro_step(
         let last = h >= remaining * (1.0 - 1e-9);
         let h_try = if last { remaining } else { h };
         budget.check(&stepper.stats, t, h_try, limiter)?;
-        let outcome = dp_step(plant, y, &k1, h_try, inputs, terms, &mut stepper.stats);
+        let outcome = dp_step(plant, y, &k1, h_try, inputs, terms, &mut stepper.stats, &mut stepper.last);
         let (factor, accepted) = match outcome {
-            Ok((y_new, k_new, err)) => {
+            Ok(err) => {
                 let (mut worst, mut at) = (0.0f64, 0);
                 for i in 0..N_STATE {
                     let e = (err[i] / (settings.tolerance * w[i])).abs();
@@ -336,11 +363,8 @@ fn macro_step(
                 }
                 limiter = Some(at);
                 if worst <= 1.0 {
-                    *y = y_new;
-                    normalize_quaternion(y);
-                    k1 = k_new;
-                    // The quaternion was projected: its rate is unchanged to first order, so
-                    // the FSAL derivative is still valid for the error estimate.
+                    *y = stepper.last.state;
+                    k1 = stepper.last.rate;
                     let f = if worst == 0.0 { 5.0 } else { (0.9 * worst.powf(-0.2)).clamp(0.2, 5.0) };
                     (f, Some(at))
                 } else {
@@ -401,9 +425,9 @@ pub fn fixed_steps(
             }
         }
         let k1 = rhs(plant, y, inputs, terms.as_ref(), stats)?;
-        let (y_new, _, _) = dp_step(plant, y, &k1, h, inputs, terms.as_ref(), stats)?;
-        *y = y_new;
-        normalize_quaternion(y);
+        let mut last = StateDerivative::default();
+        dp_step(plant, y, &k1, h, inputs, terms.as_ref(), stats, &mut last)?;
+        *y = last.state;
         stats.accepted += 1;
     }
     Ok(())

@@ -173,6 +173,70 @@ impl MechanicsTerms {
     }
 }
 
+/// A right-hand side at one state with what the inputs do not change: the leg forces
+/// from the state alone (hydraulic: all of it; force mode: the end-stop cushion), `J_l`,
+/// and the 13-body terms if it evaluated them. The valve commands enter only the spool
+/// accelerations, the forces and wrench only `J_lᵀ F + W`, so the derivative at the same
+/// state under new inputs (and new frozen terms) is a few operations away, and equal to
+/// a new evaluation bit for bit (the same operations on the same numbers).
+#[derive(Clone, Debug)]
+pub struct StateDerivative {
+    /// The state it was evaluated at (NaN when nothing was: matches no state).
+    pub state: Flat,
+    pub rate: Flat,
+    pub actuation: Actuation,
+    jacobian: nalgebra::Matrix6<f64>,
+    state_forces: [f64; 6],
+    terms: Option<MechanicsTerms>,
+}
+
+impl Default for StateDerivative {
+    fn default() -> Self {
+        Self {
+            state: [f64::NAN; N_STATE],
+            rate: [0.0; N_STATE],
+            actuation: Actuation::Hydraulic,
+            jacobian: nalgebra::Matrix6::zeros(),
+            state_forces: [0.0; 6],
+            terms: None,
+        }
+    }
+}
+
+impl StateDerivative {
+    /// The derivative at [`Self::state`] under `inputs` and mechanics `terms` (as
+    /// [`Plant::derivative`] takes them); `None` if it cannot be had without a new
+    /// evaluation (other actuation, or the 13-body terms are needed and were not kept).
+    pub fn with_inputs(&self, plant: &Plant, inputs: &Inputs, terms: Option<&MechanicsTerms>) -> Option<Result<Flat, PlantError>> {
+        if inputs.actuation != self.actuation {
+            return None;
+        }
+        let terms = terms.or(self.terms.as_ref())?;
+        let mut dy = self.rate;
+        let mut forces = self.state_forces;
+        match inputs.actuation {
+            Actuation::Hydraulic => {
+                let valve = &plant.leg.valve;
+                for i in 0..6 {
+                    let k = LEGS + 4 * i;
+                    dy[k + 1] = valve.spool_acceleration(inputs.u[i], self.state[k], self.state[k + 1]);
+                }
+            }
+            Actuation::Force => {
+                for (f, c) in forces.iter_mut().zip(&inputs.force_cmd) {
+                    *f = c + *f;
+                }
+            }
+        }
+        let generalized = self.jacobian.transpose() * Vector6::from(forces) + inputs.wrench;
+        dy[TWIST..TWIST + 6].copy_from_slice(terms.acceleration(&generalized).as_slice());
+        Some(match dy.iter().position(|v| !v.is_finite()) {
+            Some(k) => Err(PlantError::NonFinite { quantity: format!("rate of {}", component_name(k)) }),
+            None => Ok(dy),
+        })
+    }
+}
+
 /// Everything derived from one state that outputs need.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Observation {
@@ -281,19 +345,55 @@ impl Plant {
     /// `G − C q̄̇` are taken from there (evaluated earlier); without, they are evaluated
     /// here, exactly. Kinematics (`l`, `J_l`) and hydraulics are always exact.
     pub fn derivative(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>) -> Result<Flat, PlantError> {
+        self.evaluate(y, inputs, terms, None)
+    }
+
+    /// [`Self::derivative`], also keeping in `keep` the parts of it that the inputs do not
+    /// change, so the derivative at the same state under new inputs can be had without a
+    /// new evaluation ([`StateDerivative::with_inputs`]).
+    pub fn derivative_keeping(
+        &self,
+        y: &Flat,
+        inputs: &Inputs,
+        terms: Option<&MechanicsTerms>,
+        keep: &mut StateDerivative,
+    ) -> Result<Flat, PlantError> {
+        self.evaluate(y, inputs, terms, Some(keep))
+    }
+
+    fn evaluate(
+        &self,
+        y: &Flat,
+        inputs: &Inputs,
+        terms: Option<&MechanicsTerms>,
+        keep: Option<&mut StateDerivative>,
+    ) -> Result<Flat, PlantError> {
         let s = PlantState::from_flat(y)?;
         let legs = self.mechanics.leg_kinematics(&s.pose)?;
         let mut dy = [0.0; N_STATE];
         let obs = self.leg_forces(&s, &legs, inputs, &mut dy);
         let generalized = legs.wrench_from_leg_forces(&obs.forces) + inputs.wrench;
-        let twist_rate = match terms {
-            Some(t) => t.acceleration(&generalized),
-            None => self.mechanics_terms(&legs, &s.twist)?.acceleration(&generalized),
+        let own_terms = match terms {
+            Some(_) => None,
+            None => Some(self.mechanics_terms(&legs, &s.twist)?),
         };
+        let twist_rate = terms.or(own_terms.as_ref()).expect("one of the two is set").acceleration(&generalized);
         dy[POSE..POSE + 7].copy_from_slice(&s.pose.rate(&s.twist).coordinates());
         dy[TWIST..TWIST + 6].copy_from_slice(twist_rate.as_slice());
         if let Some(k) = dy.iter().position(|v| !v.is_finite()) {
             return Err(PlantError::NonFinite { quantity: format!("rate of {}", component_name(k)) });
+        }
+        if let Some(keep) = keep {
+            keep.state = *y;
+            keep.rate = dy;
+            keep.actuation = inputs.actuation;
+            keep.jacobian = legs.jacobian;
+            keep.state_forces = match inputs.actuation {
+                Actuation::Hydraulic => obs.forces,
+                // The same numbers `leg_forces` added the command to.
+                Actuation::Force => std::array::from_fn(|i| self.leg.cylinder.stop_force(obs.pistons[i], obs.length_rates[i])),
+            };
+            keep.terms = own_terms;
         }
         Ok(dy)
     }

@@ -321,3 +321,40 @@ fn one_ms_and_one_s_communication_steps_agree() {
     println!("1 ms vs 1 s steps: |Δl| = {dl:e} m, |Δp|/p_s = {dp:e}; heave moved {moved:.4} m");
     assert!(dl < 1e-6 && dp < 1e-3, "{dl} {dp}");
 }
+
+#[test]
+fn first_same_as_last_across_steps_equals_a_new_evaluation_bit_for_bit() {
+    // The derivative kept from the last stage, under new inputs and new frozen terms,
+    // must equal a new evaluation exactly: a restored FMU state (which does not carry
+    // it) then integrates like an uninterrupted run, in both actuation modes.
+    let plant = plant_with(|_| {});
+    let forces = plant.mechanics.static_leg_forces(&PoseState::home()).unwrap();
+    for actuation in [Actuation::Hydraulic, Actuation::Force] {
+        let inputs = |k: usize| {
+            let t = k as f64 * 1e-3;
+            let wave: [f64; 6] = std::array::from_fn(|i| (std::f64::consts::TAU * (2.0 + 0.6 * i as f64) * t + i as f64).sin());
+            match actuation {
+                Actuation::Hydraulic => Inputs::hydraulic(wave.map(|w| 2.0 * w)),
+                Actuation::Force => Inputs::force(std::array::from_fn(|i| forces[i] + 50.0 * wave[i])),
+            }
+        };
+        let s = Settings::default();
+        let run = |forget_every: Option<usize>| {
+            let mut y = home_state(&plant);
+            let mut stepper = Stepper::default();
+            for k in 0..300 {
+                if forget_every.is_some_and(|n| k % n == 0) {
+                    stepper.last = StateDerivative::default();
+                }
+                advance(&plant, &mut y, &inputs(k), 1e-3, &s, &mut stepper).unwrap();
+            }
+            (y, stepper.stats)
+        };
+        let (kept, kept_stats) = run(None);
+        let (fresh, fresh_stats) = run(Some(1));
+        println!("{actuation:?}: kept {kept_stats:?}, fresh {fresh_stats:?}");
+        assert_eq!(kept, fresh, "{actuation:?}: reusing the last stage changed the result");
+        assert!(kept_stats.rhs + 299 <= fresh_stats.rhs, "{actuation:?}: nothing was reused");
+        assert!((kept[2] - home_state(&plant)[2]).abs() > 1e-7, "{actuation:?}: the platform did not move");
+    }
+}
