@@ -32,6 +32,14 @@ pub struct LegKinematics {
     pub jacobian: Matrix6<f64>,
 }
 
+impl Default for LegKinematics {
+    /// All zeros (no pose): a buffer for [`Joints::inverse_kinematics_into`].
+    fn default() -> Self {
+        let leg = Leg { upper_joint: Vector3::zeros(), vector: Vector3::zeros(), length: 0.0, unit: Vector3::zeros() };
+        Self { rotation: Matrix3::zeros(), legs: [leg; 6], jacobian: Matrix6::zeros() }
+    }
+}
+
 impl LegKinematics {
     pub fn lengths(&self) -> [f64; 6] {
         self.legs.map(|leg| leg.length)
@@ -84,19 +92,21 @@ pub struct ForwardKinematics {
 impl Joints {
     /// Closed-form inverse kinematics: leg vectors, lengths, unit vectors and `J_l`.
     pub fn inverse_kinematics(&self, pose: &PoseState) -> Result<LegKinematics> {
+        let mut out = LegKinematics::default();
+        self.inverse_kinematics_into(pose, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`Self::inverse_kinematics`] into `out` (the right-hand side's form: no copy of
+    /// the result).
+    pub fn inverse_kinematics_into(&self, pose: &PoseState, out: &mut LegKinematics) -> Result<()> {
         let rotation = pose.rotation();
         let c = pose.position;
         if !c.iter().chain(rotation.iter()).all(|v| v.is_finite()) {
             return Err(MechanicsError::NonFiniteInput { what: "pose" });
         }
-        let mut legs = [Leg {
-            upper_joint: Vector3::zeros(),
-            vector: Vector3::zeros(),
-            length: 0.0,
-            unit: Vector3::zeros(),
-        }; 6];
-        let mut jacobian = Matrix6::zeros();
-        for (i, leg) in legs.iter_mut().enumerate() {
+        out.rotation = rotation;
+        for i in 0..6 {
             let upper_joint = rotation * self.upper[i];
             let vector = c + upper_joint - self.lower[i];
             let length = vector.norm();
@@ -105,22 +115,18 @@ impl Joints {
             }
             let unit = vector / length;
             let moment = upper_joint.cross(&unit);
-            jacobian.set_row(
+            out.jacobian.set_row(
                 i,
                 &RowVector6::new(unit.x, unit.y, unit.z, moment.x, moment.y, moment.z),
             );
-            *leg = Leg {
+            out.legs[i] = Leg {
                 upper_joint,
                 vector,
                 length,
                 unit,
             };
         }
-        Ok(LegKinematics {
-            rotation,
-            legs,
-            jacobian,
-        })
+        Ok(())
     }
 
     /// Pose from six measured lengths: Newton–Raphson on `l(q) − l_meas`, starting at

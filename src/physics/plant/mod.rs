@@ -319,8 +319,8 @@ impl Plant {
     }
 
     /// Leg forces and leg-state rates at one state (hydraulic or force mode).
-    fn leg_forces(&self, s: &PlantState, legs: &LegKinematics, inputs: &Inputs, dy: &mut Flat) -> Observation {
-        let length_rates = legs.length_rates(&s.twist);
+    fn leg_forces_at(&self, y: &Flat, twist: &Vector6<f64>, legs: &LegKinematics, inputs: &Inputs, dy: &mut Flat) -> Observation {
+        let length_rates = legs.length_rates(twist);
         let mut obs = Observation { lengths: legs.lengths(), length_rates, pistons: [0.0; 6], forces: [0.0; 6] };
         for i in 0..6 {
             let x = obs.lengths[i] - self.retracted_length;
@@ -328,7 +328,9 @@ impl Plant {
             obs.pistons[i] = x;
             match inputs.actuation {
                 Actuation::Hydraulic => {
-                    let r = self.leg.evaluate(&s.legs[i], inputs.u[i], x, x_dot);
+                    let k = LEGS + 4 * i;
+                    let state = LegState { x_v: y[k], v_v: y[k + 1], p_a: y[k + 2], p_b: y[k + 3] };
+                    let r = self.leg.evaluate(&state, inputs.u[i], x, x_dot);
                     obs.forces[i] = r.force;
                     dy[LEGS + 4 * i..LEGS + 4 * i + 4].copy_from_slice(&r.d_state.to_array());
                 }
@@ -368,17 +370,24 @@ impl Plant {
         terms: Option<&MechanicsTerms>,
         keep: Option<&mut StateDerivative>,
     ) -> Result<Flat, PlantError> {
-        let s = PlantState::from_flat(y)?;
-        let legs = self.mechanics.leg_kinematics(&s.pose)?;
+        if let Some(k) = y.iter().position(|v| !v.is_finite()) {
+            return Err(PlantError::NonFinite { quantity: component_name(k) });
+        }
+        let mut pose = [0.0; 7];
+        pose.copy_from_slice(&y[POSE..POSE + 7]);
+        let pose = PoseState::from_coordinates(&pose)?;
+        let twist = Vector6::from_column_slice(&y[TWIST..TWIST + 6]);
+        let mut legs = LegKinematics::default();
+        self.mechanics.joints.inverse_kinematics_into(&pose, &mut legs)?;
         let mut dy = [0.0; N_STATE];
-        let obs = self.leg_forces(&s, &legs, inputs, &mut dy);
+        let obs = self.leg_forces_at(y, &twist, &legs, inputs, &mut dy);
         let generalized = legs.wrench_from_leg_forces(&obs.forces) + inputs.wrench;
         let own_terms = match terms {
             Some(_) => None,
-            None => Some(self.mechanics_terms(&legs, &s.twist)?),
+            None => Some(self.mechanics_terms(&legs, &twist)?),
         };
         let twist_rate = terms.or(own_terms.as_ref()).expect("one of the two is set").acceleration(&generalized);
-        dy[POSE..POSE + 7].copy_from_slice(&s.pose.rate(&s.twist).coordinates());
+        dy[POSE..POSE + 7].copy_from_slice(&pose.rate(&twist).coordinates());
         dy[TWIST..TWIST + 6].copy_from_slice(twist_rate.as_slice());
         if let Some(k) = dy.iter().position(|v| !v.is_finite()) {
             return Err(PlantError::NonFinite { quantity: format!("rate of {}", component_name(k)) });
@@ -402,8 +411,18 @@ impl Plant {
     pub fn observe(&self, y: &Flat, inputs: &Inputs) -> Result<Observation, PlantError> {
         let s = PlantState::from_flat(y)?;
         let legs = self.mechanics.leg_kinematics(&s.pose)?;
-        let mut scratch = [0.0; N_STATE];
-        Ok(self.leg_forces(&s, &legs, inputs, &mut scratch))
+        let length_rates = legs.length_rates(&s.twist);
+        let mut obs = Observation { lengths: legs.lengths(), length_rates, pistons: [0.0; 6], forces: [0.0; 6] };
+        for i in 0..6 {
+            let (x, x_dot) = (obs.lengths[i] - self.retracted_length, length_rates[i]);
+            obs.pistons[i] = x;
+            // The force alone (no flows): what `LegModel::evaluate` computes it with.
+            obs.forces[i] = match inputs.actuation {
+                Actuation::Hydraulic => self.leg.actuator_force(&s.legs[i], x, x_dot),
+                Actuation::Force => inputs.force_cmd[i] + self.leg.cylinder.stop_force(x, x_dot),
+            };
+        }
+        Ok(obs)
     }
 
     /// At rest at `pose`, valves centred, chamber pressures that statically hold the
