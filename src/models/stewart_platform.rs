@@ -12,7 +12,7 @@ use crate::physics::mechanics::{pose_dot, Geometry, PoseState};
 
 use super::parameters::{hydraulic_fmi_name, mass_properties, GeometryIo, HydraulicIo, MassIo};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
-use crate::physics::plant::{Actuation, Flat, Inputs, Plant, PlantParams, LEGS, N_STATE};
+use crate::physics::plant::{Actuation, Flat, Inputs, Observation, Plant, PlantParams, LEGS, N_STATE};
 
 const DOF: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
 
@@ -120,10 +120,14 @@ impl StewartPlatform {
         }
     }
 
-    /// Sensor values and the true pose into the outputs; refuses to output NaN.
-    fn write_outputs(&mut self, plant: &Plant, io: &Io, values: &mut Values, inputs: &Inputs) -> Result<(), ModelError> {
+    /// Sensor values and the true pose into the outputs; refuses to output NaN. `obs`:
+    /// the observation of the current state if the caller has it.
+    fn write_outputs(&mut self, plant: &Plant, io: &Io, values: &mut Values, inputs: &Inputs, obs: Option<Observation>) -> Result<(), ModelError> {
         let y = self.flat();
-        let obs = plant.observe(&y, inputs).map_err(|e| ModelError::error(format!("outputs: {e}")))?;
+        let obs = match obs {
+            Some(obs) => obs,
+            None => plant.observe(&y, inputs).map_err(|e| ModelError::error(format!("outputs: {e}")))?,
+        };
         let s = crate::physics::plant::PlantState::from_flat(&y).map_err(|e| ModelError::error(e.to_string()))?;
         let pose = s.pose.pose();
         let rates = pose_dot(&s.pose, &s.twist).map_err(|e| ModelError::discard(format!("pose_dot: {e}")))?;
@@ -165,8 +169,9 @@ impl StewartPlatform {
         Ok(())
     }
 
-    /// Warn once per leg the first time its piston leaves `[0, S]`.
-    fn check_end_stops(&mut self, plant: &Plant, y: &Flat, inputs: &Inputs, time: f64, log: &Logger) -> Result<(), ModelError> {
+    /// Warn once per leg the first time its piston leaves `[0, S]`; returns the
+    /// observation it made.
+    fn check_end_stops(&mut self, plant: &Plant, y: &Flat, inputs: &Inputs, time: f64, log: &Logger) -> Result<Observation, ModelError> {
         let obs = plant.observe(y, inputs).map_err(|e| ModelError::discard(e.to_string()))?;
         let stroke = plant.leg.cylinder.stroke;
         for i in 0..6 {
@@ -180,7 +185,7 @@ impl StewartPlatform {
                 ));
             }
         }
-        Ok(())
+        Ok(obs)
     }
 }
 
@@ -318,7 +323,7 @@ noise if its standard deviation is set).</p>"#,
         };
         model.store(&held.to_flat());
         let inputs = model.inputs(io, values);
-        model.write_outputs(&plant, io, values, &inputs)?;
+        model.write_outputs(&plant, io, values, &inputs, None)?;
         let p_a: Vec<String> = held.legs.iter().map(|l| format!("{:.2}", l.p_a * 1e-5)).collect();
         log.event(&format!(
             "StewartPlatform initialized: {} actuation, base height H = {:.4} m, holding pA = [{}] bar",
@@ -340,13 +345,14 @@ noise if its standard deviation is set).</p>"#,
         // noticed within one macro step of the contact.
         let n = integrator::macro_steps(step, self.settings.macro_step);
         let h = step / n as f64;
+        let mut obs = None;
         for k in 0..n {
             integrator::advance(&plant, &mut y, &inputs, h, &self.settings, &mut self.stepper)
                 .map_err(|e| ModelError::discard(format!("at t = {:.6} s: {e}", time + k as f64 * h)))?;
-            self.check_end_stops(&plant, &y, &inputs, time + (k + 1) as f64 * h, log)?;
+            obs = Some(self.check_end_stops(&plant, &y, &inputs, time + (k + 1) as f64 * h, log)?);
         }
         self.store(&y);
-        self.write_outputs(&plant, io, values, &inputs)
+        self.write_outputs(&plant, io, values, &inputs, obs)
     }
 }
 
