@@ -215,14 +215,16 @@ fn dp_step(
     let mut k = [[0.0; N_STATE]; 7];
     k[0] = *k1;
     for s in 1..7 {
-        let mut ys = *y;
-        for (j, kj) in k.iter().enumerate().take(s) {
-            let a = A[s][j] * h;
-            if a != 0.0 {
-                for i in 0..N_STATE {
-                    ys[i] += a * kj[i];
-                }
+        // y + h Σ a_sj k_j, summed in stage order per component, in registers (a zero
+        // a_sj adds an exact 0: the rates are finite).
+        let a: [f64; 6] = std::array::from_fn(|j| A[s][j] * h);
+        let mut ys = [0.0; N_STATE];
+        for i in 0..N_STATE {
+            let mut acc = y[i];
+            for j in 0..s {
+                acc += a[j] * k[j][i];
             }
+            ys[i] = acc;
         }
         if s < 6 {
             k[s] = rhs(plant, &ys, inputs, terms, stats)?;
@@ -237,11 +239,14 @@ fn dp_step(
             stats.mechanics_terms += 1;
         }
         k[6] = plant.derivative_keeping(&ys, inputs, terms, last)?;
+        let e: [f64; 7] = std::array::from_fn(|j| E[j] * h);
         let mut err = [0.0; N_STATE];
-        for (j, kj) in k.iter().enumerate() {
-            for i in 0..N_STATE {
-                err[i] += E[j] * h * kj[i];
+        for i in 0..N_STATE {
+            let mut acc = 0.0;
+            for j in 0..7 {
+                acc += e[j] * k[j][i];
             }
+            err[i] = acc;
         }
         let _ = C;
         return Ok(err);
