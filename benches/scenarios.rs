@@ -137,6 +137,9 @@ fn run_fmu(scenario: Scenario, driver: &Driver, n: usize) -> f64 {
     let (u_refs, f_refs, l_refs) = (refs("u"), refs("force_cmd"), refs("length"));
     let input_refs = if scenario == Scenario::Force { &f_refs } else { &u_refs };
     let warm = scenario.window().0;
+    // STEWART_DUMP=<file>: every step's lengths and pressures, to compare versions.
+    let mut dump = std::env::var_os("STEWART_DUMP").map(|p| std::io::BufWriter::new(std::fs::File::create(p).unwrap()));
+    let pressure_refs: Vec<u32> = refs("pA").into_iter().chain(refs("pB")).collect();
     let mut start = Instant::now();
     for k in 0..warm + n {
         if k == warm {
@@ -147,6 +150,14 @@ fn run_fmu(scenario: Scenario, driver: &Driver, n: usize) -> f64 {
         inst.set_real(input_refs, &driver.command(k, &l));
         let status = inst.do_step(k as f64 * DT, DT);
         assert!(matches!(status, Status::Ok | Status::Warning), "{scenario:?} step {k}: {status:?}");
+        if let Some(out) = dump.as_mut() {
+            use std::io::Write;
+            let mut p = [0.0; 12];
+            inst.get_real(&l_refs, &mut l);
+            inst.get_real(&pressure_refs, &mut p);
+            let row: Vec<String> = l.iter().chain(&p).map(|v| format!("{v:e}")).collect();
+            writeln!(out, "{}", row.join(" ")).unwrap();
+        }
     }
     black_box(&inst);
     start.elapsed().as_secs_f64()

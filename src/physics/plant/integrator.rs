@@ -51,25 +51,70 @@
 //!
 //! | tolerance | multirate | max abs(Δl) | max abs(Δp)/p | RHS / ms | 13-body terms / ms |
 //! |---|---|---|---|---|---|
-//! | 1e-5 | yes | 4.4e-7 m | 4.4e-4 | 9.5 | 1 |
-//! | **1e-6** (default) | yes | **3.3e-8 m** | **4.4e-5** | 10.9 | 1 |
-//! | 1e-6 | no | 3.3e-8 m | 4.4e-5 | 10.9 | 10.9 |
-//! | 1e-7 | yes | 5.6e-9 m | 6.9e-6 | 17.0 | 1 |
-//! | 1e-8 | yes | 4.0e-9 m | 4.6e-6 | 21.0 | 1 |
+//! | 1e-5 | yes | 1.6e-6 m | 1.7e-3 | 8.3 | 1 |
+//! | **1e-6** (default) | yes | **1.5e-8 m** | **6.4e-5** | 9.5 | 1 |
+//! | 1e-6 | no | 1.5e-8 m | 6.4e-5 | 9.5 | 9.5 |
+//! | 1e-7 | yes | 4.7e-9 m | 1.2e-5 | 15.7 | 1 |
+//! | 1e-8 | yes | 4.1e-9 m | 4.4e-6 | 19.7 | 1 |
 //!
-//! The default meets 1 µm / 0.1 % with margins 30× / 22× over 1 s, and over the 2 s of
+//! The default meets 1 µm / 0.1 % with margins 65× / 15× over 1 s, and over the 2 s of
 //! `roll_test_*` (three full periods): abs(Δl) = 1.0e-7 m, abs(Δp)/p = 1.4e-4 (9.6× / 7×).
-//! The multirate error floor (≈ 4 nm) only shows below tolerance 1e-7. About 7 of the
-//! 10.9 evaluations per ms are the floor of one DP5 step per 1 ms communication step
-//! (FSAL is lost at each step, since inputs and frozen terms change); the rest are the
-//! friction reversals (18 per second in this test) and rejected steps.
+//! The multirate error floor (≈ 4 nm) only shows below tolerance 1e-7. The floor is one
+//! DP5 step per 1 ms communication step, 6 new evaluations: the first stage is kept from
+//! the last one (first same as last) across macro steps and calls, see below; the rest
+//! are the friction reversals (18 per second in this test) and rejected steps.
 //!
-//! Cost (criterion, this 2-core machine shared with other builds): cheap RHS ≈ 0.6 µs,
-//! 13-body terms ≈ 1.1 µs, so ≈ 7.2 µs per simulated ms in hydraulic mode: 140× real
-//! time, short of the 5 µs target. What bounds it: the cheap RHS (inverse kinematics and
-//! six leg evaluations with their `tanh`, `exp` and square roots) times the ≈ 11
-//! evaluations per ms that a 5th-order step per communication step plus the reversals
-//! need. Force mode evaluates the full dynamics at every stage (≈ 1.6 µs × 7).
+//! # First same as last across steps
+//!
+//! A new communication step brings new inputs and a macro step new frozen terms, so the
+//! last stage of the previous step is not `f(y)` any more. But the valve commands enter
+//! only the spool accelerations, and the force commands, the wrench and the frozen
+//! terms only `q̄̈ = M⁻¹ (J_lᵀ F + W + G − C q̄̇)`; [`StateDerivative`] keeps `J_l`, the
+//! state-only leg forces (and, in force mode, the 13-body terms) of the last stage, and
+//! rebuilds `f(y)` under the new inputs from them with the same operations on the same
+//! numbers as a new evaluation: bit for bit equal (test
+//! `first_same_as_last_across_steps_equals_a_new_evaluation_bit_for_bit`), so it is not
+//! part of the FMU state and a restored state integrates identically. The FSAL stage is
+//! evaluated at the renormalized solution for that (the quaternion projection moves it
+//! by O(tolerance), far below what the error estimate resolves). One evaluation of
+//! ≈ 7–9 per ms saved.
+//!
+//! # Work budget
+//!
+//! A valid but needlessly stiff plant (issue 8: a 3.8 mm stroke with a 0.16 cm³ dead
+//! volume, every valve wide open) needs sub-steps of ~0.1 µs against its end stops:
+//! 10⁴–10⁵ evaluations per ms, for as long as it runs. [`Settings::max_rhs_per_ms`]
+//! bounds the work of one [`advance`] to that many evaluations per millisecond it covers
+//! (at least one millisecond's worth, so a retry with a shorter step gets further per
+//! simulated second); past it [`PlantError::WorkBudget`] says how far the step got, the
+//! sub-step reached and the state component (leg, state) whose error estimate held it
+//! down. The default, 10⁴, is ≈ 250× the costliest normal case (the slam, ≈ 35 per ms).
+//! Parameters whose fastest local mode exceeds [`super::MAX_STIFFEST_RATE`] (1e8 1/s,
+//! sub-steps ≤ 33 ns: no budget could integrate them) are refused by [`Plant::new`].
+//!
+//! # Cost (issue 14; `cargo bench --bench scenarios`, `bash scripts/callgrind_plant.sh`)
+//!
+//! Instructions per simulated ms through the FMI instance at 1 ms steps (callgrind,
+//! independent of load; wall clock ≈ 10 instructions per ns on this machine when quiet):
+//!
+//! | scenario | RHS / ms | rejected / s | instructions / ms |
+//! |---|---|---|---|
+//! | roll test, closed loop | 7.3 | 64 | 60 k (was 78 k) |
+//! | open-loop sines 2–5 Hz | 9.0 | 158 | 69 k (was 87 k) |
+//! | valves slammed into the end stops | 34 | 1385 | 312 k (was 362 k) |
+//! | force mode, static + 50 N at 5 Hz | 6.7 | 52 | 71 k (was 112 k) |
+//!
+//! Where one roll-test millisecond goes (instructions): 7.3 right-hand sides × 4.4 k
+//! = 32 k (six legs 2.4 k: each leg's `exp`, `tanh`, two roots, two divisions and the
+//! branches of its regularizations ≈ 400; inverse kinematics 0.6 k; Cholesky solve,
+//! `J_lᵀ F`, pose rate, checks 1.4 k), the stage sums and error estimate of 1.3 trial
+//! steps ≈ 6 k, the 13-body terms once ≈ 6 k, outputs (observation, Euler angles and
+//! rates) ≈ 5 k, the FMI layer's trial copy ≈ 2.5 k. The floor of this design is one
+//! DP5 step per communication step (6 evaluations) at ≈ 3 k instructions each even
+//! with a leaner right-hand side: ≈ 30 k per ms, ≈ 3 µs. The slam is stability-limited:
+//! a wide-open valve against a blocked piston puts a pressure eigenvalue of ≈ 2.5e4 1/s
+//! on each chamber, so explicit sub-steps stay ≲ 0.13 ms (4.3 accepted and 1.4 rejected
+//! per ms); only a per-leg implicit treatment of the pressures would lift that.
 //!
 //! Every sub-step ends exactly on the macro grid, and the macro grid depends only on
 //! the communication step's length (`ceil(Δt / macro_step)` equal parts), so a 1 s
@@ -92,6 +137,24 @@ pub struct Settings {
     /// [`advance`] covers (at least one millisecond's worth). Past it, [`advance`] stops
     /// with [`PlantError::WorkBudget`], naming what held the sub-steps down.
     pub max_rhs_per_ms: u64,
+    /// The embedded pair in hydraulic mode: Dormand–Prince 5(4), which meets 1 µm at
+    /// friction reversals with ≈ 1 step per ms (Bogacki–Shampine 3(2) needs 25 % more
+    /// evaluations there and comes within 1.4× of the 0.1 % pressure bound).
+    pub hydraulic_method: Method,
+    /// The pair in force mode: Bogacki–Shampine 3(2). The motion is smooth except at
+    /// end-stop contact, so its 1 ms steps need 3 evaluations instead of 6, and through
+    /// the contact's kink it is far more accurate at the same tolerance (0.2 µm against
+    /// 140 µm for DP5; test `force_mode_into_the_end_stops_*`).
+    pub force_method: Method,
+}
+
+impl Settings {
+    fn method_for(&self, actuation: Actuation) -> Method {
+        match actuation {
+            Actuation::Hydraulic => self.hydraulic_method,
+            Actuation::Force => self.force_method,
+        }
+    }
 }
 
 impl Default for Settings {
@@ -102,6 +165,8 @@ impl Default for Settings {
             min_step: 1e-10,
             multirate: true,
             max_rhs_per_ms: DEFAULT_MAX_RHS_PER_MS,
+            hydraulic_method: Method::Dp5,
+            force_method: Method::Bs3,
         }
     }
 }
@@ -166,27 +231,65 @@ pub fn scales(plant: &Plant) -> Flat {
     w
 }
 
-// Dormand–Prince 5(4) tableau.
-const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
-const A: [[f64; 6]; 7] = [
-    [0.0; 6],
-    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
-    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
-    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
-    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
-];
-/// 5th-order weights minus 4th-order weights (the error estimate).
-const E: [f64; 7] = [
-    71.0 / 57600.0,
-    0.0,
-    -71.0 / 16695.0,
-    71.0 / 1920.0,
-    -17253.0 / 339200.0,
-    22.0 / 525.0,
-    -1.0 / 40.0,
-];
+/// An explicit embedded Runge–Kutta pair with first same as last: `stages` stages (the
+/// last at the solution), rows `a` (zero-padded), error weights `e` (higher- minus
+/// lower-order weights) and the step-size exponent `1/(lower order + 1)`.
+struct Tableau {
+    stages: usize,
+    a: [[f64; 6]; 7],
+    e: [f64; 7],
+    exponent: f64,
+}
+
+/// Dormand–Prince 5(4).
+const DP5: Tableau = Tableau {
+    stages: 7,
+    a: [
+        [0.0; 6],
+        [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+        [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+        [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
+        [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
+        [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+    ],
+    e: [71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0],
+    exponent: 0.2,
+};
+
+/// Bogacki–Shampine 3(2).
+const BS3: Tableau = Tableau {
+    stages: 4,
+    a: [
+        [0.0; 6],
+        [1.0 / 2.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 3.0 / 4.0, 0.0, 0.0, 0.0, 0.0],
+        [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0, 0.0, 0.0],
+        [0.0; 6],
+        [0.0; 6],
+        [0.0; 6],
+    ],
+    e: [2.0 / 9.0 - 7.0 / 24.0, 1.0 / 3.0 - 1.0 / 4.0, 4.0 / 9.0 - 1.0 / 3.0, -1.0 / 8.0, 0.0, 0.0, 0.0],
+    exponent: 1.0 / 3.0,
+};
+
+/// Which embedded pair the integrator uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Method {
+    /// Dormand–Prince 5(4): 6 new evaluations per step.
+    Dp5,
+    /// Bogacki–Shampine 3(2): 3 new evaluations per step.
+    Bs3,
+}
+
+impl Method {
+    fn tableau(self) -> &'static Tableau {
+        match self {
+            Method::Dp5 => &DP5,
+            Method::Bs3 => &BS3,
+        }
+    }
+}
 
 /// One right-hand side, counting the work.
 fn rhs(plant: &Plant, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, stats: &mut Stats) -> Result<Flat, PlantError> {
@@ -197,12 +300,12 @@ fn rhs(plant: &Plant, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>,
     plant.derivative(y, inputs, terms)
 }
 
-/// One Dormand–Prince step of size `h` from `y` with `k1 = f(y)`: the error estimate
-/// vector; into `last`, the 5th-order solution (its quaternion renormalized) and the
-/// derivative there (FSAL, evaluated after the projection, so it is exactly the next
-/// step's `f(y)`).
+/// One step of the pair `tab` of size `h` from `y` with `k1 = f(y)`: the error estimate
+/// vector; into `last`, the solution (its quaternion renormalized) and the derivative
+/// there (FSAL, evaluated after the projection, so it is exactly the next step's `f(y)`).
 #[allow(clippy::too_many_arguments)]
-fn dp_step(
+fn erk_step(
+    tab: &Tableau,
     plant: &Plant,
     y: &Flat,
     k1: &Flat,
@@ -214,10 +317,11 @@ fn dp_step(
 ) -> Result<Flat, PlantError> {
     let mut k = [[0.0; N_STATE]; 7];
     k[0] = *k1;
-    for s in 1..7 {
+    let n = tab.stages;
+    for s in 1..n {
         // y + h Σ a_sj k_j, summed in stage order per component, in registers (a zero
         // a_sj adds an exact 0: the rates are finite).
-        let a: [f64; 6] = std::array::from_fn(|j| A[s][j] * h);
+        let a: [f64; 6] = std::array::from_fn(|j| tab.a[s][j] * h);
         let mut ys = [0.0; N_STATE];
         for i in 0..N_STATE {
             let mut acc = y[i];
@@ -226,11 +330,11 @@ fn dp_step(
             }
             ys[i] = acc;
         }
-        if s < 6 {
+        if s < n - 1 {
             k[s] = rhs(plant, &ys, inputs, terms, stats)?;
             continue;
         }
-        // Stage 7 is evaluated at the 5th-order solution (FSAL). The projection onto
+        // The last stage is evaluated at the solution (FSAL). The projection onto
         // unit quaternions moves it by the quaternion's drift, O(tolerance), which
         // changes the error estimate by far less than the tolerance.
         normalize_quaternion(&mut ys);
@@ -238,17 +342,16 @@ fn dp_step(
         if terms.is_none() {
             stats.mechanics_terms += 1;
         }
-        k[6] = plant.derivative_keeping(&ys, inputs, terms, last)?;
-        let e: [f64; 7] = std::array::from_fn(|j| E[j] * h);
+        k[s] = plant.derivative_keeping(&ys, inputs, terms, last)?;
+        let e: [f64; 7] = std::array::from_fn(|j| tab.e[j] * h);
         let mut err = [0.0; N_STATE];
         for i in 0..N_STATE {
             let mut acc = 0.0;
-            for j in 0..7 {
+            for j in 0..n {
                 acc += e[j] * k[j][i];
             }
             err[i] = acc;
         }
-        let _ = C;
         return Ok(err);
     }
     unreachable!("the loop returns at its last stage")
@@ -355,7 +458,8 @@ fn macro_step(
         let last = h >= remaining * (1.0 - 1e-9);
         let h_try = if last { remaining } else { h };
         budget.check(&stepper.stats, t, h_try, limiter)?;
-        let outcome = dp_step(plant, y, &k1, h_try, inputs, terms, &mut stepper.stats, &mut stepper.last);
+        let tab = settings.method_for(inputs.actuation).tableau();
+        let outcome = erk_step(tab, plant, y, &k1, h_try, inputs, terms, &mut stepper.stats, &mut stepper.last);
         let (factor, accepted) = match outcome {
             Ok(err) => {
                 let (mut worst, mut at) = (0.0f64, 0);
@@ -370,13 +474,13 @@ fn macro_step(
                 if worst <= 1.0 {
                     *y = stepper.last.state;
                     k1 = stepper.last.rate;
-                    let f = if worst == 0.0 { 5.0 } else { (0.9 * worst.powf(-0.2)).clamp(0.2, 5.0) };
+                    let f = if worst == 0.0 { 5.0 } else { (0.9 * worst.powf(-tab.exponent)).clamp(0.2, 5.0) };
                     (f, Some(at))
                 } else {
                     if h_try <= settings.min_step {
                         return Err(PlantError::StepTooSmall { time: t, step: h_try, worst: component_name(at) });
                     }
-                    let f = if worst.is_finite() { (0.9 * worst.powf(-0.2)).clamp(0.1, 0.9) } else { 0.1 };
+                    let f = if worst.is_finite() { (0.9 * worst.powf(-tab.exponent)).clamp(0.1, 0.9) } else { 0.1 };
                     (f, None)
                 }
             }
@@ -431,7 +535,7 @@ pub fn fixed_steps(
         }
         let k1 = rhs(plant, y, inputs, terms.as_ref(), stats)?;
         let mut last = StateDerivative::default();
-        dp_step(plant, y, &k1, h, inputs, terms.as_ref(), stats, &mut last)?;
+        erk_step(&DP5, plant, y, &k1, h, inputs, terms.as_ref(), stats, &mut last)?;
         *y = last.state;
         stats.accepted += 1;
     }

@@ -1,7 +1,7 @@
 //! Whole-plant tests: the integrator's convergence and accuracy, statics, the heave mode,
 //! energy in force mode, communication-step independence.
 
-use super::integrator::{advance, fixed_steps, Settings, Stats, Stepper};
+use super::integrator::{advance, fixed_steps, Method, Settings, Stats, Stepper};
 use super::*;
 use crate::signals::FadedSinusoid;
 use nalgebra::Vector3;
@@ -357,4 +357,35 @@ fn first_same_as_last_across_steps_equals_a_new_evaluation_bit_for_bit() {
         assert!(kept_stats.rhs + 299 <= fresh_stats.rhs, "{actuation:?}: nothing was reused");
         assert!((kept[2] - home_state(&plant)[2]).abs() > 1e-7, "{actuation:?}: the platform did not move");
     }
+}
+
+#[test]
+fn force_mode_into_the_end_stops_meets_1um_against_a_10000x_tighter_reference() {
+    // Static holding forces plus 50 N at 5 Hz per leg (the benchmark's force scenario):
+    // the phase offsets leave a net impulse, so the legs drift into their cushioned end
+    // stops, where the rate has a kink at first contact. The default pair of force mode
+    // (Bogacki–Shampine 3(2)) at the default tolerance against Dormand–Prince at 1e-10.
+    let plant = plant_with(|_| {});
+    let forces = plant.mechanics.static_leg_forces(&PoseState::home()).unwrap();
+    let stroke = plant.leg.cylinder.stroke;
+    let run = |s: Settings| {
+        let mut y = home_state(&plant);
+        let mut stepper = Stepper::default();
+        let (mut lengths, mut deepest) = (vec![], 0.0f64);
+        for k in 0..2000 {
+            let t = k as f64 * 1e-3;
+            let f: [f64; 6] = std::array::from_fn(|i| forces[i] + 50.0 * (std::f64::consts::TAU * 5.0 * t + i as f64).cos());
+            advance(&plant, &mut y, &Inputs::force(f), 1e-3, &s, &mut stepper).unwrap();
+            let obs = plant.observe(&y, &Inputs::force(f)).unwrap();
+            deepest = obs.pistons.iter().fold(deepest, |d, &x| d.max(-x).max(x - stroke));
+            lengths.push(obs.lengths);
+        }
+        (lengths, deepest, stepper.stats)
+    };
+    let (reference, _, ref_stats) = run(Settings { tolerance: 1e-10, force_method: Method::Dp5, ..Settings::default() });
+    let (default, deepest, stats) = run(Settings::default());
+    let dl = default.iter().zip(&reference).flat_map(|(a, b)| (0..6).map(move |i| (a[i] - b[i]).abs())).fold(0.0, f64::max);
+    println!("force mode into the end stops: max |Δl| = {dl:.3e} m, deepest contact {deepest:.2e} m; default {stats:?}; reference {ref_stats:?}");
+    assert!(deepest > 0.0, "no leg reached an end stop");
+    assert!(dl < 1e-6, "leg length error {dl:e} m exceeds 1 µm");
 }
