@@ -1,4 +1,5 @@
-//! The integrator inside `fmi2DoStep`: multirate, error-controlled Dormand–Prince 5(4).
+//! The integrator inside `fmi2DoStep`: multirate, error-controlled Dormand–Prince 5(4)
+//! (hydraulic mode) and Bogacki–Shampine 3(2) (force mode).
 //!
 //! # What is stiff, and what limits the step
 //!
@@ -35,7 +36,8 @@
 //! the acceleration, but it acts like a small force error against the stiff oil columns:
 //! δF ≈ δM·q̈ ≈ 0.2 N gives a deflection δF/K_h ≈ 3e-8 µm, far below the bound. The
 //! force mode has no oil column to absorb it and is pure mechanics, so it evaluates the
-//! full dynamics at every stage (energy conservation needs that).
+//! full dynamics at every stage (energy conservation needs that), with the cheaper
+//! Bogacki–Shampine 3(2) pair (3 evaluations per step; see [`Settings::force_method`]).
 //!
 //! # Convergence study (tests `plant::tests::convergence_*`, `roll_test_*`; defaults)
 //!
@@ -95,26 +97,35 @@
 //! # Cost (issue 14; `cargo bench --bench scenarios`, `bash scripts/callgrind_plant.sh`)
 //!
 //! Instructions per simulated ms through the FMI instance at 1 ms steps (callgrind,
-//! independent of load; wall clock ≈ 10 instructions per ns on this machine when quiet):
+//! independent of load; the second half of each run, so start-up is left out; on this
+//! machine ≈ 10 instructions per ns when it is quiet):
 //!
-//! | scenario | RHS / ms | rejected / s | instructions / ms |
+//! | scenario | RHS / ms | rejected / s | instructions / ms, before → now |
 //! |---|---|---|---|
-//! | roll test, closed loop | 7.3 | 64 | 60 k (was 78 k) |
-//! | open-loop sines 2–5 Hz | 9.0 | 158 | 69 k (was 87 k) |
-//! | valves slammed into the end stops | 34 | 1385 | 312 k (was 362 k) |
-//! | force mode, static + 50 N at 5 Hz | 6.7 | 52 | 71 k (was 112 k) |
+//! | roll test, closed loop | 8.3 → 7.3 | 64 | 78 k → 57 k |
+//! | open-loop sines 2–5 Hz | 10.0 → 9.0 | 158 | 87 k → 66 k |
+//! | valves slammed into the end stops | 35.8 → 34.2 | 1385 | 362 k → 293 k |
+//! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 66 | 112 k → 52 k |
 //!
-//! Where one roll-test millisecond goes (instructions): 7.3 right-hand sides × 4.4 k
-//! = 32 k (six legs 2.4 k: each leg's `exp`, `tanh`, two roots, two divisions and the
-//! branches of its regularizations ≈ 400; inverse kinematics 0.6 k; Cholesky solve,
-//! `J_lᵀ F`, pose rate, checks 1.4 k), the stage sums and error estimate of 1.3 trial
-//! steps ≈ 6 k, the 13-body terms once ≈ 6 k, outputs (observation, Euler angles and
-//! rates) ≈ 5 k, the FMI layer's trial copy ≈ 2.5 k. The floor of this design is one
-//! DP5 step per communication step (6 evaluations) at ≈ 3 k instructions each even
-//! with a leaner right-hand side: ≈ 30 k per ms, ≈ 3 µs. The slam is stability-limited:
-//! a wide-open valve against a blocked piston puts a pressure eigenvalue of ≈ 2.5e4 1/s
-//! on each chamber, so explicit sub-steps stay ≲ 0.13 ms (4.3 accepted and 1.4 rejected
-//! per ms); only a per-leg implicit treatment of the pressures would lift that.
+//! Where one roll-test millisecond goes (instructions, ≈ 60 k per doStep): the
+//! right-hand sides 35 k (≈ 4.4 k each: six legs 2.4 k, i.e. ≈ 400 per leg for its
+//! `exp`, `tanh`, two roots, two divisions and the branches of its regularizations;
+//! inverse kinematics 0.7 k; `J_lᵀ F`, Cholesky solve, pose rate, checks 1.3 k); stage
+//! sums and error estimate ≈ 6.5 k; the 13-body terms once, 6.3 k (of which the closed
+//! form of `M`, `C q̄̇`, `G` 4.4 k); outputs 7 k (one observation, Euler angles and
+//! rates); the FMI layer's trial copy and the model's bookkeeping ≈ 2.5 k. Force mode
+//! (≈ 41 k per doStep): 4.1 right-hand sides of 6.7 k, two thirds of which the 13-body
+//! terms, and the same outputs.
+//!
+//! What bounds it: one DP5 step per communication step is 6 new evaluations; even a
+//! right-hand side stripped to its ≈ 2.5 k arithmetic instructions would leave ≈ 30 k
+//! per ms with the stage sums, outputs and FMI layer, ≈ 3 µs: the 2 µs target needs
+//! fewer evaluations per ms than a 5th-order step per 1 ms, which the 1 µm bound at the
+//! friction reversals does not allow (a 3rd-order pair needs 25 % more there). The slam
+//! is stability-limited: a wide-open valve against a blocked piston puts a pressure
+//! eigenvalue of ≈ 2.5e4 1/s on each chamber, so explicit sub-steps stay ≲ 0.13 ms
+//! (4.3 accepted and 1.4 rejected per ms); only a per-leg implicit (Rosenbrock)
+//! treatment of the pressures would lift that.
 //!
 //! Every sub-step ends exactly on the macro grid, and the macro grid depends only on
 //! the communication step's length (`ceil(Δt / macro_step)` equal parts), so a 1 s
