@@ -104,8 +104,8 @@
 //! |---|---|---|---|
 //! | roll test, closed loop | 8.3 → 7.3 | 64 | 78 k → 57 k |
 //! | open-loop sines 2–5 Hz | 10.0 → 9.0 | 158 | 87 k → 66 k |
-//! | valves slammed into the end stops | 35.8 → 34.2 | 1385 | 362 k → 293 k |
-//! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 66 | 112 k → 52 k |
+//! | valves slammed into the end stops | 35.8 → 34.7 | 1459 | 362 k → 293 k |
+//! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 57 → 66 | 112 k → 52 k |
 //!
 //! Where one roll-test millisecond goes (instructions, ≈ 60 k per doStep): the
 //! right-hand sides 35 k (≈ 4.4 k each: six legs 2.4 k, i.e. ≈ 400 per leg for its
@@ -124,7 +124,7 @@
 //! friction reversals does not allow (a 3rd-order pair needs 25 % more there). The slam
 //! is stability-limited: a wide-open valve against a blocked piston puts a pressure
 //! eigenvalue of ≈ 2.5e4 1/s on each chamber, so explicit sub-steps stay ≲ 0.13 ms
-//! (4.3 accepted and 1.4 rejected per ms); only a per-leg implicit (Rosenbrock)
+//! (4.3 accepted and 1.5 rejected per ms); only a per-leg implicit (Rosenbrock)
 //! treatment of the pressures would lift that.
 //!
 //! Every sub-step ends exactly on the macro grid, and the macro grid depends only on
