@@ -12,7 +12,7 @@ use crate::physics::mechanics::{pose_dot, Geometry, Mechanics, PoseState};
 
 use super::parameters::{hydraulic_error, hydraulic_range, mechanics_error, parameter_error, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
-use crate::physics::plant::{Actuation, Flat, Inputs, Plant, PlantParams, LEGS, N_STATE};
+use crate::physics::plant::{Actuation, Flat, Inputs, Observation, Plant, PlantParams, LEGS, N_STATE};
 
 const DOF: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
 
@@ -39,6 +39,7 @@ pub struct Io {
     noise_seed: IntegerVar,
     tolerance: RealVar,
     macro_step: RealVar,
+    max_rhs_per_ms: IntegerVar,
 }
 
 /// Plain-number copy of the parameters: serializable, rebuilds the [`Plant`].
@@ -119,10 +120,14 @@ impl StewartPlatform {
         }
     }
 
-    /// Sensor values and the true pose into the outputs; refuses to output NaN.
-    fn write_outputs(&mut self, plant: &Plant, io: &Io, values: &mut Values, inputs: &Inputs) -> Result<(), ModelError> {
+    /// Sensor values and the true pose into the outputs; refuses to output NaN. `obs`:
+    /// the observation of the current state if the caller has it.
+    fn write_outputs(&mut self, plant: &Plant, io: &Io, values: &mut Values, inputs: &Inputs, obs: Option<Observation>) -> Result<(), ModelError> {
         let y = self.flat();
-        let obs = plant.observe(&y, inputs).map_err(|e| ModelError::error(format!("outputs: {e}")))?;
+        let obs = match obs {
+            Some(obs) => obs,
+            None => plant.observe(&y, inputs).map_err(|e| ModelError::error(format!("outputs: {e}")))?,
+        };
         let s = crate::physics::plant::PlantState::from_flat(&y).map_err(|e| ModelError::error(e.to_string()))?;
         let pose = s.pose.pose();
         let rates = pose_dot(&s.pose, &s.twist).map_err(|e| ModelError::discard(format!("pose_dot: {e}")))?;
@@ -164,8 +169,9 @@ impl StewartPlatform {
         Ok(())
     }
 
-    /// Warn once per leg the first time its piston leaves `[0, S]`.
-    fn check_end_stops(&mut self, plant: &Plant, y: &Flat, inputs: &Inputs, time: f64, log: &Logger) -> Result<(), ModelError> {
+    /// Warn once per leg the first time its piston leaves `[0, S]`; returns the
+    /// observation it made.
+    fn check_end_stops(&mut self, plant: &Plant, y: &Flat, inputs: &Inputs, time: f64, log: &Logger) -> Result<Observation, ModelError> {
         let obs = plant.observe(y, inputs).map_err(|e| ModelError::discard(e.to_string()))?;
         let stroke = plant.leg.cylinder.stroke;
         for i in 0..6 {
@@ -179,7 +185,7 @@ impl StewartPlatform {
                 ));
             }
         }
-        Ok(())
+        Ok(obs)
     }
 }
 
@@ -286,6 +292,11 @@ noise if its standard deviation is set).</p>"#,
                 "macro_step",
                 p(1e-3, S, 1e-5, 1e-2, "Longest interval over which the 13-body mass matrix, Coriolis and gravity terms are held (hydraulic mode)"),
             ),
+            max_rhs_per_ms: d.integer(
+                "max_rhs_per_ms",
+                integrator::DEFAULT_MAX_RHS_PER_MS as i32,
+                Spec::parameter(integrator::DEFAULT_MAX_RHS_PER_MS as f64).range(100.0, i32::MAX as f64).describe("Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it"),
+            ),
         }
     }
 
@@ -312,7 +323,12 @@ noise if its standard deviation is set).</p>"#,
             .holding_state(&start, &wrench)
             .map_err(|e| ModelError::error(format!("pose_start cannot be held: {e}")))?;
         let seed = values.integer(io.noise_seed) as u64;
-        let settings = Settings { tolerance: v(io.tolerance), macro_step: v(io.macro_step), ..Settings::default() };
+        let settings = Settings {
+            tolerance: v(io.tolerance),
+            macro_step: v(io.macro_step),
+            max_rhs_per_ms: values.integer(io.max_rhs_per_ms) as u64,
+            ..Settings::default()
+        };
         let mut model = StewartPlatform {
             config,
             plant: Some(plant),
@@ -328,7 +344,7 @@ noise if its standard deviation is set).</p>"#,
         };
         model.store(&held.to_flat());
         let inputs = model.inputs(io, values);
-        model.write_outputs(&plant, io, values, &inputs)?;
+        model.write_outputs(&plant, io, values, &inputs, None)?;
         let p_a: Vec<String> = held.legs.iter().map(|l| format!("{:.2}", l.p_a * 1e-5)).collect();
         log.event(&format!(
             "StewartPlatform initialized: {} actuation, base height H = {:.4} m, holding pA = [{}] bar",
@@ -350,13 +366,14 @@ noise if its standard deviation is set).</p>"#,
         // noticed within one macro step of the contact.
         let n = integrator::macro_steps(step, self.settings.macro_step);
         let h = step / n as f64;
+        let mut obs = None;
         for k in 0..n {
             integrator::advance(&plant, &mut y, &inputs, h, &self.settings, &mut self.stepper)
                 .map_err(|e| ModelError::discard(format!("at t = {:.6} s: {e}", time + k as f64 * h)))?;
-            self.check_end_stops(&plant, &y, &inputs, time + (k + 1) as f64 * h, log)?;
+            obs = Some(self.check_end_stops(&plant, &y, &inputs, time + (k + 1) as f64 * h, log)?);
         }
         self.store(&y);
-        self.write_outputs(&plant, io, values, &inputs)
+        self.write_outputs(&plant, io, values, &inputs, obs)
     }
 }
 

@@ -73,6 +73,10 @@ pub enum PlantError {
     NonFinite { quantity: String },
     /// The integrator could not meet its tolerance with the smallest allowed step.
     StepTooSmall { time: f64, step: f64, worst: String },
+    /// The work budget (`Settings::max_rhs_per_ms`) ran out: `spent` right-hand sides
+    /// had brought the state `reached` s into the `duration` s interval, with sub-steps
+    /// down to `step` s, set by the error estimate of `limiter`.
+    WorkBudget { spent: u64, reached: f64, duration: f64, step: f64, limiter: String },
 }
 
 impl std::fmt::Display for PlantError {
@@ -83,6 +87,13 @@ impl std::fmt::Display for PlantError {
             PlantError::StepTooSmall { time, step, worst } => write!(
                 f,
                 "integrator step fell to {step:e} s at t = {time} s without meeting the tolerance (worst component: {worst})"
+            ),
+            PlantError::WorkBudget { spent, reached, duration, step, limiter } => write!(
+                f,
+                "work budget exhausted: {spent} right-hand sides took the plant only {reached:.3e} s into the \
+                 {duration:e} s step; sub-steps were down to {step:.2e} s, limited by the error of {limiter}. \
+                 The plant is stiff there (a small dead volume or a fast mode against an end stop); \
+                 retry with a shorter step, or raise max_rhs_per_ms"
             ),
         }
     }
@@ -162,6 +173,70 @@ impl MechanicsTerms {
     }
 }
 
+/// A right-hand side at one state with what the inputs do not change: the leg forces
+/// from the state alone (hydraulic: all of it; force mode: the end-stop cushion), `J_l`,
+/// and the 13-body terms if it evaluated them. The valve commands enter only the spool
+/// accelerations, the forces and wrench only `J_lᵀ F + W`, so the derivative at the same
+/// state under new inputs (and new frozen terms) is a few operations away, and equal to
+/// a new evaluation bit for bit (the same operations on the same numbers).
+#[derive(Clone, Debug)]
+pub struct StateDerivative {
+    /// The state it was evaluated at (NaN when nothing was: matches no state).
+    pub state: Flat,
+    pub rate: Flat,
+    pub actuation: Actuation,
+    jacobian: nalgebra::Matrix6<f64>,
+    state_forces: [f64; 6],
+    terms: Option<MechanicsTerms>,
+}
+
+impl Default for StateDerivative {
+    fn default() -> Self {
+        Self {
+            state: [f64::NAN; N_STATE],
+            rate: [0.0; N_STATE],
+            actuation: Actuation::Hydraulic,
+            jacobian: nalgebra::Matrix6::zeros(),
+            state_forces: [0.0; 6],
+            terms: None,
+        }
+    }
+}
+
+impl StateDerivative {
+    /// The derivative at [`Self::state`] under `inputs` and mechanics `terms` (as
+    /// [`Plant::derivative`] takes them); `None` if it cannot be had without a new
+    /// evaluation (other actuation, or the 13-body terms are needed and were not kept).
+    pub fn with_inputs(&self, plant: &Plant, inputs: &Inputs, terms: Option<&MechanicsTerms>) -> Option<Result<Flat, PlantError>> {
+        if inputs.actuation != self.actuation {
+            return None;
+        }
+        let terms = terms.or(self.terms.as_ref())?;
+        let mut dy = self.rate;
+        let mut forces = self.state_forces;
+        match inputs.actuation {
+            Actuation::Hydraulic => {
+                let valve = &plant.leg.valve;
+                for i in 0..6 {
+                    let k = LEGS + 4 * i;
+                    dy[k + 1] = valve.spool_acceleration(inputs.u[i], self.state[k], self.state[k + 1]);
+                }
+            }
+            Actuation::Force => {
+                for (f, c) in forces.iter_mut().zip(&inputs.force_cmd) {
+                    *f = c + *f;
+                }
+            }
+        }
+        let generalized = self.jacobian.transpose() * Vector6::from(forces) + inputs.wrench;
+        dy[TWIST..TWIST + 6].copy_from_slice(terms.acceleration(&generalized).as_slice());
+        Some(match dy.iter().position(|v| !v.is_finite()) {
+            Some(k) => Err(PlantError::NonFinite { quantity: format!("rate of {}", component_name(k)) }),
+            None => Ok(dy),
+        })
+    }
+}
+
 /// Everything derived from one state that outputs need.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Observation {
@@ -171,6 +246,15 @@ pub struct Observation {
     pub pistons: [f64; 6],
     pub forces: [f64; 6],
 }
+
+/// The fastest local rate of a leg ([`LegModel::stiffest_rate`], 1/s) that [`Plant::new`]
+/// accepts. Above it the explicit sub-steps a wide-open valve against a blocked piston
+/// needs (≤ 3.3/rate = 33 ns) mean ≥ 2·10⁵ right-hand sides per simulated ms, 20× the
+/// default work budget: the plant could not hold an end-stop contact at all, so it is
+/// refused at initialization with the reason instead of discarding its first such step.
+/// (At the defaults the rate is 2.5·10⁴ 1/s; the issue-8 case, V_0B = 1.6e-7 m³ with a
+/// 3.8 mm stroke, is 1.5·10⁷ 1/s: accepted, and bounded by the work budget.)
+pub const MAX_STIFFEST_RATE: f64 = 1e8;
 
 /// Mechanics + six identical legs, built from validated parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -206,6 +290,17 @@ impl Plant {
                 p.geometry.stroke, p.hydraulics.stroke
             ));
         }
+        let (rate, mode) = leg.stiffest_mode();
+        if rate > MAX_STIFFEST_RATE {
+            let dead = leg.cylinder.v_0a.min(leg.cylinder.v_0b);
+            return Err(format!(
+                "needlessly stiff parameters: {mode} has a rate of {rate:.2e} 1/s (at most {MAX_STIFFEST_RATE:.0e} 1/s \
+                 accepted): an explicit integrator needs sub-steps of {:.1e} s wherever a valve is wide open against \
+                 a blocked piston. Dead volumes of real lines are cm³ (1e-6 m³ and more; smallest dead volume here \
+                 {dead:.3e} m³)",
+                3.3 / rate
+            ));
+        }
         Ok(Self { mechanics, leg, retracted_length: mechanics.joints.min_length() })
     }
 
@@ -224,8 +319,8 @@ impl Plant {
     }
 
     /// Leg forces and leg-state rates at one state (hydraulic or force mode).
-    fn leg_forces(&self, s: &PlantState, legs: &LegKinematics, inputs: &Inputs, dy: &mut Flat) -> Observation {
-        let length_rates = legs.length_rates(&s.twist);
+    fn leg_forces_at(&self, y: &Flat, twist: &Vector6<f64>, legs: &LegKinematics, inputs: &Inputs, dy: &mut Flat) -> Observation {
+        let length_rates = legs.length_rates(twist);
         let mut obs = Observation { lengths: legs.lengths(), length_rates, pistons: [0.0; 6], forces: [0.0; 6] };
         for i in 0..6 {
             let x = obs.lengths[i] - self.retracted_length;
@@ -233,7 +328,9 @@ impl Plant {
             obs.pistons[i] = x;
             match inputs.actuation {
                 Actuation::Hydraulic => {
-                    let r = self.leg.evaluate(&s.legs[i], inputs.u[i], x, x_dot);
+                    let k = LEGS + 4 * i;
+                    let state = LegState { x_v: y[k], v_v: y[k + 1], p_a: y[k + 2], p_b: y[k + 3] };
+                    let r = self.leg.evaluate(&state, inputs.u[i], x, x_dot);
                     obs.forces[i] = r.force;
                     dy[LEGS + 4 * i..LEGS + 4 * i + 4].copy_from_slice(&r.d_state.to_array());
                 }
@@ -250,19 +347,62 @@ impl Plant {
     /// `G − C q̄̇` are taken from there (evaluated earlier); without, they are evaluated
     /// here, exactly. Kinematics (`l`, `J_l`) and hydraulics are always exact.
     pub fn derivative(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>) -> Result<Flat, PlantError> {
-        let s = PlantState::from_flat(y)?;
-        let legs = self.mechanics.leg_kinematics(&s.pose)?;
+        self.evaluate(y, inputs, terms, None)
+    }
+
+    /// [`Self::derivative`], also keeping in `keep` the parts of it that the inputs do not
+    /// change, so the derivative at the same state under new inputs can be had without a
+    /// new evaluation ([`StateDerivative::with_inputs`]).
+    pub fn derivative_keeping(
+        &self,
+        y: &Flat,
+        inputs: &Inputs,
+        terms: Option<&MechanicsTerms>,
+        keep: &mut StateDerivative,
+    ) -> Result<Flat, PlantError> {
+        self.evaluate(y, inputs, terms, Some(keep))
+    }
+
+    fn evaluate(
+        &self,
+        y: &Flat,
+        inputs: &Inputs,
+        terms: Option<&MechanicsTerms>,
+        keep: Option<&mut StateDerivative>,
+    ) -> Result<Flat, PlantError> {
+        if let Some(k) = y.iter().position(|v| !v.is_finite()) {
+            return Err(PlantError::NonFinite { quantity: component_name(k) });
+        }
+        let mut pose = [0.0; 7];
+        pose.copy_from_slice(&y[POSE..POSE + 7]);
+        let pose = PoseState::from_coordinates(&pose)?;
+        let twist = Vector6::from_column_slice(&y[TWIST..TWIST + 6]);
+        let mut legs = LegKinematics::default();
+        self.mechanics.joints.inverse_kinematics_into(&pose, &mut legs)?;
         let mut dy = [0.0; N_STATE];
-        let obs = self.leg_forces(&s, &legs, inputs, &mut dy);
+        let obs = self.leg_forces_at(y, &twist, &legs, inputs, &mut dy);
         let generalized = legs.wrench_from_leg_forces(&obs.forces) + inputs.wrench;
-        let twist_rate = match terms {
-            Some(t) => t.acceleration(&generalized),
-            None => self.mechanics_terms(&legs, &s.twist)?.acceleration(&generalized),
+        let own_terms = match terms {
+            Some(_) => None,
+            None => Some(self.mechanics_terms(&legs, &twist)?),
         };
-        dy[POSE..POSE + 7].copy_from_slice(&s.pose.rate(&s.twist).coordinates());
+        let twist_rate = terms.or(own_terms.as_ref()).expect("one of the two is set").acceleration(&generalized);
+        dy[POSE..POSE + 7].copy_from_slice(&pose.rate(&twist).coordinates());
         dy[TWIST..TWIST + 6].copy_from_slice(twist_rate.as_slice());
         if let Some(k) = dy.iter().position(|v| !v.is_finite()) {
             return Err(PlantError::NonFinite { quantity: format!("rate of {}", component_name(k)) });
+        }
+        if let Some(keep) = keep {
+            keep.state = *y;
+            keep.rate = dy;
+            keep.actuation = inputs.actuation;
+            keep.jacobian = legs.jacobian;
+            keep.state_forces = match inputs.actuation {
+                Actuation::Hydraulic => obs.forces,
+                // The same numbers `leg_forces` added the command to.
+                Actuation::Force => std::array::from_fn(|i| self.leg.cylinder.stop_force(obs.pistons[i], obs.length_rates[i])),
+            };
+            keep.terms = own_terms;
         }
         Ok(dy)
     }
@@ -271,8 +411,18 @@ impl Plant {
     pub fn observe(&self, y: &Flat, inputs: &Inputs) -> Result<Observation, PlantError> {
         let s = PlantState::from_flat(y)?;
         let legs = self.mechanics.leg_kinematics(&s.pose)?;
-        let mut scratch = [0.0; N_STATE];
-        Ok(self.leg_forces(&s, &legs, inputs, &mut scratch))
+        let length_rates = legs.length_rates(&s.twist);
+        let mut obs = Observation { lengths: legs.lengths(), length_rates, pistons: [0.0; 6], forces: [0.0; 6] };
+        for i in 0..6 {
+            let (x, x_dot) = (obs.lengths[i] - self.retracted_length, length_rates[i]);
+            obs.pistons[i] = x;
+            // The force alone (no flows): what `LegModel::evaluate` computes it with.
+            obs.forces[i] = match inputs.actuation {
+                Actuation::Hydraulic => self.leg.actuator_force(&s.legs[i], x, x_dot),
+                Actuation::Force => inputs.force_cmd[i] + self.leg.cylinder.stop_force(x, x_dot),
+            };
+        }
+        Ok(obs)
     }
 
     /// At rest at `pose`, valves centred, chamber pressures that statically hold the

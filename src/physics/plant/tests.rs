@@ -1,7 +1,7 @@
 //! Whole-plant tests: the integrator's convergence and accuracy, statics, the heave mode,
 //! energy in force mode, communication-step independence.
 
-use super::integrator::{advance, fixed_steps, Settings, Stats, Stepper};
+use super::integrator::{advance, fixed_steps, Method, Settings, Stats, Stepper};
 use super::*;
 use crate::signals::FadedSinusoid;
 use nalgebra::Vector3;
@@ -320,4 +320,72 @@ fn one_ms_and_one_s_communication_steps_agree() {
     let moved = a[2].abs();
     println!("1 ms vs 1 s steps: |Δl| = {dl:e} m, |Δp|/p_s = {dp:e}; heave moved {moved:.4} m");
     assert!(dl < 1e-6 && dp < 1e-3, "{dl} {dp}");
+}
+
+#[test]
+fn first_same_as_last_across_steps_equals_a_new_evaluation_bit_for_bit() {
+    // The derivative kept from the last stage, under new inputs and new frozen terms,
+    // must equal a new evaluation exactly: a restored FMU state (which does not carry
+    // it) then integrates like an uninterrupted run, in both actuation modes.
+    let plant = plant_with(|_| {});
+    let forces = plant.mechanics.static_leg_forces(&PoseState::home()).unwrap();
+    for actuation in [Actuation::Hydraulic, Actuation::Force] {
+        let inputs = |k: usize| {
+            let t = k as f64 * 1e-3;
+            let wave: [f64; 6] = std::array::from_fn(|i| (std::f64::consts::TAU * (2.0 + 0.6 * i as f64) * t + i as f64).sin());
+            match actuation {
+                Actuation::Hydraulic => Inputs::hydraulic(wave.map(|w| 2.0 * w)),
+                Actuation::Force => Inputs::force(std::array::from_fn(|i| forces[i] + 50.0 * wave[i])),
+            }
+        };
+        let s = Settings::default();
+        let run = |forget_every: Option<usize>| {
+            let mut y = home_state(&plant);
+            let mut stepper = Stepper::default();
+            for k in 0..300 {
+                if forget_every.is_some_and(|n| k % n == 0) {
+                    stepper.last = StateDerivative::default();
+                }
+                advance(&plant, &mut y, &inputs(k), 1e-3, &s, &mut stepper).unwrap();
+            }
+            (y, stepper.stats)
+        };
+        let (kept, kept_stats) = run(None);
+        let (fresh, fresh_stats) = run(Some(1));
+        println!("{actuation:?}: kept {kept_stats:?}, fresh {fresh_stats:?}");
+        assert_eq!(kept, fresh, "{actuation:?}: reusing the last stage changed the result");
+        assert!(kept_stats.rhs + 299 <= fresh_stats.rhs, "{actuation:?}: nothing was reused");
+        assert!((kept[2] - home_state(&plant)[2]).abs() > 1e-7, "{actuation:?}: the platform did not move");
+    }
+}
+
+#[test]
+fn force_mode_into_the_end_stops_meets_1um_against_a_10000x_tighter_reference() {
+    // Static holding forces plus 50 N at 5 Hz per leg (the benchmark's force scenario):
+    // the phase offsets leave a net impulse, so the legs drift into their cushioned end
+    // stops, where the rate has a kink at first contact. The default pair of force mode
+    // (Bogacki–Shampine 3(2)) at the default tolerance against Dormand–Prince at 1e-10.
+    let plant = plant_with(|_| {});
+    let forces = plant.mechanics.static_leg_forces(&PoseState::home()).unwrap();
+    let stroke = plant.leg.cylinder.stroke;
+    let run = |s: Settings| {
+        let mut y = home_state(&plant);
+        let mut stepper = Stepper::default();
+        let (mut lengths, mut deepest) = (vec![], 0.0f64);
+        for k in 0..2000 {
+            let t = k as f64 * 1e-3;
+            let f: [f64; 6] = std::array::from_fn(|i| forces[i] + 50.0 * (std::f64::consts::TAU * 5.0 * t + i as f64).cos());
+            advance(&plant, &mut y, &Inputs::force(f), 1e-3, &s, &mut stepper).unwrap();
+            let obs = plant.observe(&y, &Inputs::force(f)).unwrap();
+            deepest = obs.pistons.iter().fold(deepest, |d, &x| d.max(-x).max(x - stroke));
+            lengths.push(obs.lengths);
+        }
+        (lengths, deepest, stepper.stats)
+    };
+    let (reference, _, ref_stats) = run(Settings { tolerance: 1e-10, force_method: Method::Dp5, ..Settings::default() });
+    let (default, deepest, stats) = run(Settings::default());
+    let dl = default.iter().zip(&reference).flat_map(|(a, b)| (0..6).map(move |i| (a[i] - b[i]).abs())).fold(0.0, f64::max);
+    println!("force mode into the end stops: max |Δl| = {dl:.3e} m, deepest contact {deepest:.2e} m; default {stats:?}; reference {ref_stats:?}");
+    assert!(deepest > 0.0, "no leg reached an end stop");
+    assert!(dl < 1e-6, "leg length error {dl:e} m exceeds 1 µm");
 }
