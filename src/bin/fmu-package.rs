@@ -1,12 +1,15 @@
 //! Packages every FMU of the project and keeps `modelDescription/` current.
 //!
 //! ```text
-//! fmu-package [--lib-dir DIR] [--out DIR] [--check]
+//! fmu-package [--lib-dir DIR] [--binaries DIR] [--out DIR] [--check]
 //! ```
 //! - writes `modelDescription/<id>.xml` (checked in, so reviews see interface changes);
 //! - zips `modelDescription.xml`, `binaries/<platform>/<id>.<ext>` and
 //!   `documentation/index.html` into `<out>/<id>.fmu` (deterministic: fixed
 //!   timestamps and order, so the same build gives the same bytes);
+//! - `--binaries DIR` (repeatable) adds another platform's libraries, cross-built and
+//!   staged by `scripts/cross-build.sh` in a folder named like the FMU's platform folder
+//!   (`.../win64/<id>.dll`), beside this build's own;
 //! - `--check` writes nothing and fails if a checked-in description is stale.
 
 use std::fs;
@@ -22,11 +25,38 @@ fn library_name(id: &str) -> String {
     format!("{}{id}{}", env!("FMI_LIBRARY_PREFIX"), env!("FMI_LIBRARY_SUFFIX"))
 }
 
-fn package(fmu: &stewart::models::FmuDescription, lib_dir: &Path, out_dir: &Path) -> Result<PathBuf, String> {
+/// The library of `id` staged in `folder`, a platform folder named as in the FMU
+/// (`.../win64/<id>.dll`), as (path in the FMU, bytes). It must hold exactly one `<id>.*`.
+fn staged_binary(id: &str, folder: &Path) -> Result<(String, Vec<u8>), String> {
+    let platform = folder.file_name().and_then(|n| n.to_str()).ok_or("--binaries: no platform folder name")?;
+    if platform == PLATFORM {
+        return Err(format!("{}: {PLATFORM} is this build's own platform", folder.display()));
+    }
+    let mut libraries: Vec<PathBuf> = fs::read_dir(folder)
+        .map_err(|e| format!("{}: {e}", folder.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.file_stem().and_then(|s| s.to_str()) == Some(id))
+        .collect();
+    let library = match libraries.len() {
+        1 => libraries.remove(0),
+        n => return Err(format!("{}: {n} libraries named {id}.* (want one)", folder.display())),
+    };
+    let name = library.file_name().and_then(|n| n.to_str()).ok_or("non-UTF-8 library name")?;
+    let bytes = fs::read(&library).map_err(|e| format!("{}: {e}", library.display()))?;
+    Ok((format!("binaries/{platform}/{name}"), bytes))
+}
+
+fn package(
+    fmu: &stewart::models::FmuDescription,
+    lib_dir: &Path,
+    staged: &[PathBuf],
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
     let id = fmu.model_identifier;
     let library = lib_dir.join(library_name(id));
     let binary = fs::read(&library)
         .map_err(|e| format!("{}: {e} (build it first: cargo build --release --workspace)", library.display()))?;
+    let others = staged.iter().map(|folder| staged_binary(id, folder)).collect::<Result<Vec<_>, _>>()?;
     let path = out_dir.join(format!("{id}.fmu"));
     let file = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
@@ -34,11 +64,12 @@ fn package(fmu: &stewart::models::FmuDescription, lib_dir: &Path, out_dir: &Path
         .compression_method(zip::CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default())
         .unix_permissions(0o644);
-    let entries: [(String, &[u8]); 3] = [
+    let mut entries: Vec<(String, &[u8])> = vec![
         ("modelDescription.xml".into(), fmu.model_description_xml.as_bytes()),
         (format!("binaries/{PLATFORM}/{}", library_name(id).trim_start_matches("lib")), &binary),
-        ("documentation/index.html".into(), fmu.documentation_html.as_bytes()),
     ];
+    entries.extend(others.iter().map(|(name, bytes)| (name.clone(), bytes.as_slice())));
+    entries.push(("documentation/index.html".into(), fmu.documentation_html.as_bytes()));
     for (name, bytes) in entries {
         let options = if name.starts_with("binaries/") { options.unix_permissions(0o755) } else { options };
         zip.start_file(name.as_str(), options).map_err(|e| format!("{name}: {e}"))?;
@@ -51,15 +82,17 @@ fn package(fmu: &stewart::models::FmuDescription, lib_dir: &Path, out_dir: &Path
 fn main() -> ExitCode {
     let mut lib_dir = PathBuf::from("target/release");
     let mut out_dir = PathBuf::from("target/fmu");
+    let mut staged: Vec<PathBuf> = Vec::new();
     let mut check = false;
     let mut args = std::env::args().skip(1);
     while let Some(arg) = args.next() {
         match arg.as_str() {
             "--lib-dir" => lib_dir = args.next().map(PathBuf::from).unwrap_or(lib_dir),
+            "--binaries" => staged.extend(args.next().map(PathBuf::from)),
             "--out" => out_dir = args.next().map(PathBuf::from).unwrap_or(out_dir),
             "--check" => check = true,
             "-h" | "--help" => {
-                println!("usage: fmu-package [--lib-dir DIR] [--out DIR] [--check]");
+                println!("usage: fmu-package [--lib-dir DIR] [--binaries DIR] [--out DIR] [--check]");
                 return ExitCode::SUCCESS;
             }
             other => {
@@ -91,7 +124,7 @@ fn main() -> ExitCode {
             failed = true;
             continue;
         }
-        match package(&fmu, &lib_dir, &out_dir) {
+        match package(&fmu, &lib_dir, &staged, &out_dir) {
             Ok(path) => println!("{} ({})", path.display(), fmu.guid),
             Err(e) => {
                 eprintln!("fmu-package: {e}");
