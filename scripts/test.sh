@@ -13,3 +13,6 @@ cargo run --release --quiet --bin fmu-package -- --check
 
 echo "test: pytest"
 .venv/bin/python -m pytest tests/python -q
+
+echo "test: Windows DLLs, under wine (scripts/test-windows.sh)"
+bash scripts/test-windows.sh
