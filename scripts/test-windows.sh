@@ -78,6 +78,7 @@ if [ ! -f "$WINEPREFIX/system.reg" ]; then
     echo "test-windows: creating the wine prefix"
     "$wine" wineboot --init >/dev/null 2>&1 || true
     /usr/lib/wine/wineserver -w
+    [ -f "$WINEPREFIX/system.reg" ] || { echo "FAIL: wineboot did not create $WINEPREFIX"; exit 1; }
 fi
 $cc-gcc -O2 -shared -Wall -Werror tests/windows/bcryptprimitives.c -o "$WINEPREFIX/drive_c/windows/system32/bcryptprimitives.dll" -lbcrypt
 
@@ -100,4 +101,5 @@ python3 ../../tests/windows/compare.py 1e-9 "${pairs[@]}"
 cd - >/dev/null
 
 bash tests/windows/ecos.sh "$work"
+/usr/lib/wine/wineserver -k || true # this prefix's server only: leave nothing running
 echo "test-windows: passed"
