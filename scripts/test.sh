@@ -19,5 +19,8 @@ node --test --test-reporter=spec tests/viewer/
 echo "test: memory across unloads (valgrind and RSS over load/free cycles)"
 bash tests/memory/run.sh
 
+echo "test: Windows DLLs, under wine (scripts/test-windows.sh)"
+bash scripts/test-windows.sh
+
 echo "test: pytest"
 .venv/bin/python -m pytest tests/python -q -rs  # -rs: say why a test skipped (e.g. ../shared/tools absent)
