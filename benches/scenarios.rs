@@ -37,7 +37,7 @@ use stewart::physics::plant::integrator::{advance, Settings, Stepper};
 use stewart::physics::plant::{Inputs, Plant, PlantParams};
 use stewart::signals::FadedSinusoid;
 
-static DEFINITION: LazyLock<Definition<StewartPlatform>> = LazyLock::new(Definition::new);
+static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(Default::default);
 
 const DT: f64 = 1e-3;
 

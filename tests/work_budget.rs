@@ -11,7 +11,7 @@ use stewart::fmi2::logging::{Category, LogSink};
 use stewart::fmi2::{Definition, Logger, Status};
 use stewart::models::StewartPlatform;
 
-static DEFINITION: LazyLock<Definition<StewartPlatform>> = LazyLock::new(Definition::new);
+static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(Default::default);
 
 type Log = Rc<RefCell<Vec<(Status, String)>>>;
 
