@@ -4,7 +4,12 @@ Default (no option): packs target/ssp/stewart_<CONTROLLER>.ssp for PDFC, AFLC an
 runs the paper's protocol (each of the six sinusoids alone, then all six at once) and the
 frequency sweep (0.5–10 Hz, each DOF alone) for every controller through the fmpy
 master (Gauss–Seidel, 1 ms), and writes OUT/report.md with its figures and CSV files.
-Controllers whose FMU is not packaged yet are listed as waiting.
+Controllers whose FMU is not packaged yet are listed as waiting. It ends with a small
+uncertainty study (`--study-plants` drawn plants, stored in OUT/study/).
+
+Subcommands (each with --help): `study` (the uncertainty study, or one case again with
+--rerun), `tune` (robust tuning of the controllers' gains). Every sweep runs on Dask: a
+LocalCluster of --processes workers, or an existing cluster with --scheduler.
 """
 
 from __future__ import annotations
@@ -47,8 +52,14 @@ def _args(argv):
                    f"(default {','.join(f'{f:g}' for f in X.SWEEP_FREQUENCIES)})")
     p.add_argument("--sweep-scale", type=float, default=1.0,
                    help="sweep amplitude relative to the paper's (which falls as 1/f above the paper's frequency)")
-    p.add_argument("--processes", type=int, default=os.cpu_count() or 1, help="worker processes (default: cores)")
+    p.add_argument("--processes", type=int, default=os.cpu_count() or 1,
+                   help="workers of the local Dask cluster (default: cores; 1 = run in this process)")
+    p.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                   help="send the runs to this existing Dask scheduler instead of a local cluster")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--study-plants", type=int, default=8,
+                   help="plants of the uncertainty study at the end of the report (default 8; 0: none; "
+                        "`study --help` for the full study)")
     return p.parse_args(argv)
 
 
@@ -105,6 +116,12 @@ def _timing_section(ssps: dict) -> tuple[str, dict]:
 
 
 def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    from .study_cli import dispatch
+
+    code = dispatch(argv)
+    if code is not None:
+        return code
     args = _args(argv)
     out: pathlib.Path = args.out
     out.mkdir(parents=True, exist_ok=True)
@@ -148,7 +165,7 @@ def main(argv=None) -> int:
         sweep_runs = [] if args.no_sweep else X.sweep(list(ssps), sweep_dofs, args.frequencies, args.sweep_scale)
         n_runs = len(runs) + len(sweep_runs)
         all_results = X.run_many(runs + sweep_runs, csv_dir=csv_dir, processes=args.processes,
-                                 progress=not args.no_progress)
+                                 progress=not args.no_progress, scheduler=args.scheduler)
         results = all_results[: len(runs)]
         for r in results:
             rows += r["rows"]
@@ -190,13 +207,21 @@ def main(argv=None) -> int:
         total = time.perf_counter() - wall0
         sections += ["## Runtime", "",
                      f"{n_runs} runs, {total_steps} communication steps in {sim_time:.1f} s of wall time "
-                     f"({args.processes} worker processes); whole command (with figures and CSV) "
+                     f"({f'Dask cluster at {args.scheduler}' if args.scheduler else f'{args.processes} worker processes'}); whole command (with figures and CSV) "
                      f"{total:.1f} s so far.", ""]
         if timing_md:
             sections += ["Where one step's time goes (heave, 2 s, one process, medians of 3 runs):", "",
                          timing_md, ""]
         sections += ["Data: `protocol.csv` (the table), `sweep.csv`, `runs/<controller>_<test>.csv` "
                      "(every signal of every protocol run, 1 ms).", ""]
+        if args.study_plants > 0:
+            from .study import VARIANTS
+            from .study_cli import study_section
+
+            variants = [v for v, (fmu, _) in VARIANTS.items() if fmu in ssps]
+            md, _ = study_section(out / "study", args.study_plants, variants=variants, tests=tests,
+                                  scheduler=args.scheduler, workers=args.processes, progress=not args.no_progress)
+            sections += [md.replace("](study_", "](study/study_"), ""]
     sections.append(trajectory_demo(out, 4.0))
     report = out / "report.md"
     report.write_text("\n".join(sections) + "\n")

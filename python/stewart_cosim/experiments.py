@@ -1,8 +1,10 @@
 """The paper's protocol (MODEL.md section 6) and the frequency sweep, run through the master.
 
-A `Run` is one simulation: a controller and the six sinusoids of the Trajectory. It is
-run by `run_one` in this process or a worker process (`run_many`, a process pool over the
-machine's cores); the SSP of each controller is read once per process.
+A `Run` is one simulation: a controller and the six sinusoids of the Trajectory (and, for
+the uncertainty study, parameters of the plant or the controller). It is run by
+`run_one` in this process or on a Dask worker (`run_many`, through `cluster`: a
+LocalCluster over the machine's cores or an existing cluster); the SSP of each
+controller is read once per process.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from . import metrics as M
-from .master import Master, unzipped
+from .master import Master
 from .ssp import SSP_DIR, load_system
 
 DOFS = M.DOF_NAMES
@@ -56,6 +58,8 @@ class Run:
     kind: str = "paper"  # "paper" or "sweep"
     keep: bool = True  # return the signals (paper runs: CSV and figures)
     order: str = "gauss-seidel"
+    # {component: {name: value}} set after the SSP's bindings (e.g. a drawn plant).
+    parameters: dict | None = None
 
     @property
     def driven(self) -> list[int]:
@@ -178,10 +182,14 @@ def analyse(run: Run, res, u_max: float) -> list[dict]:
     return rows
 
 
-def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False) -> dict:
+def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False, table: bool = False) -> dict:
+    """Simulate and analyse `run`; `table`: also return the CSV's columns (for a client
+    that writes the CSV files of runs made elsewhere)."""
     system = system_for(run.controller, ssp_dir)
-    master = Master(system, 1e-3, order=run.order, record=RECORD,
-                    parameters={"trajectory": run.trajectory_parameters()})
+    params = {"trajectory": run.trajectory_parameters()}
+    for comp, values in (run.parameters or {}).items():
+        params.setdefault(comp, {}).update(values)
+    master = Master(system, 1e-3, order=run.order, record=RECORD, parameters=params)
     res = master.run(run.duration, timing=timing)
     u_max = float(system.components["platform"].variables["u_max"].start) \
         if "u_max" in system.components["platform"].variables else 10.0
@@ -190,6 +198,9 @@ def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False) -> di
     if csv_dir is not None and run.kind == "paper":
         cols = [c for c in res.columns if not c.startswith("trajectory.pose_ref_")]
         res.to_csv(pathlib.Path(csv_dir) / f"{run.name}.csv", cols)
+    if table and run.kind == "paper":
+        cols = [c for c in res.columns if not c.startswith("trajectory.pose_ref_")]
+        out["table"] = {"time": res.time, "data": res.data[:, [res.index[c] for c in cols]], "columns": cols}
     if run.keep:
         out["time"] = res.time
         out["ref"] = res.block("trajectory", "pose_ref")
@@ -203,40 +214,22 @@ def _worker(args):
     return run_one(run, ssp_dir, csv_dir)
 
 
-def run_many(runs, ssp_dir=SSP_DIR, csv_dir=None, processes=None, progress=True):
-    """Run every `Run`, in a pool of worker processes; returns the results in run order."""
+def run_many(runs, ssp_dir=SSP_DIR, csv_dir=None, processes=None, progress=True, scheduler=None):
+    """Run every `Run`; returns the results in run order. On Dask: a LocalCluster of
+    `processes` workers (default: the cores), or the cluster at `scheduler`
+    (tcp://HOST:PORT); `processes=1` without a scheduler runs here, in this process."""
     from tqdm import tqdm
 
-    processes = min(processes or os.cpu_count() or 1, len(runs)) or 1
-    # Read each SSP and unpack its FMUs here, once: the forked workers inherit both.
-    for c in dict.fromkeys(r.controller for r in runs):
-        for comp in system_for(c, ssp_dir).components.values():
-            unzipped(comp.fmu)
-    total = sum(r.steps for r in runs)
-    import sys
+    if scheduler is None and (processes or os.cpu_count() or 1) <= 1:
+        bar = tqdm(total=sum(r.steps for r in runs), unit="step", unit_scale=True, desc=f"{len(runs)} runs",
+                   disable=not progress, mininterval=5.0)
+        results = []
+        for r in runs:
+            results.append(run_one(r, ssp_dir, csv_dir))
+            bar.update(r.steps)
+        bar.close()
+        return results
+    from . import cluster
 
-    bar = tqdm(total=total, unit="step", unit_scale=True, desc=f"{len(runs)} runs", disable=not progress,
-               smoothing=0.05, mininterval=0.2 if sys.stderr.isatty() else 5.0)
-    results = [None] * len(runs)
-    jobs = [(r, ssp_dir, csv_dir) for r in runs]
-    if processes <= 1:
-        for i, job in enumerate(jobs):
-            results[i] = _worker(job)
-            bar.update(runs[i].steps)
-    else:
-        import multiprocessing as mp
-
-        # Longest first: the pool stays busy to the end.
-        order = sorted(range(len(runs)), key=lambda i: -runs[i].steps)
-        with mp.get_context("fork").Pool(processes) as pool:
-            it = pool.imap_unordered(_indexed, [(i, jobs[i]) for i in order], chunksize=1)
-            for i, res in it:
-                results[i] = res
-                bar.update(runs[i].steps)
-    bar.close()
-    return results
-
-
-def _indexed(item):
-    i, job = item
-    return i, _worker(job)
+    with cluster.connect(scheduler, min(processes or os.cpu_count() or 1, len(runs))) as client:
+        return cluster.run_runs(client, runs, ssp_dir, csv_dir, progress)

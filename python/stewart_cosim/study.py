@@ -1,0 +1,272 @@
+"""Uncertainty study: how each controller holds up when the plant differs from its model.
+
+A *plant* is the StewartPlatform FMU with some of its parameters drawn at random around
+their nominal values (the FMU's start values); the controllers keep their nominal
+parameters. Plant number `seed` is drawn by ``numpy.random.default_rng(seed)``, one draw
+per entry of `UNCERTAIN` in its order (always all of them), so a seed alone gives the
+plant back: `draw(seed)`. Seed -1 is the nominal plant.
+
+Each case (plant seed, controller variant, test) is one 3 s closed-loop run of the
+paper's protocol (each DOF alone, and all six at once). Its rows (one per analysed DOF:
+lag, gain, RMS and peak error, saturation time, steady state, and the plant's drawn
+values) are written, as soon as the run completes, to ``DIR/runs/<variant>__<test>__<seed>.parquet``
+(written to a temporary name, then renamed: a file there is a whole result). The folder
+is the results table, keyed by seed, controller and test: a study started again skips
+every case whose file is there (`Store.done`), so an interrupted study resumes where it
+stopped.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import os
+import pathlib
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import experiments as X
+
+NOMINAL_SEED = -1
+
+# Controller variants: (FMU, parameters set on it). AFLC_TD: AFLC with the time-delay
+# estimate of H (H_form = 1) instead of eq (25).
+VARIANTS = {
+    "PDFC": ("PDFC", {}),
+    "AFLC": ("AFLC", {}),
+    "AFLC_TD": ("AFLC", {"H_form": 1}),
+    "TFL": ("TFL", {}),
+}
+TESTS = tuple(X.DOFS) + ("all",)
+
+# Sensor noise of a noisy plant (half of them): LVDT and pressure transducers.
+SIGMA_LENGTH = 5e-6  # m
+SIGMA_PRESSURE = 2e4  # Pa (0.2 bar)
+
+
+@dataclass(frozen=True)
+class Uncertain:
+    """One drawn quantity: `targets` (FMI names of the plant) are multiplied by one factor
+    drawn from `law` on [low, high] ("uniform", or "log-uniform": uniform in log), or,
+    with law "absolute", set to a value drawn uniformly on [low, high] (a parameter
+    whose nominal value is 0)."""
+
+    name: str
+    key: str  # short name: the results' column x_<key>
+    targets: tuple
+    law: str
+    low: float
+    high: float
+    text: str
+
+
+UNCERTAIN = (
+    Uncertain("bulk modulus", "E", ("E",), "uniform", 0.6, 1.2, "entrained air lowers it; cold oil raises it"),
+    Uncertain("discharge coefficient", "C_d", ("C_d",), "uniform", 0.85, 1.15, "orifice shape, wear, Reynolds number"),
+    Uncertain("payload mass", "m_p", ("m_p",), "uniform", 1.0, 2.0, "up to twice the nominal platform + payload mass"),
+    Uncertain("payload inertia", "I_p", ("I_p[1]", "I_p[2]", "I_p[3]"), "uniform", 1.0, 2.0, "one factor on all three axes"),
+    Uncertain("friction", "friction", ("F_c", "F_s", "b"), "log-uniform", 0.5, 2.0, "seals: Coulomb, breakaway and viscous together"),
+    Uncertain("Stribeck velocity", "v_s", ("v_s",), "log-uniform", 0.5, 2.0, "lubrication regime of the seals"),
+    Uncertain("internal leakage", "C_ip", ("C_ip",), "log-uniform", 0.5, 3.0, "piston seal wear"),
+    Uncertain("external leakage", "C_ep", ("C_ep",), "absolute", 0.0, 1e-13, "rod seal, m³/(s·Pa); nominal 0"),
+    Uncertain("valve bandwidth", "omega_v", ("omega_v",), "uniform", 0.7, 1.1, "spool natural frequency"),
+    Uncertain("valve damping", "zeta_v", ("zeta_v",), "uniform", 0.7, 1.3, "spool damping ratio"),
+    Uncertain("supply pressure", "p_s", ("p_s",), "uniform", 0.9, 1.05, "pump and accumulator"),
+    Uncertain("dead volume A", "V_0A", ("V_0A",), "uniform", 0.8, 1.2, "cap-side line and chamber"),
+    Uncertain("dead volume B", "V_0B", ("V_0B",), "uniform", 0.8, 1.2, "rod-side line and chamber"),
+    Uncertain("sensor noise", "noise", ("sigma_length", "sigma_pressure"), "bernoulli", 0.0, 1.0,
+              f"on half of the plants: σ = {SIGMA_LENGTH * 1e6:g} µm on the lengths, "
+              f"{SIGMA_PRESSURE * 1e-5:g} bar on the pressures (noise_seed = the plant's seed)"),
+)
+
+_NOMINAL: dict = {}
+
+
+def nominal(fmu_dir=None) -> dict:
+    """The plant's nominal values of every drawn parameter (the FMU's start values)."""
+    from fmpy import read_model_description
+
+    from .ssp import FMU_DIR
+
+    path = pathlib.Path(fmu_dir or FMU_DIR) / "StewartPlatform.fmu"
+    key = (str(path), path.stat().st_mtime_ns)
+    if key not in _NOMINAL:
+        md = read_model_description(str(path))
+        starts = {v.name: v.start for v in md.modelVariables}
+        _NOMINAL[key] = {t: float(starts[t]) for u in UNCERTAIN for t in u.targets}
+    return _NOMINAL[key]
+
+
+def draw(seed: int, base: dict | None = None) -> tuple[dict, dict]:
+    """(parameters of plant `seed` for the StewartPlatform, {key: factor or value drawn}
+    per entry of UNCERTAIN). Seed -1: the nominal plant, nothing set."""
+    base = base or nominal()
+    if seed == NOMINAL_SEED:
+        return {}, {}
+    if seed < 0:
+        raise ValueError(f"plant seed {seed}: seeds are >= 0 (-1 = the nominal plant)")
+    rng = np.random.default_rng(seed)
+    params, drawn = {}, {}
+    for u in UNCERTAIN:
+        x = float(rng.uniform())  # one draw per entry, whatever its law
+        if u.law == "uniform":
+            f = u.low + (u.high - u.low) * x
+        elif u.law == "log-uniform":
+            f = math.exp(math.log(u.low) + (math.log(u.high) - math.log(u.low)) * x)
+        elif u.law == "absolute":
+            f = u.low + (u.high - u.low) * x
+        else:  # bernoulli
+            f = 1.0 if x < 0.5 else 0.0
+        drawn[u.key] = f
+        for t in u.targets:
+            if u.law == "absolute":
+                params[t] = f
+            elif u.law == "bernoulli":
+                params[t] = f * (SIGMA_LENGTH if t == "sigma_length" else SIGMA_PRESSURE)
+            else:
+                params[t] = base[t] * f
+    if drawn["noise"]:
+        params["noise_seed"] = int(seed % 2**31)
+    return params, drawn
+
+
+def case_run(seed: int, variant: str, test: str, controller_params: dict | None = None,
+             duration: float = X.PAPER_DURATION, base: dict | None = None) -> X.Run:
+    """The run of one case: plant `seed`, controller `variant` (plus `controller_params`)."""
+    fmu, fixed = VARIANTS[variant]
+    plant, _ = draw(seed, base)
+    ctrl = dict(fixed, **(controller_params or {}))
+    run = X.all_six(fmu, duration=duration) if test == "all" else X.single(fmu, test, duration=duration)
+    run.keep = False
+    run.parameters = {"platform": plant, "controller": ctrl}
+    return run
+
+
+def rerun_command(seed: int, variant: str, test: str, controller_params: dict | None = None) -> str:
+    extra = "".join(f" --set {k}={v!r}" for k, v in sorted((controller_params or {}).items()))
+    return f"bash scripts/main.sh study --rerun {seed} --variant {variant} --test {test}{extra}"
+
+
+# --------------------------------------------------------------------- one case
+
+METRICS = ("gain_db", "lag_deg", "err_rms", "err_peak", "saturation_s", "growth")
+
+
+def run_case(seed, variant, test, controller_params, duration, base, ssp, digest):
+    """One case on a Dask worker (or here): its rows, one per analysed DOF. A run the
+    FMUs refuse to finish (the plant ran away) gives rows marked unstable with the
+    message, not an exception."""
+    from . import cluster
+    from .master import SimulationError
+    from .report import steady
+
+    run = case_run(seed, variant, test, controller_params, duration, base)
+    folder = cluster.local_ssp(run.controller, ssp, digest) if ssp is not None else X.SSP_DIR
+    cpu0, wall0 = time.process_time(), time.perf_counter()
+    try:
+        rows = X.run_one(run, folder)["rows"]
+        error = ""
+    except SimulationError as e:
+        rows = [dict(dof=X.DOFS[j], **{k: math.nan for k in METRICS}) for j in run.driven]
+        error = str(e)[:500]
+    cpu, wall = time.process_time() - cpu0, time.perf_counter() - wall0
+    _, drawn = draw(seed, base)
+    out = []
+    for r in rows:
+        row = {"seed": int(seed), "variant": variant, "test": test, "dof": r["dof"]}
+        row.update({k: float(r[k]) for k in METRICS})
+        row["steady"] = bool(not error and steady(r))
+        row["error"] = error
+        row.update({f"x_{k}": float(v) for k, v in drawn.items()})
+        row.update(cpu_s=cpu, wall_s=wall, pid=os.getpid())
+        out.append(row)
+    return out
+
+
+# ------------------------------------------------------------------ the results
+
+
+class Store:
+    """The results table: one Parquet file per finished case under DIR/runs/."""
+
+    def __init__(self, folder):
+        self.folder = pathlib.Path(folder) / "runs"
+        self.folder.mkdir(parents=True, exist_ok=True)
+
+    @staticmethod
+    def name(seed, variant, test) -> str:
+        return f"{variant}__{test}__{seed}.parquet"
+
+    def done(self) -> set:
+        return {p.name for p in self.folder.glob("*.parquet")}
+
+    def write(self, rows: list[dict]):
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        r = rows[0]
+        path = self.folder / self.name(r["seed"], r["variant"], r["test"])
+        tmp = path.with_suffix(f".tmp{os.getpid()}")
+        pq.write_table(pa.Table.from_pylist(rows), tmp)
+        os.replace(tmp, path)
+
+    def table(self):
+        """Every stored row, sorted by variant, test, seed, DOF (a pyarrow Table)."""
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        files = sorted(self.folder.glob("*.parquet"))
+        if not files:
+            return None
+        t = pa.concat_tables([pq.read_table(f) for f in files], promote_options="default")
+        return t.sort_by([("variant", "ascending"), ("test", "ascending"), ("seed", "ascending"),
+                          ("dof", "ascending")])
+
+    def rows(self) -> list[dict]:
+        t = self.table()
+        return [] if t is None else t.to_pylist()
+
+
+# ------------------------------------------------------------------- the study
+
+
+def cases(seeds, variants, tests) -> list[tuple]:
+    return [(s, v, t) for v in variants for t in tests for s in seeds]
+
+
+def run_study(folder, seeds, variants=tuple(VARIANTS), tests=TESTS, scheduler=None, workers=None,
+              progress=True, duration=X.PAPER_DURATION, limit=None, client=None, sample_rss_every=0):
+    """Run every case not yet in the store at `folder`; returns a summary dict.
+    `limit`: stop submitting after that many new cases (used to test resuming)."""
+    from . import cluster
+    from .ssp import SSP_DIR, build_ssp
+
+    store = Store(folder)
+    done = store.done()
+    todo = [c for c in cases(seeds, variants, tests) if Store.name(*c) not in done]
+    if limit is not None:
+        todo = todo[:limit]
+    summary = {"cases": len(cases(seeds, variants, tests)), "skipped": len(cases(seeds, variants, tests)) - len(todo),
+               "ran": 0, "wall_s": 0.0, "rss": []}
+    if not todo:
+        return summary
+    base = nominal()
+    fmus = sorted({VARIANTS[v][0] for v in variants})
+    for f in fmus:
+        if not (SSP_DIR / f"stewart_{f}.ssp").is_file():
+            build_ssp(f)
+    ctx = cluster.connect(scheduler, workers) if client is None else contextlib.nullcontext(client)
+    with ctx as cl:
+        shipment = cluster.Shipment(cl, fmus, SSP_DIR)
+        items = [(s, v, t, None, duration, base, *shipment[VARIANTS[v][0]]) for s, v, t in todo]
+
+        def keep(i, rows):
+            store.write(rows)
+            summary["ran"] += 1
+
+        stats = cluster.map_tasks(cl, run_case, items, keep, progress=progress, desc=f"study: {len(todo)} runs",
+                                  sample_rss_every=sample_rss_every)
+    summary.update(wall_s=stats["wall_s"], rss=stats["rss"])
+    return summary

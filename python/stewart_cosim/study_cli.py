@@ -1,0 +1,211 @@
+"""The `study` and `tune` subcommands of ``python -m stewart_cosim``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import pathlib
+import shutil
+import sys
+import time
+
+from . import experiments as X
+from . import study as S
+from .ssp import ROOT
+
+FIRST_SEED = 1000  # the study's plants: seeds 1000, 1001, … (tuning trains on 1, 2, …)
+
+
+def _cluster_options(p):
+    p.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                   help="run on this existing Dask scheduler (default: a LocalCluster on this machine)")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                   help="workers of the LocalCluster (default: cores)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def _study_args(argv):
+    p = argparse.ArgumentParser(
+        prog="python -m stewart_cosim study",
+        description="Uncertainty study: N plants drawn around nominal (seeded), every controller on the paper's "
+                    "tests; results in OUT/runs/*.parquet as each run completes (a study started again resumes), "
+                    "report in OUT/study.md. With --rerun: one case, here, its signals in OUT/rerun_*.csv.",
+    )
+    p.add_argument("--plants", type=int, default=50, help="plants drawn (default 50), besides the nominal one")
+    p.add_argument("--first-seed", type=int, default=FIRST_SEED, help=f"seed of the first plant (default {FIRST_SEED})")
+    p.add_argument("--variant", action="append", choices=list(S.VARIANTS),
+                   help="controller variant (repeatable; default all: " + ", ".join(S.VARIANTS) + ")")
+    p.add_argument("--test", action="append", choices=list(S.TESTS),
+                   help="test (repeatable; default the six DOFs alone and 'all')")
+    p.add_argument("--out", type=pathlib.Path, default=ROOT / "out" / "study", help="folder (default out/study)")
+    p.add_argument("--fresh", action="store_true", help="discard the stored results first (default: resume)")
+    p.add_argument("--rerun", type=int, metavar="SEED", help="rerun one case: plant SEED, --variant, --test")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="with --rerun: a controller parameter (repeatable)")
+    _cluster_options(p)
+    return p.parse_args(argv)
+
+
+def rerun(args) -> int:
+    if not args.variant or not args.test or len(args.variant) != 1 or len(args.test) != 1:
+        raise SystemExit("--rerun needs exactly one --variant and one --test")
+    from .master import Master  # noqa: F401 (fail early if fmpy is missing)
+    from .ssp import build_ssp
+
+    variant, test = args.variant[0], args.test[0]
+    ctrl = {}
+    for item in args.set:
+        name, _, value = item.partition("=")
+        ctrl[name] = int(value) if value.lstrip("-").isdigit() else float(value)
+    build_ssp(S.VARIANTS[variant][0])
+    run = S.case_run(args.rerun, variant, test, ctrl)
+    run.keep = True
+    args.out.mkdir(parents=True, exist_ok=True)
+    res = X.run_one(run, table=True)
+    rows = S.run_case(args.rerun, variant, test, ctrl or None, run.duration, S.nominal(), None, None)
+    t = res["table"]
+    from .master import Result
+
+    csv = args.out / f"rerun_{variant}_{test}_{args.rerun}.csv"
+    Result(t["time"], t["data"], t["columns"]).to_csv(csv)
+    plant, drawn = S.draw(args.rerun)
+    print(f"plant {args.rerun}: " + ", ".join(f"{k} = {v:.6g}" for k, v in plant.items()) if plant else
+          "nominal plant")
+    for r in rows:
+        print(f"{variant} {test} {r['dof']}: lag {r['lag_deg']:.2f} deg, gain {r['gain_db']:+.3f} dB, "
+              f"RMS error {r['err_rms']:.3g}, peak {r['err_peak']:.3g}, saturated {r['saturation_s']:.3f} s, "
+              f"steady {r['steady']}{' (' + r['error'] + ')' if r['error'] else ''}")
+    print(f"signals: {csv}")
+    return 0
+
+
+def study_section(out: pathlib.Path, plants: int, first_seed: int = FIRST_SEED, variants=None, tests=None,
+                  scheduler=None, workers=None, progress=True, heading="##", fresh=False) -> tuple[str, dict]:
+    """Run (or resume) the study in `out` and return its markdown section."""
+    from . import study_report as SR
+
+    if fresh and (out / "runs").is_dir():
+        shutil.rmtree(out / "runs")
+    seeds = [S.NOMINAL_SEED] + list(range(first_seed, first_seed + plants))
+    variants = variants or list(S.VARIANTS)
+    tests = tests or list(S.TESTS)
+    t0 = time.perf_counter()
+    summary = S.run_study(out, seeds, variants, tests, scheduler=scheduler, workers=workers, progress=progress)
+    store = S.Store(out)
+    wanted = {(v, t, s) for s, v, t in S.cases(seeds, variants, tests)}
+    rows = [r for r in store.rows() if (r["variant"], r["test"], r["seed"]) in wanted]
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    pq.write_table(pa.Table.from_pylist(rows), out / "study.parquet")
+    md = SR.section(rows, out, heading)
+    where = f"the Dask cluster at {scheduler}" if scheduler else f"a LocalCluster of {workers or os.cpu_count()} workers"
+    md += (f"\nThis study: {summary['ran']} runs now, {summary['skipped']} resumed from the store, on {where}, "
+           f"{time.perf_counter() - t0:.0f} s. Table: `study.parquet`.\n")
+    return md, summary
+
+
+def main_study(argv) -> int:
+    args = _study_args(argv)
+    if args.rerun is not None:
+        return rerun(args)
+    args.out.mkdir(parents=True, exist_ok=True)
+    md, summary = study_section(args.out, args.plants, args.first_seed, args.variant, args.test, args.scheduler,
+                                args.workers, not args.no_progress, heading="#", fresh=args.fresh)
+    cmd = " ".join(["python -m stewart_cosim study"] + list(argv))
+    (args.out / "study.md").write_text(f"Generated by `{cmd}`.\n\n" + md)
+    print(f"study: {args.out / 'study.md'} ({summary['ran']} runs, {summary['skipped']} already stored)")
+    return 0
+
+
+# ------------------------------------------------------------------------- tuning
+
+
+def _tune_args(argv):
+    from . import tuning as T
+
+    p = argparse.ArgumentParser(
+        prog="python -m stewart_cosim tune",
+        description="Robust tuning: for each controller, scipy's bounded Nelder-Mead over its gains minimizing the "
+                    "worst lag over a training sample of plants (seeds 1…N and the nominal plant, the six "
+                    f"single-DOF tests) with |gain| <= {T.GAIN_LIMIT} dB and stability as penalties; the gains found "
+                    "and the defaults are then checked on held-out plants (the study's seeds) and the nominal plant. "
+                    "Writes OUT/tune.md and OUT/tune.json.",
+    )
+    p.add_argument("--variant", action="append", choices=list(T.SPACES),
+                   help="controller variant (repeatable; default AFLC, PDFC, TFL)")
+    p.add_argument("--train", type=int, default=6, help="training plants besides the nominal one (default 6)")
+    p.add_argument("--evaluations", type=int, default=40, help="objective evaluations per controller (default 40)")
+    p.add_argument("--holdout", type=int, default=20,
+                   help=f"held-out plants: seeds {FIRST_SEED}… (default 20)")
+    p.add_argument("--out", type=pathlib.Path, default=ROOT / "out" / "tune", help="folder (default out/tune)")
+    _cluster_options(p)
+    return p.parse_args(argv)
+
+
+def main_tune(argv) -> int:
+    from . import cluster
+    from . import tuning as T
+    from .ssp import build_ssp
+
+    args = _tune_args(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    variants = args.variant or ["AFLC", "PDFC", "TFL"]
+    for v in variants:
+        build_ssp(S.VARIANTS[v][0])
+    held = list(range(FIRST_SEED, FIRST_SEED + args.holdout))
+    results = {}
+    t0 = time.perf_counter()
+    with cluster.connect(args.scheduler, args.workers) as client:
+        for v in variants:
+            print(f"tune {v}: {args.evaluations} evaluations on {args.train} + nominal plants", flush=True)
+            r = T.tune(client, v, args.train, args.evaluations, progress=not args.no_progress)
+            r["check_default"] = T.check(client, v, r["default"], held)
+            r["check_best"] = T.check(client, v, r["best"], held)
+            results[v] = r
+            T.save(args.out / "tune.json", results)
+    md = tune_section(results, held, time.perf_counter() - t0)
+    cmd = " ".join(["python -m stewart_cosim tune"] + list(argv))
+    (args.out / "tune.md").write_text(f"Generated by `{cmd}`.\n\n" + md)
+    print(md)
+    return 0
+
+
+def tune_section(results: dict, held, wall: float) -> str:
+    from . import tuning as T
+
+    lines = ["# Robust tuning", "",
+             f"Objective over the training plants (nominal + seeds {T.TRAIN_SEED}…) on the six single-DOF tests: "
+             f"J = worst lag + {T.GAIN_PENALTY:g}°/dB × (worst |gain| − {T.GAIN_LIMIT} dB)⁺ + "
+             f"{T.UNSTABLE_PENALTY:g}° × (cases not steady); scipy.optimize.minimize(method='Nelder-Mead', bounds) "
+             "in normalized gains, started at the defaults. Checked on the held-out plants "
+             f"(seeds {held[0]}…{held[-1]}, all seven tests) and on the nominal plant.", "",
+             "| controller | gains | training: worst lag / \\|gain\\| / not steady | held-out: steady, worst lag, "
+             "worst \\|gain\\| | nominal (six tests): worst lag, worst \\|gain\\| | nominal (all six at once) |",
+             "|---|---|---|---|---|---|"]
+    for v, r in results.items():
+        for which in ("default", "best"):
+            sc = r[f"{which}_score"]
+            ch = r[f"check_{which}"]
+            h, n, na = ch["held_out"], ch["nominal_single"], ch["nominal_all"] or ch["nominal"]
+            lines.append(f"| {v} ({'defaults' if which == 'default' else 'tuned'}) | {T.fmt(r[which])} | "
+                         f"{sc['lag']:.2f}° / {sc['gain']:.2f} dB / {sc['unsteady']} | "
+                         f"{100 * ch['stable_fraction']:.0f} %, {h['lag']:.2f}°, {h['gain']:.2f} dB | "
+                         f"{n['lag']:.2f}°, {n['gain']:.2f} dB | {na['lag']:.2f}°, {na['gain']:.2f} dB |")
+    lines += ["", f"{sum(r['evaluations'] for r in results.values())} evaluations, {wall:.0f} s.", ""]
+    return "\n".join(lines)
+
+
+def dispatch(argv) -> int | None:
+    """Run a subcommand of `argv` if it names one, else None."""
+    if argv[:1] == ["study"]:
+        return main_study(argv[1:])
+    if argv[:1] == ["tune"]:
+        return main_tune(argv[1:])
+    return None
+
+
+if __name__ == "__main__":
+    sys.exit(main_study(sys.argv[1:]))

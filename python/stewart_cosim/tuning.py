@@ -1,0 +1,167 @@
+"""Robust tuning: each controller's gains that minimize the worst lag over a sample of plants.
+
+Objective of a gain vector, over the training plants (the nominal plant and seeds
+`TRAIN_SEED`…) and the paper's six single-DOF tests:
+
+    J = max lag + GAIN_PENALTY · max(0, max |gain| − 0.5 dB) + UNSTABLE_PENALTY · (cases not steady)
+
+so the |gain| ≤ 0.5 dB and stability constraints are penalties (a constrained optimizer
+would need gradients the simulations do not give). The search is scipy.optimize's
+bounded Nelder–Mead in normalized coordinates (each gain mapped onto [0, 1], on a log
+scale where its range spans decades), started at the FMU's defaults: derivative-free,
+it needs no smooth objective (J is a maximum over cases), and a budget of a few dozen
+evaluations of dozens of runs each is what a 2-core machine affords; started at the
+defaults, it cannot end worse than them on the training sample. Each evaluation sends its
+runs to the Dask cluster at once. The gains found are then checked on a held-out sample
+of plants (other seeds) against the defaults, and on the nominal plant's seven tests.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import cluster
+from . import experiments as X
+from . import study as S
+
+TRAIN_SEED = 1  # training plants are seeds 1, 2, …; the study's (held-out) plants start at 1000
+GAIN_LIMIT = 0.5  # dB
+GAIN_PENALTY = 20.0  # deg of J per dB beyond the limit
+UNSTABLE_PENALTY = 100.0  # deg of J per case not steady
+
+
+@dataclass(frozen=True)
+class Gain:
+    name: str  # a controller parameter, or a derived one (TFL's omega_n)
+    low: float
+    high: float
+    default: float
+    log: bool = True
+
+
+# The search spaces. TFL: K_p = ω_n², K_d = 2 ω_n (ζ = 1, as its defaults), with K_f.
+SPACES = {
+    "AFLC": (Gain("K_p1", 5.0, 80.0, 20.0), Gain("h_filter", 5.0, 80.0, 20.0), Gain("K_pf", 2e-8, 5e-7, 1e-7),
+             Gain("damping_filter", 1.0, 30.0, 5.0)),
+    "PDFC": (Gain("K_p", 5.0, 40.0, 20.0), Gain("K_d", 0.0, 0.2, 0.0, log=False)),
+    "TFL": (Gain("omega_n", 40.0, 200.0, 120.0), Gain("K_f", 80.0, 600.0, 250.0)),
+}
+SPACES["AFLC_TD"] = SPACES["AFLC"]
+
+
+def to_unit(g: Gain, v: float) -> float:
+    return (math.log(v / g.low) / math.log(g.high / g.low)) if g.log else (v - g.low) / (g.high - g.low)
+
+
+def from_unit(g: Gain, z: float) -> float:
+    z = min(max(float(z), 0.0), 1.0)
+    return g.low * (g.high / g.low) ** z if g.log else g.low + (g.high - g.low) * z
+
+
+def controller_params(variant: str, values: dict) -> dict:
+    """The FMU parameters of a point of the search space."""
+    if variant == "TFL":
+        w = values["omega_n"]
+        return {"K_p": w * w, "K_d": 2.0 * w, "K_f": values["K_f"]}
+    return dict(values)
+
+
+def defaults(variant: str) -> dict:
+    return {g.name: g.default for g in SPACES[variant]}
+
+
+def score(rows: list[dict]) -> dict:
+    """Worst lag, worst |gain|, cases not steady, and J of a set of rows."""
+    cases = {}
+    for r in rows:
+        cases.setdefault((r["test"], r["seed"]), []).append(r)
+    unsteady = sum(not all(r["steady"] for r in c) for c in cases.values())
+    ok = [r for r in rows if r["steady"] and math.isfinite(r["lag_deg"])]
+    lag = max((r["lag_deg"] for r in ok), default=math.inf)
+    gain = max((abs(r["gain_db"]) for r in ok), default=math.inf)
+    j = lag + GAIN_PENALTY * max(0.0, gain - GAIN_LIMIT) + UNSTABLE_PENALTY * unsteady
+    return {"J": j if math.isfinite(j) else 1e6, "lag": lag, "gain": gain, "unsteady": unsteady, "cases": len(cases)}
+
+
+class Evaluator:
+    """Runs a controller's gains over plants × tests on the cluster, memoized."""
+
+    def __init__(self, client, variant, seeds, tests, duration=X.PAPER_DURATION, progress=False):
+        self.client, self.variant, self.seeds, self.tests = client, variant, list(seeds), list(tests)
+        self.duration, self.progress = duration, progress
+        self.base = S.nominal()
+        self.shipment = cluster.Shipment(client, [S.VARIANTS[variant][0]], X.SSP_DIR)
+        self.memo: dict = {}
+        self.history: list = []
+
+    def rows(self, params: dict, seeds=None, tests=None) -> list[dict]:
+        seeds = self.seeds if seeds is None else list(seeds)
+        tests = self.tests if tests is None else list(tests)
+        items = [(s, self.variant, t, params, self.duration, self.base, *self.shipment[S.VARIANTS[self.variant][0]])
+                 for s in seeds for t in tests]
+        out = []
+        cluster.map_tasks(self.client, S.run_case, items, lambda i, rows: out.extend(rows), progress=self.progress,
+                          desc=f"{self.variant} {len(items)} runs")
+        return sorted(out, key=lambda r: (r["test"], r["seed"], r["dof"]))
+
+    def __call__(self, values: dict) -> dict:
+        key = tuple(round(values[g.name], 12) for g in SPACES[self.variant])
+        if key not in self.memo:
+            sc = score(self.rows(controller_params(self.variant, values)))
+            self.memo[key] = sc
+            self.history.append({"values": dict(values), **sc})
+        return self.memo[key]
+
+
+def tune(client, variant: str, n_train: int = 6, max_evaluations: int = 40, tests=X.DOFS, progress=True,
+         log=print) -> dict:
+    """Search `variant`'s gains; returns {"default", "best", their scores, "history"}."""
+    from scipy.optimize import minimize
+
+    space = SPACES[variant]
+    seeds = [S.NOMINAL_SEED] + list(range(TRAIN_SEED, TRAIN_SEED + n_train))
+    ev = Evaluator(client, variant, seeds, tests, progress=False)
+    values = lambda z: {g.name: from_unit(g, zi) for g, zi in zip(space, z)}  # noqa: E731
+
+    def objective(z):
+        sc = ev(values(z))
+        log(f"  {variant} {fmt(values(z))}: J = {sc['J']:.2f} (lag {sc['lag']:.2f}°, |gain| {sc['gain']:.2f} dB, "
+            f"{sc['unsteady']} not steady)")
+        return sc["J"]
+
+    z0 = np.array([to_unit(g, g.default) for g in space])
+    # First simplex: each gain moved by a fifth of its (normalized) range, toward the middle.
+    simplex = [z0] + [z0 + np.eye(len(space))[k] * (0.2 if z0[k] < 0.5 else -0.2) for k in range(len(space))]
+    res = minimize(objective, z0, method="Nelder-Mead", bounds=[(0.0, 1.0)] * len(space),
+                   options={"maxfev": max_evaluations, "initial_simplex": np.array(simplex), "xatol": 0.01,
+                            "fatol": 0.05})
+    best = min(ev.history, key=lambda h: h["J"])
+    default = ev(defaults(variant))
+    return {"variant": variant, "train_seeds": seeds, "tests": list(tests), "default": defaults(variant),
+            "default_score": default, "best": best["values"], "best_score": {k: best[k] for k in default},
+            "evaluations": len(ev.history), "scipy_message": str(res.message), "history": ev.history}
+
+
+def check(client, variant: str, values: dict, seeds, tests=S.TESTS) -> dict:
+    """Score of gains `values` on plants `seeds` (e.g. held out) and on the nominal plant."""
+    ev = Evaluator(client, variant, seeds, tests)
+    rows = ev.rows(controller_params(variant, values))
+    nominal = ev.rows(controller_params(variant, values), seeds=[S.NOMINAL_SEED])
+    single = [r for r in nominal if r["test"] != "all"]
+    both = [r for r in nominal if r["test"] == "all"]
+    return {"held_out": score(rows), "nominal": score(nominal), "nominal_single": score(single),
+            "nominal_all": score(both) if both else None,
+            "stable_fraction": 1.0 - score(rows)["unsteady"] / max(score(rows)["cases"], 1)}
+
+
+def fmt(values: dict) -> str:
+    return ", ".join(f"{k} = {v:.3g}" for k, v in values.items())
+
+
+def save(path, result):
+    with open(path, "w") as f:
+        json.dump(result, f, indent=1, default=float)
