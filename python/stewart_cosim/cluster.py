@@ -56,7 +56,7 @@ def connect(scheduler: str | None = None, workers: int | None = None):
         os.environ["PYTHONPATH"] = here + (os.pathsep + path if path else "")
     n = workers or os.cpu_count() or 1
     with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                      scheduler_kwargs={"dashboard": False},
+                      dashboard_address=":0", scheduler_kwargs={"dashboard": False},
                       memory_limit=0, silence_logs=40) as cluster, Client(cluster) as client:
         yield client
 

@@ -144,8 +144,11 @@ def case_run(seed: int, variant: str, test: str, controller_params: dict | None 
     return run
 
 
-def rerun_command(seed: int, variant: str, test: str, controller_params: dict | None = None) -> str:
+def rerun_command(seed: int, variant: str, test: str, controller_params: dict | None = None,
+                  duration: float = X.PAPER_DURATION) -> str:
     extra = "".join(f" --set {k}={v!r}" for k, v in sorted((controller_params or {}).items()))
+    if duration != X.PAPER_DURATION:
+        extra += f" --duration {duration:g}"
     return f"bash scripts/main.sh study --rerun {seed} --variant {variant} --test {test}{extra}"
 
 
@@ -175,7 +178,7 @@ def run_case(seed, variant, test, controller_params, duration, base, ssp, digest
     _, drawn = draw(seed, base)
     out = []
     for r in rows:
-        row = {"seed": int(seed), "variant": variant, "test": test, "dof": r["dof"]}
+        row = {"seed": int(seed), "variant": variant, "test": test, "dof": r["dof"], "duration": run.duration}
         row.update({k: float(r[k]) for k in METRICS})
         row["steady"] = bool(not error and steady(r))
         row["error"] = error
@@ -194,6 +197,18 @@ class Store:
     def __init__(self, folder):
         self.folder = pathlib.Path(folder) / "runs"
         self.folder.mkdir(parents=True, exist_ok=True)
+
+    def check_settings(self, settings: dict):
+        """Results of other settings (e.g. run length) are not resumed into this study."""
+        import json
+
+        path = self.folder.parent / "settings.json"
+        if path.is_file() and any(self.folder.glob("*.parquet")):
+            old = json.loads(path.read_text())
+            if old != settings:
+                raise SystemExit(f"{self.folder} holds results of other settings ({old}, now {settings}): "
+                                 "use another folder or --fresh")
+        path.write_text(json.dumps(settings))
 
     @staticmethod
     def name(seed, variant, test) -> str:
@@ -244,6 +259,7 @@ def run_study(folder, seeds, variants=tuple(VARIANTS), tests=TESTS, scheduler=No
     from .ssp import SSP_DIR, build_ssp
 
     store = Store(folder)
+    store.check_settings({"duration": float(duration)})
     done = store.done()
     todo = [c for c in cases(seeds, variants, tests) if Store.name(*c) not in done]
     if limit is not None:

@@ -101,10 +101,11 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
     tests = [t for t in S.TESTS if any(r["test"] == t for r in rows)]
     cases = _cases(rows)
     lines = [f"{heading} Uncertainty study", "",
-             f"{len(drawn)} plants drawn (seeds {drawn[0]}…{drawn[-1]}) and the nominal plant (seed −1); the "
+             f"{len(drawn)} plants drawn" + (f" (seeds {drawn[0]}…{drawn[-1]})" if drawn else "") + " and the nominal plant (seed −1); the "
              "controllers keep their nominal parameters. Plant `seed` is `numpy.random.default_rng(seed)`, one "
              "uniform draw per row below in its order. Each case is one closed-loop run of the paper's test "
-             "(3 s, the analysis window its last 2 s); *steady* is the report's test (the joint-space error's RMS "
+             f"({rows[0]['duration']:g} s, the analysis window from 1 s on); "
+             "*steady* is the report's test (the joint-space error's RMS "
              "over the window's last period < 1.5 × that over its first, and the error below the amplitude), and a "
              "run the FMUs could not finish counts as not steady. AFLC_TD is AFLC with the time-delay estimate of H "
              "(`H_form = 1`).", "", distributions_table(), "" if drawn else ""]
@@ -158,7 +159,7 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
                 continue
             lines.append(f"| {v} | {what} | {r['test']} | {r['dof']} | {r['seed']} | {r['lag_deg']:.1f} | "
                          f"{r['gain_db']:+.2f} | {'yes' if r['steady'] else '**no**' + (' (failed)' if r['error'] else '')} "
-                         f"| {_factors(r)} | `{S.rerun_command(r['seed'], v, r['test'])}` |")
+                         f"| {_factors(r)} | `{S.rerun_command(r['seed'], v, r['test'], duration=r['duration'])}` |")
     lines.append("")
     cpu = [r["cpu_s"] for r in rows]
     n_cases = len(cases)
