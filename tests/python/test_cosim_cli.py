@@ -19,8 +19,16 @@ def test_help_lists_the_options():
     out = subprocess.run([sys.executable, "-m", "stewart_cosim", "--help"], cwd=REPO, capture_output=True,
                          text=True, env={"PYTHONPATH": str(REPO / "python"), "PATH": "/usr/bin:/bin"})
     assert out.returncode == 0, out.stderr
-    for opt in ("--controller", "--dof", "--duration", "--out", "--no-sweep", "--processes"):
+    for opt in ("--controller", "--dof", "--duration", "--out", "--no-sweep", "--processes", "--scheduler",
+                "--study-plants"):
         assert opt in out.stdout
+    for sub, opts in (("study", ("--plants", "--rerun", "--scheduler", "--fresh")),
+                      ("tune", ("--train", "--holdout", "--evaluations", "--scheduler"))):
+        out = subprocess.run([sys.executable, "-m", "stewart_cosim", sub, "--help"], cwd=REPO, capture_output=True,
+                             text=True, env={"PYTHONPATH": str(REPO / "python"), "PATH": "/usr/bin:/bin"})
+        assert out.returncode == 0, out.stderr
+        for opt in opts:
+            assert opt in out.stdout, (sub, opt)
 
 
 def test_a_short_run_writes_the_report(tmp_path):
@@ -29,7 +37,7 @@ def test_a_short_run_writes_the_report(tmp_path):
     if not (FMU_DIR / "Trajectory.fmu").is_file():
         pytest.fail("target/fmu/Trajectory.fmu is missing: run `bash scripts/setup.sh`")
     rc = main(["--controller", "AFLC", "--dof", "heave", "--duration", "2", "--frequencies", "1,3",
-               "--out", str(tmp_path), "--processes", "1", "--no-progress"])
+               "--out", str(tmp_path), "--processes", "1", "--no-progress", "--study-plants", "1"])
     assert rc == 0
     text = (tmp_path / "report.md").read_text()
     assert (tmp_path / "trajectory.png").is_file()
@@ -38,5 +46,7 @@ def test_a_short_run_writes_the_report(tmp_path):
         assert "| AFLC | heave |" in text
         assert (tmp_path / "fig4_single.png").is_file() and (tmp_path / "bode.png").is_file()
         assert (tmp_path / "runs" / "AFLC_heave.csv").is_file() and (tmp_path / "protocol.csv").is_file()
+        assert "## Uncertainty study" in text and "| AFLC_TD | heave | 1/1 |" in text
+        assert (tmp_path / "study" / "study_single.png").is_file()
     else:
         assert "## Waiting" in text and "AFLC" in text
