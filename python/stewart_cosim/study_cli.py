@@ -166,7 +166,8 @@ def main_tune(argv) -> int:
     with cluster.connect(args.scheduler, args.workers) as client:
         for v in variants:
             print(f"tune {v}: {args.evaluations} evaluations on {args.train} + nominal plants", flush=True)
-            r = T.tune(client, v, args.train, args.evaluations, progress=not args.no_progress)
+            r = T.tune(client, v, args.train, args.evaluations, progress=not args.no_progress,
+                       log=lambda s: print(s, flush=True))
             r["check_default"] = T.check(client, v, r["default"], held)
             r["check_best"] = T.check(client, v, r["best"], held)
             results[v] = r
@@ -187,18 +188,21 @@ def tune_section(results: dict, held, wall: float) -> str:
              f"{T.UNSTABLE_PENALTY:g}° × (cases not steady); scipy.optimize.minimize(method='Nelder-Mead', bounds) "
              "in normalized gains, started at the defaults. Checked on the held-out plants "
              f"(seeds {held[0]}…{held[-1]}, all seven tests) and on the nominal plant.", "",
-             "| controller | gains | training: worst lag / \\|gain\\| / not steady | held-out: steady, worst lag, "
-             "worst \\|gain\\| | nominal (six tests): worst lag, worst \\|gain\\| | nominal (all six at once) |",
-             "|---|---|---|---|---|---|"]
+             "| controller | gains | training: worst lag / \\|gain\\| / not steady | held-out: steady | held-out, "
+             "six tests: worst lag / \\|gain\\| | held-out, all six: worst lag / \\|gain\\| | nominal, six tests | "
+             "nominal, all six |",
+             "|---|---|---|---|---|---|---|---|"]
     for v, r in results.items():
         for which in ("default", "best"):
             sc = r[f"{which}_score"]
             ch = r[f"check_{which}"]
-            h, n, na = ch["held_out"], ch["nominal_single"], ch["nominal_all"] or ch["nominal"]
+            cell = lambda x: "–" if x is None else f"{x['lag']:.2f}° / {x['gain']:.2f} dB"  # noqa: E731
+            h = ch["held_out"]
             lines.append(f"| {v} ({'defaults' if which == 'default' else 'tuned'}) | {T.fmt(r[which])} | "
                          f"{sc['lag']:.2f}° / {sc['gain']:.2f} dB / {sc['unsteady']} | "
-                         f"{100 * ch['stable_fraction']:.0f} %, {h['lag']:.2f}°, {h['gain']:.2f} dB | "
-                         f"{n['lag']:.2f}°, {n['gain']:.2f} dB | {na['lag']:.2f}°, {na['gain']:.2f} dB |")
+                         f"{h['cases'] - h['unsteady']}/{h['cases']} | {cell(ch.get('held_out_single'))} | "
+                         f"{cell(ch.get('held_out_all'))} | {cell(ch['nominal_single'])} | "
+                         f"{cell(ch.get('nominal_all'))} |")
     lines += ["", f"{sum(r['evaluations'] for r in results.values())} evaluations, {wall:.0f} s.", ""]
     return "\n".join(lines)
 

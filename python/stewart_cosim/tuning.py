@@ -151,11 +151,15 @@ def check(client, variant: str, values: dict, seeds, tests=S.TESTS) -> dict:
     ev = Evaluator(client, variant, seeds, tests)
     rows = ev.rows(controller_params(variant, values))
     nominal = ev.rows(controller_params(variant, values), seeds=[S.NOMINAL_SEED])
-    single = [r for r in nominal if r["test"] != "all"]
-    both = [r for r in nominal if r["test"] == "all"]
-    return {"held_out": score(rows), "nominal": score(nominal), "nominal_single": score(single),
-            "nominal_all": score(both) if both else None,
-            "stable_fraction": 1.0 - score(rows)["unsteady"] / max(score(rows)["cases"], 1)}
+    single = lambda rs: [r for r in rs if r["test"] != "all"]  # noqa: E731
+    both = lambda rs: [r for r in rs if r["test"] == "all"]  # noqa: E731
+    keep = ("seed", "test", "dof", "lag_deg", "gain_db", "steady")
+    return {"held_out": score(rows), "held_out_single": score(single(rows)),
+            "held_out_all": score(both(rows)) if both(rows) else None,
+            "nominal": score(nominal), "nominal_single": score(single(nominal)),
+            "nominal_all": score(both(nominal)) if both(nominal) else None,
+            "stable_fraction": 1.0 - score(rows)["unsteady"] / max(score(rows)["cases"], 1),
+            "rows": [{k: r[k] for k in keep} for r in rows + nominal]}
 
 
 def fmt(values: dict) -> str:
