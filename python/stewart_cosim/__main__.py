@@ -221,7 +221,9 @@ def main(argv=None) -> int:
             variants = [v for v, (fmu, _) in VARIANTS.items() if fmu in ssps]
             md, _ = study_section(out / "study", args.study_plants, variants=variants, tests=tests,
                                   scheduler=args.scheduler, workers=args.processes, progress=not args.no_progress)
-            sections += [md.replace("](study_", "](study/study_"), ""]
+            for a, b in (("](study_", "](study/study_"), ("`runs/", "`study/runs/"), ("`study.parquet`", "`study/study.parquet`")):
+                md = md.replace(a, b)
+            sections += [md, ""]
     sections.append(trajectory_demo(out, 4.0))
     report = out / "report.md"
     report.write_text("\n".join(sections) + "\n")

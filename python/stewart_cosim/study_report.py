@@ -164,5 +164,5 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
     cpu = [r["cpu_s"] for r in rows]
     n_cases = len(cases)
     lines += [f"{n_cases} cases; CPU time per 3 s run on a worker: median {1e3 * float(np.median(cpu)):.0f} ms. "
-              "Data: `study/runs/*.parquet` (one file per case).", ""]
+              "Data: `runs/*.parquet` (one file per case).", ""]
     return "\n".join(lines)
