@@ -221,7 +221,8 @@ def main(argv=None) -> int:
             variants = [v for v, (fmu, _) in VARIANTS.items() if fmu in ssps]
             md, _ = study_section(out / "study", args.study_plants, variants=variants, tests=tests,
                                   scheduler=args.scheduler, workers=args.processes, progress=not args.no_progress)
-            for a, b in (("](study_", "](study/study_"), ("`runs/", "`study/runs/"), ("`study.parquet`", "`study/study.parquet`")):
+            for a, b in (("](study_", "](study/study_"), ("`runs/", "`study/runs/"),
+                         ("`study.parquet`", "`study/study.parquet`")):
                 md = md.replace(a, b)
             sections += [md, ""]
     sections.append(trajectory_demo(out, 4.0))
