@@ -53,7 +53,8 @@ def _args(argv):
     p.add_argument("--sweep-scale", type=float, default=1.0,
                    help="sweep amplitude relative to the paper's (which falls as 1/f above the paper's frequency)")
     p.add_argument("--processes", type=int, default=os.cpu_count() or 1,
-                   help="workers of the local Dask cluster (default: cores; 1 = run in this process)")
+                   help="workers of the local Dask cluster (default: cores; 1: the protocol and sweep run "
+                        "in this process)")
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT",
                    help="send the runs to this existing Dask scheduler instead of a local cluster")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -205,9 +206,10 @@ def main(argv=None) -> int:
         timing_md, timing = _timing_section(ssps)
         total_steps = sum(r["steps"] for r in all_results)
         total = time.perf_counter() - wall0
+        where = f"Dask cluster at {args.scheduler}" if args.scheduler else f"{args.processes} worker processes"
         sections += ["## Runtime", "",
                      f"{n_runs} runs, {total_steps} communication steps in {sim_time:.1f} s of wall time "
-                     f"({f'Dask cluster at {args.scheduler}' if args.scheduler else f'{args.processes} worker processes'}); whole command (with figures and CSV) "
+                     f"({where}); whole command (with figures and CSV) "
                      f"{total:.1f} s so far.", ""]
         if timing_md:
             sections += ["Where one step's time goes (heave, 2 s, one process, medians of 3 runs):", "",
