@@ -132,13 +132,16 @@ def test_plants_are_drawn_reproducibly_within_the_documented_ranges():
 
 
 def test_drawn_plants_differ_from_nominal_in_the_simulation(reference):
-    """The drawn parameters reach the plant: seeds give different responses, the nominal
-    plant's heave lag is the protocol's (AFLC 6.2° at 3 s; here 2 s runs)."""
+    """The drawn parameters reach the plant: seeds give different responses, and the
+    nominal plant's case is the protocol's own run of that test, to the bit."""
+    from stewart_cosim import experiments as X
+
     _, table = reference
     rows = [r for r in table.to_pylist() if r["variant"] == "AFLC"]
     lags = {r["seed"]: r["lag_deg"] for r in rows}
     assert len(set(lags.values())) == len(SEEDS), lags
-    assert 4.0 < lags[S.NOMINAL_SEED] < 8.0, lags
+    [protocol] = X.run_one(X.single("AFLC", "heave", duration=DURATION, keep=False))["rows"]
+    assert lags[S.NOMINAL_SEED] == protocol["lag_deg"] and 0.0 < protocol["lag_deg"] < 15.0
     assert all(r["steady"] and not r["error"] for r in rows)
 
 
