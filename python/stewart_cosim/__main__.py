@@ -232,6 +232,7 @@ def main(argv=None) -> int:
     report.write_text("\n".join(sections) + "\n")
     master_cleanup()
     ssp_cleanup()
+    X.forget_systems()  # their unpacked folders are gone: a later run in this process reloads
     print(f"report: {report} ({time.perf_counter() - wall0:.1f} s)")
     return 0
 

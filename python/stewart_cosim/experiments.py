@@ -142,6 +142,11 @@ def system_for(controller: str, ssp_dir=SSP_DIR):
     return _SYSTEMS[key]
 
 
+def forget_systems():
+    """Drop the systems read so far (after `ssp.cleanup()` removed their folders)."""
+    _SYSTEMS.clear()
+
+
 def analyse(run: Run, res, u_max: float) -> list[dict]:
     """One row per analysed DOF (the driven one, or all six for the all-six run)."""
     t = res.time
