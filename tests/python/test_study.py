@@ -103,9 +103,10 @@ def dask_cluster(tmp_path_factory):
                 p.terminate()
         for p in procs:
             try:
-                p.wait(timeout=20)
+                p.wait(timeout=5)
             except subprocess.TimeoutExpired:
                 p.kill()
+                p.wait()
 
 
 def test_plants_are_drawn_reproducibly_within_the_documented_ranges():
