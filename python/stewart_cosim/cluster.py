@@ -58,7 +58,12 @@ def connect(scheduler: str | None = None, workers: int | None = None):
     with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=":0", scheduler_kwargs={"dashboard": False},
                       memory_limit=0, silence_logs=40) as cluster, Client(cluster) as client:
-        yield client
+        try:
+            yield client
+        finally:
+            # The nanny ends its worker without atexit: remove the unpacked SSPs now.
+            with contextlib.suppress(Exception):
+                client.run(_cleanup_worker)
 
 
 # ------------------------------------------------------------------ shipping FMUs

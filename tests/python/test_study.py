@@ -88,9 +88,13 @@ def dask_cluster(tmp_path_factory):
                 break
             time.sleep(0.1)
         address = json.loads(file.read_text())["address"]
-        for _ in range(2):
+        for i in range(2):
+            # Each worker's temporary files (the unpacked SSPs) under pytest's folder: the
+            # worker killed below cannot remove its own.
+            tmp = d / f"worker{i}"
+            tmp.mkdir()
             procs.append(subprocess.Popen([str(DASK), "worker", address, "--nthreads", "1", "--no-nanny",
-                                           "--host", "127.0.0.1", "--no-dashboard"], env=env,
+                                           "--host", "127.0.0.1", "--no-dashboard"], env=dict(env, TMPDIR=str(tmp)),
                                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
         from distributed import Client
 
@@ -182,7 +186,8 @@ def test_an_interrupted_study_resumes_where_it_stopped(reference, tmp_path):
     """The CLI killed (SIGKILL, with its LocalCluster) after two results; run again, it
     runs only the rest, and the table equals the uninterrupted one."""
     total = len(SEEDS) * len(VARIANTS) * len(TESTS)
-    env = dict(os.environ, PYTHONPATH=str(REPO / "python"))
+    (tmp_path / "tmp").mkdir()
+    env = dict(os.environ, PYTHONPATH=str(REPO / "python"), TMPDIR=str(tmp_path / "tmp"))
     proc = subprocess.Popen([sys.executable, "-m", "stewart_cosim", *_cli(tmp_path, "--workers", "1")], cwd=REPO,
                             env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     store = S.Store(tmp_path)
