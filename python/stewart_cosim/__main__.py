@@ -6,10 +6,14 @@ frequency sweep (0.5–10 Hz, each DOF alone) for every controller through the f
 master (Gauss–Seidel, 1 ms), and writes OUT/report.md with its figures and CSV files.
 Controllers whose FMU is not packaged yet are listed as waiting. It also records a
 slam run (the plant alone, valves held open into the end stops: OUT/runs/plant_slam.csv) and
-writes OUT/view.html, the 3D view that replays every recorded run.
+writes OUT/view.html, the 3D view that replays every recorded run. It ends with a small
+uncertainty study (`--study-plants` drawn plants, stored in OUT/study/).
 
-`python -m stewart_cosim view RUN.csv [...]` writes (`--open`: opens) the 3D view of the
-runs given (see `view --help`).
+Subcommands (each with --help): `view RUN.csv [...]` (writes, with `--open` opens, the 3D
+view of the runs given), `study` (the uncertainty study, or one case again with --rerun),
+`tune` (robust tuning of the controllers' gains). Every sweep runs on Dask: a LocalCluster
+of --processes workers, or an existing cluster with --scheduler.
+
 """
 
 from __future__ import annotations
@@ -52,8 +56,15 @@ def _args(argv):
                    f"(default {','.join(f'{f:g}' for f in X.SWEEP_FREQUENCIES)})")
     p.add_argument("--sweep-scale", type=float, default=1.0,
                    help="sweep amplitude relative to the paper's (which falls as 1/f above the paper's frequency)")
-    p.add_argument("--processes", type=int, default=os.cpu_count() or 1, help="worker processes (default: cores)")
+    p.add_argument("--processes", type=int, default=os.cpu_count() or 1,
+                   help="workers of the local Dask cluster (default: cores; 1: the protocol and sweep run "
+                        "in this process)")
+    p.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                   help="send the runs to this existing Dask scheduler instead of a local cluster")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--study-plants", type=int, default=8,
+                   help="plants of the uncertainty study at the end of the report (default 8; 0: none; "
+                        "`study --help` for the full study)")
     return p.parse_args(argv)
 
 
@@ -130,6 +141,12 @@ def main(argv=None) -> int:
         from .view import main as view_main
 
         return view_main(argv[1:])
+
+    from .study_cli import dispatch
+
+    code = dispatch(argv)
+    if code is not None:
+        return code
     args = _args(argv)
     out: pathlib.Path = args.out
     out.mkdir(parents=True, exist_ok=True)
@@ -178,7 +195,7 @@ def main(argv=None) -> int:
         sweep_runs = [] if args.no_sweep else X.sweep(list(ssps), sweep_dofs, args.frequencies, args.sweep_scale)
         n_runs = len(runs) + len(sweep_runs)
         all_results = X.run_many(runs + sweep_runs, csv_dir=csv_dir, processes=args.processes,
-                                 progress=not args.no_progress)
+                                 progress=not args.no_progress, scheduler=args.scheduler)
         results = all_results[: len(runs)]
         for r in results:
             rows += r["rows"]
@@ -218,9 +235,10 @@ def main(argv=None) -> int:
         timing_md, timing = _timing_section(ssps)
         total_steps = sum(r["steps"] for r in all_results)
         total = time.perf_counter() - wall0
+        where = f"Dask cluster at {args.scheduler}" if args.scheduler else f"{args.processes} worker processes"
         sections += ["## Runtime", "",
                      f"{n_runs} runs, {total_steps} communication steps in {sim_time:.1f} s of wall time "
-                     f"({args.processes} worker processes); whole command (with figures and CSV) "
+                     f"({where}); whole command (with figures and CSV) "
                      f"{total:.1f} s so far.", ""]
         if timing_md:
             sections += ["Where one step's time goes (heave, 2 s, one process, medians of 3 runs):", "",
@@ -228,11 +246,23 @@ def main(argv=None) -> int:
         sections += ["Data: `protocol.csv` (the table), `sweep.csv`, `runs/<controller>_<test>.csv` "
                      "(every signal of every protocol run, 1 ms).", ""]
         sections += [_view_section(out, [csv_dir / f"{r['name']}.csv" for r in results]), ""]
+        if args.study_plants > 0:
+            from .study import VARIANTS
+            from .study_cli import study_section
+
+            variants = [v for v, (fmu, _) in VARIANTS.items() if fmu in ssps]
+            md, _ = study_section(out / "study", args.study_plants, variants=variants, tests=tests,
+                                  scheduler=args.scheduler, workers=args.processes, progress=not args.no_progress)
+            for a, b in (("](study_", "](study/study_"), ("`runs/", "`study/runs/"),
+                         ("`study.parquet`", "`study/study.parquet`")):
+                md = md.replace(a, b)
+            sections += [md, ""]
     sections.append(trajectory_demo(out, 4.0))
     report = out / "report.md"
     report.write_text("\n".join(sections) + "\n")
     master_cleanup()
     ssp_cleanup()
+    X.forget_systems()  # their unpacked folders are gone: a later run in this process reloads
     print(f"report: {report} ({time.perf_counter() - wall0:.1f} s)")
     return 0
 
