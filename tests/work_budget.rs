@@ -77,7 +77,7 @@ fn the_pathological_plant_is_discarded_within_its_budget_with_the_reason_and_can
         k += 1;
     };
     let t_fail = k as f64 * dt;
-    let message = log.borrow().iter().rev().find(|(s, _)| *s == Status::Error).unwrap().1.clone();
+    let message = log.borrow().iter().rev().find(|(s, _)| *s == Status::Discard).unwrap().1.clone();
     println!("discarded the step at t = {t_fail} s: {message}");
     assert_eq!(status, Status::Discard);
     // What limited the step: a leg, its state, the sub-step, how far the step got.
@@ -127,7 +127,7 @@ fn the_default_budget_bounds_the_pathological_plant_too() {
             other => panic!("step {k}: {other:?}"),
         }
     }
-    let message = log.borrow().iter().rev().find(|(s, _)| *s == Status::Error).map(|m| m.1.clone()).unwrap_or_default();
+    let message = log.borrow().iter().rev().find(|(s, _)| *s == Status::Discard).map(|m| m.1.clone()).unwrap_or_default();
     println!("default budget: discarded at step {discarded:?}: {message}");
     assert!(discarded.is_some(), "the stiff slam ran 100 ms inside the default budget");
     assert!(spent(&message) <= 10_000, "{message}");
