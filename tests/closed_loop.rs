@@ -154,8 +154,9 @@ fn measure(plant: &Plant, y: &[f64; 37]) -> Measurement {
     }
 }
 
-/// One closed-loop run; the response of the driven DOF and the largest leg error in the window.
-fn run(case: usize, variant: Variant) -> (Response, f64) {
+/// One closed-loop run: the response of the driven DOF, the largest leg error in the
+/// window, and the largest desired leg rate `|l̇_d|` in the window (for the derived bound).
+fn run(case: usize, variant: Variant) -> (Response, f64, f64) {
     let (_, dof, amplitude, frequency) = CASES[case];
     let plant = Plant::new(&PlantParams::default()).unwrap();
     let mut y = plant.holding_state(&PoseState::home(), &Vector6::zeros()).unwrap().to_flat();
@@ -167,6 +168,8 @@ fn run(case: usize, variant: Variant) -> (Response, f64) {
     let first = (WINDOW_START / DT).round() as usize;
     let (mut wanted, mut got) = (Vec::new(), Vec::new());
     let mut worst = 0.0f64;
+    let mut fastest = 0.0f64;
+    let mut l_d_prev: Option<[f64; 6]> = None;
     for k in 0..n {
         let t = k as f64 * DT;
         let s = signal.sample(t);
@@ -182,14 +185,18 @@ fn run(case: usize, variant: Variant) -> (Response, f64) {
             let l_d = plant.mechanics.joints.inverse_kinematics(&PoseState::from_pose(&r.pose).unwrap()).unwrap().lengths();
             for i in 0..6 {
                 worst = worst.max((l_d[i] - m.length[i]).abs());
+                if let Some(prev) = l_d_prev {
+                    fastest = fastest.max((l_d[i] - prev[i]).abs() / DT);
+                }
             }
+            l_d_prev = Some(l_d);
         }
         let u = law.sample(t, &r, &m);
         advance(&plant, &mut y, &Inputs::hydraulic(u), DT, &settings, &mut stepper)
             .unwrap_or_else(|e| panic!("{} {variant:?}: plant failed at t = {t}: {e}", CASES[case].0));
     }
     let resp = response(&wanted, &got, WINDOW_START, DT, frequency).expect("whole periods");
-    (resp, worst)
+    (resp, worst, fastest)
 }
 
 const VARIANTS: [Variant; 7] = [
@@ -203,10 +210,10 @@ const VARIANTS: [Variant; 7] = [
 ];
 
 /// Every (case, variant) once, in parallel over the cases; printed as a table.
-fn table() -> &'static Vec<Vec<(Response, f64)>> {
-    static TABLE: OnceLock<Vec<Vec<(Response, f64)>>> = OnceLock::new();
+fn table() -> &'static Vec<Vec<(Response, f64, f64)>> {
+    static TABLE: OnceLock<Vec<Vec<(Response, f64, f64)>>> = OnceLock::new();
     TABLE.get_or_init(|| {
-        let rows: Vec<Vec<(Response, f64)>> = std::thread::scope(|s| {
+        let rows: Vec<Vec<(Response, f64, f64)>> = std::thread::scope(|s| {
             let handles: Vec<_> = (0..CASES.len())
                 .map(|c| s.spawn(move || VARIANTS.iter().map(|&v| run(c, v)).collect::<Vec<_>>()))
                 .collect();
@@ -216,7 +223,7 @@ fn table() -> &'static Vec<Vec<(Response, f64)>> {
         println!("{:<20} {}", "test", VARIANTS.map(|v| format!("{:>24}", format!("{v:?}"))).join(""));
         for (c, row) in rows.iter().enumerate() {
             let cells: String =
-                row.iter().map(|(r, e)| format!("{:>24}", format!("{:.2}° {:+.2}dB {:.2}", r.lag_deg, r.gain_db, e * 1e3))).collect();
+                row.iter().map(|(r, e, _)| format!("{:>24}", format!("{:.2}° {:+.2}dB {:.2}", r.lag_deg, r.gain_db, e * 1e3))).collect();
             println!("{:<20} {cells}", CASES[c].0);
         }
         rows
@@ -267,7 +274,7 @@ fn scan() {
         })}).collect();
         for (c, h) in hs.into_iter().enumerate() {
             let row = h.join().unwrap();
-            let cells: String = row.iter().zip(&gains).map(|((r, e), g)| format!("  K={g}: {:.1}° {:+.2}dB {:.2}mm", r.lag_deg, r.gain_db, e * 1e3)).collect();
+            let cells: String = row.iter().zip(&gains).map(|((r, e, _), g)| format!("  K={g}: {:.1}° {:+.2}dB {:.2}mm", r.lag_deg, r.gain_db, e * 1e3)).collect();
             println!("{:<20}{cells}", CASES[c].0);
         }
     });
@@ -298,18 +305,83 @@ fn tfl_with_the_exact_model_tracks_best_of_the_three() {
     }
 }
 
-/// The paper's amplitude claim for AFLC (≤ 0.88 dB of fading) and every run stable
-/// (worst leg error in the window below 25 mm; PDFC on roll, whose legs move ±40 mm, has 23 mm).
+/// The slowest velocity loop any of the three laws closes: the P part `K_p e` (`K_p = K_p1
+/// = 20 /s`) through the nominal `A1/k_q`, where the plant's retracting flow gain is only
+/// `√n` of the nominal extending `k_q` (MODEL.md section 5), so the loop gain can be as low
+/// as `K = K_p √n ≈ 13.9 /s`. A stable loop of that gain with no feed-forward (PDFC) follows
+/// a leg rate `l̇_d` with a velocity error `e ≤ |l̇_d| / K` (a first-order loop's error at
+/// `ω` is `|l̇_d| / √(ω² + K²)`, less); feed-forward (AFLC, TFL) only reduces it. The load
+/// pressure changes the drop the gain depends on by `|p_L| / (n p_s)` at most; with the
+/// holding and friction pressures (< 0.5 MPa, `n p_s` = 3.5 MPa) that is < 15 %, < 7 % on the
+/// root: the bound allows 10 %.
+fn stable_leg_error_bound(fastest_leg_rate: f64) -> f64 {
+    let n: f64 = 0.0015 / 0.0031;
+    let k = stewart::control::pdfc::DEFAULT_K_P * n.sqrt();
+    1.10 * fastest_leg_rate / k
+}
+
+/// The paper's amplitude claim for AFLC (≤ 0.88 dB of fading) and every run stable: the
+/// worst leg error in the window within the velocity-loop bound above (derived, per test,
+/// from the fastest desired leg rate: 30 mm on roll, 2–13 mm on the linear tests).
 #[test]
 fn all_three_stay_stable_and_aflc_fades_less_than_the_papers_maximum() {
     let t = table();
     for (c, row) in t.iter().enumerate() {
         for v in [Variant::Pdfc, Variant::AflcPressure(1.0), Variant::AflcTde(1.0), Variant::Tfl] {
-            let (r, err) = row[col(v)];
-            assert!(err < 0.025, "{} {v:?}: worst leg error {:.1} mm", CASES[c].0, err * 1e3);
+            let (r, err, fastest) = row[col(v)];
+            let bound = stable_leg_error_bound(fastest);
+            println!("{} {v:?}: worst leg error {:.2} mm, bound {:.2} mm", CASES[c].0, err * 1e3, bound * 1e3);
+            assert!(err < bound, "{} {v:?}: worst leg error {:.2} mm, bound {:.2} mm", CASES[c].0, err * 1e3, bound * 1e3);
             if v == Variant::AflcPressure(1.0) {
                 assert!(r.gain_db > -0.88 && r.gain_db < 0.88, "{} {v:?}: {:.2} dB", CASES[c].0, r.gain_db);
             }
+        }
+    }
+}
+
+/// One number of the README's results table: the value before any "(paper …)".
+fn readme_number(cell: &str) -> (f64, usize) {
+    let text = cell.split('(').next().unwrap().trim().replace('−', "-");
+    let decimals = text.split('.').nth(1).map_or(0, str::len);
+    (text.parse().unwrap_or_else(|_| panic!("README cell {cell:?} is not a number")), decimals)
+}
+
+/// The README's results table (maxima over the six single-DOF tests of lag and fading, per
+/// controller) is the experiment this file runs: the main job's fmpy master runs the same
+/// FMUs in the same Gauss–Seidel order on the same protocol, so the figures agree to the
+/// README's rounding plus the masters' difference (its DFT window is whole periods after
+/// 1 s of its run; here [1 s, 3 s)). A change of the physics or a law that moves a figure
+/// fails here until the README (from `out/report.md`) is updated.
+#[test]
+fn the_readme_results_table_is_this_experiment() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let section = readme.split("## Results").nth(1).expect("README has a Results section");
+    let t = table();
+    for (name, v) in [("PDFC", Variant::Pdfc), ("AFLC", Variant::AflcPressure(1.0)), ("TFL", Variant::Tfl)] {
+        let line = section
+            .lines()
+            .find(|l| l.starts_with(&format!("| {name} |")))
+            .unwrap_or_else(|| panic!("README results table has no {name} row"));
+        let cells: Vec<&str> = line.split('|').map(str::trim).filter(|c| !c.is_empty()).collect();
+        let responses: Vec<Response> = t.iter().map(|row| row[col(v)].0).collect();
+        let max = |dofs: std::ops::Range<usize>, f: &dyn Fn(&Response) -> f64| dofs.map(|j| f(&responses[j])).fold(f64::MIN, f64::max);
+        let computed = [
+            max(0..3, &|r| r.lag_deg),
+            max(3..6, &|r| r.lag_deg),
+            max(0..3, &|r| -r.gain_db),
+            max(3..6, &|r| -r.gain_db),
+        ];
+        for (k, (what, tol_master)) in
+            [("lag linear", 0.02), ("lag angular", 0.02), ("fading linear", 0.002), ("fading angular", 0.002)].iter().enumerate()
+        {
+            let (shown, decimals) = readme_number(cells[1 + k]);
+            let rounding = 0.5 * 10f64.powi(-(decimals as i32));
+            println!("README {name} {what}: {shown} vs {:.3} computed here", computed[k]);
+            assert!(
+                (shown - computed[k]).abs() <= rounding + tol_master,
+                "README {name} {what} says {shown}, this experiment gives {:.3}: regenerate the table from out/report.md",
+                computed[k]
+            );
         }
     }
 }

@@ -4,6 +4,10 @@ Generic tests take the `fmu` fixture and run once per `target/fmu/*.fmu`; the
 Trajectory tests take `trajectory`. With no FMU packaged, every test FAILS (in its
 call phase, so it is reported as failed, not as a setup error or a skip) and says to
 run scripts/setup.sh. An empty parametrization would only have skipped.
+
+Modules that need particular FMUs mark their tests `@pytest.mark.needs_fmus("Name", …)`
+and fail the same way (their fixtures return None while an FMU is missing), so a bare
+`pytest` before setup fails in every module instead of skipping some.
 """
 
 from __future__ import annotations
@@ -31,7 +35,17 @@ _NEEDS_ANY_FMU = {"fmu", "all_fmus"}
 _NEEDS_TRAJECTORY = {"trajectory", "simulated"}
 
 
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "needs_fmus(*names): fails with the setup hint while one of these target/fmu/<name>.fmu is missing"
+    )
+
+
 def _missing(item) -> str | None:
+    for mark in item.iter_markers("needs_fmus"):
+        absent = [n for n in mark.args if not (h.FMU_DIR / f"{n}.fmu").is_file()]
+        if absent:
+            return f"{', '.join(a + '.fmu' for a in absent)} missing from {h.FMU_DIR}: {h.RUN_SETUP}"
     names = set(getattr(item, "fixturenames", ()))
     if names & _NEEDS_ANY_FMU and not h.fmu_paths():
         return h.SETUP_HINT

@@ -636,3 +636,14 @@ def assert_matches_analytic(sinusoids: Sinusoids, t, value, rate, acceleration, 
             f" DOF {bad[0][1] + 1}: FMU {got[tuple(bad[0])]!r}, analytic {want[tuple(bad[0])]!r},"
             f" tolerance {tol[bad[0][1]]:.3g}"
         )
+
+
+def require_fmus(*names: str) -> None:
+    """Fail (not skip) a test whose FMUs are not packaged, with the setup hint: a bare
+    `pytest` before `scripts/setup.sh` then fails the same way in every module, as the
+    generic suite does (conftest.py), instead of passing by skipping."""
+    missing = [n for n in names if not (FMU_DIR / f"{n}.fmu").is_file()]
+    if missing:
+        import pytest
+
+        pytest.fail(f"{', '.join(m + '.fmu' for m in missing)} missing from {FMU_DIR}: {RUN_SETUP}", pytrace=False)

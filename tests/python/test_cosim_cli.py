@@ -4,13 +4,13 @@ import pathlib
 import subprocess
 import sys
 
-import pytest
-
 REPO = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "python"))
 
 from stewart_cosim import ssp  # noqa: E402
 from stewart_cosim.__main__ import main  # noqa: E402
+
+import fmu_harness as h  # noqa: E402
 
 FMU_DIR = ssp.FMU_DIR
 
@@ -24,19 +24,13 @@ def test_help_lists_the_options():
 
 
 def test_a_short_run_writes_the_report(tmp_path):
-    """One controller, heave only, two sweep points: every part of the report appears
-    (while the closed-loop FMUs are missing, the report says what it waits for)."""
-    if not (FMU_DIR / "Trajectory.fmu").is_file():
-        pytest.fail("target/fmu/Trajectory.fmu is missing: run `bash scripts/setup.sh`")
+    """One controller, heave only, two sweep points: every part of the report appears."""
+    h.require_fmus("Trajectory", "StewartPlatform", "AFLC")
     rc = main(["--controller", "AFLC", "--dof", "heave", "--duration", "2", "--frequencies", "1,3",
                "--out", str(tmp_path), "--processes", "1", "--no-progress"])
     assert rc == 0
     text = (tmp_path / "report.md").read_text()
     assert (tmp_path / "trajectory.png").is_file()
-    loop = all((FMU_DIR / f"{n}.fmu").is_file() for n in ("StewartPlatform", "AFLC"))
-    if loop:
-        assert "| AFLC | heave |" in text
-        assert (tmp_path / "fig4_single.png").is_file() and (tmp_path / "bode.png").is_file()
-        assert (tmp_path / "runs" / "AFLC_heave.csv").is_file() and (tmp_path / "protocol.csv").is_file()
-    else:
-        assert "## Waiting" in text and "AFLC" in text
+    assert "| AFLC | heave |" in text
+    assert (tmp_path / "fig4_single.png").is_file() and (tmp_path / "bode.png").is_file()
+    assert (tmp_path / "runs" / "AFLC_heave.csv").is_file() and (tmp_path / "protocol.csv").is_file()

@@ -1,7 +1,7 @@
 """The closed loop Trajectory → controller → StewartPlatform under two real masters.
 
-Skipped, with the missing file named, only while StewartPlatform.fmu or a controller's
-FMU is absent from target/fmu/ (they are merged from other branches).
+Without the packaged FMUs every test fails, naming the missing files and the setup
+command (as the generic suite does, see conftest.py).
 
 Tolerance of the libcosimpy comparison: libcosim steps Jacobi (every FMU steps from the
 values exchanged at the previous communication point), our fmpy master Gauss–Seidel by
@@ -31,16 +31,15 @@ from stewart_cosim.master import Master  # noqa: E402
 
 FMU_DIR = ssp.FMU_DIR
 NEEDED = ["Trajectory", "StewartPlatform", "AFLC", "PDFC", "TFL"]
-_missing = [n for n in NEEDED if not (FMU_DIR / f"{n}.fmu").is_file()]
-pytestmark = pytest.mark.skipif(
-    bool(_missing), reason=f"waiting for {', '.join(m + '.fmu' for m in _missing)} (not in target/fmu yet)"
-)
+pytestmark = pytest.mark.needs_fmus(*NEEDED)  # fails with the setup hint without them (conftest.py)
 
 DURATION = 2.0  # 0.5 s fade-in, 0.5 s settling, 1 s window = 3 periods of 3 Hz
 
 
 @pytest.fixture(scope="module")
 def ssp_dir(tmp_path_factory):
+    if not all((FMU_DIR / f"{n}.fmu").is_file() for n in NEEDED):
+        return None  # each test fails with the setup hint (needs_fmus)
     d = tmp_path_factory.mktemp("ssp")
     for c in ssp.CONTROLLERS:
         ssp.build_ssp(c, out_dir=d)
@@ -65,6 +64,23 @@ def test_aflc_lags_less_than_pdfc_in_heave_at_3_hz(ssp_dir):
     assert rows["AFLC"]["lag_deg"] < rows["PDFC"]["lag_deg"]
 
 
+def slowest_loop_bound(f, k_p=20.0, n=0.0015 / 0.0031, omega_v=2 * math.pi * 80.0, zeta_v=0.7, dt=1e-3):
+    """Tracking bound of the slowest velocity loop any of the three laws closes at `f` Hz.
+
+    Each law has a P part K_p e (K_p = K_p1 = 20 /s) through the nominal A1/k_q; the plant's
+    retracting flow gain is only √n of that nominal (extending) k_q, so the loop gain can be
+    as low as K = K_p √n ≈ 13.9 /s. A first-order loop G = K/(s + K), behind the valve's
+    phase (2 ζ_v ω/ω_v at ω << ω_v) and the zero-order hold's half sample, has the
+    first-harmonic error |1 − G e^{−jδ}| and the lag atan(ω/K) + δ; feed-forward (AFLC, TFL)
+    only reduces both. The RMS error of a sinusoid is amplitude · |1 − G| / √2 (10 %
+    allowed for the harmonics of the asymmetric valve). Returns (error, lag in deg)."""
+    w = 2 * math.pi * f
+    k = k_p * math.sqrt(n)
+    delta = 2 * zeta_v * w / omega_v + 0.5 * w * dt
+    g = k / complex(k, w) * complex(math.cos(delta), -math.sin(delta))
+    return abs(1 - g), math.degrees(math.atan2(w, k) + delta)
+
+
 def test_the_same_wiring_drives_each_controller(ssp_dir):
     """One SSP, one wiring: only the controller component's source is swapped."""
     base = ssp_dir / "stewart_AFLC.ssp"
@@ -73,11 +89,18 @@ def test_the_same_wiring_drives_each_controller(ssp_dir):
         assert system.components["controller"].model.coSimulation.modelIdentifier == c
         res, row = heave(system)
         assert np.all(np.isfinite(res.data)), c
-        # It tracks: the platform follows the 10 mm heave within a factor of 2, less than
-        # 90° behind, and the error stays below the motion.
-        assert -6.0 < row["gain_db"] < 6.0, (c, row)
-        assert -10.0 < row["lag_deg"] < 90.0, (c, row)
-        assert row["err_rms"] < 0.010, (c, row)
+        # It tracks at least as well as the slowest loop any of the three closes (derived
+        # in slowest_loop_bound): first-harmonic error (amplitude and phase in one number),
+        # lag and RMS error within it. (The gain alone is not bounded above: TFL's is
+        # +0.4 dB in this short 1 s window, the start transient's; 0.02 dB over 2 s.)
+        err, lag = slowest_loop_bound(3.0)
+        g = 10.0 ** (row["gain_db"] / 20.0)
+        phi = math.radians(row["lag_deg"])
+        assert abs(1.0 - g * complex(math.cos(phi), -math.sin(phi))) < err, (c, row, err)
+        assert row["lag_deg"] < lag, (c, row, lag)
+        print(c, f"harmonic error bound {err:.3f}, lag bound {lag:.1f} deg:",
+              {k: round(row[k], 4) for k in ("gain_db", "lag_deg", "err_rms")})
+        assert row["err_rms"] < 0.010 * err / math.sqrt(2.0) * 1.1, (c, row)
         lengths = res.block("platform", "length")
         assert np.ptp(lengths[-1000:], axis=0).min() > 5e-3, c  # every leg moves (~2·8.9 mm)
 

@@ -1,7 +1,7 @@
 """The SSP system descriptions: schema, wiring, validation messages, the master on Trajectory.
 
-Tests that need the closed-loop FMUs (StewartPlatform, AFLC, PDFC, TFL) skip, naming the
-missing file, only while that file is absent from target/fmu/."""
+Tests that need packaged FMUs fail without them, naming the missing files and the setup
+command (as the generic suite does, see conftest.py)."""
 
 import math
 import pathlib
@@ -18,14 +18,14 @@ sys.path.insert(0, str(REPO / "python"))
 from stewart_cosim import ssp  # noqa: E402
 from stewart_cosim.master import Master  # noqa: E402
 
+import fmu_harness as h  # noqa: E402
+
 FMU_DIR = ssp.FMU_DIR
 LOOP_FMUS = ["Trajectory", "StewartPlatform", "AFLC", "PDFC", "TFL"]
 
 
 def need(*names):
-    missing = [n for n in names if not (FMU_DIR / f"{n}.fmu").is_file()]
-    if missing:
-        pytest.skip(f"waiting for {', '.join(m + '.fmu' for m in missing)} (not in target/fmu yet)")
+    h.require_fmus(*names)
 
 
 def _edit(ssd_text: str, fn) -> str:
@@ -117,12 +117,14 @@ def test_build_names_every_missing_fmu(tmp_path):
 
 @pytest.fixture
 def traj_ssd():
-    need("Trajectory")
+    if not (FMU_DIR / "Trajectory.fmu").is_file():
+        return None  # the test fails with the setup hint (needs_fmus)
     return trajectory_only(ssp.render_ssd("AFLC", trajectory={"amplitude[3]": 0.01, "frequency[3]": 3.0,
                                                                 "amplitude[4]": 0.05, "frequency[4]": 1.5,
                                                                 "ramp_time": 0.5}))
 
 
+@pytest.mark.needs_fmus("Trajectory")
 def test_master_runs_the_trajectory_with_the_ssp_parameter_bindings(tmp_path, traj_ssd):
     system = ssp.load_system(pack(tmp_path, traj_ssd))
     assert list(system.components) == ["trajectory"]
@@ -140,6 +142,7 @@ def test_master_runs_the_trajectory_with_the_ssp_parameter_bindings(tmp_path, tr
     assert np.max(np.abs(res["trajectory.pose_ref[3]"][-300:])) == pytest.approx(0.02, rel=1e-3)
 
 
+@pytest.mark.needs_fmus("Trajectory")
 def test_unpacked_directory_and_bare_ssd_load_too(tmp_path, traj_ssd):
     path = pack(tmp_path, traj_ssd)
     d = tmp_path / "unpacked"
@@ -152,18 +155,21 @@ def test_unpacked_directory_and_bare_ssd_load_too(tmp_path, traj_ssd):
     assert system.components["trajectory"].fmu == FMU_DIR / "Trajectory.fmu"
 
 
+@pytest.mark.needs_fmus("Trajectory")
 def test_a_missing_variable_is_named(tmp_path, traj_ssd):
     bad = add_connection(traj_ssd, "trajectory", "pose_ref[7]", "trajectory", "amplitude[1]")
     with pytest.raises(ssp.SSPError, match=r"component 'trajectory' \(Trajectory.fmu\) has no variable 'pose_ref\[7\]'"):
         ssp.load_system(pack(tmp_path, bad))
 
 
+@pytest.mark.needs_fmus("Trajectory")
 def test_a_missing_component_is_named(tmp_path, traj_ssd):
     bad = add_connection(traj_ssd, "trajectroy", "pose_ref[1]", "trajectory", "amplitude[1]")
     with pytest.raises(ssp.SSPError, match="no component named 'trajectroy' \\(components: trajectory\\)"):
         ssp.load_system(pack(tmp_path, bad))
 
 
+@pytest.mark.needs_fmus("Trajectory")
 def test_wrong_causality_and_unknown_binding_are_named(tmp_path, traj_ssd):
     bad = add_connection(traj_ssd, "trajectory", "pose_ref[1]", "trajectory", "amplitude[1]")
     with pytest.raises(ssp.SSPError, match=r"trajectory.amplitude\[1\] is 'parameter'.*must be 'input'"):
@@ -177,6 +183,7 @@ def test_wrong_causality_and_unknown_binding_are_named(tmp_path, traj_ssd):
         ssp.load_system(pack(tmp_path, _edit(traj_ssd, bind)))
 
 
+@pytest.mark.needs_fmus("Trajectory")
 def test_a_missing_fmu_is_named(tmp_path, traj_ssd):
     bare = tmp_path / "bare.ssd"
     bare.write_text(ssp.set_source(traj_ssd, "trajectory", "resources/Nope.fmu"))

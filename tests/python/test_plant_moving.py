@@ -31,10 +31,13 @@ LEGS = range(1, 7)
 OUT = {name: [f"{name}[{k}]" for k in LEGS] for name in ("length", "length_dot", "pA", "pB", "force", "pose", "pose_dot")}
 
 
+pytestmark = pytest.mark.needs_fmus("StewartPlatform")  # fails with the setup hint without it
+
+
 @pytest.fixture(scope="module")
 def plant(tmp_path_factory):
     if not FMU.is_file():
-        pytest.fail(f"{FMU} is missing: {h.RUN_SETUP}", pytrace=False)
+        return None  # the test fails with the setup hint (needs_fmus, conftest.py)
     return h.load_info(FMU, tmp_path_factory.mktemp("plant"))
 
 

@@ -13,10 +13,13 @@ L0 = 1.830
 OUTPUTS = [f"{n}[{k}]" for n in ("length", "length_dot", "pA", "pB", "force", "spool", "pose", "pose_dot") for k in range(1, 7)]
 
 
+pytestmark = pytest.mark.needs_fmus("StewartPlatform")  # fails with the setup hint without it
+
+
 @pytest.fixture(scope="module")
 def plant_fmu():
     if not FMU.is_file():
-        pytest.fail(f"{FMU} is missing: {h.RUN_SETUP}", pytrace=False)
+        return None  # the test fails with the setup hint (needs_fmus, conftest.py)
     return str(FMU)
 
 
