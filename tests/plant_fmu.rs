@@ -6,15 +6,14 @@
 //! wrong state copy, a missed input, an output mapped to the wrong quantity).
 //! Needs `target/fmu/StewartPlatform.fmu` (`bash scripts/setup.sh`).
 
+mod common;
+
 use std::path::PathBuf;
 
+use common::{assert_same, constant, direct, sinusoidal, Sample, OUTPUTS};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
-use nalgebra::Vector6;
-use stewart::physics::mechanics::{pose_dot, PoseState};
-use stewart::physics::plant::integrator::{advance, macro_steps, Settings, Stepper};
-use stewart::physics::plant::{Inputs, Plant, PlantParams, PlantState, LEGS};
 
 fn packaged(id: &str) -> PathBuf {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu").join(format!("{id}.fmu"));
@@ -38,42 +37,6 @@ fn vrs(import: &Fmi2Import, base: &str) -> Vec<u32> {
         .collect()
 }
 
-/// Outputs of one sample: length, length_dot, pA, pB, force, pose, pose_dot.
-type Sample = [[f64; 6]; 7];
-const OUTPUTS: [&str; 7] = ["length", "length_dot", "pA", "pB", "force", "pose", "pose_dot"];
-
-/// The physics run directly, as the FMU's doStep does it: macro steps of at most 1 ms.
-fn direct(command: &dyn Fn(f64) -> [f64; 6], steps: usize, h: f64) -> Vec<Sample> {
-    let plant = Plant::new(&PlantParams::default()).unwrap();
-    let mut y = plant.holding_state(&PoseState::home(), &Vector6::zeros()).unwrap().to_flat();
-    let settings = Settings::default();
-    let mut stepper = Stepper::default();
-    let mut out = Vec::new();
-    let sample = |y: &[f64; 37], u: [f64; 6]| -> Sample {
-        let obs = plant.observe(y, &Inputs::hydraulic(u)).unwrap();
-        let s = PlantState::from_flat(y).unwrap();
-        let rates = pose_dot(&s.pose, &s.twist).unwrap();
-        [
-            obs.lengths,
-            obs.length_rates,
-            std::array::from_fn(|i| y[LEGS + 4 * i + 2]),
-            std::array::from_fn(|i| y[LEGS + 4 * i + 3]),
-            obs.forces,
-            s.pose.pose().into(),
-            rates.into(),
-        ]
-    };
-    for k in 0..steps {
-        let u = command(k as f64 * h);
-        let n = macro_steps(h, settings.macro_step);
-        for _ in 0..n {
-            advance(&plant, &mut y, &Inputs::hydraulic(u), h / n as f64, &settings, &mut stepper).unwrap();
-        }
-        out.push(sample(&y, u));
-    }
-    out
-}
-
 fn through_the_fmu(command: &dyn Fn(f64) -> [f64; 6], steps: usize, h: f64) -> Vec<Sample> {
     let import: Fmi2Import = fmi::import::from_path(packaged("StewartPlatform")).expect("the FMU loads");
     let mut fmu = import.instantiate_cs("platform", false, true).expect("instantiates");
@@ -87,7 +50,7 @@ fn through_the_fmu(command: &dyn Fn(f64) -> [f64; 6], steps: usize, h: f64) -> V
         let t = k as f64 * h;
         fmu.set_real(&u_vrs, &command(t)).expect("u is accepted");
         fmu.do_step(t, h, true).expect("step");
-        let mut s: Sample = [[0.0; 6]; 7];
+        let mut s: Sample = [[0.0; 6]; 8];
         for (row, v) in s.iter_mut().zip(&out_vrs) {
             fmu.get_real(v, row).expect("outputs");
         }
@@ -96,36 +59,14 @@ fn through_the_fmu(command: &dyn Fn(f64) -> [f64; 6], steps: usize, h: f64) -> V
     out
 }
 
-fn compare(command: &dyn Fn(f64) -> [f64; 6], steps: usize, h: f64) {
-    let (a, b) = (direct(command, steps, h), through_the_fmu(command, steps, h));
-    // The run must really move the platform, else equality proves little.
-    let moved = (0..6).map(|i| (a[steps - 1][0][i] - a[0][0][i]).abs()).fold(0.0, f64::max);
-    assert!(moved > 1e-3, "legs moved only {moved} m");
-    for (k, (x, y)) in a.iter().zip(&b).enumerate() {
-        for (q, name) in OUTPUTS.iter().enumerate() {
-            for i in 0..6 {
-                let tol = 1e-12 * x[q][i].abs().max(1.0);
-                assert!(
-                    (x[q][i] - y[q][i]).abs() <= tol,
-                    "step {k} {name}[{}]: physics {} vs FMU {}",
-                    i + 1,
-                    x[q][i],
-                    y[q][i]
-                );
-            }
-        }
-    }
+#[test]
+fn the_packaged_fmu_follows_the_physics_under_a_constant_command() {
+    assert_same(&direct(&constant, 300, 1e-3), &through_the_fmu(&constant, 300, 1e-3));
 }
 
 #[test]
-fn the_fmu_follows_the_physics_under_a_constant_command() {
-    compare(&|_| [0.6, -0.4, 0.8, -0.2, 0.5, -0.7], 300, 1e-3);
-}
-
-#[test]
-fn the_fmu_follows_the_physics_under_a_sinusoidal_command_and_a_coarse_step() {
-    let u = |t: f64| std::array::from_fn(|i| (1.0 + 0.2 * i as f64) * (2.0 * std::f64::consts::PI * 4.0 * t + 0.9 * i as f64).sin());
-    compare(&u, 300, 1e-3);
+fn the_packaged_fmu_follows_the_physics_under_a_sinusoidal_command_and_a_coarse_step() {
+    assert_same(&direct(&sinusoidal, 300, 1e-3), &through_the_fmu(&sinusoidal, 300, 1e-3));
     // A 5 ms communication step: the FMU splits it into 1 ms macro steps as the direct run does.
-    compare(&u, 60, 5e-3);
+    assert_same(&direct(&sinusoidal, 60, 5e-3), &through_the_fmu(&sinusoidal, 60, 5e-3));
 }
