@@ -565,3 +565,53 @@ fn tfl_force_through_the_forward_dynamics_gives_the_computed_acceleration() {
         close(&format!("leg {i} e"), out.command.e[i], 0.0 + (legs(&joints, &ref_pose, &ref_rate).0[i] - l[i]), 1e-12);
     }
 }
+
+// ---- Errors -------------------------------------------------------------------------------
+
+/// A controller that cannot command says why, in words a user can act on (the FMUs log
+/// these messages): the reference, the forward kinematics, the dynamics.
+#[test]
+fn aflc_pdfc_tfl_errors_name_their_cause() {
+    use stewart::control::ControlError;
+    use stewart::physics::mechanics::MechanicsError;
+    let m = Measurement { length: [L0; 6], p_a: P_A, p_b: P_B };
+    let mut bad = reference(REF_POSE, REF_RATE);
+    bad.pose[2] = f64::NAN;
+    let a = aflc(DEFAULTS);
+    let err = a.compute(&a.memory_at_rest(&m), 0.0, &bad, &m).unwrap_err();
+    assert!(matches!(err, ControlError::Reference(_)), "{err:?}");
+    assert!(err.to_string().starts_with("reference pose: "), "{err}");
+    let p = pdfc(0.0, 0.0);
+    assert!(matches!(p.compute(&p.memory_at_rest(&m), 0.0, &bad, &m), Err(ControlError::Reference(_))));
+
+    let t = tfl();
+    let mut unreachable = m;
+    unreachable.length = [0.2, 5.0, 0.2, 5.0, 0.2, 5.0];
+    let err = t.compute(&t.memory_at_rest(&m).unwrap(), 1e-3, &Reference::home(), &unreachable).unwrap_err();
+    assert!(matches!(err, ControlError::ForwardKinematics(_)), "{err:?}");
+    let text = err.to_string();
+    assert!(text.starts_with("forward kinematics of the measured lengths: ") && text.len() > 48, "{text}");
+
+    let singular = ControlError::Dynamics(MechanicsError::SingularJacobian);
+    assert_eq!(singular.to_string(), format!("dynamics: {}", MechanicsError::SingularJacobian));
+    let why = stewart::control::tfl::describe_fk_failure(&MechanicsError::SingularJacobian);
+    assert!(why.starts_with("TFL: no pose matches the measured leg lengths (") && why.ends_with("the step is discarded"), "{why}");
+}
+
+/// Saturation on both sides: a command beyond ±u_max is clipped to it, in every law.
+#[test]
+fn aflc_pdfc_tfl_commands_saturate_at_plus_and_minus_u_max() {
+    let r = Reference::home();
+    for (offset, limit) in [(-0.2, U_MAX), (0.2, -U_MAX)] {
+        let m = Measurement { length: [L0 + offset; 6], p_a: P_A, p_b: P_B };
+        let a = aflc(PAPER);
+        let (out, _) = a.compute(&a.memory_at_rest(&m), 0.0, &r, &m).unwrap();
+        assert_eq!(out.command.u, [limit; 6]);
+        let p = pdfc(0.0, 0.0);
+        let (out, _) = p.compute(&p.memory_at_rest(&m), 0.0, &r, &m).unwrap();
+        assert_eq!(out.u, [limit; 6]);
+        let t = tfl();
+        let (out, _) = t.compute(&t.memory_at_rest(&m).unwrap(), 0.0, &r, &m).unwrap();
+        assert_eq!(out.command.u, [limit; 6]);
+    }
+}
