@@ -615,3 +615,15 @@ fn aflc_pdfc_tfl_commands_saturate_at_plus_and_minus_u_max() {
         assert_eq!(out.command.u, [limit; 6]);
     }
 }
+
+/// Eq (28)'s thresholds are strict: `|e| < ε` and `|ė| < ε̇`; an error exactly at a
+/// threshold switches `H` off.
+#[test]
+fn aflc_hard_switch_thresholds_are_strict() {
+    let s = Switch::Hard { eps: 0.5, eps_dot: 0.25 }; // exact binary fractions
+    assert_eq!(s.factor(0.4999, 0.2499), 1.0);
+    assert_eq!(s.factor(0.5, 0.0), 0.0);
+    assert_eq!(s.factor(-0.5, 0.0), 0.0);
+    assert_eq!(s.factor(0.0, 0.25), 0.0);
+    assert_eq!(s.factor(0.0, -0.25), 0.0);
+}
