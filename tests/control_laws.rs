@@ -627,3 +627,32 @@ fn aflc_hard_switch_thresholds_are_strict() {
     assert_eq!(s.factor(0.0, 0.25), 0.0);
     assert_eq!(s.factor(0.0, -0.25), 0.0);
 }
+
+/// Asked again at (or, after a state restore, before) the time of the sample in its
+/// memory, AFLC treats the sample as the same instant (as `SensorMemory::rates` does):
+/// rates zero, the `H` estimate taken as steady (the raw estimate, unfiltered), the slow
+/// load pressure of the damping held.
+#[test]
+fn aflc_at_the_same_instant_rates_are_zero_and_filters_hold() {
+    let c = aflc(DEFAULTS);
+    let mem = aflc_memory_prev();
+    let m = measurement_now();
+    let r = reference(REF_POSE, REF_RATE);
+    let (l_d, l_d_rate) = legs(&joints(), &REF_POSE, &REF_RATE);
+    let to_volts = A1 / k_q(1.0, 0.0);
+    for time in [T_PREV, T_PREV - DT] {
+        let (out, next) = c.compute(&mem, time, &r, &m).unwrap();
+        for i in 0..6 {
+            let e = l_d[i] - m.length[i];
+            let k = (-(e.abs() / 0.02 + l_d_rate[i].abs() / 0.2)).exp(); // l̇ = 0
+            let p_l = m.p_a[i] - n() * m.p_b[i];
+            let damping = 1e-7 * (p_l - mem.p_l_slow[i]);
+            let expected = to_volts * (l_d_rate[i] + 20.0 * e + k * mem.h_pressure[i] - damping);
+            close(&format!("t = {time}: leg {i} u"), out.command.u[i], expected, 1e-9);
+            assert_eq!(next.sensors.length_rate[i], 0.0);
+            assert_eq!(next.sensors.p_l_rate[i], 0.0);
+            assert_eq!(next.p_l_slow[i], mem.p_l_slow[i]);
+            assert_eq!(next.h_filtered[i], mem.h_pressure[i]);
+        }
+    }
+}
