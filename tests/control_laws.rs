@@ -328,6 +328,9 @@ fn check_aflc(s: AflcSetup) {
         close(&format!("leg {i} H filter state"), mem1.h_filtered[i], hand1.h_filtered[i], 1e-12);
         close(&format!("leg {i} p̄_L"), mem1.p_l_slow[i], hand1.p_l_slow[i], 1e-6);
         assert_eq!(mem1.sensors.u[i], out1.command.u[i], "the memory keeps the command sent");
+        let l_d = legs(&joints(), &REF_POSE, &REF_RATE).0[i];
+        close(&format!("leg {i} length_ref"), out1.command.length_ref[i], l_d, 1e-12);
+        close(&format!("leg {i} e"), out1.command.e[i], l_d - m1.length[i], 1e-12);
         if let Switch::Continuous { .. } = s.switch {
             assert!(hand1.k[i] < 0.99 && hand1.k[i] > 0.3, "both |e| and |ė| shape k: {}", hand1.k[i]);
         }
@@ -456,6 +459,9 @@ fn pdfc_term_by_term_away_from_rest() {
         for i in 0..6 {
             assert!(hand[i].abs() < 0.9 * U_MAX, "leg {i}: the test must not saturate ({})", hand[i]);
             close(&format!("K_d {k_d} κ {ff} leg {i} u"), out.u[i], hand[i], 1e-9);
+            let l_d = legs(&joints(), &REF_POSE, &REF_RATE).0[i];
+            close(&format!("leg {i} length_ref"), out.length_ref[i], l_d, 1e-12);
+            close(&format!("leg {i} e"), out.e[i], l_d - m.length[i], 1e-12);
             close(&format!("leg {i} friction pressure"), next.friction_pressure[i], stribeck(l_d_rate[i]) / A1, 1e-9);
             // The friction flow's valve-droop part on its own is well above the tolerance.
             let p_l = m.p_a[i] - n() * m.p_b[i];
@@ -562,7 +568,9 @@ fn tfl_force_through_the_forward_dynamics_gives_the_computed_acceleration() {
         assert!(u.abs() < 0.9 * U_MAX, "leg {i}: the test must not saturate ({u})");
         assert!((A1 * l_rate[i] / k_q(q_l.signum(), p_l)).abs() > 0.1, "leg {i}: A1 l̇ must matter");
         close(&format!("leg {i} u"), out.command.u[i], u, 1e-9);
-        close(&format!("leg {i} e"), out.command.e[i], 0.0 + (legs(&joints, &ref_pose, &ref_rate).0[i] - l[i]), 1e-12);
+        let l_d = legs(&joints, &ref_pose, &ref_rate).0[i];
+        close(&format!("leg {i} length_ref"), out.command.length_ref[i], l_d, 1e-12);
+        close(&format!("leg {i} e"), out.command.e[i], l_d - l[i], 1e-12);
     }
 }
 
