@@ -664,3 +664,74 @@ fn aflc_at_the_same_instant_rates_are_zero_and_filters_hold() {
         }
     }
 }
+
+/// PDFC asked again at the time of its memory's sample: the friction pressure's build-up
+/// term has no interval, so it is left out (no division by a zero Δt).
+#[test]
+fn pdfc_at_the_same_instant_has_no_build_up_term() {
+    let friction_prev = [5.5e4, -6.0e4, 4.0e4, -3.0e4, 6.2e4, -5.0e4];
+    let mem = PdfcMemory { sensors: sensors_prev(), friction_pressure: friction_prev };
+    let m = measurement_now();
+    let (l_d, l_d_rate) = legs(&joints(), &REF_POSE, &REF_RATE);
+    let c = pdfc(0.0, 0.0);
+    let (out, _) = c.compute(&mem, T_PREV, &reference(REF_POSE, REF_RATE), &m).unwrap();
+    for i in 0..6 {
+        let p_l = m.p_a[i] - n() * m.p_b[i];
+        let dp_f = stribeck(l_d_rate[i]) / A1;
+        let q_f = (k_c(U_PREV[i], p_l) + c_lc()) * dp_f;
+        let expected = A1 / k_q(1.0, 0.0) * (20.0 * (l_d[i] - m.length[i]) + q_f / A1);
+        close(&format!("leg {i} u"), out.u[i], expected, 1e-9);
+    }
+}
+
+/// TFL's `c_lic` branch follows the sign of `A1 l̇ + C_v ṗ_L,cmd` with `C_v` at the
+/// measured piston position: here the load pressure of every leg is set so that the
+/// compression flow cancels 80 % of the displacement flow, so `C_v` at a wrong position
+/// (it grows by ≈ 80 % to full stroke) would flip the branch.
+#[test]
+fn tfl_branch_uses_c_v_at_the_measured_position() {
+    let c = tfl();
+    let plant = Plant::new(&PlantParams::default()).unwrap();
+    let pose = [0.003, -0.002, 0.005, 0.02, -0.015, 0.03];
+    let true_twist = Vector6::new(0.15, -0.1, 0.2, 0.8, -0.6, 1.0) * 0.2; // pressures stay in [0, p_s]
+    let kin = plant.mechanics.leg_kinematics(&PoseState::from_pose(&Vector6::from(pose)).unwrap()).unwrap();
+    let (l, l_rate) = (kin.lengths(), kin.length_rates(&true_twist));
+    let mem = TflMemory {
+        sensors: SensorMemory {
+            time: Some(T_PREV),
+            length: std::array::from_fn(|i| l[i] - l_rate[i] * DT),
+            length_rate: l_rate,
+            p_l: [1e6; 6],
+            p_l_rate: [0.0; 6],
+            u: U_PREV,
+        },
+        pose: PoseState::from_pose(&Vector6::from(pose)).unwrap().coordinates(),
+    };
+    // The reference is the true motion (small errors keep the forces, and so the
+    // pressures that realize them, within [0, p_s]).
+    let rates = stewart::physics::mechanics::euler_rates_from_angular_velocity(
+        &Vector3::new(pose[3], pose[4], pose[5]),
+        &Vector3::new(true_twist[3], true_twist[4], true_twist[5]),
+    )
+    .unwrap();
+    let r = reference(pose, [true_twist[0], true_twist[1], true_twist[2], rates.x, rates.y, rates.z]);
+    let probe = Measurement { length: l, p_a: P_A, p_b: P_B };
+    let force = c.compute(&mem, T_PREV + DT, &r, &probe).unwrap().0.force_ref; // independent of p_L
+    let mut m = probe;
+    for i in 0..6 {
+        let p_dot = -0.8 * A1 * l_rate[i] / c_v(l[i]);
+        let p_l = force[i] / A1 - p_dot / 250.0;
+        m.p_b[i] = 0.5 * P_S;
+        m.p_a[i] = p_l + n() * m.p_b[i];
+        assert!(m.p_a[i] > 0.0 && m.p_a[i] < P_S, "leg {i}: p_A {}", m.p_a[i]);
+    }
+    let (out, _) = c.compute(&mem, T_PREV + DT, &r, &m).unwrap();
+    for i in 0..6 {
+        let p_l = m.p_a[i] - n() * m.p_b[i];
+        let p_dot = 250.0 * (out.force_ref[i] / A1 - p_l);
+        let extending = A1 * l_rate[i] + c_v(l[i]) * p_dot >= 0.0;
+        assert_eq!(extending, l_rate[i] >= 0.0, "leg {i}");
+        let q_l = A1 * l_rate[i] + c_lc() * p_l + c_lic(extending) * P_S + c_v(l[i]) * p_dot;
+        close(&format!("leg {i} u"), out.command.u[i], q_l / k_q(q_l.signum(), p_l), 1e-9);
+    }
+}

@@ -102,3 +102,38 @@ fn stewart_platform_model_rates_are_the_derivatives_and_force_is_eq_18() {
         }
     }
 }
+
+/// `pose_start` is declared with the ranges of a position (±10 m) and an angle (±π).
+#[test]
+fn stewart_platform_model_declares_pose_start_ranges() {
+    for k in 1..=6 {
+        let v = DEFINITION.variables.iter().find(|v| v.name == format!("pose_start[{k}]")).unwrap();
+        let limit = if k <= 3 { 10.0 } else { std::f64::consts::PI };
+        assert_eq!((v.min, v.max), (Some(-limit), Some(limit)), "pose_start[{k}]");
+    }
+}
+
+struct Record(std::rc::Rc<std::cell::RefCell<Vec<(Status, String)>>>);
+
+impl LogSink for Record {
+    fn log(&self, status: Status, _: Category, message: &str) {
+        self.0.borrow_mut().push((status, message.to_string()));
+    }
+}
+
+/// Driven into the retracted end stop, the plant warns once per leg and names that end.
+#[test]
+fn stewart_platform_model_names_the_retracted_end_stop() {
+    let log = std::rc::Rc::new(std::cell::RefCell::new(vec![]));
+    let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(Record(log.clone())), true));
+    assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
+    assert_eq!(inst.enter_initialization_mode(), Status::Ok);
+    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
+    assert_eq!(inst.set_real(&vrs("u"), &[-8.0; 6]), Status::Ok);
+    for k in 0..2500 {
+        assert!(matches!(inst.do_step(k as f64 * 1e-3, 1e-3), Status::Ok | Status::Warning));
+    }
+    let warnings: Vec<String> = log.borrow().iter().filter(|(s, _)| *s == Status::Warning).map(|(_, m)| m.clone()).collect();
+    assert_eq!(warnings.len(), 6, "{warnings:?}");
+    assert!(warnings.iter().all(|m| m.contains("reached its retracted end stop")), "{warnings:?}");
+}
