@@ -37,8 +37,17 @@ fn vrs(base: &str) -> Vec<u32> {
 
 /// The outputs at t = 0 and after each of `steps` steps of `h`, `u = command(t)` held.
 fn in_process(command: &dyn Fn(f64) -> [f64; 6], steps: usize, h: f64) -> Vec<Sample> {
+    in_process_with(&[], command, steps, h)
+}
+
+/// [`in_process`] with Real parameters set before initialization.
+fn in_process_with(params: &[(&str, f64)], command: &dyn Fn(f64) -> [f64; 6], steps: usize, h: f64) -> Vec<Sample> {
     let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(Quiet), false));
     assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
+    for (name, value) in params {
+        let vr = DEFINITION.variables.iter().find(|v| v.name == *name).unwrap().value_reference;
+        assert_eq!(inst.set_real(&[vr], &[*value]), Status::Ok, "{name}");
+    }
     assert_eq!(inst.enter_initialization_mode(), Status::Ok);
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
     let u_vrs = vrs("u");
@@ -65,6 +74,20 @@ fn stewart_platform_model_follows_the_physics_under_constant_and_sinusoidal_comm
     assert_same(&direct(&constant, 300, 1e-3), &in_process(&constant, 300, 1e-3)[1..]);
     assert_same(&direct(&sinusoidal, 300, 1e-3), &in_process(&sinusoidal, 300, 1e-3)[1..]);
     assert_same(&direct(&sinusoidal, 60, 5e-3), &in_process(&sinusoidal, 60, 5e-3)[1..]);
+}
+
+/// The integrator parameters reach the integrator: with a looser tolerance and a shorter
+/// macro step the model still equals the direct run with those settings (and not the
+/// default one, which differs by more than rounding).
+#[test]
+fn stewart_platform_model_uses_its_tolerance_and_macro_step() {
+    use stewart::physics::plant::integrator::Settings;
+    let settings = Settings { tolerance: 1e-3, macro_step: 2.5e-4, ..Settings::default() };
+    let fmu = in_process_with(&[("tolerance", 1e-3), ("macro_step", 2.5e-4)], &sinusoidal, 100, 1e-3);
+    assert_same(&common::direct_with(settings, &sinusoidal, 100, 1e-3), &fmu[1..]);
+    let default = direct(&sinusoidal, 100, 1e-3);
+    let differs = default.iter().zip(&fmu[1..]).any(|(a, b)| (a[2][0] - b[2][0]).abs() > 1e-6 * a[2][0].abs());
+    assert!(differs, "the settings made no difference, so this test proves nothing");
 }
 
 const A1: f64 = 0.0031;
@@ -130,10 +153,23 @@ fn stewart_platform_model_names_the_retracted_end_stop() {
     assert_eq!(inst.enter_initialization_mode(), Status::Ok);
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);
     assert_eq!(inst.set_real(&vrs("u"), &[-8.0; 6]), Status::Ok);
-    for k in 0..2500 {
-        assert!(matches!(inst.do_step(k as f64 * 1e-3, 1e-3), Status::Ok | Status::Warning));
+    // Steps of 5 ms (5 macro steps each): each warning names the end of the macro step in
+    // which the contact was noticed, inside the communication step that logged it.
+    let h = 5e-3;
+    let mut stamped = Vec::new();
+    for k in 0..500 {
+        let before = log.borrow().len();
+        assert!(matches!(inst.do_step(k as f64 * h, h), Status::Ok | Status::Warning));
+        for (status, message) in &log.borrow()[before..] {
+            if *status == Status::Warning {
+                stamped.push((k as f64 * h, message.clone()));
+            }
+        }
     }
-    let warnings: Vec<String> = log.borrow().iter().filter(|(s, _)| *s == Status::Warning).map(|(_, m)| m.clone()).collect();
-    assert_eq!(warnings.len(), 6, "{warnings:?}");
-    assert!(warnings.iter().all(|m| m.contains("reached its retracted end stop")), "{warnings:?}");
+    assert_eq!(stamped.len(), 6, "{stamped:?}");
+    for (t0, message) in &stamped {
+        assert!(message.contains("reached its retracted end stop at t = "), "{message}");
+        let t: f64 = message.split("at t = ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+        assert!(t > *t0 && t <= t0 + h + 1e-4, "{message}: logged in the step from {t0} s");
+    }
 }

@@ -23,9 +23,13 @@ pub fn sinusoidal(t: f64) -> [f64; 6] {
 /// The physics run directly, as the FMU's doStep does it (macro steps of at most 1 ms),
 /// from the holding state at home; the outputs after each communication step.
 pub fn direct(command: &dyn Fn(f64) -> [f64; 6], steps: usize, h: f64) -> Vec<Sample> {
+    direct_with(Settings::default(), command, steps, h)
+}
+
+/// [`direct`] with other integrator settings (the FMU's `tolerance` and `macro_step`).
+pub fn direct_with(settings: Settings, command: &dyn Fn(f64) -> [f64; 6], steps: usize, h: f64) -> Vec<Sample> {
     let plant = Plant::new(&PlantParams::default()).unwrap();
     let mut y = plant.holding_state(&PoseState::home(), &Vector6::zeros()).unwrap().to_flat();
-    let settings = Settings::default();
     let mut stepper = Stepper::default();
     let mut out = Vec::new();
     for k in 0..steps {
