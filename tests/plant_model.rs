@@ -167,9 +167,15 @@ fn stewart_platform_model_names_the_retracted_end_stop() {
         }
     }
     assert_eq!(stamped.len(), 6, "{stamped:?}");
+    // When each piston passes 0, from the direct run on the same 1 ms macro-step grid.
+    let run = direct(&|_| [-8.0; 6], 2500, 1e-3);
     for (t0, message) in &stamped {
         assert!(message.contains("reached its retracted end stop at t = "), "{message}");
+        let leg: usize = message.split("leg ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
         let t: f64 = message.split("at t = ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+        let k = run.iter().position(|s| s[0][leg - 1] < 1.830 - 0.37).expect("the direct run reaches the stop");
+        let contact = (k + 1) as f64 * 1e-3;
+        assert!((t - contact).abs() < 6e-5, "{message}: the direct run reaches the stop at {contact} s");
         assert!(t > *t0 && t <= t0 + h + 1e-4, "{message}: logged in the step from {t0} s");
     }
 }
