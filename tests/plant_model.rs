@@ -16,7 +16,7 @@ use stewart::fmi2::logging::LogSink;
 use stewart::fmi2::{Category, Definition, Logger, Status};
 use stewart::models::StewartPlatform;
 
-static DEFINITION: LazyLock<Definition<StewartPlatform>> = LazyLock::new(Definition::new);
+static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(Default::default);
 
 struct Quiet;
 

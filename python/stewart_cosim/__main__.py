@@ -120,18 +120,21 @@ def _timing_section(ssps: dict) -> tuple[str, dict]:
     return "\n".join(lines), info
 
 
-def _view_section(out: pathlib.Path, run_csvs: list) -> str:
-    """Record the slam run and write view.html with it and every protocol run."""
+def _view_section(out: pathlib.Path, run_csvs: list, worst_csvs: list = ()) -> str:
+    """Record the slam run and write view.html with it, every protocol run and the
+    uncertainty study's worst cases."""
     from .slam import SLAM_COMMAND, SLAM_DURATION, slam
     from .view import write_page
 
     slam_csv = slam(out / "runs" / "plant_slam.csv")
-    page = write_page(run_csvs + [slam_csv], out / "view.html")
+    page = write_page(run_csvs + [slam_csv] + list(worst_csvs), out / "view.html")
+    worst = (f" and the uncertainty study's worst case of each controller ({', '.join(f'`study/worst/{p.name}`' for p in worst_csvs)}; "
+             "drawn from the nominal geometry, which the study does not vary)" if worst_csvs else "")
     return "\n".join([
         "## 3D view", "",
         f"`view.html` ({page.stat().st_size / 2**20:.1f} MiB, works offline) replays the {len(run_csvs)} protocol "
-        f"runs and `runs/plant_slam.csv`: the plant alone with its valves held at {list(SLAM_COMMAND)} × u_max for "
-        f"{SLAM_DURATION:g} s, so that legs run into their end stops. `python -m stewart_cosim view RUN.csv` "
+        f"runs, `runs/plant_slam.csv`: the plant alone with its valves held at {list(SLAM_COMMAND)} × u_max for "
+        f"{SLAM_DURATION:g} s, so that legs run into their end stops{worst}. `python -m stewart_cosim view RUN.csv` "
         "writes the view of any recorded run."])
 
 
@@ -245,7 +248,6 @@ def main(argv=None) -> int:
                          timing_md, ""]
         sections += ["Data: `protocol.csv` (the table), `sweep.csv`, `runs/<controller>_<test>.csv` "
                      "(every signal of every protocol run, 1 ms).", ""]
-        sections += [_view_section(out, [csv_dir / f"{r['name']}.csv" for r in results]), ""]
         if args.study_plants > 0:
             from .study import VARIANTS
             from .study_cli import study_section
@@ -257,6 +259,12 @@ def main(argv=None) -> int:
                          ("`study.parquet`", "`study/study.parquet`")):
                 md = md.replace(a, b)
             sections += [md, ""]
+            from .study_cli import worst_case_csvs
+
+            worst = worst_case_csvs(out / "study")
+        else:
+            worst = []
+        sections += [_view_section(out, [csv_dir / f"{r['name']}.csv" for r in results], worst), ""]
     sections.append(trajectory_demo(out, 4.0))
     report = out / "report.md"
     report.write_text("\n".join(sections) + "\n")

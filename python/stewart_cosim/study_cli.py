@@ -50,6 +50,37 @@ def _study_args(argv):
     return p.parse_args(argv)
 
 
+def record_case(seed: int, variant: str, test: str, csv: pathlib.Path, controller_params: dict | None = None,
+                duration: float = X.PAPER_DURATION) -> pathlib.Path:
+    """Run one case here and write every recorded signal (1 ms) to `csv`, the form the
+    protocol's runs/*.csv have, so the report's tools and the 3D view read it."""
+    from .master import Result
+
+    run = S.case_run(seed, variant, test, controller_params, duration=duration)
+    run.keep = True
+    t = X.run_one(run, table=True)["table"]
+    csv.parent.mkdir(parents=True, exist_ok=True)
+    Result(t["time"], t["data"], t["columns"]).to_csv(csv)
+    return csv
+
+
+def worst_case_csvs(study_dir: pathlib.Path) -> list[pathlib.Path]:
+    """Per controller variant, the steady case of the drawn plants with the largest lag
+    in `study_dir`/study.parquet, recorded again into `study_dir`/worst/ (a case the
+    study found unsteady has no lag to rank it, and its run may not finish). The file
+    names read as the view's labels: `AFLC-TD_worst-heave-seed1003` → "AFLC-TD · worst-…"."""
+    import pyarrow.parquet as pq
+
+    rows = [r for r in pq.read_table(study_dir / "study.parquet").to_pylist()
+            if r["seed"] != S.NOMINAL_SEED and r["steady"] and not math.isnan(r["lag_deg"])]
+    worst: dict = {}
+    for r in rows:
+        if r["variant"] not in worst or r["lag_deg"] > worst[r["variant"]]["lag_deg"]:
+            worst[r["variant"]] = r
+    return [record_case(r["seed"], v, r["test"], study_dir / "worst" / f"{v.replace('_', '-')}_worst-{r['test']}-seed{r['seed']}.csv")
+            for v, r in sorted(worst.items())]
+
+
 def rerun(args) -> int:
     if not args.variant or not args.test or len(args.variant) != 1 or len(args.test) != 1:
         raise SystemExit("--rerun needs exactly one --variant and one --test")
@@ -62,16 +93,9 @@ def rerun(args) -> int:
         name, _, value = item.partition("=")
         ctrl[name] = int(value) if value.lstrip("-").isdigit() else float(value)
     build_ssp(S.VARIANTS[variant][0])
-    run = S.case_run(args.rerun, variant, test, ctrl, duration=args.duration)
-    run.keep = True
-    args.out.mkdir(parents=True, exist_ok=True)
-    res = X.run_one(run, table=True)
-    rows = S.run_case(args.rerun, variant, test, ctrl or None, run.duration, S.nominal(), None, None)
-    t = res["table"]
-    from .master import Result
-
-    csv = args.out / f"rerun_{variant}_{test}_{args.rerun}.csv"
-    Result(t["time"], t["data"], t["columns"]).to_csv(csv)
+    csv = record_case(args.rerun, variant, test, args.out / f"rerun_{variant}_{test}_{args.rerun}.csv", ctrl,
+                      duration=args.duration)
+    rows = S.run_case(args.rerun, variant, test, ctrl or None, args.duration, S.nominal(), None, None)
     plant, drawn = S.draw(args.rerun)
     print(f"plant {args.rerun}: " + ", ".join(f"{k} = {v:.6g}" for k, v in plant.items()) if plant else
           "nominal plant")
