@@ -185,6 +185,26 @@ impl Mechanics {
         }
     }
 
+    /// The platform body's own share of `M`, `C q̄̇` and `G`, which the legs' terms are
+    /// added to.
+    fn platform_terms(&self, legs: &LegKinematics, omega: &Vector3<f64>) -> DynamicsTerms {
+        let m = &self.mass;
+        let platform_inertia = self.platform_inertia(&legs.rotation);
+        let mut mass_matrix = Matrix6::zeros();
+        mass_matrix
+            .fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Matrix3::identity() * m.m_p));
+        mass_matrix
+            .fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&platform_inertia);
+        let gyroscopic = omega.cross(&(platform_inertia * omega));
+        DynamicsTerms {
+            mass_matrix,
+            velocity_product: Vector6::new(0.0, 0.0, 0.0, gyroscopic.x, gyroscopic.y, gyroscopic.z),
+            gravity: Vector6::new(m.m_p * m.gravity.x, m.m_p * m.gravity.y, m.m_p * m.gravity.z, 0.0, 0.0, 0.0),
+        }
+    }
+
     /// `M`, `C q̄̇` and `G` in one pass (what a computed-force controller needs).
     ///
     /// Per leg in closed form, with `P = I − n nᵀ`: the rod, cylinder and swing maps of
@@ -197,26 +217,7 @@ impl Mechanics {
     pub fn dynamics_terms(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> DynamicsTerms {
         let m = &self.mass;
         let (velocity, omega) = twist_parts(twist);
-        let platform_inertia = self.platform_inertia(&legs.rotation);
-
-        let mut mass_matrix = Matrix6::zeros();
-        mass_matrix
-            .fixed_view_mut::<3, 3>(0, 0)
-            .copy_from(&(Matrix3::identity() * m.m_p));
-        mass_matrix
-            .fixed_view_mut::<3, 3>(3, 3)
-            .copy_from(&platform_inertia);
-        let gyroscopic = omega.cross(&(platform_inertia * omega));
-        let mut velocity_product =
-            Vector6::new(0.0, 0.0, 0.0, gyroscopic.x, gyroscopic.y, gyroscopic.z);
-        let mut gravity = Vector6::new(
-            m.m_p * m.gravity.x,
-            m.m_p * m.gravity.y,
-            m.m_p * m.gravity.z,
-            0.0,
-            0.0,
-            0.0,
-        );
+        let DynamicsTerms { mut mass_matrix, mut velocity_product, mut gravity } = self.platform_terms(legs, &omega);
         let (axial, transverse) = (m.i_a[0] + m.i_b[0], m.i_a[1] + m.i_b[1]);
 
         for leg in &legs.legs {
@@ -278,26 +279,7 @@ impl Mechanics {
     pub(crate) fn dynamics_terms_by_body_jacobians(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> DynamicsTerms {
         let m = &self.mass;
         let (velocity, omega) = twist_parts(twist);
-        let platform_inertia = self.platform_inertia(&legs.rotation);
-
-        let mut mass_matrix = Matrix6::zeros();
-        mass_matrix
-            .fixed_view_mut::<3, 3>(0, 0)
-            .copy_from(&(Matrix3::identity() * m.m_p));
-        mass_matrix
-            .fixed_view_mut::<3, 3>(3, 3)
-            .copy_from(&platform_inertia);
-        let gyroscopic = omega.cross(&(platform_inertia * omega));
-        let mut velocity_product =
-            Vector6::new(0.0, 0.0, 0.0, gyroscopic.x, gyroscopic.y, gyroscopic.z);
-        let mut gravity = Vector6::new(
-            m.m_p * m.gravity.x,
-            m.m_p * m.gravity.y,
-            m.m_p * m.gravity.z,
-            0.0,
-            0.0,
-            0.0,
-        );
+        let DynamicsTerms { mut mass_matrix, mut velocity_product, mut gravity } = self.platform_terms(legs, &omega);
 
         for leg in &legs.legs {
             let b = self.leg_body_jacobians(leg);
