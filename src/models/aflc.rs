@@ -43,7 +43,7 @@ impl Law for AflcLaw {
         description: "Approximate feedback linearization controller (the paper's), joint space, sampled",
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 4.0, step_size: 1e-3 },
         equations_html: concat!(
-            r#"<p>Per leg i, eqs (23), (25), (27), (29) of the paper as corrected in MODEL.md section 4:</p>
+            r#"<p>Per leg i, eqs (23), (25), (27), (29) of the paper, with its printed typos corrected (H divided by A1 so that it is a velocity; "and" in the hard switch (28)):</p>
 <pre>u_i = (A1 / k_q) [ l&#775;_d,i + K_p1 e_i + h_i ],   saturated at &plusmn;u_max      (23)
 h_i = k_i H_i(t &minus; &Delta;t)                                                  (27)
 H_i = [ (k_c + c_lc) p_L,i + c_lic p_s + C_v p&#775;_L,i ] / A1   (m/s)            (25)

@@ -42,7 +42,7 @@ rate, a function of the exact reference, so its difference needs no filter.</p>
 <p>Velocity feed-forward is off by default (the paper's baseline has none); 1 gives full feed-forward.</p>
 <p>Tuning of the defaults (K_p = 20 /s, K_d = 0): the loop is a velocity-controlled actuator, so K_p is the loop's
 crossover (1/s), limited by the lightly damped hydraulic modes behind the 80 Hz valve and the 1 ms sample. Criterion:
-on the closed loop with the plant at 1 ms (the paper's six tests, <code>tests/closed_loop.rs</code>, <code>scan</code>), the
+on the closed loop with the plant at 1 ms (the paper's six tests, the project's closed-loop scan), the
 largest K_p on the scan 5, 10, 15, 20, 22, 25, 27, 30, 40 /s at which all six tests stay stable and no test's worst leg
 error grows with K_p. Pitch goes unstable at 25 /s (the surge/pitch mode is the softest), sway's and surge's errors
 start rising at 27&ndash;30 /s; 22 /s is stable but within 1 dB of the limit, so 20 /s (&asymp;2 dB margin). A well-tuned

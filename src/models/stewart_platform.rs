@@ -206,8 +206,8 @@ spool position and velocity and both chamber pressures. Piston position
 F = A1 p_A − A2 p_B − F_f(ẋ) + F_stop(x, ẋ)           (actuation = 0)
 F = force_cmd + F_stop(x, ẋ)                           (actuation = 1)</pre>
 <p>Orifice flows of a critically centred four-way valve with a regularized root, smooth
-Stribeck friction, cushioned end stops, cavitation barrier and port relief valves as in
-MODEL.md section 3. Integrated inside each communication step by an error-controlled
+Stribeck friction, cushioned end stops, cavitation barrier (the bulk modulus falls to 0 at p_cav) and port relief
+valves (above p_s + relief_margin). Integrated inside each communication step by an error-controlled
 Dormand–Prince 5(4) with the 13-body terms refreshed every <code>macro_step</code>
 (any communication step works). Starts at rest at <code>pose_start</code> with chamber
 pressures that hold it there. Outputs length, pA, pB are sensor values (seeded Gaussian
