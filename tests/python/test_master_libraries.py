@@ -15,9 +15,9 @@ from stewart_cosim import ssp  # noqa: E402
 
 @pytest.fixture
 def system():
-    missing = [n for n in ("Trajectory", "StewartPlatform", "PDFC") if not (ssp.FMU_DIR / f"{n}.fmu").is_file()]
-    if missing:
-        pytest.skip(f"waiting for {', '.join(missing)} in target/fmu")
+    import fmu_harness
+
+    fmu_harness.require_fmus("Trajectory", "StewartPlatform", "PDFC")  # fails with the setup hint
     return ssp.load_system(ssp.build_ssp("PDFC"))
 
 

@@ -58,9 +58,10 @@ def tool(path: pathlib.Path) -> pathlib.Path:
 
 
 def need(*names):
-    missing = [n for n in names if not (ssp.FMU_DIR / f"{n}.fmu").is_file()]
-    if missing:
-        pytest.skip(f"waiting for {', '.join(m + '.fmu' for m in missing)} (not in target/fmu yet)")
+    """Missing FMUs fail the test with the setup hint, as everywhere in the suite."""
+    import fmu_harness
+
+    fmu_harness.require_fmus(*names)
 
 
 @pytest.fixture(scope="module")
