@@ -45,3 +45,7 @@ def test_a_short_run_writes_the_report(tmp_path):
     assert "AFLC_heave.csv" in (tmp_path / "view.html").read_text() and "## 3D view" in text
     assert "## Uncertainty study" in text and "| AFLC_TD | heave | 1/1 |" in text
     assert (tmp_path / "study" / "study_single.png").is_file()
+    # the study's worst case of each controller variant is recorded and in the 3D view
+    worst = sorted((tmp_path / "study" / "worst").glob("*_worst-*.csv"))
+    assert sorted(p.name.split("_worst-")[0] for p in worst) == ["AFLC", "AFLC-TD"]
+    assert all(p.name in (tmp_path / "view.html").read_text() for p in worst)
