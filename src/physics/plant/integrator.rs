@@ -97,8 +97,10 @@
 //! # Cost (issue 14; `cargo bench --bench scenarios`, `bash scripts/callgrind_plant.sh`)
 //!
 //! Instructions per simulated ms through the FMI instance at 1 ms steps (callgrind,
-//! independent of load; the second half of each run, so start-up is left out; on this
-//! machine ≈ 10 instructions per ns when it is quiet):
+//! independent of load; the second half of each run, so start-up is left out). Wall
+//! clock did not follow in hydraulic mode: on the quiet machine the roll doStep took
+//! 7.25 µs before and 7.1–7.3 µs after (criterion), force mode 7.96 → 6.5–7.3 µs, so the
+//! old ≈ 10 instructions per ns does not hold for the leaner step:
 //!
 //! | scenario | RHS / ms | rejected / s | instructions / ms, before → now |
 //! |---|---|---|---|
@@ -119,7 +121,8 @@
 //!
 //! What bounds it: one DP5 step per communication step is 6 new evaluations; even a
 //! right-hand side stripped to its ≈ 2.5 k arithmetic instructions would leave ≈ 30 k
-//! per ms with the stage sums, outputs and FMI layer, ≈ 3 µs: the 2 µs target needs
+//! per ms with the stage sums, outputs and FMI layer, ≈ 3 µs at the old 10 instructions
+//! per ns (more at the rate the leaner step runs): the 2 µs target needs
 //! fewer evaluations per ms than a 5th-order step per 1 ms, which the 1 µm bound at the
 //! friction reversals does not allow (a 3rd-order pair needs 25 % more there). The slam
 //! is stability-limited: a wide-open valve against a blocked piston puts a pressure
