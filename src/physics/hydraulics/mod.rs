@@ -376,8 +376,10 @@ impl LegModel {
         LegState { x_v: 0.0, v_v: 0.0, p_a, p_b }
     }
 
-    /// Upper bound of the fastest rate (1/s) of the leg's own dynamics, to choose an
-    /// explicit step: RK4 is stable for `dt · rate ≲ 2.5`. It is the largest of the
+    /// Upper bound of the fastest rate (1/s) of the leg's own dynamics: an explicit
+    /// Runge–Kutta sub-step is stable only while `dt · rate` stays below ≈ 3.3
+    /// (Dormand–Prince 5(4), the hydraulic integrator; ≈ 2.5 for Bogacki–Shampine 3(2))
+    /// on the real axis. It is the largest of the
     /// pressure eigenvalue at zero land drop and full opening at the smaller dead volume
     /// (`E/V_0 · 1.25 C_d w x_v,max √(2/ρ) / √p_tr`), the relief valve, and the spool
     /// limit spring. (The cavitation barrier adds `2 E/(V band) · |A ẋ|` when a chamber
