@@ -8,11 +8,11 @@ use crate::fmi2::units;
 use crate::fmi2::variables::IntegerVar;
 use crate::fmi2::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
-use crate::physics::mechanics::{pose_dot, Geometry, Mechanics, PoseState};
+use crate::physics::mechanics::{pose_dot, Geometry, PoseState};
 
 use super::parameters::{hydraulic_error, hydraulic_range, mechanics_error, parameter_error, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
-use crate::physics::plant::{Actuation, Flat, Inputs, Observation, Plant, PlantParams, LEGS, N_STATE};
+use crate::physics::plant::{Actuation, Flat, Inputs, Observation, Plant, PlantParamError, PlantParams, LEGS, N_STATE};
 
 const DOF: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
 
@@ -63,10 +63,11 @@ impl Config {
 
     /// The plant, or the refused parameter in the form every FMU uses.
     fn plant(&self) -> Result<Plant, ModelError> {
-        let p = self.params();
-        p.hydraulics.validate().map_err(hydraulic_error)?;
-        Mechanics::new(p.geometry, p.mass).map_err(mechanics_error)?;
-        Plant::new(&p).map_err(ModelError::error)
+        Plant::new(&self.params()).map_err(|e| match e {
+            PlantParamError::Hydraulics(e) => hydraulic_error(e),
+            PlantParamError::Mechanics(e) => mechanics_error(e),
+            PlantParamError::Combination(why) => ModelError::error(why),
+        })
     }
 }
 

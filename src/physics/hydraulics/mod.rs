@@ -394,9 +394,13 @@ impl LegModel {
         let e_over_v = c.bulk_modulus / c.v_0a.min(c.v_0b);
         let orifice = e_over_v * 1.25 * self.valve.flow_gain * self.valve.xv_max / self.valve.p_transition.sqrt();
         let relief = e_over_v * c.relief_gain;
-        let dead_volume = if c.v_0a <= c.v_0b { "V_0A" } else { "V_0B" };
+        let orifice_mode = if c.v_0a <= c.v_0b {
+            "the orifice at zero land drop on the dead volume V_0A (E, C_d, w, xv_max, p_transition)"
+        } else {
+            "the orifice at zero land drop on the dead volume V_0B (E, C_d, w, xv_max, p_transition)"
+        };
         let modes = [
-            (orifice, if dead_volume == "V_0A" { "the orifice at zero land drop on the dead volume V_0A (E, C_d, w, xv_max, p_transition)" } else { "the orifice at zero land drop on the dead volume V_0B (E, C_d, w, xv_max, p_transition)" }),
+            (orifice, orifice_mode),
             (relief, "the port relief valve on the smaller dead volume (relief_gain, E, V_0A/V_0B)"),
             (self.valve.omega_stop, "the spool's limit spring (omega_spool_stop)"),
         ];

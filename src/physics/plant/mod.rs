@@ -22,7 +22,7 @@ pub mod integrator;
 
 use nalgebra::{Cholesky, Vector6, U6};
 
-use super::hydraulics::{HydraulicParams, LegModel, LegState};
+use super::hydraulics::{HydraulicParamError, HydraulicParams, LegModel, LegState};
 use super::mechanics::{Geometry, LegKinematics, MassProperties, Mechanics, MechanicsError, PoseState};
 
 /// Number of scalar states.
@@ -100,6 +100,26 @@ impl std::fmt::Display for PlantError {
 }
 
 impl std::error::Error for PlantError {}
+
+/// Why [`Plant::new`] refused its parameters: one of them, or a combination.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PlantParamError {
+    Hydraulics(HydraulicParamError),
+    Mechanics(MechanicsError),
+    /// Each value valid, the combination not (a stroke that differs, parameters too
+    /// stiff to integrate).
+    Combination(String),
+}
+
+impl std::fmt::Display for PlantParamError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PlantParamError::Hydraulics(e) => write!(f, "{e}"),
+            PlantParamError::Mechanics(e) => write!(f, "{e}"),
+            PlantParamError::Combination(why) => f.write_str(why),
+        }
+    }
+}
 
 impl From<MechanicsError> for PlantError {
     fn from(e: MechanicsError) -> Self {
@@ -281,25 +301,25 @@ impl Default for PlantParams {
 
 impl Plant {
     /// Validates the parameters (mechanics and hydraulics) and that both agree on the stroke.
-    pub fn new(p: &PlantParams) -> Result<Self, String> {
-        let mechanics = Mechanics::new(p.geometry, p.mass).map_err(|e| e.to_string())?;
-        let leg = LegModel::new(&p.hydraulics).map_err(|e| e.to_string())?;
+    pub fn new(p: &PlantParams) -> Result<Self, PlantParamError> {
+        let leg = LegModel::new(&p.hydraulics).map_err(PlantParamError::Hydraulics)?;
+        let mechanics = Mechanics::new(p.geometry, p.mass).map_err(PlantParamError::Mechanics)?;
         if p.geometry.stroke != p.hydraulics.stroke {
-            return Err(format!(
+            return Err(PlantParamError::Combination(format!(
                 "stroke: the geometry's {} m and the cylinder's {} m differ",
                 p.geometry.stroke, p.hydraulics.stroke
-            ));
+            )));
         }
         let (rate, mode) = leg.stiffest_mode();
         if rate > MAX_STIFFEST_RATE {
             let dead = leg.cylinder.v_0a.min(leg.cylinder.v_0b);
-            return Err(format!(
+            return Err(PlantParamError::Combination(format!(
                 "needlessly stiff parameters: {mode} has a rate of {rate:.2e} 1/s (at most {MAX_STIFFEST_RATE:.0e} 1/s \
                  accepted): an explicit integrator needs sub-steps of {:.1e} s wherever a valve is wide open against \
                  a blocked piston. Dead volumes of real lines are cm³ (1e-6 m³ and more; smallest dead volume here \
                  {dead:.3e} m³)",
                 3.3 / rate
-            ));
+            )));
         }
         Ok(Self { mechanics, leg, retracted_length: mechanics.joints.min_length() })
     }
