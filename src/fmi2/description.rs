@@ -318,12 +318,13 @@ fn model_structure(variables: &[Variable]) -> ModelStructure {
     // `<Unknown index>` is the 1-based position in ModelVariables, which is the
     // value reference plus one (see `Declarations`).
     let index = |vr: u32| vr as usize + 1;
+    let index_list = |vrs: &[u32]| Some(vrs.iter().map(|&d| index(d).to_string()).collect::<Vec<_>>().join(" "));
     let outputs = variables
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .map(|v| UnknownXml {
             index: index(v.value_reference),
-            dependencies: Some(v.depends_on.iter().map(|&d| index(d).to_string()).collect::<Vec<_>>().join(" ")),
+            dependencies: index_list(&v.depends_on),
         })
         .collect();
     // Initial unknowns depend on the knowns of Initialization Mode (FMI 2.0, 2.2.8):
@@ -350,7 +351,7 @@ fn model_structure(variables: &[Variable]) -> ModelStructure {
             knowns.dedup();
             UnknownXml {
                 index: index(v.value_reference),
-                dependencies: Some(knowns.iter().map(|&d| index(d).to_string()).collect::<Vec<_>>().join(" ")),
+                dependencies: index_list(&knowns),
             }
         })
         .collect();

@@ -275,7 +275,7 @@ impl<M: Model> Instance<M> {
         }
         let mut logger = std::mem::replace(&mut self.logger, Logger::new(Box::new(super::logging::NoSink), false));
         logger.reset();
-        *self = Instance::new(&self.definition.clone(), logger);
+        *self = Instance::new(&self.definition, logger);
         Status::Ok
     }
 

@@ -311,10 +311,15 @@ impl<L: Law> Controller<L> {
     fn memory_or_rest(&self, law: &L, io: &ControllerIo<L>, values: &Values) -> Result<L::Memory, ModelError> {
         match &self.memory {
             Some(memory) => Ok(memory.clone()),
-            None => law.memory_at_rest(&io.common.measurement(values)).map_err(|e| {
-                ModelError::discard(format!("{}: the first inputs after initialization: {e}", L::INFO.model_identifier))
-            }),
+            None => Self::memory_at_rest(law, io, values),
         }
+    }
+
+    /// The memory at rest at the inputs held now.
+    fn memory_at_rest(law: &L, io: &ControllerIo<L>, values: &Values) -> Result<L::Memory, ModelError> {
+        law.memory_at_rest(&io.common.measurement(values)).map_err(|e| {
+            ModelError::discard(format!("{}: the first inputs after initialization: {e}", L::INFO.model_identifier))
+        })
     }
 
     fn sample(
@@ -346,7 +351,6 @@ impl<L: Law> Model for Controller<L> {
 
     fn initialize(io: &Self::Io, values: &mut Values, start_time: f64, log: &Logger) -> Result<Self, ModelError> {
         let law = build(io, values)?;
-        let controller = Controller { memory: None, law: Some(law) };
         // The initial outputs: u = 0 before the first sample (see the type's docs), the
         // diagnostics for the inputs held now, at rest; no memory is kept from them.
         // Inputs a master left unset or zero may admit no diagnostics (TFL's forward
@@ -355,9 +359,8 @@ impl<L: Law> Model for Controller<L> {
         // not use these inputs), so the call stays OK and says why as an event: a warning
         // would stop masters that treat any non-OK status at start-up as a failure
         // (fmucontainer's does).
-        let law = controller.law.as_ref().expect("just built");
         let mut trial = values.clone();
-        match controller.memory_or_rest(law, io, &trial).and_then(|m| Self::sample(law, io, &mut trial, &m, start_time)) {
+        match Self::memory_at_rest(&law, io, &trial).and_then(|m| Self::sample(&law, io, &mut trial, &m, start_time)) {
             Ok(_) => {
                 trial.set_array(io.common.u, &[0.0; 6]);
                 *values = trial;
@@ -371,7 +374,7 @@ impl<L: Law> Model for Controller<L> {
                 ));
             }
         }
-        Ok(controller)
+        Ok(Controller { memory: None, law: Some(law) })
     }
 
     fn do_step(&mut self, io: &Self::Io, values: &mut Values, time: f64, _step: f64, _log: &Logger) -> Result<(), ModelError> {
@@ -434,7 +437,7 @@ Inputs start at the plant's home: lengths l0, chamber pressures that hold the pl
 with its valves centred); <code>length_ref</code>, <code>e</code> and the diagnostics follow the inputs held. So
 the trajectory is the same whether a master propagates the loop during initialization, leaves the start values
 or sets zeros, Gauss&ndash;Seidel or Jacobi. If the inputs of Initialization Mode admit no diagnostics, those are 0
-too and a warning says why.</p>
+too and an event message (category logEvents) says why.</p>
 <p>All hydraulic coefficients are the controller's own nominal parameters (named as the plant's where they
 mean the same thing; defaults = the plant's defaults), so they can be mis-tuned on purpose.
 If the inputs admit no command (a reference pose without inverse kinematics; for TFL, measured lengths

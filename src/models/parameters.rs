@@ -251,8 +251,14 @@ pub fn hydraulic_fmi_name(field: &str) -> &'static str {
 /// physical range follows from a parameter's (the valve command from `u_max`'s) is
 /// declared from the same numbers.
 pub fn hydraulic_range(name: &str) -> (f64, f64) {
-    let spec = HYDRAULIC.iter().find(|s| s.name == name).unwrap_or_else(|| panic!("no hydraulic parameter {name}"));
+    let spec = hydraulic_spec(name);
     (spec.min, spec.max)
+}
+
+/// The entry of [`HYDRAULIC`] with the FMI name `name`; a name not in it is a bug in a
+/// model's declarations.
+fn hydraulic_spec(name: &str) -> &'static HydraulicSpec {
+    HYDRAULIC.iter().find(|s| s.name == name).unwrap_or_else(|| panic!("no hydraulic parameter {name}"))
 }
 
 /// The largest leg force the parameter ranges allow, `A1 p_s` at both maxima (N): the
@@ -273,10 +279,7 @@ impl HydraulicIo {
             names
                 .iter()
                 .map(|&name| {
-                    let spec = HYDRAULIC
-                        .iter()
-                        .find(|s| s.name == name)
-                        .unwrap_or_else(|| panic!("no hydraulic parameter {name}"));
+                    let spec = hydraulic_spec(name);
                     let text = if role.is_empty() { spec.description.to_string() } else { format!("{role}: {}", spec.description) };
                     let start = hydraulic_default(spec.field);
                     (spec.field, d.real(spec.name, Spec::parameter(start).unit(spec.unit).range(spec.min, spec.max).describe(text)))

@@ -6,10 +6,8 @@ use crate::fmi2::units::{self, HZ, RAD, S};
 use crate::fmi2::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::signals::FadedSinusoid;
 
-use super::controller::REFERENCE_LIMIT;
+use super::controller::{DOF, REFERENCE_LIMIT};
 use super::parameters::parameter_error;
-
-const DOF: [&str; 6] = ["surge x", "sway y", "heave z", "roll", "pitch", "yaw"];
 
 /// The paper's drive frequencies (MODEL.md section 6), so setting one amplitude
 /// reproduces that DOF's test.
