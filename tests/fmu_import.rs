@@ -2,29 +2,14 @@
 //! and steps it. Needs `target/fmu/*.fmu`: `scripts/setup.sh` (or the README's
 //! test command) builds them first.
 
-use std::path::PathBuf;
+#[path = "common/packaged.rs"]
+mod packaged;
 
+use packaged::{packaged, value_reference};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
 use stewart::signals::FadedSinusoid;
-
-fn packaged(id: &str) -> PathBuf {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu").join(format!("{id}.fmu"));
-    assert!(path.exists(), "{} is missing: run `bash scripts/setup.sh` first", path.display());
-    path
-}
-
-fn value_reference(import: &Fmi2Import, name: &str) -> u32 {
-    import
-        .model_description()
-        .model_variables
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("{name} is not in the model description"))
-        .value_reference
-}
 
 #[test]
 fn a_rust_master_steps_the_packaged_trajectory() {

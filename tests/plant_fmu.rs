@@ -7,34 +7,16 @@
 //! Needs `target/fmu/StewartPlatform.fmu` (`bash scripts/setup.sh`).
 
 mod common;
-
-use std::path::PathBuf;
+#[path = "common/packaged.rs"]
+mod packaged;
 
 use common::{assert_same, constant, direct, sinusoidal, Sample, OUTPUTS};
+use packaged::{packaged, value_reference};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::traits::FmiImport;
-
-fn packaged(id: &str) -> PathBuf {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu").join(format!("{id}.fmu"));
-    assert!(path.exists(), "{} is missing: run `bash scripts/setup.sh` first", path.display());
-    path
-}
 
 fn vrs(import: &Fmi2Import, base: &str) -> Vec<u32> {
-    (1..=6)
-        .map(|k| {
-            let name = format!("{base}[{k}]");
-            import
-                .model_description()
-                .model_variables
-                .variables
-                .iter()
-                .find(|v| v.name == name)
-                .unwrap_or_else(|| panic!("{name} is not in the model description"))
-                .value_reference
-        })
-        .collect()
+    (1..=6).map(|k| value_reference(import, &format!("{base}[{k}]"))).collect()
 }
 
 fn through_the_fmu(command: &dyn Fn(f64) -> [f64; 6], steps: usize, h: f64) -> Vec<Sample> {

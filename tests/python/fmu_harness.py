@@ -516,6 +516,22 @@ def smoke_run(info: FmuInfo, steps: int = 3) -> np.ndarray:
         s.free()
 
 
+INPUT_PHASES = ("Instantiated", "InitializationMode", "StepComplete")
+
+
+def input_phases(slave: Slave, step: float):
+    """Bring `slave` (set up, not yet initialized) through the phases where inputs may
+    be set, yielding each one's name once it is there: Instantiated, Initialization
+    Mode, and Step Complete after one step of `step` s."""
+    for phase in INPUT_PHASES:
+        if phase == "InitializationMode":
+            assert slave.enter_init() == OK
+        if phase == "StepComplete":
+            assert slave.exit_init() <= WARNING
+            slave.step(step)
+        yield phase
+
+
 def survives(slave: Slave):
     """After the rejected calls the process lives on: the instance can be freed and
     a fresh instance of the same FMU still works."""

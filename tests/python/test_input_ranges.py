@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import fmu_harness as h
-from fmu_harness import OK, WARNING, expect_rejected, survives
+from fmu_harness import OK, expect_rejected, survives
 
 
 def test_every_real_input_declares_min_and_max(fmu):
@@ -29,12 +29,7 @@ def test_out_of_range_inputs_are_refused_in_every_phase(fmu, slaves):
     names = [v.name for v in inputs]
     start = [fmu.start(v) for v in inputs]
     assert s.setup(0.0) == OK
-    for phase in ("Instantiated", "InitializationMode", "StepComplete"):
-        if phase == "InitializationMode":
-            assert s.enter_init() == OK
-        if phase == "StepComplete":
-            assert s.exit_init() <= WARNING
-            s.step(fmu.step)
+    for phase in h.input_phases(s, fmu.step):
         for v in inputs:
             lo, hi = float(v.min), float(v.max)
             for bad, words in ((np.nextafter(lo, -np.inf), ("min", "below")), (hi + max(abs(hi), 1.0), ("max", "above"))):

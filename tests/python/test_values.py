@@ -70,12 +70,7 @@ def test_non_finite_inputs_are_refused(fmu, slaves):
     good = [_perturbed(fmu, v) for v in inputs]
     assert s.setup(0.0) == OK
     assert s.set_real(fmu.vrs(names), good) == OK
-    for phase in ("Instantiated", "InitializationMode", "StepComplete"):
-        if phase == "InitializationMode":
-            assert s.enter_init() == OK
-        if phase == "StepComplete":
-            assert s.exit_init() <= WARNING
-            s.step(fmu.step)
+    for phase in h.input_phases(s, fmu.step):
         for v in inputs:
             for x in NON_FINITE:
                 m = s.mark()
