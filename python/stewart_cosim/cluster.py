@@ -185,10 +185,9 @@ def run_runs(client, runs, ssp_dir, csv_dir=None, progress=True):
         i = order[k]
         table = res.pop("table", None)
         if table is not None:
-            from .master import Result
+            from . import experiments as X
 
-            Result(table["time"], table["data"], table["columns"]).to_csv(
-                pathlib.Path(csv_dir) / f"{res['name']}.csv")
+            X.write_table(table, pathlib.Path(csv_dir) / f"{res['name']}.csv")
         results[i] = res
 
     map_tasks(client, run_paper_task, items, keep, progress=progress, total=sum(r.steps for r in runs),

@@ -200,12 +200,13 @@ def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False, table
         if "u_max" in system.components["platform"].variables else 10.0
     out = {"run": asdict(run), "name": run.name, "rows": analyse(run, res, u_max),
            "wall_time": res.wall_time, "steps": run.steps, "timing": getattr(res, "timing", None)}
-    if csv_dir is not None and run.kind == "paper":
+    if run.kind == "paper" and (csv_dir is not None or table):
+        # The CSV's columns: every recorded signal but the reference's derivatives.
         cols = [c for c in res.columns if not c.startswith("trajectory.pose_ref_")]
-        res.to_csv(pathlib.Path(csv_dir) / f"{run.name}.csv", cols)
-    if table and run.kind == "paper":
-        cols = [c for c in res.columns if not c.startswith("trajectory.pose_ref_")]
-        out["table"] = {"time": res.time, "data": res.data[:, [res.index[c] for c in cols]], "columns": cols}
+        if csv_dir is not None:
+            res.to_csv(pathlib.Path(csv_dir) / f"{run.name}.csv", cols)
+        if table:
+            out["table"] = {"time": res.time, "data": res.data[:, [res.index[c] for c in cols]], "columns": cols}
     if run.keep:
         out["time"] = res.time
         out["ref"] = res.block("trajectory", "pose_ref")
@@ -214,9 +215,13 @@ def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False, table
     return out
 
 
-def _worker(args):
-    run, ssp_dir, csv_dir = args
-    return run_one(run, ssp_dir, csv_dir)
+def write_table(table: dict, csv: pathlib.Path) -> pathlib.Path:
+    """Write the CSV of a run from the `table` that `run_one(..., table=True)` returned
+    (a run made on a worker, written where the client is)."""
+    from .master import Result
+
+    Result(table["time"], table["data"], table["columns"]).to_csv(csv)
+    return csv
 
 
 def run_many(runs, ssp_dir=SSP_DIR, csv_dir=None, processes=None, progress=True, scheduler=None):

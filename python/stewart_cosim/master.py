@@ -31,7 +31,8 @@ grid this is bit for bit the plain loop (read every output at t_k, set every inp
 every FMU; tests/python/test_third_party_masters.py). TFL under Jacobi stepping is
 ill-conditioned (the extra delay drives its loop into valve saturation): masters whose
 time grids differ by an ulp (k·h in double, t += h) part by tenths of a millimetre on
-TFL, by 1e-16 m on AFLC and PDFC.
+TFL; PDFC by 1e-16 m; AFLC by a blip of 4e-11 m (0.145 s into the heave test) that decays
+to 1e-16 m.
 
 Initialization: parameters (the SSP's ParameterBindings, then the caller's overrides)
 are set in the Instantiated state; in Initialization Mode the values are propagated

@@ -54,14 +54,10 @@ def record_case(seed: int, variant: str, test: str, csv: pathlib.Path, controlle
                 duration: float = X.PAPER_DURATION) -> pathlib.Path:
     """Run one case here and write every recorded signal (1 ms) to `csv`, the form the
     protocol's runs/*.csv have, so the report's tools and the 3D view read it."""
-    from .master import Result
-
     run = S.case_run(seed, variant, test, controller_params, duration=duration)
     run.keep = True
-    t = X.run_one(run, table=True)["table"]
     csv.parent.mkdir(parents=True, exist_ok=True)
-    Result(t["time"], t["data"], t["columns"]).to_csv(csv)
-    return csv
+    return X.write_table(X.run_one(run, table=True)["table"], csv)
 
 
 def worst_case_csvs(study_dir: pathlib.Path) -> list[pathlib.Path]:
