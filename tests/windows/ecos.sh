@@ -27,7 +27,9 @@ if [ ! -x "$work/ecospy/binaries/ecos" ]; then
     for wheel in "$work"/wheels/*.whl; do python3 -m zipfile -e "$wheel" "$work"; done
     chmod +x "$work/ecospy/binaries/ecos"
 fi
-# ecos.exe runs `unzip -o X -d DIR` to open FMUs and SSPs: the test's stand-in.
+# ecos.exe opens FMUs and SSPs with `unzip -o X -d DIR` when $SHELL names bash (Git Bash),
+# with `tar -xf` otherwise; CI runs without SHELL, so it is set for ecos.exe below and
+# unzip.bat is the test's stand-in for unzip.
 mkdir -p "$WINEPREFIX/drive_c/test-bin"
 printf '@echo off\r\nset marker=%%TEMP%%\\unzip-done-%%RANDOM%%%%RANDOM%%\r\nstart /unix /usr/bin/python3 %s "%%marker%%" %%*\r\n:wait\r\nif not exist "%%marker%%" goto wait\r\ndel "%%marker%%"\r\n' \
     "$PWD/tests/windows/unzip_shim.py" >"$WINEPREFIX/drive_c/test-bin/unzip.bat"
@@ -39,7 +41,7 @@ for controller in AFLC PDFC; do
     mkdir -p "$work/linux64" "$work/win64"
     (cd "$work/linux64" && LD_LIBRARY_PATH="$work/tbb-2023.2.0.data/data/lib" ../ecospy/binaries/ecos \
         simulate --path "$ssp" --parameterSet ecos --stopTime 2 --stepSize 0.001 -l warn)
-    (cd "$work/win64" && WINEPATH='C:\test-bin' timeout 300 "$wine" ../ecospy/binaries/ecos.exe \
+    (cd "$work/win64" && SHELL=/bin/bash WINEPATH='C:\test-bin' timeout 300 "$wine" ../ecospy/binaries/ecos.exe \
         simulate --path "Z:${ssp//\//\\}" --parameterSet ecos --stopTime 2 --stepSize 0.001 -l warn)
     pairs+=("$work/linux64/$controller.csv" "$work/win64/$controller.csv")
 done
