@@ -199,19 +199,30 @@ def main_tune(argv) -> int:
     return 0
 
 
+def peak_cell(check: dict) -> str:
+    top = check.get("sweep_peak")
+    if top is None:
+        return "–"
+    return (f"{top['gain_db']:+.2f} dB ({top['dof']}, {top['frequency']:g} Hz), "
+            f"{check['sweep_steady']}/{check['sweep_runs']}")
+
+
 def tune_section(results: dict, held, wall: float) -> str:
     from . import tuning as T
 
     lines = ["# Robust tuning", "",
              f"Objective over the training plants (nominal + seeds {T.TRAIN_SEED}…) on the six single-DOF tests: "
              f"J = worst lag + {T.GAIN_PENALTY:g}°/dB × (worst |gain| − {T.GAIN_LIMIT} dB)⁺ + "
-             f"{T.UNSTABLE_PENALTY:g}° × (cases not steady); scipy.optimize.minimize(method='Nelder-Mead', bounds) "
+             f"{T.UNSTABLE_PENALTY:g}° × (cases not steady) + {T.PEAK_PENALTY:g}°/dB × (peak − {T.PEAK_LIMIT:g} dB)⁺, "
+             f"the peak being the nominal plant's largest gain at {', '.join(f'{f:g}' for f in T.PEAK_FREQUENCIES)} Hz "
+             "(every DOF); scipy.optimize.minimize(method='Nelder-Mead', bounds) "
              "in normalized gains, started at the defaults. Checked on the held-out plants "
-             f"(seeds {held[0]}…{held[-1]}, all seven tests) and on the nominal plant.", "",
+             f"(seeds {held[0]}…{held[-1]}, all seven tests), on the nominal plant, and on its whole frequency sweep "
+             "(largest gain over 0.5–10 Hz, every DOF).", "",
              "| controller | gains | training: worst lag / \\|gain\\| / not steady | held-out: steady | held-out, "
              "six tests: worst lag / \\|gain\\| | held-out, all six: worst lag / \\|gain\\| | nominal, six tests | "
-             "nominal, all six |",
-             "|---|---|---|---|---|---|---|---|"]
+             "nominal, all six | nominal sweep: peak gain, steady |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for v, r in results.items():
         for which in ("default", "best"):
             sc = r[f"{which}_score"]
@@ -222,7 +233,7 @@ def tune_section(results: dict, held, wall: float) -> str:
                          f"{sc['lag']:.2f}° / {sc['gain']:.2f} dB / {sc['unsteady']} | "
                          f"{h['cases'] - h['unsteady']}/{h['cases']} | {cell(ch.get('held_out_single'))} | "
                          f"{cell(ch.get('held_out_all'))} | {cell(ch['nominal_single'])} | "
-                         f"{cell(ch.get('nominal_all'))} |")
+                         f"{cell(ch.get('nominal_all'))} | {peak_cell(ch)} |")
     lines += ["", f"{sum(r['evaluations'] for r in results.values())} evaluations, {wall:.0f} s.", ""]
     return "\n".join(lines)
 

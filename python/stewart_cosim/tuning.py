@@ -4,8 +4,13 @@ Objective of a gain vector, over the training plants (the nominal plant and seed
 `TRAIN_SEED`…) and the paper's six single-DOF tests:
 
     J = max lag + GAIN_PENALTY · max(0, max |gain| − 0.5 dB) + UNSTABLE_PENALTY · (cases not steady)
+          + PEAK_PENALTY · max(0, peak − PEAK_LIMIT)
 
-so the |gain| ≤ 0.5 dB and stability constraints are penalties (a constrained optimizer
+where `peak` is the largest gain of the nominal plant's frequency response at
+`PEAK_FREQUENCIES` (the sweep's runs, every DOF): the paper's tests are all below 2.5 Hz,
+so without this term the search trades the loop's damping above them for lag at them, and
+the gains it found peaked at +5 dB at 10 Hz. So the |gain| ≤ 0.5 dB, resonance and
+stability constraints are penalties (a constrained optimizer
 would need gradients the simulations do not give). The search is scipy.optimize's
 bounded Nelder–Mead in normalized coordinates (each gain mapped onto [0, 1], on a log
 scale where its range spans decades), started at the FMU's defaults: derivative-free,
@@ -32,6 +37,11 @@ TRAIN_SEED = 1  # training plants are seeds 1, 2, …; the study's (held-out) pl
 GAIN_LIMIT = 0.5  # dB
 GAIN_PENALTY = 20.0  # deg of J per dB beyond the limit
 UNSTABLE_PENALTY = 100.0  # deg of J per case not steady
+# No more resonance than the AFLC defaults have (+2.0 dB, surge at 10 Hz): a peak is what
+# a plant further from the model turns into an oscillation.
+PEAK_LIMIT = 2.0  # dB
+PEAK_PENALTY = 20.0  # deg of J per dB beyond the limit
+PEAK_FREQUENCIES = (4.0, 6.0, 8.0, 10.0)  # Hz; `check` then looks at the whole sweep
 
 
 @dataclass(frozen=True)
@@ -74,24 +84,50 @@ def defaults(variant: str) -> dict:
     return {g.name: g.default for g in SPACES[variant]}
 
 
-def score(rows: list[dict]) -> dict:
-    """Worst lag, worst |gain|, cases not steady, and J of a set of rows."""
+def score(rows: list[dict], sweep_rows=()) -> dict:
+    """Worst lag, worst |gain|, resonance peak, cases not steady, and J of a set of rows
+    (and of the nominal plant's sweep rows, when given)."""
     cases = {}
     for r in rows:
         cases.setdefault((r["test"], r["seed"]), []).append(r)
     unsteady = sum(not all(r["steady"] for r in c) for c in cases.values())
+    unsteady += sum(not r["steady"] for r in sweep_rows)
     ok = [r for r in rows if r["steady"] and math.isfinite(r["lag_deg"])]
     lag = max((r["lag_deg"] for r in ok), default=math.inf)
     gain = max((abs(r["gain_db"]) for r in ok), default=math.inf)
-    j = lag + GAIN_PENALTY * max(0.0, gain - GAIN_LIMIT) + UNSTABLE_PENALTY * unsteady
-    return {"J": j if math.isfinite(j) else 1e6, "lag": lag, "gain": gain, "unsteady": unsteady, "cases": len(cases)}
+    peaks = [r["gain_db"] for r in sweep_rows if r["steady"] and math.isfinite(r["gain_db"])]
+    peak = max(peaks, default=-math.inf if not sweep_rows else math.inf)
+    j = (lag + GAIN_PENALTY * max(0.0, gain - GAIN_LIMIT) + UNSTABLE_PENALTY * unsteady
+         + PEAK_PENALTY * max(0.0, peak - PEAK_LIMIT))
+    return {"J": j if math.isfinite(j) else 1e6, "lag": lag, "gain": gain, "peak": peak, "unsteady": unsteady,
+            "cases": len(cases)}
+
+
+def run_sweep_case(variant, dof, frequency, controller_params, base, ssp, digest):
+    """One run of the nominal plant's frequency sweep (on a Dask worker): its gain."""
+    from .master import SimulationError
+    from .report import steady
+
+    fmu, fixed = S.VARIANTS[variant]
+    run = X.sweep_run(fmu, dof, frequency)
+    plant, _ = S.draw(S.NOMINAL_SEED, base)
+    run.parameters = {"platform": plant, "controller": dict(fixed, **controller_params)}
+    folder = cluster.local_ssp(run.controller, ssp, digest)
+    try:
+        [row] = X.run_one(run, folder)["rows"]
+        return {"dof": dof, "frequency": frequency, "gain_db": float(row["gain_db"]), "lag_deg": float(row["lag_deg"]),
+                "steady": steady(row)}
+    except SimulationError:
+        return {"dof": dof, "frequency": frequency, "gain_db": math.nan, "lag_deg": math.nan, "steady": False}
 
 
 class Evaluator:
     """Runs a controller's gains over plants × tests on the cluster, memoized."""
 
-    def __init__(self, client, variant, seeds, tests, duration=X.PAPER_DURATION, progress=False):
+    def __init__(self, client, variant, seeds, tests, duration=X.PAPER_DURATION, progress=False,
+                 peak_frequencies=PEAK_FREQUENCIES):
         self.client, self.variant, self.seeds, self.tests = client, variant, list(seeds), list(tests)
+        self.peak_frequencies = tuple(peak_frequencies)
         self.duration, self.progress = duration, progress
         self.base = S.nominal()
         self.shipment = cluster.Shipment(client, [S.VARIANTS[variant][0]], X.SSP_DIR)
@@ -108,29 +144,39 @@ class Evaluator:
                           desc=f"{self.variant} {len(items)} runs")
         return sorted(out, key=lambda r: (r["test"], r["seed"], r["dof"]))
 
+    def sweep_rows(self, params: dict, frequencies=PEAK_FREQUENCIES) -> list[dict]:
+        """The nominal plant's frequency response at `frequencies`, every DOF."""
+        fmu = S.VARIANTS[self.variant][0]
+        items = [(self.variant, d, f, params, self.base, *self.shipment[fmu]) for d in X.DOFS for f in frequencies]
+        out = []
+        cluster.map_tasks(self.client, run_sweep_case, items, lambda i, row: out.append(row), progress=self.progress,
+                          desc=f"{self.variant} sweep {len(items)} runs")
+        return sorted(out, key=lambda r: (X.DOFS.index(r["dof"]), r["frequency"]))
+
     def __call__(self, values: dict) -> dict:
         key = tuple(round(values[g.name], 12) for g in SPACES[self.variant])
         if key not in self.memo:
-            sc = score(self.rows(controller_params(self.variant, values)))
+            params = controller_params(self.variant, values)
+            sc = score(self.rows(params), self.sweep_rows(params, self.peak_frequencies))
             self.memo[key] = sc
             self.history.append({"values": dict(values), **sc})
         return self.memo[key]
 
 
 def tune(client, variant: str, n_train: int = 6, max_evaluations: int = 40, tests=X.DOFS, progress=True,
-         log=print) -> dict:
+         log=print, peak_frequencies=PEAK_FREQUENCIES) -> dict:
     """Search `variant`'s gains; returns {"default", "best", their scores, "history"}."""
     from scipy.optimize import minimize
 
     space = SPACES[variant]
     seeds = [S.NOMINAL_SEED] + list(range(TRAIN_SEED, TRAIN_SEED + n_train))
-    ev = Evaluator(client, variant, seeds, tests, progress=False)
+    ev = Evaluator(client, variant, seeds, tests, progress=False, peak_frequencies=peak_frequencies)
     values = lambda z: {g.name: from_unit(g, zi) for g, zi in zip(space, z)}  # noqa: E731
 
     def objective(z):
         sc = ev(values(z))
         log(f"  {variant} {fmt(values(z))}: J = {sc['J']:.2f} (lag {sc['lag']:.2f}°, |gain| {sc['gain']:.2f} dB, "
-            f"{sc['unsteady']} not steady)")
+            f"peak {sc['peak']:+.2f} dB, {sc['unsteady']} not steady)")
         return sc["J"]
 
     z0 = np.array([to_unit(g, g.default) for g in space])
@@ -154,7 +200,12 @@ def check(client, variant: str, values: dict, seeds, tests=S.TESTS) -> dict:
     single = lambda rs: [r for r in rs if r["test"] != "all"]  # noqa: E731
     both = lambda rs: [r for r in rs if r["test"] == "all"]  # noqa: E731
     keep = ("seed", "test", "dof", "lag_deg", "gain_db", "steady")
-    return {"held_out": score(rows), "held_out_single": score(single(rows)),
+    sweep = ev.sweep_rows(controller_params(variant, values), X.SWEEP_FREQUENCIES)
+    finite = [r for r in sweep if math.isfinite(r["gain_db"])]
+    top = max(finite, key=lambda r: r["gain_db"], default=None)
+    return {"sweep_peak": None if top is None else {k: top[k] for k in ("dof", "frequency", "gain_db")},
+            "sweep_steady": sum(r["steady"] for r in sweep), "sweep_runs": len(sweep), "sweep": sweep,
+            "held_out": score(rows), "held_out_single": score(single(rows)),
             "held_out_all": score(both(rows)) if both(rows) else None,
             "nominal": score(nominal), "nominal_single": score(single(nominal)),
             "nominal_all": score(both(nominal)) if both(nominal) else None,

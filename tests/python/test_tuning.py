@@ -52,13 +52,29 @@ def test_the_objective_is_the_worst_lag_with_penalties():
     assert s["unsteady"] == 1 and s["J"] == pytest.approx(6.0 + T.UNSTABLE_PENALTY)
 
 
+def _sweep(gain, steady=True):
+    return {"dof": "surge", "frequency": 10.0, "gain_db": gain, "lag_deg": 30.0, "steady": steady}
+
+
+def test_a_resonance_peak_beyond_the_limit_is_penalized_and_an_unsteady_sweep_run_counts():
+    ok = [_row("heave", 1, 4.0, -0.2), _row("roll", 1, 6.0, 0.4)]
+    below = T.score(ok, [_sweep(-3.0), _sweep(T.PEAK_LIMIT - 0.1)])
+    assert below["J"] == pytest.approx(6.0) and below["peak"] == pytest.approx(T.PEAK_LIMIT - 0.1)
+    above = T.score(ok, [_sweep(-3.0), _sweep(T.PEAK_LIMIT + 1.5)])
+    assert above["J"] == pytest.approx(6.0 + T.PEAK_PENALTY * 1.5)
+    lost = T.score(ok, [_sweep(math.nan, steady=False)])
+    assert lost["unsteady"] == 1 and lost["J"] >= T.UNSTABLE_PENALTY
+
+
 def test_a_tiny_search_ends_no_worse_than_the_defaults():
     from stewart_cosim import cluster
 
     ssp.build_ssp("PDFC")
     with cluster.connect(workers=2) as client:
-        r = T.tune(client, "PDFC", n_train=1, max_evaluations=3, tests=["heave"], progress=False, log=lambda s: None)
+        r = T.tune(client, "PDFC", n_train=1, max_evaluations=3, tests=["heave"], progress=False, log=lambda s: None,
+                   peak_frequencies=(10.0,))
     assert 2 <= r["evaluations"] <= 4
     assert r["best_score"]["J"] <= r["default_score"]["J"]
     assert r["default_score"]["cases"] == 2  # nominal + one training plant, heave
     assert {h["J"] for h in r["history"]} != {r["default_score"]["J"]}, "the search never moved"
+    assert math.isfinite(r["default_score"]["peak"]), "the sweep run at 10 Hz gave no gain"
