@@ -29,8 +29,9 @@ use std::time::Instant;
 
 use nalgebra::Vector6;
 use stewart::fmi2::instance::Instance;
-use stewart::fmi2::logging::NoSink;
-use stewart::fmi2::{Definition, Logger, Status};
+use stewart::fmi::logging::NoSink;
+use stewart::fmi::{Logger, Status};
+use stewart::fmi2::Definition;
 use stewart::models::StewartPlatform;
 use stewart::physics::mechanics::PoseState;
 use stewart::physics::plant::integrator::{advance, Settings, Stepper};

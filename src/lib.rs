@@ -1,8 +1,10 @@
 //! Hydraulic 6-DOF Stewart platform and its controllers, exported as FMI 2.0
 //! Co-Simulation FMUs.
 //!
-//! - [`fmi2`]: the generic FMI 2.0 CS layer every FMU shares (the only `unsafe`
-//!   code lives in its `boundary` module).
+//! - [`fmi`]: the version-independent FMI core every FMU shares: the variable
+//!   table, the `Model` trait, units, logging, the FMU-state format, the instance core.
+//! - [`fmi2`]: FMI 2.0 Co-Simulation on that core: state machine, XML, the C
+//!   boundary (the only `unsafe` code lives in its `boundary` module).
 //! - [`models`]: one module per FMU, declaring its variables and wiring them to
 //!   the physics.
 //! - [`physics`], [`signals`]: the equations, plain Rust, no FMI.
@@ -12,6 +14,7 @@
 
 pub mod analysis;
 pub mod control;
+pub mod fmi;
 pub mod fmi2;
 pub mod models;
 pub mod physics;

@@ -12,9 +12,8 @@ use fmi_sys::fmi2::*;
 use serde::{Deserialize, Serialize};
 use stewart::fmi2::boundary as b;
 use stewart::fmi2::instance::Call;
-use stewart::fmi2::{
-    Declarations, DefaultExperiment, Definition, Logger, Model, ModelError, ModelInfo, RealVar, Spec, Values,
-};
+use stewart::fmi::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealVar, Spec, Values};
+use stewart::fmi2::Definition;
 
 /// `y = x` after each step; a step with `x = 13` panics, one with `x = 7` is discarded.
 #[derive(Clone, Serialize, Deserialize)]

@@ -6,8 +6,9 @@ use std::rc::Rc;
 use std::sync::{Arc, LazyLock};
 
 use stewart::fmi2::instance::{Call, Instance, Phase};
-use stewart::fmi2::logging::{Category, LogSink, Logger};
-use stewart::fmi2::{Definition, Status};
+use stewart::fmi::logging::{Category, LogSink, Logger};
+use stewart::fmi::Status;
+use stewart::fmi2::Definition;
 use stewart::models::Trajectory;
 
 static DEFINITION: LazyLock<Arc<Definition<Trajectory>>> = LazyLock::new(|| Arc::new(Definition::new()));

@@ -1,7 +1,7 @@
 //! The generated model descriptions: consistent with the FMI 2.0 schema's rules
 //! and identical to the checked-in `modelDescription/*.xml`.
 
-use stewart::fmi2::variables::{Causality, Initial};
+use stewart::fmi::variables::{Causality, Initial};
 use stewart::fmi2::Definition;
 use stewart::models::{self, Trajectory};
 

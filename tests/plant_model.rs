@@ -12,8 +12,9 @@ use std::sync::LazyLock;
 
 use common::{assert_same, constant, direct, sinusoidal, Sample, OUTPUTS};
 use stewart::fmi2::instance::Instance;
-use stewart::fmi2::logging::LogSink;
-use stewart::fmi2::{Category, Definition, Logger, Status};
+use stewart::fmi::logging::LogSink;
+use stewart::fmi::{Category, Logger, Status};
+use stewart::fmi2::Definition;
 use stewart::models::StewartPlatform;
 
 static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(Default::default);

@@ -7,8 +7,9 @@ use std::rc::Rc;
 use std::sync::LazyLock;
 
 use stewart::fmi2::instance::Instance;
-use stewart::fmi2::logging::{Category, LogSink};
-use stewart::fmi2::{Definition, Logger, Status};
+use stewart::fmi::logging::{Category, LogSink};
+use stewart::fmi::{Logger, Status};
+use stewart::fmi2::Definition;
 use stewart::models::StewartPlatform;
 
 static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(Default::default);

@@ -15,8 +15,9 @@ use std::sync::Arc;
 use fmi_sys::fmi2::*;
 
 use super::instance::{Call, Instance, Snapshot};
-use super::logging::{Category, LogSink, Logger, NoSink};
-use super::{Definition, Model, Status};
+use super::Definition;
+use crate::fmi::logging::{Category, LogSink, Logger, NoSink};
+use crate::fmi::{Model, Status};
 
 pub fn status_to_c(status: Status) -> fmi2Status {
     match status {

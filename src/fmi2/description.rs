@@ -7,10 +7,10 @@
 
 use serde::Serialize;
 
-use super::logging::Category;
-use super::units::Unit;
-use super::variables::{Causality, Initial, Start, VarType, Variability, Variable};
-use super::Model;
+use crate::fmi::logging::Category;
+use crate::fmi::units::Unit;
+use crate::fmi::variables::{Causality, Initial, Start, VarType, Variability, Variable};
+use crate::fmi::Model;
 
 const GENERATION_TOOL: &str = concat!("stewart ", env!("CARGO_PKG_VERSION"), " (Rust FMI 2.0 CS layer)");
 

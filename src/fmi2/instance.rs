@@ -2,6 +2,11 @@
 //! the calls a master makes, in safe Rust. The C boundary only translates
 //! pointers to slices and statuses to `fmi2Status`.
 //!
+//! The phase table ([`Call::allowed_in`]) and the rules for when a variable may be
+//! set ([`settable_in`]) are FMI 2.0's; what the instance does once a call is legal
+//! (trial step, parameters on copies, direct-feedthrough outputs) is the
+//! version-independent [`crate::fmi::instance_core`].
+//!
 //! Rules kept here: an illegal call for the current phase returns `Error` and logs
 //! why, leaving the instance as it was; a rejected `set` stores nothing; a step
 //! that fails leaves the instance at its last good time with its last good outputs.
@@ -10,10 +15,35 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use super::fmu_state::{self, StateError};
-use super::logging::Logger;
-use super::variables::{SetPhase, VarType, Variable};
-use super::{Definition, Model, Status, Values};
+use super::Definition;
+use crate::fmi::instance_core;
+use crate::fmi::fmu_state::{self, StateError};
+use crate::fmi::logging::{Logger, NoSink};
+use crate::fmi::variables::{Causality, Initial, VarType, Variability, Variable};
+use crate::fmi::{Model, Status, Values};
+
+/// The phases in which the FMI 2.0 CS state machine allows `fmi2SetXXX`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SetPhase {
+    Instantiated,
+    Initialization,
+    Stepping,
+}
+
+/// May `variable` be set in `phase` (FMI 2.0, section 4.2.4)?
+pub fn settable_in(variable: &Variable, phase: SetPhase) -> bool {
+    if variable.variability == Variability::Constant {
+        return false;
+    }
+    let input = variable.causality == Causality::Input;
+    match phase {
+        SetPhase::Instantiated => input || matches!(variable.initial, Some(Initial::Exact | Initial::Approx)),
+        SetPhase::Initialization => input || variable.initial == Some(Initial::Exact),
+        SetPhase::Stepping => {
+            input || (variable.causality == Causality::Parameter && variable.variability == Variability::Tunable)
+        }
+    }
+}
 
 /// The states of the FMI 2.0 CS state machine an instance can be in (a
 /// synchronous slave is never `stepInProgress` or `stepCanceled`).
@@ -220,11 +250,9 @@ impl<M: Model> Instance<M> {
     /// will refuse them: whether a master reads outputs before exiting does not move the
     /// error to another call.
     fn initialize_model(&mut self, call: Call) -> Result<(), Status> {
-        let mut values = self.state.values.clone();
-        match M::initialize(&self.definition.io, &mut values, self.state.start_time, &self.logger) {
+        match instance_core::initialize::<M>(&self.definition.io, &mut self.state.values, self.state.start_time, &self.logger) {
             Ok(model) => {
                 self.state.model = Some(model);
-                self.state.values = values;
                 self.state.outputs_current = true;
                 Ok(())
             }
@@ -273,7 +301,7 @@ impl<M: Model> Instance<M> {
         if let Err(status) = self.check_phase(Call::Reset) {
             return status;
         }
-        let mut logger = std::mem::replace(&mut self.logger, Logger::new(Box::new(super::logging::NoSink), false));
+        let mut logger = std::mem::replace(&mut self.logger, Logger::new(Box::new(NoSink), false));
         logger.reset();
         *self = Instance::new(&self.definition, logger);
         Status::Ok
@@ -305,10 +333,10 @@ impl<M: Model> Instance<M> {
             Phase::InitializationMode => self.initialize_model(Call::Get)?,
             Phase::StepComplete => {
                 if let Some(model) = self.state.model.as_ref() {
-                    let mut values = self.state.values.clone();
-                    match model.update_outputs(&self.definition.io, &mut values, self.state.time, &self.logger) {
-                        Ok(()) => self.state.values = values,
-                        Err(e) => return Err(self.reject(Call::Get, e.message)),
+                    let refreshed =
+                        instance_core::refresh_outputs(&self.definition.io, model, &mut self.state.values, self.state.time, &self.logger);
+                    if let Err(e) = refreshed {
+                        return Err(self.reject(Call::Get, e.message));
                     }
                 }
                 self.state.outputs_current = true;
@@ -390,7 +418,7 @@ impl<M: Model> Instance<M> {
                 Ok(v) => v,
                 Err(status) => return status,
             };
-            if !v.settable_in(phase) {
+            if !settable_in(v, phase) {
                 return self.reject(
                     Call::Set,
                     format!(
@@ -402,8 +430,8 @@ impl<M: Model> Instance<M> {
             if let Err(why) = check(v, value) {
                 return self.reject(Call::Set, format!("{why}; nothing was set"));
             }
-            tunable_changed |= v.causality == super::variables::Causality::Parameter;
-            input_changed |= v.causality == super::variables::Causality::Input;
+            tunable_changed |= v.causality == Causality::Parameter;
+            input_changed |= v.causality == Causality::Input;
         }
         let store = |values: &mut Values| {
             for (&vr, &value) in value_references.iter().zip(values_in) {
@@ -413,14 +441,12 @@ impl<M: Model> Instance<M> {
         };
         if phase == SetPhase::Stepping && tunable_changed {
             // The model may refuse the new parameters: try them on copies first.
-            if let Some(model) = self.state.model.as_ref() {
-                let (mut model, mut values) = (model.clone(), self.state.values.clone());
-                store(&mut values);
-                if let Err(e) = model.parameters_changed(&self.definition.io, &mut values, &self.logger) {
+            if let Some(model) = self.state.model.as_mut() {
+                let changed =
+                    instance_core::change_parameters(&self.definition.io, model, &mut self.state.values, store, &self.logger);
+                if let Err(e) = changed {
                     return self.reject(Call::Set, format!("{}; nothing was set", Self::invalid_parameters(&e.message)));
                 }
-                self.state.model = Some(model);
-                self.state.values = values;
             }
         } else {
             store(&mut self.state.values);
@@ -456,7 +482,7 @@ impl<M: Model> Instance<M> {
         };
         for &vr in value_references {
             match self.variable(Call::Set, vr, VarType::String) {
-                Ok(v) if !v.settable_in(phase) => {
+                Ok(v) if !settable_in(v, phase) => {
                     return self.reject(Call::Set, format!("{} cannot be set in state {:?}", v.name, self.state.phase))
                 }
                 Ok(_) => {}
@@ -495,16 +521,20 @@ impl<M: Model> Instance<M> {
                 );
             }
         }
-        let Some(model) = self.state.model.as_ref() else {
+        let Some(model) = self.state.model.as_mut() else {
             return self.reject(Call::DoStep, "the model was not initialized");
         };
-        let mut trial = model.clone();
-        self.trial_values.clone_from(&self.state.values);
-        let outcome = trial.do_step(&self.definition.io, &mut self.trial_values, communication_point, step, &self.logger);
+        let outcome = instance_core::trial_step(
+            &self.definition.io,
+            model,
+            &mut self.state.values,
+            &mut self.trial_values,
+            communication_point,
+            step,
+            &self.logger,
+        );
         match outcome {
             Ok(()) => {
-                self.state.model = Some(trial);
-                std::mem::swap(&mut self.state.values, &mut self.trial_values);
                 // Follow the master's clock, so no drift builds up between the two.
                 self.state.time = communication_point + step;
                 self.state.last_successful_time = self.state.time;

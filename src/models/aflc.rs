@@ -3,12 +3,12 @@
 use crate::control::aflc::{self, Aflc as Law_, AflcMemory, AflcParams, HForm, Switch};
 use crate::control::{Command, ControlError, Measurement, Reference};
 use crate::control::RateFilter;
-use crate::fmi2::units::{Unit, HZ, M, M_PER_S, ONE, PER_S};
+use crate::fmi::units::{Unit, HZ, M, M_PER_S, ONE, PER_S};
 
 /// (m/s)/Pa, the unit of the damping gain.
-const M_PER_S_PA: Unit = Unit { name: "m/(s.Pa)", base: crate::fmi2::units::BaseExponents { kg: -1, m: 2, s: 1, a: 0, rad: 0 }, display: &[] };
-use crate::fmi2::variables::IntegerVar;
-use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+const M_PER_S_PA: Unit = Unit { name: "m/(s.Pa)", base: crate::fmi::units::BaseExponents { kg: -1, m: 2, s: 1, a: 0, rad: 0 }, display: &[] };
+use crate::fmi::variables::IntegerVar;
+use crate::fmi::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 
 use super::controller::{CommonIo, CommonParams, Controller, Law};
 use super::parameters::positive;
@@ -127,12 +127,10 @@ tracking and h fades out in large transients.</p>
             ),
             switch: d.integer(
                 "switch",
-                0,
                 Spec::parameter(0.0).range(0.0, 1.0).describe("0: continuous switch (29), 1: hard switch (28)"),
             ),
             h_form: d.integer(
                 "H_form",
-                0,
                 Spec::parameter(0.0)
                     .range(0.0, 1.0)
                     .describe("0: H from pressures, eq (25); 1: time-delay estimation from the last command and rate"),

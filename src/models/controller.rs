@@ -17,8 +17,8 @@ use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
 
 use crate::control::{Command, ControlError, Measurement, RateFilter, Reference};
-use crate::fmi2::units::{self, HZ, M, M3_PER_S_V, PA, V};
-use crate::fmi2::{Declarations, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+use crate::fmi::units::{self, HZ, M, M3_PER_S_V, PA, V};
+use crate::fmi::{Declarations, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::hydraulics::{Friction, HydraulicParams, NominalHydraulics};
 use crate::physics::plant::{Plant, PlantParams};
 use crate::physics::mechanics::{Geometry, Joints, PoseState};
@@ -448,7 +448,7 @@ without forward kinematics), the step is discarded with a message.</p>"#
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::logging::NoSink;
+    use crate::fmi::logging::NoSink;
     use crate::fmi2::Definition;
     use crate::models::{Aflc, Pdfc, Tfl};
 
@@ -462,17 +462,17 @@ mod tests {
         let mut values = Values::from_start(&def.variables);
         let mut model = M::initialize(io, &mut values, 0.0, &log).unwrap();
         // Unconnected at the start values (the plant's home at rest): a benign command.
-        let u0 = values.array(io.common.u);
+        let u0 = values.array::<6>(io.common.u);
         assert!(u0.iter().all(|u| u.abs() < 0.05), "{} at home: {u0:?}", M::INFO.model_identifier);
         let mut t = 0.0;
         model.do_step(io, &mut values, t, 1e-3, &log).unwrap();
         t += 1e-3;
         for k in 0..3 {
             // New inputs at t: leg 2 longer, a pressure change, a reference rate.
-            let mut length = values.array(io.common.length);
+            let mut length = values.array::<6>(io.common.length);
             length[1] += 2e-4 * (k + 1) as f64;
             values.set_array(io.common.length, &length);
-            let mut p_a = values.array(io.common.p_a);
+            let mut p_a = values.array::<6>(io.common.p_a);
             p_a[1] += 1e4;
             values.set_array(io.common.p_a, &p_a);
             values.set(io.common.pose_ref_dot.at(2), 0.01);
@@ -482,14 +482,14 @@ mod tests {
             model.update_outputs(io, &mut again, t, &log).unwrap();
             assert_eq!(asked.real, again.real, "asking twice gives the same outputs");
             model.do_step(io, &mut values, t, 1e-3, &log).unwrap();
-            assert_eq!(values.array(io.common.u), asked.array(io.common.u), "do_step sends what was read before it");
+            assert_eq!(values.array::<6>(io.common.u), asked.array::<6>(io.common.u), "do_step sends what was read before it");
             t += 1e-3;
         }
         // After the commits, the same inputs at the next time give a different command
         // (the memory moved on: rates, H(t − Δt), the last command).
         let mut next = values.clone();
         model.update_outputs(io, &mut next, t, &log).unwrap();
-        assert_ne!(next.array(io.common.u), values.array(io.common.u));
+        assert_ne!(next.array::<6>(io.common.u), values.array::<6>(io.common.u));
     }
 
     #[test]

@@ -15,7 +15,8 @@ pub use stewart_platform::StewartPlatform;
 pub use tfl::Tfl;
 pub use trajectory::Trajectory;
 
-use crate::fmi2::{description, Definition, Model};
+use crate::fmi::Model;
+use crate::fmi2::{description, Definition};
 
 /// What the packager needs of one FMU.
 pub struct FmuDescription {

@@ -2,9 +2,9 @@
 //! parameter set feeds them all under the same names, units and ranges: the
 //! geometry, the mass properties and the hydraulic parameters.
 
-use crate::fmi2::units::{self, Unit, KG, KG_M2, M, M_PER_S2, RAD};
-use crate::fmi2::{Declarations, RealArray, RealVar, Spec, Values};
-use crate::fmi2::ModelError;
+use crate::fmi::units::{self, Unit, KG, KG_M2, M, M_PER_S2, RAD};
+use crate::fmi::{Declarations, RealArray, RealVar, Spec, Values};
+use crate::fmi::ModelError;
 use crate::physics::hydraulics::{HydraulicParamError, HydraulicParams};
 use crate::physics::mechanics::{Geometry, MassProperties, MechanicsError};
 

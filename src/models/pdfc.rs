@@ -2,8 +2,8 @@
 
 use crate::control::pdfc::{self, Pdfc as Law_, PdfcMemory, PdfcParams};
 use crate::control::{Command, ControlError, Measurement, Reference};
-use crate::fmi2::units::{ONE, PER_S};
-use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealVar, Spec, Values};
+use crate::fmi::units::{ONE, PER_S};
+use crate::fmi::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealVar, Spec, Values};
 
 use super::controller::{CommonIo, CommonParams, Controller, FrictionIo, Law};
 

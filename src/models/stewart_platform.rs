@@ -4,9 +4,9 @@
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
-use crate::fmi2::units;
-use crate::fmi2::variables::IntegerVar;
-use crate::fmi2::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+use crate::fmi::units;
+use crate::fmi::variables::IntegerVar;
+use crate::fmi::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
 use crate::physics::mechanics::{pose_dot, Geometry, PoseState};
 
@@ -268,7 +268,6 @@ noise if its standard deviation is set).</p>"#,
             }),
             actuation: d.integer(
                 "actuation",
-                0,
                 Spec::parameter(0.0).range(0.0, 1.0).describe("0: hydraulic (valves drive the legs); 1: force_cmd drives the mechanics directly, bypassing hydraulics and friction"),
             ),
             geometry: GeometryIo::declare(d),
@@ -282,7 +281,6 @@ noise if its standard deviation is set).</p>"#,
             sigma_pressure: d.real("sigma_pressure", p(0.0, PA, 0.0, 1e6, "Standard deviation of the pressure sensor noise (0: ideal)")),
             noise_seed: d.integer(
                 "noise_seed",
-                1,
                 Spec::parameter(1.0).range(0.0, i32::MAX as f64).describe("Seed of the sensor noise: same seed, same noise"),
             ),
             tolerance: d.real(
@@ -295,7 +293,6 @@ noise if its standard deviation is set).</p>"#,
             ),
             max_rhs_per_ms: d.integer(
                 "max_rhs_per_ms",
-                integrator::DEFAULT_MAX_RHS_PER_MS as i32,
                 Spec::parameter(integrator::DEFAULT_MAX_RHS_PER_MS as f64).range(100.0, i32::MAX as f64).describe("Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it"),
             ),
         }
@@ -382,8 +379,9 @@ noise if its standard deviation is set).</p>"#,
 mod tests {
     use super::*;
     use crate::fmi2::instance::Instance;
-    use crate::fmi2::logging::{Category, LogSink};
-    use crate::fmi2::{Definition, Status};
+    use crate::fmi::logging::{Category, LogSink};
+    use crate::fmi::Status;
+    use crate::fmi2::Definition;
     use std::cell::RefCell;
     use std::rc::Rc;
     use std::sync::LazyLock;

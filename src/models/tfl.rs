@@ -2,8 +2,8 @@
 
 use crate::control::tfl::{self, Tfl as Law_, TflMemory, TflParams};
 use crate::control::{Command, ControlError, Measurement, Reference};
-use crate::fmi2::units::{self, PER_S, PER_S2};
-use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+use crate::fmi::units::{self, PER_S, PER_S2};
+use crate::fmi::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::mechanics::Mechanics;
 
 use super::controller::{CommonIo, CommonParams, Controller, FrictionIo, Law, DOF};

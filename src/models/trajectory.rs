@@ -2,8 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::fmi2::units::{self, HZ, RAD, S};
-use crate::fmi2::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+use crate::fmi::units::{self, HZ, RAD, S};
+use crate::fmi::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::signals::FadedSinusoid;
 
 use super::controller::{DOF, REFERENCE_LIMIT};

@@ -227,7 +227,7 @@ def test_corrupted_serialized_states_are_refused(fmu, slaves):
 def test_foreign_serialized_state_is_refused(fmu, all_fmus, slaves):
     """A state of a different FMU type; with one FMU type packaged, this model's state
     with its GUID changed and its checksum (the CRC-32 trailer the layer documents in
-    src/fmi2/fmu_state.rs) recomputed, so only the GUID tells it apart."""
+    src/fmi/fmu_state.rs) recomputed, so only the GUID tells it apart."""
     others = [o for o in all_fmus if o.guid != fmu.guid]
     foreign = {}
     for o in others:

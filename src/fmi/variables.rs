@@ -78,25 +78,6 @@ pub struct Variable {
 }
 
 impl Variable {
-    /// May this variable be set in the given phase (FMI 2.0, section 4.2.4)?
-    pub fn settable_in(&self, phase: SetPhase) -> bool {
-        if self.variability == Variability::Constant {
-            return false;
-        }
-        let input = self.causality == Causality::Input;
-        match phase {
-            SetPhase::Instantiated => {
-                input || matches!(self.initial, Some(Initial::Exact | Initial::Approx))
-            }
-            SetPhase::Initialization => input || self.initial == Some(Initial::Exact),
-            SetPhase::Stepping => {
-                input
-                    || (self.causality == Causality::Parameter
-                        && self.variability == Variability::Tunable)
-            }
-        }
-    }
-
     /// Check a candidate real value against this variable's declared range.
     pub fn check_real(&self, value: f64) -> Result<(), String> {
         if !value.is_finite() {
@@ -119,14 +100,6 @@ impl Variable {
         }
         Ok(())
     }
-}
-
-/// The phases in which the FMI 2.0 CS state machine allows `fmi2SetXXX`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SetPhase {
-    Instantiated,
-    Initialization,
-    Stepping,
 }
 
 /// What a model says about one variable (or each element of an array) when it
@@ -330,10 +303,18 @@ impl Declarations {
         }
     }
 
-    /// An Integer parameter (or input) with its start value and range.
-    pub fn integer(&mut self, name: &str, start: i32, spec: Spec) -> IntegerVar {
-        let (slot, value_reference) =
-            self.push(name.to_string(), VarType::Integer, Some(Start::Integer(start)), spec);
+    /// An Integer parameter (or input); its start value is the spec's, which must
+    /// be a whole number in `i32`'s range (the spec is shared with Reals, so it holds
+    /// it as an `f64`, which represents every `i32` exactly).
+    pub fn integer(&mut self, name: &str, spec: Spec) -> IntegerVar {
+        let start = spec.start.map(|x| {
+            assert!(
+                x.fract() == 0.0 && x >= f64::from(i32::MIN) && x <= f64::from(i32::MAX),
+                "integer variable {name}: start value {x} is not an i32"
+            );
+            Start::Integer(x as i32)
+        });
+        let (slot, value_reference) = self.push(name.to_string(), VarType::Integer, start, spec);
         IntegerVar { slot, value_reference }
     }
 
@@ -384,11 +365,18 @@ impl Values {
         self.real[var.slot] = value;
     }
 
-    pub fn array(&self, array: RealArray) -> [f64; 6] {
-        assert_eq!(array.len, 6, "fixed-size access is for six-element arrays");
-        let mut out = [0.0; 6];
-        out.copy_from_slice(&self.real[array.first_slot..array.first_slot + 6]);
+    /// The array's values as a fixed-size array; the caller names the length
+    /// (`values.array::<6>(io.u)`), which must be the declared one.
+    pub fn array<const N: usize>(&self, array: RealArray) -> [f64; N] {
+        assert_eq!(array.len, N, "array of {} elements read as [f64; {N}]", array.len);
+        let mut out = [0.0; N];
+        out.copy_from_slice(self.slice(array));
         out
+    }
+
+    /// The array's values, as many as were declared.
+    pub fn slice(&self, array: RealArray) -> &[f64] {
+        &self.real[array.first_slot..array.first_slot + array.len]
     }
 
     pub fn set_array(&mut self, array: RealArray, value: &[f64]) {
@@ -402,5 +390,36 @@ impl Values {
 
     pub fn boolean(&self, var: BooleanVar) -> bool {
         self.boolean[var.slot]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_integer_takes_its_start_value_from_its_spec() {
+        let mut d = Declarations::new();
+        let n = d.integer("n", Spec::parameter(7.0).range(0.0, 10.0));
+        let variables = d.finish();
+        assert_eq!(variables[0].start, Some(Start::Integer(7)));
+        assert_eq!(Values::from_start(&variables).integer(n), 7);
+    }
+
+    #[test]
+    #[should_panic(expected = "is not an i32")]
+    fn an_integer_refuses_a_fractional_start_value() {
+        Declarations::new().integer("n", Spec::parameter(0.5));
+    }
+
+    #[test]
+    fn arrays_are_read_with_the_length_the_caller_names() {
+        let mut d = Declarations::new();
+        let a = d.real_array("a", 3, |k| Spec::parameter(k as f64 + 1.0));
+        let values = Values::from_start(&d.finish());
+        assert_eq!(values.array::<3>(a), [1.0, 2.0, 3.0]);
+        assert_eq!(values.slice(a), &[1.0, 2.0, 3.0]);
+        let wrong = std::panic::catch_unwind(|| values.array::<6>(a));
+        assert!(wrong.is_err(), "a 3-element array read as [f64; 6] must panic");
     }
 }

@@ -1,0 +1,120 @@
+//! The version-independent FMI core: what every FMU of this project is, whichever
+//! FMI version and interface type a host loads it through.
+//!
+//! The line between this module and [`crate::fmi2`] is drawn where the standards
+//! differ. FMI 2.0 and FMI 3.0 (Co-Simulation and Model Exchange alike) share the
+//! idea of a table of variables with causality, variability, units and ranges, a
+//! model that is initialized and then advanced, and opaque FMU states; they differ
+//! in the state machine (which call is legal when, and when a variable may be set),
+//! the C API and the XML schema. So this module holds the first kind, and an FMI
+//! version's layer (today [`crate::fmi2`]; FMI 3.0 and Model Exchange beside it)
+//! holds the second and reuses everything here unchanged:
+//!
+//! - [`variables`]: the table a model declares its variables in, once, and the
+//!   per-type value store.
+//! - [`units`]: SI units with their base exponents and display units.
+//! - [`logging`]: log categories and the logger the models and instances write through.
+//! - [`fmu_state`]: the byte format of serialized FMU states (version, GUID, CRC).
+//! - [`instance_core`]: the steps of an instance that hold in every FMI version: the trial
+//!   step that keeps the last good state on failure, parameters tried on copies so a
+//!   rejected set stores nothing, and the recomputation of direct-feedthrough outputs.
+//!
+//! A model implements [`Model`]; it knows its equations and nothing of FMI's
+//! calling conventions. Nothing here is `unsafe`.
+
+pub mod instance_core;
+pub mod fmu_state;
+pub mod logging;
+pub mod units;
+pub mod variables;
+
+use serde::{de::DeserializeOwned, Serialize};
+
+pub use logging::{Category, Logger};
+pub use variables::{Declarations, RealArray, RealVar, Spec, Values, Variable};
+
+/// Status codes, in order of severity: FMI 2.0's, which FMI 3.0 keeps except
+/// `Pending` (FMI 2.0's asynchronous step, which no FMU here uses).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    Ok,
+    Warning,
+    Discard,
+    Error,
+    Fatal,
+    Pending,
+}
+
+/// Why a model could not do what was asked. `Discard` means the step was refused
+/// and the FMU stays at its last good time; `Error` that the instance cannot go on.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelError {
+    pub status: Status,
+    pub message: String,
+}
+
+impl ModelError {
+    pub fn discard(message: impl Into<String>) -> Self {
+        ModelError { status: Status::Discard, message: message.into() }
+    }
+
+    pub fn error(message: impl Into<String>) -> Self {
+        ModelError { status: Status::Error, message: message.into() }
+    }
+}
+
+/// The default experiment a tool proposes for the FMU.
+#[derive(Clone, Copy, Debug)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+}
+
+/// What a model says about itself beyond its variables.
+pub struct ModelInfo {
+    /// The C identifier of the FMU's shared library and its `modelIdentifier`.
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub default_experiment: DefaultExperiment,
+    /// HTML fragment with the model's equations, for `documentation/index.html`.
+    pub equations_html: &'static str,
+}
+
+/// A model an FMU can be built from.
+///
+/// The layer owns the values of all variables ([`Values`]); the model holds its
+/// internal state (`Self`) and reads its parameters and inputs from the values.
+/// `Self` must be serializable, since it is part of every FMU state.
+pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
+    /// Where each declared variable lives, as returned by [`Model::declare`].
+    type Io: Send + Sync + 'static;
+
+    const INFO: ModelInfo;
+
+    /// Declare every variable once; value references follow declaration order.
+    fn declare(declarations: &mut Declarations) -> Self::Io;
+
+    /// Build the model from its parameters and start inputs at `start_time`, and
+    /// write its initial outputs. Called when leaving initialization mode (and
+    /// when outputs are read during it). Reject inconsistent parameters here.
+    fn initialize(io: &Self::Io, values: &mut Values, start_time: f64, log: &Logger) -> Result<Self, ModelError>;
+
+    /// Advance from `time` to `time + step` with inputs held constant, and write
+    /// the outputs at the new time.
+    fn do_step(&mut self, io: &Self::Io, values: &mut Values, time: f64, step: f64, log: &Logger) -> Result<(), ModelError>;
+
+    /// Recompute the outputs that depend directly on inputs (declared with
+    /// [`Spec::depends_on`]) after the master set new inputs between steps, without
+    /// advancing the model: a master that sets inputs and reads outputs before
+    /// `fmi2DoStep` sees the same-instant value. Models without direct
+    /// feedthrough keep the default.
+    fn update_outputs(&self, _io: &Self::Io, _values: &mut Values, _time: f64, _log: &Logger) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// A tunable parameter changed between steps; refresh whatever derives from it.
+    fn parameters_changed(&mut self, _io: &Self::Io, _values: &mut Values, _log: &Logger) -> Result<(), ModelError> {
+        Ok(())
+    }
+}
