@@ -2,10 +2,16 @@
 //!
 //! Each function here turns the host's raw pointers into safe slices, calls the
 //! [`Instance`] state machine, and turns its [`Status`] back into `fmi2Status`.
-//! Every entry runs under `catch_unwind`: a panic never crosses into the host; it
-//! becomes `fmi2Fatal` with a logged message. [`export_fmu!`](crate::export_fmu)
-//! generates the `#[no_mangle]` symbols of one model, each checked at compile time
-//! against the `fmi-sys` function-pointer type of its name.
+//! Every entry runs under `catch_unwind` ([`guarded`]): a panic never crosses into
+//! the host; it becomes `fmi2Fatal` with a logged message. [`export_fmu!`](crate::export_fmu)
+//! generates the `#[no_mangle]` symbols of one model from one table, each checked at
+//! compile time against the `fmi-sys` function-pointer type of its name.
+//!
+//! `unsafe` is kept to the raw-pointer work: each block turns one pointer (the
+//! component handle, an array, a string, an FMU state) into a reference, under the
+//! `// SAFETY:` comment that says which part of the caller's contract makes it
+//! sound; everything after that is safe Rust. An FMI 3.0 boundary would be a
+//! sibling of this file with its own C types, reusing the same instance core.
 #![allow(unsafe_code)]
 
 use std::ffi::{c_char, CStr, CString};
@@ -102,6 +108,40 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
+/// The component behind the handle `c`, or `None` for a null handle.
+///
+/// # Safety
+/// `c` is null or a pointer returned by `instantiate::<M>` and not yet freed, and no
+/// other reference to it is live: the host calls one instance from one thread at a
+/// time (FMI 2.0, section 2.1.5).
+unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Component<M>> {
+    // SAFETY: the function's contract; `instantiate` made `c` from a `Box<Component<M>>`.
+    unsafe { (c as *mut Component<M>).as_mut() }
+}
+
+/// Run `body` on the component (an `fmi2Error` for a null handle), with no panic
+/// escaping: a panic marks the instance fatal, is logged, and returns `fmi2Fatal`.
+fn guarded<M: Model>(
+    component: Option<&mut Component<M>>,
+    function: &str,
+    body: impl FnOnce(&mut Component<M>) -> Status,
+) -> fmi2Status {
+    let Some(component) = component else {
+        return fmi2Status_fmi2Error;
+    };
+    match catch_unwind(AssertUnwindSafe(|| body(&mut *component))) {
+        Ok(status) => status_to_c(status),
+        Err(payload) => {
+            let message = format!("{function}: internal error, the instance cannot go on: {}", panic_message(&*payload));
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                component.instance.mark_fatal();
+                component.instance.logger.fatal(&message);
+            }));
+            fmi2Status_fmi2Fatal
+        }
+    }
+}
+
 /// Run `body` on the instance behind `c`, with no panic escaping.
 ///
 /// # Safety
@@ -111,26 +151,8 @@ pub unsafe fn with_component<M: Model>(
     function: &str,
     body: impl FnOnce(&mut Component<M>) -> Status,
 ) -> fmi2Status {
-    if c.is_null() {
-        return fmi2Status_fmi2Error;
-    }
-    let component = c as *mut Component<M>;
-    // SAFETY: see the function's contract; the host calls one instance from one
-    // thread at a time (FMI 2.0, section 2.1.5).
-    let outcome = catch_unwind(AssertUnwindSafe(|| body(unsafe { &mut *component })));
-    match outcome {
-        Ok(status) => status_to_c(status),
-        Err(payload) => {
-            let message = format!("{function}: internal error, the instance cannot go on: {}", panic_message(&*payload));
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                // SAFETY: as above; the panicking borrow has ended.
-                let component = unsafe { &mut *component };
-                component.instance.mark_fatal();
-                component.instance.logger.fatal(&message);
-            }));
-            fmi2Status_fmi2Fatal
-        }
-    }
+    // SAFETY: the function's contract is `component`'s.
+    guarded(unsafe { component::<M>(c) }, function, body)
 }
 
 /// A slice from a C array, or `None` if the pointer is null while `n > 0`.
@@ -185,7 +207,8 @@ pub fn get_version() -> *const c_char {
 }
 
 /// # Safety
-/// The arguments follow `fmi2Instantiate`'s contract.
+/// The arguments follow `fmi2Instantiate`'s contract: each string is null or
+/// NUL-terminated, `functions` is null or points to a valid callback struct.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate<M: Model>(
     instance_name: fmi2String,
@@ -197,9 +220,11 @@ pub unsafe fn instantiate<M: Model>(
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
     let created = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: the host passes NUL-terminated strings and a valid struct.
+        // SAFETY: `instanceName` is null or NUL-terminated (the contract).
         let name = unsafe { text(instance_name) }.unwrap_or_default();
-        let sink: Box<dyn LogSink> = match unsafe { functions.as_ref() } {
+        // SAFETY: `functions` is null or points to a valid struct (the contract).
+        let callbacks = unsafe { functions.as_ref() };
+        let sink: Box<dyn LogSink> = match callbacks {
             Some(f) => Box::new(HostSink {
                 callback: f.logger,
                 environment: f.componentEnvironment,
@@ -212,7 +237,7 @@ pub unsafe fn instantiate<M: Model>(
             logger.error("fmi2Instantiate: instanceName is missing or empty");
             return std::ptr::null_mut();
         }
-        if functions.is_null() {
+        if callbacks.is_none() {
             return std::ptr::null_mut();
         }
         if fmu_type != fmi2Type_fmi2CoSimulation {
@@ -226,6 +251,7 @@ pub unsafe fn instantiate<M: Model>(
         // library that the host unloads (fmpy does, at fmi2FreeInstance) is never
         // dropped, so its heap would be lost at every unload.
         let definition = Arc::new(Definition::<M>::new());
+        // SAFETY: `fmuGUID` is null or NUL-terminated (the contract).
         let guid = unsafe { text(fmu_guid) }.unwrap_or_default();
         if guid != definition.guid {
             logger.error(&format!(
@@ -248,57 +274,61 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
         return;
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: the contract: `c` came from `Box::into_raw` in `instantiate`.
+        // SAFETY: the contract: `c` came from `Box::into_raw` in `instantiate` and is
+        // not used again.
         drop(unsafe { Box::from_raw(c as *mut Component<M>) });
     }));
 }
 
 /// # Safety
-/// `fmi2SetDebugLogging`'s contract.
+/// `c` is null or a live component of `M`; `categories` is null or points to
+/// `n_categories` strings, each null or NUL-terminated.
 pub unsafe fn set_debug_logging<M: Model>(
     c: fmi2Component,
     logging_on: fmi2Boolean,
     n_categories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    unsafe {
-        with_component::<M>(c, "fmi2SetDebugLogging", |comp| {
-            let instance = &mut comp.instance;
-            if let Err(status) = instance.check_phase(Call::SetDebugLogging) {
-                return status;
-            }
-            let on = logging_on != 0;
-            if n_categories == 0 {
-                instance.logger.enable_all(on);
-                return Status::Ok;
-            }
-            let Some(names) = slice(categories, n_categories) else {
-                return null_argument(instance, Call::SetDebugLogging, "categories");
-            };
-            let mut chosen = Vec::with_capacity(names.len());
-            for &name in names {
-                let name = text(name).unwrap_or_default();
-                match Category::from_name(&name) {
-                    Some(category) => chosen.push(category),
-                    None => {
-                        let known: Vec<_> = Category::ALL.iter().map(|c| c.name()).collect();
-                        return instance.reject(
-                            Call::SetDebugLogging,
-                            format!("unknown log category {name:?}; known: {}", known.join(", ")),
-                        );
-                    }
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2SetDebugLogging", |comp| {
+        let instance = &mut comp.instance;
+        if let Err(status) = instance.check_phase(Call::SetDebugLogging) {
+            return status;
+        }
+        let on = logging_on != 0;
+        if n_categories == 0 {
+            instance.logger.enable_all(on);
+            return Status::Ok;
+        }
+        // SAFETY: `categories` points to `n_categories` strings (the contract).
+        let Some(names) = (unsafe { slice(categories, n_categories) }) else {
+            return null_argument(instance, Call::SetDebugLogging, "categories");
+        };
+        let mut chosen = Vec::with_capacity(names.len());
+        for &name in names {
+            // SAFETY: each category name is null or NUL-terminated (the contract).
+            let name = unsafe { text(name) }.unwrap_or_default();
+            match Category::from_name(&name) {
+                Some(category) => chosen.push(category),
+                None => {
+                    let known: Vec<_> = Category::ALL.iter().map(|c| c.name()).collect();
+                    return instance.reject(
+                        Call::SetDebugLogging,
+                        format!("unknown log category {name:?}; known: {}", known.join(", ")),
+                    );
                 }
             }
-            for category in chosen {
-                instance.logger.set(category, on);
-            }
-            Status::Ok
-        })
-    }
+        }
+        for category in chosen {
+            instance.logger.set(category, on);
+        }
+        Status::Ok
+    })
 }
 
 /// # Safety
-/// `fmi2SetupExperiment`'s contract.
+/// `c` is null or a live component of `M`.
 pub unsafe fn setup_experiment<M: Model>(
     c: fmi2Component,
     tolerance_defined: fmi2Boolean,
@@ -307,63 +337,65 @@ pub unsafe fn setup_experiment<M: Model>(
     stop_time_defined: fmi2Boolean,
     stop_time: fmi2Real,
 ) -> fmi2Status {
-    unsafe {
-        with_component::<M>(c, "fmi2SetupExperiment", |comp| {
-            comp.instance.logger.call(|| {
-                format!("fmi2SetupExperiment(tolerance {tolerance_defined}:{tolerance}, start {start_time}, stop {stop_time_defined}:{stop_time})")
-            });
-            comp.instance.setup_experiment(
-                (tolerance_defined != 0).then_some(tolerance),
-                start_time,
-                (stop_time_defined != 0).then_some(stop_time),
-            )
-        })
-    }
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2SetupExperiment", |comp| {
+        comp.instance.logger.call(|| {
+            format!("fmi2SetupExperiment(tolerance {tolerance_defined}:{tolerance}, start {start_time}, stop {stop_time_defined}:{stop_time})")
+        });
+        comp.instance.setup_experiment(
+            (tolerance_defined != 0).then_some(tolerance),
+            start_time,
+            (stop_time_defined != 0).then_some(stop_time),
+        )
+    })
 }
 
 /// # Safety
 /// `c` is null or a live component of model `M`.
 pub unsafe fn simple_call<M: Model>(c: fmi2Component, call: Call) -> fmi2Status {
-    unsafe {
-        with_component::<M>(c, call.name(), |comp| {
-            comp.instance.logger.call(|| call.name().to_string());
-            match call {
-                Call::EnterInitializationMode => comp.instance.enter_initialization_mode(),
-                Call::ExitInitializationMode => comp.instance.exit_initialization_mode(),
-                Call::Terminate => comp.instance.terminate(),
-                Call::Reset => comp.instance.reset(),
-                other => comp.instance.reject(other, "not a simple call"),
-            }
-        })
-    }
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, call.name(), |comp| {
+        comp.instance.logger.call(|| call.name().to_string());
+        match call {
+            Call::EnterInitializationMode => comp.instance.enter_initialization_mode(),
+            Call::ExitInitializationMode => comp.instance.exit_initialization_mode(),
+            Call::Terminate => comp.instance.terminate(),
+            Call::Reset => comp.instance.reset(),
+            other => comp.instance.reject(other, "not a simple call"),
+        }
+    })
 }
 
 macro_rules! getter {
     ($name:ident, $c_type:ty, $rust:ty, $method:ident, $to_c:expr) => {
         /// # Safety
-        /// The FMI contract of the corresponding `fmi2GetXXX`.
+        /// `c` is null or a live component of `M`; `vr` and `value` are null or
+        /// point to `nvr` elements, `value`'s writable.
         pub unsafe fn $name<M: Model>(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
             nvr: usize,
             value: *mut $c_type,
         ) -> fmi2Status {
-            unsafe {
-                with_component::<M>(c, stringify!($name), |comp| {
-                    let instance = &mut comp.instance;
-                    let (Some(vr), Some(value)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
-                        return null_argument(instance, Call::Get, "vr or value");
-                    };
-                    let mut buffer: Vec<$rust> = vec![Default::default(); nvr];
-                    let status = instance.$method(vr, &mut buffer);
-                    if status <= Status::Warning {
-                        for (out, x) in value.iter_mut().zip(buffer) {
-                            *out = $to_c(x);
-                        }
+            // SAFETY: `c`'s contract.
+            let component = unsafe { component::<M>(c) };
+            guarded(component, stringify!($name), |comp| {
+                let instance = &mut comp.instance;
+                // SAFETY: `vr` and `value` point to `nvr` elements (the contract).
+                let (Some(vr), Some(value)) = (unsafe { (slice(vr, nvr), slice_mut(value, nvr)) }) else {
+                    return null_argument(instance, Call::Get, "vr or value");
+                };
+                let mut buffer: Vec<$rust> = vec![Default::default(); nvr];
+                let status = instance.$method(vr, &mut buffer);
+                if status <= Status::Warning {
+                    for (out, x) in value.iter_mut().zip(buffer) {
+                        *out = $to_c(x);
                     }
-                    status
-                })
-            }
+                }
+                status
+            })
         }
     };
 }
@@ -373,53 +405,57 @@ getter!(get_integer, fmi2Integer, i32, get_integer, |x| x);
 getter!(get_boolean, fmi2Boolean, bool, get_boolean, |x: bool| x as fmi2Boolean);
 
 /// # Safety
-/// `fmi2GetString`'s contract.
+/// As for the other getters; the strings returned stay valid until the next call
+/// on this instance.
 pub unsafe fn get_string<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    unsafe {
-        with_component::<M>(c, "fmi2GetString", |comp| {
-            let (Some(vr), Some(value)) = (slice(vr, nvr), slice_mut(value, nvr)) else {
-                return null_argument(&comp.instance, Call::Get, "vr or value");
-            };
-            match comp.instance.get_string(vr) {
-                Ok((texts, status)) => {
-                    comp.strings = texts.iter().map(|t| c_text(t)).collect();
-                    for (out, s) in value.iter_mut().zip(&comp.strings) {
-                        *out = s.as_ptr();
-                    }
-                    status
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2GetString", |comp| {
+        // SAFETY: `vr` and `value` point to `nvr` elements (the contract).
+        let (Some(vr), Some(value)) = (unsafe { (slice(vr, nvr), slice_mut(value, nvr)) }) else {
+            return null_argument(&comp.instance, Call::Get, "vr or value");
+        };
+        match comp.instance.get_string(vr) {
+            Ok((texts, status)) => {
+                comp.strings = texts.iter().map(|t| c_text(t)).collect();
+                for (out, s) in value.iter_mut().zip(&comp.strings) {
+                    *out = s.as_ptr();
                 }
-                Err(status) => status,
+                status
             }
-        })
-    }
+            Err(status) => status,
+        }
+    })
 }
 
 macro_rules! setter {
     ($name:ident, $c_type:ty, $method:ident, $from_c:expr) => {
         /// # Safety
-        /// The FMI contract of the corresponding `fmi2SetXXX`.
+        /// `c` is null or a live component of `M`; `vr` and `value` are null or
+        /// point to `nvr` elements (for strings: each null or NUL-terminated).
         pub unsafe fn $name<M: Model>(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
             nvr: usize,
             value: *const $c_type,
         ) -> fmi2Status {
-            unsafe {
-                with_component::<M>(c, stringify!($name), |comp| {
-                    let instance = &mut comp.instance;
-                    let (Some(vr), Some(value)) = (slice(vr, nvr), slice(value, nvr)) else {
-                        return null_argument(instance, Call::Set, "vr or value");
-                    };
-                    instance.logger.call(|| format!("{}(vr {vr:?})", stringify!($name)));
-                    let converted: Vec<_> = value.iter().map(|&x| $from_c(x)).collect();
-                    instance.$method(vr, &converted)
-                })
-            }
+            // SAFETY: `c`'s contract.
+            let component = unsafe { component::<M>(c) };
+            guarded(component, stringify!($name), |comp| {
+                let instance = &mut comp.instance;
+                // SAFETY: `vr` and `value` point to `nvr` elements (the contract).
+                let (Some(vr), Some(value)) = (unsafe { (slice(vr, nvr), slice(value, nvr)) }) else {
+                    return null_argument(instance, Call::Set, "vr or value");
+                };
+                instance.logger.call(|| format!("{}(vr {vr:?})", stringify!($name)));
+                let converted: Vec<_> = value.iter().map(|&x| $from_c(x)).collect();
+                instance.$method(vr, &converted)
+            })
         }
     };
 }
@@ -427,64 +463,62 @@ macro_rules! setter {
 setter!(set_real, fmi2Real, set_real, |x| x);
 setter!(set_integer, fmi2Integer, set_integer, |x| x);
 setter!(set_boolean, fmi2Boolean, set_boolean, |x: fmi2Boolean| x != 0);
-setter!(set_string, fmi2String, set_string, |x: fmi2String| text(x).unwrap_or_default());
+// SAFETY: each string is null or NUL-terminated (`fmi2SetString`'s contract).
+setter!(set_string, fmi2String, set_string, |x: fmi2String| unsafe { text(x) }.unwrap_or_default());
 
 /// # Safety
-/// `fmi2DoStep`'s contract.
+/// `c` is null or a live component of `M`.
 pub unsafe fn do_step<M: Model>(
     c: fmi2Component,
     current_communication_point: fmi2Real,
     communication_step_size: fmi2Real,
     _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
 ) -> fmi2Status {
-    unsafe {
-        with_component::<M>(c, "fmi2DoStep", |comp| {
-            comp.instance.logger.call(|| {
-                format!("fmi2DoStep(t = {current_communication_point}, h = {communication_step_size})")
-            });
-            comp.instance.do_step(current_communication_point, communication_step_size)
-        })
-    }
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2DoStep", |comp| {
+        comp.instance.logger.call(|| {
+            format!("fmi2DoStep(t = {current_communication_point}, h = {communication_step_size})")
+        });
+        comp.instance.do_step(current_communication_point, communication_step_size)
+    })
 }
 
 /// # Safety
-/// `fmi2GetFMUstate`'s contract.
+/// `c` is null or a live component of `M`; `state` is null or points to a
+/// writable `fmi2FMUstate` (null, or a state this instance handed out).
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        with_component::<M>(c, "fmi2GetFMUstate", |comp| {
-            if state.is_null() {
-                return null_argument(&comp.instance, Call::GetFmuState, "FMUstate");
-            }
-            let snapshot = match comp.instance.snapshot() {
-                Ok(s) => s,
-                Err(status) => return status,
-            };
-            store_state(comp, state, snapshot)
-        })
-    }
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2GetFMUstate", |comp| {
+        // SAFETY: `state` is null or writable (the contract).
+        let Some(state) = (unsafe { state.as_mut() }) else {
+            return null_argument(&comp.instance, Call::GetFmuState, "FMUstate");
+        };
+        let snapshot = match comp.instance.snapshot() {
+            Ok(s) => s,
+            Err(status) => return status,
+        };
+        store_state(comp, state, snapshot)
+    })
 }
 
 /// Put `snapshot` into `*state`: a new box if it is null, else overwrite the one
 /// there (FMI 2.0: the FMU reuses a state it allocated before).
-///
-/// # Safety
-/// `state` points to a writable `fmi2FMUstate`.
-unsafe fn store_state<M: Model>(comp: &mut Component<M>, state: *mut fmi2FMUstate, snapshot: Snapshot<M>) -> Status {
-    unsafe {
-        if (*state).is_null() {
-            let fresh = Box::into_raw(Box::new(StateBox { snapshot, serialized: None }));
-            comp.states.push(fresh);
-            *state = fresh as fmi2FMUstate;
-            return Status::Ok;
+fn store_state<M: Model>(comp: &mut Component<M>, state: &mut fmi2FMUstate, snapshot: Snapshot<M>) -> Status {
+    if state.is_null() {
+        let fresh = Box::into_raw(Box::new(StateBox { snapshot, serialized: None }));
+        comp.states.push(fresh);
+        *state = fresh as fmi2FMUstate;
+        return Status::Ok;
+    }
+    match state_box::<M>(comp, *state, Call::GetFmuState) {
+        Ok(existing) => {
+            existing.snapshot = snapshot;
+            existing.serialized = None;
+            Status::Ok
         }
-        match state_box::<M>(comp, *state, Call::GetFmuState) {
-            Ok(existing) => {
-                existing.snapshot = snapshot;
-                existing.serialized = None;
-                Status::Ok
-            }
-            Err(status) => status,
-        }
+        Err(status) => status,
     }
 }
 
@@ -500,145 +534,161 @@ fn state_box<'a, M: Model>(comp: &Component<M>, state: fmi2FMUstate, call: Call)
             "the FMU state was not made by this instance (it belongs to another model or instance, or was freed)",
         ));
     }
-    // SAFETY: found among the live states this instance allocated.
+    // SAFETY: found among the live states this instance allocated (`Box::into_raw`
+    // in `store_state`, not yet freed), so it points to a valid `StateBox<M>`.
     Ok(unsafe { &mut *state })
 }
 
 /// # Safety
-/// `fmi2SetFMUstate`'s contract.
+/// `c` is null or a live component of `M`.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        with_component::<M>(c, "fmi2SetFMUstate", |comp| match state_box::<M>(comp, state, Call::SetFmuState) {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2SetFMUstate", |comp| match state_box::<M>(comp, state, Call::SetFmuState) {
+        Ok(b) => {
+            let snapshot = b.snapshot.clone();
+            comp.instance.restore(&snapshot)
+        }
+        Err(status) => status,
+    })
+}
+
+/// # Safety
+/// `c` is null or a live component of `M`; `state` is null or points to a
+/// writable `fmi2FMUstate`.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2FreeFMUstate", |comp| {
+        if let Err(status) = comp.instance.check_phase(Call::FreeFmuState) {
+            return status;
+        }
+        // SAFETY: `state` is null or writable (the contract).
+        let Some(state) = (unsafe { state.as_mut() }) else {
+            return Status::Ok; // freeing nothing is a no-op, like free(NULL)
+        };
+        if state.is_null() {
+            return Status::Ok;
+        }
+        match state_box::<M>(comp, *state, Call::FreeFmuState) {
             Ok(b) => {
-                let snapshot = b.snapshot.clone();
-                comp.instance.restore(&snapshot)
+                let b = b as *mut StateBox<M>;
+                comp.states.retain(|&s| s != b);
+                // SAFETY: `b` came from `Box::into_raw` in `store_state` and was
+                // live (checked by `state_box`); it has just left the list, so it is
+                // freed exactly once.
+                drop(unsafe { Box::from_raw(b) });
+                *state = std::ptr::null_mut();
+                Status::Ok
             }
             Err(status) => status,
-        })
-    }
+        }
+    })
 }
 
 /// # Safety
-/// `fmi2FreeFMUstate`'s contract.
-pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        with_component::<M>(c, "fmi2FreeFMUstate", |comp| {
-            if let Err(status) = comp.instance.check_phase(Call::FreeFmuState) {
-                return status;
-            }
-            if state.is_null() || (*state).is_null() {
-                return Status::Ok; // freeing nothing is a no-op, like free(NULL)
-            }
-            match state_box::<M>(comp, *state, Call::FreeFmuState) {
-                Ok(b) => {
-                    let b = b as *mut StateBox<M>;
-                    comp.states.retain(|&s| s != b);
-                    drop(Box::from_raw(b));
-                    *state = std::ptr::null_mut();
-                    Status::Ok
-                }
-                Err(status) => status,
-            }
-        })
-    }
-}
-
-/// # Safety
-/// `fmi2SerializedFMUstateSize`'s contract.
+/// `c` is null or a live component of `M`; `size` is null or writable.
 pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
-    unsafe {
-        with_component::<M>(c, "fmi2SerializedFMUstateSize", |comp| {
-            if size.is_null() {
-                return null_argument(&comp.instance, Call::SerializeFmuState, "size");
-            }
-            let b = match state_box::<M>(comp, state, Call::SerializeFmuState) {
-                Ok(b) => b,
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2SerializedFMUstateSize", |comp| {
+        // SAFETY: `size` is null or writable (the contract).
+        let Some(size) = (unsafe { size.as_mut() }) else {
+            return null_argument(&comp.instance, Call::SerializeFmuState, "size");
+        };
+        let b = match state_box::<M>(comp, state, Call::SerializeFmuState) {
+            Ok(b) => b,
+            Err(status) => return status,
+        };
+        if b.serialized.is_none() {
+            match comp.instance.serialize_snapshot(&b.snapshot) {
+                Ok(bytes) => b.serialized = Some(bytes),
                 Err(status) => return status,
-            };
-            if b.serialized.is_none() {
-                match comp.instance.serialize_snapshot(&b.snapshot) {
-                    Ok(bytes) => b.serialized = Some(bytes),
-                    Err(status) => return status,
-                }
             }
-            *size = b.serialized.as_ref().map_or(0, Vec::len);
-            Status::Ok
-        })
-    }
+        }
+        *size = b.serialized.as_ref().map_or(0, Vec::len);
+        Status::Ok
+    })
 }
 
 /// # Safety
-/// `fmi2SerializeFMUstate`'s contract.
+/// `c` is null or a live component of `M`; `serialized_state` is null or points to
+/// `size` writable bytes.
 pub unsafe fn serialize_fmu_state<M: Model>(
     c: fmi2Component,
     state: fmi2FMUstate,
     serialized_state: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    unsafe {
-        with_component::<M>(c, "fmi2SerializeFMUstate", |comp| {
-            let b = match state_box::<M>(comp, state, Call::SerializeFmuState) {
-                Ok(b) => b,
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2SerializeFMUstate", |comp| {
+        let b = match state_box::<M>(comp, state, Call::SerializeFmuState) {
+            Ok(b) => b,
+            Err(status) => return status,
+        };
+        let bytes = match b.serialized.take() {
+            Some(bytes) => bytes,
+            None => match comp.instance.serialize_snapshot(&b.snapshot) {
+                Ok(bytes) => bytes,
                 Err(status) => return status,
-            };
-            let bytes = match b.serialized.take() {
-                Some(bytes) => bytes,
-                None => match comp.instance.serialize_snapshot(&b.snapshot) {
-                    Ok(bytes) => bytes,
-                    Err(status) => return status,
-                },
-            };
-            let result = match slice_mut(serialized_state as *mut u8, size) {
-                None => null_argument(&comp.instance, Call::SerializeFmuState, "serializedState"),
-                Some(_) if size < bytes.len() => comp.instance.reject(
-                    Call::SerializeFmuState,
-                    format!("buffer of {size} bytes is smaller than the state's {} bytes", bytes.len()),
-                ),
-                Some(out) => {
-                    out[..bytes.len()].copy_from_slice(&bytes);
-                    Status::Ok
-                }
-            };
-            b.serialized = Some(bytes);
-            result
-        })
-    }
+            },
+        };
+        // SAFETY: `serialized_state` points to `size` writable bytes (the contract).
+        let result = match unsafe { slice_mut(serialized_state as *mut u8, size) } {
+            None => null_argument(&comp.instance, Call::SerializeFmuState, "serializedState"),
+            Some(_) if size < bytes.len() => comp.instance.reject(
+                Call::SerializeFmuState,
+                format!("buffer of {size} bytes is smaller than the state's {} bytes", bytes.len()),
+            ),
+            Some(out) => {
+                out[..bytes.len()].copy_from_slice(&bytes);
+                Status::Ok
+            }
+        };
+        b.serialized = Some(bytes);
+        result
+    })
 }
 
 /// # Safety
-/// `fmi2DeSerializeFMUstate`'s contract.
+/// `c` is null or a live component of `M`; `serialized_state` is null or points to
+/// `size` bytes; `state` is null or points to a writable `fmi2FMUstate`.
 pub unsafe fn deserialize_fmu_state<M: Model>(
     c: fmi2Component,
     serialized_state: *const fmi2Byte,
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    unsafe {
-        with_component::<M>(c, "fmi2DeSerializeFMUstate", |comp| {
-            let (Some(bytes), false) = (slice(serialized_state as *const u8, size), state.is_null()) else {
-                return null_argument(&comp.instance, Call::DeserializeFmuState, "serializedState or FMUstate");
-            };
-            match comp.instance.deserialize_snapshot(bytes) {
-                Ok(snapshot) => store_state(comp, state, snapshot),
-                Err(status) => status,
-            }
-        })
-    }
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2DeSerializeFMUstate", |comp| {
+        // SAFETY: `serialized_state` points to `size` bytes and `state` is null or
+        // writable (the contract).
+        let (Some(bytes), Some(state)) = (unsafe { (slice(serialized_state as *const u8, size), state.as_mut()) }) else {
+            return null_argument(&comp.instance, Call::DeserializeFmuState, "serializedState or FMUstate");
+        };
+        match comp.instance.deserialize_snapshot(bytes) {
+            Ok(snapshot) => store_state(comp, state, snapshot),
+            Err(status) => status,
+        }
+    })
 }
 
 /// # Safety
 /// `c` is null or a live component of model `M`.
 pub unsafe fn unsupported<M: Model>(c: fmi2Component, function: &str, why: &str) -> fmi2Status {
-    unsafe {
-        with_component::<M>(c, function, |comp| {
-            comp.instance.logger.error(&format!("{function}: {why}"));
-            Status::Error
-        })
-    }
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, function, |comp| {
+        comp.instance.logger.error(&format!("{function}: {why}"));
+        Status::Error
+    })
 }
 
 /// # Safety
-/// `fmi2GetStatus`-family contract; `value` is written on success.
+/// `c` is null or a live component of `M`; `value` is null or writable, and is
+/// written on success.
 pub unsafe fn get_status<M: Model, T>(
     c: fmi2Component,
     function: &str,
@@ -646,20 +696,21 @@ pub unsafe fn get_status<M: Model, T>(
     value: *mut T,
     read: impl FnOnce(&Instance<M>, fmi2StatusKind) -> Result<T, Status>,
 ) -> fmi2Status {
-    unsafe {
-        with_component::<M>(c, function, |comp| {
-            if value.is_null() {
-                return null_argument(&comp.instance, Call::GetStatus, "value");
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, function, |comp| {
+        // SAFETY: `value` is null or writable (the contract).
+        let Some(value) = (unsafe { value.as_mut() }) else {
+            return null_argument(&comp.instance, Call::GetStatus, "value");
+        };
+        match read(&comp.instance, kind) {
+            Ok(x) => {
+                *value = x;
+                Status::Ok
             }
-            match read(&comp.instance, kind) {
-                Ok(x) => {
-                    *value = x;
-                    Status::Ok
-                }
-                Err(status) => status,
-            }
-        })
-    }
+            Err(status) => status,
+        }
+    })
 }
 
 /// `fmi2GetRealStatus`: only `fmi2LastSuccessfulTime` has a meaning here.
@@ -690,8 +741,48 @@ pub fn no_status<M: Model, T>(instance: &Instance<M>, kind: fmi2StatusKind) -> R
     Err(Status::Discard)
 }
 
+/// One exported function of the table in [`export_fmu!`](crate::export_fmu): the
+/// `#[no_mangle]` symbol, and a constant that fails to compile unless the symbol has
+/// exactly the type of the standard's header (`fmi-sys`'s `fmi2XTYPE`).
+///
+/// `safe` rows take no pointers; `unsafe` rows are `unsafe extern "C"` and forward
+/// the host's contract to the [`boundary`](crate::fmi2::boundary) function named in
+/// the row, whose `# Safety` section states it.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_export {
+    ($(
+        $safety:ident fn $name:ident($($arg:ident: $ty:ty),* $(,)?) -> $ret:ty, checked by $check:ident => $body:expr;
+    )*) => {
+        $( $crate::__fmi2_export!(@one $safety $name ($($arg: $ty),*) $ret, $check, $body); )*
+    };
+    (@one safe $name:ident ($($arg:ident: $ty:ty),*) $ret:ty, $check:ident, $body:expr) => {
+        #[no_mangle]
+        pub extern "C" fn $name($($arg: $ty),*) -> $ret {
+            $body
+        }
+        const _: $check = Some($name);
+    };
+    (@one unsafe $name:ident ($($arg:ident: $ty:ty),*) $ret:ty, $check:ident, $body:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name($($arg: $ty),*) -> $ret {
+            // SAFETY: the host calls this symbol under the FMI 2.0 contract of its
+            // name, which is the `# Safety` contract of the function it forwards to.
+            unsafe { $body }
+        }
+        const _: $check = Some($name);
+    };
+}
+
 /// Export the 34 FMI 2.0 Co-Simulation functions for one model. Use once, in the
 /// model's cdylib crate: `stewart::export_fmu!(stewart::models::Trajectory);`
+///
+/// The functions are one table, a row each: name and C signature, the `fmi-sys`
+/// type that checks that signature, and the call into this module. It is a
+/// `macro_rules!` table rather than a proc-macro or a build script because the
+/// rows are all there is to generate: a proc-macro would need a crate of its own
+/// and a build script generated code nobody reads, while this table is the list of
+/// the standard's functions, checked by the compiler against its header.
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
@@ -701,330 +792,102 @@ macro_rules! export_fmu {
             use $crate::fmi2::instance::Call;
             use $crate::fmi_sys::fmi2::*;
             type M = $model;
+            type Text = *const ::std::ffi::c_char;
+            type VRs = *const fmi2ValueReference;
+            type Kind = fmi2StatusKind;
 
-            // Each `const _: fmi2XTYPE = Some(fmi2X)` below fails to compile unless the
-            // exported function has exactly the type of the standard's header.
+            $crate::__fmi2_export! {
+                safe fn fmi2GetTypesPlatform() -> Text, checked by fmi2GetTypesPlatformTYPE => b::get_types_platform();
+                safe fn fmi2GetVersion() -> Text, checked by fmi2GetVersionTYPE => b::get_version();
+                unsafe fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status,
+                    checked by fmi2SetDebugLoggingTYPE => b::set_debug_logging::<M>(c, on, n, categories);
 
-            #[no_mangle]
-            pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
-                b::get_types_platform()
+                unsafe fn fmi2Instantiate(
+                    name: fmi2String, fmu_type: fmi2Type, guid: fmi2String, resources: fmi2String,
+                    functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging_on: fmi2Boolean,
+                ) -> fmi2Component,
+                    checked by fmi2InstantiateTYPE => b::instantiate::<M>(name, fmu_type, guid, resources, functions, visible, logging_on);
+                unsafe fn fmi2FreeInstance(c: fmi2Component) -> (), checked by fmi2FreeInstanceTYPE => b::free_instance::<M>(c);
+
+                unsafe fn fmi2SetupExperiment(
+                    c: fmi2Component, tolerance_defined: fmi2Boolean, tolerance: fmi2Real,
+                    start_time: fmi2Real, stop_time_defined: fmi2Boolean, stop_time: fmi2Real,
+                ) -> fmi2Status,
+                    checked by fmi2SetupExperimentTYPE
+                    => b::setup_experiment::<M>(c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time);
+                unsafe fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status,
+                    checked by fmi2EnterInitializationModeTYPE => b::simple_call::<M>(c, Call::EnterInitializationMode);
+                unsafe fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status,
+                    checked by fmi2ExitInitializationModeTYPE => b::simple_call::<M>(c, Call::ExitInitializationMode);
+                unsafe fn fmi2Terminate(c: fmi2Component) -> fmi2Status,
+                    checked by fmi2TerminateTYPE => b::simple_call::<M>(c, Call::Terminate);
+                unsafe fn fmi2Reset(c: fmi2Component) -> fmi2Status, checked by fmi2ResetTYPE => b::simple_call::<M>(c, Call::Reset);
+
+                unsafe fn fmi2GetReal(c: fmi2Component, vr: VRs, n: usize, value: *mut fmi2Real) -> fmi2Status,
+                    checked by fmi2GetRealTYPE => b::get_real::<M>(c, vr, n, value);
+                unsafe fn fmi2GetInteger(c: fmi2Component, vr: VRs, n: usize, value: *mut fmi2Integer) -> fmi2Status,
+                    checked by fmi2GetIntegerTYPE => b::get_integer::<M>(c, vr, n, value);
+                unsafe fn fmi2GetBoolean(c: fmi2Component, vr: VRs, n: usize, value: *mut fmi2Boolean) -> fmi2Status,
+                    checked by fmi2GetBooleanTYPE => b::get_boolean::<M>(c, vr, n, value);
+                unsafe fn fmi2GetString(c: fmi2Component, vr: VRs, n: usize, value: *mut fmi2String) -> fmi2Status,
+                    checked by fmi2GetStringTYPE => b::get_string::<M>(c, vr, n, value);
+                unsafe fn fmi2SetReal(c: fmi2Component, vr: VRs, n: usize, value: *const fmi2Real) -> fmi2Status,
+                    checked by fmi2SetRealTYPE => b::set_real::<M>(c, vr, n, value);
+                unsafe fn fmi2SetInteger(c: fmi2Component, vr: VRs, n: usize, value: *const fmi2Integer) -> fmi2Status,
+                    checked by fmi2SetIntegerTYPE => b::set_integer::<M>(c, vr, n, value);
+                unsafe fn fmi2SetBoolean(c: fmi2Component, vr: VRs, n: usize, value: *const fmi2Boolean) -> fmi2Status,
+                    checked by fmi2SetBooleanTYPE => b::set_boolean::<M>(c, vr, n, value);
+                unsafe fn fmi2SetString(c: fmi2Component, vr: VRs, n: usize, value: *const fmi2String) -> fmi2Status,
+                    checked by fmi2SetStringTYPE => b::set_string::<M>(c, vr, n, value);
+
+                unsafe fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status,
+                    checked by fmi2GetFMUstateTYPE => b::get_fmu_state::<M>(c, state);
+                unsafe fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status,
+                    checked by fmi2SetFMUstateTYPE => b::set_fmu_state::<M>(c, state);
+                unsafe fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status,
+                    checked by fmi2FreeFMUstateTYPE => b::free_fmu_state::<M>(c, state);
+                unsafe fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status,
+                    checked by fmi2SerializedFMUstateSizeTYPE => b::serialized_fmu_state_size::<M>(c, state, size);
+                unsafe fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status,
+                    checked by fmi2SerializeFMUstateTYPE => b::serialize_fmu_state::<M>(c, state, bytes, size);
+                unsafe fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status,
+                    checked by fmi2DeSerializeFMUstateTYPE => b::deserialize_fmu_state::<M>(c, bytes, size, state);
+
+                unsafe fn fmi2GetDirectionalDerivative(
+                    c: fmi2Component, _unknowns: VRs, _n_unknowns: usize, _knowns: VRs, _n_knowns: usize,
+                    _dv_known: *const fmi2Real, _dv_unknown: *mut fmi2Real,
+                ) -> fmi2Status,
+                    checked by fmi2GetDirectionalDerivativeTYPE
+                    => b::unsupported::<M>(c, "fmi2GetDirectionalDerivative", "not provided (providesDirectionalDerivative=\"false\")");
+                unsafe fn fmi2SetRealInputDerivatives(
+                    c: fmi2Component, _vr: VRs, _n: usize, _order: *const fmi2Integer, _value: *const fmi2Real,
+                ) -> fmi2Status,
+                    checked by fmi2SetRealInputDerivativesTYPE
+                    => b::unsupported::<M>(c, "fmi2SetRealInputDerivatives", "inputs are held constant over a step (canInterpolateInputs=\"false\")");
+                unsafe fn fmi2GetRealOutputDerivatives(
+                    c: fmi2Component, _vr: VRs, _n: usize, _order: *const fmi2Integer, _value: *mut fmi2Real,
+                ) -> fmi2Status,
+                    checked by fmi2GetRealOutputDerivativesTYPE
+                    => b::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", "not provided (maxOutputDerivativeOrder=\"0\")");
+
+                unsafe fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_set_prior: fmi2Boolean) -> fmi2Status,
+                    checked by fmi2DoStepTYPE => b::do_step::<M>(c, t, h, no_set_prior);
+                unsafe fn fmi2CancelStep(c: fmi2Component) -> fmi2Status,
+                    checked by fmi2CancelStepTYPE => b::unsupported::<M>(c, "fmi2CancelStep", "steps run synchronously and are never pending");
+                unsafe fn fmi2GetStatus(c: fmi2Component, s: Kind, value: *mut fmi2Status) -> fmi2Status,
+                    checked by fmi2GetStatusTYPE => b::get_status::<M, fmi2Status>(c, "fmi2GetStatus", s, value, b::no_status);
+                unsafe fn fmi2GetRealStatus(c: fmi2Component, s: Kind, value: *mut fmi2Real) -> fmi2Status,
+                    checked by fmi2GetRealStatusTYPE => b::get_status::<M, fmi2Real>(c, "fmi2GetRealStatus", s, value, b::real_status);
+                unsafe fn fmi2GetIntegerStatus(c: fmi2Component, s: Kind, value: *mut fmi2Integer) -> fmi2Status,
+                    checked by fmi2GetIntegerStatusTYPE
+                    => b::get_status::<M, fmi2Integer>(c, "fmi2GetIntegerStatus", s, value, b::no_status);
+                unsafe fn fmi2GetBooleanStatus(c: fmi2Component, s: Kind, value: *mut fmi2Boolean) -> fmi2Status,
+                    checked by fmi2GetBooleanStatusTYPE
+                    => b::get_status::<M, fmi2Boolean>(c, "fmi2GetBooleanStatus", s, value, b::boolean_status);
+                unsafe fn fmi2GetStringStatus(c: fmi2Component, s: Kind, value: *mut fmi2String) -> fmi2Status,
+                    checked by fmi2GetStringStatusTYPE
+                    => b::get_status::<M, fmi2String>(c, "fmi2GetStringStatus", s, value, b::no_status);
             }
-            const _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
-
-            #[no_mangle]
-            pub extern "C" fn fmi2GetVersion() -> *const ::std::ffi::c_char {
-                b::get_version()
-            }
-            const _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: fmi2Component,
-                on: fmi2Boolean,
-                n: usize,
-                categories: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe { b::set_debug_logging::<M>(c, on, n, categories) }
-            }
-            const _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Instantiate(
-                name: fmi2String,
-                fmu_type: fmi2Type,
-                guid: fmi2String,
-                resources: fmi2String,
-                functions: *const fmi2CallbackFunctions,
-                visible: fmi2Boolean,
-                logging_on: fmi2Boolean,
-            ) -> fmi2Component {
-                unsafe { b::instantiate::<M>(name, fmu_type, guid, resources, functions, visible, logging_on) }
-            }
-            const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { b::free_instance::<M>(c) }
-            }
-            const _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: fmi2Component,
-                tolerance_defined: fmi2Boolean,
-                tolerance: fmi2Real,
-                start_time: fmi2Real,
-                stop_time_defined: fmi2Boolean,
-                stop_time: fmi2Real,
-            ) -> fmi2Status {
-                unsafe { b::setup_experiment::<M>(c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time) }
-            }
-            const _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { b::simple_call::<M>(c, Call::EnterInitializationMode) }
-            }
-            const _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { b::simple_call::<M>(c, Call::ExitInitializationMode) }
-            }
-            const _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { b::simple_call::<M>(c, Call::Terminate) }
-            }
-            const _: fmi2TerminateTYPE = Some(fmi2Terminate);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { b::simple_call::<M>(c, Call::Reset) }
-            }
-            const _: fmi2ResetTYPE = Some(fmi2Reset);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { b::get_real::<M>(c, vr, n, value) }
-            }
-            const _: fmi2GetRealTYPE = Some(fmi2GetReal);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { b::get_integer::<M>(c, vr, n, value) }
-            }
-            const _: fmi2GetIntegerTYPE = Some(fmi2GetInteger);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { b::get_boolean::<M>(c, vr, n, value) }
-            }
-            const _: fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
-                unsafe { b::get_string::<M>(c, vr, n, value) }
-            }
-            const _: fmi2GetStringTYPE = Some(fmi2GetString);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe { b::set_real::<M>(c, vr, n, value) }
-            }
-            const _: fmi2SetRealTYPE = Some(fmi2SetReal);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *const fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { b::set_integer::<M>(c, vr, n, value) }
-            }
-            const _: fmi2SetIntegerTYPE = Some(fmi2SetInteger);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *const fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { b::set_boolean::<M>(c, vr, n, value) }
-            }
-            const _: fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                value: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe { b::set_string::<M>(c, vr, n, value) }
-            }
-            const _: fmi2SetStringTYPE = Some(fmi2SetString);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { b::get_fmu_state::<M>(c, state) }
-            }
-            const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-                unsafe { b::set_fmu_state::<M>(c, state) }
-            }
-            const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { b::free_fmu_state::<M>(c, state) }
-            }
-            const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component,
-                state: fmi2FMUstate,
-                size: *mut usize,
-            ) -> fmi2Status {
-                unsafe { b::serialized_fmu_state_size::<M>(c, state, size) }
-            }
-            const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component,
-                state: fmi2FMUstate,
-                bytes: *mut fmi2Byte,
-                size: usize,
-            ) -> fmi2Status {
-                unsafe { b::serialize_fmu_state::<M>(c, state, bytes, size) }
-            }
-            const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component,
-                bytes: *const fmi2Byte,
-                size: usize,
-                state: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { b::deserialize_fmu_state::<M>(c, bytes, size, state) }
-            }
-            const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                _unknowns: *const fmi2ValueReference,
-                _n_unknowns: usize,
-                _knowns: *const fmi2ValueReference,
-                _n_knowns: usize,
-                _dv_known: *const fmi2Real,
-                _dv_unknown: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    b::unsupported::<M>(c, "fmi2GetDirectionalDerivative", "not provided (providesDirectionalDerivative=\"false\")")
-                }
-            }
-            const _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _value: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    b::unsupported::<M>(c, "fmi2SetRealInputDerivatives", "inputs are held constant over a step (canInterpolateInputs=\"false\")")
-                }
-            }
-            const _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _value: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    b::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", "not provided (maxOutputDerivativeOrder=\"0\")")
-                }
-            }
-            const _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(
-                c: fmi2Component,
-                t: fmi2Real,
-                h: fmi2Real,
-                no_set_prior: fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { b::do_step::<M>(c, t, h, no_set_prior) }
-            }
-            const _: fmi2DoStepTYPE = Some(fmi2DoStep);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe { b::unsupported::<M>(c, "fmi2CancelStep", "steps run synchronously and are never pending") }
-            }
-            const _: fmi2CancelStepTYPE = Some(fmi2CancelStep);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
-                unsafe { b::get_status::<M, fmi2Status>(c, "fmi2GetStatus", s, value, b::no_status) }
-            }
-            const _: fmi2GetStatusTYPE = Some(fmi2GetStatus);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-                unsafe { b::get_status::<M, fmi2Real>(c, "fmi2GetRealStatus", s, value, b::real_status) }
-            }
-            const _: fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { b::get_status::<M, fmi2Integer>(c, "fmi2GetIntegerStatus", s, value, b::no_status) }
-            }
-            const _: fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { b::get_status::<M, fmi2Boolean>(c, "fmi2GetBooleanStatus", s, value, b::boolean_status) }
-            }
-            const _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
-                unsafe { b::get_status::<M, fmi2String>(c, "fmi2GetStringStatus", s, value, b::no_status) }
-            }
-            const _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
         }
     };
 }
