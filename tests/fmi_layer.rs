@@ -5,7 +5,7 @@ use std::cell::RefCell;
 use std::rc::Rc;
 use std::sync::{Arc, LazyLock};
 
-use stewart::fmi2::instance::{Call, Instance, Phase};
+use stewart::fmi2::instance::{Call, Instance, InterfaceType, Phase};
 use stewart::fmi::logging::{Category, LogSink, Logger};
 use stewart::fmi::Status;
 use stewart::fmi2::Definition;
@@ -68,11 +68,11 @@ fn state_table_matches_the_standard_for_every_phase() {
     let all = [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error, Fatal];
     for (call, allowed) in expect {
         for phase in all {
-            assert_eq!(call.allowed_in(phase), allowed.contains(&phase), "{call:?} in {phase:?}");
+            assert_eq!(call.allowed_in(InterfaceType::CoSimulation, phase), allowed.contains(&phase), "{call:?} in {phase:?}");
         }
     }
     for phase in all {
-        assert_eq!(Call::Reset.allowed_in(phase), phase != Fatal);
+        assert_eq!(Call::Reset.allowed_in(InterfaceType::CoSimulation, phase), phase != Fatal);
     }
 }
 

@@ -128,6 +128,9 @@ fn initial_unknowns_name_their_knowns_so_the_loop_has_no_initialization_cycle() 
             }
             let inputs: Vec<&str> = deps.iter().map(|&d| name(d)).filter(|n| vars.iter().any(|v| v.0 == *n && v.1 == "input")).collect();
             match id {
+                // The derivatives of Model Exchange read every input (the valve command
+                // drives the spool): no output depends on them, so no loop comes of it.
+                "StewartPlatform" if name(*index).starts_with("der(") => {}
                 // The plant has no feedthrough: its start state reads only the load inputs.
                 "StewartPlatform" => assert!(
                     inputs.iter().all(|n| n.starts_with("wrench_ext[") || n.starts_with("force_cmd[")),

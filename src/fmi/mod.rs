@@ -117,4 +117,49 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
     fn parameters_changed(&mut self, _io: &Self::Io, _values: &mut Values, _log: &Logger) -> Result<(), ModelError> {
         Ok(())
     }
+
+    // Model Exchange: a model that lets the host's solver integrate it implements the
+    // rest. The defaults are a Co-Simulation-only model's: no continuous states.
+
+    /// Where the continuous states and their derivatives are in the variable table,
+    /// or `None` for a model offered as Co-Simulation only.
+    fn continuous_states(_io: &Self::Io) -> Option<ContinuousStates> {
+        None
+    }
+
+    /// The model's continuous states, in the order of [`ContinuousStates::states`].
+    fn get_continuous_states(&self, _x: &mut [f64]) {}
+
+    /// The host's solver sets the states. Refuse (and store nothing) what the model
+    /// cannot be evaluated at.
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), ModelError> {
+        Err(ModelError::error("this model has no continuous states"))
+    }
+
+    /// Model Exchange starts (after initialization): switch off what only a
+    /// communication step gives a meaning to, saying so through `log`.
+    fn start_model_exchange(&mut self, _io: &Self::Io, _values: &mut Values, _log: &Logger) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// The derivatives and outputs at the current states, `time` and inputs, into
+    /// `values` (Model Exchange). Must not change the model's state.
+    fn evaluate_derivatives(&mut self, _io: &Self::Io, _values: &mut Values, _time: f64, _log: &Logger) -> Result<(), ModelError> {
+        Err(ModelError::error("this model has no continuous states"))
+    }
+
+    /// The host's solver accepted a step to `time` (Model Exchange), e.g. to warn once
+    /// about a leg that reached its end stop.
+    fn completed_integrator_step(&mut self, _io: &Self::Io, _values: &Values, _time: f64, _log: &Logger) -> Result<(), ModelError> {
+        Ok(())
+    }
+}
+
+/// Where a Model Exchange model's continuous states and their derivatives are in its
+/// variable table: two arrays of equal length, element `k` of `derivatives` declared
+/// as the derivative of element `k` of `states`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ContinuousStates {
+    pub states: RealArray,
+    pub derivatives: RealArray,
 }

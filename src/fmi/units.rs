@@ -83,6 +83,8 @@ pub const PA: Unit = Unit {
     base: base(1, -1, -2, 0, 0),
     display: &[DisplayUnit { name: "bar", factor: 1e-5 }, DisplayUnit { name: "MPa", factor: 1e-6 }],
 };
+/// Pressure rate (a chamber pressure's derivative, Model Exchange).
+pub const PA_PER_S: Unit = Unit { name: "Pa/s", base: base(1, -1, -3, 0, 0), display: &[] };
 pub const KG: Unit = Unit { name: "kg", base: base(1, 0, 0, 0, 0), display: &[] };
 pub const KG_M2: Unit = Unit { name: "kg.m2", base: base(1, 2, 0, 0, 0), display: &[] };
 pub const M2: Unit = Unit {

@@ -75,6 +75,10 @@ pub struct Variable {
     /// Value references of further inputs the output's *initial* value depends on
     /// (read in Initialization Mode only, e.g. a load the start state must hold).
     pub initial_depends_on: Vec<u32>,
+    /// The size a solver should scale this variable by (continuous states).
+    pub nominal: Option<f64>,
+    /// For the derivative of a continuous state: the state's value reference.
+    pub derivative_of: Option<u32>,
 }
 
 impl Variable {
@@ -116,6 +120,8 @@ pub struct Spec {
     description: String,
     depends_on: Vec<u32>,
     initial_depends_on: Vec<u32>,
+    nominal: Option<f64>,
+    derivative_of: Option<u32>,
 }
 
 impl Spec {
@@ -131,6 +137,8 @@ impl Spec {
             description: String::new(),
             depends_on: Vec::new(),
             initial_depends_on: Vec::new(),
+            nominal: None,
+            derivative_of: None,
         }
     }
 
@@ -157,6 +165,24 @@ impl Spec {
     /// A discrete output (changes only at communication points, e.g. a sampled command).
     pub fn discrete_output() -> Self {
         Spec::new(Causality::Output, Variability::Discrete, Some(Initial::Calculated))
+    }
+
+    /// A continuous local variable the model calculates: a continuous state or a
+    /// state derivative (Model Exchange), readable in every interface type.
+    pub fn local() -> Self {
+        Spec::new(Causality::Local, Variability::Continuous, Some(Initial::Calculated))
+    }
+
+    /// The nominal size of a continuous state (the host's solver scales its error by it).
+    pub fn nominal(mut self, nominal: f64) -> Self {
+        self.nominal = Some(nominal);
+        self
+    }
+
+    /// This variable is the time derivative of `state`.
+    pub fn derivative_of(mut self, state: RealVar) -> Self {
+        self.derivative_of = Some(state.value_reference);
+        self
     }
 
     pub fn start(mut self, start: f64) -> Self {
@@ -280,6 +306,8 @@ impl Declarations {
             description: spec.description,
             depends_on: spec.depends_on,
             initial_depends_on: spec.initial_depends_on,
+            nominal: spec.nominal,
+            derivative_of: spec.derivative_of,
         });
         (slot, value_reference)
     }

@@ -20,7 +20,7 @@ use std::sync::Arc;
 
 use fmi_sys::fmi2::*;
 
-use super::instance::{Call, Instance, Snapshot};
+use super::instance::{Call, Instance, InterfaceType, Snapshot};
 use super::Definition;
 use crate::fmi::logging::{Category, LogSink, Logger, NoSink};
 use crate::fmi::{Model, Status};
@@ -240,17 +240,21 @@ pub unsafe fn instantiate<M: Model>(
         if callbacks.is_none() {
             return std::ptr::null_mut();
         }
-        if fmu_type != fmi2Type_fmi2CoSimulation {
-            logger.error(&format!(
-                "fmi2Instantiate: {} is a Co-Simulation FMU only; Model Exchange is not provided",
-                M::INFO.model_identifier
-            ));
-            return std::ptr::null_mut();
-        }
         // Built per instance and owned by it, never kept in a static: a static in a
         // library that the host unloads (fmpy does, at fmi2FreeInstance) is never
         // dropped, so its heap would be lost at every unload.
         let definition = Arc::new(Definition::<M>::new());
+        let kind = if fmu_type == fmi2Type_fmi2CoSimulation {
+            InterfaceType::CoSimulation
+        } else if fmu_type == fmi2Type_fmi2ModelExchange && M::continuous_states(&definition.io).is_some() {
+            InterfaceType::ModelExchange
+        } else {
+            logger.error(&format!(
+                "fmi2Instantiate: fmuType {fmu_type}: {} is a Co-Simulation FMU only; Model Exchange is not provided",
+                M::INFO.model_identifier
+            ));
+            return std::ptr::null_mut();
+        };
         // SAFETY: `fmuGUID` is null or NUL-terminated (the contract).
         let guid = unsafe { text(fmu_guid) }.unwrap_or_default();
         if guid != definition.guid {
@@ -261,7 +265,7 @@ pub unsafe fn instantiate<M: Model>(
             return std::ptr::null_mut();
         }
         let component =
-            Box::new(Component { instance: Instance::new(&definition, logger), strings: Vec::new(), states: Vec::new() });
+            Box::new(Component { instance: Instance::of_type(&definition, logger, kind), strings: Vec::new(), states: Vec::new() });
         Box::into_raw(component) as fmi2Component
     }));
     created.unwrap_or(std::ptr::null_mut())
@@ -363,6 +367,8 @@ pub unsafe fn simple_call<M: Model>(c: fmi2Component, call: Call) -> fmi2Status 
             Call::ExitInitializationMode => comp.instance.exit_initialization_mode(),
             Call::Terminate => comp.instance.terminate(),
             Call::Reset => comp.instance.reset(),
+            Call::EnterEventMode => comp.instance.enter_event_mode(),
+            Call::EnterContinuousTimeMode => comp.instance.enter_continuous_time_mode(),
             other => comp.instance.reject(other, "not a simple call"),
         }
     })
@@ -741,6 +747,105 @@ pub fn no_status<M: Model, T>(instance: &Instance<M>, kind: fmi2StatusKind) -> R
     Err(Status::Discard)
 }
 
+// Model Exchange.
+
+/// # Safety
+/// `c` is null or a live component of `M`; `event_info` is null or writable.
+pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, event_info: *mut fmi2EventInfo) -> fmi2Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2NewDiscreteStates", |comp| {
+        // SAFETY: `event_info` is null or writable (the contract).
+        let Some(info) = (unsafe { event_info.as_mut() }) else {
+            return null_argument(&comp.instance, Call::NewDiscreteStates, "eventInfo");
+        };
+        let status = comp.instance.new_discrete_states();
+        if status <= Status::Warning {
+            *info = fmi2EventInfo::default();
+        }
+        status
+    })
+}
+
+/// # Safety
+/// `c` is null or a live component of `M`; the two flags are null or writable.
+pub unsafe fn completed_integrator_step<M: Model>(
+    c: fmi2Component,
+    _no_set_fmu_state_prior: fmi2Boolean,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate_simulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2CompletedIntegratorStep", |comp| {
+        // SAFETY: both are null or writable (the contract).
+        let (Some(event), Some(terminate)) = (unsafe { (enter_event_mode.as_mut(), terminate_simulation.as_mut()) }) else {
+            return null_argument(&comp.instance, Call::CompletedIntegratorStep, "enterEventMode or terminateSimulation");
+        };
+        let status = comp.instance.completed_integrator_step();
+        if status <= Status::Warning {
+            (*event, *terminate) = (0, 0);
+        }
+        status
+    })
+}
+
+/// # Safety
+/// `c` is null or a live component of `M`.
+pub unsafe fn set_time<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2SetTime", |comp| comp.instance.set_time(time))
+}
+
+/// # Safety
+/// `c` is null or a live component of `M`; `x` is null or points to `nx` values.
+pub unsafe fn set_continuous_states<M: Model>(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2SetContinuousStates", |comp| {
+        // SAFETY: `x` points to `nx` values (the contract).
+        let Some(x) = (unsafe { slice(x, nx) }) else {
+            return null_argument(&comp.instance, Call::SetContinuousStates, "x");
+        };
+        comp.instance.set_continuous_states(x)
+    })
+}
+
+/// The ME getters that fill one array of `n` reals.
+#[derive(Clone, Copy)]
+pub enum StateArray {
+    Derivatives,
+    EventIndicators,
+    States,
+    Nominals,
+}
+
+/// # Safety
+/// `c` is null or a live component of `M`; `out` is null or points to `n` writable values.
+pub unsafe fn get_state_array<M: Model>(c: fmi2Component, which: StateArray, out: *mut fmi2Real, n: usize) -> fmi2Status {
+    let call = match which {
+        StateArray::Derivatives => Call::GetDerivatives,
+        StateArray::EventIndicators => Call::GetEventIndicators,
+        StateArray::States => Call::GetContinuousStates,
+        StateArray::Nominals => Call::GetNominalsOfContinuousStates,
+    };
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, call.name(), |comp| {
+        // SAFETY: `out` points to `n` writable values (the contract).
+        let Some(out) = (unsafe { slice_mut(out, n) }) else {
+            return null_argument(&comp.instance, call, "the output array");
+        };
+        match which {
+            StateArray::Derivatives => comp.instance.get_derivatives(out),
+            StateArray::EventIndicators => comp.instance.get_event_indicators(out.len()),
+            StateArray::States => comp.instance.get_continuous_states(out),
+            StateArray::Nominals => comp.instance.get_nominals(out),
+        }
+    })
+}
+
 /// One exported function of the table in [`export_fmu!`](crate::export_fmu): the
 /// `#[no_mangle]` symbol, and a constant that fails to compile unless the symbol has
 /// exactly the type of the standard's header (`fmi-sys`'s `fmi2XTYPE`).
@@ -774,7 +879,9 @@ macro_rules! __fmi2_export {
     };
 }
 
-/// Export the 34 FMI 2.0 Co-Simulation functions for one model. Use once, in the
+/// Export the FMI 2.0 functions for one model: the 34 of Co-Simulation (every FMU)
+/// and the 10 of Model Exchange (which refuse, with a message, on a CS instance; an
+/// ME instance exists only for a model with continuous states). Use once, in the
 /// model's cdylib crate: `stewart::export_fmu!(stewart::models::Trajectory);`
 ///
 /// The functions are one table, a row each: name and C signature, the `fmi-sys`
@@ -887,6 +994,30 @@ macro_rules! export_fmu {
                 unsafe fn fmi2GetStringStatus(c: fmi2Component, s: Kind, value: *mut fmi2String) -> fmi2Status,
                     checked by fmi2GetStringStatusTYPE
                     => b::get_status::<M, fmi2String>(c, "fmi2GetStringStatus", s, value, b::no_status);
+
+                unsafe fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status,
+                    checked by fmi2EnterEventModeTYPE => b::simple_call::<M>(c, Call::EnterEventMode);
+                unsafe fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status,
+                    checked by fmi2NewDiscreteStatesTYPE => b::new_discrete_states::<M>(c, info);
+                unsafe fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status,
+                    checked by fmi2EnterContinuousTimeModeTYPE => b::simple_call::<M>(c, Call::EnterContinuousTimeMode);
+                unsafe fn fmi2CompletedIntegratorStep(
+                    c: fmi2Component, no_set_prior: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean,
+                ) -> fmi2Status,
+                    checked by fmi2CompletedIntegratorStepTYPE
+                    => b::completed_integrator_step::<M>(c, no_set_prior, enter_event_mode, terminate);
+                unsafe fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status,
+                    checked by fmi2SetTimeTYPE => b::set_time::<M>(c, time);
+                unsafe fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status,
+                    checked by fmi2SetContinuousStatesTYPE => b::set_continuous_states::<M>(c, x, nx);
+                unsafe fn fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status,
+                    checked by fmi2GetDerivativesTYPE => b::get_state_array::<M>(c, b::StateArray::Derivatives, dx, nx);
+                unsafe fn fmi2GetEventIndicators(c: fmi2Component, z: *mut fmi2Real, ni: usize) -> fmi2Status,
+                    checked by fmi2GetEventIndicatorsTYPE => b::get_state_array::<M>(c, b::StateArray::EventIndicators, z, ni);
+                unsafe fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status,
+                    checked by fmi2GetContinuousStatesTYPE => b::get_state_array::<M>(c, b::StateArray::States, x, nx);
+                unsafe fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status,
+                    checked by fmi2GetNominalsOfContinuousStatesTYPE => b::get_state_array::<M>(c, b::StateArray::Nominals, x, nx);
             }
         }
     };

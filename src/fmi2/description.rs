@@ -43,6 +43,8 @@ struct FmiModelDescription {
     variable_naming_convention: &'static str,
     #[serde(rename = "@numberOfEventIndicators")]
     number_of_event_indicators: u32,
+    #[serde(rename = "ModelExchange", skip_serializing_if = "Option::is_none")]
+    model_exchange: Option<ModelExchange>,
     #[serde(rename = "CoSimulation")]
     co_simulation: CoSimulation,
     #[serde(rename = "UnitDefinitions")]
@@ -72,6 +74,29 @@ struct CoSimulation {
     max_output_derivative_order: u32,
     #[serde(rename = "@canRunAsynchronuously")]
     can_run_asynchronuously: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    can_be_instantiated_only_once_per_process: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
+    can_not_use_memory_management_functions: bool,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUstate")]
+    can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    provides_directional_derivative: bool,
+}
+
+/// Model Exchange, for a model with continuous states: the same instance layer, the
+/// host's solver integrating.
+#[derive(Serialize)]
+struct ModelExchange {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: &'static str,
+    #[serde(rename = "@needsExecutionTool")]
+    needs_execution_tool: bool,
+    /// Needed: it is where the model warns about a leg reaching its end stop.
+    #[serde(rename = "@completedIntegratorStepNotNeeded")]
+    completed_integrator_step_not_needed: bool,
     #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
     can_be_instantiated_only_once_per_process: bool,
     #[serde(rename = "@canNotUseMemoryManagementFunctions")]
@@ -192,8 +217,13 @@ struct RealXml {
     min: Option<String>,
     #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
     max: Option<String>,
+    #[serde(rename = "@nominal", skip_serializing_if = "Option::is_none")]
+    nominal: Option<String>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     start: Option<String>,
+    /// 1-based index of the state this is the derivative of.
+    #[serde(rename = "@derivative", skip_serializing_if = "Option::is_none")]
+    derivative: Option<usize>,
 }
 
 #[derive(Serialize)]
@@ -216,6 +246,8 @@ struct StartOnly {
 struct ModelStructure {
     #[serde(rename = "Outputs", skip_serializing_if = "Unknowns::is_empty")]
     outputs: Unknowns,
+    #[serde(rename = "Derivatives", skip_serializing_if = "Unknowns::is_empty")]
+    derivatives: Unknowns,
     #[serde(rename = "InitialUnknowns", skip_serializing_if = "Unknowns::is_empty")]
     initial_unknowns: Unknowns,
 }
@@ -275,10 +307,12 @@ fn type_element(v: &Variable) -> TypeElement {
             display_unit: v.unit.and_then(|u| u.default_display()),
             min: v.min.map(real),
             max: v.max.map(real),
+            nominal: v.nominal.map(real),
             start: match v.start {
                 Some(Start::Real(x)) => Some(real(x)),
                 _ => None,
             },
+            derivative: v.derivative_of.map(|vr| vr as usize + 1),
         }),
         VarType::Integer => TypeElement::Integer(IntegerXml {
             min: v.min.map(|x| x as i64),
@@ -319,13 +353,23 @@ fn model_structure(variables: &[Variable]) -> ModelStructure {
     // value reference plus one (see `Declarations`).
     let index = |vr: u32| vr as usize + 1;
     let index_list = |vrs: &[u32]| Some(vrs.iter().map(|&d| index(d).to_string()).collect::<Vec<_>>().join(" "));
+    // Model Exchange: the continuous states are knowns too, and every output is a
+    // function of them (a superset again: not every output reads every state).
+    let states: Vec<u32> = variables.iter().filter_map(|v| v.derivative_of).collect();
     let outputs = variables
         .iter()
         .filter(|v| v.causality == Causality::Output)
-        .map(|v| UnknownXml {
-            index: index(v.value_reference),
-            dependencies: index_list(&v.depends_on),
+        .map(|v| {
+            let mut knowns: Vec<u32> = v.depends_on.iter().chain(&states).copied().collect();
+            knowns.sort_unstable();
+            UnknownXml { index: index(v.value_reference), dependencies: index_list(&knowns) }
         })
+        .collect();
+    // A derivative may depend on every state and input: no dependencies attribute.
+    let derivatives = variables
+        .iter()
+        .filter(|v| v.derivative_of.is_some())
+        .map(|v| UnknownXml { index: index(v.value_reference), dependencies: None })
         .collect();
     // Initial unknowns depend on the knowns of Initialization Mode (FMI 2.0, 2.2.8):
     // inputs (those of direct feedthrough and those read only at initialization) and
@@ -338,11 +382,15 @@ fn model_structure(variables: &[Variable]) -> ModelStructure {
         .filter(|v| v.causality == Causality::Parameter && v.initial != Some(Initial::Calculated))
         .map(|v| v.value_reference)
         .collect();
+    // Continuous states and their derivatives are initial unknowns of Model Exchange
+    // (FMI 2.0, 2.2.8): the start state is computed from the parameters and the load.
+    let continuous = |v: &Variable| v.derivative_of.is_some() || states.contains(&v.value_reference);
     let initial_unknowns = variables
         .iter()
         .filter(|v| {
             (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
                 || v.causality == Causality::CalculatedParameter
+                || continuous(v)
         })
         .map(|v| {
             let mut knowns: Vec<u32> =
@@ -357,6 +405,7 @@ fn model_structure(variables: &[Variable]) -> ModelStructure {
         .collect();
     ModelStructure {
         outputs: Unknowns { unknowns: outputs },
+        derivatives: Unknowns { unknowns: derivatives },
         initial_unknowns: Unknowns { unknowns: initial_unknowns },
     }
 }
@@ -372,6 +421,7 @@ fn render(description: &FmiModelDescription) -> String {
 /// The GUID and the text of `modelDescription.xml` for model `M`.
 pub fn model_description<M: Model>(variables: &[Variable]) -> (String, String) {
     let info = &M::INFO;
+    let has_states = variables.iter().any(|v| v.derivative_of.is_some());
     let mut description = FmiModelDescription {
         fmi_version: "2.0",
         model_name: info.model_identifier,
@@ -381,6 +431,16 @@ pub fn model_description<M: Model>(variables: &[Variable]) -> (String, String) {
         generation_tool: GENERATION_TOOL,
         variable_naming_convention: "structured",
         number_of_event_indicators: 0,
+        model_exchange: has_states.then_some(ModelExchange {
+            model_identifier: info.model_identifier,
+            needs_execution_tool: false,
+            completed_integrator_step_not_needed: false,
+            can_be_instantiated_only_once_per_process: false,
+            can_not_use_memory_management_functions: true,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivative: false,
+        }),
         co_simulation: CoSimulation {
             model_identifier: info.model_identifier,
             needs_execution_tool: false,
@@ -494,7 +554,7 @@ code {{ white-space: nowrap; }}
 <body>
 <h1>{id}</h1>
 <p>{description}</p>
-<p>FMI 2.0 Co-Simulation, GUID <code>{guid}</code>, generated by {tool}.
+<p>FMI 2.0 {interfaces}, GUID <code>{guid}</code>, generated by {tool}.
 Units are SI throughout; angles in radians (display unit deg).</p>
 <p>Platforms: <code>binaries/linux64</code> (Linux x86_64) and, where present, <code>binaries/win64</code>
 (Windows x86_64): the DLL needs Windows 10 or later, and no runtime beyond the system's own DLLs.</p>
@@ -508,6 +568,11 @@ Units are SI throughout; angles in radians (display unit deg).</p>
 </html>
 "#,
         id = info.model_identifier,
+        interfaces = if variables.iter().any(|v| v.derivative_of.is_some()) {
+            "Co-Simulation and Model Exchange (no events; sensor noise only in CS)"
+        } else {
+            "Co-Simulation"
+        },
         description = escape(info.description),
         tool = GENERATION_TOOL,
         equations = info.equations_html,

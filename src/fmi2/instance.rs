@@ -1,11 +1,13 @@
-//! One FMU instance: the FMI 2.0 Co-Simulation state machine and every check on
-//! the calls a master makes, in safe Rust. The C boundary only translates
-//! pointers to slices and statuses to `fmi2Status`.
+//! One FMU instance: the FMI 2.0 state machines of Co-Simulation and Model Exchange
+//! and every check on the calls a master makes, in safe Rust. The C boundary only
+//! translates pointers to slices and statuses to `fmi2Status`.
 //!
 //! The phase table ([`Call::allowed_in`]) and the rules for when a variable may be
 //! set ([`settable_in`]) are FMI 2.0's; what the instance does once a call is legal
 //! (trial step, parameters on copies, direct-feedthrough outputs) is the
-//! version-independent [`crate::fmi::instance_core`].
+//! version-independent [`crate::fmi::instance_core`]. Which interface type an
+//! instance is, `fmi2Instantiate` decides ([`InterfaceType`]); the same variables,
+//! getters, setters and FMU states serve both.
 //!
 //! Rules kept here: an illegal call for the current phase returns `Error` and logs
 //! why, leaving the instance as it was; a rejected `set` stores nothing; a step
@@ -22,15 +24,25 @@ use crate::fmi::logging::{Logger, NoSink};
 use crate::fmi::variables::{Causality, Initial, VarType, Variability, Variable};
 use crate::fmi::{Model, Status, Values};
 
-/// The phases in which the FMI 2.0 CS state machine allows `fmi2SetXXX`.
+/// Which of FMI 2.0's two interfaces an instance was made for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum InterfaceType {
+    CoSimulation,
+    ModelExchange,
+}
+
+/// The phases in which the FMI 2.0 state machines allow `fmi2SetXXX`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SetPhase {
     Instantiated,
     Initialization,
+    /// CS between steps, ME in Event Mode.
     Stepping,
+    /// ME in Continuous-Time Mode: only continuous inputs.
+    ContinuousTime,
 }
 
-/// May `variable` be set in `phase` (FMI 2.0, section 4.2.4)?
+/// May `variable` be set in `phase` (FMI 2.0, sections 3.2.3 and 4.2.4)?
 pub fn settable_in(variable: &Variable, phase: SetPhase) -> bool {
     if variable.variability == Variability::Constant {
         return false;
@@ -42,17 +54,21 @@ pub fn settable_in(variable: &Variable, phase: SetPhase) -> bool {
         SetPhase::Stepping => {
             input || (variable.causality == Causality::Parameter && variable.variability == Variability::Tunable)
         }
+        SetPhase::ContinuousTime => input && variable.variability == Variability::Continuous,
     }
 }
 
-/// The states of the FMI 2.0 CS state machine an instance can be in (a
-/// synchronous slave is never `stepInProgress` or `stepCanceled`).
+/// The states of the FMI 2.0 state machines an instance can be in: CS's (a
+/// synchronous slave is never `stepInProgress` or `stepCanceled`) and ME's
+/// (`EventMode`, `ContinuousTimeMode`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Phase {
     Instantiated,
     InitializationMode,
     StepComplete,
     StepFailed,
+    EventMode,
+    ContinuousTimeMode,
     Terminated,
     Error,
     Fatal,
@@ -76,25 +92,59 @@ pub enum Call {
     DeserializeFmuState,
     DoStep,
     GetStatus,
+    // Model Exchange only.
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
 }
 
 impl Call {
-    /// May this call be made in `phase`? (FMI 2.0, section 4.2.4, the CS state table.)
-    pub fn allowed_in(self, phase: Phase) -> bool {
+    /// May this call be made in `phase` of an instance of `kind`? (FMI 2.0, the state
+    /// tables of sections 3.2.3 (ME) and 4.2.4 (CS).)
+    pub fn allowed_in(self, kind: InterfaceType, phase: Phase) -> bool {
         use Phase::*;
+        let cs = kind == InterfaceType::CoSimulation;
+        let me = !cs;
+        // Where the model's equations can be evaluated (ME's getters).
+        let evaluable = matches!(phase, InitializationMode | EventMode | ContinuousTimeMode | Terminated | Error);
         match self {
             Call::SetDebugLogging | Call::Reset | Call::FreeFmuState => phase != Fatal,
             Call::SetupExperiment | Call::EnterInitializationMode => phase == Instantiated,
             Call::ExitInitializationMode => phase == InitializationMode,
-            Call::Terminate => matches!(phase, StepComplete | StepFailed),
-            Call::Get => matches!(phase, InitializationMode | StepComplete | StepFailed | Terminated | Error),
-            Call::Set => matches!(phase, Instantiated | InitializationMode | StepComplete),
+            Call::Terminate => matches!(phase, StepComplete | StepFailed | EventMode | ContinuousTimeMode),
+            Call::Get => {
+                matches!(phase, InitializationMode | StepComplete | StepFailed | EventMode | ContinuousTimeMode | Terminated | Error)
+            }
+            Call::Set => matches!(phase, Instantiated | InitializationMode | StepComplete | EventMode | ContinuousTimeMode),
             Call::GetFmuState | Call::SetFmuState | Call::SerializeFmuState | Call::DeserializeFmuState => {
                 phase != Fatal
             }
-            Call::DoStep => phase == StepComplete,
-            Call::GetStatus => matches!(phase, StepComplete | StepFailed | Terminated),
+            Call::DoStep => cs && phase == StepComplete,
+            Call::GetStatus => cs && matches!(phase, StepComplete | StepFailed | Terminated),
+            Call::EnterEventMode => me && matches!(phase, EventMode | ContinuousTimeMode),
+            Call::NewDiscreteStates | Call::EnterContinuousTimeMode => me && phase == EventMode,
+            Call::CompletedIntegratorStep | Call::SetContinuousStates => me && phase == ContinuousTimeMode,
+            Call::SetTime => me && matches!(phase, EventMode | ContinuousTimeMode),
+            Call::GetDerivatives | Call::GetEventIndicators | Call::GetContinuousStates => me && evaluable,
+            Call::GetNominalsOfContinuousStates => {
+                me && matches!(phase, Instantiated | EventMode | ContinuousTimeMode | Terminated | Error)
+            }
         }
+    }
+
+    /// Is this call legal in some phase of an instance of `kind`?
+    pub fn exists_in(self, kind: InterfaceType) -> bool {
+        use Phase::*;
+        [Instantiated, InitializationMode, StepComplete, StepFailed, EventMode, ContinuousTimeMode, Terminated, Error]
+            .into_iter()
+            .any(|phase| self.allowed_in(kind, phase))
     }
 
     pub fn name(self) -> &'static str {
@@ -114,6 +164,16 @@ impl Call {
             Call::DeserializeFmuState => "fmi2DeSerializeFMUstate",
             Call::DoStep => "fmi2DoStep",
             Call::GetStatus => "fmi2GetXXXStatus",
+            Call::EnterEventMode => "fmi2EnterEventMode",
+            Call::NewDiscreteStates => "fmi2NewDiscreteStates",
+            Call::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
+            Call::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+            Call::SetTime => "fmi2SetTime",
+            Call::SetContinuousStates => "fmi2SetContinuousStates",
+            Call::GetDerivatives => "fmi2GetDerivatives",
+            Call::GetEventIndicators => "fmi2GetEventIndicators",
+            Call::GetContinuousStates => "fmi2GetContinuousStates",
+            Call::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
         }
     }
 }
@@ -121,6 +181,7 @@ impl Call {
 /// Everything an FMU state holds: the instance less its logger and definition.
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Snapshot<M> {
+    kind: InterfaceType,
     phase: Phase,
     time: f64,
     start_time: f64,
@@ -150,13 +211,21 @@ fn time_tolerance(time: f64) -> f64 {
 }
 
 impl<M: Model> Instance<M> {
+    /// A Co-Simulation instance.
     pub fn new(definition: &Arc<Definition<M>>, logger: Logger) -> Self {
+        Self::of_type(definition, logger, InterfaceType::CoSimulation)
+    }
+
+    /// An instance of either interface type (Model Exchange only for a model with
+    /// continuous states, which `fmi2Instantiate` checks).
+    pub fn of_type(definition: &Arc<Definition<M>>, logger: Logger, kind: InterfaceType) -> Self {
         let values = Values::from_start(&definition.variables);
         Instance {
             definition: Arc::clone(definition),
             logger,
             trial_values: values.clone(),
             state: Snapshot {
+                kind,
                 phase: Phase::Instantiated,
                 time: 0.0,
                 start_time: 0.0,
@@ -171,6 +240,10 @@ impl<M: Model> Instance<M> {
 
     pub fn phase(&self) -> Phase {
         self.state.phase
+    }
+
+    pub fn interface_type(&self) -> InterfaceType {
+        self.state.kind
     }
 
     pub fn time(&self) -> f64 {
@@ -193,8 +266,14 @@ impl<M: Model> Instance<M> {
 
     /// `Ok(())` if `call` is legal now, else the logged `Error`.
     pub fn check_phase(&self, call: Call) -> Result<(), Status> {
-        if call.allowed_in(self.state.phase) {
+        if call.allowed_in(self.state.kind, self.state.phase) {
             Ok(())
+        } else if !call.exists_in(self.state.kind) {
+            let kind = match self.state.kind {
+                InterfaceType::CoSimulation => "Co-Simulation",
+                InterfaceType::ModelExchange => "Model Exchange",
+            };
+            Err(self.reject(call, format!("not a function of {kind}, and this instance was instantiated as {kind}")))
         } else {
             Err(self.reject(call, format!("illegal call in state {:?}", self.state.phase)))
         }
@@ -284,7 +363,20 @@ impl<M: Model> Instance<M> {
                 return status;
             }
         }
-        self.state.phase = Phase::StepComplete;
+        match self.state.kind {
+            InterfaceType::CoSimulation => self.state.phase = Phase::StepComplete,
+            InterfaceType::ModelExchange => {
+                let (definition, logger) = (&self.definition, &self.logger);
+                if let Some(model) = self.state.model.as_mut() {
+                    if let Err(e) = model.start_model_exchange(&definition.io, &mut self.state.values, logger) {
+                        return self.reject(Call::ExitInitializationMode, e.message);
+                    }
+                }
+                // The outputs are the model's at the solver's states from now on.
+                self.state.outputs_current = false;
+                self.state.phase = Phase::EventMode;
+            }
+        }
         self.warned_status()
     }
 
@@ -303,7 +395,7 @@ impl<M: Model> Instance<M> {
         }
         let mut logger = std::mem::replace(&mut self.logger, Logger::new(Box::new(NoSink), false));
         logger.reset();
-        *self = Instance::new(&self.definition, logger);
+        *self = Instance::of_type(&self.definition, logger, self.state.kind);
         Status::Ok
     }
 
@@ -331,6 +423,7 @@ impl<M: Model> Instance<M> {
         }
         match self.state.phase {
             Phase::InitializationMode => self.initialize_model(Call::Get)?,
+            Phase::EventMode | Phase::ContinuousTimeMode => self.evaluate_continuous(Call::Get)?,
             Phase::StepComplete => {
                 if let Some(model) = self.state.model.as_ref() {
                     let refreshed =
@@ -394,6 +487,7 @@ impl<M: Model> Instance<M> {
         Ok(match self.state.phase {
             Phase::Instantiated => SetPhase::Instantiated,
             Phase::InitializationMode => SetPhase::Initialization,
+            Phase::ContinuousTimeMode => SetPhase::ContinuousTime,
             _ => SetPhase::Stepping,
         })
     }
@@ -439,7 +533,7 @@ impl<M: Model> Instance<M> {
                 storage(values)[slot] = value;
             }
         };
-        if phase == SetPhase::Stepping && tunable_changed {
+        if matches!(phase, SetPhase::Stepping | SetPhase::ContinuousTime) && tunable_changed {
             // The model may refuse the new parameters: try them on copies first.
             if let Some(model) = self.state.model.as_mut() {
                 let changed =
@@ -451,7 +545,9 @@ impl<M: Model> Instance<M> {
         } else {
             store(&mut self.state.values);
         }
-        if phase != SetPhase::Stepping || input_changed {
+        // CS outputs change between steps only by direct feedthrough; ME's are
+        // re-evaluated after any change.
+        if phase != SetPhase::Stepping || input_changed || self.state.kind == InterfaceType::ModelExchange {
             self.state.outputs_current = false;
         }
         Status::Ok
@@ -493,7 +589,7 @@ impl<M: Model> Instance<M> {
             let slot = self.definition.variables[vr as usize].slot;
             self.state.values.string[slot] = value.clone();
         }
-        if phase != SetPhase::Stepping {
+        if phase != SetPhase::Stepping || self.state.kind == InterfaceType::ModelExchange {
             self.state.outputs_current = false;
         }
         Status::Ok
@@ -595,6 +691,12 @@ impl<M: Model> Instance<M> {
         self.check_phase(Call::DeserializeFmuState)?;
         let snapshot: Snapshot<M> = fmu_state::deserialize(&self.definition.guid, bytes)
             .map_err(|e: StateError| self.reject(Call::DeserializeFmuState, e.to_string()))?;
+        if snapshot.kind != self.state.kind {
+            return Err(self.reject(
+                Call::DeserializeFmuState,
+                format!("the state is of a {:?} instance, this one is {:?}", snapshot.kind, self.state.kind),
+            ));
+        }
         if snapshot.values.real.len() != self.state.values.real.len()
             || snapshot.values.integer.len() != self.state.values.integer.len()
             || snapshot.values.boolean.len() != self.state.values.boolean.len()
@@ -604,4 +706,207 @@ impl<M: Model> Instance<M> {
         }
         Ok(snapshot)
     }
+
+    // Model Exchange (FMI 2.0, chapter 3). The host's solver owns time and states;
+    // the instance evaluates the model at what it was given, on a copy of the values
+    // so a failed evaluation changes nothing.
+
+    fn continuous(&self, call: Call) -> Result<crate::fmi::ContinuousStates, Status> {
+        M::continuous_states(&self.definition.io)
+            .ok_or_else(|| self.reject(call, "this model has no continuous states"))
+    }
+
+    /// Derivatives and outputs at the current time, states and inputs (cached until
+    /// one of them changes).
+    fn evaluate_continuous(&mut self, call: Call) -> Result<(), Status> {
+        if self.state.outputs_current {
+            return Ok(());
+        }
+        let Some(model) = self.state.model.as_mut() else {
+            return Err(self.reject(call, "the model was not initialized"));
+        };
+        self.trial_values.clone_from(&self.state.values);
+        match model.evaluate_derivatives(&self.definition.io, &mut self.trial_values, self.state.time, &self.logger) {
+            Ok(()) => {
+                std::mem::swap(&mut self.state.values, &mut self.trial_values);
+                self.state.outputs_current = true;
+                Ok(())
+            }
+            Err(e) => Err(self.reject(call, format!("at t = {} s: {}", self.state.time, e.message))),
+        }
+    }
+
+    /// Ensure the model exists: in Initialization Mode it is built from the
+    /// parameters as a get would.
+    fn initialized_for(&mut self, call: Call) -> Result<(), Status> {
+        self.check_phase(call)?;
+        if self.state.phase == Phase::InitializationMode && !self.state.outputs_current {
+            self.initialize_model(Call::Get)?;
+        }
+        if self.state.model.is_none() {
+            return Err(self.reject(call, "the model was not initialized (its parameters were refused)"));
+        }
+        Ok(())
+    }
+
+    pub fn set_time(&mut self, time: f64) -> Status {
+        if let Err(status) = self.check_phase(Call::SetTime) {
+            return status;
+        }
+        if !time.is_finite() {
+            return self.reject(Call::SetTime, format!("time {time} is not finite"));
+        }
+        if time != self.state.time {
+            self.state.time = time;
+            self.state.outputs_current = false;
+        }
+        Status::Ok
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
+        let call = Call::SetContinuousStates;
+        if let Err(status) = self.check_phase(call) {
+            return status;
+        }
+        let states = match self.continuous(call) {
+            Ok(c) => c.states,
+            Err(status) => return status,
+        };
+        if x.len() != states.len {
+            return self.reject(call, format!("{} states given, the model has {}", x.len(), states.len));
+        }
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            let name = &self.definition.variables[states.at(k).value_reference as usize].name;
+            return self.reject(call, format!("state {} ({name}) = {}: states must be finite; nothing was set", k + 1, x[k]));
+        }
+        let Some(model) = self.state.model.as_mut() else {
+            return self.reject(call, "the model was not initialized");
+        };
+        let mut trial = model.clone();
+        if let Err(e) = trial.set_continuous_states(x) {
+            return self.reject(call, format!("{}; nothing was set", e.message));
+        }
+        *model = trial;
+        self.state.outputs_current = false;
+        Status::Ok
+    }
+
+    pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Status {
+        let call = Call::GetContinuousStates;
+        if let Err(status) = self.initialized_for(call) {
+            return status;
+        }
+        let states = match self.continuous(call) {
+            Ok(c) => c.states,
+            Err(status) => return status,
+        };
+        if out.len() != states.len {
+            return self.reject(call, format!("room for {} states, the model has {}", out.len(), states.len));
+        }
+        if let Some(model) = self.state.model.as_ref() {
+            model.get_continuous_states(out);
+        }
+        self.warned_status()
+    }
+
+    pub fn get_derivatives(&mut self, out: &mut [f64]) -> Status {
+        let call = Call::GetDerivatives;
+        if let Err(status) = self.initialized_for(call) {
+            return status;
+        }
+        let derivatives = match self.continuous(call) {
+            Ok(c) => c.derivatives,
+            Err(status) => return status,
+        };
+        if out.len() != derivatives.len {
+            return self.reject(call, format!("room for {} derivatives, the model has {}", out.len(), derivatives.len));
+        }
+        if self.state.phase != Phase::InitializationMode {
+            if let Err(status) = self.evaluate_continuous(call) {
+                return status;
+            }
+        } else if let Some(model) = self.state.model.as_mut() {
+            // In Initialization Mode the values hold the initial outputs; evaluate on a copy.
+            self.trial_values.clone_from(&self.state.values);
+            if let Err(e) = model.evaluate_derivatives(&self.definition.io, &mut self.trial_values, self.state.time, &self.logger) {
+                return self.reject(call, e.message);
+            }
+            out.copy_from_slice(self.trial_values.slice(derivatives));
+            return self.warned_status();
+        }
+        out.copy_from_slice(self.state.values.slice(derivatives));
+        self.warned_status()
+    }
+
+    /// The model has no event indicators: only `ni = 0` is a valid request.
+    pub fn get_event_indicators(&mut self, ni: usize) -> Status {
+        if let Err(status) = self.check_phase(Call::GetEventIndicators) {
+            return status;
+        }
+        if ni != 0 {
+            return self.reject(Call::GetEventIndicators, format!("{ni} event indicators asked for; the model has none"));
+        }
+        Status::Ok
+    }
+
+    /// The nominal value of each state, from the table.
+    pub fn get_nominals(&self, out: &mut [f64]) -> Status {
+        let call = Call::GetNominalsOfContinuousStates;
+        if let Err(status) = self.check_phase(call) {
+            return status;
+        }
+        let states = match self.continuous(call) {
+            Ok(c) => c.states,
+            Err(status) => return status,
+        };
+        if out.len() != states.len {
+            return self.reject(call, format!("room for {} nominals, the model has {}", out.len(), states.len));
+        }
+        for (k, x) in out.iter_mut().enumerate() {
+            *x = self.definition.variables[states.at(k).value_reference as usize].nominal.unwrap_or(1.0);
+        }
+        Status::Ok
+    }
+
+    pub fn enter_event_mode(&mut self) -> Status {
+        if let Err(status) = self.check_phase(Call::EnterEventMode) {
+            return status;
+        }
+        self.state.phase = Phase::EventMode;
+        Status::Ok
+    }
+
+    /// The model has no discrete states and no time events: nothing to update, no
+    /// next event (every field of `fmi2EventInfo` false).
+    pub fn new_discrete_states(&mut self) -> Status {
+        if let Err(status) = self.check_phase(Call::NewDiscreteStates) {
+            return status;
+        }
+        Status::Ok
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Status {
+        if let Err(status) = self.check_phase(Call::EnterContinuousTimeMode) {
+            return status;
+        }
+        self.state.phase = Phase::ContinuousTimeMode;
+        Status::Ok
+    }
+
+    /// The solver accepted a step; the model never asks for an event.
+    pub fn completed_integrator_step(&mut self) -> Status {
+        let call = Call::CompletedIntegratorStep;
+        if let Err(status) = self.check_phase(call) {
+            return status;
+        }
+        let Some(model) = self.state.model.as_mut() else {
+            return self.reject(call, "the model was not initialized");
+        };
+        if let Err(e) = model.completed_integrator_step(&self.definition.io, &self.state.values, self.state.time, &self.logger) {
+            return self.reject(call, e.message);
+        }
+        self.state.last_successful_time = self.state.time;
+        self.warned_status()
+    }
+
 }

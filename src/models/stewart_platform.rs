@@ -6,13 +6,13 @@ use serde::{Deserialize, Serialize};
 
 use crate::fmi::units;
 use crate::fmi::variables::IntegerVar;
-use crate::fmi::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+use crate::fmi::{ContinuousStates, Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
 use crate::physics::mechanics::{pose_dot, Geometry, PoseState};
 
 use super::parameters::{hydraulic_error, hydraulic_range, mechanics_error, parameter_error, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
-use crate::physics::plant::{Actuation, Flat, Inputs, Observation, Plant, PlantParamError, PlantParams, LEGS, N_STATE};
+use crate::physics::plant::{component_name, Actuation, Flat, Inputs, Observation, Plant, PlantParamError, PlantParams, LEGS, N_STATE, TWIST};
 
 const DOF: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
 
@@ -40,6 +40,61 @@ pub struct Io {
     tolerance: RealVar,
     macro_step: RealVar,
     max_rhs_per_ms: IntegerVar,
+    /// The 37 states and their derivatives (Model Exchange; read-only in CS).
+    continuous: ContinuousStates,
+}
+
+/// Name, unit, rate unit and nominal size of each of the plant's continuous states: the
+/// one place that reads the plant's flat state layout (`physics::plant`: pose,
+/// twist, four states per leg) for the FMI table. Nominals are the integrator's
+/// error scales at the default parameters (1 m, 1, 1 m/s, 1 rad/s, x_v,max,
+/// ω_v x_v,max, p_s).
+fn state_layout() -> Vec<(String, units::Unit, units::Unit, f64)> {
+    use units::*;
+    let nominal = integrator::scales(&Plant::new(&PlantParams::default()).expect("the default plant is valid"));
+    (0..N_STATE)
+        .map(|k| {
+            let (name, unit, rate) = if k < 3 {
+                (format!("position[{}]", k + 1), M, M_PER_S)
+            } else if k < TWIST {
+                (format!("quaternion[{}]", k - 2), ONE, PER_S)
+            } else if k < TWIST + 3 {
+                (format!("velocity[{}]", k - TWIST + 1), M_PER_S, M_PER_S2)
+            } else if k < LEGS {
+                (format!("omega[{}]", k - TWIST - 2), RAD_PER_S, RAD_PER_S2)
+            } else {
+                let (leg, j) = ((k - LEGS) / 4 + 1, (k - LEGS) % 4);
+                let (what, unit, rate) = [("x_v", M, M_PER_S), ("v_v", M_PER_S, M_PER_S2), ("pA", PA, PA_PER_S), ("pB", PA, PA_PER_S)][j];
+                (format!("leg[{leg}].{what}"), unit, rate)
+            };
+            (format!("state.{name}"), unit, rate, nominal[k])
+        })
+        .collect()
+}
+
+/// Declare the continuous states and, after them, their derivatives `der(…)`. The start
+/// state reads the inputs `held` (the load it holds), the derivatives every input.
+fn declare_continuous_states(d: &mut Declarations, held: &[RealArray], inputs: &[RealArray]) -> ContinuousStates {
+    let layout = state_layout();
+    let block = |vars: Vec<RealVar>| RealArray { first_slot: vars[0].slot, first_value_reference: vars[0].value_reference, len: vars.len() };
+    let states: Vec<RealVar> = layout
+        .iter()
+        .enumerate()
+        .map(|(k, (name, unit, _, nominal))| {
+            let text = format!("Continuous state: {} (Model Exchange; in CS the state after the last step)", component_name(k));
+            d.real(name, Spec::local().unit(*unit).nominal(*nominal).initial_depends_on(held).describe(text))
+        })
+        .collect();
+    let derivatives: Vec<RealVar> = layout
+        .iter()
+        .zip(&states)
+        .enumerate()
+        .map(|(k, ((name, _, rate, _), state))| {
+            let text = format!("Time derivative of {} (in CS: the integrator's last stage)", component_name(k));
+            d.real(&format!("der({name})"), Spec::local().unit(*rate).derivative_of(*state).initial_depends_on(inputs).describe(text))
+        })
+        .collect();
+    ContinuousStates { states: block(states), derivatives: block(derivatives) }
 }
 
 /// Plain-number copy of the parameters: serializable, rebuilds the [`Plant`].
@@ -167,6 +222,15 @@ impl StewartPlatform {
         values.set_array(io.spool, &spool);
         values.set_array(io.pose, pose.as_slice());
         values.set_array(io.pose_dot, rates.as_slice());
+        values.set_array(io.continuous.states, &y);
+        // The derivative the integrator ended its last step with (its 13-body terms held
+        // over the macro step), or, before any step, a full evaluation.
+        let rate = if self.stepper.last.state == y {
+            self.stepper.last.rate
+        } else {
+            plant.derivative(&y, inputs, None).map_err(|e| ModelError::error(format!("derivatives: {e}")))?
+        };
+        values.set_array(io.continuous.derivatives, &rate);
         Ok(())
     }
 
@@ -295,6 +359,8 @@ noise if its standard deviation is set).</p>"#,
                 "max_rhs_per_ms",
                 Spec::parameter(integrator::DEFAULT_MAX_RHS_PER_MS as f64).range(100.0, i32::MAX as f64).describe("Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it"),
             ),
+            // Last, so that every variable before keeps its value reference.
+            continuous: declare_continuous_states(d, &at_init, &[u, force_cmd, wrench_ext]),
         }
     }
 
@@ -372,6 +438,59 @@ noise if its standard deviation is set).</p>"#,
         }
         self.store(&y);
         self.write_outputs(&plant, io, values, &inputs, obs)
+    }
+
+    // Model Exchange: the same 37 states the CS integrator advances, the exact
+    // right-hand side (no held 13-body terms). No events: the end stops, the
+    // cavitation barrier and the relief valves are smooth functions of the state.
+
+    fn continuous_states(io: &Io) -> Option<ContinuousStates> {
+        Some(io.continuous)
+    }
+
+    fn get_continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(&self.flat());
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        let y: Flat = x.try_into().map_err(|_| ModelError::error(format!("{} states given, the plant has {N_STATE}", x.len())))?;
+        // The states must describe a pose (a quaternion of non-zero norm).
+        crate::physics::plant::PlantState::from_flat(&y).map_err(|e| ModelError::error(format!("states: {e}")))?;
+        self.store(&y);
+        Ok(())
+    }
+
+    /// Sensor noise is sampled once per communication step in CS; a host's solver
+    /// evaluates the outputs at points of its own choosing, where noise would be a
+    /// discontinuity at every evaluation. So ME outputs are the noise-free values.
+    fn start_model_exchange(&mut self, io: &Io, values: &mut Values, log: &Logger) -> Result<(), ModelError> {
+        let (sigma_length, sigma_pressure) = (values.get(io.sigma_length), values.get(io.sigma_pressure));
+        if sigma_length != 0.0 || sigma_pressure != 0.0 {
+            log.warning(&format!(
+                "Model Exchange: sensor noise (sigma_length = {sigma_length} m, sigma_pressure = {sigma_pressure} Pa) is \
+                 not applied: it is sampled per communication step, which Model Exchange has not; outputs are noise-free"
+            ));
+        }
+        self.length_noise = GaussianNoise::new(0, 0.0);
+        self.pressure_noise = GaussianNoise::new(0, 0.0);
+        Ok(())
+    }
+
+    fn evaluate_derivatives(&mut self, io: &Io, values: &mut Values, _time: f64, _log: &Logger) -> Result<(), ModelError> {
+        let plant = self.plant()?;
+        let inputs = self.inputs(io, values);
+        let y = self.flat();
+        // Kept in the stepper, which `write_outputs` takes the derivatives from: one evaluation.
+        plant.derivative_keeping(&y, &inputs, None, &mut self.stepper.last).map_err(|e| ModelError::error(e.to_string()))?;
+        self.write_outputs(&plant, io, values, &inputs, None)
+    }
+
+    fn completed_integrator_step(&mut self, io: &Io, values: &Values, time: f64, log: &Logger) -> Result<(), ModelError> {
+        let plant = self.plant()?;
+        let inputs = self.inputs(io, values);
+        let y = self.flat();
+        self.check_end_stops(&plant, &y, &inputs, time, log)?;
+        Ok(())
     }
 }
 

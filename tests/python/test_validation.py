@@ -74,8 +74,11 @@ def _assert_refused(fmu, c, log, free, *words):
 
 
 def test_instantiate_as_model_exchange_is_refused(fmu):
-    assert fmu.md.modelExchange is None, "the FMU declares Model Exchange; this test assumes CS only"
     c, log, free = _try_instantiate(fmu, b"me", h.fmi2ModelExchange, fmu.guid.encode())
+    if fmu.md.modelExchange is not None:  # the plant (tests/python/test_model_exchange.py)
+        assert c, f"fmi2Instantiate as Model Exchange returned NULL: {log}"
+        free(c)
+        return
     _assert_refused(fmu, c, log, free, "fmi2Instantiate", ("model exchange", "co-simulation"))
 
 
