@@ -13,6 +13,13 @@ fn main() {
         other => panic!("FMI 2.0 defines no binaries folder for target OS {other}"),
     };
     println!("cargo:rustc-env=FMI_PLATFORM={platform}{bits}");
+    // FMI 3.0 names the folder <arch>-<os> (x86_64-linux, aarch64-linux, x86_64-windows).
+    let arch = std::env::var("CARGO_CFG_TARGET_ARCH").expect("cargo sets CARGO_CFG_TARGET_ARCH");
+    let os3 = match os.as_str() {
+        "macos" => "darwin",
+        other => other,
+    };
+    println!("cargo:rustc-env=FMI3_PLATFORM={arch}-{os3}");
     println!("cargo:rustc-env=FMI_LIBRARY_PREFIX={prefix}");
     println!("cargo:rustc-env=FMI_LIBRARY_SUFFIX={suffix}");
     println!("cargo:rerun-if-changed=build.rs");

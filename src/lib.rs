@@ -3,8 +3,10 @@
 //!
 //! - [`fmi`]: the version-independent FMI core every FMU shares: the variable
 //!   table, the `Model` trait, units, logging, the FMU-state format, the instance core.
-//! - [`fmi2`]: FMI 2.0 Co-Simulation on that core: state machine, XML, the C
-//!   boundary (the only `unsafe` code lives in its `boundary` module).
+//! - [`fmi2`]: FMI 2.0 Co-Simulation and Model Exchange on that core: state machines,
+//!   XML, the C boundary (`unsafe` code lives only in its `boundary` module and FMI 3.0's).
+//! - [`fmi3`]: FMI 3.0 Co-Simulation from the same tables (arrays, phase table, XML, the
+//!   `fmi3*` functions in the same library).
 //! - [`models`]: one module per FMU, declaring its variables and wiring them to
 //!   the physics.
 //! - [`physics`], [`signals`]: the equations, plain Rust, no FMI.
@@ -16,6 +18,7 @@ pub mod analysis;
 pub mod control;
 pub mod fmi;
 pub mod fmi2;
+pub mod fmi3;
 pub mod models;
 pub mod physics;
 pub mod signals;

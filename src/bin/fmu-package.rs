@@ -10,6 +10,10 @@
 //! - `--binaries DIR` (repeatable) adds another platform's libraries, cross-built and
 //!   staged by `scripts/cross-build.sh` in a folder named like the FMU's platform folder
 //!   (`.../win64/<id>.dll`), beside this build's own;
+//! - the same for FMI 3.0: `modelDescription/fmi3/<id>.xml` and `<out3>/<id>.fmu`
+//!   (default `target/fmu3`), with the same library in `binaries/<arch>-<os>/` (one
+//!   library exports both APIs); `--binaries DIR` with an FMI 3.0 folder name
+//!   (`.../aarch64-linux/<id>.so`) adds to the FMI 3.0 FMUs;
 //! - `--check` writes nothing and fails if a checked-in description is stale.
 
 use std::fs;
@@ -20,6 +24,12 @@ use std::process::ExitCode;
 use zip::write::SimpleFileOptions;
 
 const PLATFORM: &str = env!("FMI_PLATFORM");
+const PLATFORM3: &str = env!("FMI3_PLATFORM");
+
+/// Which FMI version a staged platform folder belongs to, by its name's form.
+fn is_fmi3_folder(folder: &Path) -> bool {
+    folder.file_name().and_then(|n| n.to_str()).is_some_and(|n| n.contains('-'))
+}
 
 fn library_name(id: &str) -> String {
     format!("{}{id}{}", env!("FMI_LIBRARY_PREFIX"), env!("FMI_LIBRARY_SUFFIX"))
@@ -29,7 +39,7 @@ fn library_name(id: &str) -> String {
 /// (`.../win64/<id>.dll`), as (path in the FMU, bytes). It must hold exactly one `<id>.*`.
 fn staged_binary(id: &str, folder: &Path) -> Result<(String, Vec<u8>), String> {
     let platform = folder.file_name().and_then(|n| n.to_str()).ok_or("--binaries: no platform folder name")?;
-    if platform == PLATFORM {
+    if platform == PLATFORM || platform == PLATFORM3 {
         return Err(format!("{}: {PLATFORM} is this build's own platform", folder.display()));
     }
     let mut libraries: Vec<PathBuf> = fs::read_dir(folder)
@@ -51,6 +61,7 @@ fn package(
     lib_dir: &Path,
     staged: &[PathBuf],
     out_dir: &Path,
+    platform: &str,
 ) -> Result<PathBuf, String> {
     let id = fmu.model_identifier;
     let library = lib_dir.join(library_name(id));
@@ -66,7 +77,7 @@ fn package(
         .unix_permissions(0o644);
     let mut entries: Vec<(String, &[u8])> = vec![
         ("modelDescription.xml".into(), fmu.model_description_xml.as_bytes()),
-        (format!("binaries/{PLATFORM}/{}", library_name(id).trim_start_matches("lib")), &binary),
+        (format!("binaries/{platform}/{}", library_name(id).trim_start_matches("lib")), &binary),
     ];
     entries.extend(others.iter().map(|(name, bytes)| (name.clone(), bytes.as_slice())));
     entries.push(("documentation/index.html".into(), fmu.documentation_html.as_bytes()));
@@ -82,6 +93,7 @@ fn package(
 fn main() -> ExitCode {
     let mut lib_dir = PathBuf::from("target/release");
     let mut out_dir = PathBuf::from("target/fmu");
+    let mut out3_dir = PathBuf::from("target/fmu3");
     let mut staged: Vec<PathBuf> = Vec::new();
     let mut check = false;
     let mut args = std::env::args().skip(1);
@@ -90,9 +102,10 @@ fn main() -> ExitCode {
             "--lib-dir" => lib_dir = args.next().map(PathBuf::from).unwrap_or(lib_dir),
             "--binaries" => staged.extend(args.next().map(PathBuf::from)),
             "--out" => out_dir = args.next().map(PathBuf::from).unwrap_or(out_dir),
+            "--out3" => out3_dir = args.next().map(PathBuf::from).unwrap_or(out3_dir),
             "--check" => check = true,
             "-h" | "--help" => {
-                println!("usage: fmu-package [--lib-dir DIR] [--binaries DIR] [--out DIR] [--check]");
+                println!("usage: fmu-package [--lib-dir DIR] [--binaries DIR] [--out DIR] [--out3 DIR] [--check]");
                 return ExitCode::SUCCESS;
             }
             other => {
@@ -102,14 +115,24 @@ fn main() -> ExitCode {
         }
     }
     let descriptions_dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
+    let descriptions3_dir = descriptions_dir.join("fmi3");
     let mut failed = false;
     if !check {
-        if let Err(e) = fs::create_dir_all(&out_dir).and(fs::create_dir_all(&descriptions_dir)) {
+        let made = fs::create_dir_all(&out_dir)
+            .and(fs::create_dir_all(&out3_dir))
+            .and(fs::create_dir_all(&descriptions3_dir));
+        if let Err(e) = made {
             eprintln!("fmu-package: {e}");
             return ExitCode::FAILURE;
         }
     }
-    for fmu in stewart::models::all() {
+    let (staged3, staged2): (Vec<PathBuf>, Vec<PathBuf>) = staged.into_iter().partition(|f| is_fmi3_folder(f));
+    let versions = [
+        (stewart::models::all(), &descriptions_dir, &out_dir, PLATFORM, &staged2),
+        (stewart::models::all_fmi3(), &descriptions3_dir, &out3_dir, PLATFORM3, &staged3),
+    ];
+    for (fmus, descriptions_dir, out_dir, platform, staged) in versions {
+    for fmu in fmus {
         let xml_path = descriptions_dir.join(format!("{}.xml", fmu.model_identifier));
         if check {
             let current = fs::read_to_string(&xml_path).unwrap_or_default();
@@ -124,13 +147,14 @@ fn main() -> ExitCode {
             failed = true;
             continue;
         }
-        match package(&fmu, &lib_dir, &staged, &out_dir) {
+        match package(&fmu, &lib_dir, staged, out_dir, platform) {
             Ok(path) => println!("{} ({})", path.display(), fmu.guid),
             Err(e) => {
                 eprintln!("fmu-package: {e}");
                 failed = true;
             }
         }
+    }
     }
     if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
 }

@@ -44,7 +44,7 @@ struct HostSink {
     instance_name: CString,
 }
 
-fn c_text(text: &str) -> CString {
+pub(crate) fn c_text(text: &str) -> CString {
     CString::new(text.replace('\0', " ")).expect("NULs were replaced")
 }
 
@@ -68,9 +68,12 @@ impl LogSink for HostSink {
     }
 }
 
-/// What `fmi2Component` points to.
+/// What `fmi2Component` points to (and `fmi3Instance`: the FMI 3.0 boundary keeps the
+/// same instance, FMU-state list and string buffer, plus its array layout).
 pub struct Component<M: Model> {
     pub instance: Instance<M>,
+    /// The FMI 3.0 view of the table, for an instance made by `fmi3Instantiate…`.
+    pub layout3: Option<Arc<crate::fmi3::Layout>>,
     /// Keeps the strings `fmi2GetString` returned alive until the next call.
     strings: Vec<CString>,
     /// Every FMU state this instance handed out and the master has not freed. A state
@@ -78,6 +81,18 @@ pub struct Component<M: Model> {
     /// already freed one is refused without being read; `fmi2FreeInstance` frees what is
     /// left (FMI 2.0: freeing the instance frees everything the FMU allocated for it).
     states: Vec<*mut StateBox<M>>,
+}
+
+impl<M: Model> Component<M> {
+    pub fn new(instance: Instance<M>, layout3: Option<Arc<crate::fmi3::Layout>>) -> Self {
+        Component { instance, layout3, strings: Vec::new(), states: Vec::new() }
+    }
+
+    /// Keep `texts` alive as C strings until the next call, and return pointers to them.
+    pub fn keep_strings(&mut self, texts: &[&str]) -> Vec<*const c_char> {
+        self.strings = texts.iter().map(|t| c_text(t)).collect();
+        self.strings.iter().map(|s| s.as_ptr()).collect()
+    }
 }
 
 impl<M: Model> Drop for Component<M> {
@@ -114,14 +129,14 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
 /// `c` is null or a pointer returned by `instantiate::<M>` and not yet freed, and no
 /// other reference to it is live: the host calls one instance from one thread at a
 /// time (FMI 2.0, section 2.1.5).
-unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Component<M>> {
+pub(crate) unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Component<M>> {
     // SAFETY: the function's contract; `instantiate` made `c` from a `Box<Component<M>>`.
     unsafe { (c as *mut Component<M>).as_mut() }
 }
 
 /// Run `body` on the component (an `fmi2Error` for a null handle), with no panic
 /// escaping: a panic marks the instance fatal, is logged, and returns `fmi2Fatal`.
-fn guarded<M: Model>(
+pub(crate) fn guarded<M: Model>(
     component: Option<&mut Component<M>>,
     function: &str,
     body: impl FnOnce(&mut Component<M>) -> Status,
@@ -159,7 +174,7 @@ pub unsafe fn with_component<M: Model>(
 ///
 /// # Safety
 /// A non-null `ptr` points to `n` valid elements.
-unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if ptr.is_null() {
@@ -172,7 +187,7 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
 
 /// # Safety
 /// A non-null `ptr` points to `n` valid, writable elements.
-unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if ptr.is_null() {
@@ -185,7 +200,7 @@ unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
 
 /// # Safety
 /// A non-null `s` is a NUL-terminated string.
-unsafe fn text(s: fmi2String) -> Option<String> {
+pub(crate) unsafe fn text(s: fmi2String) -> Option<String> {
     if s.is_null() {
         None
     } else {
@@ -194,7 +209,7 @@ unsafe fn text(s: fmi2String) -> Option<String> {
     }
 }
 
-fn null_argument<M: Model>(instance: &Instance<M>, call: Call, what: &str) -> Status {
+pub(crate) fn null_argument<M: Model>(instance: &Instance<M>, call: Call, what: &str) -> Status {
     instance.reject(call, format!("{what} is a null pointer"))
 }
 
@@ -264,8 +279,7 @@ pub unsafe fn instantiate<M: Model>(
             ));
             return std::ptr::null_mut();
         }
-        let component =
-            Box::new(Component { instance: Instance::of_type(&definition, logger, kind), strings: Vec::new(), states: Vec::new() });
+        let component = Box::new(Component::new(Instance::of_type(&definition, logger, kind), None));
         Box::into_raw(component) as fmi2Component
     }));
     created.unwrap_or(std::ptr::null_mut())
@@ -871,8 +885,8 @@ macro_rules! __fmi2_export {
     (@one unsafe $name:ident ($($arg:ident: $ty:ty),*) $ret:ty, $check:ident, $body:expr) => {
         #[no_mangle]
         pub unsafe extern "C" fn $name($($arg: $ty),*) -> $ret {
-            // SAFETY: the host calls this symbol under the FMI 2.0 contract of its
-            // name, which is the `# Safety` contract of the function it forwards to.
+            // SAFETY: the host calls this symbol under the FMI contract of its name
+            // (2.0 or 3.0), which is the `# Safety` contract of the function it forwards to.
             unsafe { $body }
         }
         const _: $check = Some($name);
@@ -893,6 +907,9 @@ macro_rules! __fmi2_export {
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
+        // FMI 3.0: the fmi3* functions, beside these (crate::fmi3::boundary).
+        $crate::__fmi3_exports!($model);
+
         mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use $crate::fmi2::boundary as b;

@@ -1,0 +1,609 @@
+//! The thin FMI 3.0 C boundary: the `fmi3*` functions of one model, beside the
+//! `fmi2*` ones in the same library (the names differ, so one cdylib serves both
+//! versions; each FMU's modelDescription.xml tells the host which to call).
+//!
+//! An `fmi3Instance` is the same [`Component`] as an `fmi2Component`, with the FMI 3.0
+//! [`Layout`](super::Layout): so the FMU-state functions, the panic containment
+//! ([`guarded`]) and the pointer checks are the FMI 2.0 boundary's, and `unsafe` is
+//! again only where a raw pointer becomes a slice, string or reference. Statuses share
+//! their numbers (`fmi3OK` = `fmi2OK` = 0 … `fmi3Fatal` = `fmi2Fatal` = 4).
+#![allow(unsafe_code)]
+
+use std::ffi::c_char;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use fmi_sys::fmi3::*;
+
+use super::instance::{self as i3, Call3};
+use super::Definition3;
+use crate::fmi::logging::{Category, LogSink, Logger, NoSink};
+use crate::fmi::{Model, Status};
+use crate::fmi2::boundary::{self as b2, c_text, component, guarded, slice, slice_mut, text, Component};
+use crate::fmi2::instance::{Call, Instance, InterfaceType};
+
+fn to_c(status: fmi_sys::fmi2::fmi2Status) -> fmi3Status {
+    status as fmi3Status
+}
+
+fn status_to_c(status: Status) -> fmi3Status {
+    to_c(b2::status_to_c(status))
+}
+
+/// The engine names the FMI 2.0 function in its messages; the host called the FMI 3.0 one.
+fn fmi3_names(message: &str) -> String {
+    message
+        .replace("fmi2SetupExperiment", "fmi3EnterInitializationMode")
+        .replace("FMUstate", "FMUState")
+        .replace("fmi2", "fmi3")
+}
+
+/// The host's `logMessage` callback (FMI 3.0 passes the message itself, no format).
+struct HostSink {
+    callback: fmi3LogMessageCallback,
+    environment: fmi3InstanceEnvironment,
+}
+
+impl LogSink for HostSink {
+    fn log(&self, status: Status, category: Category, message: &str) {
+        let Some(callback) = self.callback else { return };
+        let category = c_text(category.name());
+        let message = c_text(&fmi3_names(message));
+        // SAFETY: the host gave this callback and environment at instantiation and they
+        // stay valid until fmi3FreeInstance; both strings are NUL-terminated.
+        unsafe { callback(self.environment, status_to_c(status), category.as_ptr(), message.as_ptr()) };
+    }
+}
+
+fn with<M: Model>(component: Option<&mut Component<M>>, function: &str, body: impl FnOnce(&mut Component<M>) -> Status) -> fmi3Status {
+    to_c(guarded(component, function, body))
+}
+
+pub fn get_version() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// # Safety
+/// The arguments follow `fmi3InstantiateCoSimulation`'s contract: each string is null
+/// or NUL-terminated, `required` points to `n_required` value references.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate_co_simulation<M: Model>(
+    instance_name: fmi3String,
+    token: fmi3String,
+    _resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    logging_on: fmi3Boolean,
+    event_mode_used: fmi3Boolean,
+    early_return_allowed: fmi3Boolean,
+    _required: *const fmi3ValueReference,
+    n_required: usize,
+    environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    _intermediate_update: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    let created = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: `instanceName` is null or NUL-terminated (the contract).
+        let name = unsafe { text(instance_name) }.unwrap_or_default();
+        let sink: Box<dyn LogSink> = match log_message {
+            Some(_) => Box::new(HostSink { callback: log_message, environment }),
+            None => Box::new(NoSink),
+        };
+        let logger = Logger::new(sink, logging_on);
+        let refuse = |why: String| {
+            logger.error(&format!("fmi3InstantiateCoSimulation: {why}"));
+            std::ptr::null_mut()
+        };
+        if name.is_empty() {
+            return refuse("instanceName is missing or empty".into());
+        }
+        if event_mode_used {
+            return refuse(format!("{} has no event mode (hasEventMode=\"false\")", M::INFO.model_identifier));
+        }
+        if early_return_allowed || n_required > 0 {
+            logger.event("fmi3InstantiateCoSimulation: early return and intermediate variables are not provided; steps run whole");
+        }
+        // Built per instance and owned by it, never in a static (see the FMI 2.0 boundary).
+        let definition = Definition3::<M>::new();
+        // SAFETY: `instantiationToken` is null or NUL-terminated (the contract).
+        let given = unsafe { text(token) }.unwrap_or_default();
+        if given != definition.instantiation_token() {
+            return refuse(format!(
+                "instantiationToken {given:?} does not match this FMU's {}; the modelDescription.xml is from another build",
+                definition.instantiation_token()
+            ));
+        }
+        let instance = Instance::of_type(&definition.engine, logger, InterfaceType::CoSimulation);
+        Box::into_raw(Box::new(Component::new(instance, Some(definition.layout)))) as fmi3Instance
+    }));
+    created.unwrap_or(std::ptr::null_mut())
+}
+
+/// `fmi3InstantiateModelExchange` and `…ScheduledExecution`: not provided; says so
+/// through the callback if there is one.
+///
+/// # Safety
+/// `log_message`, if set, is callable with `environment`.
+pub unsafe fn refuse_instantiation<M: Model>(
+    function: &str,
+    environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let sink = HostSink { callback: log_message, environment };
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        sink.log(
+            Status::Error,
+            Category::Error,
+            &format!("{function}: the FMI 3.0 {} FMU provides Co-Simulation only", M::INFO.model_identifier),
+        )
+    }));
+    std::ptr::null_mut()
+}
+
+/// # Safety
+/// `c` is null or a live instance of `M` made by this module.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn enter_initialization_mode<M: Model>(
+    c: fmi3Instance,
+    tolerance_defined: fmi3Boolean,
+    tolerance: fmi3Float64,
+    start_time: fmi3Float64,
+    stop_time_defined: fmi3Boolean,
+    stop_time: fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, "fmi3EnterInitializationMode", |comp| {
+        i3::enter_initialization_mode(
+            &mut comp.instance,
+            tolerance_defined.then_some(tolerance),
+            start_time,
+            stop_time_defined.then_some(stop_time),
+        )
+    })
+}
+
+/// # Safety
+/// `c` is null or a live instance of `M` made by this module.
+pub unsafe fn simple_call<M: Model>(c: fmi3Instance, call: Call3) -> fmi3Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, call.name(), |comp| {
+        comp.instance.logger.call(|| call.name().to_string());
+        if let Err(status) = i3::check(&comp.instance, call) {
+            return status;
+        }
+        match call {
+            Call3::ExitInitializationMode => comp.instance.exit_initialization_mode(),
+            Call3::Terminate => comp.instance.terminate(),
+            Call3::Reset => comp.instance.reset(),
+            other => comp.instance.reject(Call::Get, format!("{} is not a simple call", other.name())),
+        }
+    })
+}
+
+/// The array layout of an instance made by `fmi3InstantiateCoSimulation`.
+fn layout<M: Model>(comp: &Component<M>) -> std::sync::Arc<super::Layout> {
+    comp.layout3.clone().expect("an fmi3Instance is made with its layout")
+}
+
+macro_rules! accessor {
+    (get $name:ident, $c:ty, $rust:ty, $engine:path, $to_c:expr) => {
+        /// # Safety
+        /// `c` is null or a live instance of `M`; `vr` points to `nvr` value references,
+        /// `values` to `n_values` writable values.
+        pub unsafe fn $name<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut $c, n_values: usize) -> fmi3Status {
+            // SAFETY: `c`'s contract.
+            let component = unsafe { component::<M>(c) };
+            with(component, stringify!($name), |comp| {
+                // SAFETY: the arrays' lengths are the contract's.
+                let (Some(vr), Some(values)) = (unsafe { (slice(vr, nvr), slice_mut(values, n_values)) }) else {
+                    return comp.instance.reject(Call::Get, "valueReferences or values is a null pointer");
+                };
+                let layout = layout(comp);
+                let mut buffer: Vec<$rust> = vec![Default::default(); n_values];
+                let status = $engine(&mut comp.instance, &layout, vr, &mut buffer);
+                if status <= Status::Warning {
+                    for (out, x) in values.iter_mut().zip(buffer) {
+                        *out = $to_c(x);
+                    }
+                }
+                status
+            })
+        }
+    };
+    (set $name:ident, $c:ty, $engine:path, $from_c:expr) => {
+        /// # Safety
+        /// `c` is null or a live instance of `M`; `vr` points to `nvr` value references,
+        /// `values` to `n_values` values.
+        pub unsafe fn $name<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const $c, n_values: usize) -> fmi3Status {
+            // SAFETY: `c`'s contract.
+            let component = unsafe { component::<M>(c) };
+            with(component, stringify!($name), |comp| {
+                // SAFETY: the arrays' lengths are the contract's.
+                let (Some(vr), Some(values)) = (unsafe { (slice(vr, nvr), slice(values, n_values)) }) else {
+                    return comp.instance.reject(Call::Set, "valueReferences or values is a null pointer");
+                };
+                comp.instance.logger.call(|| format!("{}(vr {vr:?})", stringify!($name)));
+                let layout = layout(comp);
+                let converted: Vec<_> = values.iter().map(|&x| $from_c(x)).collect();
+                $engine(&mut comp.instance, &layout, vr, &converted)
+            })
+        }
+    };
+}
+
+accessor!(get get_float64, fmi3Float64, f64, i3::get_float64, |x| x);
+accessor!(set set_float64, fmi3Float64, i3::set_float64, |x| x);
+accessor!(get get_int32, fmi3Int32, i32, i3::get_int32, |x| x);
+accessor!(set set_int32, fmi3Int32, i3::set_int32, |x| x);
+accessor!(get get_boolean, fmi3Boolean, bool, i3::get_boolean, |x| x);
+accessor!(set set_boolean, fmi3Boolean, i3::set_boolean, |x| x);
+
+/// # Safety
+/// As for the other getters; the strings stay valid until the next call on the instance.
+pub unsafe fn get_string<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *mut fmi3String, n_values: usize) -> fmi3Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, "fmi3GetString", |comp| {
+        // SAFETY: the arrays' lengths are the contract's.
+        let (Some(vr), Some(values)) = (unsafe { (slice(vr, nvr), slice_mut(values, n_values)) }) else {
+            return comp.instance.reject(Call::Get, "valueReferences or values is a null pointer");
+        };
+        if let Err(status) = i3::check(&comp.instance, Call3::Get) {
+            return status;
+        }
+        if vr.len() != n_values {
+            return comp.instance.reject(Call::Get, format!("nValues = {n_values} for {} scalar strings", vr.len()));
+        }
+        let texts: Vec<String> = match comp.instance.get_string(vr) {
+            Ok((texts, _)) => texts.iter().map(|t| t.to_string()).collect(),
+            Err(status) => return status,
+        };
+        let refs: Vec<&str> = texts.iter().map(String::as_str).collect();
+        for (out, p) in values.iter_mut().zip(comp.keep_strings(&refs)) {
+            *out = p;
+        }
+        Status::Ok
+    })
+}
+
+/// # Safety
+/// `c` is null or a live instance of `M`; `values` points to `n_values` strings, each
+/// null or NUL-terminated.
+pub unsafe fn set_string<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, values: *const fmi3String, n_values: usize) -> fmi3Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, "fmi3SetString", |comp| {
+        // SAFETY: the arrays' lengths are the contract's.
+        let (Some(vr), Some(values)) = (unsafe { (slice(vr, nvr), slice(values, n_values)) }) else {
+            return comp.instance.reject(Call::Set, "valueReferences or values is a null pointer");
+        };
+        if let Err(status) = i3::check(&comp.instance, Call3::Set) {
+            return status;
+        }
+        if vr.len() != n_values {
+            return comp.instance.reject(Call::Set, format!("nValues = {n_values} for {} scalar strings", vr.len()));
+        }
+        // SAFETY: each string is null or NUL-terminated (the contract).
+        let owned: Vec<String> = values.iter().map(|&s| unsafe { text(s) }.unwrap_or_default()).collect();
+        comp.instance.set_string(vr, &owned)
+    })
+}
+
+/// The getters and setters of types this FMU has no variables of (Float32, the other
+/// integer widths, Binary, Clock): an empty request is fine, any value reference is an
+/// error naming the type.
+///
+/// # Safety
+/// `c` is null or a live instance of `M`.
+pub unsafe fn no_variables_of_type<M: Model>(c: fmi3Instance, function: &str, nvr: usize) -> fmi3Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, function, |comp| {
+        if nvr == 0 {
+            return Status::Ok;
+        }
+        let ty = function.trim_start_matches("fmi3Get").trim_start_matches("fmi3Set");
+        comp.instance.logger.error(&format!("{function}: {} has no variable of type {ty}", M::INFO.model_identifier));
+        Status::Error
+    })
+}
+
+/// # Safety
+/// `c` is null or a live instance of `M`; the four out-pointers are null or writable.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn do_step<M: Model>(
+    c: fmi3Instance,
+    current_communication_point: fmi3Float64,
+    communication_step_size: fmi3Float64,
+    _no_set_fmu_state_prior: fmi3Boolean,
+    event_handling_needed: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    early_return: *mut fmi3Boolean,
+    last_successful_time: *mut fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, "fmi3DoStep", |comp| {
+        // SAFETY: each is null or writable (the contract).
+        let (Some(event), Some(terminate), Some(early), Some(last)) = (unsafe {
+            (event_handling_needed.as_mut(), terminate_simulation.as_mut(), early_return.as_mut(), last_successful_time.as_mut())
+        }) else {
+            return comp.instance.reject(Call::DoStep, "an output argument of fmi3DoStep is a null pointer");
+        };
+        comp.instance.logger.call(|| format!("fmi3DoStep(t = {current_communication_point}, h = {communication_step_size})"));
+        let (status, outcome) = i3::do_step(&mut comp.instance, current_communication_point, communication_step_size);
+        *event = false;
+        *early = false;
+        *terminate = outcome.terminate_simulation;
+        *last = outcome.last_successful_time;
+        status
+    })
+}
+
+/// # Safety
+/// `c` is null or a live instance of `M`.
+pub unsafe fn unsupported<M: Model>(c: fmi3Instance, function: &str, why: &str) -> fmi3Status {
+    // SAFETY: `c`'s contract is the FMI 2.0 boundary's.
+    to_c(unsafe { b2::unsupported::<M>(c, function, why) })
+}
+
+/// `fmi3SetDebugLogging`: the FMI 2.0 function's work (the same categories).
+///
+/// # Safety
+/// `c` is null or a live instance of `M`; `categories` points to `n` strings.
+pub unsafe fn set_debug_logging<M: Model>(c: fmi3Instance, on: fmi3Boolean, n: usize, categories: *const fmi3String) -> fmi3Status {
+    // SAFETY: the same contract as fmi2SetDebugLogging's (fmi3String is fmi2String).
+    to_c(unsafe { b2::set_debug_logging::<M>(c, on as i32, n, categories) })
+}
+
+/// The FMU-state functions are the FMI 2.0 ones: the same instance, list of states,
+/// byte format (with the instantiation token in place of the GUID).
+///
+/// # Safety
+/// As `fmi3GetFMUState` and its siblings: `c` a live instance of `M`, the state
+/// pointers null or valid.
+pub unsafe fn fmu_state<M: Model>(c: fmi3Instance, op: StateOp) -> fmi3Status {
+    // SAFETY: each forwards the caller's contract unchanged; the pointer types are the
+    // same C types (void*, size_t; fmi3Byte and fmi2Byte are both one byte).
+    to_c(unsafe {
+        match op {
+            StateOp::Get(state) => b2::get_fmu_state::<M>(c, state),
+            StateOp::Set(state) => b2::set_fmu_state::<M>(c, state),
+            StateOp::Free(state) => b2::free_fmu_state::<M>(c, state),
+            StateOp::Size(state, size) => b2::serialized_fmu_state_size::<M>(c, state, size),
+            StateOp::Serialize(state, bytes, size) => b2::serialize_fmu_state::<M>(c, state, bytes as *mut _, size),
+            StateOp::Deserialize(bytes, size, state) => b2::deserialize_fmu_state::<M>(c, bytes as *const _, size, state),
+        }
+    })
+}
+
+/// One FMU-state call and its arguments.
+pub enum StateOp {
+    Get(*mut fmi3FMUState),
+    Set(fmi3FMUState),
+    Free(*mut fmi3FMUState),
+    Size(fmi3FMUState, *mut usize),
+    Serialize(fmi3FMUState, *mut fmi3Byte, usize),
+    Deserialize(*const fmi3Byte, usize, *mut fmi3FMUState),
+}
+
+/// # Safety
+/// `c` is null or a live instance of `M`; it is invalid afterwards.
+pub unsafe fn free_instance<M: Model>(c: fmi3Instance) {
+    // SAFETY: the contract is fmi2FreeInstance's.
+    unsafe { b2::free_instance::<M>(c) }
+}
+
+/// Export the FMI 3.0 functions of one model (all of the standard's, those of
+/// interface types or features the FMU does not have answering with an error and a
+/// message). Expanded by [`export_fmu!`](crate::export_fmu) beside the FMI 2.0 table.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_exports {
+    ($model:ty) => {
+        mod fmi3_exports {
+            #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+            use $crate::fmi3::boundary as b;
+            use $crate::fmi3::boundary::StateOp;
+            use $crate::fmi3::instance::Call3;
+            use $crate::fmi_sys::fmi3::*;
+            type M = $model;
+            type I = fmi3Instance;
+            type Text = *const ::std::ffi::c_char;
+            type VRs = *const fmi3ValueReference;
+            type VR = fmi3ValueReference;
+            type F64 = fmi3Float64;
+            type Bool = fmi3Boolean;
+            type Env = fmi3InstanceEnvironment;
+            type Log = fmi3LogMessageCallback;
+            const ME: &str = "Model Exchange is not provided through FMI 3.0 (the FMI 2.0 interface has it)";
+            const CLOCKS: &str = "the FMU has no clocks";
+
+            $crate::__fmi2_export! {
+                safe fn fmi3GetVersion() -> Text, checked by fmi3GetVersionTYPE => b::get_version();
+                unsafe fn fmi3SetDebugLogging(c: I, on: Bool, n: usize, categories: *const fmi3String) -> fmi3Status,
+                    checked by fmi3SetDebugLoggingTYPE => b::set_debug_logging::<M>(c, on, n, categories);
+
+                unsafe fn fmi3InstantiateModelExchange(
+                    _name: fmi3String, _token: fmi3String, _resources: fmi3String, _visible: Bool, _logging_on: Bool,
+                    env: Env, log: Log,
+                ) -> fmi3Instance,
+                    checked by fmi3InstantiateModelExchangeTYPE => b::refuse_instantiation::<M>("fmi3InstantiateModelExchange", env, log);
+                unsafe fn fmi3InstantiateCoSimulation(
+                    name: fmi3String, token: fmi3String, resources: fmi3String, visible: Bool, logging_on: Bool,
+                    event_mode_used: Bool, early_return_allowed: Bool, required: VRs, n_required: usize,
+                    env: Env, log: Log, intermediate: fmi3IntermediateUpdateCallback,
+                ) -> fmi3Instance,
+                    checked by fmi3InstantiateCoSimulationTYPE
+                    => b::instantiate_co_simulation::<M>(name, token, resources, visible, logging_on, event_mode_used,
+                        early_return_allowed, required, n_required, env, log, intermediate);
+                unsafe fn fmi3InstantiateScheduledExecution(
+                    _name: fmi3String, _token: fmi3String, _resources: fmi3String, _visible: Bool, _logging_on: Bool,
+                    env: Env, log: Log, _clock_update: fmi3ClockUpdateCallback,
+                    _lock: fmi3LockPreemptionCallback, _unlock: fmi3UnlockPreemptionCallback,
+                ) -> fmi3Instance,
+                    checked by fmi3InstantiateScheduledExecutionTYPE => b::refuse_instantiation::<M>("fmi3InstantiateScheduledExecution", env, log);
+                unsafe fn fmi3FreeInstance(c: I) -> (), checked by fmi3FreeInstanceTYPE => b::free_instance::<M>(c);
+
+                unsafe fn fmi3EnterInitializationMode(c: I, tol_defined: Bool, tol: F64, start: F64, stop_defined: Bool, stop: F64) -> fmi3Status,
+                    checked by fmi3EnterInitializationModeTYPE => b::enter_initialization_mode::<M>(c, tol_defined, tol, start, stop_defined, stop);
+                unsafe fn fmi3ExitInitializationMode(c: I) -> fmi3Status,
+                    checked by fmi3ExitInitializationModeTYPE => b::simple_call::<M>(c, Call3::ExitInitializationMode);
+                unsafe fn fmi3EnterEventMode(c: I) -> fmi3Status,
+                    checked by fmi3EnterEventModeTYPE => b::unsupported::<M>(c, "fmi3EnterEventMode", "the FMU has no event mode (hasEventMode=\"false\")");
+                unsafe fn fmi3Terminate(c: I) -> fmi3Status, checked by fmi3TerminateTYPE => b::simple_call::<M>(c, Call3::Terminate);
+                unsafe fn fmi3Reset(c: I) -> fmi3Status, checked by fmi3ResetTYPE => b::simple_call::<M>(c, Call3::Reset);
+
+                unsafe fn fmi3GetFloat32(c: I, _vr: VRs, n: usize, _v: *mut fmi3Float32, _nv: usize) -> fmi3Status,
+                    checked by fmi3GetFloat32TYPE => b::no_variables_of_type::<M>(c, "fmi3GetFloat32", n);
+                unsafe fn fmi3GetFloat64(c: I, vr: VRs, n: usize, v: *mut fmi3Float64, nv: usize) -> fmi3Status,
+                    checked by fmi3GetFloat64TYPE => b::get_float64::<M>(c, vr, n, v, nv);
+                unsafe fn fmi3GetInt8(c: I, _vr: VRs, n: usize, _v: *mut fmi3Int8, _nv: usize) -> fmi3Status,
+                    checked by fmi3GetInt8TYPE => b::no_variables_of_type::<M>(c, "fmi3GetInt8", n);
+                unsafe fn fmi3GetUInt8(c: I, _vr: VRs, n: usize, _v: *mut fmi3UInt8, _nv: usize) -> fmi3Status,
+                    checked by fmi3GetUInt8TYPE => b::no_variables_of_type::<M>(c, "fmi3GetUInt8", n);
+                unsafe fn fmi3GetInt16(c: I, _vr: VRs, n: usize, _v: *mut fmi3Int16, _nv: usize) -> fmi3Status,
+                    checked by fmi3GetInt16TYPE => b::no_variables_of_type::<M>(c, "fmi3GetInt16", n);
+                unsafe fn fmi3GetUInt16(c: I, _vr: VRs, n: usize, _v: *mut fmi3UInt16, _nv: usize) -> fmi3Status,
+                    checked by fmi3GetUInt16TYPE => b::no_variables_of_type::<M>(c, "fmi3GetUInt16", n);
+                unsafe fn fmi3GetInt32(c: I, vr: VRs, n: usize, v: *mut fmi3Int32, nv: usize) -> fmi3Status,
+                    checked by fmi3GetInt32TYPE => b::get_int32::<M>(c, vr, n, v, nv);
+                unsafe fn fmi3GetUInt32(c: I, _vr: VRs, n: usize, _v: *mut fmi3UInt32, _nv: usize) -> fmi3Status,
+                    checked by fmi3GetUInt32TYPE => b::no_variables_of_type::<M>(c, "fmi3GetUInt32", n);
+                unsafe fn fmi3GetInt64(c: I, _vr: VRs, n: usize, _v: *mut fmi3Int64, _nv: usize) -> fmi3Status,
+                    checked by fmi3GetInt64TYPE => b::no_variables_of_type::<M>(c, "fmi3GetInt64", n);
+                unsafe fn fmi3GetUInt64(c: I, _vr: VRs, n: usize, _v: *mut fmi3UInt64, _nv: usize) -> fmi3Status,
+                    checked by fmi3GetUInt64TYPE => b::no_variables_of_type::<M>(c, "fmi3GetUInt64", n);
+                unsafe fn fmi3GetBoolean(c: I, vr: VRs, n: usize, v: *mut fmi3Boolean, nv: usize) -> fmi3Status,
+                    checked by fmi3GetBooleanTYPE => b::get_boolean::<M>(c, vr, n, v, nv);
+                unsafe fn fmi3GetString(c: I, vr: VRs, n: usize, v: *mut fmi3String, nv: usize) -> fmi3Status,
+                    checked by fmi3GetStringTYPE => b::get_string::<M>(c, vr, n, v, nv);
+                unsafe fn fmi3GetBinary(c: I, _vr: VRs, n: usize, _sizes: *mut usize, _v: *mut fmi3Binary, _nv: usize) -> fmi3Status,
+                    checked by fmi3GetBinaryTYPE => b::no_variables_of_type::<M>(c, "fmi3GetBinary", n);
+                unsafe fn fmi3GetClock(c: I, _vr: VRs, n: usize, _v: *mut fmi3Clock) -> fmi3Status,
+                    checked by fmi3GetClockTYPE => b::no_variables_of_type::<M>(c, "fmi3GetClock", n);
+
+                unsafe fn fmi3SetFloat32(c: I, _vr: VRs, n: usize, _v: *const fmi3Float32, _nv: usize) -> fmi3Status,
+                    checked by fmi3SetFloat32TYPE => b::no_variables_of_type::<M>(c, "fmi3SetFloat32", n);
+                unsafe fn fmi3SetFloat64(c: I, vr: VRs, n: usize, v: *const fmi3Float64, nv: usize) -> fmi3Status,
+                    checked by fmi3SetFloat64TYPE => b::set_float64::<M>(c, vr, n, v, nv);
+                unsafe fn fmi3SetInt8(c: I, _vr: VRs, n: usize, _v: *const fmi3Int8, _nv: usize) -> fmi3Status,
+                    checked by fmi3SetInt8TYPE => b::no_variables_of_type::<M>(c, "fmi3SetInt8", n);
+                unsafe fn fmi3SetUInt8(c: I, _vr: VRs, n: usize, _v: *const fmi3UInt8, _nv: usize) -> fmi3Status,
+                    checked by fmi3SetUInt8TYPE => b::no_variables_of_type::<M>(c, "fmi3SetUInt8", n);
+                unsafe fn fmi3SetInt16(c: I, _vr: VRs, n: usize, _v: *const fmi3Int16, _nv: usize) -> fmi3Status,
+                    checked by fmi3SetInt16TYPE => b::no_variables_of_type::<M>(c, "fmi3SetInt16", n);
+                unsafe fn fmi3SetUInt16(c: I, _vr: VRs, n: usize, _v: *const fmi3UInt16, _nv: usize) -> fmi3Status,
+                    checked by fmi3SetUInt16TYPE => b::no_variables_of_type::<M>(c, "fmi3SetUInt16", n);
+                unsafe fn fmi3SetInt32(c: I, vr: VRs, n: usize, v: *const fmi3Int32, nv: usize) -> fmi3Status,
+                    checked by fmi3SetInt32TYPE => b::set_int32::<M>(c, vr, n, v, nv);
+                unsafe fn fmi3SetUInt32(c: I, _vr: VRs, n: usize, _v: *const fmi3UInt32, _nv: usize) -> fmi3Status,
+                    checked by fmi3SetUInt32TYPE => b::no_variables_of_type::<M>(c, "fmi3SetUInt32", n);
+                unsafe fn fmi3SetInt64(c: I, _vr: VRs, n: usize, _v: *const fmi3Int64, _nv: usize) -> fmi3Status,
+                    checked by fmi3SetInt64TYPE => b::no_variables_of_type::<M>(c, "fmi3SetInt64", n);
+                unsafe fn fmi3SetUInt64(c: I, _vr: VRs, n: usize, _v: *const fmi3UInt64, _nv: usize) -> fmi3Status,
+                    checked by fmi3SetUInt64TYPE => b::no_variables_of_type::<M>(c, "fmi3SetUInt64", n);
+                unsafe fn fmi3SetBoolean(c: I, vr: VRs, n: usize, v: *const fmi3Boolean, nv: usize) -> fmi3Status,
+                    checked by fmi3SetBooleanTYPE => b::set_boolean::<M>(c, vr, n, v, nv);
+                unsafe fn fmi3SetString(c: I, vr: VRs, n: usize, v: *const fmi3String, nv: usize) -> fmi3Status,
+                    checked by fmi3SetStringTYPE => b::set_string::<M>(c, vr, n, v, nv);
+                unsafe fn fmi3SetBinary(c: I, _vr: VRs, n: usize, _sizes: *const usize, _v: *const fmi3Binary, _nv: usize) -> fmi3Status,
+                    checked by fmi3SetBinaryTYPE => b::no_variables_of_type::<M>(c, "fmi3SetBinary", n);
+                unsafe fn fmi3SetClock(c: I, _vr: VRs, n: usize, _v: *const fmi3Clock) -> fmi3Status,
+                    checked by fmi3SetClockTYPE => b::no_variables_of_type::<M>(c, "fmi3SetClock", n);
+
+                unsafe fn fmi3GetNumberOfVariableDependencies(c: I, _vr: VR, _n: *mut usize) -> fmi3Status,
+                    checked by fmi3GetNumberOfVariableDependenciesTYPE
+                    => b::unsupported::<M>(c, "fmi3GetNumberOfVariableDependencies", "the dependencies are in modelDescription.xml only");
+                unsafe fn fmi3GetVariableDependencies(
+                    c: I, _dependent: VR, _ed: *mut usize, _independents: *mut VR, _ei: *mut usize, _kinds: *mut fmi3DependencyKind, _n: usize,
+                ) -> fmi3Status,
+                    checked by fmi3GetVariableDependenciesTYPE
+                    => b::unsupported::<M>(c, "fmi3GetVariableDependencies", "the dependencies are in modelDescription.xml only");
+
+                unsafe fn fmi3GetFMUState(c: I, state: *mut fmi3FMUState) -> fmi3Status,
+                    checked by fmi3GetFMUStateTYPE => b::fmu_state::<M>(c, StateOp::Get(state));
+                unsafe fn fmi3SetFMUState(c: I, state: fmi3FMUState) -> fmi3Status,
+                    checked by fmi3SetFMUStateTYPE => b::fmu_state::<M>(c, StateOp::Set(state));
+                unsafe fn fmi3FreeFMUState(c: I, state: *mut fmi3FMUState) -> fmi3Status,
+                    checked by fmi3FreeFMUStateTYPE => b::fmu_state::<M>(c, StateOp::Free(state));
+                unsafe fn fmi3SerializedFMUStateSize(c: I, state: fmi3FMUState, size: *mut usize) -> fmi3Status,
+                    checked by fmi3SerializedFMUStateSizeTYPE => b::fmu_state::<M>(c, StateOp::Size(state, size));
+                unsafe fn fmi3SerializeFMUState(c: I, state: fmi3FMUState, bytes: *mut fmi3Byte, size: usize) -> fmi3Status,
+                    checked by fmi3SerializeFMUStateTYPE => b::fmu_state::<M>(c, StateOp::Serialize(state, bytes, size));
+                unsafe fn fmi3DeserializeFMUState(c: I, bytes: *const fmi3Byte, size: usize, state: *mut fmi3FMUState) -> fmi3Status,
+                    checked by fmi3DeserializeFMUStateTYPE => b::fmu_state::<M>(c, StateOp::Deserialize(bytes, size, state));
+
+                unsafe fn fmi3GetDirectionalDerivative(
+                    c: I, _u: VRs, _nu: usize, _k: VRs, _nk: usize, _seed: *const F64, _ns: usize, _s: *mut F64, _nsens: usize,
+                ) -> fmi3Status,
+                    checked by fmi3GetDirectionalDerivativeTYPE
+                    => b::unsupported::<M>(c, "fmi3GetDirectionalDerivative", "not provided (providesDirectionalDerivatives=\"false\")");
+                unsafe fn fmi3GetAdjointDerivative(
+                    c: I, _u: VRs, _nu: usize, _k: VRs, _nk: usize, _seed: *const F64, _ns: usize, _s: *mut F64, _nsens: usize,
+                ) -> fmi3Status,
+                    checked by fmi3GetAdjointDerivativeTYPE
+                    => b::unsupported::<M>(c, "fmi3GetAdjointDerivative", "not provided (providesAdjointDerivatives=\"false\")");
+
+                unsafe fn fmi3EnterConfigurationMode(c: I) -> fmi3Status,
+                    checked by fmi3EnterConfigurationModeTYPE => b::unsupported::<M>(c, "fmi3EnterConfigurationMode", "the FMU has no structural parameters");
+                unsafe fn fmi3ExitConfigurationMode(c: I) -> fmi3Status,
+                    checked by fmi3ExitConfigurationModeTYPE => b::unsupported::<M>(c, "fmi3ExitConfigurationMode", "the FMU has no structural parameters");
+                unsafe fn fmi3GetIntervalDecimal(c: I, _vr: VRs, _n: usize, _i: *mut F64, _q: *mut fmi3IntervalQualifier) -> fmi3Status,
+                    checked by fmi3GetIntervalDecimalTYPE => b::unsupported::<M>(c, "fmi3GetIntervalDecimal", CLOCKS);
+                unsafe fn fmi3GetIntervalFraction(c: I, _vr: VRs, _n: usize, _c: *mut fmi3UInt64, _r: *mut fmi3UInt64, _q: *mut fmi3IntervalQualifier) -> fmi3Status,
+                    checked by fmi3GetIntervalFractionTYPE => b::unsupported::<M>(c, "fmi3GetIntervalFraction", CLOCKS);
+                unsafe fn fmi3GetShiftDecimal(c: I, _vr: VRs, _n: usize, _s: *mut F64) -> fmi3Status,
+                    checked by fmi3GetShiftDecimalTYPE => b::unsupported::<M>(c, "fmi3GetShiftDecimal", CLOCKS);
+                unsafe fn fmi3GetShiftFraction(c: I, _vr: VRs, _n: usize, _c: *mut fmi3UInt64, _r: *mut fmi3UInt64) -> fmi3Status,
+                    checked by fmi3GetShiftFractionTYPE => b::unsupported::<M>(c, "fmi3GetShiftFraction", CLOCKS);
+                unsafe fn fmi3SetIntervalDecimal(c: I, _vr: VRs, _n: usize, _i: *const F64) -> fmi3Status,
+                    checked by fmi3SetIntervalDecimalTYPE => b::unsupported::<M>(c, "fmi3SetIntervalDecimal", CLOCKS);
+                unsafe fn fmi3SetIntervalFraction(c: I, _vr: VRs, _n: usize, _c: *const fmi3UInt64, _r: *const fmi3UInt64) -> fmi3Status,
+                    checked by fmi3SetIntervalFractionTYPE => b::unsupported::<M>(c, "fmi3SetIntervalFraction", CLOCKS);
+                unsafe fn fmi3SetShiftDecimal(c: I, _vr: VRs, _n: usize, _s: *const F64) -> fmi3Status,
+                    checked by fmi3SetShiftDecimalTYPE => b::unsupported::<M>(c, "fmi3SetShiftDecimal", CLOCKS);
+                unsafe fn fmi3SetShiftFraction(c: I, _vr: VRs, _n: usize, _c: *const fmi3UInt64, _r: *const fmi3UInt64) -> fmi3Status,
+                    checked by fmi3SetShiftFractionTYPE => b::unsupported::<M>(c, "fmi3SetShiftFraction", CLOCKS);
+                unsafe fn fmi3EvaluateDiscreteStates(c: I) -> fmi3Status,
+                    checked by fmi3EvaluateDiscreteStatesTYPE => b::unsupported::<M>(c, "fmi3EvaluateDiscreteStates", "the FMU has no event mode");
+                unsafe fn fmi3UpdateDiscreteStates(
+                    c: I, _need_update: *mut Bool, _terminate: *mut Bool, _nominals_changed: *mut Bool,
+                    _values_changed: *mut Bool, _next_defined: *mut Bool, _next: *mut F64,
+                ) -> fmi3Status,
+                    checked by fmi3UpdateDiscreteStatesTYPE => b::unsupported::<M>(c, "fmi3UpdateDiscreteStates", "the FMU has no event mode");
+
+                unsafe fn fmi3EnterContinuousTimeMode(c: I) -> fmi3Status,
+                    checked by fmi3EnterContinuousTimeModeTYPE => b::unsupported::<M>(c, "fmi3EnterContinuousTimeMode", ME);
+                unsafe fn fmi3CompletedIntegratorStep(c: I, _no_set_prior: Bool, _event: *mut Bool, _terminate: *mut Bool) -> fmi3Status,
+                    checked by fmi3CompletedIntegratorStepTYPE => b::unsupported::<M>(c, "fmi3CompletedIntegratorStep", ME);
+                unsafe fn fmi3SetTime(c: I, _t: F64) -> fmi3Status, checked by fmi3SetTimeTYPE => b::unsupported::<M>(c, "fmi3SetTime", ME);
+                unsafe fn fmi3SetContinuousStates(c: I, _x: *const F64, _n: usize) -> fmi3Status,
+                    checked by fmi3SetContinuousStatesTYPE => b::unsupported::<M>(c, "fmi3SetContinuousStates", ME);
+                unsafe fn fmi3GetContinuousStateDerivatives(c: I, _dx: *mut F64, _n: usize) -> fmi3Status,
+                    checked by fmi3GetContinuousStateDerivativesTYPE => b::unsupported::<M>(c, "fmi3GetContinuousStateDerivatives", ME);
+                unsafe fn fmi3GetEventIndicators(c: I, _z: *mut F64, _n: usize) -> fmi3Status,
+                    checked by fmi3GetEventIndicatorsTYPE => b::unsupported::<M>(c, "fmi3GetEventIndicators", ME);
+                unsafe fn fmi3GetContinuousStates(c: I, _x: *mut F64, _n: usize) -> fmi3Status,
+                    checked by fmi3GetContinuousStatesTYPE => b::unsupported::<M>(c, "fmi3GetContinuousStates", ME);
+                unsafe fn fmi3GetNominalsOfContinuousStates(c: I, _x: *mut F64, _n: usize) -> fmi3Status,
+                    checked by fmi3GetNominalsOfContinuousStatesTYPE => b::unsupported::<M>(c, "fmi3GetNominalsOfContinuousStates", ME);
+                unsafe fn fmi3GetNumberOfEventIndicators(c: I, _n: *mut usize) -> fmi3Status,
+                    checked by fmi3GetNumberOfEventIndicatorsTYPE => b::unsupported::<M>(c, "fmi3GetNumberOfEventIndicators", ME);
+                unsafe fn fmi3GetNumberOfContinuousStates(c: I, _n: *mut usize) -> fmi3Status,
+                    checked by fmi3GetNumberOfContinuousStatesTYPE => b::unsupported::<M>(c, "fmi3GetNumberOfContinuousStates", ME);
+
+                unsafe fn fmi3EnterStepMode(c: I) -> fmi3Status,
+                    checked by fmi3EnterStepModeTYPE => b::unsupported::<M>(c, "fmi3EnterStepMode", "the FMU has no event mode; it is in Step Mode after fmi3ExitInitializationMode");
+                unsafe fn fmi3GetOutputDerivatives(c: I, _vr: VRs, _n: usize, _orders: *const fmi3Int32, _v: *mut F64, _nv: usize) -> fmi3Status,
+                    checked by fmi3GetOutputDerivativesTYPE => b::unsupported::<M>(c, "fmi3GetOutputDerivatives", "not provided (maxOutputDerivativeOrder=\"0\")");
+                unsafe fn fmi3DoStep(
+                    c: I, t: F64, h: F64, no_set_prior: Bool, event: *mut Bool, terminate: *mut Bool, early: *mut Bool, last: *mut F64,
+                ) -> fmi3Status,
+                    checked by fmi3DoStepTYPE => b::do_step::<M>(c, t, h, no_set_prior, event, terminate, early, last);
+                unsafe fn fmi3ActivateModelPartition(c: I, _clock: VR, _t: F64) -> fmi3Status,
+                    checked by fmi3ActivateModelPartitionTYPE => b::unsupported::<M>(c, "fmi3ActivateModelPartition", "not provided (no Scheduled Execution)");
+            }
+        }
+    };
+}

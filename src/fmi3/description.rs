@@ -1,0 +1,443 @@
+//! `modelDescription.xml` in the FMI 3.0 schema, generated from the model's one
+//! table through its FMI 3.0 [`Layout`], so it can never disagree with what the
+//! FMU does. Serde + quick-xml from structs that mirror the schema, as for FMI 2.0.
+//! The instantiation token is a UUID v5 of the description itself (with an empty
+//! token), so it changes exactly when the description does.
+
+use serde::Serialize;
+
+use super::Layout;
+use crate::fmi::logging::Category;
+use crate::fmi::variables::{Causality, Initial, Start, VarType, Variability, Variable};
+use crate::fmi::Model;
+use crate::fmi2::description::units_used;
+
+const GENERATION_TOOL: &str = concat!("stewart ", env!("CARGO_PKG_VERSION"), " (Rust FMI 3.0 CS layer)");
+
+/// Namespace for the instantiation tokens (a fixed, arbitrary UUID, not FMI 2.0's).
+const TOKEN_NAMESPACE: uuid::Uuid = uuid::uuid!("2b0f3c9e-5d1a-4e8b-a7c6-93f4e1d2b0a8");
+
+/// Numbers as the XML shows them: shortest round-trip form, exponent for the very
+/// small and very large (the FMI 2.0 writer's rule).
+fn real(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || (1e-4..1e15).contains(&a) { format!("{x}") } else { format!("{x:e}") }
+}
+
+#[derive(Serialize)]
+#[serde(rename = "fmiModelDescription")]
+struct FmiModelDescription {
+    #[serde(rename = "@fmiVersion")]
+    fmi_version: &'static str,
+    #[serde(rename = "@modelName")]
+    model_name: &'static str,
+    #[serde(rename = "@instantiationToken")]
+    instantiation_token: String,
+    #[serde(rename = "@description")]
+    description: &'static str,
+    #[serde(rename = "@version")]
+    version: &'static str,
+    #[serde(rename = "@generationTool")]
+    generation_tool: &'static str,
+    #[serde(rename = "@variableNamingConvention")]
+    variable_naming_convention: &'static str,
+    #[serde(rename = "CoSimulation")]
+    co_simulation: CoSimulation,
+    #[serde(rename = "UnitDefinitions")]
+    unit_definitions: UnitDefinitions,
+    #[serde(rename = "LogCategories")]
+    log_categories: LogCategories,
+    #[serde(rename = "DefaultExperiment")]
+    default_experiment: DefaultExperimentXml,
+    #[serde(rename = "ModelVariables")]
+    model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    model_structure: ModelStructure,
+}
+
+/// The capability flags: only what the layer honours (no event mode, no
+/// intermediate updates, no early return, no directional derivatives).
+#[derive(Serialize)]
+struct CoSimulation {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: &'static str,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    can_be_instantiated_only_once_per_process: bool,
+    #[serde(rename = "@canGetAndSetFMUState")]
+    can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUState")]
+    can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivatives")]
+    provides_directional_derivatives: bool,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+    can_handle_variable_communication_step_size: bool,
+    #[serde(rename = "@maxOutputDerivativeOrder")]
+    max_output_derivative_order: u32,
+    #[serde(rename = "@providesIntermediateUpdate")]
+    provides_intermediate_update: bool,
+    #[serde(rename = "@canReturnEarlyAfterIntermediateUpdate")]
+    can_return_early_after_intermediate_update: bool,
+    #[serde(rename = "@hasEventMode")]
+    has_event_mode: bool,
+}
+
+#[derive(Serialize)]
+struct UnitDefinitions {
+    #[serde(rename = "Unit")]
+    units: Vec<UnitXml>,
+}
+
+#[derive(Serialize)]
+struct UnitXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "BaseUnit")]
+    base_unit: BaseUnitXml,
+    #[serde(rename = "DisplayUnit")]
+    display_units: Vec<DisplayUnitXml>,
+}
+
+#[derive(Serialize)]
+struct BaseUnitXml {
+    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
+    kg: i32,
+    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
+    m: i32,
+    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
+    s: i32,
+    #[serde(rename = "@A", skip_serializing_if = "is_zero")]
+    a: i32,
+    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
+    rad: i32,
+}
+
+fn is_zero(x: &i32) -> bool {
+    *x == 0
+}
+
+#[derive(Serialize)]
+struct DisplayUnitXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@factor")]
+    factor: String,
+}
+
+#[derive(Serialize)]
+struct LogCategories {
+    #[serde(rename = "Category")]
+    categories: Vec<CategoryXml>,
+}
+
+#[derive(Serialize)]
+struct CategoryXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@description")]
+    description: &'static str,
+}
+
+#[derive(Serialize)]
+struct DefaultExperimentXml {
+    #[serde(rename = "@startTime")]
+    start_time: String,
+    #[serde(rename = "@stopTime")]
+    stop_time: String,
+    #[serde(rename = "@stepSize")]
+    step_size: String,
+}
+
+#[derive(Serialize)]
+struct ModelVariables {
+    #[serde(rename = "$value")]
+    variables: Vec<VariableXml>,
+}
+
+/// One `<Float64>`, `<Int32>`, `<Boolean>` or `<String>` element.
+#[derive(Serialize)]
+enum VariableXml {
+    Float64(Float64Xml),
+    Int32(Int32Xml),
+    Boolean(Common),
+    String(Common),
+}
+
+#[derive(Serialize)]
+struct Common {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@valueReference")]
+    value_reference: u32,
+    #[serde(rename = "@description", skip_serializing_if = "String::is_empty")]
+    description: String,
+    #[serde(rename = "@causality")]
+    causality: &'static str,
+    #[serde(rename = "@variability")]
+    variability: &'static str,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
+    initial: Option<&'static str>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<String>,
+}
+
+#[derive(Serialize)]
+struct Float64Xml {
+    #[serde(flatten)]
+    common: Common,
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    unit: Option<&'static str>,
+    #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
+    display_unit: Option<&'static str>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    min: Option<String>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    max: Option<String>,
+    #[serde(rename = "@nominal", skip_serializing_if = "Option::is_none")]
+    nominal: Option<String>,
+    #[serde(rename = "Dimension", skip_serializing_if = "Option::is_none")]
+    dimension: Option<DimensionXml>,
+}
+
+#[derive(Serialize)]
+struct Int32Xml {
+    #[serde(flatten)]
+    common: Common,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    min: Option<i64>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    max: Option<i64>,
+}
+
+#[derive(Serialize)]
+struct DimensionXml {
+    #[serde(rename = "@start")]
+    start: usize,
+}
+
+#[derive(Serialize)]
+struct ModelStructure {
+    #[serde(rename = "$value")]
+    unknowns: Vec<UnknownXml>,
+}
+
+#[derive(Serialize)]
+enum UnknownXml {
+    Output(Unknown),
+    InitialUnknown(Unknown),
+}
+
+#[derive(Serialize)]
+struct Unknown {
+    #[serde(rename = "@valueReference")]
+    value_reference: u32,
+    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
+    dependencies: Option<String>,
+}
+
+fn causality_name(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+fn variability_name(v: Variability) -> &'static str {
+    match v {
+        Variability::Constant => "constant",
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn initial_name(i: Initial) -> &'static str {
+    match i {
+        Initial::Exact => "exact",
+        Initial::Approx => "approx",
+        Initial::Calculated => "calculated",
+    }
+}
+
+/// The description of an array: the elements' common text before their last ", "
+/// (", leg 3", ", x"), or the first element's.
+fn array_description(elements: &[&Variable]) -> String {
+    let first = &elements[0].description;
+    match first.rfind(", ") {
+        Some(cut) if elements.iter().all(|e| e.description.get(..cut) == Some(&first[..cut])) => first[..cut].to_string(),
+        _ => first.clone(),
+    }
+}
+
+fn variable_xml(elements: &[&Variable], name: &str, value_reference: u32, dimension: Option<usize>) -> VariableXml {
+    let v = elements[0];
+    let start = match &v.start {
+        Some(Start::Real(_)) => Some(
+            elements
+                .iter()
+                .map(|e| match e.start {
+                    Some(Start::Real(x)) => real(x),
+                    _ => unreachable!("an array's elements all have real starts (Layout)"),
+                })
+                .collect::<Vec<_>>()
+                .join(" "),
+        ),
+        Some(Start::Integer(x)) => Some(x.to_string()),
+        Some(Start::Boolean(x)) => Some(x.to_string()),
+        Some(Start::String(x)) => Some(x.clone()),
+        None => None,
+    };
+    let common = Common {
+        name: name.to_string(),
+        value_reference,
+        description: if dimension.is_some() { array_description(elements) } else { v.description.clone() },
+        causality: causality_name(v.causality),
+        variability: variability_name(v.variability),
+        initial: v.initial.map(initial_name),
+        start,
+    };
+    match v.var_type {
+        VarType::Real => VariableXml::Float64(Float64Xml {
+            common,
+            unit: v.unit.map(|u| u.name),
+            display_unit: v.unit.and_then(|u| u.default_display()),
+            min: v.min.map(real),
+            max: v.max.map(real),
+            nominal: v.nominal.map(real),
+            dimension: dimension.map(|n| DimensionXml { start: n }),
+        }),
+        VarType::Integer => VariableXml::Int32(Int32Xml {
+            common,
+            min: v.min.map(|x| x as i64),
+            max: v.max.map(|x| x as i64),
+        }),
+        VarType::Boolean => VariableXml::Boolean(common),
+        VarType::String => VariableXml::String(common),
+    }
+}
+
+/// Outputs and initial unknowns, as for FMI 2.0 (`crate::fmi2::description`), but
+/// by value reference of the FMI 3.0 variables, an array once.
+fn model_structure(variables: &[Variable], layout: &Layout) -> ModelStructure {
+    let knowns = |vrs: &mut dyn Iterator<Item = u32>| {
+        let mut list: Vec<u32> = vrs.map(|vr| layout.containing(vr).value_reference).collect();
+        list.sort_unstable();
+        list.dedup();
+        Some(list.iter().map(u32::to_string).collect::<Vec<_>>().join(" "))
+    };
+    let parameters: Vec<u32> = variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter && v.initial != Some(Initial::Calculated))
+        .map(|v| v.value_reference)
+        .collect();
+    let mut unknowns = Vec::new();
+    for v3 in layout.variables.iter().filter(|v| variables[v.value_reference as usize].causality == Causality::Output) {
+        let v = &variables[v3.value_reference as usize];
+        unknowns.push(UnknownXml::Output(Unknown {
+            value_reference: v3.value_reference,
+            dependencies: knowns(&mut v.depends_on.iter().copied()),
+        }));
+    }
+    for v3 in &layout.variables {
+        let v = &variables[v3.value_reference as usize];
+        let unknown = (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
+            || v.causality == Causality::CalculatedParameter;
+        if unknown {
+            unknowns.push(UnknownXml::InitialUnknown(Unknown {
+                value_reference: v3.value_reference,
+                dependencies: knowns(&mut v.depends_on.iter().chain(&v.initial_depends_on).chain(&parameters).copied()),
+            }));
+        }
+    }
+    ModelStructure { unknowns }
+}
+
+fn render(description: &FmiModelDescription) -> String {
+    let mut body = String::new();
+    let mut serializer = quick_xml::se::Serializer::new(&mut body);
+    serializer.indent(' ', 2);
+    description.serialize(serializer).expect("the model description serializes");
+    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+}
+
+/// The instantiation token and the text of the FMI 3.0 `modelDescription.xml` for `M`.
+///
+/// Only Co-Simulation: the plant's continuous states are declared in its table (FMI
+/// 2.0 Model Exchange) but FMI 3.0 Model Exchange is not generated yet, so here they
+/// are plain local variables.
+pub fn model_description<M: Model>(variables: &[Variable], layout: &Layout) -> (String, String) {
+    let info = &M::INFO;
+    let mut model_variables: Vec<VariableXml> = vec![VariableXml::Float64(Float64Xml {
+        common: Common {
+            name: "time".into(),
+            value_reference: layout.time,
+            description: "Simulation time".into(),
+            causality: "independent",
+            variability: "continuous",
+            initial: None,
+            start: None,
+        },
+        unit: Some("s"),
+        display_unit: None,
+        min: None,
+        max: None,
+        nominal: None,
+        dimension: None,
+    })];
+    for v3 in &layout.variables {
+        let elements: Vec<&Variable> = v3.elements.iter().map(|&vr| &variables[vr as usize]).collect();
+        model_variables.push(variable_xml(&elements, &v3.name, v3.value_reference, v3.dimension));
+    }
+    let mut units = units_used(variables);
+    if !units.iter().any(|u| u.name == "s") {
+        units.push(crate::fmi::units::S);
+    }
+    let mut description = FmiModelDescription {
+        fmi_version: "3.0",
+        model_name: info.model_identifier,
+        instantiation_token: String::new(),
+        description: info.description,
+        version: env!("CARGO_PKG_VERSION"),
+        generation_tool: GENERATION_TOOL,
+        variable_naming_convention: "structured",
+        co_simulation: CoSimulation {
+            model_identifier: info.model_identifier,
+            can_be_instantiated_only_once_per_process: false,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivatives: false,
+            can_handle_variable_communication_step_size: true,
+            max_output_derivative_order: 0,
+            provides_intermediate_update: false,
+            can_return_early_after_intermediate_update: false,
+            has_event_mode: false,
+        },
+        unit_definitions: UnitDefinitions {
+            units: units
+                .into_iter()
+                .map(|u| UnitXml {
+                    name: u.name,
+                    base_unit: BaseUnitXml { kg: u.base.kg, m: u.base.m, s: u.base.s, a: u.base.a, rad: u.base.rad },
+                    display_units: u.display.iter().map(|d| DisplayUnitXml { name: d.name, factor: real(d.factor) }).collect(),
+                })
+                .collect(),
+        },
+        log_categories: LogCategories {
+            categories: Category::ALL.iter().map(|c| CategoryXml { name: c.name(), description: c.description() }).collect(),
+        },
+        default_experiment: DefaultExperimentXml {
+            start_time: real(info.default_experiment.start_time),
+            stop_time: real(info.default_experiment.stop_time),
+            step_size: real(info.default_experiment.step_size),
+        },
+        model_variables: ModelVariables { variables: model_variables },
+        model_structure: model_structure(variables, layout),
+    };
+    let without_token = render(&description);
+    description.instantiation_token = format!("{{{}}}", uuid::Uuid::new_v5(&TOKEN_NAMESPACE, without_token.as_bytes()));
+    let token = description.instantiation_token.clone();
+    (token, render(&description))
+}

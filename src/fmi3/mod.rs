@@ -1,0 +1,194 @@
+//! FMI 3.0 Co-Simulation on the version-independent core in [`crate::fmi`], a sibling
+//! of [`crate::fmi2`].
+//!
+//! The same variable table as FMI 2.0, seen through FMI 3.0's eyes ([`Layout`]): a
+//! group `x[1..n]` whose elements agree in everything but their start value and
+//! description becomes one array variable `x` with a `<Dimension>`, named and valued
+//! as FMI 3.0 wants; a group whose elements differ in unit or range (the pose: m and
+//! rad) stays `n` scalars with the FMI 2.0 names, because an FMI 3.0 array has one unit
+//! and one range. Every variable keeps the value reference of its (first) element, so
+//! a value reference means the same variable in both versions. FMI 3.0 adds the
+//! independent variable `time`, after the table's.
+//!
+//! What an instance does is the FMI 2.0 layer's instance engine ([`crate::fmi2::instance`]:
+//! the trial step, all-or-nothing sets, FMU states), reached through this version's own
+//! phase table ([`instance`]) and C boundary ([`boundary`]), and with the FMI 3.0
+//! instantiation token in place of the GUID in every serialized FMU state.
+//!
+//! - [`description`]: `modelDescription.xml` in the FMI 3.0 schema, generated from the layout.
+//! - [`instance`]: the FMI 3.0 CS phase table and the array-aware get/set.
+//! - [`boundary`]: the `fmi3*` functions, exported by [`export_fmu!`](crate::export_fmu)
+//!   from the same cdylib as the `fmi2*` ones (their names differ, so one library
+//!   serves both versions; which one a host uses, the FMU's modelDescription says).
+
+pub mod boundary;
+pub mod description;
+pub mod instance;
+
+use std::sync::Arc;
+
+use crate::fmi::variables::{Start, VarType, Variable};
+use crate::fmi::{Declarations, Model};
+use crate::fmi2::Definition;
+
+/// One FMI 3.0 variable: a scalar of the table or an array of consecutive ones.
+#[derive(Clone, Debug)]
+pub struct Variable3 {
+    pub name: String,
+    pub value_reference: u32,
+    /// The table's variables it stands for (value references), in element order.
+    pub elements: Vec<u32>,
+    /// `Some(n)` for an array of `n` elements (`<Dimension start="n"/>`).
+    pub dimension: Option<usize>,
+}
+
+/// The FMI 3.0 view of a model's table.
+#[derive(Clone, Debug)]
+pub struct Layout {
+    pub variables: Vec<Variable3>,
+    /// The value reference of the independent variable `time`.
+    pub time: u32,
+}
+
+/// `("x", k)` for a name `x[k]`.
+fn array_element(name: &str) -> Option<(&str, usize)> {
+    let open = name.rfind('[')?;
+    let inner = name.strip_suffix(']')?.get(open + 1..)?;
+    Some((&name[..open], inner.parse().ok()?))
+}
+
+/// May `a` and `b` be elements of one FMI 3.0 array (all attributes but start and
+/// description equal)?
+fn same_but_start(a: &Variable, b: &Variable) -> bool {
+    a.var_type == b.var_type
+        && a.causality == b.causality
+        && a.variability == b.variability
+        && a.initial == b.initial
+        && a.min == b.min
+        && a.max == b.max
+        && a.unit.map(|u| u.name) == b.unit.map(|u| u.name)
+        && a.nominal == b.nominal
+        && a.derivative_of.is_none()
+        && b.derivative_of.is_none()
+        && a.depends_on == b.depends_on
+        && a.initial_depends_on == b.initial_depends_on
+        && matches!((&a.start, &b.start), (None, None) | (Some(Start::Real(_)), Some(Start::Real(_))))
+}
+
+impl Layout {
+    pub fn of(variables: &[Variable]) -> Self {
+        let mut out: Vec<Variable3> = Vec::new();
+        let mut k = 0;
+        while k < variables.len() {
+            let v = &variables[k];
+            let mut end = k + 1;
+            if let Some((base, 1)) = array_element(&v.name) {
+                while end < variables.len()
+                    && array_element(&variables[end].name) == Some((base, end - k + 1))
+                    && same_but_start(v, &variables[end])
+                {
+                    end += 1;
+                }
+                // The whole group `base[1..n]` or nothing: a partial array would rename
+                // some elements and not others.
+                let group_end = (k + 1..variables.len())
+                    .find(|&j| array_element(&variables[j].name).map(|(b, _)| b) != Some(base))
+                    .unwrap_or(variables.len());
+                if end == group_end && end - k > 1 && v.var_type == VarType::Real {
+                    out.push(Variable3 {
+                        name: base.to_string(),
+                        value_reference: v.value_reference,
+                        elements: variables[k..end].iter().map(|e| e.value_reference).collect(),
+                        dimension: Some(end - k),
+                    });
+                    k = end;
+                    continue;
+                }
+            }
+            out.push(Variable3 {
+                name: v.name.clone(),
+                value_reference: v.value_reference,
+                elements: vec![v.value_reference],
+                dimension: None,
+            });
+            k += 1;
+        }
+        Layout { variables: out, time: variables.len() as u32 }
+    }
+
+    /// The FMI 3.0 variable with this value reference.
+    pub fn variable(&self, value_reference: u32) -> Option<&Variable3> {
+        // Sorted by value reference: the table's order.
+        self.variables
+            .binary_search_by_key(&value_reference, |v| v.value_reference)
+            .ok()
+            .map(|i| &self.variables[i])
+    }
+
+    /// The FMI 3.0 variable a table variable belongs to.
+    pub fn containing(&self, table_value_reference: u32) -> &Variable3 {
+        let i = self.variables.partition_point(|v| v.value_reference <= table_value_reference);
+        &self.variables[i - 1]
+    }
+}
+
+/// A model's table, its FMI 3.0 layout and description: the engine's [`Definition`]
+/// with the instantiation token in place of the FMI 2.0 GUID.
+pub struct Definition3<M: Model> {
+    pub engine: Arc<Definition<M>>,
+    pub layout: Arc<Layout>,
+}
+
+impl<M: Model> Definition3<M> {
+    pub fn new() -> Self {
+        let mut declarations = Declarations::new();
+        let io = M::declare(&mut declarations);
+        let variables = declarations.finish();
+        let layout = Layout::of(&variables);
+        let (token, xml) = description::model_description::<M>(&variables, &layout);
+        let engine = Definition { io, variables, guid: token, model_description_xml: xml };
+        Definition3 { engine: Arc::new(engine), layout: Arc::new(layout) }
+    }
+
+    pub fn instantiation_token(&self) -> &str {
+        &self.engine.guid
+    }
+
+    pub fn model_description_xml(&self) -> &str {
+        &self.engine.model_description_xml
+    }
+}
+
+impl<M: Model> Default for Definition3<M> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::units;
+    use crate::fmi::Spec;
+
+    #[test]
+    fn uniform_groups_become_arrays_and_mixed_ones_stay_scalars() {
+        let mut d = Declarations::new();
+        d.real_array("u", 6, |_| Spec::input(0.0).unit(units::V).range(-10.0, 10.0));
+        d.real_array("pose", 6, |k| Spec::output().unit(units::pose(k)));
+        d.real("g", Spec::parameter(9.81));
+        d.real_array("a", 2, |k| Spec::parameter(k as f64));
+        let layout = Layout::of(&d.finish());
+        let names: Vec<_> = layout.variables.iter().map(|v| (v.name.as_str(), v.dimension)).collect();
+        assert_eq!(names[0], ("u", Some(6)));
+        assert_eq!(names[1], ("pose[1]", None), "m and rad cannot share one array's unit");
+        assert_eq!(names[7], ("g", None));
+        assert_eq!(names[8], ("a", Some(2)));
+        assert_eq!(layout.variable(0).unwrap().elements, vec![0, 1, 2, 3, 4, 5]);
+        assert_eq!(layout.variable(1).map(|v| v.name.as_str()), None, "inside an array");
+        assert_eq!(layout.containing(4).name, "u");
+        assert_eq!(layout.containing(7).name, "pose[2]");
+        assert_eq!(layout.time, 15);
+    }
+}
+
