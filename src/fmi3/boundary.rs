@@ -33,6 +33,8 @@ fn status_to_c(status: Status) -> fmi3Status {
 fn fmi3_names(message: &str) -> String {
     message
         .replace("fmi2SetupExperiment", "fmi3EnterInitializationMode")
+        .replace("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives")
+        .replace("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates")
         .replace("FMUstate", "FMUState")
         .replace("fmi2", "fmi3")
 }
@@ -62,6 +64,188 @@ pub fn get_version() -> *const c_char {
     c"3.0".as_ptr()
 }
 
+/// An instance of `kind` after the checks every instantiation makes (name, token), or
+/// null with the reason logged.
+fn instantiate<M: Model>(function: &str, name: &str, token: &str, kind: InterfaceType, logger: Logger) -> fmi3Instance {
+    let refuse = |why: String| {
+        logger.error(&format!("{function}: {why}"));
+        std::ptr::null_mut()
+    };
+    if name.is_empty() {
+        return refuse("instanceName is missing or empty".into());
+    }
+    // Built per instance and owned by it, never in a static (see the FMI 2.0 boundary).
+    let definition = Definition3::<M>::new();
+    if kind == InterfaceType::ModelExchange && M::continuous_states(&definition.engine.io).is_none() {
+        return refuse(format!("{} provides Co-Simulation only", M::INFO.model_identifier));
+    }
+    if token != definition.instantiation_token() {
+        return refuse(format!(
+            "instantiationToken {token:?} does not match this FMU's {}; the modelDescription.xml is from another build",
+            definition.instantiation_token()
+        ));
+    }
+    let instance = Instance::of_type(&definition.engine, logger, kind);
+    Box::into_raw(Box::new(Component::new(instance, Some(definition.layout)))) as fmi3Instance
+}
+
+/// # Safety
+/// The arguments follow `fmi3InstantiateModelExchange`'s contract: each string is null
+/// or NUL-terminated.
+pub unsafe fn instantiate_model_exchange<M: Model>(
+    instance_name: fmi3String,
+    token: fmi3String,
+    logging_on: fmi3Boolean,
+    environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let created = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: both are null or NUL-terminated (the contract).
+        let (name, token) = unsafe { (text(instance_name), text(token)) };
+        let sink: Box<dyn LogSink> = match log_message {
+            Some(_) => Box::new(HostSink { callback: log_message, environment }),
+            None => Box::new(NoSink),
+        };
+        let logger = Logger::new(sink, logging_on);
+        instantiate::<M>(
+            "fmi3InstantiateModelExchange",
+            &name.unwrap_or_default(),
+            &token.unwrap_or_default(),
+            InterfaceType::ModelExchange,
+            logger,
+        )
+    }));
+    created.unwrap_or(std::ptr::null_mut())
+}
+
+/// The Model Exchange calls: the engine's FMI 2.0 ME state machine does them (the
+/// two versions' ME state tables agree for an FMU without clocks or events).
+pub enum MeCall {
+    EnterContinuousTimeMode,
+    EnterEventMode,
+    SetTime(fmi3Float64),
+}
+
+/// # Safety
+/// `c` is null or a live instance of `M` made by this module.
+pub unsafe fn me_call<M: Model>(c: fmi3Instance, call: MeCall) -> fmi3Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, "fmi3 Model Exchange call", |comp| match call {
+        MeCall::EnterContinuousTimeMode => comp.instance.enter_continuous_time_mode(),
+        MeCall::EnterEventMode => comp.instance.enter_event_mode(),
+        MeCall::SetTime(t) => comp.instance.set_time(t),
+    })
+}
+
+/// # Safety
+/// `c` is null or a live instance of `M`; the six out-arguments are null or writable.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn update_discrete_states<M: Model>(
+    c: fmi3Instance,
+    need_update: *mut fmi3Boolean,
+    terminate: *mut fmi3Boolean,
+    nominals_changed: *mut fmi3Boolean,
+    values_changed: *mut fmi3Boolean,
+    next_time_defined: *mut fmi3Boolean,
+    next_time: *mut fmi3Float64,
+) -> fmi3Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, "fmi3UpdateDiscreteStates", |comp| {
+        // SAFETY: each is null or writable (the contract).
+        let outs = unsafe {
+            (need_update.as_mut(), terminate.as_mut(), nominals_changed.as_mut(), values_changed.as_mut(), next_time_defined.as_mut(), next_time.as_mut())
+        };
+        let (Some(a), Some(b), Some(c), Some(d), Some(e), Some(f)) = outs else {
+            return comp.instance.reject(Call::NewDiscreteStates, "an output argument is a null pointer");
+        };
+        let status = comp.instance.new_discrete_states();
+        if status <= Status::Warning {
+            // No discrete states, no time events.
+            (*a, *b, *c, *d, *e, *f) = (false, false, false, false, false, 0.0);
+        }
+        status
+    })
+}
+
+/// # Safety
+/// `c` is null or a live instance of `M`; the two flags are null or writable.
+pub unsafe fn completed_integrator_step<M: Model>(c: fmi3Instance, enter_event_mode: *mut fmi3Boolean, terminate: *mut fmi3Boolean) -> fmi3Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, "fmi3CompletedIntegratorStep", |comp| {
+        // SAFETY: both are null or writable (the contract).
+        let (Some(event), Some(stop)) = (unsafe { (enter_event_mode.as_mut(), terminate.as_mut()) }) else {
+            return comp.instance.reject(Call::CompletedIntegratorStep, "enterEventMode or terminateSimulation is a null pointer");
+        };
+        let status = comp.instance.completed_integrator_step();
+        if status <= Status::Warning {
+            (*event, *stop) = (false, false);
+        }
+        status
+    })
+}
+
+/// The four ME getters of one real array and `fmi3SetContinuousStates`.
+pub enum StateArray {
+    Derivatives,
+    EventIndicators,
+    States,
+    Nominals,
+}
+
+/// # Safety
+/// `c` is null or a live instance of `M`; `out` points to `n` writable values.
+pub unsafe fn get_state_array<M: Model>(c: fmi3Instance, which: StateArray, out: *mut fmi3Float64, n: usize) -> fmi3Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, "fmi3 Model Exchange getter", |comp| {
+        // SAFETY: `out` points to `n` writable values (the contract).
+        let Some(out) = (unsafe { slice_mut(out, n) }) else {
+            return comp.instance.reject(Call::GetDerivatives, "the output array is a null pointer");
+        };
+        match which {
+            StateArray::Derivatives => comp.instance.get_derivatives(out),
+            StateArray::EventIndicators => comp.instance.get_event_indicators(out.len()),
+            StateArray::States => comp.instance.get_continuous_states(out),
+            StateArray::Nominals => comp.instance.get_nominals(out),
+        }
+    })
+}
+
+/// # Safety
+/// `c` is null or a live instance of `M`; `x` points to `n` values.
+pub unsafe fn set_continuous_states<M: Model>(c: fmi3Instance, x: *const fmi3Float64, n: usize) -> fmi3Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, "fmi3SetContinuousStates", |comp| {
+        // SAFETY: `x` points to `n` values (the contract).
+        let Some(x) = (unsafe { slice(x, n) }) else {
+            return comp.instance.reject(Call::SetContinuousStates, "x is a null pointer");
+        };
+        comp.instance.set_continuous_states(x)
+    })
+}
+
+/// `fmi3GetNumberOfContinuousStates` / `…EventIndicators`: from the table.
+///
+/// # Safety
+/// `c` is null or a live instance of `M`; `n` is null or writable.
+pub unsafe fn get_count<M: Model>(c: fmi3Instance, states: bool, n: *mut usize) -> fmi3Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, "fmi3GetNumberOf…", |comp| {
+        // SAFETY: `n` is null or writable (the contract).
+        let Some(n) = (unsafe { n.as_mut() }) else {
+            return comp.instance.reject(Call::GetContinuousStates, "the count is a null pointer");
+        };
+        let io = &comp.instance.definition().io;
+        *n = if states { M::continuous_states(io).map_or(0, |c| c.states.len) } else { 0 };
+        Status::Ok
+    })
+}
+
 /// # Safety
 /// The arguments follow `fmi3InstantiateCoSimulation`'s contract: each string is null
 /// or NUL-terminated, `required` points to `n_required` value references.
@@ -88,37 +272,25 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
             None => Box::new(NoSink),
         };
         let logger = Logger::new(sink, logging_on);
-        let refuse = |why: String| {
-            logger.error(&format!("fmi3InstantiateCoSimulation: {why}"));
-            std::ptr::null_mut()
-        };
-        if name.is_empty() {
-            return refuse("instanceName is missing or empty".into());
-        }
         if event_mode_used {
-            return refuse(format!("{} has no event mode (hasEventMode=\"false\")", M::INFO.model_identifier));
+            logger.error(&format!(
+                "fmi3InstantiateCoSimulation: {} has no event mode (hasEventMode=\"false\")",
+                M::INFO.model_identifier
+            ));
+            return std::ptr::null_mut();
         }
         if early_return_allowed || n_required > 0 {
             logger.event("fmi3InstantiateCoSimulation: early return and intermediate variables are not provided; steps run whole");
         }
-        // Built per instance and owned by it, never in a static (see the FMI 2.0 boundary).
-        let definition = Definition3::<M>::new();
         // SAFETY: `instantiationToken` is null or NUL-terminated (the contract).
         let given = unsafe { text(token) }.unwrap_or_default();
-        if given != definition.instantiation_token() {
-            return refuse(format!(
-                "instantiationToken {given:?} does not match this FMU's {}; the modelDescription.xml is from another build",
-                definition.instantiation_token()
-            ));
-        }
-        let instance = Instance::of_type(&definition.engine, logger, InterfaceType::CoSimulation);
-        Box::into_raw(Box::new(Component::new(instance, Some(definition.layout)))) as fmi3Instance
+        instantiate::<M>("fmi3InstantiateCoSimulation", &name, &given, InterfaceType::CoSimulation, logger)
     }));
     created.unwrap_or(std::ptr::null_mut())
 }
 
-/// `fmi3InstantiateModelExchange` and `…ScheduledExecution`: not provided; says so
-/// through the callback if there is one.
+/// `fmi3InstantiateScheduledExecution`: not provided; says so through the callback if
+/// there is one.
 ///
 /// # Safety
 /// `log_message`, if set, is callable with `environment`.
@@ -132,7 +304,7 @@ pub unsafe fn refuse_instantiation<M: Model>(
         sink.log(
             Status::Error,
             Category::Error,
-            &format!("{function}: the FMI 3.0 {} FMU provides Co-Simulation only", M::INFO.model_identifier),
+            &format!("{function}: {} provides no Scheduled Execution", M::INFO.model_identifier),
         )
     }));
     std::ptr::null_mut()
@@ -404,7 +576,7 @@ macro_rules! __fmi3_exports {
         mod fmi3_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
             use $crate::fmi3::boundary as b;
-            use $crate::fmi3::boundary::StateOp;
+            use $crate::fmi3::boundary::{MeCall, StateArray, StateOp};
             use $crate::fmi3::instance::Call3;
             use $crate::fmi_sys::fmi3::*;
             type M = $model;
@@ -416,7 +588,6 @@ macro_rules! __fmi3_exports {
             type Bool = fmi3Boolean;
             type Env = fmi3InstanceEnvironment;
             type Log = fmi3LogMessageCallback;
-            const ME: &str = "Model Exchange is not provided through FMI 3.0 (the FMI 2.0 interface has it)";
             const CLOCKS: &str = "the FMU has no clocks";
 
             $crate::__fmi2_export! {
@@ -425,10 +596,10 @@ macro_rules! __fmi3_exports {
                     checked by fmi3SetDebugLoggingTYPE => b::set_debug_logging::<M>(c, on, n, categories);
 
                 unsafe fn fmi3InstantiateModelExchange(
-                    _name: fmi3String, _token: fmi3String, _resources: fmi3String, _visible: Bool, _logging_on: Bool,
+                    name: fmi3String, token: fmi3String, _resources: fmi3String, _visible: Bool, logging_on: Bool,
                     env: Env, log: Log,
                 ) -> fmi3Instance,
-                    checked by fmi3InstantiateModelExchangeTYPE => b::refuse_instantiation::<M>("fmi3InstantiateModelExchange", env, log);
+                    checked by fmi3InstantiateModelExchangeTYPE => b::instantiate_model_exchange::<M>(name, token, logging_on, env, log);
                 unsafe fn fmi3InstantiateCoSimulation(
                     name: fmi3String, token: fmi3String, resources: fmi3String, visible: Bool, logging_on: Bool,
                     event_mode_used: Bool, early_return_allowed: Bool, required: VRs, n_required: usize,
@@ -450,7 +621,7 @@ macro_rules! __fmi3_exports {
                 unsafe fn fmi3ExitInitializationMode(c: I) -> fmi3Status,
                     checked by fmi3ExitInitializationModeTYPE => b::simple_call::<M>(c, Call3::ExitInitializationMode);
                 unsafe fn fmi3EnterEventMode(c: I) -> fmi3Status,
-                    checked by fmi3EnterEventModeTYPE => b::unsupported::<M>(c, "fmi3EnterEventMode", "the FMU has no event mode (hasEventMode=\"false\")");
+                    checked by fmi3EnterEventModeTYPE => b::me_call::<M>(c, MeCall::EnterEventMode);
                 unsafe fn fmi3Terminate(c: I) -> fmi3Status, checked by fmi3TerminateTYPE => b::simple_call::<M>(c, Call3::Terminate);
                 unsafe fn fmi3Reset(c: I) -> fmi3Status, checked by fmi3ResetTYPE => b::simple_call::<M>(c, Call3::Reset);
 
@@ -566,32 +737,33 @@ macro_rules! __fmi3_exports {
                 unsafe fn fmi3SetShiftFraction(c: I, _vr: VRs, _n: usize, _c: *const fmi3UInt64, _r: *const fmi3UInt64) -> fmi3Status,
                     checked by fmi3SetShiftFractionTYPE => b::unsupported::<M>(c, "fmi3SetShiftFraction", CLOCKS);
                 unsafe fn fmi3EvaluateDiscreteStates(c: I) -> fmi3Status,
-                    checked by fmi3EvaluateDiscreteStatesTYPE => b::unsupported::<M>(c, "fmi3EvaluateDiscreteStates", "the FMU has no event mode");
+                    checked by fmi3EvaluateDiscreteStatesTYPE => b::unsupported::<M>(c, "fmi3EvaluateDiscreteStates", CLOCKS);
                 unsafe fn fmi3UpdateDiscreteStates(
-                    c: I, _need_update: *mut Bool, _terminate: *mut Bool, _nominals_changed: *mut Bool,
-                    _values_changed: *mut Bool, _next_defined: *mut Bool, _next: *mut F64,
+                    c: I, need_update: *mut Bool, terminate: *mut Bool, nominals_changed: *mut Bool,
+                    values_changed: *mut Bool, next_defined: *mut Bool, next: *mut F64,
                 ) -> fmi3Status,
-                    checked by fmi3UpdateDiscreteStatesTYPE => b::unsupported::<M>(c, "fmi3UpdateDiscreteStates", "the FMU has no event mode");
+                    checked by fmi3UpdateDiscreteStatesTYPE
+                    => b::update_discrete_states::<M>(c, need_update, terminate, nominals_changed, values_changed, next_defined, next);
 
                 unsafe fn fmi3EnterContinuousTimeMode(c: I) -> fmi3Status,
-                    checked by fmi3EnterContinuousTimeModeTYPE => b::unsupported::<M>(c, "fmi3EnterContinuousTimeMode", ME);
-                unsafe fn fmi3CompletedIntegratorStep(c: I, _no_set_prior: Bool, _event: *mut Bool, _terminate: *mut Bool) -> fmi3Status,
-                    checked by fmi3CompletedIntegratorStepTYPE => b::unsupported::<M>(c, "fmi3CompletedIntegratorStep", ME);
-                unsafe fn fmi3SetTime(c: I, _t: F64) -> fmi3Status, checked by fmi3SetTimeTYPE => b::unsupported::<M>(c, "fmi3SetTime", ME);
-                unsafe fn fmi3SetContinuousStates(c: I, _x: *const F64, _n: usize) -> fmi3Status,
-                    checked by fmi3SetContinuousStatesTYPE => b::unsupported::<M>(c, "fmi3SetContinuousStates", ME);
-                unsafe fn fmi3GetContinuousStateDerivatives(c: I, _dx: *mut F64, _n: usize) -> fmi3Status,
-                    checked by fmi3GetContinuousStateDerivativesTYPE => b::unsupported::<M>(c, "fmi3GetContinuousStateDerivatives", ME);
-                unsafe fn fmi3GetEventIndicators(c: I, _z: *mut F64, _n: usize) -> fmi3Status,
-                    checked by fmi3GetEventIndicatorsTYPE => b::unsupported::<M>(c, "fmi3GetEventIndicators", ME);
-                unsafe fn fmi3GetContinuousStates(c: I, _x: *mut F64, _n: usize) -> fmi3Status,
-                    checked by fmi3GetContinuousStatesTYPE => b::unsupported::<M>(c, "fmi3GetContinuousStates", ME);
-                unsafe fn fmi3GetNominalsOfContinuousStates(c: I, _x: *mut F64, _n: usize) -> fmi3Status,
-                    checked by fmi3GetNominalsOfContinuousStatesTYPE => b::unsupported::<M>(c, "fmi3GetNominalsOfContinuousStates", ME);
-                unsafe fn fmi3GetNumberOfEventIndicators(c: I, _n: *mut usize) -> fmi3Status,
-                    checked by fmi3GetNumberOfEventIndicatorsTYPE => b::unsupported::<M>(c, "fmi3GetNumberOfEventIndicators", ME);
-                unsafe fn fmi3GetNumberOfContinuousStates(c: I, _n: *mut usize) -> fmi3Status,
-                    checked by fmi3GetNumberOfContinuousStatesTYPE => b::unsupported::<M>(c, "fmi3GetNumberOfContinuousStates", ME);
+                    checked by fmi3EnterContinuousTimeModeTYPE => b::me_call::<M>(c, MeCall::EnterContinuousTimeMode);
+                unsafe fn fmi3CompletedIntegratorStep(c: I, _no_set_prior: Bool, event: *mut Bool, terminate: *mut Bool) -> fmi3Status,
+                    checked by fmi3CompletedIntegratorStepTYPE => b::completed_integrator_step::<M>(c, event, terminate);
+                unsafe fn fmi3SetTime(c: I, t: F64) -> fmi3Status, checked by fmi3SetTimeTYPE => b::me_call::<M>(c, MeCall::SetTime(t));
+                unsafe fn fmi3SetContinuousStates(c: I, x: *const F64, n: usize) -> fmi3Status,
+                    checked by fmi3SetContinuousStatesTYPE => b::set_continuous_states::<M>(c, x, n);
+                unsafe fn fmi3GetContinuousStateDerivatives(c: I, dx: *mut F64, n: usize) -> fmi3Status,
+                    checked by fmi3GetContinuousStateDerivativesTYPE => b::get_state_array::<M>(c, StateArray::Derivatives, dx, n);
+                unsafe fn fmi3GetEventIndicators(c: I, z: *mut F64, n: usize) -> fmi3Status,
+                    checked by fmi3GetEventIndicatorsTYPE => b::get_state_array::<M>(c, StateArray::EventIndicators, z, n);
+                unsafe fn fmi3GetContinuousStates(c: I, x: *mut F64, n: usize) -> fmi3Status,
+                    checked by fmi3GetContinuousStatesTYPE => b::get_state_array::<M>(c, StateArray::States, x, n);
+                unsafe fn fmi3GetNominalsOfContinuousStates(c: I, x: *mut F64, n: usize) -> fmi3Status,
+                    checked by fmi3GetNominalsOfContinuousStatesTYPE => b::get_state_array::<M>(c, StateArray::Nominals, x, n);
+                unsafe fn fmi3GetNumberOfEventIndicators(c: I, n: *mut usize) -> fmi3Status,
+                    checked by fmi3GetNumberOfEventIndicatorsTYPE => b::get_count::<M>(c, false, n);
+                unsafe fn fmi3GetNumberOfContinuousStates(c: I, n: *mut usize) -> fmi3Status,
+                    checked by fmi3GetNumberOfContinuousStatesTYPE => b::get_count::<M>(c, true, n);
 
                 unsafe fn fmi3EnterStepMode(c: I) -> fmi3Status,
                     checked by fmi3EnterStepModeTYPE => b::unsupported::<M>(c, "fmi3EnterStepMode", "the FMU has no event mode; it is in Step Mode after fmi3ExitInitializationMode");

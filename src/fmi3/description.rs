@@ -12,7 +12,7 @@ use crate::fmi::variables::{Causality, Initial, Start, VarType, Variability, Var
 use crate::fmi::Model;
 use crate::fmi2::description::units_used;
 
-const GENERATION_TOOL: &str = concat!("stewart ", env!("CARGO_PKG_VERSION"), " (Rust FMI 3.0 CS layer)");
+const GENERATION_TOOL: &str = concat!("stewart ", env!("CARGO_PKG_VERSION"), " (Rust FMI 3.0 layer)");
 
 /// Namespace for the instantiation tokens (a fixed, arbitrary UUID, not FMI 2.0's).
 const TOKEN_NAMESPACE: uuid::Uuid = uuid::uuid!("2b0f3c9e-5d1a-4e8b-a7c6-93f4e1d2b0a8");
@@ -41,6 +41,8 @@ struct FmiModelDescription {
     generation_tool: &'static str,
     #[serde(rename = "@variableNamingConvention")]
     variable_naming_convention: &'static str,
+    #[serde(rename = "ModelExchange", skip_serializing_if = "Option::is_none")]
+    model_exchange: Option<ModelExchange>,
     #[serde(rename = "CoSimulation")]
     co_simulation: CoSimulation,
     #[serde(rename = "UnitDefinitions")]
@@ -79,6 +81,24 @@ struct CoSimulation {
     can_return_early_after_intermediate_update: bool,
     #[serde(rename = "@hasEventMode")]
     has_event_mode: bool,
+}
+
+/// FMI 3.0 Model Exchange, for a model with continuous states (the plant).
+#[derive(Serialize)]
+struct ModelExchange {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: &'static str,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    can_be_instantiated_only_once_per_process: bool,
+    #[serde(rename = "@canGetAndSetFMUState")]
+    can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUState")]
+    can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivatives")]
+    provides_directional_derivatives: bool,
+    /// Needed: it is where the model warns about a leg reaching its end stop.
+    #[serde(rename = "@needsCompletedIntegratorStep")]
+    needs_completed_integrator_step: bool,
 }
 
 #[derive(Serialize)]
@@ -194,6 +214,9 @@ struct Float64Xml {
     max: Option<String>,
     #[serde(rename = "@nominal", skip_serializing_if = "Option::is_none")]
     nominal: Option<String>,
+    /// Value reference of the state this is the derivative of.
+    #[serde(rename = "@derivative", skip_serializing_if = "Option::is_none")]
+    derivative: Option<u32>,
     #[serde(rename = "Dimension", skip_serializing_if = "Option::is_none")]
     dimension: Option<DimensionXml>,
 }
@@ -223,6 +246,7 @@ struct ModelStructure {
 #[derive(Serialize)]
 enum UnknownXml {
     Output(Unknown),
+    ContinuousStateDerivative(Unknown),
     InitialUnknown(Unknown),
 }
 
@@ -307,6 +331,7 @@ fn variable_xml(elements: &[&Variable], name: &str, value_reference: u32, dimens
             min: v.min.map(real),
             max: v.max.map(real),
             nominal: v.nominal.map(real),
+            derivative: v.derivative_of,
             dimension: dimension.map(|n| DimensionXml { start: n }),
         }),
         VarType::Integer => VariableXml::Int32(Int32Xml {
@@ -333,18 +358,26 @@ fn model_structure(variables: &[Variable], layout: &Layout) -> ModelStructure {
         .filter(|v| v.causality == Causality::Parameter && v.initial != Some(Initial::Calculated))
         .map(|v| v.value_reference)
         .collect();
+    // Model Exchange: the states are knowns of the outputs (a superset, as for FMI 2.0).
+    let states: Vec<u32> = variables.iter().filter_map(|v| v.derivative_of).collect();
     let mut unknowns = Vec::new();
     for v3 in layout.variables.iter().filter(|v| variables[v.value_reference as usize].causality == Causality::Output) {
         let v = &variables[v3.value_reference as usize];
         unknowns.push(UnknownXml::Output(Unknown {
             value_reference: v3.value_reference,
-            dependencies: knowns(&mut v.depends_on.iter().copied()),
+            dependencies: knowns(&mut v.depends_on.iter().chain(&states).copied()),
         }));
+    }
+    // A derivative may depend on every state and input: no dependencies attribute.
+    for v3 in layout.variables.iter().filter(|v| variables[v.value_reference as usize].derivative_of.is_some()) {
+        unknowns.push(UnknownXml::ContinuousStateDerivative(Unknown { value_reference: v3.value_reference, dependencies: None }));
     }
     for v3 in &layout.variables {
         let v = &variables[v3.value_reference as usize];
+        let continuous = v.derivative_of.is_some() || states.contains(&v.value_reference);
         let unknown = (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
-            || v.causality == Causality::CalculatedParameter;
+            || v.causality == Causality::CalculatedParameter
+            || continuous;
         if unknown {
             unknowns.push(UnknownXml::InitialUnknown(Unknown {
                 value_reference: v3.value_reference,
@@ -365,9 +398,7 @@ fn render(description: &FmiModelDescription) -> String {
 
 /// The instantiation token and the text of the FMI 3.0 `modelDescription.xml` for `M`.
 ///
-/// Only Co-Simulation: the plant's continuous states are declared in its table (FMI
-/// 2.0 Model Exchange) but FMI 3.0 Model Exchange is not generated yet, so here they
-/// are plain local variables.
+/// Co-Simulation for every model; Model Exchange too for one with continuous states.
 pub fn model_description<M: Model>(variables: &[Variable], layout: &Layout) -> (String, String) {
     let info = &M::INFO;
     let mut model_variables: Vec<VariableXml> = vec![VariableXml::Float64(Float64Xml {
@@ -385,6 +416,7 @@ pub fn model_description<M: Model>(variables: &[Variable], layout: &Layout) -> (
         min: None,
         max: None,
         nominal: None,
+        derivative: None,
         dimension: None,
     })];
     for v3 in &layout.variables {
@@ -403,6 +435,14 @@ pub fn model_description<M: Model>(variables: &[Variable], layout: &Layout) -> (
         version: env!("CARGO_PKG_VERSION"),
         generation_tool: GENERATION_TOOL,
         variable_naming_convention: "structured",
+        model_exchange: variables.iter().any(|v| v.derivative_of.is_some()).then_some(ModelExchange {
+            model_identifier: info.model_identifier,
+            can_be_instantiated_only_once_per_process: false,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivatives: false,
+            needs_completed_integrator_step: true,
+        }),
         co_simulation: CoSimulation {
             model_identifier: info.model_identifier,
             can_be_instantiated_only_once_per_process: false,

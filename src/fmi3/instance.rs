@@ -29,18 +29,22 @@ pub enum Call3 {
 }
 
 impl Call3 {
-    /// FMI 3.0, section 4.2 (Co-Simulation without event mode): which call each state allows.
-    /// `StepFailed` is the engine's record of a discarded step; FMI 3.0 calls it Step Mode.
+    /// FMI 3.0, sections 3.2 (Model Exchange) and 4.2 (Co-Simulation without event mode):
+    /// which call each state allows. `StepFailed` is the engine's record of a discarded
+    /// step; FMI 3.0 calls it Step Mode. The Model Exchange calls proper (set time and
+    /// states, derivatives, the mode changes) are FMI 2.0's, checked by the engine.
     pub fn allowed_in(self, phase: Phase) -> bool {
         use Phase::*;
         let step_mode = matches!(phase, StepComplete | StepFailed);
         match self {
             Call3::EnterInitializationMode => phase == Instantiated,
             Call3::ExitInitializationMode => phase == InitializationMode,
-            Call3::Terminate => step_mode,
+            Call3::Terminate => step_mode || matches!(phase, EventMode | ContinuousTimeMode),
             Call3::Reset | Call3::FmuState | Call3::SetDebugLogging => phase != Fatal,
-            Call3::Get => phase == InitializationMode || step_mode || matches!(phase, Terminated | Error),
-            Call3::Set => matches!(phase, Instantiated | InitializationMode | StepComplete),
+            Call3::Get => {
+                phase == InitializationMode || step_mode || matches!(phase, EventMode | ContinuousTimeMode | Terminated | Error)
+            }
+            Call3::Set => matches!(phase, Instantiated | InitializationMode | StepComplete | EventMode | ContinuousTimeMode),
             Call3::DoStep => phase == StepComplete,
         }
     }
@@ -243,13 +247,13 @@ mod tests {
             (Call3::EnterInitializationMode, vec![Instantiated]),
             (Call3::ExitInitializationMode, vec![InitializationMode]),
             (Call3::DoStep, vec![StepComplete]),
-            (Call3::Terminate, vec![StepComplete, StepFailed]),
-            (Call3::Get, vec![InitializationMode, StepComplete, StepFailed, Terminated, Error]),
-            (Call3::Set, vec![Instantiated, InitializationMode, StepComplete]),
-            (Call3::Reset, vec![Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]),
+            (Call3::Terminate, vec![StepComplete, StepFailed, EventMode, ContinuousTimeMode]),
+            (Call3::Get, vec![InitializationMode, StepComplete, StepFailed, EventMode, ContinuousTimeMode, Terminated, Error]),
+            (Call3::Set, vec![Instantiated, InitializationMode, StepComplete, EventMode, ContinuousTimeMode]),
+            (Call3::Reset, vec![Instantiated, InitializationMode, StepComplete, StepFailed, EventMode, ContinuousTimeMode, Terminated, Error]),
         ];
         for (call, allowed) in expect {
-            for phase in [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error, Fatal] {
+            for phase in [Instantiated, InitializationMode, StepComplete, StepFailed, EventMode, ContinuousTimeMode, Terminated, Error, Fatal] {
                 assert_eq!(call.allowed_in(phase), allowed.contains(&phase), "{call:?} in {phase:?}");
             }
         }

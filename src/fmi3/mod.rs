@@ -1,5 +1,5 @@
-//! FMI 3.0 Co-Simulation on the version-independent core in [`crate::fmi`], a sibling
-//! of [`crate::fmi2`].
+//! FMI 3.0 Co-Simulation (and Model Exchange, for a model with continuous states) on
+//! the version-independent core in [`crate::fmi`], a sibling of [`crate::fmi2`].
 //!
 //! The same variable table as FMI 2.0, seen through FMI 3.0's eyes ([`Layout`]): a
 //! group `x[1..n]` whose elements agree in everything but their start value and
@@ -8,7 +8,8 @@
 //! rad) stays `n` scalars with the FMI 2.0 names, because an FMI 3.0 array has one unit
 //! and one range. Every variable keeps the value reference of its (first) element, so
 //! a value reference means the same variable in both versions. FMI 3.0 adds the
-//! independent variable `time`, after the table's.
+//! independent variable `time`, after the table's. Continuous states stay scalars, so
+//! that each derivative names its state by value reference.
 //!
 //! What an instance does is the FMI 2.0 layer's instance engine ([`crate::fmi2::instance`]:
 //! the trial step, all-or-nothing sets, FMU states), reached through this version's own
@@ -77,12 +78,16 @@ fn same_but_start(a: &Variable, b: &Variable) -> bool {
 
 impl Layout {
     pub fn of(variables: &[Variable]) -> Self {
+        // A continuous state stays a scalar: its derivative names it by value reference,
+        // and an array state would need an array derivative of the same shape.
+        let states: Vec<u32> = variables.iter().filter_map(|v| v.derivative_of).collect();
         let mut out: Vec<Variable3> = Vec::new();
         let mut k = 0;
         while k < variables.len() {
             let v = &variables[k];
             let mut end = k + 1;
-            if let Some((base, 1)) = array_element(&v.name) {
+            let is_state = states.contains(&v.value_reference);
+            if let (Some((base, 1)), false) = (array_element(&v.name), is_state) {
                 while end < variables.len()
                     && array_element(&variables[end].name) == Some((base, end - k + 1))
                     && same_but_start(v, &variables[end])

@@ -177,6 +177,11 @@ def test_the_fmi3_description_is_the_fmi2_table(name):
     if name == "StewartPlatform":
         assert {"u", "length", "pA", "pB", "force", "spool"} <= names
         assert "pose[4]" in names and "pose" not in names, "m and rad cannot share one array's unit"
+        # Continuous states stay scalars: each derivative names its state's value reference.
+        assert {"state.position[1]", "der(state.position[1])", "state.leg[6].pB"} <= names
+        states = {v.valueReference for v in md3.modelVariables if v.name.startswith("state.")}
+        derivatives = [v for v in md3.modelVariables if v.name.startswith("der(")]
+        assert len(derivatives) == 37 and all(d.derivative.valueReference in states for d in derivatives)
     assert arrays > 0
 
 
@@ -237,3 +242,52 @@ def test_a_wrong_instantiation_token_is_refused_with_a_message():
                                                fmi3IntermediateUpdateCallback())
     assert not instance
     assert any(status == h.ERROR and "instantiationToken" in m for status, m in messages), messages
+
+
+def test_fmi3_model_exchange_of_the_plant_equals_its_fmi2_model_exchange_and_co_simulation():
+    """FMI 3.0 Model Exchange: fmpy's CVode on the plant's 37 states, as for FMI 2.0
+    (tests/python/test_model_exchange.py): equal to the FMI 2.0 ME run to 1e-12, and
+    within 1 um / 0.1 % of the FMU's own integrator (FMI 3.0 CS)."""
+    need3("StewartPlatform")
+    h.require_fmus("StewartPlatform")
+    from fmpy import read_model_description, simulate_fmu
+
+    md = read_model_description(str(FMU3_DIR / "StewartPlatform.fmu"))
+    assert md.modelExchange is not None and md.modelExchange.modelIdentifier == "StewartPlatform"
+    assert md.numberOfContinuousStates == 37 and md.numberOfEventIndicators == 0
+    commands = [1.0, -0.5, 0.3, 0.8, -1.0, 0.2]
+    common = dict(stop_time=1.0, output_interval=DT)
+    me3 = simulate_fmu(str(FMU3_DIR / "StewartPlatform.fmu"), fmi_type="ModelExchange", solver="CVode",
+                       relative_tolerance=1e-9, start_values={"u": np.array(commands)}, output=["length", "pA", "pB"], **common)
+    cs3 = simulate_fmu(str(FMU3_DIR / "StewartPlatform.fmu"), step_size=DT, start_values={"u": np.array(commands)},
+                       output=["length", "pA", "pB"], **common)
+    names2 = [f"{b}[{k}]" for b in ("length", "pA", "pB") for k in range(1, 7)]
+    me2 = simulate_fmu(str(h.FMU_DIR / "StewartPlatform.fmu"), fmi_type="ModelExchange", solver="CVode",
+                       relative_tolerance=1e-9, start_values={f"u[{k}]": x for k, x in enumerate(commands, 1)},
+                       output=names2, **common)
+    three = np.hstack([me3[b] for b in ("length", "pA", "pB")])
+    two = np.column_stack([me2[n] for n in names2])
+    assert np.ptp(three[:, 0]) > 1e-2, "the valves moved the legs"
+    assert np.max(np.abs(three - two) / np.abs(two)) <= 1e-12
+    dl = np.max(np.abs(me3["length"] - cs3["length"]))
+    dp = np.max(np.abs(np.hstack([me3["pA"] - cs3["pA"], me3["pB"] - cs3["pB"]])) / np.abs(np.hstack([cs3["pA"], cs3["pB"]])))
+    print(f"\nFMI 3.0 ME vs CS, constant valves, 1 s: max |dl| = {dl:.2e} m, max |dp|/p = {dp:.2e}")
+    assert dl <= 1e-6 and dp <= 1e-3
+
+
+def test_fmi3_model_exchange_is_refused_by_a_controller_with_a_message():
+    need3("AFLC")
+    from fmpy import extract
+    from fmpy.fmi3 import FMU3Model, fmi3LogMessageCallback
+
+    messages = []
+    callback = fmi3LogMessageCallback(lambda env, status, category, message: messages.append((status, message.decode())))
+    from fmpy import read_model_description
+
+    md = read_model_description(str(FMU3_DIR / "AFLC.fmu"))
+    assert md.modelExchange is None
+    fmu = FMU3Model(guid=md.instantiationToken, unzipDirectory=extract(str(FMU3_DIR / "AFLC.fmu")), modelIdentifier="AFLC",
+                    instanceName="me")
+    instance = fmu.fmi3InstantiateModelExchange(b"me", md.instantiationToken.encode(), b"", False, False, None, callback)
+    assert not instance
+    assert any(status == h.ERROR and "Co-Simulation only" in m for status, m in messages), messages
