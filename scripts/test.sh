@@ -22,5 +22,8 @@ bash tests/memory/run.sh
 echo "test: Windows DLLs, under wine (scripts/test-windows.sh)"
 bash scripts/test-windows.sh
 
+echo "test: FMI 3.0 platforms, x86_64-windows and aarch64-linux (scripts/test-fmi3-platforms.sh)"
+bash scripts/test-fmi3-platforms.sh
+
 echo "test: pytest"
 .venv/bin/python -m pytest tests/python -q -rs  # -rs: say why a test skipped (e.g. ../shared/tools absent)

@@ -1,0 +1,139 @@
+"""The FMI 3.0 FMUs' other platforms: binaries/aarch64-linux run under qemu-aarch64, and
+binaries/x86_64-windows present.
+
+`scripts/test-fmi3-platforms.sh` (part of scripts/test.sh) cross-builds and packages them;
+here the project's FMI 3.0 C harness (tests/fmi3/harness3.c), compiled natively and with
+aarch64-linux-gnu-gcc, runs the closed loop Trajectory -> PDFC -> StewartPlatform (roll, 1 s
+at 1 ms, with an FMU-state round trip at mid-run) on each platform's libraries, extracted
+from the packaged FMUs: the aarch64 run must equal the x86_64 one bit for bit (the same
+Rust code, IEEE arithmetic, and Rust's own libm-free float formatting; what differs on
+Windows, msvcrt's transcendentals, does not exist here). Where the cross toolchain or the
+aarch64 binaries are absent the test skips, saying so.
+"""
+
+from __future__ import annotations
+
+import pathlib
+import shutil
+import subprocess
+import zipfile
+
+import numpy as np
+import pytest
+
+import fmu_harness as h
+
+FMU3_DIR = h.REPO / "target" / "fmu3"
+HARNESS = h.REPO / "tests" / "fmi3" / "harness3.c"
+LOOP = ["Trajectory", "PDFC", "StewartPlatform"]
+SYSROOT = pathlib.Path("/usr/aarch64-linux-gnu")
+
+
+def extract(tmp: pathlib.Path, platform: str) -> dict[str, tuple[str, str, dict]]:
+    """{id: (token, library path, variables by name)} for the loop's FMUs on `platform`."""
+    from fmpy import read_model_description
+
+    out = {}
+    for name in LOOP:
+        path = FMU3_DIR / f"{name}.fmu"
+        md = read_model_description(str(path))
+        member = f"binaries/{platform}/{name}.so"
+        with zipfile.ZipFile(path) as z:
+            if member not in z.namelist():
+                pytest.skip(f"{path} has no {member}: scripts/test-fmi3-platforms.sh builds and packages it")
+            target = tmp / platform / f"{name}.so"
+            target.parent.mkdir(parents=True, exist_ok=True)
+            target.write_bytes(z.read(member))
+        out[name] = (md.instantiationToken, str(target), {v.name: v for v in md.modelVariables})
+    return out
+
+
+def plan(fmus: dict, path: pathlib.Path) -> pathlib.Path:
+    """The closed loop for harness3 (its header documents the format)."""
+    index = {name: i for i, name in enumerate(LOOP)}
+    var = lambda fmu, name: fmus[fmu][2][name]  # noqa: E731
+    size = lambda v: int(v.dimensions[0].start) if v.dimensions else 1  # noqa: E731
+    lines = [f"fmu {name} {fmus[name][0]} {fmus[name][1]}" for name in LOOP]
+    t = index["Trajectory"]
+    lines.append(f"set {t} {var('Trajectory', 'amplitude[4]').valueReference} 1 {float(np.radians(5.0))!r}")
+    frequency = var("Trajectory", "frequency")
+    values = [float(x) for x in str(frequency.start).split()]
+    values[3] = 1.5
+    lines.append(f"set {t} {frequency.valueReference} {len(values)} " + " ".join(repr(x) for x in values))
+    for base in ("pose_ref", "pose_ref_dot", "pose_ref_ddot"):
+        for k in range(1, 7):
+            a, b = var("Trajectory", f"{base}[{k}]"), var("PDFC", f"{base}[{k}]")
+            lines.append(f"link {t} {a.valueReference} {index['PDFC']} {b.valueReference} 1")
+    for base in ("length", "pA", "pB"):
+        a, b = var("StewartPlatform", base), var("PDFC", base)
+        lines.append(f"link {index['StewartPlatform']} {a.valueReference} {index['PDFC']} {b.valueReference} {size(a)}")
+    u_out, u_in = var("PDFC", "u"), var("StewartPlatform", "u")
+    lines.append(f"link {index['PDFC']} {u_out.valueReference} {index['StewartPlatform']} {u_in.valueReference} 6")
+    for base in ("length", "pA", "pB"):
+        lines.append(f"record {index['StewartPlatform']} {var('StewartPlatform', base).valueReference} 6")
+    for k in range(1, 7):
+        lines.append(f"record {index['StewartPlatform']} {var('StewartPlatform', f'pose[{k}]').valueReference} 1")
+    lines.append(f"record {index['PDFC']} {u_out.valueReference} 6")
+    lines.append("steps 1000 0.001")
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def compile_harness(cc: str, out: pathlib.Path) -> pathlib.Path:
+    done = subprocess.run([cc, "-std=c11", "-O2", "-Wall", "-Werror", "-o", str(out), str(HARNESS), "-ldl"],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    return out
+
+
+def run(command: list[str], plan_path: pathlib.Path, out: pathlib.Path) -> np.ndarray:
+    done = subprocess.run([*command, str(plan_path), str(out)], capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "0 failures" in done.stdout, done.stdout
+    return np.loadtxt(out, delimiter=",")
+
+
+@pytest.fixture(scope="module")
+def native(tmp_path_factory):
+    h.require_fmus()
+    if shutil.which("gcc") is None:
+        pytest.skip("gcc is absent")
+    tmp = tmp_path_factory.mktemp("fmi3-native")
+    fmus = extract(tmp, "x86_64-linux")
+    rows = run([str(compile_harness("gcc", tmp / "harness3"))], plan(fmus, tmp / "loop.plan"), tmp / "rows.csv")
+    return rows
+
+
+def test_the_fmi3_harness_runs_the_loop_natively(native):
+    assert native.shape == (1000, 18 + 6 + 6)
+    roll = native[:, 18 + 3]
+    assert np.ptp(roll) > np.radians(2.0), "the loop rolled the platform"
+
+
+def test_the_aarch64_linux_binaries_under_qemu_equal_x86_64_bit_for_bit(native, tmp_path):
+    cc, qemu = shutil.which("aarch64-linux-gnu-gcc"), shutil.which("qemu-aarch64")
+    if cc is None or qemu is None or not SYSROOT.is_dir():
+        pytest.skip("aarch64-linux-gnu-gcc, qemu-aarch64 or /usr/aarch64-linux-gnu is absent: "
+                    "scripts/test-fmi3-platforms.sh installs them (apt)")
+    fmus = extract(tmp_path, "aarch64-linux")
+    for _, library, _ in fmus.values():
+        kind = subprocess.run(["file", "-b", library], capture_output=True, text=True).stdout if shutil.which("file") else "ARM aarch64"
+        assert "aarch64" in kind, kind
+    harness = compile_harness(cc, tmp_path / "harness3-aarch64")
+    rows = run([qemu, "-L", str(SYSROOT), str(harness)], plan(fmus, tmp_path / "loop.plan"), tmp_path / "rows.csv")
+    assert rows.shape == native.shape
+    differing = int(np.count_nonzero(rows != native))
+    print(f"\naarch64-linux under qemu vs x86_64-linux: {differing} of {rows.size} values differ")
+    assert differing == 0
+
+
+def test_the_fmi3_fmus_carry_the_windows_dll():
+    for name in ["Trajectory", "StewartPlatform", "AFLC", "PDFC", "TFL"]:
+        path = FMU3_DIR / f"{name}.fmu"
+        if not path.is_file():
+            pytest.fail(f"{path} is missing: {h.RUN_SETUP}")
+        with zipfile.ZipFile(path) as z:
+            names = z.namelist()
+        if f"binaries/x86_64-windows/{name}.dll" not in names:
+            pytest.skip(f"{path} has no binaries/x86_64-windows: scripts/test-fmi3-platforms.sh packages it")
+        assert f"binaries/x86_64-linux/{name}.so" in names
