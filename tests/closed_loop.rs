@@ -18,7 +18,7 @@ use stewart::control::{Aflc, AflcParams, HForm, Measurement, Pdfc, PdfcParams, R
 use stewart::physics::hydraulics::{Friction, NominalHydraulics};
 use stewart::physics::mechanics::PoseState;
 use stewart::physics::plant::integrator::{advance, Settings, Stepper};
-use stewart::physics::plant::{Inputs, Plant, PlantParams, PlantState, LEGS};
+use stewart::physics::plant::{leg_state, Flat, Inputs, Plant, PlantParams, PlantState};
 use stewart::signals::FadedSinusoid;
 
 const DT: f64 = 1e-3;
@@ -145,12 +145,12 @@ impl Law {
     }
 }
 
-fn measure(plant: &Plant, y: &[f64; 37]) -> Measurement {
+fn measure(plant: &Plant, y: &Flat) -> Measurement {
     let obs = plant.observe(y, &Inputs::hydraulic([0.0; 6])).unwrap();
     Measurement {
         length: obs.lengths,
-        p_a: std::array::from_fn(|i| y[LEGS + 4 * i + 2]),
-        p_b: std::array::from_fn(|i| y[LEGS + 4 * i + 3]),
+        p_a: std::array::from_fn(|i| leg_state(y, i).p_a),
+        p_b: std::array::from_fn(|i| leg_state(y, i).p_b),
     }
 }
 

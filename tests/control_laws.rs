@@ -602,8 +602,6 @@ fn aflc_pdfc_tfl_errors_name_their_cause() {
 
     let singular = ControlError::Dynamics(MechanicsError::SingularJacobian);
     assert_eq!(singular.to_string(), format!("dynamics: {}", MechanicsError::SingularJacobian));
-    let why = stewart::control::tfl::describe_fk_failure(&MechanicsError::SingularJacobian);
-    assert!(why.starts_with("TFL: no pose matches the measured leg lengths (") && why.ends_with("the step is discarded"), "{why}");
 }
 
 /// Saturation on both sides: a command beyond ±u_max is clipped to it, in every law.

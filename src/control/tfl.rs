@@ -23,7 +23,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{saturate, Command, ControlError, DesiredLegs, Measurement, RateFilter, Reference, SensorMemory};
 use crate::physics::hydraulics::{Friction, NominalHydraulics};
-use crate::physics::mechanics::{twist_rate_from_pose_ddot, Mechanics, MechanicsError, PoseState};
+use crate::physics::mechanics::{twist_rate_from_pose_ddot, Mechanics, PoseState};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TflParams {
@@ -157,11 +157,6 @@ impl Tfl {
         let sensors = SensorMemory::after(time, m.length, l_rate, p_l, [0.0; 6], out.command.u);
         Ok((out, TflMemory { sensors, pose: fk.pose.coordinates() }))
     }
-}
-
-/// For messages: why forward kinematics failed, in a controller's words.
-pub fn describe_fk_failure(e: &MechanicsError) -> String {
-    format!("TFL: no pose matches the measured leg lengths ({e}); the step is discarded")
 }
 
 #[cfg(test)]

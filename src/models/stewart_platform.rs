@@ -12,7 +12,8 @@ use crate::physics::mechanics::{pose_dot, Geometry, PoseState};
 
 use super::parameters::{hydraulic_error, hydraulic_range, mechanics_error, parameter_error, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
-use crate::physics::plant::{Actuation, Flat, Inputs, Observation, Plant, PlantParamError, PlantParams, LEGS, N_STATE};
+use crate::physics::hydraulics::LegState;
+use crate::physics::plant::{self, Actuation, Flat, Inputs, Observation, Plant, PlantParamError, PlantParams, N_LEGS, N_STATE, RIGID};
 
 const DOF: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
 
@@ -71,7 +72,7 @@ impl Config {
     }
 }
 
-/// The FMU's internal state: the plant's 37 states, the integrator's step proposal, the
+/// The FMU's internal state: the plant's states, the integrator's step proposal, the
 /// sensor-noise generators and which legs have already hit an end stop.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct StewartPlatform {
@@ -80,9 +81,11 @@ pub struct StewartPlatform {
     plant: Option<Plant>,
     actuation: Actuation,
     settings: Settings,
-    /// Pose and twist (13 numbers) and the legs (24), split for serde.
-    rigid: [f64; 13],
-    legs: [f64; 24],
+    /// The plant's flat state in two parts, for serde (which derives arrays of at most
+    /// 32): pose and twist ([`plant::RIGID`]) and the legs (serialized as the same flat
+    /// numbers: a [`LegState`] is its fields in order).
+    rigid: [f64; RIGID.end - RIGID.start],
+    legs: [LegState; N_LEGS],
     stepper: Stepper,
     length_noise: GaussianNoise,
     pressure_noise: GaussianNoise,
@@ -92,14 +95,16 @@ pub struct StewartPlatform {
 impl StewartPlatform {
     fn flat(&self) -> Flat {
         let mut y = [0.0; N_STATE];
-        y[..LEGS].copy_from_slice(&self.rigid);
-        y[LEGS..].copy_from_slice(&self.legs);
+        y[RIGID].copy_from_slice(&self.rigid);
+        for (i, leg) in self.legs.iter().enumerate() {
+            plant::set_leg_state(&mut y, i, leg);
+        }
         y
     }
 
     fn store(&mut self, y: &Flat) {
-        self.rigid.copy_from_slice(&y[..LEGS]);
-        self.legs.copy_from_slice(&y[LEGS..]);
+        self.rigid.copy_from_slice(&y[RIGID]);
+        self.legs = std::array::from_fn(|i| plant::leg_state(y, i));
     }
 
     /// The plant (rebuilt after an FMU state was deserialized: only parameters are stored).
@@ -137,12 +142,11 @@ impl StewartPlatform {
         let mut p_a = [0.0; 6];
         let mut p_b = [0.0; 6];
         let mut spool = [0.0; 6];
-        for i in 0..6 {
+        for (i, leg) in s.legs.iter().enumerate() {
             length[i] = self.length_noise.measure(obs.lengths[i]);
-            let leg = &y[LEGS + 4 * i..LEGS + 4 * i + 4];
-            p_a[i] = self.pressure_noise.measure(leg[2]);
-            p_b[i] = self.pressure_noise.measure(leg[3]);
-            spool[i] = leg[0] / xv_max;
+            p_a[i] = self.pressure_noise.measure(leg.p_a);
+            p_b[i] = self.pressure_noise.measure(leg.p_b);
+            spool[i] = leg.x_v / xv_max;
         }
         let all: [(&str, &[f64]); 8] = [
             ("length", &length),
@@ -335,8 +339,8 @@ noise if its standard deviation is set).</p>"#,
             plant: Some(plant),
             actuation,
             settings,
-            rigid: [0.0; 13],
-            legs: [0.0; 24],
+            rigid: [0.0; RIGID.end - RIGID.start],
+            legs: [LegState::default(); N_LEGS],
             stepper: Stepper::default(),
             // Two independent streams, so switching one noise on leaves the other unchanged.
             length_noise: GaussianNoise::new(seed.wrapping_mul(2), v(io.sigma_length)),

@@ -5,7 +5,7 @@
 use nalgebra::Vector6;
 use stewart::physics::mechanics::{pose_dot, PoseState};
 use stewart::physics::plant::integrator::{advance, macro_steps, Settings, Stepper};
-use stewart::physics::plant::{Inputs, Plant, PlantParams, PlantState, LEGS};
+use stewart::physics::plant::{Inputs, Plant, PlantParams, PlantState};
 
 /// Outputs of one sample, in the order of [`OUTPUTS`].
 pub type Sample = [[f64; 6]; 8];
@@ -44,12 +44,12 @@ pub fn direct_with(settings: Settings, command: &dyn Fn(f64) -> [f64; 6], steps:
         out.push([
             obs.lengths,
             obs.length_rates,
-            std::array::from_fn(|i| y[LEGS + 4 * i + 2]),
-            std::array::from_fn(|i| y[LEGS + 4 * i + 3]),
+            s.legs.map(|leg| leg.p_a),
+            s.legs.map(|leg| leg.p_b),
             obs.forces,
             s.pose.pose().into(),
             pose_dot(&s.pose, &s.twist).unwrap().into(),
-            std::array::from_fn(|i| y[LEGS + 4 * i] / plant.leg.valve.xv_max),
+            s.legs.map(|leg| leg.x_v / plant.leg.valve.xv_max),
         ]);
     }
     out

@@ -165,6 +165,7 @@ impl Cylinder {
 
     /// Hydraulic stiffness `K_h = E (A1²/V_A + A2²/V_B)` (N/m) at piston position `x`,
     /// closed valve, full bulk modulus.
+    #[cfg(test)]
     pub fn hydraulic_stiffness(&self, x: f64) -> f64 {
         let (v_a, v_b) = self.volumes(x);
         self.bulk_modulus * (self.a1 * self.a1 / v_a + self.a2 * self.a2 / v_b)

@@ -278,17 +278,21 @@ pub struct LegState {
 }
 
 impl LegState {
-    /// Order used by [`Self::to_array`] / [`Self::from_array`].
+    /// Number of states, the length of [`Self::to_array`]: every flat layout of legs
+    /// (the plant's state vector, the FMU state) takes its size from here.
     pub const LEN: usize = 4;
+    /// What each entry of [`Self::to_array`] is (for messages).
+    pub const NAMES: [&'static str; Self::LEN] = ["spool position x_v", "spool velocity", "pressure pA", "pressure pB"];
 
     /// `[x_v, ẋ_v, p_A, p_B]`, for integrators that work on flat arrays.
-    pub fn to_array(self) -> [f64; 4] {
+    pub fn to_array(self) -> [f64; Self::LEN] {
         [self.x_v, self.v_v, self.p_a, self.p_b]
     }
 
     /// Inverse of [`Self::to_array`].
-    pub fn from_array(a: [f64; 4]) -> Self {
-        Self { x_v: a[0], v_v: a[1], p_a: a[2], p_b: a[3] }
+    pub fn from_array(a: [f64; Self::LEN]) -> Self {
+        let [x_v, v_v, p_a, p_b] = a;
+        Self { x_v, v_v, p_a, p_b }
     }
 }
 
@@ -383,12 +387,8 @@ impl LegModel {
     /// pressure eigenvalue at zero land drop and full opening at the smaller dead volume
     /// (`E/V_0 · 1.25 C_d w x_v,max √(2/ρ) / √p_tr`), the relief valve, and the spool
     /// limit spring. (The cavitation barrier adds `2 E/(V band) · |A ẋ|` when a chamber
-    /// cavitates near its end; that mode is a pure decay towards `p_cav`.)
-    pub fn stiffest_rate(&self) -> f64 {
-        self.stiffest_mode().0
-    }
-
-    /// [`Self::stiffest_rate`] and which parameters set it (for messages).
+    /// cavitates near its end; that mode is a pure decay towards `p_cav`.) Returned with
+    /// which parameters set it (for messages).
     pub fn stiffest_mode(&self) -> (f64, &'static str) {
         let c = &self.cylinder;
         let e_over_v = c.bulk_modulus / c.v_0a.min(c.v_0b);

@@ -112,6 +112,7 @@ impl NominalHydraulics {
 
     /// `q_L = (Q_A + n Q_B,out)/(1+n²)` from the flows into the chambers (`Q_B,out = −Q_B`).
     #[inline]
+    #[cfg(test)]
     pub fn load_flow(&self, q_a: f64, q_b: f64) -> f64 {
         (q_a - self.n * q_b) / (1.0 + self.n * self.n)
     }
@@ -138,11 +139,13 @@ impl NominalHydraulics {
     }
 
     /// `C_v` at mid-stroke with the dead volumes.
+    #[cfg(test)]
     pub fn c_v_mid_stroke(&self) -> f64 {
         self.c_v(0.5 * self.stroke)
     }
 
     /// The paper's `C_v = (1+n⁴) A1 S/(2(1+n²)(1+n³)E)`: mid-stroke, no dead volumes.
+    #[cfg(test)]
     pub fn c_v_paper(&self) -> f64 {
         let n = self.n;
         (1.0 + n.powi(4)) * self.a1 * self.stroke / (2.0 * (1.0 + n * n) * (1.0 + n.powi(3)) * self.bulk_modulus)
@@ -161,6 +164,7 @@ impl NominalHydraulics {
 
     /// Section-4 orifice law `q_L(u, p_L)` (m³/s), command saturated at `±u_max`; zero
     /// beyond stall (negative drop) instead of a reverse flow.
+    #[cfg(test)]
     pub fn valve_load_flow(&self, u: f64, p_l: f64) -> f64 {
         let u = u.max(-self.u_max).min(self.u_max);
         let x_v = self.k_0 * u;
@@ -174,6 +178,7 @@ impl NominalHydraulics {
     }
 
     /// Flow gain `k_q` of the retracting branch at load pressure `p_L` (m³/(s·V)).
+    #[cfg(test)]
     pub fn k_q_retract(&self, p_l: f64) -> f64 {
         self.linearize(-1.0, p_l).k_q
     }

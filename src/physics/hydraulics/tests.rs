@@ -236,7 +236,7 @@ fn pressures_stay_in_bounds_with_the_valve_slammed_open_into_the_end_stops() {
     for mass in [50.0, 400.0] {
         let one = OneLeg::new(&p, mass);
         let dt = 1e-5;
-        assert!(dt * one.leg.stiffest_rate() < 1.0);
+        assert!(dt * one.leg.stiffest_mode().0 < 1.0);
         let mut y = one.start(0.5 * p.stroke, 0.0, one.leg.holding_state(0.0));
         let mut ex = Extremes { p_min: f64::MAX, p_max: f64::MIN, x_min: f64::MAX, x_max: f64::MIN, xv_abs_max: 0.0, at_p_max: [0.0; 6] };
         // Full command outwards, plus 5 kN pushing the piston into the stop at S …

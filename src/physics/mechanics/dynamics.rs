@@ -13,7 +13,9 @@ use super::geometry::{check, Geometry, Joints};
 use super::kinematics::LegKinematics;
 #[cfg(test)]
 use super::kinematics::Leg;
-use super::pose::{PoseRate, PoseState};
+#[cfg(test)]
+use super::pose::PoseRate;
+use super::pose::PoseState;
 use super::{MechanicsError, Result};
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 #[cfg(test)]
@@ -380,6 +382,7 @@ impl Mechanics {
 
     /// Rigid-body state derivative for an integrator: the pose rate (`ċ` and the
     /// quaternion rate `½ (0, ω) ⊗ q`, ω in L) and the twist rate `(c̈, ω̇)`.
+    #[cfg(test)]
     pub fn rigid_body_derivative(
         &self,
         pose: &PoseState,
@@ -399,6 +402,7 @@ impl Mechanics {
 
     /// Kinetic energy of all 13 bodies, summed body by body from their own velocities
     /// (independent of `M`, so it can check it).
+    #[cfg(test)]
     pub fn kinetic_energy(&self, pose: &PoseState, twist: &Vector6<f64>) -> Result<f64> {
         let legs = self.leg_kinematics(pose)?;
         let m = &self.mass;
@@ -424,6 +428,7 @@ impl Mechanics {
     }
 
     /// Potential energy `−g · Σ m_k p_k` of all 13 bodies (zero at the origin of L).
+    #[cfg(test)]
     pub fn potential_energy(&self, pose: &PoseState) -> Result<f64> {
         let legs = self.leg_kinematics(pose)?;
         let m = &self.mass;

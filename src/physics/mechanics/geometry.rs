@@ -152,6 +152,7 @@ impl Joints {
     }
 
     /// Whether every length is inside the stroke.
+    #[cfg(test)]
     pub fn within_stroke(&self, lengths: &[f64; 6]) -> bool {
         lengths
             .iter()
@@ -159,6 +160,7 @@ impl Joints {
     }
 
     /// Angle of the legs from vertical at home (all legs lean equally).
+    #[cfg(test)]
     pub fn home_lean_angle(&self) -> f64 {
         let leg = self.upper[0] - self.lower[0];
         (leg.z / leg.norm()).acos()

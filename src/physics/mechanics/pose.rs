@@ -23,7 +23,7 @@ pub struct PoseRate {
 
 impl PoseRate {
     /// `(ẋ, ẏ, ż, q̇_w, q̇_i, q̇_j, q̇_k)`, matching [`PoseState::coordinates`].
-    pub fn coordinates(&self) -> [f64; 7] {
+    pub fn coordinates(&self) -> [f64; PoseState::COORDINATES] {
         let q = &self.orientation_rate;
         [
             self.velocity.x,
@@ -93,8 +93,11 @@ impl PoseState {
         }
     }
 
+    /// Length of [`Self::coordinates`].
+    pub const COORDINATES: usize = 7;
+
     /// `(x, y, z, q_w, q_i, q_j, q_k)`, a flat state for integrators.
-    pub fn coordinates(&self) -> [f64; 7] {
+    pub fn coordinates(&self) -> [f64; Self::COORDINATES] {
         let q = self.orientation.quaternion();
         [
             self.position.x,
@@ -109,7 +112,7 @@ impl PoseState {
 
     /// Inverse of [`coordinates`](Self::coordinates); the quaternion is renormalized
     /// (integrators drift off the unit sphere), which fails only on a (near) zero quaternion.
-    pub fn from_coordinates(coordinates: &[f64; 7]) -> Result<Self> {
+    pub fn from_coordinates(coordinates: &[f64; Self::COORDINATES]) -> Result<Self> {
         if !coordinates.iter().all(|v| v.is_finite()) {
             return Err(MechanicsError::NonFiniteInput {
                 what: "pose coordinates",

@@ -134,7 +134,8 @@
 //! the communication step's length (`ceil(Δt / macro_step)` equal parts), so a 1 s
 //! communication step integrates the same way as a thousand 1 ms steps.
 
-use super::{component_name, Actuation, Flat, Inputs, MechanicsTerms, Plant, PlantError, StateDerivative, LEGS, N_STATE, POSE, TWIST};
+use super::{component_name, set_leg_state, Actuation, Flat, Inputs, MechanicsTerms, Plant, PlantError, StateDerivative, N_LEGS, N_STATE, QUATERNION};
+use crate::physics::hydraulics::LegState;
 
 /// Integrator settings.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -234,14 +235,10 @@ impl Default for Stepper {
 pub fn scales(plant: &Plant) -> Flat {
     let mut w = [1.0; N_STATE];
     let v = &plant.leg.valve;
-    for i in 0..6 {
-        let k = LEGS + 4 * i;
-        w[k] = v.xv_max;
-        w[k + 1] = v.xv_max * v.omega;
-        w[k + 2] = v.p_s.max(1e5);
-        w[k + 3] = v.p_s.max(1e5);
+    let leg = LegState { x_v: v.xv_max, v_v: v.xv_max * v.omega, p_a: v.p_s.max(1e5), p_b: v.p_s.max(1e5) };
+    for i in 0..N_LEGS {
+        set_leg_state(&mut w, i, &leg);
     }
-    let _ = (POSE, TWIST);
     w
 }
 
@@ -372,7 +369,7 @@ fn erk_step(
 }
 
 fn normalize_quaternion(y: &mut Flat) {
-    let q = &mut y[POSE + 3..POSE + 7];
+    let q = &mut y[QUATERNION];
     let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
     if n > 0.0 && n.is_finite() {
         q.iter_mut().for_each(|v| *v /= n);
@@ -529,6 +526,7 @@ fn macro_step(
 /// Fixed-step Dormand–Prince (its 5th-order solution, no error control), for the
 /// convergence study: `n` steps over `duration`, the mechanics terms frozen over each
 /// macro step of `macro_step` if given (which must divide the sub-step grid).
+#[cfg(test)]
 pub fn fixed_steps(
     plant: &Plant,
     y: &mut Flat,

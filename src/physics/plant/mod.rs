@@ -1,8 +1,9 @@
 //! The whole plant: the 13-body mechanics driven by six valve-controlled cylinders
 //! (MODEL.md sections 1–3), and the integrator that advances it ([`integrator`]).
 //!
-//! State (37 numbers, [`PlantState`]): pose `(c, q)` with a unit quaternion, twist
-//! `(ċ, ω)`, and per leg `(x_v, ẋ_v, p_A, p_B)`. The piston position and velocity come
+//! State ([`N_STATE`] = 37 numbers, [`PlantState`]): pose `(c, q)` with a unit quaternion,
+//! twist `(ċ, ω)`, and per leg a [`LegState`] `(x_v, ẋ_v, p_A, p_B)`; where each lies in
+//! the flat vector: [`POSE`], [`TWIST`], [`leg`]. The piston position and velocity come
 //! from the mechanics, never from separate states, so they cannot drift apart:
 //! `x_i = l_i − (l0 − S/2)`, `ẋ_i = l̇_i = J_l,i q̄̇`.
 //!
@@ -20,19 +21,52 @@
 
 pub mod integrator;
 
+use std::ops::Range;
+
 use nalgebra::{Cholesky, Vector6, U6};
 
 use super::hydraulics::{HydraulicParamError, HydraulicParams, LegModel, LegState};
 use super::mechanics::{Geometry, LegKinematics, MassProperties, Mechanics, MechanicsError, PoseState};
 
+// The flat state layout, `[c (3), q (4: w, i, j, k), ċ (3), ω (3), leg 1, …, leg 6]`,
+// each leg a `LegState::to_array()`. Every offset and size below follows from the
+// parts' own sizes, so a new leg state is a change of `LegState` alone.
+
+/// Number of legs.
+pub const N_LEGS: usize = 6;
+/// The pose `(c, q)`: COM position, then the unit quaternion `(w, i, j, k)`.
+pub const POSE: Range<usize> = 0..PoseState::COORDINATES;
+/// The quaternion part of [`POSE`].
+pub const QUATERNION: Range<usize> = POSE.start + 3..POSE.end;
+/// The twist `(ċ, ω)`.
+pub const TWIST: Range<usize> = POSE.end..POSE.end + 6;
+/// The rigid-body states, pose and twist.
+pub const RIGID: Range<usize> = POSE.start..TWIST.end;
+/// The legs' states, leg after leg ([`leg`]).
+pub const LEGS: Range<usize> = RIGID.end..RIGID.end + N_LEGS * LegState::LEN;
 /// Number of scalar states.
-pub const N_STATE: usize = 37;
-/// Flat state layout: `[c (3), q (4: w, i, j, k), ċ (3), ω (3), leg 1 (x_v, ẋ_v, p_A, p_B), … leg 6]`.
-pub const POSE: usize = 0;
-pub const TWIST: usize = 7;
-pub const LEGS: usize = 13;
+pub const N_STATE: usize = LEGS.end;
+
+/// Leg `i`'s [`LegState`] in the flat state (`0 ≤ i < N_LEGS`).
+pub const fn leg(i: usize) -> Range<usize> {
+    LEGS.start + i * LegState::LEN..LEGS.start + (i + 1) * LegState::LEN
+}
 
 pub type Flat = [f64; N_STATE];
+
+/// Leg `i`'s state in a flat state (or state rate).
+#[inline]
+pub fn leg_state(y: &Flat, i: usize) -> LegState {
+    let mut a = [0.0; LegState::LEN];
+    a.copy_from_slice(&y[leg(i)]);
+    LegState::from_array(a)
+}
+
+/// Writes leg `i`'s state into a flat state (or state rate).
+#[inline]
+pub fn set_leg_state(y: &mut Flat, i: usize, s: &LegState) {
+    y[leg(i)].copy_from_slice(&s.to_array());
+}
 
 /// How the leg forces are produced.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -129,14 +163,19 @@ impl From<MechanicsError> for PlantError {
 
 /// Human name of flat state component `k` (for error messages).
 pub fn component_name(k: usize) -> String {
-    const POSE_NAMES: [&str; 7] = ["position x", "position y", "position z", "quaternion w", "quaternion i", "quaternion j", "quaternion k"];
-    const TWIST_NAMES: [&str; 6] = ["velocity x", "velocity y", "velocity z", "angular velocity x", "angular velocity y", "angular velocity z"];
-    const LEG_NAMES: [&str; 4] = ["spool position x_v", "spool velocity", "pressure pA", "pressure pB"];
-    match k {
-        0..=6 => format!("platform {}", POSE_NAMES[k]),
-        7..=12 => format!("platform {}", TWIST_NAMES[k - 7]),
-        _ if k < N_STATE => format!("leg {} {}", (k - LEGS) / 4 + 1, LEG_NAMES[(k - LEGS) % 4]),
-        _ => format!("state {k}"),
+    const POSE_NAMES: [&str; POSE.end - POSE.start] =
+        ["position x", "position y", "position z", "quaternion w", "quaternion i", "quaternion j", "quaternion k"];
+    const TWIST_NAMES: [&str; TWIST.end - TWIST.start] =
+        ["velocity x", "velocity y", "velocity z", "angular velocity x", "angular velocity y", "angular velocity z"];
+    if POSE.contains(&k) {
+        format!("platform {}", POSE_NAMES[k - POSE.start])
+    } else if TWIST.contains(&k) {
+        format!("platform {}", TWIST_NAMES[k - TWIST.start])
+    } else if LEGS.contains(&k) {
+        let j = k - LEGS.start;
+        format!("leg {} {}", j / LegState::LEN + 1, LegState::NAMES[j % LegState::LEN])
+    } else {
+        format!("state {k}")
     }
 }
 
@@ -145,16 +184,16 @@ pub fn component_name(k: usize) -> String {
 pub struct PlantState {
     pub pose: PoseState,
     pub twist: Vector6<f64>,
-    pub legs: [LegState; 6],
+    pub legs: [LegState; N_LEGS],
 }
 
 impl PlantState {
     pub fn to_flat(&self) -> Flat {
         let mut y = [0.0; N_STATE];
-        y[POSE..POSE + 7].copy_from_slice(&self.pose.coordinates());
-        y[TWIST..TWIST + 6].copy_from_slice(self.twist.as_slice());
+        y[POSE].copy_from_slice(&self.pose.coordinates());
+        y[TWIST].copy_from_slice(self.twist.as_slice());
         for (i, leg) in self.legs.iter().enumerate() {
-            y[LEGS + 4 * i..LEGS + 4 * i + 4].copy_from_slice(&leg.to_array());
+            set_leg_state(&mut y, i, leg);
         }
         y
     }
@@ -163,16 +202,12 @@ impl PlantState {
         if let Some(k) = y.iter().position(|v| !v.is_finite()) {
             return Err(PlantError::NonFinite { quantity: component_name(k) });
         }
-        let mut c = [0.0; 7];
-        c.copy_from_slice(&y[POSE..POSE + 7]);
+        let mut c = [0.0; PoseState::COORDINATES];
+        c.copy_from_slice(&y[POSE]);
         Ok(Self {
             pose: PoseState::from_coordinates(&c)?,
-            twist: Vector6::from_column_slice(&y[TWIST..TWIST + 6]),
-            legs: std::array::from_fn(|i| {
-                let mut a = [0.0; 4];
-                a.copy_from_slice(&y[LEGS + 4 * i..LEGS + 4 * i + 4]);
-                LegState::from_array(a)
-            }),
+            twist: Vector6::from_column_slice(&y[TWIST]),
+            legs: std::array::from_fn(|i| leg_state(y, i)),
         })
     }
 }
@@ -237,9 +272,11 @@ impl StateDerivative {
         match inputs.actuation {
             Actuation::Hydraulic => {
                 let valve = &plant.leg.valve;
-                for i in 0..6 {
-                    let k = LEGS + 4 * i;
-                    dy[k + 1] = valve.spool_acceleration(inputs.u[i], self.state[k], self.state[k + 1]);
+                for i in 0..N_LEGS {
+                    let s = leg_state(&self.state, i);
+                    let mut rate = leg_state(&dy, i);
+                    rate.v_v = valve.spool_acceleration(inputs.u[i], s.x_v, s.v_v);
+                    set_leg_state(&mut dy, i, &rate);
                 }
             }
             Actuation::Force => {
@@ -249,7 +286,7 @@ impl StateDerivative {
             }
         }
         let generalized = self.jacobian.transpose() * Vector6::from(forces) + inputs.wrench;
-        dy[TWIST..TWIST + 6].copy_from_slice(terms.acceleration(&generalized).as_slice());
+        dy[TWIST].copy_from_slice(terms.acceleration(&generalized).as_slice());
         Some(match dy.iter().position(|v| !v.is_finite()) {
             Some(k) => Err(PlantError::NonFinite { quantity: format!("rate of {}", component_name(k)) }),
             None => Ok(dy),
@@ -267,7 +304,7 @@ pub struct Observation {
     pub forces: [f64; 6],
 }
 
-/// The fastest local rate of a leg ([`LegModel::stiffest_rate`], 1/s) that [`Plant::new`]
+/// The fastest local rate of a leg ([`LegModel::stiffest_mode`], 1/s) that [`Plant::new`]
 /// accepts. Above it the explicit sub-steps a wide-open valve against a blocked piston
 /// needs (≤ 3.3/rate = 33 ns) mean ≥ 2·10⁵ right-hand sides per simulated ms, 20× the
 /// default work budget: the plant could not hold an end-stop contact at all, so it is
@@ -342,21 +379,19 @@ impl Plant {
     fn leg_forces_at(&self, y: &Flat, twist: &Vector6<f64>, legs: &LegKinematics, inputs: &Inputs, dy: &mut Flat) -> Observation {
         let length_rates = legs.length_rates(twist);
         let mut obs = Observation { lengths: legs.lengths(), length_rates, pistons: [0.0; 6], forces: [0.0; 6] };
-        for i in 0..6 {
+        for i in 0..N_LEGS {
             let x = obs.lengths[i] - self.retracted_length;
             let x_dot = length_rates[i];
             obs.pistons[i] = x;
             match inputs.actuation {
                 Actuation::Hydraulic => {
-                    let k = LEGS + 4 * i;
-                    let state = LegState { x_v: y[k], v_v: y[k + 1], p_a: y[k + 2], p_b: y[k + 3] };
-                    let r = self.leg.evaluate(&state, inputs.u[i], x, x_dot);
+                    let r = self.leg.evaluate(&leg_state(y, i), inputs.u[i], x, x_dot);
                     obs.forces[i] = r.force;
-                    dy[LEGS + 4 * i..LEGS + 4 * i + 4].copy_from_slice(&r.d_state.to_array());
+                    set_leg_state(dy, i, &r.d_state);
                 }
                 Actuation::Force => {
                     obs.forces[i] = inputs.force_cmd[i] + self.leg.cylinder.stop_force(x, x_dot);
-                    dy[LEGS + 4 * i..LEGS + 4 * i + 4].fill(0.0);
+                    dy[leg(i)].fill(0.0);
                 }
             }
         }
@@ -393,10 +428,10 @@ impl Plant {
         if let Some(k) = y.iter().position(|v| !v.is_finite()) {
             return Err(PlantError::NonFinite { quantity: component_name(k) });
         }
-        let mut pose = [0.0; 7];
-        pose.copy_from_slice(&y[POSE..POSE + 7]);
+        let mut pose = [0.0; PoseState::COORDINATES];
+        pose.copy_from_slice(&y[POSE]);
         let pose = PoseState::from_coordinates(&pose)?;
-        let twist = Vector6::from_column_slice(&y[TWIST..TWIST + 6]);
+        let twist = Vector6::from_column_slice(&y[TWIST]);
         let mut legs = LegKinematics::default();
         self.mechanics.joints.inverse_kinematics_into(&pose, &mut legs)?;
         let mut dy = [0.0; N_STATE];
@@ -407,8 +442,8 @@ impl Plant {
             None => Some(self.mechanics_terms(&legs, &twist)?),
         };
         let twist_rate = terms.or(own_terms.as_ref()).expect("one of the two is set").acceleration(&generalized);
-        dy[POSE..POSE + 7].copy_from_slice(&pose.rate(&twist).coordinates());
-        dy[TWIST..TWIST + 6].copy_from_slice(twist_rate.as_slice());
+        dy[POSE].copy_from_slice(&pose.rate(&twist).coordinates());
+        dy[TWIST].copy_from_slice(twist_rate.as_slice());
         if let Some(k) = dy.iter().position(|v| !v.is_finite()) {
             return Err(PlantError::NonFinite { quantity: format!("rate of {}", component_name(k)) });
         }
@@ -433,7 +468,7 @@ impl Plant {
         let legs = self.mechanics.leg_kinematics(&s.pose)?;
         let length_rates = legs.length_rates(&s.twist);
         let mut obs = Observation { lengths: legs.lengths(), length_rates, pistons: [0.0; 6], forces: [0.0; 6] };
-        for i in 0..6 {
+        for i in 0..N_LEGS {
             let (x, x_dot) = (obs.lengths[i] - self.retracted_length, length_rates[i]);
             obs.pistons[i] = x;
             // The force alone (no flows): what `LegModel::evaluate` computes it with.
@@ -464,8 +499,8 @@ impl Plant {
         }
         let g = self.mechanics.gravity(&legs);
         let forces = legs.leg_forces_from_wrench(&-(g + wrench)).map_err(|e| e.to_string())?;
-        let mut states = [LegState::default(); 6];
-        for i in 0..6 {
+        let mut states = [LegState::default(); N_LEGS];
+        for i in 0..N_LEGS {
             states[i] = self.leg.equilibrium_holding_state(forces[i]).unwrap_or_else(|| self.leg.holding_state(forces[i]));
             let held = self.leg.cylinder.pressure_force(states[i].p_a, states[i].p_b);
             if (held - forces[i]).abs() > 1e-6 * forces[i].abs().max(1.0) {

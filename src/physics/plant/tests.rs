@@ -24,8 +24,8 @@ fn mid_pressure_home_state(plant: &Plant) -> Flat {
     let forces = plant.mechanics.static_leg_forces(&PoseState::home()).unwrap();
     for (i, &f) in forces.iter().enumerate() {
         let mid = plant.leg.holding_state(f);
-        y[LEGS + 4 * i + 2] = mid.p_a;
-        y[LEGS + 4 * i + 3] = mid.p_b;
+        let leg = LegState { p_a: mid.p_a, p_b: mid.p_b, ..leg_state(&y, i) };
+        set_leg_state(&mut y, i, &leg);
     }
     y
 }
@@ -60,7 +60,10 @@ fn roll_run(plant: &Plant, settings: &Settings, duration: f64) -> Run {
         advance(plant, &mut y, &Inputs::hydraulic(u), dt, settings, &mut stepper).unwrap();
         let obs = plant.observe(&y, &Inputs::hydraulic(u)).unwrap();
         run.lengths.push(obs.lengths);
-        run.pressures.push(std::array::from_fn(|j| y[LEGS + 4 * (j % 6) + 2 + j / 6]));
+        run.pressures.push(std::array::from_fn(|j| {
+            let leg = leg_state(&y, j % 6);
+            [leg.p_a, leg.p_b][j / 6]
+        }));
     }
     run.stats = stepper.stats;
     run.final_state = y;
@@ -150,7 +153,10 @@ fn state_error(plant: &Plant, a: &Flat, b: &Flat) -> (f64, f64) {
     let (la, lb) = (plant.observe(a, &inputs).unwrap().lengths, plant.observe(b, &inputs).unwrap().lengths);
     let dl = (0..6).map(|i| (la[i] - lb[i]).abs()).fold(0.0, f64::max);
     let dp = (0..6)
-        .flat_map(|i| [2, 3].map(|j| (a[LEGS + 4 * i + j] - b[LEGS + 4 * i + j]).abs()))
+        .flat_map(|i| {
+            let (a, b) = (leg_state(a, i), leg_state(b, i));
+            [(a.p_a - b.p_a).abs(), (a.p_b - b.p_b).abs()]
+        })
         .fold(0.0, f64::max);
     (dl, dp / plant.leg.valve.p_s)
 }
@@ -218,7 +224,7 @@ fn statics_at_home_only_leakage_moves_the_platform() {
     // With the default C_ip the start is the leak-free equilibrium p_A = p_B: still put.
     let plant = plant_with(|_| {});
     let mut y = home_state(&plant);
-    assert_eq!(y[LEGS + 2], y[LEGS + 3], "the default start is not the equal-pressure equilibrium");
+    assert_eq!(leg_state(&y, 0).p_a, leg_state(&y, 0).p_b, "the default start is not the equal-pressure equilibrium");
     advance(&plant, &mut y, &Inputs::hydraulic([0.0; 6]), 0.5, &Settings::default(), &mut Stepper::default()).unwrap();
     let drift = [0, 1, 2, 4, 5, 6].iter().map(|&k| y[k].abs()).fold(0.0, f64::max);
     println!("statics at the leak-free equilibrium: max |pose| after 0.5 s = {drift:e}");
@@ -232,7 +238,7 @@ fn statics_at_home_only_leakage_moves_the_platform() {
     let plant = plant_with(frictionless);
     let mut y = mid_pressure_home_state(&plant);
     let c = plant.leg.cylinder;
-    let (p_a, p_b) = (y[LEGS + 2], y[LEGS + 3]);
+    let LegState { p_a, p_b, .. } = leg_state(&y, 0);
     let (v_a, v_b) = c.volumes(0.5 * c.stroke);
     let (q, n, e) = (c.c_ip * (p_b - p_a), c.a2 / c.a1, c.bulk_modulus);
     let k = e * q * (n - 1.0) / (v_b * c.a1 + v_a * c.a2 * n);
@@ -262,15 +268,15 @@ fn heave_natural_frequency_matches_sqrt_kh_over_m_eff() {
     let m_eff = plant.mechanics.mass_matrix(&legs)[(2, 2)];
     let f_theory = (k_heave / m_eff).sqrt() / std::f64::consts::TAU;
     let mut y = home_state(&plant);
-    y[TWIST + 2] = 0.01;
+    y[TWIST.start + 2] = 0.01;
     let dt = 1e-5;
     let mut crossings = vec![];
-    let mut prev = y[TWIST + 2];
+    let mut prev = y[TWIST.start + 2];
     let mut stepper = Stepper::default();
     let s = Settings { tolerance: 1e-9, ..Settings::default() };
     for k in 0..10_000 {
         advance(&plant, &mut y, &Inputs::hydraulic([0.0; 6]), dt, &s, &mut stepper).unwrap();
-        let v = y[TWIST + 2];
+        let v = y[TWIST.start + 2];
         if prev > 0.0 && v <= 0.0 {
             crossings.push((k as f64 + prev / (prev - v)) * dt);
         }
@@ -288,7 +294,7 @@ fn force_mode_conserves_kinetic_energy_without_forces_gravity_or_friction() {
     let plant = plant_with(|p| p.mass.gravity = Vector3::zeros());
     let mut y = home_state(&plant);
     let twist = Vector6::new(0.02, -0.01, 0.03, 0.05, -0.04, 0.06);
-    y[TWIST..TWIST + 6].copy_from_slice(twist.as_slice());
+    y[TWIST].copy_from_slice(twist.as_slice());
     let energy = |y: &Flat| {
         let s = PlantState::from_flat(y).unwrap();
         plant.mechanics.kinetic_energy(&s.pose, &s.twist).unwrap()
@@ -301,7 +307,7 @@ fn force_mode_conserves_kinetic_energy_without_forces_gravity_or_friction() {
     let drift = (energy(&y) / e0 - 1.0).abs();
     println!("force mode: kinetic energy {e0:.6e} J, relative drift over 1 s {drift:.2e}; {:?}", stepper.stats);
     assert!(drift < 1e-6, "{drift}");
-    assert!((y[TWIST + 3] - twist[3]).abs() > 1e-6, "the twist never changed: no dynamics happened");
+    assert!((y[TWIST.start + 3] - twist[3]).abs() > 1e-6, "the twist never changed: no dynamics happened");
 }
 
 #[test]
