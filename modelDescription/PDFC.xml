@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PDFC" guid="{1fa6b668-38d4-5d4c-932e-52a233355443}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PDFC" guid="{b0b4b982-640c-529d-8002-6c50d0ebddc6}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PDFC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -307,19 +307,19 @@
       <Real unit="Hz" min="0" start="100"/>
     </ScalarVariable>
     <ScalarVariable name="F_c" valueReference="76" description="Nominal Coulomb friction" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" displayUnit="kN" min="0" start="150"/>
+      <Real unit="N" displayUnit="kN" min="0" max="100000" start="150"/>
     </ScalarVariable>
     <ScalarVariable name="F_s" valueReference="77" description="Nominal static friction" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" displayUnit="kN" min="0" start="250"/>
+      <Real unit="N" displayUnit="kN" min="0" max="100000" start="250"/>
     </ScalarVariable>
     <ScalarVariable name="v_s" valueReference="78" description="Nominal Stribeck velocity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.01"/>
+      <Real unit="m/s" displayUnit="mm/s" min="1e-5" max="10" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="v_eps" valueReference="79" description="Velocity scale of the tanh smoothing the Coulomb sign" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.001"/>
+      <Real unit="m/s" displayUnit="mm/s" min="1e-6" max="1" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="b" valueReference="80" description="Nominal viscous friction" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="800"/>
+      <Real unit="N.s/m" min="0" max="1000000" start="800"/>
     </ScalarVariable>
     <ScalarVariable name="K_p" valueReference="81" description="Proportional gain on the leg error" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" start="20"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{02e236be-8549-5345-96b1-2f405e255a14}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{5d231fac-b90d-5f70-8e61-86416f32cced}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -352,19 +352,19 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="F_c" valueReference="88" description="Nominal Coulomb friction" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" displayUnit="kN" min="0" start="150"/>
+      <Real unit="N" displayUnit="kN" min="0" max="100000" start="150"/>
     </ScalarVariable>
     <ScalarVariable name="F_s" valueReference="89" description="Nominal static friction" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" displayUnit="kN" min="0" start="250"/>
+      <Real unit="N" displayUnit="kN" min="0" max="100000" start="250"/>
     </ScalarVariable>
     <ScalarVariable name="v_s" valueReference="90" description="Nominal Stribeck velocity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.01"/>
+      <Real unit="m/s" displayUnit="mm/s" min="1e-5" max="10" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="v_eps" valueReference="91" description="Velocity scale of the tanh smoothing the Coulomb sign" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.001"/>
+      <Real unit="m/s" displayUnit="mm/s" min="1e-6" max="1" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="b" valueReference="92" description="Nominal viscous friction" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="800"/>
+      <Real unit="N.s/m" min="0" max="1000000" start="800"/>
     </ScalarVariable>
     <ScalarVariable name="m_p" valueReference="93" description="Platform mass with payload" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.001" max="1000000" start="137"/>

@@ -23,7 +23,7 @@ use crate::physics::hydraulics::{Friction, HydraulicParams, NominalHydraulics};
 use crate::physics::plant::{Plant, PlantParams};
 use crate::physics::mechanics::{Geometry, Joints, PoseState};
 
-use super::parameters::{hydraulic_error, hydraulic_range, mechanics_error, positive, GeometryIo, HydraulicIo};
+use super::parameters::{hydraulic_error, mechanics_error, positive, GeometryIo, HydraulicIo, HYDRAULIC};
 
 pub const DOF: [&str; 6] = ["surge x", "sway y", "heave z", "roll", "pitch", "yaw"];
 
@@ -84,7 +84,7 @@ impl CommonIo {
         // command computed from it: the reference within REFERENCE_LIMIT; lengths up to
         // l0 + stroke/2 at their maxima; pressures within ten times the largest supply
         // pressure (sensor noise and the relief valves stay far inside).
-        let pressure_limit = 10.0 * hydraulic_range("p_s").1;
+        let pressure_limit = 10.0 * HYDRAULIC.p_s.max;
         let pose_in = |what: &'static str, unit: fn(usize) -> units::Unit, order: usize| {
             move |k: usize| {
                 let limit = REFERENCE_LIMIT[usize::from(k >= 3)][order];
@@ -113,7 +113,7 @@ impl CommonIo {
         let inputs = [pose_ref, pose_ref_dot, pose_ref_ddot, length, p_a, p_b];
         // Saturated at the controller's own u_max, at most the largest u_max accepted:
         // the same range as the plant's input `u`.
-        let (_, u_limit) = hydraulic_range("u_max");
+        let u_limit = HYDRAULIC.u_max.max;
         let u = d.real_array("u", 6, |k| {
             Spec::discrete_output()
                 .unit(V)
@@ -132,9 +132,10 @@ impl CommonIo {
         });
 
         let geometry = GeometryIo::declare(d);
+        let s = HYDRAULIC;
         let hydraulics = HydraulicIo::declare(
             d,
-            &["A1", "A2", "p_s", "E", "rho", "V_0A", "V_0B", "C_d", "w", "k_0", "u_max", "C_ip", "C_ep"],
+            &[s.a1, s.a2, s.p_s, s.bulk_modulus, s.rho, s.v_0a, s.v_0b, s.c_d, s.w, s.k_0, s.u_max, s.c_ip, s.c_ep],
             "Controller's nominal value",
         );
         let h = HydraulicParams::default();
@@ -205,39 +206,30 @@ impl CommonIo {
     }
 }
 
-/// The nominal friction parameters (PDFC, TFL), under the plant's names.
-pub struct FrictionIo {
-    f_c: RealVar,
-    f_s: RealVar,
-    v_s: RealVar,
-    v_eps: RealVar,
-    b: RealVar,
-}
+/// The nominal friction parameters (PDFC, TFL): the plant's specs (names, units, ranges,
+/// defaults), each described as the controller's nominal value.
+pub struct FrictionIo(HydraulicIo);
 
 impl FrictionIo {
     pub fn declare(d: &mut Declarations) -> Self {
-        let h = HydraulicParams::default();
-        let mut p = |name: &str, start: f64, unit, what: &str| d.real(name, Spec::parameter(start).unit(unit).min(0.0).describe(what));
-        FrictionIo {
-            f_c: p("F_c", h.f_c, units::N, "Nominal Coulomb friction"),
-            f_s: p("F_s", h.f_s, units::N, "Nominal static friction"),
-            v_s: p("v_s", h.v_s, units::M_PER_S, "Nominal Stribeck velocity"),
-            v_eps: p("v_eps", h.v_eps, units::M_PER_S, "Velocity scale of the tanh smoothing the Coulomb sign"),
-            b: p("b", h.b, units::N_S_PER_M, "Nominal viscous friction"),
-        }
+        let s = HYDRAULIC;
+        FrictionIo(HydraulicIo::declare_described(
+            d,
+            &[
+                (s.f_c, "Nominal Coulomb friction"),
+                (s.f_s, "Nominal static friction"),
+                (s.v_s, "Nominal Stribeck velocity"),
+                (s.v_eps, s.v_eps.description),
+                (s.b, "Nominal viscous friction"),
+            ],
+        ))
     }
 
+    /// The declared values over the plant's defaults, checked as the plant checks them.
     pub fn friction(&self, values: &Values) -> Result<Friction, ModelError> {
-        let f = Friction {
-            f_c: values.get(self.f_c),
-            f_s: values.get(self.f_s),
-            v_s: values.get(self.v_s),
-            v_eps: values.get(self.v_eps),
-            b: values.get(self.b),
-        };
-        positive("v_s", f.v_s)?;
-        positive("v_eps", f.v_eps)?;
-        Ok(f)
+        let p = self.0.read(values, HydraulicParams::default().stroke);
+        p.validate().map_err(hydraulic_error)?;
+        Ok(Friction::new(&p))
     }
 }
 

@@ -1,11 +1,13 @@
 //! Parameters the plant and the controllers share, declared once here so one SSP
 //! parameter set feeds them all under the same names, units and ranges: the
-//! geometry, the mass properties and the hydraulic parameters.
+//! geometry, the mass properties and the hydraulic parameters (these from the physics'
+//! own table, [`HydraulicParams::SPECS`]: symbol, default, range, unit, description).
 
 use crate::fmi2::units::{self, Unit, KG, KG_M2, M, M_PER_S2, RAD};
 use crate::fmi2::{Declarations, RealArray, RealVar, Spec, Values};
 use crate::fmi2::ModelError;
-use crate::physics::hydraulics::{HydraulicParamError, HydraulicParams};
+use crate::physics::hydraulics::{HydraulicParamError, HydraulicParams, HydraulicSpecs};
+use crate::physics::params::{ParamSpec, SiUnit};
 use crate::physics::mechanics::{Geometry, MassProperties, MechanicsError};
 
 /// The one form of a refused parameter, in every FMU: `name = value is invalid: why`
@@ -23,9 +25,9 @@ pub fn positive(name: &str, value: f64) -> Result<f64, ModelError> {
     }
 }
 
-/// A refused hydraulic parameter, under its FMI name.
+/// A refused hydraulic parameter, under its FMI name (its symbol).
 pub fn hydraulic_error(e: HydraulicParamError) -> ModelError {
-    parameter_error(hydraulic_fmi_name(e.name), e.value, &format!("it must be {}", e.requirement))
+    parameter_error(e.symbol, e.value, &format!("it must be {}", e.requirement))
 }
 
 /// A refused geometry or mass parameter; other mechanics errors as they are.
@@ -54,7 +56,7 @@ impl GeometryIo {
             d.real("alpha_d", parameter(g.alpha_d, RAD, 0.0, third, "Lower joint pair half-spacing")),
             d.real("z_a", parameter(g.z_a, M, -10.0, 10.0, "Upper joint plane above the platform COM")),
             d.real("l0", parameter(g.l0, M, 1e-3, 100.0, "Joint-to-joint leg length at home (mid-stroke)")),
-            d.real("stroke", parameter(g.stroke, M, 1e-3, 100.0, "Full piston stroke (legs range over l0 ± stroke/2)")),
+            declare_spec(d, &HYDRAULIC.stroke, HYDRAULIC.stroke.description.to_string()),
         ])
     }
 
@@ -144,161 +146,104 @@ pub fn mass_properties(m: &[f64; 13]) -> MassProperties {
     }
 }
 
-/// One hydraulic parameter: FMI name, field name in [`HydraulicParams`], unit, range, text.
-pub struct HydraulicSpec {
-    pub name: &'static str,
-    pub field: &'static str,
-    pub unit: Unit,
-    pub min: f64,
-    pub max: f64,
-    pub description: &'static str,
-}
-
-macro_rules! hyd {
-    ($name:literal, $field:ident, $unit:expr, $min:expr, $max:expr, $desc:literal) => {
-        HydraulicSpec { name: $name, field: stringify!($field), unit: $unit, min: $min, max: $max, description: $desc }
-    };
-}
-
-/// Every hydraulic parameter except `stroke` (shared with the geometry), in the order
-/// [`hydraulic_params`] reads them.
-pub const HYDRAULIC: [HydraulicSpec; 31] = [
-    hyd!("A1", a1, units::M2, 1e-6, 1.0, "Cap-side piston area"),
-    hyd!("A2", a2, units::M2, 1e-6, 1.0, "Rod-side annulus area (<= A1)"),
-    hyd!("p_s", p_s, units::PA, 1e5, 1e8, "Supply pressure (gauge)"),
-    hyd!("p_t", p_t, units::PA, -1e5, 1e7, "Tank pressure (gauge)"),
-    hyd!("E", bulk_modulus, units::PA, 1e7, 1e10, "Effective bulk modulus of the oil"),
-    hyd!("rho", rho, units::KG_PER_M3, 500.0, 1500.0, "Oil density"),
-    hyd!("V_0A", v_0a, units::M3, 1e-7, 1.0, "Dead volume of chamber A incl. line"),
-    hyd!("V_0B", v_0b, units::M3, 1e-7, 1.0, "Dead volume of chamber B incl. line"),
-    hyd!("C_d", c_d, units::ONE, 0.1, 1.0, "Orifice discharge coefficient"),
-    hyd!("w", w, units::M, 1e-4, 1.0, "Area gradient of each valve land"),
-    hyd!("xv_max", xv_max, units::M, 1e-5, 0.1, "Spool travel to its limit"),
-    hyd!("k_0", k_0, units::M_PER_V, 1e-7, 0.1, "Static spool gain"),
-    hyd!("u_max", u_max, units::V, 0.1, 100.0, "Valve command saturation"),
-    hyd!("omega_v", omega_v, units::RAD_PER_S, 1.0, 1e5, "Spool natural frequency"),
-    hyd!("zeta_v", zeta_v, units::ONE, 0.01, 10.0, "Spool damping ratio"),
-    hyd!("C_ip", c_ip, units::M3_PER_S_PA, 0.0, 1e-6, "Internal (cross-piston) leakage coefficient"),
-    hyd!("C_ep", c_ep, units::M3_PER_S_PA, 0.0, 1e-6, "External leakage coefficient per chamber"),
-    hyd!("F_c", f_c, units::N, 0.0, 1e5, "Coulomb friction"),
-    hyd!("F_s", f_s, units::N, 0.0, 1e5, "Static (breakaway) friction"),
-    hyd!("v_s", v_s, units::M_PER_S, 1e-5, 10.0, "Stribeck velocity"),
-    hyd!("v_eps", v_eps, units::M_PER_S, 1e-6, 1.0, "Velocity scale of the tanh smoothing the Coulomb sign"),
-    hyd!("b", b, units::N_S_PER_M, 0.0, 1e6, "Viscous friction"),
-    hyd!("p_transition", p_transition, units::PA, 1e2, 1e6, "Laminar-transition pressure drop of a valve land (orifice root regularized below it; proposed)"),
-    hyd!("p_cav", p_cav, units::PA, -101325.0, 0.0, "Cavitation pressure (gauge): the bulk modulus vanishes there (proposed)"),
-    hyd!("cavitation_band", cavitation_band, units::PA, 1e3, 1e6, "Band above p_cav in which the bulk modulus falls from E to 0 (proposed)"),
-    hyd!("relief_margin", relief_margin, units::PA, 0.0, 1e7, "Port relief valves crack at p_s + relief_margin (proposed)"),
-    hyd!("relief_gain", relief_gain, units::M3_PER_S_PA, 0.0, 1e-6, "Relief flow per pressure above cracking; 0 disables (proposed)"),
-    hyd!("k_stop", k_stop, units::N_PER_M, 1e5, 1e10, "End-stop cushion stiffness outside [0, stroke] (proposed)"),
-    hyd!("c_stop", c_stop, units::N_S_PER_M, 0.0, 1e8, "End-stop cushion damping (proposed)"),
-    hyd!("stop_damping_depth", stop_damping_depth, units::M, 1e-6, 1e-2, "Penetration over which the cushion damping fades in (proposed)"),
-    hyd!("omega_spool_stop", omega_spool_stop, units::RAD_PER_S, 1.0, 1e6, "Natural frequency of the spool's limit spring beyond xv_max (proposed)"),
-];
-
-/// The one place that maps a [`HydraulicSpec::field`] name onto [`HydraulicParams`].
-fn hydraulic_field<'a>(p: &'a mut HydraulicParams, field: &str) -> &'a mut f64 {
-    match field {
-        "a1" => &mut p.a1,
-        "a2" => &mut p.a2,
-        "p_s" => &mut p.p_s,
-        "p_t" => &mut p.p_t,
-        "bulk_modulus" => &mut p.bulk_modulus,
-        "rho" => &mut p.rho,
-        "v_0a" => &mut p.v_0a,
-        "v_0b" => &mut p.v_0b,
-        "c_d" => &mut p.c_d,
-        "w" => &mut p.w,
-        "xv_max" => &mut p.xv_max,
-        "k_0" => &mut p.k_0,
-        "u_max" => &mut p.u_max,
-        "omega_v" => &mut p.omega_v,
-        "zeta_v" => &mut p.zeta_v,
-        "c_ip" => &mut p.c_ip,
-        "c_ep" => &mut p.c_ep,
-        "f_c" => &mut p.f_c,
-        "f_s" => &mut p.f_s,
-        "v_s" => &mut p.v_s,
-        "v_eps" => &mut p.v_eps,
-        "b" => &mut p.b,
-        "p_transition" => &mut p.p_transition,
-        "p_cav" => &mut p.p_cav,
-        "cavitation_band" => &mut p.cavitation_band,
-        "relief_margin" => &mut p.relief_margin,
-        "relief_gain" => &mut p.relief_gain,
-        "k_stop" => &mut p.k_stop,
-        "c_stop" => &mut p.c_stop,
-        "stop_damping_depth" => &mut p.stop_damping_depth,
-        "omega_spool_stop" => &mut p.omega_spool_stop,
-        _ => unreachable!("unknown hydraulic field {field}"),
+/// The declared unit of a physics parameter's [`SiUnit`] (exhaustive: a new unit in the
+/// physics does not compile until it is declared here).
+pub fn unit(u: SiUnit) -> Unit {
+    match u {
+        SiUnit::One => units::ONE,
+        SiUnit::Metre => units::M,
+        SiUnit::SquareMetre => units::M2,
+        SiUnit::CubicMetre => units::M3,
+        SiUnit::Pascal => units::PA,
+        SiUnit::KilogramPerCubicMetre => units::KG_PER_M3,
+        SiUnit::MetrePerVolt => units::M_PER_V,
+        SiUnit::Volt => units::V,
+        SiUnit::RadianPerSecond => units::RAD_PER_S,
+        SiUnit::CubicMetrePerSecondPascal => units::M3_PER_S_PA,
+        SiUnit::Newton => units::N,
+        SiUnit::MetrePerSecond => units::M_PER_S,
+        SiUnit::NewtonSecondPerMetre => units::N_S_PER_M,
+        SiUnit::NewtonPerMetre => units::N_PER_M,
     }
 }
 
-pub fn hydraulic_default(field: &str) -> f64 {
-    *hydraulic_field(&mut HydraulicParams::default(), field)
+/// A physics parameter as an FMI parameter: its symbol is the name; start, unit and range
+/// are the spec's.
+fn declare_spec<T>(d: &mut Declarations, spec: &ParamSpec<T>, description: String) -> RealVar {
+    d.real(spec.symbol, Spec::parameter(spec.default).unit(unit(spec.unit)).range(spec.min, spec.max).describe(description))
 }
 
-/// The FMI name of a [`HydraulicParams`] field, for error messages.
-pub fn hydraulic_fmi_name(field: &str) -> &'static str {
-    if field == "stroke" {
-        return "stroke";
-    }
-    HYDRAULIC.iter().find(|s| s.field == field).map(|s| s.name).unwrap_or("a hydraulic parameter")
-}
+/// The specs of the hydraulic parameters (`HYDRAULIC.p_s.max`, …).
+pub const HYDRAULIC: HydraulicSpecs = HydraulicParams::SPECS;
 
-
-/// The declared range of the hydraulic parameter `name` (FMI name), so an input whose
-/// physical range follows from a parameter's (the valve command from `u_max`'s) is
-/// declared from the same numbers.
-pub fn hydraulic_range(name: &str) -> (f64, f64) {
-    let spec = hydraulic_spec(name);
-    (spec.min, spec.max)
-}
-
-/// The entry of [`HYDRAULIC`] with the FMI name `name`; a name not in it is a bug in a
-/// model's declarations.
-fn hydraulic_spec(name: &str) -> &'static HydraulicSpec {
-    HYDRAULIC.iter().find(|s| s.name == name).unwrap_or_else(|| panic!("no hydraulic parameter {name}"))
+/// Every hydraulic parameter but `stroke` (declared with the geometry, [`GeometryIo`]),
+/// in field order: what the plant declares.
+pub fn plant_hydraulics() -> Vec<ParamSpec<HydraulicParams>> {
+    HydraulicParams::TABLE.iter().filter(|s| s.field != HYDRAULIC.stroke.field).copied().collect()
 }
 
 /// The largest leg force the parameter ranges allow, `A1 p_s` at both maxima (N): the
 /// declared range of a commanded leg force, and the scale of the external wrench's.
 pub fn largest_leg_force() -> f64 {
-    hydraulic_range("A1").1 * hydraulic_range("p_s").1
+    HYDRAULIC.a1.max * HYDRAULIC.p_s.max
 }
 
-/// Hydraulic parameters of [`HYDRAULIC`], declared with their units and ranges: all
-/// of them for the plant, the nominal subset a controller needs for a controller.
-pub struct HydraulicIo(Vec<(&'static str, RealVar)>);
+/// Hydraulic parameters declared from their specs ([`HydraulicParams::SPECS`]): all of
+/// them for the plant, the nominal subset a controller needs for a controller.
+pub struct HydraulicIo(Vec<(ParamSpec<HydraulicParams>, RealVar)>);
 
 impl HydraulicIo {
-    /// Declare the parameters `names` (FMI names), in that order; `role` prefixes the
-    /// descriptions (the controllers' copies are nominal values).
-    pub fn declare(d: &mut Declarations, names: &[&str], role: &str) -> Self {
-        HydraulicIo(
-            names
-                .iter()
-                .map(|&name| {
-                    let spec = hydraulic_spec(name);
-                    let text = if role.is_empty() { spec.description.to_string() } else { format!("{role}: {}", spec.description) };
-                    let start = hydraulic_default(spec.field);
-                    (spec.field, d.real(spec.name, Spec::parameter(start).unit(spec.unit).range(spec.min, spec.max).describe(text)))
-                })
-                .collect(),
-        )
+    /// Declare `specs`, in that order; `role` prefixes the descriptions (the controllers'
+    /// copies are nominal values).
+    pub fn declare(d: &mut Declarations, specs: &[ParamSpec<HydraulicParams>], role: &str) -> Self {
+        let described: Vec<_> = specs
+            .iter()
+            .map(|s| (*s, if role.is_empty() { s.description.to_string() } else { format!("{role}: {}", s.description) }))
+            .collect();
+        Self::declare_described(d, &described)
     }
 
-    /// Every name of [`HYDRAULIC`], in its order.
-    pub fn all_names() -> Vec<&'static str> {
-        HYDRAULIC.iter().map(|s| s.name).collect()
+    /// Declare each spec with its own description.
+    pub fn declare_described(d: &mut Declarations, specs: &[(ParamSpec<HydraulicParams>, impl AsRef<str>)]) -> Self {
+        HydraulicIo(specs.iter().map(|(spec, text)| (*spec, declare_spec(d, spec, text.as_ref().to_string()))).collect())
     }
 
     /// The declared parameters over the defaults, with the geometry's `stroke`.
     pub fn read(&self, values: &Values, stroke: f64) -> HydraulicParams {
         let mut p = HydraulicParams { stroke, ..HydraulicParams::default() };
-        for &(field, var) in &self.0 {
-            *hydraulic_field(&mut p, field) = values.get(var);
+        for (spec, var) in &self.0 {
+            (spec.set)(&mut p, values.get(*var));
         }
         p
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::fmi2::variables::Causality;
+    use crate::fmi2::{Definition, Model, Variable};
+    use crate::models::{Aflc, Pdfc, StewartPlatform, Tfl};
+
+    fn parameters<M: Model>() -> Vec<Variable> {
+        Definition::<M>::new().variables.into_iter().filter(|v| v.causality == Causality::Parameter).collect()
+    }
+
+    /// A parameter the plant and a controller share (geometry, nominal hydraulics,
+    /// friction, mass) is one declaration: same unit, range and start in every FMU.
+    #[test]
+    fn parameters_shared_with_the_plant_are_declared_alike() {
+        let plant = parameters::<StewartPlatform>();
+        for (id, controller) in [("AFLC", parameters::<Aflc>()), ("PDFC", parameters::<Pdfc>()), ("TFL", parameters::<Tfl>())] {
+            let mut shared = 0;
+            for c in &controller {
+                let Some(p) = plant.iter().find(|p| p.name == c.name) else { continue };
+                shared += 1;
+                let unit = |v: &Variable| v.unit.map(|u| u.name);
+                assert_eq!((unit(c), c.min, c.max), (unit(p), p.min, p.max), "{id}: {}", c.name);
+                assert_eq!(format!("{:?}", c.start), format!("{:?}", p.start), "{id}: start of {}", c.name);
+            }
+            // Geometry (7) and the nominal hydraulics (13) at least; friction for PDFC, TFL.
+            assert!(shared >= 20, "{id} shares only {shared} parameters with the plant");
+        }
     }
 }

@@ -10,7 +10,7 @@ use crate::fmi2::{Declarations, DefaultExperiment, Logger, Model, ModelError, Mo
 use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
 use crate::physics::mechanics::{pose_dot, Geometry, PoseState};
 
-use super::parameters::{hydraulic_error, hydraulic_range, mechanics_error, parameter_error, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo};
+use super::parameters::{hydraulic_error, mechanics_error, parameter_error, plant_hydraulics, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo, HYDRAULIC};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
 use crate::physics::hydraulics::LegState;
 use crate::physics::plant::{self, Actuation, Flat, Inputs, Observation, Plant, PlantParamError, PlantParams, N_LEGS, N_STATE, RIGID};
@@ -227,7 +227,7 @@ noise if its standard deviation is set).</p>"#,
         // command up to the largest `u_max` accepted (the model saturates at the actual
         // `u_max`); a leg force up to the largest A1 p_s; an external wrench up to ten
         // such leg forces, its torques at the largest joint radius (100 m).
-        let (_, u_limit) = hydraulic_range("u_max");
+        let u_limit = HYDRAULIC.u_max.max;
         let force_limit = largest_leg_force();
         let u = d.real_array("u", 6, |k| {
             Spec::input(0.0)
@@ -277,7 +277,7 @@ noise if its standard deviation is set).</p>"#,
             ),
             geometry: GeometryIo::declare(d),
             mass: MassIo::declare(d),
-            hydraulic: HydraulicIo::declare(d, &HydraulicIo::all_names(), ""),
+            hydraulic: HydraulicIo::declare(d, &plant_hydraulics(), ""),
             pose_start: d.real_array("pose_start", 6, |k| {
                 let limit = if k < 3 { 10.0 } else { std::f64::consts::PI };
                 p(0.0, pose(k), -limit, limit, &format!("Initial pose (at rest, statically held), {}", DOF[k]))

@@ -2,4 +2,5 @@
 
 pub mod hydraulics;
 pub mod mechanics;
+pub mod params;
 pub mod plant;

@@ -27,56 +27,66 @@ pub use valve::{regularized_signed_sqrt, ServoValve};
 
 use std::fmt;
 
-/// Hydraulic parameters of one leg. Field names follow MODEL.md's symbols (snake case);
-/// `Default` is MODEL.md section 5 plus the proposed values documented per field.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct HydraulicParams {
+use crate::physics::params::{parameter_table, ParamSpec};
+
+/// `ω_v` of MODEL.md section 5, 80 Hz (rad/s); the spool's limit spring is 10 ω_v.
+const SPOOL_NATURAL_FREQUENCY: f64 = 2.0 * std::f64::consts::PI * 80.0;
+
+parameter_table! {
+    /// Hydraulic parameters of one leg, each named once here: field, default, rule the
+    /// equations need, accepted range, unit and description ([`HydraulicParams::SPECS`],
+    /// [`HydraulicParams::TABLE`]; the FMUs declare them from there). Field names follow
+    /// MODEL.md's symbols (snake case); `Default` is MODEL.md section 5 plus the proposed
+    /// values documented per field. `stroke` is also the geometry's (the plant checks
+    /// that both agree), so the FMUs declare it once, with the geometry.
+    #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+    pub struct HydraulicParams, specs HydraulicSpecs {
     /// `A1`, cap-side piston area (m²).
-    pub a1: f64,
+        a1 = 0.0031, "A1", SquareMetre, Positive, [1e-6, 1.0], "Cap-side piston area";
     /// `A2`, rod-side annulus area (m²).
-    pub a2: f64,
+        a2 = 0.0015, "A2", SquareMetre, Positive, [1e-6, 1.0], "Rod-side annulus area (<= A1)";
     /// `S`, full stroke (m).
-    pub stroke: f64,
+        stroke = 0.74, "stroke", Metre, Positive, [1e-3, 100.0], "Full piston stroke (legs range over l0 ± stroke/2)";
     /// `p_s`, supply pressure (Pa gauge).
-    pub p_s: f64,
+        p_s = 7.3e6, "p_s", Pascal, Finite, [1e5, 1e8], "Supply pressure (gauge)";
     /// `p_t`, tank pressure (Pa gauge).
-    pub p_t: f64,
+        p_t = 0.0, "p_t", Pascal, Finite, [-1e5, 1e7], "Tank pressure (gauge)";
     /// `E`, effective bulk modulus of the oil in the chambers (Pa).
-    pub bulk_modulus: f64,
+        bulk_modulus = 7.0e8, "E", Pascal, Positive, [1e7, 1e10], "Effective bulk modulus of the oil";
     /// `ρ`, oil density (kg/m³).
-    pub rho: f64,
+        rho = 870.0, "rho", KilogramPerCubicMetre, Positive, [500.0, 1500.0], "Oil density";
     /// `V_0A`, dead volume of chamber A incl. its line (m³).
-    pub v_0a: f64,
+        v_0a = 1e-4, "V_0A", CubicMetre, Positive, [1e-7, 1.0], "Dead volume of chamber A incl. line";
     /// `V_0B`, dead volume of chamber B incl. its line (m³).
-    pub v_0b: f64,
+        v_0b = 1e-4, "V_0B", CubicMetre, Positive, [1e-7, 1.0], "Dead volume of chamber B incl. line";
     /// `C_d`, orifice discharge coefficient (–).
-    pub c_d: f64,
+        c_d = 0.61, "C_d", One, Positive, [0.1, 1.0], "Orifice discharge coefficient";
     /// `w`, area gradient of each valve land (m).
-    pub w: f64,
+        w = 0.0305, "w", Metre, Positive, [1e-4, 1.0], "Area gradient of each valve land";
     /// `x_v,max`, spool travel to the mechanical limit (m).
-    pub xv_max: f64,
+        xv_max = 1e-3, "xv_max", Metre, Positive, [1e-5, 0.1], "Spool travel to its limit";
     /// `k_0`, static spool gain (m/V).
-    pub k_0: f64,
+        k_0 = 1e-4, "k_0", MetrePerVolt, Positive, [1e-7, 0.1], "Static spool gain";
     /// `u_max`, command saturation (V).
-    pub u_max: f64,
+        u_max = 10.0, "u_max", Volt, Positive, [0.1, 100.0], "Valve command saturation";
     /// `ω_v`, spool natural frequency (rad/s).
-    pub omega_v: f64,
+        omega_v = SPOOL_NATURAL_FREQUENCY, "omega_v", RadianPerSecond, Positive, [1.0, 1e5], "Spool natural frequency";
     /// `ζ_v`, spool damping ratio (–).
-    pub zeta_v: f64,
+        zeta_v = 0.7, "zeta_v", One, Positive, [0.01, 10.0], "Spool damping ratio";
     /// `C_ip`, internal (cross-piston) leakage coefficient (m³/(s·Pa)).
-    pub c_ip: f64,
+        c_ip = 2e-13, "C_ip", CubicMetrePerSecondPascal, NonNegative, [0.0, 1e-6], "Internal (cross-piston) leakage coefficient";
     /// `C_ep`, external leakage coefficient per chamber (m³/(s·Pa)).
-    pub c_ep: f64,
+        c_ep = 0.0, "C_ep", CubicMetrePerSecondPascal, NonNegative, [0.0, 1e-6], "External leakage coefficient per chamber";
     /// `F_c`, Coulomb friction (N).
-    pub f_c: f64,
+        f_c = 150.0, "F_c", Newton, NonNegative, [0.0, 1e5], "Coulomb friction";
     /// `F_s`, static (breakaway) friction (N).
-    pub f_s: f64,
+        f_s = 250.0, "F_s", Newton, NonNegative, [0.0, 1e5], "Static (breakaway) friction";
     /// `v_s`, Stribeck velocity (m/s).
-    pub v_s: f64,
+        v_s = 0.01, "v_s", MetrePerSecond, Positive, [1e-5, 10.0], "Stribeck velocity";
     /// `v_ε`, velocity scale of the `tanh` that smooths the Coulomb sign (m/s).
-    pub v_eps: f64,
+        v_eps = 1e-3, "v_eps", MetrePerSecond, Positive, [1e-6, 1.0], "Velocity scale of the tanh smoothing the Coulomb sign";
     /// `b`, viscous friction (N·s/m).
-    pub b: f64,
+        b = 800.0, "b", NewtonSecondPerMetre, NonNegative, [0.0, 1e6], "Viscous friction";
     /// Laminar-transition pressure drop of a valve land (Pa). *Proposed* 1e5 (1 bar,
     /// 1.4 % of `p_s`): below it the orifice root is replaced by a C¹ odd cubic, so the
     /// flow is Lipschitz at zero drop. The physical transition (Re ≈ 100 in a slot of
@@ -84,81 +94,42 @@ pub struct HydraulicParams {
     /// openings; 1 bar is a conservative choice that costs < 0.1 % flow at the rated
     /// 35 bar drop and keeps the fastest pressure eigenvalue (`E/V_0 · ∂Q/∂Δp` at zero
     /// drop) ≈ 2.5e4 1/s instead of ~8e4 1/s at 1e4 Pa.
-    pub p_transition: f64,
+        p_transition = 1e5, "p_transition", Pascal, Positive, [1e2, 1e6], "Laminar-transition pressure drop of a valve land (orifice root regularized below it; proposed)";
     /// Pressure at which the oil cavitates (Pa gauge). *Proposed* −1e5 (absolute
     /// ≈ 1.3 kPa: vacuum, where dissolved air and vapour come out). The effective bulk
     /// modulus collapses linearly to zero there (see `cavitation_band`), which makes this
     /// value a barrier the pressure approaches but never crosses.
-    pub p_cav: f64,
+        p_cav = -1e5, "p_cav", Pascal, Finite, [-101325.0, 0.0], "Cavitation pressure (gauge): the bulk modulus vanishes there (proposed)";
     /// Width of the pressure band above `p_cav` in which the effective bulk modulus
     /// falls from `E` to 0 (Pa). *Proposed* 2e5: full stiffness from +1 bar gauge, i.e.
     /// anywhere a working chamber normally is; at tank pressure (0 gauge) `E_eff = 0.75 E`,
     /// in line with measured bulk-modulus curves of aerated oil at low pressure.
-    pub cavitation_band: f64,
+        cavitation_band = 2e5, "cavitation_band", Pascal, Positive, [1e3, 1e6], "Band above p_cav in which the bulk modulus falls from E to 0 (proposed)";
     /// Cracking pressure margin of each chamber's port relief valve above `p_s` (Pa).
     /// *Proposed* 5e5 (relief set 7 % over supply, a usual setting). It bounds chamber
     /// pressure when the load compresses a chamber against a closed valve (a chamber
     /// can exceed `p_s` only that way); it never opens in normal operation.
-    pub relief_margin: f64,
+        relief_margin = 5e5, "relief_margin", Pascal, NonNegative, [0.0, 1e7], "Port relief valves crack at p_s + relief_margin (proposed)";
     /// Relief flow per pressure above cracking (m³/(s·Pa)). *Proposed* 1.67e-9:
     /// 100 L/min at 10 bar override. 0 disables the relief valves.
-    pub relief_gain: f64,
+        relief_gain = 1.67e-9, "relief_gain", CubicMetrePerSecondPascal, NonNegative, [0.0, 1e-6], "Relief flow per pressure above cracking; 0 disables (proposed)";
     /// Stiffness of the cushioned end stops outside `[0, S]` (N/m). *Proposed* 1e8: a
     /// full-pressure force `p_s A1` ≈ 23 kN penetrates only 0.23 mm.
-    pub k_stop: f64,
+        k_stop = 1e8, "k_stop", NewtonPerMetre, Positive, [1e5, 1e10], "End-stop cushion stiffness outside [0, stroke] (proposed)";
     /// Damping of the end-stop cushion (N·s/m). *Proposed* 2e5: ζ = c/(2√(k m)) ≈ 1.4 for
     /// m = 50 kg (a leg with its share of the platform), 1 at 100 kg and still 0.5 if the
     /// whole 400 kg moving mass hung on one leg: a well-damped contact with little rebound
     /// (rebound pushes oil back through the open supply land, the only way a chamber
     /// exceeds `p_s` there).
-    pub c_stop: f64,
+        c_stop = 2e5, "c_stop", NewtonSecondPerMetre, NonNegative, [0.0, 1e8], "End-stop cushion damping (proposed)";
     /// Penetration over which the cushion damping fades in (m). *Proposed* 1e-4, so the
     /// contact force starts at zero (continuous, Lipschitz) instead of jumping to `c ẋ`.
-    pub stop_damping_depth: f64,
+        stop_damping_depth = 1e-4, "stop_damping_depth", Metre, Positive, [1e-6, 1e-2], "Penetration over which the cushion damping fades in (proposed)";
     /// Natural frequency of the spool's mechanical limit spring beyond `±x_v,max` (rad/s).
     /// *Proposed* 10 ω_v = 2π·800: `k_0 u_max = x_v,max`, so the saturated command only
     /// reaches the limit; the spring catches the ζ_v = 0.7 overshoot within ~2 % of
     /// `x_v,max`, and the orifice opening itself is clamped to `±x_v,max`.
-    pub omega_spool_stop: f64,
-}
-
-impl Default for HydraulicParams {
-    fn default() -> Self {
-        let omega_v = 2.0 * std::f64::consts::PI * 80.0;
-        Self {
-            a1: 0.0031,
-            a2: 0.0015,
-            stroke: 0.74,
-            p_s: 7.3e6,
-            p_t: 0.0,
-            bulk_modulus: 7.0e8,
-            rho: 870.0,
-            v_0a: 1e-4,
-            v_0b: 1e-4,
-            c_d: 0.61,
-            w: 0.0305,
-            xv_max: 1e-3,
-            k_0: 1e-4,
-            u_max: 10.0,
-            omega_v,
-            zeta_v: 0.7,
-            c_ip: 2e-13,
-            c_ep: 0.0,
-            f_c: 150.0,
-            f_s: 250.0,
-            v_s: 0.01,
-            v_eps: 1e-3,
-            b: 800.0,
-            p_transition: 1e5,
-            p_cav: -1e5,
-            cavitation_band: 2e5,
-            relief_margin: 5e5,
-            relief_gain: 1.67e-9,
-            k_stop: 1e8,
-            c_stop: 2e5,
-            stop_damping_depth: 1e-4,
-            omega_spool_stop: 10.0 * omega_v,
-        }
+        omega_spool_stop = 10.0 * SPOOL_NATURAL_FREQUENCY, "omega_spool_stop", RadianPerSecond, Positive, [1.0, 1e6], "Natural frequency of the spool's limit spring beyond xv_max (proposed)";
     }
 }
 
@@ -167,6 +138,8 @@ impl Default for HydraulicParams {
 pub struct HydraulicParamError {
     /// Field name in [`HydraulicParams`].
     pub name: &'static str,
+    /// Its symbol ([`ParamSpec::symbol`]).
+    pub symbol: &'static str,
     /// The offending value.
     pub value: f64,
     /// What it must satisfy.
@@ -192,73 +165,32 @@ impl HydraulicParams {
         self.c_d * self.w * (2.0 / self.rho).sqrt()
     }
 
-    /// Checks every value is finite and physically meaningful; the first violation wins.
+    /// Checks every value against its rule ([`ParamSpec::rule`], in field order), then the
+    /// combinations; the first violation wins.
     pub fn validate(&self) -> Result<(), HydraulicParamError> {
-        // Every field once, with the least it must satisfy.
-        enum Rule {
-            Finite,
-            Positive,
-            NonNegative,
+        let err = |spec: &ParamSpec<Self>, requirement| {
+            Err(HydraulicParamError { name: spec.field, symbol: spec.symbol, value: (spec.get)(self), requirement })
+        };
+        for spec in Self::TABLE {
+            if let Some(requirement) = spec.rule.violated_by((spec.get)(self)) {
+                return err(spec, requirement);
+            }
         }
-        use Rule::*;
-        let fields: [(&'static str, f64, Rule); 32] = [
-            ("a1", self.a1, Positive),
-            ("a2", self.a2, Positive),
-            ("stroke", self.stroke, Positive),
-            ("p_s", self.p_s, Finite),
-            ("p_t", self.p_t, Finite),
-            ("bulk_modulus", self.bulk_modulus, Positive),
-            ("rho", self.rho, Positive),
-            ("v_0a", self.v_0a, Positive),
-            ("v_0b", self.v_0b, Positive),
-            ("c_d", self.c_d, Positive),
-            ("w", self.w, Positive),
-            ("xv_max", self.xv_max, Positive),
-            ("k_0", self.k_0, Positive),
-            ("u_max", self.u_max, Positive),
-            ("omega_v", self.omega_v, Positive),
-            ("zeta_v", self.zeta_v, Positive),
-            ("c_ip", self.c_ip, NonNegative),
-            ("c_ep", self.c_ep, NonNegative),
-            ("f_c", self.f_c, NonNegative),
-            ("f_s", self.f_s, NonNegative),
-            ("v_s", self.v_s, Positive),
-            ("v_eps", self.v_eps, Positive),
-            ("b", self.b, NonNegative),
-            ("p_transition", self.p_transition, Positive),
-            ("p_cav", self.p_cav, Finite),
-            ("cavitation_band", self.cavitation_band, Positive),
-            ("relief_margin", self.relief_margin, NonNegative),
-            ("relief_gain", self.relief_gain, NonNegative),
-            ("k_stop", self.k_stop, Positive),
-            ("c_stop", self.c_stop, NonNegative),
-            ("stop_damping_depth", self.stop_damping_depth, Positive),
-            ("omega_spool_stop", self.omega_spool_stop, Positive),
-        ];
-        for (name, value, rule) in fields {
-            let requirement = match rule {
-                _ if !value.is_finite() => "finite",
-                Positive if value <= 0.0 => "> 0",
-                NonNegative if value < 0.0 => ">= 0",
-                _ => continue,
-            };
-            return Err(HydraulicParamError { name, value, requirement });
-        }
-        let err = |name, value, requirement| Err(HydraulicParamError { name, value, requirement });
+        let s = &Self::SPECS;
         if self.a2 > self.a1 {
-            return err("a2", self.a2, "<= a1 (the rod side is the annulus A1 minus the rod)");
+            return err(&s.a2, "<= a1 (the rod side is the annulus A1 minus the rod)");
         }
         if self.p_cav < -101_325.0 {
-            return err("p_cav", self.p_cav, ">= -101325 Pa gauge (absolute vacuum)");
+            return err(&s.p_cav, ">= -101325 Pa gauge (absolute vacuum)");
         }
         if self.p_t <= self.p_cav {
-            return err("p_t", self.p_t, "> p_cav (a tank below the cavitation pressure cannot refill a chamber)");
+            return err(&s.p_t, "> p_cav (a tank below the cavitation pressure cannot refill a chamber)");
         }
         if self.p_s <= self.p_t {
-            return err("p_s", self.p_s, "> p_t");
+            return err(&s.p_s, "> p_t");
         }
         if self.p_transition > 0.1 * (self.p_s - self.p_t) {
-            return err("p_transition", self.p_transition, "<= 0.1 (p_s - p_t) (it is a regularization, not the flow law)");
+            return err(&s.p_transition, "<= 0.1 (p_s - p_t) (it is a regularization, not the flow law)");
         }
         Ok(())
     }

@@ -318,3 +318,33 @@ fn evaluation_is_finite_for_any_finite_input() {
     let r = leg.evaluate(&s, 1e4, -0.05, 3.0);
     assert!([r.force, r.q_a, r.q_b, r.d_state.v_v, r.d_state.p_a, r.d_state.p_b].iter().all(|v| v.is_finite()));
 }
+
+/// The table is the struct: each spec reads and writes its own field and no other, its
+/// default is `Default`'s, the default lies in the accepted range, and the range within
+/// the rule the equations need (so an interface never accepts what `validate` refuses).
+#[test]
+fn every_parameter_spec_is_its_field_with_a_range_inside_its_rule() {
+    let defaults = HydraulicParams::default();
+    let table = HydraulicParams::TABLE;
+    for (k, spec) in table.iter().enumerate() {
+        assert_eq!((spec.get)(&defaults), spec.default, "{}", spec.field);
+        assert!(spec.min <= spec.default && spec.default <= spec.max, "{}: default outside [{}, {}]", spec.field, spec.min, spec.max);
+        for bound in [spec.min, spec.max] {
+            assert_eq!(spec.rule.violated_by(bound), None, "{}: bound {bound} breaks {:?}", spec.field, spec.rule);
+        }
+        let mut p = defaults;
+        (spec.set)(&mut p, 1234.5);
+        assert_eq!((spec.get)(&p), 1234.5, "{}", spec.field);
+        for (j, other) in table.iter().enumerate() {
+            if j != k {
+                assert_eq!((other.get)(&p), (other.get)(&defaults), "setting {} changed {}", spec.field, other.field);
+            }
+        }
+    }
+    let mut names: Vec<&str> = table.iter().flat_map(|s| [s.field, s.symbol]).collect();
+    names.sort();
+    names.dedup();
+    // A symbol may equal its own field's name (p_s), never another's.
+    let distinct = table.iter().filter(|s| s.symbol != s.field).count();
+    assert_eq!(names.len(), table.len() + distinct, "a field or symbol is named twice");
+}
