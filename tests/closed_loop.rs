@@ -12,10 +12,8 @@ use std::sync::OnceLock;
 
 use nalgebra::Vector6;
 use stewart::analysis::{response, Response};
-use stewart::control::aflc::AflcMemory;
-use stewart::control::pdfc::PdfcMemory;
-use stewart::control::{Aflc, AflcParams, HForm, Measurement, Pdfc, PdfcParams, Reference, Tfl, TflMemory, TflParams};
-use stewart::physics::hydraulics::{Friction, NominalHydraulics};
+use stewart::control::{Measurement, Reference, Sampled};
+use stewart::models::{controller, ControllerEntry, CONTROLLERS};
 use stewart::physics::mechanics::PoseState;
 use stewart::physics::plant::integrator::{advance, Settings, Stepper};
 use stewart::physics::plant::{leg_state, Flat, Inputs, Plant, PlantParams, PlantState};
@@ -36,112 +34,45 @@ const CASES: [(&str, usize, f64, f64); 6] = [
     ("yaw 5°/2 Hz", 5, 5.0 * PI / 180.0, 2.0),
 ];
 
+/// A controller of the registry (`stewart::models::CONTROLLERS`) as its FMU builds it,
+/// with some of its FMU parameters changed.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Variant {
-    Pdfc,
-    /// PDFC with the given K_p, K_d (tuning).
-    PdfcGains(f64, f64),
-    /// AFLC (pressure form) with the given K_p1 (tuning).
-    AflcGain(f64),
-    /// TFL with the given pressure-loop gain K_f; outer K_p, K_d from TFL_KP, TFL_KD (tuning).
-    TflGain(f64),
-    /// AFLC with `H` from eq (25), nominal `k_q` scaled by the factor.
-    AflcPressure(f64),
-    /// AFLC with the time-delay estimate, nominal `k_q` scaled by the factor.
-    AflcTde(f64),
-    Tfl,
+struct Variant {
+    label: &'static str,
+    controller: &'static str,
+    set: &'static [(&'static str, Setting)],
 }
 
-enum Law {
-    Pdfc(Pdfc, PdfcMemory),
-    Aflc(Aflc, AflcMemory),
-    Tfl(Tfl, TflMemory),
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Setting {
+    To(f64),
+    /// The FMU's start value times this.
+    Times(f64),
 }
+use Setting::{Times, To};
 
-impl Law {
-    fn new(v: Variant, plant: &Plant, m0: &Measurement) -> Self {
-        let p = PlantParams::default();
-        let nominal = NominalHydraulics::new(&p.hydraulics).unwrap();
-        let friction = Friction::new(&p.hydraulics);
-        let joints = plant.mechanics.joints;
-        let aflc = |h_form, scale: f64| {
-            let params = AflcParams::new(joints, nominal);
-            let c = Aflc::new(AflcParams { h_form, k_q: params.k_q * scale, ..params });
-            let m = c.memory_at_rest(m0);
-            Law::Aflc(c, m)
-        };
-        match v {
-            Variant::Pdfc => {
-                let c = Pdfc::new(PdfcParams::new(joints, nominal, friction));
-                let m = c.memory_at_rest(m0);
-                Law::Pdfc(c, m)
-            }
-            Variant::PdfcGains(k_p, k_d) => {
-                let c = Pdfc::new(PdfcParams { k_p, k_d, ..PdfcParams::new(joints, nominal, friction) });
-                let m = c.memory_at_rest(m0);
-                Law::Pdfc(c, m)
-            }
-            Variant::AflcGain(k_p1) => {
-                let mut params = AflcParams { k_p1, ..AflcParams::new(joints, nominal) };
-                let env = |k: &str| std::env::var(k).ok().map(|s| s.parse::<f64>().unwrap());
-                if let Some(pf) = env("PF") {
-                    params.pressure_filter.corner = pf;
-                }
-                if let (Some(e_max), Some(e_dot_max)) = (env("EMAX"), env("EDMAX")) {
-                    params.switch = stewart::control::Switch::Continuous { e_max, e_dot_max };
-                }
-                if let Some(kpf) = env("KPF") {
-                    params.pressure_damping = kpf;
-                }
-                if let Some(hf) = env("HF") {
-                    params.h_filter.corner = hf;
-                }
-                if env("TDE").is_some() {
-                    params.h_form = HForm::TimeDelay;
-                }
-                if let Some(s) = env("KQ") {
-                    params.k_q *= s;
-                }
-                let c = Aflc::new(params);
-                let m = c.memory_at_rest(m0);
-                Law::Aflc(c, m)
-            }
-            Variant::TflGain(k_f) => {
-                let env = |k: &str, d: f64| std::env::var(k).ok().map(|s| s.parse::<f64>().unwrap()).unwrap_or(d);
-                let base = TflParams::new(plant.mechanics, nominal, friction);
-                let c = Tfl::new(TflParams { k_f, k_p: env("TFL_KP", base.k_p), k_d: env("TFL_KD", base.k_d), ..base });
-                let m = c.memory_at_rest(m0).unwrap();
-                Law::Tfl(c, m)
-            }
-            Variant::AflcPressure(s) => aflc(HForm::Pressure, s),
-            Variant::AflcTde(s) => aflc(HForm::TimeDelay, s),
-            Variant::Tfl => {
-                let c = Tfl::new(TflParams::new(plant.mechanics, nominal, friction));
-                let m = c.memory_at_rest(m0).unwrap();
-                Law::Tfl(c, m)
-            }
-        }
+impl Variant {
+    /// Every registered controller at its defaults.
+    const fn defaults(c: &'static ControllerEntry) -> Self {
+        Variant { label: c.name, controller: c.name, set: &[] }
     }
 
-    /// One sample: the command, memory committed.
-    fn sample(&mut self, t: f64, r: &Reference, m: &Measurement) -> [f64; 6] {
-        match self {
-            Law::Pdfc(c, mem) => {
-                let (out, next) = c.compute(mem, t, r, m).unwrap();
-                *mem = next;
-                out.u
-            }
-            Law::Aflc(c, mem) => {
-                let (out, next) = c.compute(mem, t, r, m).unwrap();
-                *mem = next;
-                out.command.u
-            }
-            Law::Tfl(c, mem) => {
-                let (out, next) = c.compute(mem, t, r, m).unwrap();
-                *mem = next;
-                out.command.u
-            }
-        }
+    fn entry(&self) -> &'static ControllerEntry {
+        controller(self.controller).unwrap_or_else(|| panic!("no controller {} registered", self.controller))
+    }
+
+    /// The law, its memory to be taken at the first sample (as the FMU does).
+    fn law(&self) -> Box<dyn Sampled> {
+        let entry = self.entry();
+        let set: Vec<(&str, f64)> = self
+            .set
+            .iter()
+            .map(|&(name, s)| match s {
+                To(v) => (name, v),
+                Times(f) => (name, entry.start(name).unwrap_or_else(|| panic!("{}: no {name}", entry.name)) * f),
+            })
+            .collect();
+        (entry.law)(&set).unwrap_or_else(|e| panic!("{}: {}", self.label, e.message))
     }
 }
 
@@ -160,7 +91,7 @@ fn run(case: usize, variant: Variant) -> (Response, f64, f64) {
     let (_, dof, amplitude, frequency) = CASES[case];
     let plant = Plant::new(&PlantParams::default()).unwrap();
     let mut y = plant.holding_state(&PoseState::home(), &Vector6::zeros()).unwrap().to_flat();
-    let mut law = Law::new(variant, &plant, &measure(&plant, &y));
+    let mut law = variant.law();
     let signal = FadedSinusoid { amplitude, frequency, phase: 0.0, offset: 0.0, ramp_time: RAMP };
     let settings = Settings::default();
     let mut stepper = Stepper::default();
@@ -191,23 +122,26 @@ fn run(case: usize, variant: Variant) -> (Response, f64, f64) {
             }
             l_d_prev = Some(l_d);
         }
-        let u = law.sample(t, &r, &m);
+        let u = law.sample(t, &r, &m).unwrap_or_else(|e| panic!("{} {}: t = {t}: {e}", CASES[case].0, variant.label)).u;
         advance(&plant, &mut y, &Inputs::hydraulic(u), DT, &settings, &mut stepper)
-            .unwrap_or_else(|e| panic!("{} {variant:?}: plant failed at t = {t}: {e}", CASES[case].0));
+            .unwrap_or_else(|e| panic!("{} {}: plant failed at t = {t}: {e}", CASES[case].0, variant.label));
     }
     let resp = response(&wanted, &got, WINDOW_START, DT, frequency).expect("whole periods");
     (resp, worst, fastest)
 }
 
-const VARIANTS: [Variant; 7] = [
-    Variant::Pdfc,
-    Variant::AflcPressure(1.0),
-    Variant::AflcTde(1.0),
-    Variant::AflcTde(1.2),
-    Variant::AflcTde(0.8),
-    Variant::AflcPressure(1.2),
-    Variant::Tfl,
-];
+/// AFLC with the time-delay estimate of `H`, exact and with a ±20 % error of its `k_q`, and
+/// the pressure form with +20 %.
+const AFLC_TDE: Variant = Variant { label: "AFLC TDE", controller: "AFLC", set: &[("H_form", To(1.0))] };
+const AFLC_TDE_KQ_UP: Variant = Variant { label: "AFLC TDE k_q x1.2", controller: "AFLC", set: &[("H_form", To(1.0)), ("k_q", Times(1.2))] };
+const AFLC_TDE_KQ_DOWN: Variant = Variant { label: "AFLC TDE k_q x0.8", controller: "AFLC", set: &[("H_form", To(1.0)), ("k_q", Times(0.8))] };
+const AFLC_KQ_UP: Variant = Variant { label: "AFLC k_q x1.2", controller: "AFLC", set: &[("k_q", Times(1.2))] };
+
+/// Every registered controller at its defaults (AFLC in the paper's pressure form), then
+/// the AFLC variants.
+fn variants() -> Vec<Variant> {
+    CONTROLLERS.iter().map(Variant::defaults).chain([AFLC_TDE, AFLC_TDE_KQ_UP, AFLC_TDE_KQ_DOWN, AFLC_KQ_UP]).collect()
+}
 
 /// Every (case, variant) once, in parallel over the cases; printed as a table.
 fn table() -> &'static Vec<Vec<(Response, f64, f64)>> {
@@ -215,12 +149,12 @@ fn table() -> &'static Vec<Vec<(Response, f64, f64)>> {
     TABLE.get_or_init(|| {
         let rows: Vec<Vec<(Response, f64, f64)>> = std::thread::scope(|s| {
             let handles: Vec<_> = (0..CASES.len())
-                .map(|c| s.spawn(move || VARIANTS.iter().map(|&v| run(c, v)).collect::<Vec<_>>()))
+                .map(|c| s.spawn(move || variants().into_iter().map(|v| run(c, v)).collect::<Vec<_>>()))
                 .collect();
             handles.into_iter().map(|h| h.join().unwrap()).collect()
         });
         println!("phase lag (deg) / amplitude ratio (dB) / max leg error (mm), 1 ms, Gauss-Seidel:");
-        println!("{:<20} {}", "test", VARIANTS.map(|v| format!("{:>24}", format!("{v:?}"))).join(""));
+        println!("{:<20} {}", "test", variants().iter().map(|v| format!("{:>24}", v.label)).collect::<String>());
         for (c, row) in rows.iter().enumerate() {
             let cells: String =
                 row.iter().map(|(r, e, _)| format!("{:>24}", format!("{:.2}° {:+.2}dB {:.2}", r.lag_deg, r.gain_db, e * 1e3))).collect();
@@ -230,15 +164,15 @@ fn table() -> &'static Vec<Vec<(Response, f64, f64)>> {
     })
 }
 
-fn col(v: Variant) -> usize {
-    VARIANTS.iter().position(|&x| x == v).unwrap()
+fn col(label: &str) -> usize {
+    variants().iter().position(|v| v.label == label).unwrap_or_else(|| panic!("no variant {label}"))
 }
 
 #[test]
 fn aflc_has_less_phase_lag_than_pdfc_on_all_six_tests() {
     let t = table();
     for (c, row) in t.iter().enumerate() {
-        let (pd, af) = (row[col(Variant::Pdfc)].0, row[col(Variant::AflcPressure(1.0))].0);
+        let (pd, af) = (row[col("PDFC")].0, row[col("AFLC")].0);
         println!("{}: PDFC {:.2}°, AFLC {:.2}° (margin {:.2}°)", CASES[c].0, pd.lag_deg, af.lag_deg, pd.lag_deg - af.lag_deg);
         assert!(af.lag_deg < pd.lag_deg, "{}: AFLC {af:?} vs PDFC {pd:?}", CASES[c].0);
     }
@@ -251,30 +185,45 @@ fn aflc_has_less_phase_lag_than_pdfc_on_all_six_tests() {
 fn aflc_time_delay_form_keeps_its_lag_within_2_deg_under_a_20_percent_k_q_error() {
     let t = table();
     for (c, row) in t.iter().enumerate() {
-        let exact = row[col(Variant::AflcTde(1.0))].0.lag_deg;
-        for s in [1.2, 0.8] {
-            let off = row[col(Variant::AflcTde(s))].0.lag_deg;
+        let exact = row[col(AFLC_TDE.label)].0.lag_deg;
+        for (s, v) in [(1.2, AFLC_TDE_KQ_UP), (0.8, AFLC_TDE_KQ_DOWN)] {
+            let off = row[col(v.label)].0.lag_deg;
             println!("{}: TDE lag {exact:.2}° exact, {off:.2}° with k_q x {s} (diff {:.2}°)", CASES[c].0, off - exact);
             assert!((off - exact).abs() < 2.0, "{}: k_q x {s}: {off:.2}° vs {exact:.2}°", CASES[c].0);
         }
     }
 }
 
-/// Gain scan used to tune the defaults: `cargo test --release --test closed_loop -- --ignored --nocapture scan`.
+/// Gain scan used to tune the defaults, for any registered controller:
+/// `CONTROLLER=PDFC GAIN=K_p GAINS="5 10 15 20 30 40" SET="K_d=0.05" cargo test --release
+/// --test closed_loop -- --ignored --nocapture scan` (GAIN, SET: FMU parameter names; SET
+/// holds the other changes, e.g. `H_form=1 K_pf=0` for AFLC, `K_p=900 K_d=60` for TFL).
 #[test]
 #[ignore]
 fn scan() {
-    let gains: Vec<f64> = std::env::var("GAINS").unwrap_or("5 10 15 20 30 40".into()).split_whitespace().map(|g| g.parse().unwrap()).collect();
-    let k_d: f64 = std::env::var("KD").map(|s| s.parse().unwrap()).unwrap_or(0.0);
-    let aflc = std::env::var("AFLC").is_ok();
-    let tfl = std::env::var("TFL").is_ok();
+    let var = |k: &str, default: &str| std::env::var(k).unwrap_or(default.into());
+    let controller: &'static str = var("CONTROLLER", "PDFC").leak();
+    let gain: &'static str = var("GAIN", "K_p").leak();
+    let gains: Vec<f64> = var("GAINS", "5 10 15 20 30 40").split_whitespace().map(|g| g.parse().unwrap()).collect();
+    let fixed: Vec<(&'static str, Setting)> = var("SET", "")
+        .split_whitespace()
+        .map(|kv| {
+            let (k, v) = kv.split_once('=').expect("SET is name=value ...");
+            (&*k.to_string().leak(), To(v.parse().unwrap()))
+        })
+        .collect();
+    let variant = |g: f64| {
+        let set: Vec<(&'static str, Setting)> = fixed.iter().copied().chain([(gain, To(g))]).collect();
+        Variant { label: controller, controller, set: set.leak() }
+    };
+    let variants: Vec<Variant> = gains.iter().map(|&g| variant(g)).collect();
     std::thread::scope(|s| {
-        let hs: Vec<_> = (0..CASES.len()).map(|c| { let gains = gains.clone(); s.spawn(move || {
-            gains.iter().map(|&g| run(c, if tfl { Variant::TflGain(g) } else if aflc { Variant::AflcGain(g) } else { Variant::PdfcGains(g, k_d) })).collect::<Vec<_>>()
+        let hs: Vec<_> = (0..CASES.len()).map(|c| { let variants = variants.clone(); s.spawn(move || {
+            variants.into_iter().map(|v| run(c, v)).collect::<Vec<_>>()
         })}).collect();
         for (c, h) in hs.into_iter().enumerate() {
             let row = h.join().unwrap();
-            let cells: String = row.iter().zip(&gains).map(|((r, e, _), g)| format!("  K={g}: {:.1}° {:+.2}dB {:.2}mm", r.lag_deg, r.gain_db, e * 1e3)).collect();
+            let cells: String = row.iter().zip(&gains).map(|((r, e, _), g)| format!("  {gain}={g}: {:.1}° {:+.2}dB {:.2}mm", r.lag_deg, r.gain_db, e * 1e3)).collect();
             println!("{:<20}{cells}", CASES[c].0);
         }
     });
@@ -294,12 +243,12 @@ fn harmonic_error(r: &Response) -> f64 {
 fn tfl_with_the_exact_model_tracks_best_of_the_three() {
     let t = table();
     for (c, row) in t.iter().enumerate() {
-        let tfl = harmonic_error(&row[col(Variant::Tfl)].0);
-        for v in [Variant::Pdfc, Variant::AflcPressure(1.0), Variant::AflcTde(1.0)] {
+        let tfl = harmonic_error(&row[col("TFL")].0);
+        for v in ["PDFC", "AFLC", AFLC_TDE.label] {
             let other = harmonic_error(&row[col(v)].0);
-            println!("{}: harmonic error TFL {tfl:.4} vs {v:?} {other:.4}", CASES[c].0);
-            if v != Variant::AflcTde(1.0) {
-                assert!(tfl < other, "{}: TFL {tfl:.4} vs {v:?} {other:.4}", CASES[c].0);
+            println!("{}: harmonic error TFL {tfl:.4} vs {v} {other:.4}", CASES[c].0);
+            if v != AFLC_TDE.label {
+                assert!(tfl < other, "{}: TFL {tfl:.4} vs {v} {other:.4}", CASES[c].0);
             }
         }
     }
@@ -327,13 +276,14 @@ fn stable_leg_error_bound(fastest_leg_rate: f64) -> f64 {
 fn all_three_stay_stable_and_aflc_fades_less_than_the_papers_maximum() {
     let t = table();
     for (c, row) in t.iter().enumerate() {
-        for v in [Variant::Pdfc, Variant::AflcPressure(1.0), Variant::AflcTde(1.0), Variant::Tfl] {
+        // Every registered controller at its defaults, and AFLC's time-delay form.
+        for v in CONTROLLERS.iter().map(|c| c.name).chain([AFLC_TDE.label]) {
             let (r, err, fastest) = row[col(v)];
             let bound = stable_leg_error_bound(fastest);
-            println!("{} {v:?}: worst leg error {:.2} mm, bound {:.2} mm", CASES[c].0, err * 1e3, bound * 1e3);
-            assert!(err < bound, "{} {v:?}: worst leg error {:.2} mm, bound {:.2} mm", CASES[c].0, err * 1e3, bound * 1e3);
-            if v == Variant::AflcPressure(1.0) {
-                assert!(r.gain_db > -0.88 && r.gain_db < 0.88, "{} {v:?}: {:.2} dB", CASES[c].0, r.gain_db);
+            println!("{} {v}: worst leg error {:.2} mm, bound {:.2} mm", CASES[c].0, err * 1e3, bound * 1e3);
+            assert!(err < bound, "{} {v}: worst leg error {:.2} mm, bound {:.2} mm", CASES[c].0, err * 1e3, bound * 1e3);
+            if v == "AFLC" {
+                assert!(r.gain_db > -0.88 && r.gain_db < 0.88, "{} {v}: {:.2} dB", CASES[c].0, r.gain_db);
             }
         }
     }
@@ -357,13 +307,14 @@ fn the_readme_results_table_is_this_experiment() {
     let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
     let section = readme.split("## Results").nth(1).expect("README has a Results section");
     let t = table();
-    for (name, v) in [("PDFC", Variant::Pdfc), ("AFLC", Variant::AflcPressure(1.0)), ("TFL", Variant::Tfl)] {
+    // A row per registered controller, at its defaults (AFLC: the paper's pressure form).
+    for name in CONTROLLERS.iter().map(|c| c.name) {
         let line = section
             .lines()
             .find(|l| l.starts_with(&format!("| {name} |")))
             .unwrap_or_else(|| panic!("README results table has no {name} row"));
         let cells: Vec<&str> = line.split('|').map(str::trim).filter(|c| !c.is_empty()).collect();
-        let responses: Vec<Response> = t.iter().map(|row| row[col(v)].0).collect();
+        let responses: Vec<Response> = t.iter().map(|row| row[col(name)].0).collect();
         let max = |dofs: std::ops::Range<usize>, f: &dyn Fn(&Response) -> f64| dofs.map(|j| f(&responses[j])).fold(f64::MIN, f64::max);
         let computed = [
             max(0..3, &|r| r.lag_deg),

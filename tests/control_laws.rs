@@ -23,6 +23,7 @@ use stewart::control::{
 };
 use stewart::physics::hydraulics::{Friction, HydraulicParams, NominalHydraulics};
 use stewart::physics::mechanics::{Geometry, Joints, MassProperties, Mechanics, PoseState};
+use stewart::models::CONTROLLERS;
 use stewart::physics::plant::{Plant, PlantParams};
 
 // ---- MODEL.md section 5 defaults, written out -------------------------------------------
@@ -585,12 +586,12 @@ fn aflc_pdfc_tfl_errors_name_their_cause() {
     let m = Measurement { length: [L0; 6], p_a: P_A, p_b: P_B };
     let mut bad = reference(REF_POSE, REF_RATE);
     bad.pose[2] = f64::NAN;
-    let a = aflc(DEFAULTS);
-    let err = a.compute(&a.memory_at_rest(&m), 0.0, &bad, &m).unwrap_err();
-    assert!(matches!(err, ControlError::Reference(_)), "{err:?}");
-    assert!(err.to_string().starts_with("reference pose: "), "{err}");
-    let p = pdfc(0.0, 0.0);
-    assert!(matches!(p.compute(&p.memory_at_rest(&m), 0.0, &bad, &m), Err(ControlError::Reference(_))));
+    // Every registered law, as its FMU builds it.
+    for c in CONTROLLERS {
+        let err = (c.law)(&[]).unwrap().sample(0.0, &bad, &m).unwrap_err();
+        assert!(matches!(err, ControlError::Reference(_)), "{}: {err:?}", c.name);
+        assert!(err.to_string().starts_with("reference pose: "), "{}: {err}", c.name);
+    }
 
     let t = tfl();
     let mut unreachable = m;
@@ -604,12 +605,16 @@ fn aflc_pdfc_tfl_errors_name_their_cause() {
     assert_eq!(singular.to_string(), format!("dynamics: {}", MechanicsError::SingularJacobian));
 }
 
-/// Saturation on both sides: a command beyond ±u_max is clipped to it, in every law.
+/// Saturation on both sides: a command beyond ±u_max is clipped to it, in every law (the
+/// paper's AFLC here, and every registered law as its FMU builds it).
 #[test]
 fn aflc_pdfc_tfl_commands_saturate_at_plus_and_minus_u_max() {
     let r = Reference::home();
     for (offset, limit) in [(-0.2, U_MAX), (0.2, -U_MAX)] {
         let m = Measurement { length: [L0 + offset; 6], p_a: P_A, p_b: P_B };
+        for c in CONTROLLERS {
+            assert_eq!((c.law)(&[]).unwrap().sample(0.0, &r, &m).unwrap().u, [limit; 6], "{}", c.name);
+        }
         let a = aflc(PAPER);
         let (out, _) = a.compute(&a.memory_at_rest(&m), 0.0, &r, &m).unwrap();
         assert_eq!(out.command.u, [limit; 6]);

@@ -49,7 +49,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{saturate, Command, ControlError, DesiredLegs, Measurement, RateFilter, Reference, SensorMemory};
+use super::{saturate, Command, ControlError, ControlLaw, DesiredLegs, LawOutput, Measurement, RateFilter, Reference, SensorMemory};
 use crate::physics::hydraulics::NominalHydraulics;
 use crate::physics::mechanics::Joints;
 
@@ -246,6 +246,25 @@ impl Aflc {
         out.command.length_ref = desired.length;
         let sensors = SensorMemory::after(time, m.length, l_rate, p_l, p_l_rate, out.command.u);
         Ok((out, AflcMemory { sensors, h_pressure, h_filtered, p_l_slow }))
+    }
+}
+
+impl ControlLaw for Aflc {
+    type Memory = AflcMemory;
+    type Output = AflcCommand;
+
+    fn memory_at_rest(&self, m: &Measurement) -> Result<AflcMemory, ControlError> {
+        Ok(Aflc::memory_at_rest(self, m))
+    }
+
+    fn compute(&self, memory: &AflcMemory, time: f64, reference: &Reference, m: &Measurement) -> Result<(AflcCommand, AflcMemory), ControlError> {
+        Aflc::compute(self, memory, time, reference, m)
+    }
+}
+
+impl LawOutput for AflcCommand {
+    fn command(&self) -> &Command {
+        &self.command
     }
 }
 

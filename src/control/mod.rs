@@ -4,9 +4,10 @@
 //! - [`pdfc`]: PD with friction compensation, the paper's baseline.
 //! - [`tfl`]: traditional feedback linearization (computed force, eq 19) with a pressure loop.
 //!
-//! What they share lives here: the inverse kinematics of the reference ([`DesiredLegs`]),
-//! the filtered differences of the measurements ([`RateFilter`], [`SensorMemory`]) and the
-//! output saturation.
+//! Each is a [`ControlLaw`]; [`Loop`] runs one sample after sample. What they share lives
+//! here: the inverse kinematics of the reference ([`DesiredLegs`]), the filtered
+//! differences of the measurements ([`RateFilter`], [`SensorMemory`]) and the output
+//! saturation.
 //!
 //! # Sampling and memory
 //!
@@ -43,7 +44,7 @@ use std::f64::consts::TAU;
 use std::fmt;
 
 use nalgebra::Vector6;
-use serde::{Deserialize, Serialize};
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
 use crate::physics::mechanics::{twist_from_pose_dot, Joints, LegKinematics, MechanicsError, PoseState};
 
@@ -80,6 +81,78 @@ pub struct Command {
     pub length_ref: [f64; 6],
     /// Leg errors `e = l_d − l` (m).
     pub e: [f64; 6],
+}
+
+/// A joint-space control law: a pure function of its memory and one sample's inputs
+/// (module docs, "Sampling and memory"). The FMUs (`models::controller`) and the
+/// closed-loop tests run every law through this one interface.
+pub trait ControlLaw {
+    /// What the law remembers from the previous sample (part of the FMU state).
+    type Memory: Clone + fmt::Debug + Send + Serialize + DeserializeOwned;
+    /// One sample's result: the command and the law's own diagnostics.
+    type Output: LawOutput;
+
+    /// The memory before the first sample: at rest at the measurement `m`.
+    fn memory_at_rest(&self, m: &Measurement) -> Result<Self::Memory, ControlError>;
+
+    /// The command for the inputs at `time`, and the memory after this sample (the
+    /// memory passed in is not changed, so asking twice gives the same command).
+    fn compute(
+        &self,
+        memory: &Self::Memory,
+        time: f64,
+        reference: &Reference,
+        m: &Measurement,
+    ) -> Result<(Self::Output, Self::Memory), ControlError>;
+}
+
+/// What every law's output has: the [`Command`].
+pub trait LawOutput {
+    fn command(&self) -> &Command;
+}
+
+impl LawOutput for Command {
+    fn command(&self) -> &Command {
+        self
+    }
+}
+
+/// A law and its memory in a master's loop: the memory is taken at rest at the first
+/// sample's measurement and committed by every sample (as the controller FMUs do).
+#[derive(Clone, Debug)]
+pub struct Loop<L: ControlLaw> {
+    pub law: L,
+    memory: Option<L::Memory>,
+}
+
+impl<L: ControlLaw> Loop<L> {
+    pub fn new(law: L) -> Self {
+        Self { law, memory: None }
+    }
+
+    /// One sample, committed.
+    pub fn sample(&mut self, time: f64, reference: &Reference, m: &Measurement) -> Result<L::Output, ControlError> {
+        let memory = match self.memory.take() {
+            Some(memory) => memory,
+            None => self.law.memory_at_rest(m)?,
+        };
+        let (out, next) = self.law.compute(&memory, time, reference, m)?;
+        self.memory = Some(next);
+        Ok(out)
+    }
+}
+
+/// Any [`Loop`], for a master that runs laws without knowing which (the controller
+/// registry, `models::CONTROLLERS`).
+pub trait Sampled: Send {
+    /// One sample, committed: the command.
+    fn sample(&mut self, time: f64, reference: &Reference, m: &Measurement) -> Result<Command, ControlError>;
+}
+
+impl<L: ControlLaw + Send> Sampled for Loop<L> {
+    fn sample(&mut self, time: f64, reference: &Reference, m: &Measurement) -> Result<Command, ControlError> {
+        Loop::sample(self, time, reference, m).map(|out| *out.command())
+    }
 }
 
 /// Why a controller could not produce a command.

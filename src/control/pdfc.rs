@@ -19,7 +19,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{saturate, Command, ControlError, DesiredLegs, Measurement, RateFilter, Reference, SensorMemory};
+use super::{saturate, Command, ControlError, ControlLaw, DesiredLegs, Measurement, RateFilter, Reference, SensorMemory};
 use crate::physics::hydraulics::{Friction, NominalHydraulics};
 use crate::physics::mechanics::Joints;
 
@@ -121,6 +121,19 @@ impl Pdfc {
         }
         let sensors = SensorMemory::after(time, m.length, l_rate, p_l, [0.0; 6], out.u);
         Ok((out, PdfcMemory { sensors, friction_pressure }))
+    }
+}
+
+impl ControlLaw for Pdfc {
+    type Memory = PdfcMemory;
+    type Output = Command;
+
+    fn memory_at_rest(&self, m: &Measurement) -> Result<PdfcMemory, ControlError> {
+        Ok(Pdfc::memory_at_rest(self, m))
+    }
+
+    fn compute(&self, memory: &PdfcMemory, time: f64, reference: &Reference, m: &Measurement) -> Result<(Command, PdfcMemory), ControlError> {
+        Pdfc::compute(self, memory, time, reference, m)
     }
 }
 

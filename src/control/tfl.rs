@@ -21,7 +21,7 @@
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
-use super::{saturate, Command, ControlError, DesiredLegs, Measurement, RateFilter, Reference, SensorMemory};
+use super::{saturate, Command, ControlError, ControlLaw, DesiredLegs, LawOutput, Measurement, RateFilter, Reference, SensorMemory};
 use crate::physics::hydraulics::{Friction, NominalHydraulics};
 use crate::physics::mechanics::{twist_rate_from_pose_ddot, Mechanics, PoseState};
 
@@ -156,6 +156,25 @@ impl Tfl {
         out.pose = fk.pose.pose().into();
         let sensors = SensorMemory::after(time, m.length, l_rate, p_l, [0.0; 6], out.command.u);
         Ok((out, TflMemory { sensors, pose: fk.pose.coordinates() }))
+    }
+}
+
+impl ControlLaw for Tfl {
+    type Memory = TflMemory;
+    type Output = TflCommand;
+
+    fn memory_at_rest(&self, m: &Measurement) -> Result<TflMemory, ControlError> {
+        Tfl::memory_at_rest(self, m)
+    }
+
+    fn compute(&self, memory: &TflMemory, time: f64, reference: &Reference, m: &Measurement) -> Result<(TflCommand, TflMemory), ControlError> {
+        Tfl::compute(self, memory, time, reference, m)
+    }
+}
+
+impl LawOutput for TflCommand {
+    fn command(&self) -> &Command {
+        &self.command
     }
 }
 

@@ -1,7 +1,6 @@
 //! `AFLC`: the paper's approximate feedback linearization controller as an FMU.
 
-use crate::control::aflc::{self, Aflc as Law_, AflcMemory, AflcParams, HForm, Switch};
-use crate::control::{Command, ControlError, Measurement, Reference};
+use crate::control::aflc::{self, Aflc as AflcLaw, AflcCommand, AflcParams, HForm, Switch};
 use crate::control::RateFilter;
 use crate::fmi2::units::{Unit, HZ, M, M_PER_S, ONE, PER_S};
 
@@ -10,14 +9,11 @@ const M_PER_S_PA: Unit = Unit { name: "m/(s.Pa)", base: crate::fmi2::units::Base
 use crate::fmi2::variables::IntegerVar;
 use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 
-use super::controller::{CommonIo, CommonParams, Controller, Law};
+use super::controller::{CommonIo, CommonParams, Controller, ControllerModel};
 use super::parameters::positive;
 
 /// The AFLC FMU's model.
 pub type Aflc = Controller<AflcLaw>;
-
-#[derive(Clone, Debug)]
-pub struct AflcLaw(Law_);
 
 pub struct AflcIo {
     k_p1: RealVar,
@@ -34,9 +30,8 @@ pub struct AflcIo {
     k: RealArray,
 }
 
-impl Law for AflcLaw {
+impl ControllerModel for AflcLaw {
     type Io = AflcIo;
-    type Memory = AflcMemory;
 
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "AFLC",
@@ -149,7 +144,7 @@ tracking and h fades out in large transients.</p>
             _ => Switch::Hard { eps: values.get(io.eps), eps_dot: values.get(io.eps_dot) },
         };
         let h_form = if values.integer(io.h_form) == 0 { HForm::Pressure } else { HForm::TimeDelay };
-        Ok(AflcLaw(Law_::new(AflcParams {
+        Ok(AflcLaw::new(AflcParams {
             k_q: c.k_q,
             k_p1: values.get(io.k_p1),
             switch,
@@ -160,25 +155,11 @@ tracking and h fades out in large transients.</p>
             damping_filter: RateFilter { corner: values.get(io.damping_filter).max(1e-9) },
             h_filter: RateFilter { corner: if values.get(io.h_filter) > 0.0 { values.get(io.h_filter) } else { f64::INFINITY } },
             ..AflcParams::new(c.joints, c.nominal)
-        })))
+        }))
     }
 
-    fn memory_at_rest(&self, m: &Measurement) -> Result<AflcMemory, ControlError> {
-        Ok(self.0.memory_at_rest(m))
-    }
-
-    fn sample(
-        &self,
-        io: &AflcIo,
-        values: &mut Values,
-        memory: &AflcMemory,
-        time: f64,
-        reference: &Reference,
-        m: &Measurement,
-    ) -> Result<(Command, AflcMemory), ControlError> {
-        let (out, next) = self.0.compute(memory, time, reference, m)?;
+    fn write_diagnostics(io: &AflcIo, values: &mut Values, out: &AflcCommand) {
         values.set_array(io.h, &out.h);
         values.set_array(io.k, &out.k);
-        Ok((out.command, next))
     }
 }

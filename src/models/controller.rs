@@ -13,10 +13,9 @@
 //! writes the outputs. A Gauss–Seidel master (set inputs → get `u` → step) therefore sees no
 //! extra delay; a Jacobi master sees one step.
 
-use serde::{de::DeserializeOwned, Deserialize, Serialize};
+use serde::{Deserialize, Serialize};
 
-
-use crate::control::{Command, ControlError, Measurement, RateFilter, Reference};
+use crate::control::{Command, ControlLaw, LawOutput, Measurement, RateFilter, Reference};
 use crate::fmi2::units::{self, HZ, M, M3_PER_S_V, PA, V};
 use crate::fmi2::{Declarations, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::hydraulics::{Friction, HydraulicParams, NominalHydraulics};
@@ -233,30 +232,22 @@ impl FrictionIo {
     }
 }
 
-/// One control law as an FMU sees it.
-pub trait Law: Clone + Sized + 'static {
+/// A control law as an FMU: what it declares beyond the common interface, and how it is
+/// built from the values. Implemented on the law itself (`control::Aflc`, …); the FMU is
+/// [`Controller<L>`], listed once in the registry `models::CONTROLLERS`.
+pub trait ControllerModel: ControlLaw + Clone + Send + Sized + 'static {
     /// The law's own parameters and diagnostic outputs.
     type Io: Send + Sync + 'static;
-    type Memory: Clone + std::fmt::Debug + Serialize + DeserializeOwned;
     const INFO: ModelInfo;
 
     /// Declared after the common interface.
     fn declare(d: &mut Declarations, common: &CommonIo) -> Self::Io;
     fn build(io: &Self::Io, common: CommonParams, values: &Values) -> Result<Self, ModelError>;
-    fn memory_at_rest(&self, m: &Measurement) -> Result<Self::Memory, ControlError>;
-    /// One sample: the command and the next memory; writes the law's own diagnostics.
-    fn sample(
-        &self,
-        io: &Self::Io,
-        values: &mut Values,
-        memory: &Self::Memory,
-        time: f64,
-        reference: &Reference,
-        m: &Measurement,
-    ) -> Result<(Command, Self::Memory), ControlError>;
+    /// Writes the law's own diagnostics of one sample (beyond `u`, `length_ref`, `e`).
+    fn write_diagnostics(_io: &Self::Io, _values: &mut Values, _output: &Self::Output) {}
 }
 
-pub struct ControllerIo<L: Law> {
+pub struct ControllerIo<L: ControllerModel> {
     pub common: CommonIo,
     pub law: L::Io,
 }
@@ -287,17 +278,17 @@ pub struct ControllerIo<L: Law> {
 /// diagnostics are computed from the inputs held, as after any sample.
 #[derive(Clone, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct Controller<L: Law> {
+pub struct Controller<L: ControllerModel> {
     memory: Option<L::Memory>,
     #[serde(skip)]
     law: Option<L>,
 }
 
-fn build<L: Law>(io: &ControllerIo<L>, values: &Values) -> Result<L, ModelError> {
+fn build<L: ControllerModel>(io: &ControllerIo<L>, values: &Values) -> Result<L, ModelError> {
     L::build(&io.law, io.common.params(values)?, values)
 }
 
-impl<L: Law> Controller<L> {
+impl<L: ControllerModel> Controller<L> {
     /// The memory of the previous sample, or, before the first one, the memory at rest
     /// at the inputs held now (see the type's docs).
     fn memory_or_rest(&self, law: &L, io: &ControllerIo<L>, values: &Values) -> Result<L::Memory, ModelError> {
@@ -323,15 +314,16 @@ impl<L: Law> Controller<L> {
     ) -> Result<L::Memory, ModelError> {
         let reference = io.common.reference(values);
         let m = io.common.measurement(values);
-        let (command, next) = law
-            .sample(&io.law, values, memory, time, &reference, &m)
+        let (output, next) = law
+            .compute(memory, time, &reference, &m)
             .map_err(|e| ModelError::discard(format!("{} at t = {time} s: {e}", L::INFO.model_identifier)))?;
-        io.common.write(values, &command);
+        L::write_diagnostics(&io.law, values, &output);
+        io.common.write(values, output.command());
         Ok(next)
     }
 }
 
-impl<L: Law> Model for Controller<L> {
+impl<L: ControllerModel> Model for Controller<L> {
     type Io = ControllerIo<L>;
     const INFO: ModelInfo = L::INFO;
 
@@ -438,24 +430,26 @@ without forward kinematics), the step is discarded with a message.</p>"#
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::fmi2::logging::NoSink;
     use crate::fmi2::Definition;
-    use crate::models::{Aflc, Pdfc, Tfl};
+    use crate::models::CONTROLLERS;
 
-    /// The timing contract on the model, for each law: `update_outputs` gives the command for
+    /// The timing contract on the model of law `L`: `update_outputs` gives the command for
     /// the inputs just set without touching the memory (asking twice, or asking and then
-    /// stepping, gives the same numbers), and `do_step` commits it, so the next sample uses it.
-    fn timing_contract<M: Model<Io = ControllerIo<L>>, L: Law>() {
-        let def = Definition::<M>::new();
+    /// stepping, gives the same numbers), and `do_step` commits it, so the next sample uses
+    /// it. Run for every entry of the registry (`ControllerEntry::check_timing`).
+    pub(crate) fn timing_contract<L: ControllerModel>() {
+        type M<L> = Controller<L>;
+        let def = Definition::<M<L>>::new();
         let io = &def.io;
         let log = Logger::new(Box::new(NoSink), false);
         let mut values = Values::from_start(&def.variables);
-        let mut model = M::initialize(io, &mut values, 0.0, &log).unwrap();
+        let mut model = M::<L>::initialize(io, &mut values, 0.0, &log).unwrap();
         // Unconnected at the start values (the plant's home at rest): a benign command.
         let u0 = values.array(io.common.u);
-        assert!(u0.iter().all(|u| u.abs() < 0.05), "{} at home: {u0:?}", M::INFO.model_identifier);
+        assert!(u0.iter().all(|u| u.abs() < 0.05), "{} at home: {u0:?}", L::INFO.model_identifier);
         let mut t = 0.0;
         model.do_step(io, &mut values, t, 1e-3, &log).unwrap();
         t += 1e-3;
@@ -486,26 +480,25 @@ mod tests {
 
     #[test]
     fn update_outputs_does_not_commit_and_do_step_sends_the_same_command() {
-        timing_contract::<Aflc, crate::models::aflc::AflcLaw>();
-        timing_contract::<Pdfc, crate::models::pdfc::PdfcLaw>();
-        timing_contract::<Tfl, crate::models::tfl::TflLaw>();
+        assert!(CONTROLLERS.len() >= 3);
+        for c in CONTROLLERS {
+            (c.check_timing)();
+        }
     }
 
     #[test]
-    fn the_three_controllers_share_the_interface_names() {
-        fn names<M: Model>() -> Vec<String> {
-            Definition::<M>::new().variables.into_iter().map(|v| v.name).collect()
-        }
+    fn every_controller_shares_the_interface_names() {
         let contract: Vec<String> = ["pose_ref", "pose_ref_dot", "pose_ref_ddot", "length", "pA", "pB", "u", "length_ref", "e"]
             .iter()
             .flat_map(|n| (1..=6).map(move |k| format!("{n}[{k}]")))
             .chain(["R_u", "R_d", "alpha_u", "alpha_d", "z_a", "l0", "stroke"].map(String::from))
             .collect();
-        for all in [names::<Aflc>(), names::<Pdfc>(), names::<Tfl>()] {
+        for c in CONTROLLERS {
+            let all: Vec<String> = (c.variables)().into_iter().map(|v| v.name).collect();
             // Same names, same order (so also the same value references).
-            assert_eq!(all[..contract.len() - 7], contract[..contract.len() - 7]);
+            assert_eq!(all[..contract.len() - 7], contract[..contract.len() - 7], "{}", c.name);
             for name in &contract {
-                assert!(all.contains(name), "{name} missing");
+                assert!(all.contains(name), "{}: {name} missing", c.name);
             }
         }
     }

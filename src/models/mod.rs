@@ -15,7 +15,10 @@ pub use stewart_platform::StewartPlatform;
 pub use tfl::Tfl;
 pub use trajectory::Trajectory;
 
-use crate::fmi2::{description, Definition, Model};
+use crate::control::{Loop, Sampled};
+use crate::fmi2::variables::{Start, VarType};
+use crate::fmi2::{description, Definition, Model, ModelError, Values, Variable};
+use controller::{Controller, ControllerModel};
 
 /// What the packager needs of one FMU.
 pub struct FmuDescription {
@@ -35,13 +38,118 @@ pub fn describe<M: Model>() -> FmuDescription {
     }
 }
 
+/// One controller FMU, as the packager, the tests and tools see it without its type.
+/// A new controller is its law (`src/control/`), its model (a [`ControllerModel`]
+/// impl in `src/models/`), one line in [`CONTROLLERS`] and its crate under `fmus/`.
+pub struct ControllerEntry {
+    /// The modelIdentifier: the FMU's name, its crate under `fmus/` and its library.
+    pub name: &'static str,
+    /// One line on what the law is (the modelDescription's `description`).
+    pub description: &'static str,
+    /// Its model description and documentation (for `fmu-package`).
+    pub describe: fn() -> FmuDescription,
+    /// Its declared variables.
+    pub variables: fn() -> Vec<Variable>,
+    /// The law the FMU builds from its start values with the parameters `set` (by FMI
+    /// name; integers as their value) changed, in a [`Loop`] a master without FMI (the
+    /// closed-loop tests) samples. Values are not range-checked as an FMU would; the
+    /// law's own checks hold.
+    pub law: fn(set: &[(&str, f64)]) -> Result<Box<dyn Sampled>, ModelError>,
+    /// The timing contract of `models::controller` on this model (a unit test).
+    #[cfg(test)]
+    pub(crate) check_timing: fn(),
+}
+
+impl ControllerEntry {
+    pub const fn of<L: ControllerModel>() -> Self {
+        ControllerEntry {
+            name: L::INFO.model_identifier,
+            description: L::INFO.description,
+            describe: describe::<Controller<L>>,
+            variables: variables::<Controller<L>>,
+            law: law::<L>,
+            #[cfg(test)]
+            check_timing: controller::tests::timing_contract::<L>,
+        }
+    }
+
+    /// The start value of the real or integer variable `name`.
+    pub fn start(&self, name: &str) -> Option<f64> {
+        (self.variables)().into_iter().find(|v| v.name == name).and_then(|v| match v.start {
+            Some(Start::Real(x)) => Some(x),
+            Some(Start::Integer(k)) => Some(k.into()),
+            _ => None,
+        })
+    }
+}
+
+/// Every controller FMU, in the order the packager builds them. SSP files and the
+/// report (Python) find the controllers from the generated `modelDescription/*.xml`.
+pub const CONTROLLERS: &[ControllerEntry] = &[
+    ControllerEntry::of::<crate::control::Aflc>(),
+    ControllerEntry::of::<crate::control::Pdfc>(),
+    ControllerEntry::of::<crate::control::Tfl>(),
+];
+
+/// The registry entry of the controller `name`.
+pub fn controller(name: &str) -> Option<&'static ControllerEntry> {
+    CONTROLLERS.iter().find(|c| c.name == name)
+}
+
+fn variables<M: Model>() -> Vec<Variable> {
+    Definition::<M>::new().variables
+}
+
+fn law<L: ControllerModel>(set: &[(&str, f64)]) -> Result<Box<dyn Sampled>, ModelError> {
+    let definition = Definition::<Controller<L>>::new();
+    let mut values = Values::from_start(&definition.variables);
+    for &(name, value) in set {
+        let unknown = || ModelError::error(format!("{}: no parameter {name}", L::INFO.model_identifier));
+        let v = definition.variables.iter().find(|v| v.name == name).ok_or_else(unknown)?;
+        match v.var_type {
+            VarType::Real => values.real[v.slot] = value,
+            VarType::Integer => values.integer[v.slot] = value as i32,
+            _ => return Err(unknown()),
+        }
+    }
+    let io = &definition.io;
+    let law = L::build(&io.law, io.common.params(&values)?, &values)?;
+    Ok(Box::new(Loop::new(law)))
+}
+
 /// Every FMU of the project, in the order the packager builds them.
 pub fn all() -> Vec<FmuDescription> {
-    vec![
-        describe::<Trajectory>(),
-        describe::<StewartPlatform>(),
-        describe::<Aflc>(),
-        describe::<Pdfc>(),
-        describe::<Tfl>(),
-    ]
+    let mut all = vec![describe::<Trajectory>(), describe::<StewartPlatform>()];
+    all.extend(CONTROLLERS.iter().map(|c| (c.describe)()));
+    all
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each registry entry is an FMU: a crate under `fmus/` whose library is named after
+    /// it and exports its model, a checked-in description, a law that runs from its start
+    /// values and refuses a parameter it does not have.
+    #[test]
+    fn every_registered_controller_has_its_crate_description_and_law() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let mut names: Vec<&str> = CONTROLLERS.iter().map(|c| c.name).collect();
+        names.dedup();
+        assert_eq!(names.len(), CONTROLLERS.len(), "a controller is registered twice");
+        for c in CONTROLLERS {
+            let manifest = std::fs::read_to_string(root.join("fmus").join(c.name).join("Cargo.toml")).unwrap_or_default();
+            assert!(manifest.contains(&format!("name = \"{}\"", c.name)), "fmus/{}/Cargo.toml: no crate named {}", c.name, c.name);
+            let lib = std::fs::read_to_string(root.join("fmus").join(c.name).join("src/lib.rs")).unwrap_or_default();
+            assert!(lib.contains("export_fmu!"), "fmus/{}/src/lib.rs exports no FMU", c.name);
+            let xml = std::fs::read_to_string(root.join("modelDescription").join(format!("{}.xml", c.name))).unwrap_or_default();
+            assert!(xml.contains(&format!("modelName=\"{}\"", c.name)), "modelDescription/{}.xml missing", c.name);
+            assert!(all().iter().any(|f| f.model_identifier == c.name));
+            let home = controller::home_inputs();
+            let mut law = (c.law)(&[]).unwrap_or_else(|e| panic!("{}: {}", c.name, e.message));
+            let u = law.sample(0.0, &crate::control::Reference::home(), &home).unwrap().u;
+            assert!(u.iter().all(|u| u.abs() < 0.05), "{} at home: {u:?}", c.name);
+            assert!((c.law)(&[("no_such_parameter", 1.0)]).is_err());
+        }
+    }
 }

@@ -221,29 +221,29 @@ impl HydraulicIo {
 #[cfg(test)]
 mod tests {
     use crate::fmi2::variables::Causality;
-    use crate::fmi2::{Definition, Model, Variable};
-    use crate::models::{Aflc, Pdfc, StewartPlatform, Tfl};
+    use crate::fmi2::{Definition, Variable};
+    use crate::models::{StewartPlatform, CONTROLLERS};
 
-    fn parameters<M: Model>() -> Vec<Variable> {
-        Definition::<M>::new().variables.into_iter().filter(|v| v.causality == Causality::Parameter).collect()
+    fn parameters(variables: Vec<Variable>) -> Vec<Variable> {
+        variables.into_iter().filter(|v| v.causality == Causality::Parameter).collect()
     }
 
     /// A parameter the plant and a controller share (geometry, nominal hydraulics,
     /// friction, mass) is one declaration: same unit, range and start in every FMU.
     #[test]
     fn parameters_shared_with_the_plant_are_declared_alike() {
-        let plant = parameters::<StewartPlatform>();
-        for (id, controller) in [("AFLC", parameters::<Aflc>()), ("PDFC", parameters::<Pdfc>()), ("TFL", parameters::<Tfl>())] {
+        let plant = parameters(Definition::<StewartPlatform>::new().variables);
+        for c in CONTROLLERS {
             let mut shared = 0;
-            for c in &controller {
-                let Some(p) = plant.iter().find(|p| p.name == c.name) else { continue };
+            for v in parameters((c.variables)()) {
+                let Some(p) = plant.iter().find(|p| p.name == v.name) else { continue };
                 shared += 1;
                 let unit = |v: &Variable| v.unit.map(|u| u.name);
-                assert_eq!((unit(c), c.min, c.max), (unit(p), p.min, p.max), "{id}: {}", c.name);
-                assert_eq!(format!("{:?}", c.start), format!("{:?}", p.start), "{id}: start of {}", c.name);
+                assert_eq!((unit(&v), v.min, v.max), (unit(p), p.min, p.max), "{}: {}", c.name, v.name);
+                assert_eq!(format!("{:?}", v.start), format!("{:?}", p.start), "{}: start of {}", c.name, v.name);
             }
             // Geometry (7) and the nominal hydraulics (13) at least; friction for PDFC, TFL.
-            assert!(shared >= 20, "{id} shares only {shared} parameters with the plant");
+            assert!(shared >= 20, "{} shares only {shared} parameters with the plant", c.name);
         }
     }
 }

@@ -1,17 +1,13 @@
 //! `PDFC`: the paper's baseline, joint-space PD with friction compensation, as an FMU.
 
-use crate::control::pdfc::{self, Pdfc as Law_, PdfcMemory, PdfcParams};
-use crate::control::{Command, ControlError, Measurement, Reference};
+use crate::control::pdfc::{self, Pdfc as PdfcLaw, PdfcParams};
 use crate::fmi2::units::{ONE, PER_S};
 use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealVar, Spec, Values};
 
-use super::controller::{CommonIo, CommonParams, Controller, FrictionIo, Law};
+use super::controller::{CommonIo, CommonParams, Controller, ControllerModel, FrictionIo};
 
 /// The PDFC FMU's model.
 pub type Pdfc = Controller<PdfcLaw>;
-
-#[derive(Clone, Debug)]
-pub struct PdfcLaw(Law_);
 
 pub struct PdfcIo {
     friction: FrictionIo,
@@ -20,9 +16,8 @@ pub struct PdfcIo {
     velocity_feedforward: RealVar,
 }
 
-impl Law for PdfcLaw {
+impl ControllerModel for PdfcLaw {
     type Io = PdfcIo;
-    type Memory = PdfcMemory;
 
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "PDFC",
@@ -71,29 +66,13 @@ K_p = 15 (velocity feedback excites the hydraulic mode), hence 0.</p>
 
     fn build(io: &PdfcIo, c: CommonParams, values: &Values) -> Result<Self, ModelError> {
         let friction = io.friction.friction(values)?;
-        Ok(PdfcLaw(Law_::new(PdfcParams {
+        Ok(PdfcLaw::new(PdfcParams {
             k_q: c.k_q,
             k_p: values.get(io.k_p),
             k_d: values.get(io.k_d),
             velocity_feedforward: values.get(io.velocity_feedforward),
             length_filter: c.filter,
             ..PdfcParams::new(c.joints, c.nominal, friction)
-        })))
-    }
-
-    fn memory_at_rest(&self, m: &Measurement) -> Result<PdfcMemory, ControlError> {
-        Ok(self.0.memory_at_rest(m))
-    }
-
-    fn sample(
-        &self,
-        _io: &PdfcIo,
-        _values: &mut Values,
-        memory: &PdfcMemory,
-        time: f64,
-        reference: &Reference,
-        m: &Measurement,
-    ) -> Result<(Command, PdfcMemory), ControlError> {
-        self.0.compute(memory, time, reference, m)
+        }))
     }
 }

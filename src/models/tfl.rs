@@ -1,19 +1,15 @@
 //! `TFL`: traditional feedback linearization (computed force) with a pressure loop, as an FMU.
 
-use crate::control::tfl::{self, Tfl as Law_, TflMemory, TflParams};
-use crate::control::{Command, ControlError, Measurement, Reference};
+use crate::control::tfl::{self, Tfl as TflLaw, TflCommand, TflParams};
 use crate::fmi2::units::{self, PER_S, PER_S2};
 use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::mechanics::Mechanics;
 
-use super::controller::{CommonIo, CommonParams, Controller, FrictionIo, Law, DOF};
+use super::controller::{CommonIo, CommonParams, Controller, ControllerModel, FrictionIo, DOF};
 use super::parameters::{hydraulic_error, mechanics_error, MassIo};
 
 /// The TFL FMU's model.
 pub type Tfl = Controller<TflLaw>;
-
-#[derive(Clone, Debug)]
-pub struct TflLaw(Law_);
 
 pub struct TflIo {
     friction: FrictionIo,
@@ -25,9 +21,8 @@ pub struct TflIo {
     pose_est: RealArray,
 }
 
-impl Law for TflLaw {
+impl ControllerModel for TflLaw {
     type Io = TflIo;
-    type Memory = TflMemory;
 
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "TFL",
@@ -84,32 +79,18 @@ K_f above &asymp;300 /s meets the valve (80 Hz) and the sample rate and worsens 
         let mechanics = Mechanics::new(c.geometry, io.mass.read(values)).map_err(mechanics_error)?;
         let default_k_q =
             crate::physics::hydraulics::NominalHydraulics::new(&c.hydraulics).map_err(hydraulic_error)?.k_q_extend(0.0);
-        Ok(TflLaw(Law_::new(TflParams {
+        Ok(TflLaw::new(TflParams {
             k_q_scale: c.k_q / default_k_q,
             k_p: values.get(io.k_p),
             k_d: values.get(io.k_d),
             k_f: values.get(io.k_f),
             length_filter: c.filter,
             ..TflParams::new(mechanics, c.nominal, friction)
-        })))
+        }))
     }
 
-    fn memory_at_rest(&self, m: &Measurement) -> Result<TflMemory, ControlError> {
-        self.0.memory_at_rest(m)
-    }
-
-    fn sample(
-        &self,
-        io: &TflIo,
-        values: &mut Values,
-        memory: &TflMemory,
-        time: f64,
-        reference: &Reference,
-        m: &Measurement,
-    ) -> Result<(Command, TflMemory), ControlError> {
-        let (out, next) = self.0.compute(memory, time, reference, m)?;
+    fn write_diagnostics(io: &TflIo, values: &mut Values, out: &TflCommand) {
         values.set_array(io.force_ref, &out.force_ref);
         values.set_array(io.pose_est, &out.pose);
-        Ok((out.command, next))
     }
 }
