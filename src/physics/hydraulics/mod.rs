@@ -19,11 +19,11 @@ mod noise;
 mod nominal;
 mod valve;
 
-pub use cylinder::{chamber_bulk_modulus, cushion_force, effective_bulk_modulus, relief_flow, Cylinder, REFILL_FLOW};
+pub use cylinder::Cylinder;
 pub use friction::Friction;
 pub use noise::GaussianNoise;
 pub use nominal::{NominalHydraulics, ValveGains};
-pub use valve::{regularized_signed_sqrt, ServoValve};
+pub use valve::ServoValve;
 
 use std::fmt;
 
@@ -275,6 +275,7 @@ impl LegModel {
     }
 
     /// Time derivative of the leg state only.
+    #[cfg(test)]
     pub fn derivative(&self, s: &LegState, u: f64, x: f64, x_dot: f64) -> LegState {
         self.evaluate(s, u, x, x_dot).d_state
     }
