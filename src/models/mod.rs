@@ -16,8 +16,9 @@ pub use tfl::Tfl;
 pub use trajectory::Trajectory;
 
 use crate::control::{Loop, Sampled};
-use crate::fmi2::variables::{Start, VarType};
-use crate::fmi2::{description, Definition, Model, ModelError, Values, Variable};
+use crate::fmi::variables::{Start, VarType};
+use crate::fmi::{Model, ModelError, Values, Variable};
+use crate::fmi2::{description, Definition};
 use controller::{Controller, ControllerModel};
 
 /// What the packager needs of one FMU.

@@ -3,9 +3,9 @@
 //! geometry, the mass properties and the hydraulic parameters (these from the physics'
 //! own table, [`HydraulicParams::SPECS`]: symbol, default, range, unit, description).
 
-use crate::fmi2::units::{self, Unit, KG, KG_M2, M, M_PER_S2, RAD};
-use crate::fmi2::{Declarations, RealArray, RealVar, Spec, Values};
-use crate::fmi2::ModelError;
+use crate::fmi::units::{self, Unit, KG, KG_M2, M, M_PER_S2, RAD};
+use crate::fmi::{Declarations, RealArray, RealVar, Spec, Values};
+use crate::fmi::ModelError;
 use crate::physics::hydraulics::{HydraulicParamError, HydraulicParams, HydraulicSpecs};
 use crate::physics::params::{ParamSpec, SiUnit};
 use crate::physics::mechanics::{Geometry, MassProperties, MechanicsError};
@@ -220,8 +220,9 @@ impl HydraulicIo {
 
 #[cfg(test)]
 mod tests {
-    use crate::fmi2::variables::Causality;
-    use crate::fmi2::{Definition, Variable};
+    use crate::fmi::variables::Causality;
+    use crate::fmi::Variable;
+    use crate::fmi2::Definition;
     use crate::models::{StewartPlatform, CONTROLLERS};
 
     fn parameters(variables: Vec<Variable>) -> Vec<Variable> {

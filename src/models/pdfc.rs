@@ -1,8 +1,8 @@
 //! `PDFC`: the paper's baseline, joint-space PD with friction compensation, as an FMU.
 
 use crate::control::pdfc::{self, Pdfc as PdfcLaw, PdfcParams};
-use crate::fmi2::units::{ONE, PER_S};
-use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealVar, Spec, Values};
+use crate::fmi::units::{ONE, PER_S};
+use crate::fmi::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealVar, Spec, Values};
 
 use super::controller::{CommonIo, CommonParams, Controller, ControllerModel, FrictionIo};
 

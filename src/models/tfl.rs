@@ -1,8 +1,8 @@
 //! `TFL`: traditional feedback linearization (computed force) with a pressure loop, as an FMU.
 
 use crate::control::tfl::{self, Tfl as TflLaw, TflCommand, TflParams};
-use crate::fmi2::units::{self, PER_S, PER_S2};
-use crate::fmi2::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+use crate::fmi::units::{self, PER_S, PER_S2};
+use crate::fmi::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::mechanics::Mechanics;
 
 use super::controller::{CommonIo, CommonParams, Controller, ControllerModel, FrictionIo, DOF};
