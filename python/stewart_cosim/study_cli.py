@@ -214,7 +214,7 @@ def tune_section(results: dict, held, wall: float) -> str:
              f"Objective over the training plants (nominal + seeds {T.TRAIN_SEED}…) on the six single-DOF tests: "
              f"J = worst lag + {T.GAIN_PENALTY:g}°/dB × (worst |gain| − {T.GAIN_LIMIT} dB)⁺ + "
              f"{T.UNSTABLE_PENALTY:g}° × (cases not steady) + {T.PEAK_PENALTY:g}°/dB × (peak − {T.PEAK_LIMIT:g} dB)⁺, "
-             f"the peak being the nominal plant's largest gain at {', '.join(f'{f:g}' for f in T.PEAK_FREQUENCIES)} Hz "
+             f"the peak being the largest gain of the nominal and the softest training plant (least bulk modulus) at {', '.join(f'{f:g}' for f in T.PEAK_FREQUENCIES)} Hz "
              "(every DOF); scipy.optimize.minimize(method='Nelder-Mead', bounds) "
              "in normalized gains, started at the defaults. Checked on the held-out plants "
              f"(seeds {held[0]}…{held[-1]}, all seven tests), on the nominal plant, and on its whole frequency sweep "

@@ -6,10 +6,12 @@ Objective of a gain vector, over the training plants (the nominal plant and seed
     J = max lag + GAIN_PENALTY · max(0, max |gain| − 0.5 dB) + UNSTABLE_PENALTY · (cases not steady)
           + PEAK_PENALTY · max(0, peak − PEAK_LIMIT)
 
-where `peak` is the largest gain of the nominal plant's frequency response at
-`PEAK_FREQUENCIES` (the sweep's runs, every DOF): the paper's tests are all below 2.5 Hz,
-so without this term the search trades the loop's damping above them for lag at them, and
-the gains it found peaked at +5 dB at 10 Hz. So the |gain| ≤ 0.5 dB, resonance and
+where `peak` is the largest gain of the frequency response at `PEAK_FREQUENCIES` (the
+sweep's runs, every DOF) of two plants: the nominal one and the softest training plant
+(least bulk modulus, so the lowest hydraulic natural frequency and the largest peak). The
+paper's tests are all below 2.5 Hz, so without this term the search trades the loop's
+damping above them for lag at them: the gains it found peaked at +5 dB at 10 Hz, and with
+the peak bounded on the nominal plant alone, a soft held-out plant still oscillated. So the |gain| ≤ 0.5 dB, resonance and
 stability constraints are penalties (a constrained optimizer
 would need gradients the simulations do not give). The search is scipy.optimize's
 bounded Nelder–Mead in normalized coordinates (each gain mapped onto [0, 1], on a log
@@ -37,9 +39,10 @@ TRAIN_SEED = 1  # training plants are seeds 1, 2, …; the study's (held-out) pl
 GAIN_LIMIT = 0.5  # dB
 GAIN_PENALTY = 20.0  # deg of J per dB beyond the limit
 UNSTABLE_PENALTY = 100.0  # deg of J per case not steady
-# No more resonance than the AFLC defaults have (+2.0 dB, surge at 10 Hz): a peak is what
-# a plant further from the model turns into an oscillation.
-PEAK_LIMIT = 2.0  # dB
+# A resonance peak of at most 3 dB (M_r ≤ 1.4, a damping ratio of about 0.4 or more): the
+# usual bound of a servo design, since a peak is what a plant further from the model turns
+# into an oscillation. AFLC's defaults peak at +2.0 dB (surge, 10 Hz).
+PEAK_LIMIT = 3.0  # dB
 PEAK_PENALTY = 20.0  # deg of J per dB beyond the limit
 PEAK_FREQUENCIES = (4.0, 6.0, 8.0, 10.0)  # Hz; `check` then looks at the whole sweep
 
@@ -103,22 +106,23 @@ def score(rows: list[dict], sweep_rows=()) -> dict:
             "cases": len(cases)}
 
 
-def run_sweep_case(variant, dof, frequency, controller_params, base, ssp, digest):
-    """One run of the nominal plant's frequency sweep (on a Dask worker): its gain."""
+def run_sweep_case(seed, variant, dof, frequency, controller_params, base, ssp, digest):
+    """One run of plant `seed`'s frequency sweep (on a Dask worker): its gain."""
     from .master import SimulationError
     from .report import steady
 
     fmu, fixed = S.VARIANTS[variant]
     run = X.sweep_run(fmu, dof, frequency)
-    plant, _ = S.draw(S.NOMINAL_SEED, base)
+    plant, _ = S.draw(seed, base)
     run.parameters = {"platform": plant, "controller": dict(fixed, **controller_params)}
     folder = cluster.local_ssp(run.controller, ssp, digest)
     try:
         [row] = X.run_one(run, folder)["rows"]
-        return {"dof": dof, "frequency": frequency, "gain_db": float(row["gain_db"]), "lag_deg": float(row["lag_deg"]),
+        return {"seed": seed, "dof": dof, "frequency": frequency, "gain_db": float(row["gain_db"]), "lag_deg": float(row["lag_deg"]),
                 "steady": steady(row)}
     except SimulationError:
-        return {"dof": dof, "frequency": frequency, "gain_db": math.nan, "lag_deg": math.nan, "steady": False}
+        return {"seed": seed, "dof": dof, "frequency": frequency, "gain_db": math.nan, "lag_deg": math.nan,
+                "steady": False}
 
 
 class Evaluator:
@@ -128,6 +132,9 @@ class Evaluator:
                  peak_frequencies=PEAK_FREQUENCIES):
         self.client, self.variant, self.seeds, self.tests = client, variant, list(seeds), list(tests)
         self.peak_frequencies = tuple(peak_frequencies)
+        # The plants whose resonance is bounded: the nominal one and the softest of the others.
+        others = [s for s in self.seeds if s != S.NOMINAL_SEED]
+        self.peak_seeds = [S.NOMINAL_SEED] + ([min(others, key=lambda s: S.draw(s)[1]["E"])] if others else [])
         self.duration, self.progress = duration, progress
         self.base = S.nominal()
         self.shipment = cluster.Shipment(client, [S.VARIANTS[variant][0]], X.SSP_DIR)
@@ -144,14 +151,16 @@ class Evaluator:
                           desc=f"{self.variant} {len(items)} runs")
         return sorted(out, key=lambda r: (r["test"], r["seed"], r["dof"]))
 
-    def sweep_rows(self, params: dict, frequencies=PEAK_FREQUENCIES) -> list[dict]:
-        """The nominal plant's frequency response at `frequencies`, every DOF."""
+    def sweep_rows(self, params: dict, frequencies=PEAK_FREQUENCIES, seeds=None) -> list[dict]:
+        """The frequency response of plants `seeds` (default: the peak plants) at `frequencies`, every DOF."""
         fmu = S.VARIANTS[self.variant][0]
-        items = [(self.variant, d, f, params, self.base, *self.shipment[fmu]) for d in X.DOFS for f in frequencies]
+        seeds = self.peak_seeds if seeds is None else list(seeds)
+        items = [(s, self.variant, d, f, params, self.base, *self.shipment[fmu]) for s in seeds for d in X.DOFS
+                 for f in frequencies]
         out = []
         cluster.map_tasks(self.client, run_sweep_case, items, lambda i, row: out.append(row), progress=self.progress,
                           desc=f"{self.variant} sweep {len(items)} runs")
-        return sorted(out, key=lambda r: (X.DOFS.index(r["dof"]), r["frequency"]))
+        return sorted(out, key=lambda r: (r["seed"], X.DOFS.index(r["dof"]), r["frequency"]))
 
     def __call__(self, values: dict) -> dict:
         key = tuple(round(values[g.name], 12) for g in SPACES[self.variant])
@@ -187,7 +196,7 @@ def tune(client, variant: str, n_train: int = 6, max_evaluations: int = 40, test
                             "fatol": 0.05})
     best = min(ev.history, key=lambda h: h["J"])
     default = ev(defaults(variant))
-    return {"variant": variant, "train_seeds": seeds, "tests": list(tests), "default": defaults(variant),
+    return {"variant": variant, "train_seeds": seeds, "peak_seeds": ev.peak_seeds, "tests": list(tests), "default": defaults(variant),
             "default_score": default, "best": best["values"], "best_score": {k: best[k] for k in default},
             "evaluations": len(ev.history), "scipy_message": str(res.message), "history": ev.history}
 
@@ -200,7 +209,7 @@ def check(client, variant: str, values: dict, seeds, tests=S.TESTS) -> dict:
     single = lambda rs: [r for r in rs if r["test"] != "all"]  # noqa: E731
     both = lambda rs: [r for r in rs if r["test"] == "all"]  # noqa: E731
     keep = ("seed", "test", "dof", "lag_deg", "gain_db", "steady")
-    sweep = ev.sweep_rows(controller_params(variant, values), X.SWEEP_FREQUENCIES)
+    sweep = ev.sweep_rows(controller_params(variant, values), X.SWEEP_FREQUENCIES, seeds=[S.NOMINAL_SEED])
     finite = [r for r in sweep if math.isfinite(r["gain_db"])]
     top = max(finite, key=lambda r: r["gain_db"], default=None)
     return {"sweep_peak": None if top is None else {k: top[k] for k in ("dof", "frequency", "gain_db")},

@@ -53,7 +53,7 @@ def test_the_objective_is_the_worst_lag_with_penalties():
 
 
 def _sweep(gain, steady=True):
-    return {"dof": "surge", "frequency": 10.0, "gain_db": gain, "lag_deg": 30.0, "steady": steady}
+    return {"seed": -1, "dof": "surge", "frequency": 10.0, "gain_db": gain, "lag_deg": 30.0, "steady": steady}
 
 
 def test_a_resonance_peak_beyond_the_limit_is_penalized_and_an_unsteady_sweep_run_counts():
