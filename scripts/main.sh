@@ -9,4 +9,4 @@ if [ "${1:-}" = "--windows" ]; then
     shift
     bash scripts/release.sh
 fi
-PYTHONPATH=python .venv/bin/python -m stewart_cosim "$@"
+.venv/bin/stewart-cosim "$@"

@@ -20,6 +20,15 @@ if [ ! -x .venv/bin/python ] || ! cmp -s requirements.txt .venv/requirements.txt
     .venv/bin/pip install -q --disable-pip-version-check -r requirements.txt
     cp requirements.txt .venv/requirements.txt
 fi
+# The master, python/stewart_cosim, installed into .venv as the package of pyproject.toml
+# (editable: the installed package is the checkout's code; console script stewart-cosim).
+# --no-build-isolation --no-deps: it builds with the pinned setuptools above and adds
+# nothing to the pins. Reinstalled when pyproject.toml changes.
+if [ ! -x .venv/bin/stewart-cosim ] || ! cmp -s pyproject.toml .venv/pyproject.toml; then
+    echo "setup: installing the stewart_cosim package into .venv (pip install -e .)"
+    .venv/bin/pip install -q --disable-pip-version-check --no-build-isolation --no-deps -e .
+    cp pyproject.toml .venv/pyproject.toml
+fi
 source scripts/masters.sh
 
 # The 3D view's script: three.js from npm, bundled at build time (out/view.html is offline).

@@ -1,6 +1,6 @@
 """What keeping the FMUs' libraries loaded across the runs of a sweep saves.
 
-    PYTHONPATH=python .venv/bin/python -m stewart_cosim.bench_libraries [--runs 200]
+    .venv/bin/python -m stewart_cosim.bench_libraries [--runs 200]
 
 Runs the closed loop (Trajectory + PDFC + StewartPlatform, 20 steps of 1 ms each run)
 `--runs` times in this process, once with the master's library pool (the default:

@@ -1,7 +1,7 @@
 """Throughput of the uncertainty study on Dask: 3 s closed-loop runs per second, the CPU
 cost of one run, and the resident memory of every worker over the study.
 
-    PYTHONPATH=python .venv/bin/python -m stewart_cosim.bench_study [--runs 1000] [--workers 2]
+    .venv/bin/python -m stewart_cosim.bench_study [--runs 1000] [--workers 2]
 
 Runs a fresh study (plants drawn from seed 5000 on, every controller variant, the paper's
 seven tests; each result written to Parquet as it completes, as the real study does) on a

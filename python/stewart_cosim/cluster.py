@@ -12,7 +12,7 @@ scatters its bytes to every worker once (`Shipment`); a task carries the scatter
 data's key and the SSP's SHA-256, and the worker unpacks it once into its own temporary
 folder (`local_ssp`). So a worker needs no shared file system and no FMU of its own,
 only this Python package and the pinned packages of ``requirements.txt`` (start it from
-a checkout of the same commit, e.g. ``PYTHONPATH=python .venv/bin/dask worker ...``).
+the ``.venv`` of a checkout of the same commit, e.g. ``.venv/bin/dask worker ...``).
 The FMUs' binaries must suit the workers' platform (the FMUs are built for this one).
 
 Nothing lost: `map_tasks` hands each result to a callback as soon as it completes (the
@@ -49,11 +49,8 @@ def connect(scheduler: str | None = None, workers: int | None = None):
         finally:
             client.close()
         return
-    # The workers import this package: make sure they find it whatever started us.
-    here = str(pathlib.Path(__file__).resolve().parents[1])
-    path = os.environ.get("PYTHONPATH", "")
-    if here not in path.split(os.pathsep):
-        os.environ["PYTHONPATH"] = here + (os.pathsep + path if path else "")
+    # The workers are processes of this interpreter: they import this package where
+    # it is installed (scripts/setup.sh installs it into .venv).
     n = workers or os.cpu_count() or 1
     with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=":0", scheduler_kwargs={"dashboard": False},

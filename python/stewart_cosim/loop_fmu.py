@@ -30,6 +30,7 @@ import subprocess
 import sys
 import tempfile
 
+from .controllers import names as controller_names
 from .ssp import DEFAULT_TRAJECTORY, FMU_DIR, _arr, loop_connections
 
 STEP_SIZE = 1e-3
@@ -111,5 +112,6 @@ def build_loop_fmu(controller: str, out_dir: pathlib.Path = FMU_DIR, fmu_dir: pa
 
 
 def build_all(out_dir: pathlib.Path = FMU_DIR, fmu_dir: pathlib.Path = FMU_DIR,
-              controllers=("PDFC", "AFLC", "TFL")) -> dict[str, pathlib.Path]:
-    return {c: build_loop_fmu(c, out_dir, fmu_dir) for c in controllers}
+              controllers=None) -> dict[str, pathlib.Path]:
+    """The loop FMU of each of `controllers` (default: every controller, controllers.py)."""
+    return {c: build_loop_fmu(c, out_dir, fmu_dir) for c in (controllers or controller_names())}

@@ -12,10 +12,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from . import controllers  # noqa: E402
 from .experiments import DOFS, PAPER, PAPER_MAXIMA  # noqa: E402
 from .metrics import ANGULAR, LINEAR  # noqa: E402
 
-COLORS = {"PDFC": "tab:red", "AFLC": "tab:blue", "TFL": "tab:green"}
+# Every controller (controllers.py: the FMUs with the controllers' interface), in its
+# order, with its colour.
+COLORS = controllers.colors()
 
 
 

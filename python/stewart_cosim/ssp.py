@@ -35,14 +35,12 @@ from dataclasses import dataclass, field
 
 from lxml import etree
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-# Where the packaged FMUs are read and the SSPs written (overridable, e.g. to try FMUs
-# built elsewhere): STEWART_FMU_DIR, STEWART_SSP_DIR.
-FMU_DIR = pathlib.Path(os.environ.get("STEWART_FMU_DIR", ROOT / "target" / "fmu"))
-SSP_DIR = pathlib.Path(os.environ.get("STEWART_SSP_DIR", ROOT / "target" / "ssp"))
-TEMPLATE = ROOT / "ssp" / "stewart.ssd"
-
-CONTROLLERS = ("PDFC", "AFLC", "TFL")
+from . import controllers
+from .controllers import FEEDBACK_SIGNALS, REF_SIGNALS
+# Where the packaged FMUs are read and the SSPs written: paths.py (STEWART_ROOT,
+# STEWART_FMU_DIR, STEWART_SSP_DIR).
+from .paths import FMU_DIR, ROOT, SSP_DIR  # noqa: F401 (ROOT: for callers)
+from .paths import SSD_TEMPLATE as TEMPLATE
 
 NS = {
     "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
@@ -66,11 +64,7 @@ def _arr(name: str, n: int = 6) -> list[str]:
     return [f"{name}[{i}]" for i in range(1, n + 1)]
 
 
-# INTERFACE.md, the contract: the connections of the closed loop.
-REF_SIGNALS = ("pose_ref", "pose_ref_dot", "pose_ref_ddot")
-FEEDBACK_SIGNALS = ("length", "pA", "pB")
-
-
+# INTERFACE.md, the contract (controllers.py): the connections of the closed loop.
 def loop_connections(traj="trajectory", ctrl="controller", plant="platform"):
     conns = []
     for s in REF_SIGNALS:
@@ -234,7 +228,7 @@ def build_ssp(
 def build_all(out_dir: pathlib.Path = SSP_DIR, fmu_dir: pathlib.Path = FMU_DIR) -> dict[str, pathlib.Path]:
     """Every controller's SSP whose FMUs exist; {controller: path}."""
     built = {}
-    for ctrl in CONTROLLERS:
+    for ctrl in controllers.names():
         try:
             built[ctrl] = build_ssp(ctrl, out_dir, fmu_dir)
         except FileNotFoundError:

@@ -27,18 +27,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import controllers
 from . import experiments as X
 
 NOMINAL_SEED = -1
 
-# Controller variants: (FMU, parameters set on it). AFLC_TD: AFLC with the time-delay
-# estimate of H (H_form = 1) instead of eq (25).
-VARIANTS = {
-    "PDFC": ("PDFC", {}),
-    "AFLC": ("AFLC", {}),
-    "AFLC_TD": ("AFLC", {"H_form": 1}),
-    "TFL": ("TFL", {}),
-}
+# Controller variants: (FMU, parameters set on it): every controller as packaged
+# (controllers.py finds them), and AFLC_TD: AFLC with the time-delay estimate of H
+# (H_form = 1) instead of eq (25). Sorted by name, so AFLC_TD follows AFLC.
+VARIANTS = dict(sorted({**{c: (c, {}) for c in controllers.names()},
+                        "AFLC_TD": ("AFLC", {"H_form": 1})}.items()))
+# The colour of each variant in the study's figures: a controller's own, AFLC_TD purple.
+VARIANT_COLORS = {v: {**controllers.colors(), "AFLC_TD": "tab:purple"}[v] for v in VARIANTS}
 TESTS = tuple(X.DOFS) + ("all",)
 
 # Sensor noise of a noisy plant (half of them): LVDT and pressure transducers.

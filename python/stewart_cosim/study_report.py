@@ -14,7 +14,8 @@ import numpy as np  # noqa: E402
 from . import study as S  # noqa: E402
 from .experiments import DOFS  # noqa: E402
 
-COLORS = {"PDFC": "tab:red", "AFLC": "tab:blue", "AFLC_TD": "tab:purple", "TFL": "tab:green"}
+# Every variant of the study, in its order, with its colour.
+COLORS = S.VARIANT_COLORS
 
 
 def _cases(rows):

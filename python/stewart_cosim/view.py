@@ -20,7 +20,7 @@ The page's script (``viewer/main.js`` with three.js and uPlot, bundled by esbuil
 ``target/viewer/viewer.js`` by ``scripts/setup-view.sh``) is inlined: the page loads
 nothing from anywhere.
 
-    python -m stewart_cosim view RUN.csv [RUN.csv ...] [--out PAGE.html] [--open]
+    stewart-cosim view RUN.csv [RUN.csv ...] [--out PAGE.html] [--open]
 """
 
 from __future__ import annotations
@@ -35,9 +35,9 @@ import sys
 
 import numpy as np
 
-from .ssp import FMU_DIR, ROOT
+from .paths import FMU_DIR, OUT_DIR, VIEWER_BUNDLE
 
-BUNDLE = ROOT / "target" / "viewer" / "viewer.js"
+BUNDLE = VIEWER_BUNDLE
 PLANT_FMU = FMU_DIR / "StewartPlatform.fmu"
 # The plant parameters the page needs (INTERFACE.md names).
 GEOMETRY_PARAMETERS = ("R_u", "R_d", "alpha_u", "alpha_d", "z_a", "l0", "stroke", "A1", "A2", "p_s", "u_max")
@@ -274,7 +274,7 @@ def write_page(paths, out: pathlib.Path, params: dict | None = None, title: str 
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m stewart_cosim view",
+    p = argparse.ArgumentParser(prog="stewart-cosim view",
                                 description="Write (and optionally open) the 3D view of recorded runs.")
     p.add_argument("runs", nargs="+", type=pathlib.Path, metavar="RUN.csv", help="recorded run(s), e.g. out/runs/AFLC_roll.csv")
     p.add_argument("--out", type=pathlib.Path, help="the page to write (default: out/view_<first run>.html)")
@@ -282,7 +282,7 @@ def main(argv=None) -> int:
                    help=f"time between displayed samples in s (default {DISPLAY_STEP:g})")
     p.add_argument("--open", action="store_true", help="open the page in the default browser")
     args = p.parse_args(argv)
-    out = args.out or ROOT / "out" / f"view_{args.runs[0].stem}.html"
+    out = args.out or OUT_DIR / f"view_{args.runs[0].stem}.html"
     try:
         page = write_page(args.runs, out, display_step=args.display_step)
     except ViewError as e:

@@ -8,7 +8,10 @@ CYCLES such cycles per FMU in one process, with one FMU state per cycle left to
 must stay within LIMIT_MB. Each FMU is unpacked once and reused: unpacking is not
 what is measured, and repeating it would dominate the run time.
 
-    .venv/bin/python tests/memory/rss_cycles.py [--cycles 1000] [--limit-mb 2] [FMU ...]
+    .venv/bin/python tests/memory/rss_cycles.py [--cycles 1000] [--limit-mb 2] [--fmu-dir DIR] [FMU ...]
+
+With no FMU named, every FMU of --fmu-dir (default: target/fmu of the working directory,
+the repository's top folder, where tests/memory/run.sh runs it).
 
 Exits 1 if any FMU grows by more than the limit. The first WARMUP cycles are not
 counted: Python's and fmpy's own first-use allocations (ctypes prototypes, the
@@ -27,7 +30,6 @@ import time
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
 WARMUP = 20
 
 
@@ -77,12 +79,14 @@ def main() -> int:
     parser.add_argument("--cycles", type=int, default=1000)
     parser.add_argument("--limit-mb", type=float, default=2.0)
     parser.add_argument("--warmup", type=int, default=WARMUP, help="cycles run before the first RSS reading")
+    parser.add_argument("--fmu-dir", type=pathlib.Path, default=pathlib.Path("target/fmu"),
+                        help="where the FMUs are when none is named (default: target/fmu)")
     parser.add_argument("fmus", nargs="*", type=pathlib.Path)
     args = parser.parse_args()
     # The project's own FMUs, not the StewartLoop_* containers packed from them.
-    fmus = args.fmus or sorted(p for p in (REPO / "target" / "fmu").glob("*.fmu") if not p.name.startswith("StewartLoop_"))
+    fmus = args.fmus or sorted(p for p in args.fmu_dir.glob("*.fmu") if not p.name.startswith("StewartLoop_"))
     if not fmus:
-        print("rss_cycles: no FMU in target/fmu: run `bash scripts/setup.sh`", file=sys.stderr)
+        print(f"rss_cycles: no FMU in {args.fmu_dir}: run `bash scripts/setup.sh`", file=sys.stderr)
         return 1
     failed = []
     with tempfile.TemporaryDirectory(prefix="rss_cycles_") as tmp:

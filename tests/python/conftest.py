@@ -8,18 +8,22 @@ run scripts/setup.sh. An empty parametrization would only have skipped.
 Modules that need particular FMUs mark their tests `@pytest.mark.needs_fmus("Name", …)`
 and fail the same way (their fixtures return None while an FMU is missing), so a bare
 `pytest` before setup fails in every module instead of skipping some.
+
+Where the repository is: pytest's rootdir, the folder of pyproject.toml (which holds
+this suite's settings). `pytest_configure` gives it to the package and to the harness as
+STEWART_ROOT (stewart_cosim/paths.py) before any test module is imported, and the
+`repo` fixture hands it to a test. `fmu_harness` (beside this file) is imported from
+this folder, which pytest puts on the import path of a test folder without __init__.py.
 """
 
 from __future__ import annotations
 
+import os
 import pathlib
-import sys
 
 import pytest
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-
-import fmu_harness as h  # noqa: E402
+h = None  # fmu_harness: imported in pytest_configure, once STEWART_ROOT is set
 
 
 def pytest_generate_tests(metafunc):
@@ -36,6 +40,11 @@ _NEEDS_TRAJECTORY = {"trajectory", "simulated"}
 
 
 def pytest_configure(config):
+    global h
+    os.environ.setdefault("STEWART_ROOT", str(config.rootpath))
+    import fmu_harness
+
+    h = fmu_harness
     config.addinivalue_line(
         "markers", "needs_fmus(*names): fails with the setup hint while one of these target/fmu/<name>.fmu is missing"
     )
@@ -59,6 +68,12 @@ def pytest_pyfunc_call(pyfuncitem):
     why = _missing(pyfuncitem)
     if why:
         pytest.fail(why, pytrace=False)
+
+
+@pytest.fixture(scope="session")
+def repo() -> pathlib.Path:
+    """The repository: pytest's rootdir (or STEWART_ROOT when it was set)."""
+    return pathlib.Path(os.environ["STEWART_ROOT"])
 
 
 @pytest.fixture(scope="session")

@@ -22,6 +22,7 @@ from __future__ import annotations
 import ctypes
 import itertools
 import math
+import os
 import pathlib
 from ctypes import (
     CFUNCTYPE,
@@ -49,8 +50,10 @@ from fmpy.fmi2 import (
 )
 from fmpy.logging import addLoggerProxy
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-FMU_DIR = REPO / "target" / "fmu"
+# The repository, as the package finds it (stewart_cosim/paths.py; conftest.py sets
+# STEWART_ROOT to pytest's rootdir before this module is imported).
+REPO = pathlib.Path(os.environ.get("STEWART_ROOT") or pathlib.Path.cwd()).resolve()
+FMU_DIR = pathlib.Path(os.environ.get("STEWART_FMU_DIR") or REPO / "target" / "fmu").resolve()
 RUN_SETUP = "run `bash scripts/setup.sh` (it builds and packages the FMUs into target/fmu/*.fmu)"
 SETUP_HINT = f"no FMU found in {FMU_DIR}: {RUN_SETUP}"
 

@@ -4,20 +4,19 @@ import pathlib
 import subprocess
 import sys
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "python"))
-
-from stewart_cosim import ssp  # noqa: E402
-from stewart_cosim.__main__ import main  # noqa: E402
-
-import fmu_harness as h  # noqa: E402
+import fmu_harness as h
+from stewart_cosim import controllers, ssp
+from stewart_cosim.__main__ import main
+from stewart_cosim.paths import ROOT as REPO  # the repository (conftest.py: pytest's rootdir)
 
 FMU_DIR = ssp.FMU_DIR
+# The console script that scripts/setup.sh installs with the package (pyproject.toml).
+STEWART_COSIM = pathlib.Path(sys.executable).parent / "stewart-cosim"
+BARE_ENV = {"PATH": "/usr/bin:/bin"}  # nothing of ours: the installed package is found by itself
 
 
 def test_help_lists_the_options():
-    out = subprocess.run([sys.executable, "-m", "stewart_cosim", "--help"], cwd=REPO, capture_output=True,
-                         text=True, env={"PYTHONPATH": str(REPO / "python"), "PATH": "/usr/bin:/bin"})
+    out = subprocess.run([str(STEWART_COSIM), "--help"], cwd=REPO, capture_output=True, text=True, env=BARE_ENV)
     assert out.returncode == 0, out.stderr
     for opt in ("--controller", "--dof", "--duration", "--out", "--no-sweep", "--processes", "--scheduler",
                 "--study-plants"):
@@ -25,10 +24,23 @@ def test_help_lists_the_options():
     for sub, opts in (("study", ("--plants", "--rerun", "--scheduler", "--fresh")),
                       ("tune", ("--train", "--holdout", "--evaluations", "--scheduler"))):
         out = subprocess.run([sys.executable, "-m", "stewart_cosim", sub, "--help"], cwd=REPO, capture_output=True,
-                             text=True, env={"PYTHONPATH": str(REPO / "python"), "PATH": "/usr/bin:/bin"})
+                             text=True, env=BARE_ENV)
         assert out.returncode == 0, out.stderr
         for opt in opts:
             assert opt in out.stdout, (sub, opt)
+
+
+def test_the_repository_is_the_working_directory_or_STEWART_ROOT(tmp_path):
+    """From another folder the command finds the repository through STEWART_ROOT; without
+    it, it says in one line what it looked for and how to point at it."""
+    out = subprocess.run([str(STEWART_COSIM), "--help"], cwd=tmp_path, capture_output=True, text=True,
+                         env={**BARE_ENV, "STEWART_ROOT": str(REPO)})
+    assert out.returncode == 0, out.stderr
+    assert f"controller to run: {', '.join(controllers.names())}" in " ".join(out.stdout.split())
+    out = subprocess.run([str(STEWART_COSIM), "--help"], cwd=tmp_path, capture_output=True, text=True, env=BARE_ENV)
+    assert out.returncode == 2
+    assert out.stderr.strip() == (f"stewart-cosim: no modelDescription/*.xml in {tmp_path.resolve() / 'modelDescription'}: "
+                                  "run from the repository's top folder, or set STEWART_ROOT to it")
 
 
 def test_a_short_run_writes_the_report(tmp_path):

@@ -16,17 +16,13 @@ u(t_k)), so libcosim's loop carries one extra communication step (1 ms) of delay
 """
 
 import math
-import pathlib
-import sys
 
 import numpy as np
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "python"))
 
 from stewart_cosim import experiments as X  # noqa: E402
-from stewart_cosim import ssp  # noqa: E402
+from stewart_cosim import controllers, ssp  # noqa: E402
 from stewart_cosim.master import Master  # noqa: E402
 
 FMU_DIR = ssp.FMU_DIR
@@ -41,7 +37,7 @@ def ssp_dir(tmp_path_factory):
     if not all((FMU_DIR / f"{n}.fmu").is_file() for n in NEEDED):
         return None  # each test fails with the setup hint (needs_fmus)
     d = tmp_path_factory.mktemp("ssp")
-    for c in ssp.CONTROLLERS:
+    for c in controllers.names():
         ssp.build_ssp(c, out_dir=d)
     return d
 
@@ -84,7 +80,7 @@ def slowest_loop_bound(f, k_p=20.0, n=0.0015 / 0.0031, omega_v=2 * math.pi * 80.
 def test_the_same_wiring_drives_each_controller(ssp_dir):
     """One SSP, one wiring: only the controller component's source is swapped."""
     base = ssp_dir / "stewart_AFLC.ssp"
-    for c in ssp.CONTROLLERS:
+    for c in controllers.names():
         system = ssp.load_system(base, replace={"controller": str(FMU_DIR / f"{c}.fmu")})
         assert system.components["controller"].model.coSimulation.modelIdentifier == c
         res, row = heave(system)

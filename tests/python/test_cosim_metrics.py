@@ -1,13 +1,9 @@
 """The report's metric functions on synthetic signals with a known answer."""
 
 import math
-import pathlib
-import sys
 
 import numpy as np
 import pytest
-
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "python"))
 
 from stewart_cosim import metrics as M  # noqa: E402
 

@@ -4,18 +4,14 @@ Tests that need packaged FMUs fail without them, naming the missing files and th
 command (as the generic suite does, see conftest.py)."""
 
 import math
-import pathlib
-import sys
 import zipfile
 
 import numpy as np
 import pytest
 from lxml import etree
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "python"))
 
-from stewart_cosim import ssp  # noqa: E402
+from stewart_cosim import controllers, ssp  # noqa: E402
 from stewart_cosim.master import Master  # noqa: E402
 
 import fmu_harness as h  # noqa: E402
@@ -96,7 +92,7 @@ def test_rendered_ssd_follows_the_ssp_1_0_schema_and_the_common_form():
 def test_checked_in_template_is_current():
     assert ssp.TEMPLATE.read_text() == ssp.render_ssd(), (
         "ssp/stewart.ssd is stale: regenerate it with "
-        "`PYTHONPATH=python .venv/bin/python -c 'from stewart_cosim import ssp; "
+        "`.venv/bin/python -c 'from stewart_cosim import ssp; "
         "open(\"ssp/stewart.ssd\",\"w\").write(ssp.render_ssd())'`")
 
 
@@ -196,7 +192,7 @@ def test_a_missing_fmu_is_named(tmp_path, traj_ssd):
 # ----------------------------------------------------------- the closed loop's SSPs
 
 
-@pytest.mark.parametrize("controller", ssp.CONTROLLERS)
+@pytest.mark.parametrize("controller", controllers.names())
 def test_each_controller_ssp_loads_and_wires_every_input(tmp_path, controller):
     need("Trajectory", "StewartPlatform", controller)
     path = ssp.build_ssp(controller, out_dir=tmp_path)

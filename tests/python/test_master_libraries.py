@@ -1,13 +1,9 @@
 """The master keeps each FMU's library loaded across runs (a sweep does not reload it)."""
 
-import pathlib
-import sys
 
 import numpy as np
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "python"))
 
 from stewart_cosim import master as M  # noqa: E402
 from stewart_cosim import ssp  # noqa: E402

@@ -28,7 +28,6 @@ import tempfile
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import fmu_harness as h  # noqa: E402
 from fmu_harness import OK  # noqa: E402
 

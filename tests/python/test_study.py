@@ -18,8 +18,7 @@ import time
 import numpy as np
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "python"))
+from stewart_cosim.paths import ROOT as REPO  # the repository (conftest.py: pytest's rootdir)
 
 from stewart_cosim import ssp  # noqa: E402
 from stewart_cosim import study as S  # noqa: E402
@@ -78,7 +77,7 @@ def dask_cluster(tmp_path_factory):
         pytest.fail(f"{DASK} is missing: run `bash scripts/setup.sh` (distributed in requirements.txt)")
     d = tmp_path_factory.mktemp("dask")
     file = d / "scheduler.json"
-    env = dict(os.environ, PYTHONPATH=str(REPO / "python"))
+    env = dict(os.environ)
     procs = [subprocess.Popen([str(DASK), "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
                                "--scheduler-file", str(file)], env=env, stdout=subprocess.DEVNULL,
                               stderr=subprocess.DEVNULL)]
@@ -187,7 +186,7 @@ def test_an_interrupted_study_resumes_where_it_stopped(reference, tmp_path):
     runs only the rest, and the table equals the uninterrupted one."""
     total = len(SEEDS) * len(VARIANTS) * len(TESTS)
     (tmp_path / "tmp").mkdir()
-    env = dict(os.environ, PYTHONPATH=str(REPO / "python"), TMPDIR=str(tmp_path / "tmp"))
+    env = dict(os.environ, TMPDIR=str(tmp_path / "tmp"))
     proc = subprocess.Popen([sys.executable, "-m", "stewart_cosim", *_cli(tmp_path, "--workers", "1")], cwd=REPO,
                             env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     store = S.Store(tmp_path)

@@ -33,10 +33,9 @@ import sys
 import numpy as np
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "python"))
+from stewart_cosim.paths import ROOT as REPO  # the repository (conftest.py: pytest's rootdir)
 
-from stewart_cosim import loop_fmu, ssp  # noqa: E402
+from stewart_cosim import controllers, loop_fmu, ssp  # noqa: E402
 from stewart_cosim.master import Master  # noqa: E402
 
 TOOLS = REPO.parent / "shared" / "tools"
@@ -44,7 +43,7 @@ FMUCHECK = TOOLS / "fmucheck" / "fmuCheck.linux64"
 OMSIMULATOR = TOOLS / "omsimulator" / "bin" / "OMSimulator"
 VENV = pathlib.Path(sys.prefix)
 ECOS_DIR = next(iter(VENV.glob("lib/python3*/site-packages/ecospy/binaries")), None)
-CONTROLLERS = ssp.CONTROLLERS
+CONTROLLERS = controllers.names()
 LOOP_FMUS = ("Trajectory", "StewartPlatform")
 STOP = 1.0
 # Where TFL under Jacobi still agrees between time grids (see the module's doc).

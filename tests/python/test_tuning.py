@@ -4,13 +4,9 @@ penalties, and a tiny search on a LocalCluster that cannot end worse than the de
 from __future__ import annotations
 
 import math
-import pathlib
-import sys
 
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "python"))
 
 from stewart_cosim import ssp  # noqa: E402
 from stewart_cosim import tuning as T  # noqa: E402

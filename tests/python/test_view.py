@@ -5,7 +5,6 @@ The page itself is tested in headless chromium: tests/viewer/."""
 import base64
 import json
 import math
-import pathlib
 import re
 import subprocess
 import sys
@@ -13,8 +12,7 @@ import sys
 import numpy as np
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "python"))
+from stewart_cosim.paths import ROOT as REPO  # the repository (conftest.py: pytest's rootdir)
 
 from stewart_cosim import view as V  # noqa: E402
 from stewart_cosim.slam import SLAM_COMMAND, slam  # noqa: E402
@@ -145,7 +143,7 @@ def test_view_command_writes_a_self_contained_page(slam_csv, tmp_path):
     if not V.BUNDLE.is_file():
         pytest.fail(f"{V.BUNDLE} is missing: run `bash scripts/setup.sh`", pytrace=False)
     out = tmp_path / "one.html"
-    env = {"PYTHONPATH": str(REPO / "python"), "PATH": "/usr/bin:/bin"}
+    env = {"PATH": "/usr/bin:/bin"}  # the installed package is found by itself
     r = subprocess.run([sys.executable, "-m", "stewart_cosim", "view", str(slam_csv), "--out", str(out)],
                        cwd=REPO, capture_output=True, text=True, env=env)
     assert r.returncode == 0, r.stderr

@@ -2,7 +2,9 @@
 master as the main job records them: two short closed-loop runs (PDFC heave, AFLC
 yaw) and the slam run, then the page of all three.
 
-    python tests/viewer/make_fixture.py OUT_DIR   ->  OUT_DIR/runs/*.csv, OUT_DIR/view.html
+    .venv/bin/python tests/viewer/make_fixture.py OUT_DIR   ->  OUT_DIR/runs/*.csv, OUT_DIR/view.html
+
+Run from the repository's top folder (or with STEWART_ROOT set): the package finds the FMUs there.
 """
 
 import pathlib

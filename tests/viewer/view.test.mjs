@@ -10,7 +10,8 @@ import path from 'node:path';
 import { PNG } from 'pngjs';
 import { launch, open, pageData, settled, slide } from './browser.mjs';
 
-const ROOT = path.resolve(import.meta.dirname, '../..');
+// The repository: STEWART_ROOT, or the working directory (scripts/test.sh runs from its top).
+const ROOT = path.resolve(process.env.STEWART_ROOT || process.cwd());
 const OUT = path.join(ROOT, 'target', 'view-test');
 const PAGE = path.join(OUT, 'view.html');
 let browser, view, data;
@@ -58,7 +59,7 @@ async function selectRun(page, name) {
 
 before(async () => {
   execFileSync(path.join(ROOT, '.venv', 'bin', 'python'), [path.join(ROOT, 'tests', 'viewer', 'make_fixture.py'), OUT],
-    { env: { ...process.env, PYTHONPATH: path.join(ROOT, 'python') }, stdio: ['ignore', 'ignore', 'inherit'] });
+    { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
   data = pageData(PAGE);
   browser = await launch();
   view = await open(browser.context, PAGE);
