@@ -12,6 +12,8 @@ Conventions:
   that fits in the analysis window and is a whole number of samples (2 s is a common
   period of all six of the paper's frequencies); the window ends at the end of the run,
   so the start transient and the Trajectory's fade-in (`ramp_time`) stay outside it.
+  src/analysis.rs uses the same window (docs/MODEL.md §6); both test suites check it on
+  one signal.
 """
 
 from __future__ import annotations

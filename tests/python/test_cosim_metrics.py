@@ -45,6 +45,29 @@ def test_gain_and_lag_of_a_known_sinusoid(f, gain, lag_deg):
     assert lag == pytest.approx(lag_deg, abs=1e-6)
 
 
+def test_the_window_is_the_last_whole_periods_as_in_rust():
+    """The DFT's window convention (docs/MODEL.md §6), checked on the very signal that
+    src/analysis.rs checks (`the_window_is_the_last_whole_periods`): 2 Hz at 1 ms, 2300
+    samples from 0.5 s; the output 0.8 times the reference, 27° behind, plus an offset and
+    a bump over the first 0.25 s. The last 4 whole periods (2000 samples) exclude the bump."""
+    f, t0, n = 2.0, 0.5, 2300
+    t = t0 + np.arange(n) * H
+    w = 2 * math.pi * f
+    ref = 0.01 * np.sin(w * t)
+    bump = np.where(t - t0 < 0.25, 0.002 * (1 - np.cos(2 * math.pi * (t - t0) / 0.25)), 0.0)
+    y = 0.008 * np.sin(w * t - math.radians(27.0)) + 0.003 + bump
+    window = M.whole_period_window(t, f, t0)
+    assert (window.start, window.stop) == (300, 2300)
+    db, lag = M.gain_phase(ref, y, t, f, window)
+    assert lag == pytest.approx(27.0, abs=1e-9)
+    assert db == pytest.approx(20 * math.log10(0.8), abs=1e-9)
+    # The first 4 periods would not have given it: the bump is in them.
+    db_first, lag_first = M.gain_phase(ref, y, t, f, slice(0, 2000))
+    assert abs(lag_first - 27.0) > 0.1 or abs(db_first - 20 * math.log10(0.8)) > 0.01
+    # 1.5 Hz is 666.7 samples a period: 3 periods (2000 samples) out of 2300.
+    assert M.whole_period_window(t, 1.5, t0) == slice(300, 2300)
+
+
 def test_lag_wraps_to_plus_minus_180():
     t = _t(2.0)
     f = 2.0
