@@ -207,6 +207,10 @@ class Instance:
         self.get_real = _raw(dll, "fmi2GetReal", [vp, vp, c_size_t, vp])
         self.set_real = _raw(dll, "fmi2SetReal", [vp, vp, c_size_t, vp])
         self.do_step = _raw(dll, "fmi2DoStep", [vp, c_double, c_double, c_int])
+        # Return the status (fmpy's methods raise without the FMU's message): `call` names both.
+        self.setup_experiment = _raw(dll, "fmi2SetupExperiment", [vp, c_int, c_double, c_double, c_int, c_double])
+        self.enter_initialization_mode = _raw(dll, "fmi2EnterInitializationMode", [vp])
+        self.exit_initialization_mode = _raw(dll, "fmi2ExitInitializationMode", [vp])
         self.alive = True
         v = comp.variables
         self.feedthrough = False
@@ -292,6 +296,89 @@ class Result:
         np.savetxt(path, arr, delimiter=",", header=",".join(["time"] + list(cols)), comments="", fmt="%.9g")
 
 
+# ------------------------------------------------------------------------------ bus
+#
+# The bus: one preallocated matrix, row k = every recorded or connected output at t_k,
+# each component's outputs one contiguous block of columns in stepping order. FMI calls
+# read outputs into a row and set inputs from it in place, by address: no copies, no
+# Python floats in the loop.
+
+_DOUBLE = 8  # bytes per bus entry (float64)
+
+
+@dataclass(frozen=True)
+class Link:
+    """One connection on the bus: the output in bus column `column` feeds the input with
+    value reference `value_reference` of the component that owns the link."""
+
+    column: int
+    value_reference: int
+
+
+class Slot:
+    """One component in the loop: its instance, its outputs' block on the bus, its inputs'
+    links, and the three FMI calls of a communication point: `read_outputs(k)` (into bus
+    row k), `set_inputs(k)` (from bus row k), `do_step(t, h)`. Each returns the FMI status.
+
+    Inputs whose source columns form one contiguous run are set straight from the row;
+    otherwise (Jacobi order) they are gathered into a small buffer first."""
+
+    # Slots: the loop reads these attributes several times per step.
+    __slots__ = ("name", "instance", "feedthrough", "outputs", "first_column", "links", "c", "get_real",
+                 "set_real", "step", "bus", "row_bytes", "n_outputs", "output_vrs", "output_base", "n_inputs",
+                 "input_vrs", "input_base", "gather", "buffer", "buffer_address")
+
+    def __init__(self, name: str, instance: Instance, outputs: list[str]):
+        self.name = name
+        self.instance = instance
+        self.feedthrough = instance.feedthrough
+        self.outputs = outputs
+        self.first_column = 0
+        self.links: list[Link] = []
+        self.c = instance.c
+        self.get_real, self.set_real, self.step = instance.get_real, instance.set_real, instance.do_step
+
+    def bind(self, bus: np.ndarray):
+        """Make the calls' arguments once: value-reference arrays and byte offsets into `bus`."""
+        variables = self.instance.comp.variables
+        self.bus = bus
+        self.row_bytes = bus.strides[0]
+        self.n_outputs = len(self.outputs)
+        self.output_vrs = (c_uint * self.n_outputs)(*[variables[x].valueReference for x in self.outputs])
+        self.output_base = bus.ctypes.data + self.first_column * _DOUBLE  # its block in row 0
+        self.links.sort(key=lambda link: link.column)
+        columns = [link.column for link in self.links]
+        self.n_inputs = len(columns)
+        self.input_vrs = (c_uint * self.n_inputs)(*[link.value_reference for link in self.links])
+        self.gather = None
+        self.input_base = bus.ctypes.data + (columns[0] * _DOUBLE if columns else 0)
+        contiguous = not columns or columns == list(range(columns[0], columns[0] + len(columns)))
+        if not contiguous:
+            self.gather = np.array(columns, dtype=np.intp)
+            self.buffer = np.zeros(len(columns))
+            self.buffer_address = self.buffer.ctypes.data
+
+    def read_outputs(self, k: int) -> int:
+        """fmi2GetReal of every output into bus row k."""
+        return self.get_real(self.c, self.output_vrs, self.n_outputs, self.output_base + k * self.row_bytes)
+
+    def set_inputs(self, k: int) -> int:
+        """fmi2SetReal of every input from its source column in bus row k."""
+        if self.gather is None:
+            return self.set_real(self.c, self.input_vrs, self.n_inputs, self.input_base + k * self.row_bytes)
+        np.take(self.bus[k], self.gather, out=self.buffer)
+        return self.set_real(self.c, self.input_vrs, self.n_inputs, self.buffer_address)
+
+    def do_step(self, t: float, h: float) -> int:
+        """fmi2DoStep(t, h), no new step (the step is accepted)."""
+        return self.step(self.c, t, h, 1)
+
+    def use_null_calls(self):
+        """Every FMI call of the slot replaced by a C function that returns fmi2OK at once."""
+        self.get_real, self.set_real, self.step = _null(self.get_real), _null(self.set_real), _null(self.step)
+        self.c = 0
+
+
 # ---------------------------------------------------------------------------- master
 
 
@@ -302,6 +389,8 @@ class Master:
     variables) to record besides the connected outputs; ``"all_outputs"`` records
     every Real output of every component.
     `parameters`: {component: {name: value}} set after the SSP's ParameterBindings."""
+
+    PROGRESS_EVERY = 250  # steps between progress() calls
 
     def __init__(
         self,
@@ -346,61 +435,114 @@ class Master:
 
     # -- wiring -----------------------------------------------------------------------
 
-    def _plan(self, insts: dict):
-        comps = self.system.components
-        non_ft = [n for n in comps if not insts[n].feedthrough]
-        ft = [n for n in comps if insts[n].feedthrough]
-        # Topological order of the feedthrough components along their connections.
-        deps = {n: set() for n in ft}
+    def _feedthrough_order(self, slots: dict) -> list[str]:
+        """The components with direct feedthrough, sources before the components they feed."""
+        deps = {n: set() for n, s in slots.items() if s.feedthrough}
         for k in self.system.connections:
-            if k.start_element in deps and k.end_element in deps and k.start_element != k.end_element:
-                deps[k.end_element].add(k.start_element)
-            elif k.start_element == k.end_element and k.start_element in deps:
+            if k.start_element == k.end_element and k.start_element in deps:
                 raise SimulationError(f"algebraic loop: {k} feeds a direct-feedthrough component back into itself")
-        ordered_ft = []
+            if k.start_element in deps and k.end_element in deps:
+                deps[k.end_element].add(k.start_element)
+        ordered = []
         while deps:
             ready = [n for n, d in deps.items() if not d]
             if not ready:
                 raise SimulationError(f"algebraic loop among the direct-feedthrough components {', '.join(deps)}")
             for n in ready:
-                ordered_ft.append(n)
+                ordered.append(n)
                 del deps[n]
             for d in deps.values():
                 d.difference_update(ready)
-        sequence = (non_ft + ordered_ft) if self.order == "gauss-seidel" else list(comps)
-        # Bus layout: each component's outputs as one contiguous block, in that order.
-        columns, col = [], {}
-        blocks = {}
-        for n in sequence:
-            start = len(columns)
-            for name in self.outputs[n]:
-                col[(n, name)] = len(columns)
-                columns.append(f"{n}.{name}")
-            blocks[n] = (start, len(columns) - start)
-        width = len(columns)
-        # Inputs: (vr, source column), sorted by column so that a contiguous run of
-        # columns needs no copy.
-        inputs = {}
-        for n in comps:
-            pairs = sorted(
-                (col[(k.start_element, k.start_connector)], comps[n].variables[k.end_connector].valueReference)
-                for k in self.system.connections
-                if k.end_element == n
-            )
-            if not pairs:
-                continue
-            cols = [p[0] for p in pairs]
-            vr = (c_uint * len(pairs))(*[p[1] for p in pairs])
-            contiguous = cols == list(range(cols[0], cols[0] + len(cols)))
-            inputs[n] = (vr, len(pairs), cols[0] if contiguous else np.array(cols, dtype=np.intp))
-        out_vrs = {}
-        for n in comps:
-            names = self.outputs[n]
-            if names:
-                out_vrs[n] = ((c_uint * len(names))(*[comps[n].variables[x].valueReference for x in names]), len(names))
-        return sequence, non_ft, ordered_ft, columns, width, blocks, inputs, out_vrs
+        return ordered
+
+    def _stepping_order(self, slots: dict) -> list[Slot]:
+        """Gauss–Seidel: the components without feedthrough, then those with it in the
+        order of their connections. Jacobi: file order."""
+        if self.order == "gauss-seidel":
+            plain = [s for s in slots.values() if not s.feedthrough]
+            return plain + [slots[n] for n in self._feedthrough_order(slots)]
+        return list(slots.values())
+
+    def _exchange_calls(self, sequence: list[Slot]) -> list[tuple]:
+        """The FMI calls of one exchange, as (call, slot, FMI function name).
+
+        Gauss–Seidel: read the outputs of the components without feedthrough; then each
+        feedthrough component in its order: set its inputs, read its outputs; then set
+        the inputs of the components without feedthrough. Jacobi: read every output,
+        then set every input."""
+        if self.order == "gauss-seidel":
+            plain = [s for s in sequence if not s.feedthrough]
+            through = [s for s in sequence if s.feedthrough]
+            calls = [(s.read_outputs, s, "fmi2GetReal") for s in plain if s.outputs]
+            for s in through:
+                if s.links:
+                    calls.append((s.set_inputs, s, "fmi2SetReal"))
+                if s.outputs:
+                    calls.append((s.read_outputs, s, "fmi2GetReal"))
+            calls += [(s.set_inputs, s, "fmi2SetReal") for s in plain if s.links]
+        else:
+            calls = [(s.read_outputs, s, "fmi2GetReal") for s in sequence if s.outputs]
+            calls += [(s.set_inputs, s, "fmi2SetReal") for s in sequence if s.links]
+        return calls
+
+    def _lay_out_bus(self, slots: dict, sequence: list[Slot]) -> list[str]:
+        """Give each slot its block of columns (in stepping order) and its inputs' links;
+        returns the bus's column names, ``component.variable``."""
+        columns, column_of = [], {}
+        for s in sequence:
+            s.first_column = len(columns)
+            for name in s.outputs:
+                column_of[(s.name, name)] = len(columns)
+                columns.append(f"{s.name}.{name}")
+        for k in self.system.connections:
+            end = slots[k.end_element]
+            end.links.append(Link(column_of[(k.start_element, k.start_connector)],
+                                  end.instance.comp.variables[k.end_connector].valueReference))
+        return columns
 
     # -- running ----------------------------------------------------------------------
+
+    def _time_grid(self, t0: float, t_end: float) -> tuple[list[float], list[float]]:
+        """The communication points and step sizes from t0 to t_end.
+
+        In integer nanoseconds, as libcosim keeps it: t_k = (t0 + k·h) ns / 1e9, each step
+        h_k = t_{k+1} − t_k in double. (k·0.001 in double drifts by an ulp from the
+        correctly rounded k/1000, which an error-controlled integrator or the reference's
+        sin(2πft) turns into visible differences between masters.)"""
+        h = self.step
+        n_steps = int(round((t_end - t0) / h))
+        if n_steps < 1 or abs(n_steps * h - (t_end - t0)) > 1e-9 * max(1.0, abs(t_end)):
+            raise ValueError(f"the run {t0}..{t_end} s is not a whole number of {h} s steps")
+        t0_ns, h_ns = int(round(t0 * 1e9)), int(round(h * 1e9))
+        grid = [(t0_ns + k * h_ns) / 1e9 for k in range(n_steps + 1)]
+        return grid, [grid[k + 1] - grid[k] for k in range(n_steps)]
+
+    def _set_up(self, slots: dict, t0: float, t_end: float):
+        """Parameters (the SSP's bindings, then the caller's), fmi2SetupExperiment, then
+        every component into Initialization Mode."""
+        for n, s in slots.items():
+            inst = s.instance
+            values = {k: v for k, (typ, v) in inst.comp.parameters.items()}
+            values.update(self.parameters.get(n, {}))
+            for name, value in values.items():
+                inst.set_value(name, value)
+            inst.call("fmi2SetupExperiment", inst.setup_experiment(inst.c, 0, 0.0, t0, 1, t_end))
+        for s in slots.values():
+            s.instance.call("fmi2EnterInitializationMode", s.instance.enter_initialization_mode(s.instance.c))
+
+    @staticmethod
+    def _exchange(calls: list[tuple], k: int):
+        """The exchange at communication point k: read outputs and set inputs through bus row k."""
+        for call, slot, name in calls:
+            status = call(k)
+            if status > 1:
+                slot.instance.fail(name, status)
+
+    @staticmethod
+    def _step_all(sequence: list[Slot], t: float, h: float):
+        for slot in sequence:
+            if slot.do_step(t, h) > 1:
+                slot.instance.fail(f"fmi2DoStep at t = {t:.6g} s")
 
     def run(self, stop_time: float | None = None, progress=None, start_time: float | None = None,
             timing: bool = False, null_calls: bool = False) -> Result:
@@ -418,173 +560,88 @@ class Master:
         t_end = stop_time if stop_time is not None else system.stop_time
         if t_end is None:
             raise ValueError("no stop time: give one (the SSP has no DefaultExperiment stopTime)")
-        h = self.step
-        n_steps = int(round((t_end - t0) / h))
-        if n_steps < 1 or abs(n_steps * h - (t_end - t0)) > 1e-9 * max(1.0, abs(t_end)):
-            raise ValueError(f"the run {t0}..{t_end} s is not a whole number of {h} s steps")
-        # The time grid in integer nanoseconds, as libcosim keeps it: t_k = (t0 + k·h) ns
-        # / 1e9, each step h_k = t_{k+1} − t_k in double. (k·0.001 in double drifts by
-        # an ulp from the correctly rounded k/1000, which an error-controlled integrator
-        # or the reference's sin(2πft) turns into visible differences between masters.)
-        t0_ns, h_ns = int(round(t0 * 1e9)), int(round(h * 1e9))
-        grid = [(t0_ns + k * h_ns) / 1e9 for k in range(n_steps + 1)]
-        steps = [grid[k + 1] - grid[k] for k in range(n_steps)]
+        grid, steps = self._time_grid(t0, t_end)
+        n_steps = len(steps)
         wall0 = _time.perf_counter()
-        insts = {}
+        slots: dict[str, Slot] = {}
         try:
             for n, comp in system.components.items():
-                insts[n] = Instance(comp, n)
-            plan = self._plan(insts)
-            sequence, non_ft, ordered_ft, columns, width, blocks, inputs, out_vrs = plan
-            for n, inst in insts.items():
-                values = {k: v for k, (typ, v) in inst.comp.parameters.items()}
-                values.update(self.parameters.get(n, {}))
-                for name, value in values.items():
-                    inst.set_value(name, value)
-                inst.call("fmi2SetupExperiment", inst.slave.fmi2SetupExperiment(
-                    inst.slave.component, 0, 0.0, t0, 1, t_end))
-            for inst in insts.values():
-                inst.call("fmi2EnterInitializationMode", inst.slave.fmi2EnterInitializationMode(inst.slave.component))
+                slots[n] = Slot(n, Instance(comp, n), self.outputs[n])
+            sequence = self._stepping_order(slots)
+            columns = self._lay_out_bus(slots, sequence)
+            calls = self._exchange_calls(sequence)
+            bus = np.zeros((n_steps + 1, max(len(columns), 1)))
+            for s in slots.values():
+                s.bind(bus)
+            self._set_up(slots, t0, t_end)
+            # Initialization Mode: values propagated along the connections, one
+            # Gauss–Seidel pass, or the three Jacobi iterations libcosim makes.
+            for _ in range(1 if self.order == "gauss-seidel" else 3):
+                self._exchange(calls, 0)
+            for s in sequence:
+                s.instance.call("fmi2ExitInitializationMode", s.instance.exit_initialization_mode(s.instance.c))
 
-            bus = np.zeros((n_steps + 1, max(width, 1)))
-            row_bytes = bus.strides[0]
-            base = bus.ctypes.data
-            scratch = {n: np.zeros(k[1]) for n, k in inputs.items() if not isinstance(k[2], int)}
-
-            def getter(n):
-                inst = insts[n]
-                vr, cnt = out_vrs[n]
-                return (0, inst.get_real, inst.c, vr, cnt, blocks[n][0] * 8, None, n)
-
-            def setter(n):
-                inst = insts[n]
-                vr, cnt, src = inputs[n]
-                if isinstance(src, int):
-                    return (1, inst.set_real, inst.c, vr, cnt, src * 8, None, n)
-                buf = scratch[n]
-                return (2, inst.set_real, inst.c, vr, cnt, buf.ctypes.data, (src, buf), n)
-
-            if self.order == "gauss-seidel":
-                ops = [getter(n) for n in non_ft if n in out_vrs]
-                for n in ordered_ft:
-                    if n in inputs:
-                        ops.append(setter(n))
-                    if n in out_vrs:
-                        ops.append(getter(n))
-                ops += [setter(n) for n in non_ft if n in inputs]
-                init_passes = 1
-            else:
-                ops = [getter(n) for n in sequence if n in out_vrs]
-                ops += [setter(n) for n in sequence if n in inputs]
-                init_passes = 3
-            steppers = [(insts[n].do_step, insts[n].c, n) for n in sequence]
-
-            def exchange(k):
-                addr = base + k * row_bytes
-                row = bus[k]
-                for kind, f, c, vr, cnt, off, extra, n in ops:
-                    if kind == 0:
-                        st = f(c, vr, cnt, addr + off)
-                    elif kind == 1:
-                        st = f(c, vr, cnt, addr + off)
-                    else:
-                        np.take(row, extra[0], out=extra[1])
-                        st = f(c, vr, cnt, off)
-                    if st > 1:
-                        insts[n].fail("fmi2GetReal" if kind == 0 else "fmi2SetReal", st)
-
-            for _ in range(init_passes):
-                exchange(0)
-            for n in sequence:
-                inst = insts[n]
-                inst.call("fmi2ExitInitializationMode", inst.slave.fmi2ExitInitializationMode(inst.slave.component))
-
-            # The loop: kept flat, it is the master's whole per-step overhead.
-            get_ops = [o for o in ops if o[0] == 0]
-            plain = all(o[0] != 2 for o in ops)
-            every = 250
             if null_calls:
-                ops = [(kind, _null(f), 0, vr, cnt, off, extra, n) for kind, f, c, vr, cnt, off, extra, n in ops]
-                ops = [o if o[0] != 2 else (1,) + o[1:] for o in ops]
-                steppers = [(_null(f), 0, n) for f, c, n in steppers]
-                plain = True
+                for s in slots.values():
+                    s.use_null_calls()
             loop0 = _time.perf_counter()
             if timing:
-                self._timed_loop(n_steps, grid, steps, base, row_bytes, ops, steppers, insts, exchange, bus)
+                self._timing = self._timed_loop(grid, steps, sequence, calls)
             else:
+                # The loop: the master's whole per-step overhead.
+                every = self.PROGRESS_EVERY
                 for k in range(n_steps):
-                    t = grid[k]
-                    h = steps[k]
-                    addr = base + k * row_bytes
-                    if plain:
-                        st = 0
-                        for kind, f, c, vr, cnt, off, extra, n in ops:
-                            st |= f(c, vr, cnt, addr + off)
-                        if st > 1:
-                            exchange(k)  # find and name the failing call
-                    else:
-                        exchange(k)
-                    for f, c, n in steppers:
-                        if f(c, t, h, 1) > 1:
-                            insts[n].fail(f"fmi2DoStep at t = {t:.6g} s")
+                    self._exchange(calls, k)
+                    self._step_all(sequence, grid[k], steps[k])
                     if progress is not None and (k + 1) % every == 0:
                         progress(every)
             loop_time = _time.perf_counter() - loop0
-            # Final row: the values at t_end.
-            if self.order == "gauss-seidel":
-                exchange(n_steps)
-            else:
-                addr = base + n_steps * row_bytes
-                for kind, f, c, vr, cnt, off, extra, n in get_ops:
-                    insts[n].call("fmi2GetReal", f(c, vr, cnt, addr + off))
-            if progress is not None and n_steps % every:
-                progress(n_steps % every)
-            for inst in insts.values():
-                inst.slave.fmi2Terminate(inst.slave.component)
-            self.logs = {n: list(i.log) for n, i in insts.items()}
+            # The last row: the values at t_end (in Jacobi order, the outputs only).
+            self._exchange(calls if self.order == "gauss-seidel" else
+                           [c for c in calls if c[2] == "fmi2GetReal"], n_steps)
+            if progress is not None and n_steps % self.PROGRESS_EVERY:
+                progress(n_steps % self.PROGRESS_EVERY)
+            for s in slots.values():
+                s.instance.slave.fmi2Terminate(s.instance.slave.component)
+            self.logs = {n: list(s.instance.log) for n, s in slots.items()}
         finally:
-            for inst in insts.values():
-                inst.free()
-        times = np.array(grid)
-        res = Result(times, bus[:, :width], columns, _time.perf_counter() - wall0, self.order)
+            for s in slots.values():
+                s.instance.free()
+        res = Result(np.array(grid), bus[:, :len(columns)], columns, _time.perf_counter() - wall0, self.order)
         res.loop_time = loop_time
-        res.timing = getattr(self, "_timing", None) if timing else None
+        res.timing = self._timing if timing else None
         return res
 
-    def _timed_loop(self, n_steps, grid, steps, base, row_bytes, ops, steppers, insts, exchange, bus):
+    def _timed_loop(self, grid, steps, sequence, calls) -> dict:
         """The same loop with a clock around every FMI call (perf_counter_ns costs ~50 ns,
-        measured and subtracted)."""
+        measured and subtracted); returns the seconds per component."""
         clock = _time.perf_counter_ns
         calib0 = clock()
         for _ in range(10000):
             clock()
         tick = (clock() - calib0) / 10001  # one clock() call
-        io = {n: 0 for n in insts}
-        step = {n: 0 for n in insts}
-        calls_io = len(ops)
-        for k in range(n_steps):
+        io = {s.name: 0 for s in sequence}
+        step = {s.name: 0 for s in sequence}
+        for k in range(len(steps)):
             t, h = grid[k], steps[k]
-            addr = base + k * row_bytes
-            for kind, f, c, vr, cnt, off, extra, n in ops:
-                if kind == 2:
-                    np.take(bus[k], extra[0], out=extra[1])
+            for call, slot, name in calls:
                 a = clock()
-                st = f(c, vr, cnt, addr + off) if kind != 2 else f(c, vr, cnt, off)
-                io[n] += clock() - a
-                if st > 1:
-                    exchange(k)
-            for f, c, n in steppers:
+                status = call(k)
+                io[slot.name] += clock() - a
+                if status > 1:
+                    slot.instance.fail(name, status)
+            for slot in sequence:
                 a = clock()
-                st = f(c, t, h, 1)
-                step[n] += clock() - a
-                if st > 1:
-                    insts[n].fail(f"fmi2DoStep at t = {t:.6g} s")
-        corr = tick * n_steps
-        self._timing = {
-            "io_s": {n: max(v - corr * sum(1 for o in ops if o[7] == n), 0) * 1e-9 for n, v in io.items()},
+                status = slot.do_step(t, h)
+                step[slot.name] += clock() - a
+                if status > 1:
+                    slot.instance.fail(f"fmi2DoStep at t = {t:.6g} s")
+        corr = tick * len(steps)
+        return {
+            "io_s": {n: max(v - corr * sum(1 for c in calls if c[1].name == n), 0) * 1e-9 for n, v in io.items()},
             "step_s": {n: max(v - corr, 0) * 1e-9 for n, v in step.items()},
-            "calls_per_step": calls_io + len(steppers),
-            "steps": n_steps,
+            "calls_per_step": len(calls) + len(sequence),
+            "steps": len(steps),
         }
 
 

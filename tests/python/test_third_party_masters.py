@@ -315,8 +315,12 @@ def test_loop_fmu_takes_trajectory_and_plant_parameters(ctrl, loop_fmus):
 # ------------------------------------------------- the project's Jacobi order itself
 
 
-def plain_jacobi(system, grid):
-    """Read every connected output at t_k, set every input, step every FMU: fmpy only."""
+def plain_loop(system, grid, order="jacobi"):
+    """The textbook loop, fmpy's FMU2Slave API only, one value per call. Jacobi: read
+    every connected output at t_k, set every input, step every FMU. Gauss–Seidel (written
+    for this loop, not derived from the connections' structure as the master does): set
+    what feeds the controller, then read its command and set it on the plant, step every
+    FMU."""
     from fmpy import extract
     from fmpy.fmi2 import FMU2Slave
 
@@ -336,9 +340,13 @@ def plain_jacobi(system, grid):
                  for k in system.connections]
 
         def exchange():
-            values = [slaves[a].getReal([va])[0] for a, va, _, _ in links]
-            for (_, _, b, vb), v in zip(links, values):
-                slaves[b].setReal([vb], [v])
+            if order == "jacobi":
+                values = [slaves[a].getReal([va])[0] for a, va, _, _ in links]
+                for (_, _, b, vb), v in zip(links, values):
+                    slaves[b].setReal([vb], [v])
+                return
+            for a, va, b, vb in sorted(links, key=lambda link: link[0] == "controller"):
+                slaves[b].setReal([vb], slaves[a].getReal([va]))
 
         exchange()
         for s in slaves.values():
@@ -364,8 +372,19 @@ def test_jacobi_order_is_the_plain_jacobi_loop(ctrl, ssps, masters):
     system = ssp.load_system(ssps[ctrl])
     n = 500  # 0.5 s
     ref = masters[(ctrl, "jacobi")][: n + 1]
-    same_grid = plain_jacobi(system, [k * 1_000_000 / 1e9 for k in range(n + 1)])
+    same_grid = plain_loop(system, [k * 1_000_000 / 1e9 for k in range(n + 1)])
     np.testing.assert_array_equal(same_grid, ref)
-    other_grid = plain_jacobi(system, [k * 1e-3 for k in range(n + 1)])
+    other_grid = plain_loop(system, [k * 1e-3 for k in range(n + 1)])
     m = horizon(ctrl, "jacobi")
     assert np.abs(other_grid[:m] - ref[:m]).max() <= ULP_GRID_AGREEMENT
+
+
+@pytest.mark.parametrize("ctrl", CONTROLLERS)
+def test_gauss_seidel_order_is_the_plain_gauss_seidel_loop(ctrl, ssps, masters):
+    """The master's Gauss–Seidel stepping (its bus, its call plan, ctypes on the FMUs' own
+    functions) is bit for bit the textbook loop written with fmpy's API on the same time
+    grid: two code paths that must agree, for every controller."""
+    system = ssp.load_system(ssps[ctrl])
+    n = 500  # 0.5 s
+    ref = masters[(ctrl, "gauss-seidel")][: n + 1]
+    np.testing.assert_array_equal(plain_loop(system, [k * 1_000_000 / 1e9 for k in range(n + 1)], "gauss-seidel"), ref)
