@@ -1,0 +1,50 @@
+"""The controller registry (stewart_cosim/controllers.py): the controllers are the FMUs
+of modelDescription/ with the controllers' interface, not a list of names."""
+
+import shutil
+
+import pytest
+
+from stewart_cosim import controllers, report, ssp, study
+
+
+def test_the_controllers_are_the_model_descriptions_with_the_controller_interface(repo):
+    assert controllers.names() == ("AFLC", "PDFC", "TFL")
+    folder = repo / "modelDescription"
+    assert not controllers.is_controller(folder / "Trajectory.xml")  # outputs pose_ref, reads nothing
+    assert not controllers.is_controller(folder / "StewartPlatform.xml")  # reads u, outputs lengths
+
+
+def test_a_new_fmu_with_the_interface_is_a_controller_with_a_colour_of_its_own(repo, tmp_path):
+    """A fourth law needs no entry here: its modelDescription.xml is enough. Renaming
+    PDFC's stands in for one; a copy without `u[6]` is no controller."""
+    for name in ("Trajectory", "StewartPlatform", "AFLC", "PDFC", "TFL"):
+        shutil.copy(repo / "modelDescription" / f"{name}.xml", tmp_path)
+    text = (repo / "modelDescription" / "PDFC.xml").read_text()
+    (tmp_path / "SMC.xml").write_text(text.replace('modelIdentifier="PDFC"', 'modelIdentifier="SMC"'))
+    broken = text.replace('modelIdentifier="PDFC"', 'modelIdentifier="Broken"').replace('name="u[6]"', 'name="v[6]"')
+    (tmp_path / "Broken.xml").write_text(broken)
+    names = controllers.names(tmp_path)
+    assert names == ("AFLC", "PDFC", "SMC", "TFL")
+    colors = controllers.colors(names)
+    assert colors["SMC"] == controllers.PALETTE[0]
+    assert len(set(colors.values())) == len(names)
+
+
+def test_the_figures_keep_their_colours_and_everything_reads_the_one_list():
+    assert controllers.colors() == {"AFLC": "tab:blue", "PDFC": "tab:red", "TFL": "tab:green"}
+    assert list(report.COLORS) == list(controllers.names())
+    # The study's variants: every controller as packaged, and AFLC_TD (AFLC with H_form = 1).
+    assert study.VARIANTS == {"AFLC": ("AFLC", {}), "AFLC_TD": ("AFLC", {"H_form": 1}),
+                              "PDFC": ("PDFC", {}), "TFL": ("TFL", {})}
+    assert study.VARIANT_COLORS["AFLC_TD"] == "tab:purple"
+
+
+@pytest.mark.needs_fmus("Trajectory", "StewartPlatform", "AFLC", "PDFC", "TFL")
+def test_an_ssp_is_built_for_each_controller(tmp_path):
+    assert sorted(ssp.build_all(out_dir=tmp_path)) == list(controllers.names())
+
+
+def test_no_model_descriptions_is_a_clear_error(tmp_path):
+    with pytest.raises(FileNotFoundError, match="set STEWART_ROOT"):
+        controllers.names(tmp_path)
