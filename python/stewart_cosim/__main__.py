@@ -1,6 +1,6 @@
 """The paper's experiment through fmpy: SSP systems, protocol, frequency sweep, report.
 
-Default (no option): packs target/ssp/stewart_<CONTROLLER>.ssp for every controller (AFLC, PDFC, TFL:
+Default (no option): packs target/ssp/stewart_<CONTROLLER>.ssp for every controller (PDFC, AFLC, TFL:
 the FMUs of modelDescription/ with the controllers' interface),
 runs the paper's protocol (each of the six sinusoids alone, then all six at once) and the
 frequency sweep (0.5–10 Hz, each DOF alone) for every controller through the fmpy

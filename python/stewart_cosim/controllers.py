@@ -5,12 +5,12 @@ A controller is not listed here by name. It is every FMU among the generated
 interface of docs/INTERFACE.md: the reference and measurement inputs ``pose_ref``,
 ``pose_ref_dot``, ``pose_ref_ddot``, ``length``, ``pA``, ``pB`` and the outputs ``u`` and
 ``length_ref``, each ``[1..6]``. So a new law packaged as an FMU with that interface is
-run, wired into the SSPs and drawn in the report without an edit here. Names are
-returned sorted (a stable order, the same on every machine).
+run, wired into the SSPs and drawn in the report without an edit here.
 
-Colours: the three of the paper's comparison keep the ones the figures always had
-(PDFC red, AFLC blue, TFL green); any other controller takes the next free colour of a
-fixed palette, in the order above. Variants of a controller (the study's AFLC_TD) are
+Order and colours (presentation only, the same on every machine): the three of the
+paper's comparison first, as the report always listed them (the baseline PDFC red, AFLC
+blue, the model-based TFL green), then any other controller by name, each with the next
+colour of a fixed palette. Variants of a controller (the study's AFLC_TD) are
 the study's business: ``study.VARIANTS`` and its colours.
 """
 
@@ -29,7 +29,7 @@ FEEDBACK_SIGNALS = ("length", "pA", "pB")
 COMMAND_SIGNALS = ("u", "length_ref")
 DOF_COUNT = 6
 
-KNOWN_COLORS = {"PDFC": "tab:red", "AFLC": "tab:blue", "TFL": "tab:green"}
+KNOWN_COLORS = {"PDFC": "tab:red", "AFLC": "tab:blue", "TFL": "tab:green"}  # and their order
 # matplotlib's tab10 less the colours above and purple (the study's AFLC_TD).
 PALETTE = ("tab:orange", "tab:brown", "tab:pink", "tab:olive", "tab:cyan", "tab:gray")
 
@@ -65,11 +65,13 @@ def _names(folder: pathlib.Path) -> tuple[str, ...]:
         raise paths.RepositoryNotFound(
             f"no modelDescription/*.xml in {folder}: run from the repository's top folder, "
             "or set STEWART_ROOT to it")
-    return tuple(sorted(_model_identifier(f) for f in files if is_controller(f)))
+    found = sorted(_model_identifier(f) for f in files if is_controller(f))
+    return tuple([c for c in KNOWN_COLORS if c in found] + [c for c in found if c not in KNOWN_COLORS])
 
 
 def names(folder: pathlib.Path | None = None) -> tuple[str, ...]:
-    """Every controller's FMU name (its modelIdentifier, so target/fmu/<name>.fmu), sorted."""
+    """Every controller's FMU name (its modelIdentifier, so target/fmu/<name>.fmu), in the
+    order above."""
     return _names(pathlib.Path(folder or paths.MODEL_DESCRIPTIONS).resolve())
 
 

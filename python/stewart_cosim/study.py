@@ -33,10 +33,13 @@ from . import experiments as X
 NOMINAL_SEED = -1
 
 # Controller variants: (FMU, parameters set on it): every controller as packaged
-# (controllers.py finds them), and AFLC_TD: AFLC with the time-delay estimate of H
-# (H_form = 1) instead of eq (25). Sorted by name, so AFLC_TD follows AFLC.
-VARIANTS = dict(sorted({**{c: (c, {}) for c in controllers.names()},
-                        "AFLC_TD": ("AFLC", {"H_form": 1})}.items()))
+# (controllers.py finds them), and after AFLC, AFLC_TD: AFLC with the time-delay
+# estimate of H (H_form = 1) instead of eq (25).
+VARIANTS = {}
+for _c in controllers.names():
+    VARIANTS[_c] = (_c, {})
+    if _c == "AFLC":
+        VARIANTS["AFLC_TD"] = ("AFLC", {"H_form": 1})
 # The colour of each variant in the study's figures: a controller's own, AFLC_TD purple.
 VARIANT_COLORS = {v: {**controllers.colors(), "AFLC_TD": "tab:purple"}[v] for v in VARIANTS}
 TESTS = tuple(X.DOFS) + ("all",)

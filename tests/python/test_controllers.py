@@ -9,7 +9,7 @@ from stewart_cosim import controllers, report, ssp, study
 
 
 def test_the_controllers_are_the_model_descriptions_with_the_controller_interface(repo):
-    assert controllers.names() == ("AFLC", "PDFC", "TFL")
+    assert controllers.names() == ("PDFC", "AFLC", "TFL")  # the report's order
     folder = repo / "modelDescription"
     assert not controllers.is_controller(folder / "Trajectory.xml")  # outputs pose_ref, reads nothing
     assert not controllers.is_controller(folder / "StewartPlatform.xml")  # reads u, outputs lengths
@@ -25,24 +25,24 @@ def test_a_new_fmu_with_the_interface_is_a_controller_with_a_colour_of_its_own(r
     broken = text.replace('modelIdentifier="PDFC"', 'modelIdentifier="Broken"').replace('name="u[6]"', 'name="v[6]"')
     (tmp_path / "Broken.xml").write_text(broken)
     names = controllers.names(tmp_path)
-    assert names == ("AFLC", "PDFC", "SMC", "TFL")
+    assert names == ("PDFC", "AFLC", "TFL", "SMC")
     colors = controllers.colors(names)
     assert colors["SMC"] == controllers.PALETTE[0]
     assert len(set(colors.values())) == len(names)
 
 
 def test_the_figures_keep_their_colours_and_everything_reads_the_one_list():
-    assert controllers.colors() == {"AFLC": "tab:blue", "PDFC": "tab:red", "TFL": "tab:green"}
+    assert controllers.colors() == {"PDFC": "tab:red", "AFLC": "tab:blue", "TFL": "tab:green"}
     assert list(report.COLORS) == list(controllers.names())
     # The study's variants: every controller as packaged, and AFLC_TD (AFLC with H_form = 1).
-    assert study.VARIANTS == {"AFLC": ("AFLC", {}), "AFLC_TD": ("AFLC", {"H_form": 1}),
-                              "PDFC": ("PDFC", {}), "TFL": ("TFL", {})}
+    assert list(study.VARIANTS.items()) == [("PDFC", ("PDFC", {})), ("AFLC", ("AFLC", {})),
+                                            ("AFLC_TD", ("AFLC", {"H_form": 1})), ("TFL", ("TFL", {}))]
     assert study.VARIANT_COLORS["AFLC_TD"] == "tab:purple"
 
 
 @pytest.mark.needs_fmus("Trajectory", "StewartPlatform", "AFLC", "PDFC", "TFL")
 def test_an_ssp_is_built_for_each_controller(tmp_path):
-    assert sorted(ssp.build_all(out_dir=tmp_path)) == list(controllers.names())
+    assert list(ssp.build_all(out_dir=tmp_path)) == list(controllers.names())
 
 
 def test_no_model_descriptions_is_a_clear_error(tmp_path):
