@@ -7,7 +7,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { launch, open } from '../tests/viewer/browser.mjs';
 
-const file = process.argv[2] || path.join(import.meta.dirname, '..', 'out', 'view.html');
+// Default: out/view.html of the repository (STEWART_ROOT, or the working directory).
+const file = process.argv[2] || path.join(process.env.STEWART_ROOT || process.cwd(), 'out', 'view.html');
 const loads = Number(process.argv[3] || 7);
 if (!fs.existsSync(file)) throw new Error(`${file} is missing: bash scripts/main.sh writes it`);
 const bytes = fs.statSync(file).size;
