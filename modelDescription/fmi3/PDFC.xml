@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PDFC" instantiationToken="{fb85b3d7-9e57-5636-9afa-22b9e32e21e7}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PDFC" instantiationToken="{be293938-f227-5182-8c43-54b20ef84881}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PDFC" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -141,11 +141,11 @@
     <Float64 name="C_ep" valueReference="73" description="Controller's nominal value: External leakage coefficient per chamber" causality="parameter" variability="fixed" initial="exact" start="0" unit="m3/(s.Pa)" min="0" max="1e-6"/>
     <Float64 name="k_q" valueReference="74" description="Nominal valve flow gain of eqs (21)-(23); default: the nominal valve's extending gain at p_L = 0, k_0 C_d w sqrt(2 p_s/(rho (1+n^3))); change it with C_d, w, k_0, p_s, or on purpose to mis-tune" causality="parameter" variability="tunable" initial="exact" start="0.00022842438719948284" unit="m3/(s.V)" min="0"/>
     <Float64 name="rate_filter_corner" valueReference="75" description="Corner of the first-order low-pass on the differences of measured lengths and pressures" causality="parameter" variability="tunable" initial="exact" start="100" unit="Hz" min="0"/>
-    <Float64 name="F_c" valueReference="76" description="Nominal Coulomb friction" causality="parameter" variability="fixed" initial="exact" start="150" unit="N" displayUnit="kN" min="0"/>
-    <Float64 name="F_s" valueReference="77" description="Nominal static friction" causality="parameter" variability="fixed" initial="exact" start="250" unit="N" displayUnit="kN" min="0"/>
-    <Float64 name="v_s" valueReference="78" description="Nominal Stribeck velocity" causality="parameter" variability="fixed" initial="exact" start="0.01" unit="m/s" displayUnit="mm/s" min="0"/>
-    <Float64 name="v_eps" valueReference="79" description="Velocity scale of the tanh smoothing the Coulomb sign" causality="parameter" variability="fixed" initial="exact" start="0.001" unit="m/s" displayUnit="mm/s" min="0"/>
-    <Float64 name="b" valueReference="80" description="Nominal viscous friction" causality="parameter" variability="fixed" initial="exact" start="800" unit="N.s/m" min="0"/>
+    <Float64 name="F_c" valueReference="76" description="Nominal Coulomb friction" causality="parameter" variability="fixed" initial="exact" start="150" unit="N" displayUnit="kN" min="0" max="100000"/>
+    <Float64 name="F_s" valueReference="77" description="Nominal static friction" causality="parameter" variability="fixed" initial="exact" start="250" unit="N" displayUnit="kN" min="0" max="100000"/>
+    <Float64 name="v_s" valueReference="78" description="Nominal Stribeck velocity" causality="parameter" variability="fixed" initial="exact" start="0.01" unit="m/s" displayUnit="mm/s" min="1e-5" max="10"/>
+    <Float64 name="v_eps" valueReference="79" description="Velocity scale of the tanh smoothing the Coulomb sign" causality="parameter" variability="fixed" initial="exact" start="0.001" unit="m/s" displayUnit="mm/s" min="1e-6" max="1"/>
+    <Float64 name="b" valueReference="80" description="Nominal viscous friction" causality="parameter" variability="fixed" initial="exact" start="800" unit="N.s/m" min="0" max="1000000"/>
     <Float64 name="K_p" valueReference="81" description="Proportional gain on the leg error" causality="parameter" variability="tunable" initial="exact" start="20" unit="1/s" min="0"/>
     <Float64 name="K_d" valueReference="82" description="Derivative gain on the leg error rate" causality="parameter" variability="tunable" initial="exact" start="0" unit="1" min="0"/>
     <Float64 name="velocity_feedforward" valueReference="83" description="Weight of the desired leg rate fed forward (0: none)" causality="parameter" variability="tunable" initial="exact" start="0" unit="1" min="0" max="1"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TFL" instantiationToken="{dab1243d-4ecf-5a61-a891-6f14e1d023b6}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TFL" instantiationToken="{1a56d4da-6e78-5336-aa2b-759d1ed36844}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TFL" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -159,11 +159,11 @@
     <Float64 name="pose_est[4]" valueReference="85" description="Pose from forward kinematics of the measured lengths, roll" causality="output" variability="discrete" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="pose_est[5]" valueReference="86" description="Pose from forward kinematics of the measured lengths, pitch" causality="output" variability="discrete" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="pose_est[6]" valueReference="87" description="Pose from forward kinematics of the measured lengths, yaw" causality="output" variability="discrete" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="F_c" valueReference="88" description="Nominal Coulomb friction" causality="parameter" variability="fixed" initial="exact" start="150" unit="N" displayUnit="kN" min="0"/>
-    <Float64 name="F_s" valueReference="89" description="Nominal static friction" causality="parameter" variability="fixed" initial="exact" start="250" unit="N" displayUnit="kN" min="0"/>
-    <Float64 name="v_s" valueReference="90" description="Nominal Stribeck velocity" causality="parameter" variability="fixed" initial="exact" start="0.01" unit="m/s" displayUnit="mm/s" min="0"/>
-    <Float64 name="v_eps" valueReference="91" description="Velocity scale of the tanh smoothing the Coulomb sign" causality="parameter" variability="fixed" initial="exact" start="0.001" unit="m/s" displayUnit="mm/s" min="0"/>
-    <Float64 name="b" valueReference="92" description="Nominal viscous friction" causality="parameter" variability="fixed" initial="exact" start="800" unit="N.s/m" min="0"/>
+    <Float64 name="F_c" valueReference="88" description="Nominal Coulomb friction" causality="parameter" variability="fixed" initial="exact" start="150" unit="N" displayUnit="kN" min="0" max="100000"/>
+    <Float64 name="F_s" valueReference="89" description="Nominal static friction" causality="parameter" variability="fixed" initial="exact" start="250" unit="N" displayUnit="kN" min="0" max="100000"/>
+    <Float64 name="v_s" valueReference="90" description="Nominal Stribeck velocity" causality="parameter" variability="fixed" initial="exact" start="0.01" unit="m/s" displayUnit="mm/s" min="1e-5" max="10"/>
+    <Float64 name="v_eps" valueReference="91" description="Velocity scale of the tanh smoothing the Coulomb sign" causality="parameter" variability="fixed" initial="exact" start="0.001" unit="m/s" displayUnit="mm/s" min="1e-6" max="1"/>
+    <Float64 name="b" valueReference="92" description="Nominal viscous friction" causality="parameter" variability="fixed" initial="exact" start="800" unit="N.s/m" min="0" max="1000000"/>
     <Float64 name="m_p" valueReference="93" description="Platform mass with payload" causality="parameter" variability="fixed" initial="exact" start="137" unit="kg" min="0.001" max="1000000"/>
     <Float64 name="I_p" valueReference="94" description="Platform principal inertia about U x" causality="parameter" variability="fixed" initial="exact" start="12 12 21" unit="kg.m2" min="1e-6" max="1000000">
       <Dimension start="3"/>

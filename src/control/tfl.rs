@@ -21,9 +21,9 @@
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
 
-use super::{saturate, Command, ControlError, DesiredLegs, Measurement, RateFilter, Reference, SensorMemory};
+use super::{saturate, Command, ControlError, ControlLaw, DesiredLegs, LawOutput, Measurement, RateFilter, Reference, SensorMemory};
 use crate::physics::hydraulics::{Friction, NominalHydraulics};
-use crate::physics::mechanics::{twist_rate_from_pose_ddot, Mechanics, MechanicsError, PoseState};
+use crate::physics::mechanics::{twist_rate_from_pose_ddot, Mechanics, PoseState};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TflParams {
@@ -159,9 +159,23 @@ impl Tfl {
     }
 }
 
-/// For messages: why forward kinematics failed, in a controller's words.
-pub fn describe_fk_failure(e: &MechanicsError) -> String {
-    format!("TFL: no pose matches the measured leg lengths ({e}); the step is discarded")
+impl ControlLaw for Tfl {
+    type Memory = TflMemory;
+    type Output = TflCommand;
+
+    fn memory_at_rest(&self, m: &Measurement) -> Result<TflMemory, ControlError> {
+        Tfl::memory_at_rest(self, m)
+    }
+
+    fn compute(&self, memory: &TflMemory, time: f64, reference: &Reference, m: &Measurement) -> Result<(TflCommand, TflMemory), ControlError> {
+        Tfl::compute(self, memory, time, reference, m)
+    }
+}
+
+impl LawOutput for TflCommand {
+    fn command(&self) -> &Command {
+        &self.command
+    }
 }
 
 #[cfg(test)]

@@ -13,17 +13,16 @@
 //! writes the outputs. A Gauss–Seidel master (set inputs → get `u` → step) therefore sees no
 //! extra delay; a Jacobi master sees one step.
 
-use serde::{de::DeserializeOwned, Deserialize, Serialize};
+use serde::{Deserialize, Serialize};
 
-
-use crate::control::{Command, ControlError, Measurement, RateFilter, Reference};
+use crate::control::{Command, ControlLaw, LawOutput, Measurement, RateFilter, Reference};
 use crate::fmi::units::{self, HZ, M, M3_PER_S_V, PA, V};
 use crate::fmi::{Declarations, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::hydraulics::{Friction, HydraulicParams, NominalHydraulics};
 use crate::physics::plant::{Plant, PlantParams};
 use crate::physics::mechanics::{Geometry, Joints, PoseState};
 
-use super::parameters::{hydraulic_error, hydraulic_range, mechanics_error, positive, GeometryIo, HydraulicIo};
+use super::parameters::{hydraulic_error, mechanics_error, positive, GeometryIo, HydraulicIo, HYDRAULIC};
 
 pub const DOF: [&str; 6] = ["surge x", "sway y", "heave z", "roll", "pitch", "yaw"];
 
@@ -84,7 +83,7 @@ impl CommonIo {
         // command computed from it: the reference within REFERENCE_LIMIT; lengths up to
         // l0 + stroke/2 at their maxima; pressures within ten times the largest supply
         // pressure (sensor noise and the relief valves stay far inside).
-        let pressure_limit = 10.0 * hydraulic_range("p_s").1;
+        let pressure_limit = 10.0 * HYDRAULIC.p_s.max;
         let pose_in = |what: &'static str, unit: fn(usize) -> units::Unit, order: usize| {
             move |k: usize| {
                 let limit = REFERENCE_LIMIT[usize::from(k >= 3)][order];
@@ -113,7 +112,7 @@ impl CommonIo {
         let inputs = [pose_ref, pose_ref_dot, pose_ref_ddot, length, p_a, p_b];
         // Saturated at the controller's own u_max, at most the largest u_max accepted:
         // the same range as the plant's input `u`.
-        let (_, u_limit) = hydraulic_range("u_max");
+        let u_limit = HYDRAULIC.u_max.max;
         let u = d.real_array("u", 6, |k| {
             Spec::discrete_output()
                 .unit(V)
@@ -132,9 +131,10 @@ impl CommonIo {
         });
 
         let geometry = GeometryIo::declare(d);
+        let s = HYDRAULIC;
         let hydraulics = HydraulicIo::declare(
             d,
-            &["A1", "A2", "p_s", "E", "rho", "V_0A", "V_0B", "C_d", "w", "k_0", "u_max", "C_ip", "C_ep"],
+            &[s.a1, s.a2, s.p_s, s.bulk_modulus, s.rho, s.v_0a, s.v_0b, s.c_d, s.w, s.k_0, s.u_max, s.c_ip, s.c_ep],
             "Controller's nominal value",
         );
         let h = HydraulicParams::default();
@@ -205,66 +205,49 @@ impl CommonIo {
     }
 }
 
-/// The nominal friction parameters (PDFC, TFL), under the plant's names.
-pub struct FrictionIo {
-    f_c: RealVar,
-    f_s: RealVar,
-    v_s: RealVar,
-    v_eps: RealVar,
-    b: RealVar,
-}
+/// The nominal friction parameters (PDFC, TFL): the plant's specs (names, units, ranges,
+/// defaults), each described as the controller's nominal value.
+pub struct FrictionIo(HydraulicIo);
 
 impl FrictionIo {
     pub fn declare(d: &mut Declarations) -> Self {
-        let h = HydraulicParams::default();
-        let mut p = |name: &str, start: f64, unit, what: &str| d.real(name, Spec::parameter(start).unit(unit).min(0.0).describe(what));
-        FrictionIo {
-            f_c: p("F_c", h.f_c, units::N, "Nominal Coulomb friction"),
-            f_s: p("F_s", h.f_s, units::N, "Nominal static friction"),
-            v_s: p("v_s", h.v_s, units::M_PER_S, "Nominal Stribeck velocity"),
-            v_eps: p("v_eps", h.v_eps, units::M_PER_S, "Velocity scale of the tanh smoothing the Coulomb sign"),
-            b: p("b", h.b, units::N_S_PER_M, "Nominal viscous friction"),
-        }
+        let s = HYDRAULIC;
+        FrictionIo(HydraulicIo::declare_described(
+            d,
+            &[
+                (s.f_c, "Nominal Coulomb friction"),
+                (s.f_s, "Nominal static friction"),
+                (s.v_s, "Nominal Stribeck velocity"),
+                (s.v_eps, s.v_eps.description),
+                (s.b, "Nominal viscous friction"),
+            ],
+        ))
     }
 
+    /// The declared values over the plant's defaults, checked as the plant checks them.
     pub fn friction(&self, values: &Values) -> Result<Friction, ModelError> {
-        let f = Friction {
-            f_c: values.get(self.f_c),
-            f_s: values.get(self.f_s),
-            v_s: values.get(self.v_s),
-            v_eps: values.get(self.v_eps),
-            b: values.get(self.b),
-        };
-        positive("v_s", f.v_s)?;
-        positive("v_eps", f.v_eps)?;
-        Ok(f)
+        let p = self.0.read(values, HydraulicParams::default().stroke);
+        p.validate().map_err(hydraulic_error)?;
+        Ok(Friction::new(&p))
     }
 }
 
-/// One control law as an FMU sees it.
-pub trait Law: Clone + Sized + 'static {
+/// A control law as an FMU: what it declares beyond the common interface, and how it is
+/// built from the values. Implemented on the law itself (`control::Aflc`, …); the FMU is
+/// [`Controller<L>`], listed once in the registry `models::CONTROLLERS`.
+pub trait ControllerModel: ControlLaw + Clone + Send + Sized + 'static {
     /// The law's own parameters and diagnostic outputs.
     type Io: Send + Sync + 'static;
-    type Memory: Clone + std::fmt::Debug + Serialize + DeserializeOwned;
     const INFO: ModelInfo;
 
     /// Declared after the common interface.
     fn declare(d: &mut Declarations, common: &CommonIo) -> Self::Io;
     fn build(io: &Self::Io, common: CommonParams, values: &Values) -> Result<Self, ModelError>;
-    fn memory_at_rest(&self, m: &Measurement) -> Result<Self::Memory, ControlError>;
-    /// One sample: the command and the next memory; writes the law's own diagnostics.
-    fn sample(
-        &self,
-        io: &Self::Io,
-        values: &mut Values,
-        memory: &Self::Memory,
-        time: f64,
-        reference: &Reference,
-        m: &Measurement,
-    ) -> Result<(Command, Self::Memory), ControlError>;
+    /// Writes the law's own diagnostics of one sample (beyond `u`, `length_ref`, `e`).
+    fn write_diagnostics(_io: &Self::Io, _values: &mut Values, _output: &Self::Output) {}
 }
 
-pub struct ControllerIo<L: Law> {
+pub struct ControllerIo<L: ControllerModel> {
     pub common: CommonIo,
     pub law: L::Io,
 }
@@ -295,17 +278,17 @@ pub struct ControllerIo<L: Law> {
 /// diagnostics are computed from the inputs held, as after any sample.
 #[derive(Clone, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct Controller<L: Law> {
+pub struct Controller<L: ControllerModel> {
     memory: Option<L::Memory>,
     #[serde(skip)]
     law: Option<L>,
 }
 
-fn build<L: Law>(io: &ControllerIo<L>, values: &Values) -> Result<L, ModelError> {
+fn build<L: ControllerModel>(io: &ControllerIo<L>, values: &Values) -> Result<L, ModelError> {
     L::build(&io.law, io.common.params(values)?, values)
 }
 
-impl<L: Law> Controller<L> {
+impl<L: ControllerModel> Controller<L> {
     /// The memory of the previous sample, or, before the first one, the memory at rest
     /// at the inputs held now (see the type's docs).
     fn memory_or_rest(&self, law: &L, io: &ControllerIo<L>, values: &Values) -> Result<L::Memory, ModelError> {
@@ -331,15 +314,16 @@ impl<L: Law> Controller<L> {
     ) -> Result<L::Memory, ModelError> {
         let reference = io.common.reference(values);
         let m = io.common.measurement(values);
-        let (command, next) = law
-            .sample(&io.law, values, memory, time, &reference, &m)
+        let (output, next) = law
+            .compute(memory, time, &reference, &m)
             .map_err(|e| ModelError::discard(format!("{} at t = {time} s: {e}", L::INFO.model_identifier)))?;
-        io.common.write(values, &command);
+        L::write_diagnostics(&io.law, values, &output);
+        io.common.write(values, output.command());
         Ok(next)
     }
 }
 
-impl<L: Law> Model for Controller<L> {
+impl<L: ControllerModel> Model for Controller<L> {
     type Io = ControllerIo<L>;
     const INFO: ModelInfo = L::INFO;
 
@@ -446,24 +430,26 @@ without forward kinematics), the step is discarded with a message.</p>"#
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::fmi::logging::NoSink;
     use crate::fmi2::Definition;
-    use crate::models::{Aflc, Pdfc, Tfl};
+    use crate::models::CONTROLLERS;
 
-    /// The timing contract on the model, for each law: `update_outputs` gives the command for
+    /// The timing contract on the model of law `L`: `update_outputs` gives the command for
     /// the inputs just set without touching the memory (asking twice, or asking and then
-    /// stepping, gives the same numbers), and `do_step` commits it, so the next sample uses it.
-    fn timing_contract<M: Model<Io = ControllerIo<L>>, L: Law>() {
-        let def = Definition::<M>::new();
+    /// stepping, gives the same numbers), and `do_step` commits it, so the next sample uses
+    /// it. Run for every entry of the registry (`ControllerEntry::check_timing`).
+    pub(crate) fn timing_contract<L: ControllerModel>() {
+        type M<L> = Controller<L>;
+        let def = Definition::<M<L>>::new();
         let io = &def.io;
         let log = Logger::new(Box::new(NoSink), false);
         let mut values = Values::from_start(&def.variables);
-        let mut model = M::initialize(io, &mut values, 0.0, &log).unwrap();
+        let mut model = M::<L>::initialize(io, &mut values, 0.0, &log).unwrap();
         // Unconnected at the start values (the plant's home at rest): a benign command.
         let u0 = values.array::<6>(io.common.u);
-        assert!(u0.iter().all(|u| u.abs() < 0.05), "{} at home: {u0:?}", M::INFO.model_identifier);
+        assert!(u0.iter().all(|u| u.abs() < 0.05), "{} at home: {u0:?}", L::INFO.model_identifier);
         let mut t = 0.0;
         model.do_step(io, &mut values, t, 1e-3, &log).unwrap();
         t += 1e-3;
@@ -494,26 +480,25 @@ mod tests {
 
     #[test]
     fn update_outputs_does_not_commit_and_do_step_sends_the_same_command() {
-        timing_contract::<Aflc, crate::models::aflc::AflcLaw>();
-        timing_contract::<Pdfc, crate::models::pdfc::PdfcLaw>();
-        timing_contract::<Tfl, crate::models::tfl::TflLaw>();
+        assert!(CONTROLLERS.len() >= 3);
+        for c in CONTROLLERS {
+            (c.check_timing)();
+        }
     }
 
     #[test]
-    fn the_three_controllers_share_the_interface_names() {
-        fn names<M: Model>() -> Vec<String> {
-            Definition::<M>::new().variables.into_iter().map(|v| v.name).collect()
-        }
+    fn every_controller_shares_the_interface_names() {
         let contract: Vec<String> = ["pose_ref", "pose_ref_dot", "pose_ref_ddot", "length", "pA", "pB", "u", "length_ref", "e"]
             .iter()
             .flat_map(|n| (1..=6).map(move |k| format!("{n}[{k}]")))
             .chain(["R_u", "R_d", "alpha_u", "alpha_d", "z_a", "l0", "stroke"].map(String::from))
             .collect();
-        for all in [names::<Aflc>(), names::<Pdfc>(), names::<Tfl>()] {
+        for c in CONTROLLERS {
+            let all: Vec<String> = (c.variables)().into_iter().map(|v| v.name).collect();
             // Same names, same order (so also the same value references).
-            assert_eq!(all[..contract.len() - 7], contract[..contract.len() - 7]);
+            assert_eq!(all[..contract.len() - 7], contract[..contract.len() - 7], "{}", c.name);
             for name in &contract {
-                assert!(all.contains(name), "{name} missing");
+                assert!(all.contains(name), "{}: {name} missing", c.name);
             }
         }
     }

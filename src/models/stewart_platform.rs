@@ -10,9 +10,10 @@ use crate::fmi::{ContinuousStates, Declarations, DefaultExperiment, Logger, Mode
 use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
 use crate::physics::mechanics::{pose_dot, Geometry, PoseState};
 
-use super::parameters::{hydraulic_error, hydraulic_range, mechanics_error, parameter_error, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo};
+use super::parameters::{hydraulic_error, mechanics_error, parameter_error, plant_hydraulics, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo, HYDRAULIC};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
-use crate::physics::plant::{component_name, Actuation, Flat, Inputs, Observation, Plant, PlantParamError, PlantParams, LEGS, N_STATE, TWIST};
+use crate::physics::hydraulics::LegState;
+use crate::physics::plant::{self, component_name, Actuation, Flat, Inputs, Observation, Plant, PlantParamError, PlantParams, N_LEGS, N_STATE, RIGID};
 
 const DOF: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
 
@@ -54,16 +55,17 @@ fn state_layout() -> Vec<(String, units::Unit, units::Unit, f64)> {
     let nominal = integrator::scales(&Plant::new(&PlantParams::default()).expect("the default plant is valid"));
     (0..N_STATE)
         .map(|k| {
-            let (name, unit, rate) = if k < 3 {
-                (format!("position[{}]", k + 1), M, M_PER_S)
-            } else if k < TWIST {
-                (format!("quaternion[{}]", k - 2), ONE, PER_S)
-            } else if k < TWIST + 3 {
-                (format!("velocity[{}]", k - TWIST + 1), M_PER_S, M_PER_S2)
-            } else if k < LEGS {
-                (format!("omega[{}]", k - TWIST - 2), RAD_PER_S, RAD_PER_S2)
+            let (name, unit, rate) = if plant::POSE.contains(&k) && !plant::QUATERNION.contains(&k) {
+                (format!("position[{}]", k - plant::POSE.start + 1), M, M_PER_S)
+            } else if plant::QUATERNION.contains(&k) {
+                (format!("quaternion[{}]", k - plant::QUATERNION.start + 1), ONE, PER_S)
+            } else if k < plant::TWIST.start + 3 {
+                (format!("velocity[{}]", k - plant::TWIST.start + 1), M_PER_S, M_PER_S2)
+            } else if plant::TWIST.contains(&k) {
+                (format!("omega[{}]", k - plant::TWIST.start - 2), RAD_PER_S, RAD_PER_S2)
             } else {
-                let (leg, j) = ((k - LEGS) / 4 + 1, (k - LEGS) % 4);
+                let (leg, j) = ((k - plant::LEGS.start) / LegState::LEN + 1, (k - plant::LEGS.start) % LegState::LEN);
+                // LegState's order: x_v, ẋ_v, p_A, p_B.
                 let (what, unit, rate) = [("x_v", M, M_PER_S), ("v_v", M_PER_S, M_PER_S2), ("pA", PA, PA_PER_S), ("pB", PA, PA_PER_S)][j];
                 (format!("leg[{leg}].{what}"), unit, rate)
             };
@@ -126,7 +128,7 @@ impl Config {
     }
 }
 
-/// The FMU's internal state: the plant's 37 states, the integrator's step proposal, the
+/// The FMU's internal state: the plant's states, the integrator's step proposal, the
 /// sensor-noise generators and which legs have already hit an end stop.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct StewartPlatform {
@@ -135,9 +137,11 @@ pub struct StewartPlatform {
     plant: Option<Plant>,
     actuation: Actuation,
     settings: Settings,
-    /// Pose and twist (13 numbers) and the legs (24), split for serde.
-    rigid: [f64; 13],
-    legs: [f64; 24],
+    /// The plant's flat state in two parts, for serde (which derives arrays of at most
+    /// 32): pose and twist ([`plant::RIGID`]) and the legs (serialized as the same flat
+    /// numbers: a [`LegState`] is its fields in order).
+    rigid: [f64; RIGID.end - RIGID.start],
+    legs: [LegState; N_LEGS],
     stepper: Stepper,
     length_noise: GaussianNoise,
     pressure_noise: GaussianNoise,
@@ -147,14 +151,16 @@ pub struct StewartPlatform {
 impl StewartPlatform {
     fn flat(&self) -> Flat {
         let mut y = [0.0; N_STATE];
-        y[..LEGS].copy_from_slice(&self.rigid);
-        y[LEGS..].copy_from_slice(&self.legs);
+        y[RIGID].copy_from_slice(&self.rigid);
+        for (i, leg) in self.legs.iter().enumerate() {
+            plant::set_leg_state(&mut y, i, leg);
+        }
         y
     }
 
     fn store(&mut self, y: &Flat) {
-        self.rigid.copy_from_slice(&y[..LEGS]);
-        self.legs.copy_from_slice(&y[LEGS..]);
+        self.rigid.copy_from_slice(&y[RIGID]);
+        self.legs = std::array::from_fn(|i| plant::leg_state(y, i));
     }
 
     /// The plant (rebuilt after an FMU state was deserialized: only parameters are stored).
@@ -192,12 +198,11 @@ impl StewartPlatform {
         let mut p_a = [0.0; 6];
         let mut p_b = [0.0; 6];
         let mut spool = [0.0; 6];
-        for i in 0..6 {
+        for (i, leg) in s.legs.iter().enumerate() {
             length[i] = self.length_noise.measure(obs.lengths[i]);
-            let leg = &y[LEGS + 4 * i..LEGS + 4 * i + 4];
-            p_a[i] = self.pressure_noise.measure(leg[2]);
-            p_b[i] = self.pressure_noise.measure(leg[3]);
-            spool[i] = leg[0] / xv_max;
+            p_a[i] = self.pressure_noise.measure(leg.p_a);
+            p_b[i] = self.pressure_noise.measure(leg.p_b);
+            spool[i] = leg.x_v / xv_max;
         }
         let all: [(&str, &[f64]); 8] = [
             ("length", &length),
@@ -287,7 +292,7 @@ noise if its standard deviation is set).</p>"#,
         // command up to the largest `u_max` accepted (the model saturates at the actual
         // `u_max`); a leg force up to the largest A1 p_s; an external wrench up to ten
         // such leg forces, its torques at the largest joint radius (100 m).
-        let (_, u_limit) = hydraulic_range("u_max");
+        let u_limit = HYDRAULIC.u_max.max;
         let force_limit = largest_leg_force();
         let u = d.real_array("u", 6, |k| {
             Spec::input(0.0)
@@ -336,7 +341,7 @@ noise if its standard deviation is set).</p>"#,
             ),
             geometry: GeometryIo::declare(d),
             mass: MassIo::declare(d),
-            hydraulic: HydraulicIo::declare(d, &HydraulicIo::all_names(), ""),
+            hydraulic: HydraulicIo::declare(d, &plant_hydraulics(), ""),
             pose_start: d.real_array("pose_start", 6, |k| {
                 let limit = if k < 3 { 10.0 } else { std::f64::consts::PI };
                 p(0.0, pose(k), -limit, limit, &format!("Initial pose (at rest, statically held), {}", DOF[k]))
@@ -398,8 +403,8 @@ noise if its standard deviation is set).</p>"#,
             plant: Some(plant),
             actuation,
             settings,
-            rigid: [0.0; 13],
-            legs: [0.0; 24],
+            rigid: [0.0; RIGID.end - RIGID.start],
+            legs: [LegState::default(); N_LEGS],
             stepper: Stepper::default(),
             // Two independent streams, so switching one noise on leaves the other unchanged.
             length_noise: GaussianNoise::new(seed.wrapping_mul(2), v(io.sigma_length)),

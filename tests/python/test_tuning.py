@@ -4,13 +4,9 @@ penalties, and a tiny search on a LocalCluster that cannot end worse than the de
 from __future__ import annotations
 
 import math
-import pathlib
-import sys
 
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "python"))
 
 from stewart_cosim import ssp  # noqa: E402
 from stewart_cosim import tuning as T  # noqa: E402
@@ -53,7 +49,7 @@ def test_the_objective_is_the_worst_lag_with_penalties():
 
 
 def _sweep(gain, steady=True):
-    return {"dof": "surge", "frequency": 10.0, "gain_db": gain, "lag_deg": 30.0, "steady": steady}
+    return {"seed": -1, "dof": "surge", "frequency": 10.0, "gain_db": gain, "lag_deg": 30.0, "steady": steady}
 
 
 def test_a_resonance_peak_beyond_the_limit_is_penalized_and_an_unsteady_sweep_run_counts():
