@@ -6,7 +6,8 @@
 #     libc, and qemu-user to run it; installed if missing).
 # Then every FMU is packaged again with them (target/fmu3/*.fmu; target/fmu/*.fmu keep
 # linux64 + win64). tests/python/test_fmi3_platforms.py, in the pytest run, runs the FMI 3.0
-# C harness on x86_64 and under qemu-aarch64 and compares the two bit for bit.
+# C harness on x86_64, under qemu-aarch64 (bit for bit) and under wine (to 1e-9; the wine
+# prefix is test-windows.sh's).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/cross-env.sh

@@ -1,9 +1,11 @@
-/* A minimal FMI 3.0 Co-Simulation master in C, built twice from this one source: with
- * gcc for this x86_64 Linux host and with aarch64-linux-gnu-gcc, run under qemu-aarch64
- * against binaries/aarch64-linux. The two runs' rows are compared (tests/python/
- * test_fmi3_platforms.py). Plain C on the C ABI, through dlopen/dlsym, as a tool on that
- * platform imports the FMUs; the few FMI 3.0 types are declared here (their C types are
- * fixed by the standard: fmi3Status an enum, fmi3Boolean a bool, fmi3Float64 a double).
+/* A minimal FMI 3.0 Co-Simulation master in C, built three times from this one source:
+ * with gcc for this x86_64 Linux host, with aarch64-linux-gnu-gcc (run under qemu-aarch64
+ * against binaries/aarch64-linux) and with mingw-w64 (run under wine against
+ * binaries/x86_64-windows). The runs' rows are compared (tests/python/
+ * test_fmi3_platforms.py). Plain C on the C ABI, through dlopen/dlsym or
+ * LoadLibrary/GetProcAddress, as a tool on that platform imports the FMUs; the few FMI
+ * 3.0 types are declared here (their C types are fixed by the standard: fmi3Status an
+ * enum, fmi3Boolean a bool, fmi3Float64 a double).
  *
  *   harness3 PLAN OUT
  *
@@ -16,12 +18,23 @@
  * Then the FMU-state round trip: the state serialized at mid-run and deserialized, the
  * second half must repeat bit for bit. Exit status 0 when every check holds.
  */
-#include <dlfcn.h>
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#ifdef _WIN32
+#include <windows.h>
+static void *open_library(const char *path) { return (void *)LoadLibraryA(path); }
+static void *symbol(void *lib, const char *name) { return (void *)GetProcAddress((HMODULE)lib, name); }
+static const char *load_error(void) { return "LoadLibrary failed"; }
+#else
+#include <dlfcn.h>
+static void *open_library(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
+static void *symbol(void *lib, const char *name) { return dlsym(lib, name); }
+static const char *load_error(void) { return dlerror(); }
+#endif
 
 typedef void *fmi3Instance;
 typedef void *fmi3FMUState;
@@ -76,7 +89,7 @@ static void check(fmi3Status status, const char *what, const char *id) {
 }
 
 static void *need(void *lib, const char *name) {
-    void *f = dlsym(lib, name);
+    void *f = symbol(lib, name);
     if (!f) {
         fprintf(stderr, "FAIL: %s not exported\n", name);
         exit(2);
@@ -85,9 +98,9 @@ static void *need(void *lib, const char *name) {
 }
 
 static void load(Fmu *f, const char *id, const char *token, const char *library) {
-    void *lib = dlopen(library, RTLD_NOW | RTLD_LOCAL);
+    void *lib = open_library(library);
     if (!lib) {
-        fprintf(stderr, "FAIL: dlopen %s: %s\n", library, dlerror());
+        fprintf(stderr, "FAIL: loading %s: %s\n", library, load_error());
         exit(2);
     }
     snprintf(f->id, sizeof f->id, "%s", id);

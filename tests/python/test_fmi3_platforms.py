@@ -1,18 +1,19 @@
 """The FMI 3.0 FMUs' other platforms: binaries/aarch64-linux run under qemu-aarch64, and
-binaries/x86_64-windows present.
+binaries/x86_64-windows under wine.
 
 `scripts/test-fmi3-platforms.sh` (part of scripts/test.sh) cross-builds and packages them;
 here the project's FMI 3.0 C harness (tests/fmi3/harness3.c), compiled natively and with
 aarch64-linux-gnu-gcc, runs the closed loop Trajectory -> PDFC -> StewartPlatform (roll, 1 s
 at 1 ms, with an FMU-state round trip at mid-run) on each platform's libraries, extracted
-from the packaged FMUs: the aarch64 run must equal the x86_64 one bit for bit (the same
-Rust code, IEEE arithmetic, and Rust's own libm-free float formatting; what differs on
-Windows, msvcrt's transcendentals, does not exist here). Where the cross toolchain or the
-aarch64 binaries are absent the test skips, saying so.
+from the packaged FMUs: the aarch64 run must equal the x86_64 one bit for bit (PLATFORMS:
+the same was seen with the FMI 2.0 harness), the Windows run to 1e-9 of each quantity's
+size (the DLL's sin/exp/pow come from msvcrt; tests/windows' bound). Where a cross
+toolchain, wine or the binaries are absent the test skips, saying so.
 """
 
 from __future__ import annotations
 
+import os
 import pathlib
 import shutil
 import subprocess
@@ -29,6 +30,10 @@ LOOP = ["Trajectory", "PDFC", "StewartPlatform"]
 SYSROOT = pathlib.Path("/usr/aarch64-linux-gnu")
 
 
+WINE = pathlib.Path("/usr/lib/wine/wine64")
+WINE_PREFIX = h.REPO / "target" / "wine-test" / "prefix"  # scripts/test-windows.sh makes it
+
+
 def extract(tmp: pathlib.Path, platform: str) -> dict[str, tuple[str, str, dict]]:
     """{id: (token, library path, variables by name)} for the loop's FMUs on `platform`."""
     from fmpy import read_model_description
@@ -37,14 +42,16 @@ def extract(tmp: pathlib.Path, platform: str) -> dict[str, tuple[str, str, dict]
     for name in LOOP:
         path = FMU3_DIR / f"{name}.fmu"
         md = read_model_description(str(path))
-        member = f"binaries/{platform}/{name}.so"
+        member = f"binaries/{platform}/{name}.{'dll' if 'windows' in platform else 'so'}"
         with zipfile.ZipFile(path) as z:
             if member not in z.namelist():
                 pytest.skip(f"{path} has no {member}: scripts/test-fmi3-platforms.sh builds and packages it")
-            target = tmp / platform / f"{name}.so"
+            target = tmp / platform / pathlib.PurePath(member).name
             target.parent.mkdir(parents=True, exist_ok=True)
             target.write_bytes(z.read(member))
-        out[name] = (md.instantiationToken, str(target), {v.name: v for v in md.modelVariables})
+        # Under wine the library is a Windows path on the Z: drive (the host's root).
+        library = "Z:" + str(target).replace("/", "\\") if "windows" in platform else str(target)
+        out[name] = (md.instantiationToken, library, {v.name: v for v in md.modelVariables})
     return out
 
 
@@ -80,14 +87,15 @@ def plan(fmus: dict, path: pathlib.Path) -> pathlib.Path:
 
 
 def compile_harness(cc: str, out: pathlib.Path) -> pathlib.Path:
-    done = subprocess.run([cc, "-std=c11", "-O2", "-Wall", "-Werror", "-o", str(out), str(HARNESS), "-ldl"],
+    libs = [] if "mingw" in cc else ["-ldl"]
+    done = subprocess.run([cc, "-std=c11", "-O2", "-Wall", "-Werror", "-o", str(out), str(HARNESS), *libs],
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     return out
 
 
-def run(command: list[str], plan_path: pathlib.Path, out: pathlib.Path) -> np.ndarray:
-    done = subprocess.run([*command, str(plan_path), str(out)], capture_output=True, text=True, timeout=600)
+def run(command: list[str], plan_path: pathlib.Path, out: pathlib.Path, env: dict | None = None) -> np.ndarray:
+    done = subprocess.run([*command, str(plan_path), str(out)], capture_output=True, text=True, timeout=600, env=env)
     assert done.returncode == 0, done.stdout + done.stderr
     assert "0 failures" in done.stdout, done.stdout
     return np.loadtxt(out, delimiter=",")
@@ -137,3 +145,21 @@ def test_the_fmi3_fmus_carry_the_windows_dll():
         if f"binaries/x86_64-windows/{name}.dll" not in names:
             pytest.skip(f"{path} has no binaries/x86_64-windows: scripts/test-fmi3-platforms.sh packages it")
         assert f"binaries/x86_64-linux/{name}.so" in names
+
+
+def test_the_x86_64_windows_dlls_under_wine_equal_linux_to_1e_9(native, tmp_path):
+    cc = shutil.which("x86_64-w64-mingw32-gcc")
+    if cc is None or not WINE.is_file() or not (WINE_PREFIX / "system.reg").is_file():
+        pytest.skip("mingw-w64, wine64 or the test's wine prefix (target/wine-test/prefix) is absent: "
+                    "scripts/test-windows.sh installs and makes them")
+    fmus = extract(tmp_path, "x86_64-windows")
+    harness = compile_harness(cc, tmp_path / "harness3.exe")
+    env = dict(os.environ, WINEPREFIX=str(WINE_PREFIX), WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=")
+    out = tmp_path / "rows.csv"
+    plan_path = plan(fmus, tmp_path / "loop.plan")
+    rows = run([str(WINE), str(harness)], plan_path, out, env=env)
+    assert rows.shape == native.shape
+    scale = np.maximum(np.abs(native).max(axis=0), 1e-300)
+    worst = float((np.abs(rows - native) / scale).max())
+    print(f"\nx86_64-windows under wine vs x86_64-linux: worst difference {worst:.1e} of each quantity's size")
+    assert worst <= 1e-9
