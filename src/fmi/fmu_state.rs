@@ -12,7 +12,8 @@ use serde::{de::DeserializeOwned, Serialize};
 
 const MAGIC: &[u8; 8] = b"STEWFMU\0";
 /// Bump when the snapshot layout changes; older states are then refused.
-pub const FORMAT_VERSION: u16 = 1;
+/// 2: the snapshot records its interface type (Co-Simulation or Model Exchange) first.
+pub const FORMAT_VERSION: u16 = 2;
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum StateError {
