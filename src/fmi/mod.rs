@@ -7,14 +7,15 @@
 //! model that is initialized and then advanced, and opaque FMU states; they differ
 //! in the state machine (which call is legal when, and when a variable may be set),
 //! the C API and the XML schema. So this module holds the first kind, and an FMI
-//! version's layer (today [`crate::fmi2`]; FMI 3.0 and Model Exchange beside it)
-//! holds the second and reuses everything here unchanged:
+//! version's layer ([`crate::fmi2`], and [`crate::fmi3`] beside it) holds the
+//! second and reuses everything here unchanged:
 //!
 //! - [`variables`]: the table a model declares its variables in, once, and the
 //!   per-type value store.
 //! - [`units`]: SI units with their base exponents and display units.
 //! - [`logging`]: log categories and the logger the models and instances write through.
 //! - [`fmu_state`]: the byte format of serialized FMU states (version, GUID, CRC).
+//! - [`xml`]: the pieces of `modelDescription.xml` both versions' schemas spell alike.
 //! - [`instance_core`]: the steps of an instance that hold in every FMI version: the trial
 //!   step that keeps the last good state on failure, parameters tried on copies so a
 //!   rejected set stores nothing, and the recomputation of direct-feedthrough outputs.
@@ -27,6 +28,7 @@ pub mod fmu_state;
 pub mod logging;
 pub mod units;
 pub mod variables;
+pub mod xml;
 
 use serde::{de::DeserializeOwned, Serialize};
 

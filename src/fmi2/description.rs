@@ -7,22 +7,17 @@
 
 use serde::Serialize;
 
-use crate::fmi::logging::Category;
-use crate::fmi::units::Unit;
-use crate::fmi::variables::{Causality, Initial, Start, VarType, Variability, Variable};
+use crate::fmi::variables::{Causality, Initial, Start, VarType, Variable};
+use crate::fmi::xml::{
+    causality_name, initial_name, real, units_used, variability_name, DefaultExperimentXml, LogCategories,
+    UnitDefinitions,
+};
 use crate::fmi::Model;
 
 const GENERATION_TOOL: &str = concat!("stewart ", env!("CARGO_PKG_VERSION"), " (Rust FMI 2.0 CS layer)");
 
 /// Namespace for the GUIDs of this project's FMUs (a fixed, arbitrary UUID).
 const GUID_NAMESPACE: uuid::Uuid = uuid::uuid!("6f1d3c2a-8b47-4e0c-9a55-3e0d51e2f0b1");
-
-/// Numbers as the XML shows them: shortest round-trip form, exponent for the
-/// very small and very large.
-fn real(x: f64) -> String {
-    let a = x.abs();
-    if a == 0.0 || (1e-4..1e15).contains(&a) { format!("{x}") } else { format!("{x:e}") }
-}
 
 #[derive(Serialize)]
 #[serde(rename = "fmiModelDescription")]
@@ -107,72 +102,6 @@ struct ModelExchange {
     can_serialize_fmu_state: bool,
     #[serde(rename = "@providesDirectionalDerivative")]
     provides_directional_derivative: bool,
-}
-
-#[derive(Serialize)]
-struct UnitDefinitions {
-    #[serde(rename = "Unit")]
-    units: Vec<UnitXml>,
-}
-
-#[derive(Serialize)]
-struct UnitXml {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "BaseUnit")]
-    base_unit: BaseUnitXml,
-    #[serde(rename = "DisplayUnit")]
-    display_units: Vec<DisplayUnitXml>,
-}
-
-#[derive(Serialize)]
-struct BaseUnitXml {
-    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
-    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
-    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
-    #[serde(rename = "@A", skip_serializing_if = "is_zero")]
-    a: i32,
-    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
-    rad: i32,
-}
-
-fn is_zero(x: &i32) -> bool {
-    *x == 0
-}
-
-#[derive(Serialize)]
-struct DisplayUnitXml {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@factor")]
-    factor: String,
-}
-
-#[derive(Serialize)]
-struct LogCategories {
-    #[serde(rename = "Category")]
-    categories: Vec<CategoryXml>,
-}
-
-#[derive(Serialize)]
-struct CategoryXml {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@description")]
-    description: &'static str,
-}
-
-#[derive(Serialize)]
-struct DefaultExperimentXml {
-    #[serde(rename = "@startTime")]
-    start_time: String,
-    #[serde(rename = "@stopTime")]
-    stop_time: String,
-    #[serde(rename = "@stepSize")]
-    step_size: String,
 }
 
 #[derive(Serialize)]
@@ -272,34 +201,6 @@ struct UnknownXml {
     dependencies: Option<String>,
 }
 
-fn causality_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
-}
-
-fn variability_name(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial_name(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
-}
-
 fn type_element(v: &Variable) -> TypeElement {
     match v.var_type {
         VarType::Real => TypeElement::Real(RealXml {
@@ -335,17 +236,6 @@ fn type_element(v: &Variable) -> TypeElement {
             },
         }),
     }
-}
-
-/// The units the variables use, each once, in order of first use.
-pub fn units_used(variables: &[Variable]) -> Vec<Unit> {
-    let mut units: Vec<Unit> = Vec::new();
-    for u in variables.iter().filter_map(|v| v.unit) {
-        if !units.iter().any(|known| known.name == u.name) {
-            units.push(u);
-        }
-    }
-    units
 }
 
 fn model_structure(variables: &[Variable]) -> ModelStructure {
@@ -455,31 +345,9 @@ pub fn model_description<M: Model>(variables: &[Variable]) -> (String, String) {
             can_serialize_fmu_state: true,
             provides_directional_derivative: false,
         },
-        unit_definitions: UnitDefinitions {
-            units: units_used(variables)
-                .into_iter()
-                .map(|u| UnitXml {
-                    name: u.name,
-                    base_unit: BaseUnitXml { kg: u.base.kg, m: u.base.m, s: u.base.s, a: u.base.a, rad: u.base.rad },
-                    display_units: u
-                        .display
-                        .iter()
-                        .map(|d| DisplayUnitXml { name: d.name, factor: real(d.factor) })
-                        .collect(),
-                })
-                .collect(),
-        },
-        log_categories: LogCategories {
-            categories: Category::ALL
-                .iter()
-                .map(|c| CategoryXml { name: c.name(), description: c.description() })
-                .collect(),
-        },
-        default_experiment: DefaultExperimentXml {
-            start_time: real(info.default_experiment.start_time),
-            stop_time: real(info.default_experiment.stop_time),
-            step_size: real(info.default_experiment.step_size),
-        },
+        unit_definitions: UnitDefinitions::of(units_used(variables)),
+        log_categories: LogCategories::all(),
+        default_experiment: DefaultExperimentXml::of(&info.default_experiment),
         model_variables: ModelVariables {
             variables: variables
                 .iter()

@@ -7,22 +7,17 @@
 use serde::Serialize;
 
 use super::Layout;
-use crate::fmi::logging::Category;
-use crate::fmi::variables::{Causality, Initial, Start, VarType, Variability, Variable};
+use crate::fmi::variables::{Causality, Initial, Start, VarType, Variable};
+use crate::fmi::xml::{
+    causality_name, initial_name, real, units_used, variability_name, DefaultExperimentXml, LogCategories,
+    UnitDefinitions,
+};
 use crate::fmi::Model;
-use crate::fmi2::description::units_used;
 
 const GENERATION_TOOL: &str = concat!("stewart ", env!("CARGO_PKG_VERSION"), " (Rust FMI 3.0 layer)");
 
 /// Namespace for the instantiation tokens (a fixed, arbitrary UUID, not FMI 2.0's).
 const TOKEN_NAMESPACE: uuid::Uuid = uuid::uuid!("2b0f3c9e-5d1a-4e8b-a7c6-93f4e1d2b0a8");
-
-/// Numbers as the XML shows them: shortest round-trip form, exponent for the very
-/// small and very large (the FMI 2.0 writer's rule).
-fn real(x: f64) -> String {
-    let a = x.abs();
-    if a == 0.0 || (1e-4..1e15).contains(&a) { format!("{x}") } else { format!("{x:e}") }
-}
 
 #[derive(Serialize)]
 #[serde(rename = "fmiModelDescription")]
@@ -99,72 +94,6 @@ struct ModelExchange {
     /// Needed: it is where the model warns about a leg reaching its end stop.
     #[serde(rename = "@needsCompletedIntegratorStep")]
     needs_completed_integrator_step: bool,
-}
-
-#[derive(Serialize)]
-struct UnitDefinitions {
-    #[serde(rename = "Unit")]
-    units: Vec<UnitXml>,
-}
-
-#[derive(Serialize)]
-struct UnitXml {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "BaseUnit")]
-    base_unit: BaseUnitXml,
-    #[serde(rename = "DisplayUnit")]
-    display_units: Vec<DisplayUnitXml>,
-}
-
-#[derive(Serialize)]
-struct BaseUnitXml {
-    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
-    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
-    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
-    #[serde(rename = "@A", skip_serializing_if = "is_zero")]
-    a: i32,
-    #[serde(rename = "@rad", skip_serializing_if = "is_zero")]
-    rad: i32,
-}
-
-fn is_zero(x: &i32) -> bool {
-    *x == 0
-}
-
-#[derive(Serialize)]
-struct DisplayUnitXml {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@factor")]
-    factor: String,
-}
-
-#[derive(Serialize)]
-struct LogCategories {
-    #[serde(rename = "Category")]
-    categories: Vec<CategoryXml>,
-}
-
-#[derive(Serialize)]
-struct CategoryXml {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@description")]
-    description: &'static str,
-}
-
-#[derive(Serialize)]
-struct DefaultExperimentXml {
-    #[serde(rename = "@startTime")]
-    start_time: String,
-    #[serde(rename = "@stopTime")]
-    stop_time: String,
-    #[serde(rename = "@stepSize")]
-    step_size: String,
 }
 
 #[derive(Serialize)]
@@ -256,34 +185,6 @@ struct Unknown {
     value_reference: u32,
     #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
     dependencies: Option<String>,
-}
-
-fn causality_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
-}
-
-fn variability_name(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial_name(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
 }
 
 /// The description of an array: the elements' common text before their last ", "
@@ -455,24 +356,9 @@ pub fn model_description<M: Model>(variables: &[Variable], layout: &Layout) -> (
             can_return_early_after_intermediate_update: false,
             has_event_mode: false,
         },
-        unit_definitions: UnitDefinitions {
-            units: units
-                .into_iter()
-                .map(|u| UnitXml {
-                    name: u.name,
-                    base_unit: BaseUnitXml { kg: u.base.kg, m: u.base.m, s: u.base.s, a: u.base.a, rad: u.base.rad },
-                    display_units: u.display.iter().map(|d| DisplayUnitXml { name: d.name, factor: real(d.factor) }).collect(),
-                })
-                .collect(),
-        },
-        log_categories: LogCategories {
-            categories: Category::ALL.iter().map(|c| CategoryXml { name: c.name(), description: c.description() }).collect(),
-        },
-        default_experiment: DefaultExperimentXml {
-            start_time: real(info.default_experiment.start_time),
-            stop_time: real(info.default_experiment.stop_time),
-            step_size: real(info.default_experiment.step_size),
-        },
+        unit_definitions: UnitDefinitions::of(units),
+        log_categories: LogCategories::all(),
+        default_experiment: DefaultExperimentXml::of(&info.default_experiment),
         model_variables: ModelVariables { variables: model_variables },
         model_structure: model_structure(variables, layout),
     };
