@@ -13,23 +13,18 @@ Required: leg lengths within 1 um and chamber pressures within 0.1 % over 1 s,
   at each sample (the command is piecewise constant, a discontinuity CVode must not
   step across).
 
-Then the Compliance Checker (``-k me``) and ``fmpy validate`` on the packaged FMU.
+Then ``fmpy validate`` on the packaged FMU (the Compliance Checker's ``-k me`` run is in
+test_third_party_masters.py, with its other runs).
 The figures are printed (``pytest -s``) for the report.
 """
 
 from __future__ import annotations
-
-import pathlib
-import re
-import subprocess
 
 import numpy as np
 import pytest
 
 import fmu_harness as h
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-FMUCHECK = REPO.parent / "shared" / "tools" / "fmucheck" / "fmuCheck.linux64"
 PLANT = h.FMU_DIR / "StewartPlatform.fmu"
 LEGS = range(1, 7)
 LENGTHS = [f"length[{k}]" for k in LEGS]
@@ -188,20 +183,6 @@ def test_model_exchange_equals_co_simulation_on_the_roll_test_under_a_p_loop(pla
     print(f"\nroll test under a P loop, 1 s: max |dl| = {dl:.3e} m, max |dp|/p = {dp:.3e} (leg travel {travel:.4f} m)")
     assert dl <= 1e-6
     assert dp <= 1e-3
-
-
-def test_the_compliance_checker_runs_model_exchange_clean(plant, tmp_path):
-    if not FMUCHECK.is_file():
-        pytest.skip(f"{FMUCHECK} is absent: this check runs where ../shared/tools is beside the repository")
-    done = subprocess.run([str(FMUCHECK), "-k", "me", "-h", "1e-4", "-s", "1", "-l", "4", "-o", str(tmp_path / "out.csv"),
-                           str(plant)], capture_output=True, text=True, cwd=tmp_path, timeout=600)
-    log = done.stdout + done.stderr
-    problems = [ln.strip() for ln in log.splitlines() if re.search(r"\[(WARNING|ERROR|FATAL)\]|status:(Warning|Error)", ln)]
-    assert done.returncode == 0, f"fmuCheck exit {done.returncode}: {problems}"
-    assert re.search(r"FMU reported:\s+0 warning\(s\) and error\(s\)", log), problems
-    assert re.search(r"Checker reported:\s+0 Warning\(s\)\s+0 Error\(s\)", log), problems
-    last = (tmp_path / "out.csv").read_text().splitlines()[-1]
-    assert float(last.split(",")[0]) == pytest.approx(1.0)
 
 
 def test_fmpy_validates_the_description_with_both_interfaces(plant):

@@ -115,12 +115,12 @@ def project_fmus():
     return [ssp.FMU_DIR / f"{n}.fmu" for n in (*LOOP_FMUS, *CONTROLLERS)]
 
 
-@pytest.mark.parametrize("fmu", project_fmus(), ids=lambda p: p.stem)
-def test_compliance_checker_reports_nothing(fmu, tmp_path):
+def fmucheck_clean(fmu, tmp_path, *options, stop):
+    """fmuCheck runs `fmu` to `stop` with `options` and neither it nor the FMU reports a
+    warning or an error."""
     checker = tool(FMUCHECK)
-    need(fmu.stem)
-    done = subprocess.run([str(checker), "-h", "1e-3", "-s", "3", "-l", "4", "-o", str(tmp_path / "out.csv"), str(fmu)],
-                          capture_output=True, text=True, cwd=tmp_path, timeout=300)
+    done = subprocess.run([str(checker), *options, "-s", f"{stop:g}", "-l", "4", "-o", str(tmp_path / "out.csv"),
+                           str(fmu)], capture_output=True, text=True, cwd=tmp_path, timeout=600)
     log = done.stdout + done.stderr
     problems = [ln.strip() for ln in log.splitlines() if re.search(r"\[(WARNING|ERROR|FATAL)\]|status:(Warning|Error)", ln)]
     assert done.returncode == 0, f"fmuCheck exit {done.returncode}: {problems}"
@@ -128,7 +128,18 @@ def test_compliance_checker_reports_nothing(fmu, tmp_path):
     assert re.search(r"Checker reported:\s+0 Warning\(s\)\s+0 Error\(s\)", log), problems
     # It ran the FMU to the end (results at its default 500 output points).
     last = (tmp_path / "out.csv").read_text().splitlines()[-1]
-    assert float(last.split(",")[0]) == pytest.approx(3.0)
+    assert float(last.split(",")[0]) == pytest.approx(stop)
+
+
+@pytest.mark.parametrize("fmu", project_fmus(), ids=lambda p: p.stem)
+def test_compliance_checker_reports_nothing(fmu, tmp_path):
+    need(fmu.stem)
+    fmucheck_clean(fmu, tmp_path, "-h", "1e-3", stop=3.0)
+
+
+def test_compliance_checker_runs_the_plant_as_model_exchange_clean(tmp_path):
+    need("StewartPlatform")
+    fmucheck_clean(ssp.FMU_DIR / "StewartPlatform.fmu", tmp_path, "-k", "me", "-h", "1e-4", stop=1.0)
 
 
 # ---------------------------------------------------------------------- OMSimulator
