@@ -162,57 +162,46 @@ fn too_few<M: Model>(instance: &Instance<M>, n_values: usize) -> Status {
     Status::Error
 }
 
-/// `fmi3SetFloat64`: all or nothing, as the engine's set.
-pub fn set_float64<M: Model>(instance: &mut Instance<M>, layout: &Layout, vrs: &[u32], values: &[f64]) -> Status {
-    if let Err(status) = check(instance, Call3::Set) {
+/// A get or set through the table's value references: `call` checked against the
+/// phase, `vrs` expanded to their `n_values` elements, then `access` on the engine.
+fn through_table<M: Model>(
+    instance: &mut Instance<M>,
+    layout: &Layout,
+    call: Call3,
+    vrs: &[u32],
+    n_values: usize,
+    access: impl FnOnce(&mut Instance<M>, &[u32]) -> Status,
+) -> Status {
+    if let Err(status) = check(instance, call) {
         return status;
     }
-    match expand(instance, layout, Call3::Set, vrs, values.len()) {
-        Ok(elements) => instance.set_real(&elements, values),
+    match expand(instance, layout, call, vrs, n_values) {
+        Ok(elements) => access(instance, &elements),
         Err(status) => status,
     }
+}
+
+/// `fmi3SetFloat64`: all or nothing, as the engine's set.
+pub fn set_float64<M: Model>(instance: &mut Instance<M>, layout: &Layout, vrs: &[u32], values: &[f64]) -> Status {
+    through_table(instance, layout, Call3::Set, vrs, values.len(), |i, elements| i.set_real(elements, values))
 }
 
 /// The getters and setters of the other types the table has: scalars only (no Int32,
 /// Boolean or String arrays are declared), so the value references are the table's.
 pub fn get_int32<M: Model>(instance: &mut Instance<M>, layout: &Layout, vrs: &[u32], out: &mut [i32]) -> Status {
-    if let Err(status) = check(instance, Call3::Get) {
-        return status;
-    }
-    match expand(instance, layout, Call3::Get, vrs, out.len()) {
-        Ok(elements) => instance.get_integer(&elements, out),
-        Err(status) => status,
-    }
+    through_table(instance, layout, Call3::Get, vrs, out.len(), |i, elements| i.get_integer(elements, out))
 }
 
 pub fn set_int32<M: Model>(instance: &mut Instance<M>, layout: &Layout, vrs: &[u32], values: &[i32]) -> Status {
-    if let Err(status) = check(instance, Call3::Set) {
-        return status;
-    }
-    match expand(instance, layout, Call3::Set, vrs, values.len()) {
-        Ok(elements) => instance.set_integer(&elements, values),
-        Err(status) => status,
-    }
+    through_table(instance, layout, Call3::Set, vrs, values.len(), |i, elements| i.set_integer(elements, values))
 }
 
 pub fn get_boolean<M: Model>(instance: &mut Instance<M>, layout: &Layout, vrs: &[u32], out: &mut [bool]) -> Status {
-    if let Err(status) = check(instance, Call3::Get) {
-        return status;
-    }
-    match expand(instance, layout, Call3::Get, vrs, out.len()) {
-        Ok(elements) => instance.get_boolean(&elements, out),
-        Err(status) => status,
-    }
+    through_table(instance, layout, Call3::Get, vrs, out.len(), |i, elements| i.get_boolean(elements, out))
 }
 
 pub fn set_boolean<M: Model>(instance: &mut Instance<M>, layout: &Layout, vrs: &[u32], values: &[bool]) -> Status {
-    if let Err(status) = check(instance, Call3::Set) {
-        return status;
-    }
-    match expand(instance, layout, Call3::Set, vrs, values.len()) {
-        Ok(elements) => instance.set_boolean(&elements, values),
-        Err(status) => status,
-    }
+    through_table(instance, layout, Call3::Set, vrs, values.len(), |i, elements| i.set_boolean(elements, values))
 }
 
 /// What `fmi3DoStep` reports besides its status.
