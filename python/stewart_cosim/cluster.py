@@ -103,9 +103,11 @@ def local_ssp(controller: str, data: bytes, digest: str) -> pathlib.Path:
 
 
 def _cleanup_worker():
+    from . import ssp
     from .master import cleanup
 
     cleanup()
+    ssp.cleanup()
     for d in _LOCAL_ROOT:
         shutil.rmtree(d, ignore_errors=True)
 

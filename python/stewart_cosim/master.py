@@ -42,6 +42,7 @@ iterations libcosim makes); then every component leaves Initialization Mode at t
 
 from __future__ import annotations
 
+import atexit
 import ctypes
 import itertools
 import pathlib
@@ -121,18 +122,24 @@ def unzipped(fmu: pathlib.Path) -> str:
     if key not in _UNZIPPED:
         if not _UNZIP_ROOT:
             _UNZIP_ROOT.append(tempfile.mkdtemp(prefix="stewart_fmus_"))
+            # Removed at exit even where nobody calls cleanup() (a test run, a script).
+            atexit.register(_remove_unzip_root)
         d = pathlib.Path(_UNZIP_ROOT[0]) / f"{fmu.stem}_{len(_UNZIPPED)}"
         extract(str(fmu), unzipdir=str(d))
         _UNZIPPED[key] = str(d)
     return _UNZIPPED[key]
 
 
-def cleanup():
-    release_libraries()
+def _remove_unzip_root():
     for d in _UNZIP_ROOT:
         shutil.rmtree(d, ignore_errors=True)
     _UNZIP_ROOT.clear()
     _UNZIPPED.clear()
+
+
+def cleanup():
+    release_libraries()
+    _remove_unzip_root()
 
 
 # ------------------------------------------------------------ libraries kept loaded

@@ -26,6 +26,7 @@ swaps a component's source (a path inside the SSP, or a path to an FMU file).
 
 from __future__ import annotations
 
+import atexit
 import os
 import pathlib
 import shutil
@@ -277,6 +278,10 @@ _EXTRACTED: dict = {}
 def _unpack(path: pathlib.Path) -> pathlib.Path:
     key = (str(path.resolve()), path.stat().st_mtime_ns)
     if key not in _EXTRACTED:
+        if not _EXTRACTED:
+            # Each read unpacks into a temporary folder; without this every process that
+            # read an SSP (a test run, a study's workers) left its folders behind.
+            atexit.register(cleanup)
         d = pathlib.Path(tempfile.mkdtemp(prefix=f"ssp_{path.stem}_"))
         with zipfile.ZipFile(path) as z:
             z.extractall(d)

@@ -42,3 +42,29 @@ def test_reloading_per_run_when_asked_gives_the_same_results(system, monkeypatch
     reloaded = M.Master(system, step=1e-3, record={"platform": ["pose[3]"]}).run(0.1)
     assert M.loaded_libraries() == 0
     np.testing.assert_array_equal(reloaded.data, kept.data)
+
+
+def test_a_process_that_ran_a_system_leaves_no_unpacked_files_behind(tmp_path, repo):
+    """Reading an SSP and running it unpacks the SSP and its FMUs into temporary folders;
+    they go when the process ends, whether or not it called cleanup() (a test session, a
+    script, a study's worker): left behind, a day of tests filled the disk."""
+    import subprocess
+    import sys
+
+    import fmu_harness
+
+    fmu_harness.require_fmus("Trajectory", "StewartPlatform", "PDFC")
+    script = (
+        "from stewart_cosim import master as M, ssp\n"
+        "s = ssp.load_system(ssp.build_ssp('PDFC'))\n"
+        "M.Master(s, step=1e-3).run(0.01)\n"
+        "import os, sys; print(len(os.listdir(sys.argv[1])))\n"
+    )
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    env = {**__import__("os").environ, "TMPDIR": str(tmp), "STEWART_SSP_DIR": str(tmp_path / "ssp")}
+    run = subprocess.run([sys.executable, "-c", script, str(tmp)], env=env, cwd=repo,
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    assert int(run.stdout.split()[-1]) >= 2, "the run unpacked nothing into TMPDIR: the test does not test"
+    assert sorted(p.name for p in tmp.iterdir()) == [], "left behind in the temporary folder"
