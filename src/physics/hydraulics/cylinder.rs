@@ -14,7 +14,8 @@ use super::HydraulicParams;
 /// real axis). C¹ at the top of the band, so normal operation is unaffected.
 #[inline]
 pub fn effective_bulk_modulus(e: f64, p: f64, p_cav: f64, band: f64) -> f64 {
-    let xi = (p - p_cav) / band;
+    // Times the reciprocal, as the six-lane evaluation does with it precomputed.
+    let xi = (p - p_cav) * (1.0 / band);
     if xi >= 1.0 {
         e
     } else if xi > 0.0 {
@@ -43,7 +44,7 @@ pub fn chamber_bulk_modulus(e: f64, p: f64, net: f64, p_cav: f64, band: f64) -> 
     if net <= 0.0 {
         return softened;
     }
-    let s = (net / REFILL_FLOW).min(1.0);
+    let s = (net * (1.0 / REFILL_FLOW)).min(1.0);
     let refill = s * s * (3.0 - 2.0 * s);
     softened + (e - softened) * refill
 }
@@ -57,7 +58,7 @@ pub fn relief_flow(p: f64, p_crack: f64, gain: f64, width: f64) -> f64 {
     if z <= 0.0 {
         0.0
     } else if z < width {
-        gain * z * z / (2.0 * width)
+        gain * z * z * (0.5 / width)
     } else {
         gain * (z - 0.5 * width)
     }
@@ -71,7 +72,7 @@ pub fn cushion_force(penetration: f64, rate: f64, k: f64, c: f64, depth: f64) ->
     if penetration <= 0.0 {
         return 0.0;
     }
-    let fade = (penetration / depth).min(1.0);
+    let fade = (penetration * (1.0 / depth)).min(1.0);
     (k * penetration + c * rate * fade).max(0.0)
 }
 

@@ -15,12 +15,14 @@
 
 mod cylinder;
 mod friction;
+pub mod lanes;
 mod noise;
 mod nominal;
 mod valve;
 
 pub use cylinder::Cylinder;
 pub use friction::Friction;
+pub use lanes::{LegLanes, LegRateLanes, Lanes};
 pub use noise::GaussianNoise;
 pub use nominal::{NominalHydraulics, ValveGains};
 pub use valve::ServoValve;

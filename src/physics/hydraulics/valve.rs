@@ -10,14 +10,31 @@ use super::HydraulicParams;
 /// monotone, and Lipschitz with constant `1.25/√p_tr` (the slope at zero). Beyond `p_tr`
 /// it is the exact turbulent root, so the orifice law holds exactly at working drops.
 /// `p_tr <= 0` gives the plain signed root.
-#[inline]
-pub fn regularized_signed_sqrt(dp: f64, p_tr: f64) -> f64 {
-    let a = dp.abs();
-    if a >= p_tr {
-        dp.signum() * a.sqrt()
-    } else {
-        let r = dp / p_tr;
-        p_tr.sqrt() * (1.25 * r - 0.25 * r * r * r)
+///
+/// `1/p_tr` and `√p_tr` are precomputed (the right-hand side takes two roots per leg).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RegularizedRoot {
+    pub p_tr: f64,
+    pub inv_p_tr: f64,
+    pub sqrt_p_tr: f64,
+}
+
+impl RegularizedRoot {
+    /// The root for the transition pressure `p_tr` (Pa).
+    pub fn new(p_tr: f64) -> Self {
+        Self { p_tr, inv_p_tr: 1.0 / p_tr, sqrt_p_tr: p_tr.max(0.0).sqrt() }
+    }
+
+    /// The regularized `sign(Δp) √|Δp|` (Pa^½).
+    #[inline]
+    pub fn eval(&self, dp: f64) -> f64 {
+        let a = dp.abs();
+        if a >= self.p_tr {
+            dp.signum() * a.sqrt()
+        } else {
+            let r = dp * self.inv_p_tr;
+            self.sqrt_p_tr * (1.25 * r - 0.25 * r * r * r)
+        }
     }
 }
 
@@ -36,6 +53,8 @@ pub struct ServoValve {
     pub p_s: f64,
     pub p_t: f64,
     pub p_transition: f64,
+    /// The regularized root at `p_transition`.
+    pub root: RegularizedRoot,
 }
 
 impl ServoValve {
@@ -51,6 +70,7 @@ impl ServoValve {
             p_s: p.p_s,
             p_t: p.p_t,
             p_transition: p.p_transition,
+            root: RegularizedRoot::new(p.p_transition),
         }
     }
 
@@ -88,7 +108,7 @@ impl ServoValve {
     pub fn flows(&self, x_v: f64, p_a: f64, p_b: f64) -> (f64, f64) {
         let opening = x_v.max(-self.xv_max).min(self.xv_max);
         let k = self.flow_gain * opening;
-        let root = |dp: f64| regularized_signed_sqrt(dp, self.p_transition);
+        let root = |dp: f64| self.root.eval(dp);
         if opening >= 0.0 {
             (k * root(self.p_s - p_a), -k * root(p_b - self.p_t))
         } else {
@@ -122,20 +142,20 @@ mod tests {
         let p = 1e5;
         for dp in [1e5, 2e5, 3.5e6, -4e5] {
             let exact = f64::signum(dp) * f64::abs(dp).sqrt();
-            assert!((regularized_signed_sqrt(dp, p) - exact).abs() < 1e-9 * exact.abs());
+            assert!((RegularizedRoot::new(p).eval(dp) - exact).abs() < 1e-9 * exact.abs());
         }
         // Value and slope continuous at the joint (one-sided differences).
         let h = 1.0;
-        let inside = (regularized_signed_sqrt(p, p) - regularized_signed_sqrt(p - h, p)) / h;
-        let outside = (regularized_signed_sqrt(p + h, p) - regularized_signed_sqrt(p, p)) / h;
+        let inside = (RegularizedRoot::new(p).eval(p) - RegularizedRoot::new(p).eval(p - h)) / h;
+        let outside = (RegularizedRoot::new(p).eval(p + h) - RegularizedRoot::new(p).eval(p)) / h;
         assert!((inside - outside).abs() < 1e-3 * outside, "{inside} vs {outside}");
-        assert!((regularized_signed_sqrt(p - 1e-9, p) - p.sqrt()).abs() < 1e-6);
+        assert!((RegularizedRoot::new(p).eval(p - 1e-9) - p.sqrt()).abs() < 1e-6);
         // Odd and monotone.
         let mut prev = f64::NEG_INFINITY;
         for i in -2000..=2000 {
             let dp = i as f64 * 150.0;
-            let f = regularized_signed_sqrt(dp, p);
-            assert_eq!(f, -regularized_signed_sqrt(-dp, p));
+            let f = RegularizedRoot::new(p).eval(dp);
+            assert_eq!(f, -RegularizedRoot::new(p).eval(-dp));
             assert!(f > prev);
             prev = f;
         }

@@ -25,7 +25,7 @@ use std::ops::Range;
 
 use nalgebra::{Cholesky, Vector6, U6};
 
-use super::hydraulics::{HydraulicParamError, HydraulicParams, LegModel, LegState};
+use super::hydraulics::{HydraulicParamError, HydraulicParams, LegLanes, LegModel, LegState};
 use super::mechanics::{Geometry, LegKinematics, MassProperties, Mechanics, MechanicsError, PoseState};
 
 // The flat state layout, `[c (3), q (4: w, i, j, k), ċ (3), ω (3), leg 1, …, leg 6]`,
@@ -66,6 +66,20 @@ pub fn leg_state(y: &Flat, i: usize) -> LegState {
 #[inline]
 pub fn set_leg_state(y: &mut Flat, i: usize, s: &LegState) {
     y[leg(i)].copy_from_slice(&s.to_array());
+}
+
+/// The six legs' states (or rates) of a flat state, in lanes.
+#[inline]
+pub fn leg_lanes(y: &Flat) -> LegLanes {
+    LegLanes::from_states(&std::array::from_fn(|i| leg_state(y, i)))
+}
+
+/// Writes the six legs' lanes into a flat state (or rate).
+#[inline]
+pub fn set_leg_lanes(y: &mut Flat, s: &LegLanes) {
+    for (i, leg) in s.to_states().iter().enumerate() {
+        set_leg_state(y, i, leg);
+    }
 }
 
 /// How the leg forces are produced.
@@ -271,13 +285,11 @@ impl StateDerivative {
         let mut forces = self.state_forces;
         match inputs.actuation {
             Actuation::Hydraulic => {
-                let valve = &plant.leg.valve;
-                for i in 0..N_LEGS {
-                    let s = leg_state(&self.state, i);
-                    let mut rate = leg_state(&dy, i);
-                    rate.v_v = valve.spool_acceleration(inputs.u[i], s.x_v, s.v_v);
-                    set_leg_state(&mut dy, i, &rate);
-                }
+                // The same lanes as a new evaluation's (`LegModel::evaluate_six`).
+                let s = leg_lanes(&self.state);
+                let mut rates = leg_lanes(&dy);
+                rates.v_v = plant.leg.spool_accelerations(&inputs.u, &s.x_v, &s.v_v);
+                set_leg_lanes(&mut dy, &rates);
             }
             Actuation::Force => {
                 for (f, c) in forces.iter_mut().zip(&inputs.force_cmd) {
@@ -375,24 +387,24 @@ impl Plant {
         self.mechanics_terms(&legs, &s.twist)
     }
 
-    /// Leg forces and leg-state rates at one state (hydraulic or force mode).
+    /// Leg forces and leg-state rates at one state (hydraulic or force mode): the six
+    /// legs in lanes ([`LegModel::evaluate_six`]).
     fn leg_forces_at(&self, y: &Flat, twist: &Vector6<f64>, legs: &LegKinematics, inputs: &Inputs, dy: &mut Flat) -> Observation {
         let length_rates = legs.length_rates(twist);
-        let mut obs = Observation { lengths: legs.lengths(), length_rates, pistons: [0.0; 6], forces: [0.0; 6] };
-        for i in 0..N_LEGS {
-            let x = obs.lengths[i] - self.retracted_length;
-            let x_dot = length_rates[i];
-            obs.pistons[i] = x;
-            match inputs.actuation {
-                Actuation::Hydraulic => {
-                    let r = self.leg.evaluate(&leg_state(y, i), inputs.u[i], x, x_dot);
-                    obs.forces[i] = r.force;
-                    set_leg_state(dy, i, &r.d_state);
+        let lengths = legs.lengths();
+        let pistons = lengths.map(|l| l - self.retracted_length);
+        let mut obs = Observation { lengths, length_rates, pistons, forces: [0.0; 6] };
+        match inputs.actuation {
+            Actuation::Hydraulic => {
+                let r = self.leg.evaluate_six(&leg_lanes(y), &inputs.u, &pistons, &length_rates);
+                obs.forces = r.force;
+                set_leg_lanes(dy, &r.rate);
+            }
+            Actuation::Force => {
+                for i in 0..N_LEGS {
+                    obs.forces[i] = inputs.force_cmd[i] + self.leg.cylinder.stop_force(pistons[i], length_rates[i]);
                 }
-                Actuation::Force => {
-                    obs.forces[i] = inputs.force_cmd[i] + self.leg.cylinder.stop_force(x, x_dot);
-                    dy[leg(i)].fill(0.0);
-                }
+                dy[LEGS].fill(0.0);
             }
         }
         obs

@@ -1,0 +1,300 @@
+//! The six legs in one pass: [`LegModel::evaluate`]'s equations over `[f64; 6]` lanes.
+//!
+//! Why: the scalar leg takes ≈ 30 data-dependent branches (saturations, the spool
+//! limit, the flow direction, the laminar root, relief, cavitation band, refill, end
+//! stops) and two libm calls; over six legs that was ≈ 2.4 k instructions per
+//! right-hand side. Here every branch is computed and selected (`if c { a } else { b }`
+//! on values already computed, which LLVM turns into compare-and-mask), so the pass
+//! vectorizes two legs per instruction on the x86-64 baseline (SSE2; nothing above it,
+//! so no CPU the FMUs ship for lacks an instruction) and as NEON on aarch64.
+//!
+//! It is the same arithmetic as the scalar [`LegModel::evaluate`], operation for
+//! operation (reciprocals are precomputed as `1/x` and the scalar functions multiply
+//! by the same `1/x`), so the two agree bit for bit (test
+//! `six_lanes_equal_the_scalar_legs_bit_for_bit`); the scalar one stays the readable
+//! reference. `max`/`min` here are `a > b ? a : b`, which differ from `f64::max` only
+//! for NaN operands; every input is finite (the plant checks its state, a command is
+//! clamped the same way for NaN).
+//!
+//! The friction's `exp(−(v/v_s)²)` and `tanh(v/v_ε)` stay libm calls (no vector
+//! `exp` that is bit-equal to the platform's libm exists; a polynomial of our own would
+//! be a second friction law to keep in step), but are skipped where their result is
+//! known exactly: `tanh(z)` rounds to `±1` for `|z| ≥ 19.1` (so at `|v| ≥ 20 v_ε`),
+//! and `(F_s − F_c) exp(−r²)` is below a quarter ulp of `F_c` beyond
+//! [`Friction::stribeck_cut`], so `F_c + (F_s − F_c) exp(−r²)` rounds to `F_c` whatever
+//! the `exp` gives. Away from a velocity reversal both are skipped.
+
+use super::{Friction, LegModel, LegState};
+
+/// Number of lanes: the plant's legs.
+pub const LANES: usize = 6;
+
+/// One value per leg.
+pub type Lanes = [f64; LANES];
+
+/// `|z|` from which `tanh(z)` is `±1` in double precision: `1 − tanh z ≈ 2 e^{−2z}` is
+/// below half an ulp of 1 (2⁻⁵⁴) from `z` = 19.06 on.
+pub const TANH_SATURATED: f64 = 20.0;
+
+/// The six legs' states, one field per lane vector.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LegLanes {
+    pub x_v: Lanes,
+    pub v_v: Lanes,
+    pub p_a: Lanes,
+    pub p_b: Lanes,
+}
+
+impl LegLanes {
+    /// Six legs' states, lane `i` from leg `i`.
+    #[inline]
+    pub fn from_states(legs: &[LegState; LANES]) -> Self {
+        Self { x_v: legs.map(|s| s.x_v), v_v: legs.map(|s| s.v_v), p_a: legs.map(|s| s.p_a), p_b: legs.map(|s| s.p_b) }
+    }
+
+    /// Inverse of [`Self::from_states`].
+    #[inline]
+    pub fn to_states(&self) -> [LegState; LANES] {
+        std::array::from_fn(|i| LegState { x_v: self.x_v[i], v_v: self.v_v[i], p_a: self.p_a[i], p_b: self.p_b[i] })
+    }
+}
+
+/// What one six-lane evaluation yields: the state rates and the actuator forces (N).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LegRateLanes {
+    pub rate: LegLanes,
+    pub force: Lanes,
+}
+
+#[inline(always)]
+fn select(c: bool, a: f64, b: f64) -> f64 {
+    if c {
+        a
+    } else {
+        b
+    }
+}
+
+#[inline(always)]
+fn max(a: f64, b: f64) -> f64 {
+    select(a > b, a, b)
+}
+
+#[inline(always)]
+fn min(a: f64, b: f64) -> f64 {
+    select(a < b, a, b)
+}
+
+impl Friction {
+    /// `exp(−r²)` as the lanes take it: 0 where the Stribeck term cannot change
+    /// `F_c + (F_s − F_c) exp(−r²)` ([`Friction::stribeck_cut`]).
+    #[inline]
+    fn stribeck_decay(&self, minus_r2: f64) -> f64 {
+        if minus_r2 > -self.stribeck_cut {
+            minus_r2.exp()
+        } else {
+            0.0
+        }
+    }
+}
+
+/// `tanh(z)`, with the saturated tails (exactly `±1`) without the libm call.
+#[inline]
+fn smooth_sign(z: f64) -> f64 {
+    if z.abs() < TANH_SATURATED {
+        z.tanh()
+    } else {
+        1f64.copysign(z)
+    }
+}
+
+impl LegModel {
+    /// Spool accelerations of the six legs ([`super::ServoValve::spool_acceleration`]).
+    #[inline]
+    pub fn spool_accelerations(&self, u: &Lanes, x_v: &Lanes, v_v: &Lanes) -> Lanes {
+        let v = &self.valve;
+        let omega2 = v.omega * v.omega;
+        let damping = 2.0 * v.zeta * v.omega;
+        let stop2 = v.omega_stop * v.omega_stop;
+        let mut a = [0.0; LANES];
+        for i in 0..LANES {
+            let u_sat = min(max(u[i], -v.u_max), v.u_max);
+            let drive = omega2 * (v.k_0 * u_sat - x_v[i]) - damping * v_v[i];
+            let over = select(x_v[i] > v.xv_max, x_v[i] - v.xv_max, select(x_v[i] < -v.xv_max, x_v[i] + v.xv_max, 0.0));
+            a[i] = drive - stop2 * over;
+        }
+        a
+    }
+
+    /// [`LegModel::evaluate`] for six legs at once (commands `u`, piston positions `x`
+    /// and velocities `x_dot`), without the orifice flows.
+    pub fn evaluate_six(&self, s: &LegLanes, u: &Lanes, x: &Lanes, x_dot: &Lanes) -> LegRateLanes {
+        let (v, c, f) = (&self.valve, &self.cylinder, &self.friction);
+        let root = &v.root;
+        let (v_a_floor, v_b_floor) = (0.1 * c.v_0a, 0.1 * c.v_0b);
+        let inv_band = 1.0 / c.cavitation_band;
+        let relief_half_inv_width = 0.5 / c.relief_width;
+        let stop_inv_depth = 1.0 / c.stop_damping_depth;
+        let inv_refill = 1.0 / super::cylinder::REFILL_FLOW;
+        let stribeck_amplitude = f.f_s - f.f_c;
+
+        let mut out = LegRateLanes { force: [0.0; LANES], rate: LegLanes::default() };
+        out.rate.x_v = s.v_v;
+        out.rate.v_v = self.spool_accelerations(u, &s.x_v, &s.v_v);
+        // Everything but the friction's transcendentals, all lanes, all branches.
+        let mut seal_arg = [0.0; LANES];
+        let mut sign_arg = [0.0; LANES];
+        let mut rest = [0.0; LANES];
+        for i in 0..LANES {
+            let (p_a, p_b, xi, vi) = (s.p_a[i], s.p_b[i], x[i], x_dot[i]);
+            // Orifices (ServoValve::flows): the lands the spool's side opens.
+            let opening = min(max(s.x_v[i], -v.xv_max), v.xv_max);
+            let k = v.flow_gain * opening;
+            let extending = opening >= 0.0;
+            let drop_a = select(extending, v.p_s - p_a, p_a - v.p_t);
+            let drop_b = select(extending, p_b - v.p_t, v.p_s - p_b);
+            let signed_root = |dp: f64| {
+                let a = dp.abs();
+                let r = dp * root.inv_p_tr;
+                select(a >= root.p_tr, a.sqrt().copysign(dp), root.sqrt_p_tr * (1.25 * r - 0.25 * r * r * r))
+            };
+            let q_a = k * signed_root(drop_a);
+            let q_b = -k * signed_root(drop_b);
+            // Chambers (Cylinder::pressure_rates).
+            let v_a = max(c.v_0a + c.a1 * xi, v_a_floor);
+            let v_b = max(c.v_0b + c.a2 * (c.stroke - xi), v_b_floor);
+            let internal = c.c_ip * (p_a - p_b);
+            let relief = |p: f64| {
+                let z = p - c.p_relief;
+                let fade_in = c.relief_gain * z * z * relief_half_inv_width;
+                let open = c.relief_gain * (z - 0.5 * c.relief_width);
+                select(z <= 0.0, 0.0, select(z < c.relief_width, fade_in, open))
+            };
+            let net_a = q_a - c.a1 * vi - internal - c.c_ep * p_a - relief(p_a);
+            let net_b = q_b + c.a2 * vi + internal - c.c_ep * p_b - relief(p_b);
+            let modulus = |p: f64, net: f64| {
+                let e = c.bulk_modulus;
+                let xi = (p - c.p_cav) * inv_band;
+                let softened = select(xi >= 1.0, e, select(xi > 0.0, e * xi * (2.0 - xi), 0.0));
+                let s = min(net * inv_refill, 1.0);
+                let refill = s * s * (3.0 - 2.0 * s);
+                select(net <= 0.0, softened, softened + (e - softened) * refill)
+            };
+            out.rate.p_a[i] = modulus(p_a, net_a) / v_a * net_a;
+            out.rate.p_b[i] = modulus(p_b, net_b) / v_b * net_b;
+            // Friction arguments (Friction::force).
+            let r = vi * f.inv_v_s;
+            seal_arg[i] = -r * r;
+            sign_arg[i] = vi * f.inv_v_eps;
+            // Pressure force and end stops (Cylinder::pressure_force, stop_force).
+            let below = xi < 0.0;
+            let depth = select(below, -xi, xi - c.stroke);
+            let rate = select(below, -vi, vi);
+            let fade = min(depth * stop_inv_depth, 1.0);
+            let cushion = max(c.k_stop * depth + c.c_stop * rate * fade, 0.0);
+            let stop = select(below, cushion, select(xi > c.stroke, -cushion, 0.0));
+            rest[i] = stop;
+        }
+        // The transcendentals, per lane, only where their value is not known exactly.
+        let mut decay = [0.0; LANES];
+        let mut sign = [0.0; LANES];
+        for i in 0..LANES {
+            decay[i] = f.stribeck_decay(seal_arg[i]);
+            sign[i] = smooth_sign(sign_arg[i]);
+        }
+        for i in 0..LANES {
+            let friction = (f.f_c + stribeck_amplitude * decay[i]) * sign[i] + f.b * x_dot[i];
+            out.force[i] = c.a1 * s.p_a[i] - c.a2 * s.p_b[i] - friction + rest[i];
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::HydraulicParams;
+    use super::*;
+
+    /// A small reproducible generator (xorshift), uniform in [0, 1).
+    struct Uniform(u64);
+    impl Uniform {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+        fn within(&mut self, lo: f64, hi: f64) -> f64 {
+            lo + (hi - lo) * self.next()
+        }
+        /// Mostly working values, but often right at a branch's edge.
+        fn around(&mut self, lo: f64, hi: f64, edges: &[f64]) -> f64 {
+            if self.next() < 0.3 {
+                let e = edges[(self.next() * edges.len() as f64) as usize];
+                e + (hi - lo) * 1e-6 * (self.next() - 0.5) * if self.next() < 0.3 { 0.0 } else { 1.0 }
+            } else {
+                self.within(lo, hi)
+            }
+        }
+    }
+
+    fn assert_six_equal_scalar(leg: &LegModel, rng: &mut Uniform, rounds: usize) {
+        let (v, c, f) = (leg.valve, leg.cylinder, leg.friction);
+        let r2 = f.stribeck_cut.sqrt() * f.v_s;
+        for _ in 0..rounds {
+            let mut s = LegLanes::default();
+            let (mut u, mut x, mut x_dot) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+            for i in 0..LANES {
+                let xm = v.xv_max;
+                s.x_v[i] = rng.around(-1.1 * xm, 1.1 * xm, &[-xm, 0.0, xm]);
+                s.v_v[i] = rng.within(-1.0, 1.0);
+                let band_top = c.p_cav + c.cavitation_band;
+                let edges = [c.p_cav, band_top, v.p_t, v.p_s, c.p_relief, c.p_relief + c.relief_width, v.p_t + v.p_transition, v.p_s - v.p_transition];
+                s.p_a[i] = rng.around(c.p_cav - 1e5, c.p_relief + 1e6, &edges);
+                s.p_b[i] = rng.around(c.p_cav - 1e5, c.p_relief + 1e6, &edges);
+                u[i] = rng.around(-1.5 * v.u_max, 1.5 * v.u_max, &[-v.u_max, 0.0, v.u_max]);
+                x[i] = rng.around(-2e-3, c.stroke + 2e-3, &[0.0, c.stroke, -c.stop_damping_depth, c.stroke + c.stop_damping_depth]);
+                let tanh_edge = TANH_SATURATED * f.v_eps;
+                x_dot[i] = rng.around(-0.5, 0.5, &[0.0, -tanh_edge, tanh_edge, -r2, r2]);
+            }
+            let six = leg.evaluate_six(&s, &u, &x, &x_dot);
+            for i in 0..LANES {
+                let state = LegState { x_v: s.x_v[i], v_v: s.v_v[i], p_a: s.p_a[i], p_b: s.p_b[i] };
+                let one = leg.evaluate(&state, u[i], x[i], x_dot[i]);
+                let lane = [six.rate.x_v[i], six.rate.v_v[i], six.rate.p_a[i], six.rate.p_b[i], six.force[i]];
+                let scalar = [one.d_state.x_v, one.d_state.v_v, one.d_state.p_a, one.d_state.p_b, one.force];
+                assert_eq!(lane, scalar, "lane {i}: {state:?}, u {}, x {}, x_dot {}", u[i], x[i], x_dot[i]);
+            }
+        }
+    }
+
+    #[test]
+    fn six_lanes_equal_the_scalar_legs_bit_for_bit() {
+        let mut rng = Uniform(0x9e37_79b9_7f4a_7c15);
+        assert_six_equal_scalar(&LegModel::new(&HydraulicParams::default()).unwrap(), &mut rng, 20_000);
+        // Other friction levels move the Stribeck cut (F_c = 0: only underflow; F_s = F_c:
+        // the term vanishes), and a power-of-two F_c has a smaller ulp below it.
+        for (f_c, f_s) in [(0.0, 250.0), (150.0, 150.0), (128.0, 250.0), (300.0, 100.0), (1e-3, 1e5)] {
+            let p = HydraulicParams { f_c, f_s, ..HydraulicParams::default() };
+            assert_six_equal_scalar(&LegModel::new(&p).unwrap(), &mut rng, 2_000);
+        }
+    }
+
+    #[test]
+    fn the_friction_shortcuts_are_exact_at_their_edges() {
+        let f = LegModel::new(&HydraulicParams::default()).unwrap().friction;
+        // tanh is ±1 at and beyond the saturation (and not just below 19).
+        for z in [TANH_SATURATED, 20.5, 40.0, 1e3, f64::MAX] {
+            assert_eq!(z.tanh(), 1.0);
+            assert_eq!((-z).tanh(), -1.0);
+        }
+        assert!(19.0f64.tanh() < 1.0);
+        // Just inside the Stribeck cut the term is already below a quarter ulp of F_c,
+        // so the sum is F_c either way; well inside it is not.
+        let r2 = f.stribeck_cut;
+        let term = |r2: f64| (f.f_s - f.f_c) * (-r2).exp();
+        assert_eq!(f.f_c + term(r2 * (1.0 - 1e-12)), f.f_c);
+        assert!(f.f_c + term(0.8 * r2) != f.f_c, "the cut is not needlessly far out");
+        assert!(r2 > 30.0 && r2 < 45.0, "{r2}");
+    }
+}
