@@ -129,22 +129,96 @@ impl LegModel {
     /// [`LegModel::evaluate`] for six legs at once (commands `u`, piston positions `x`
     /// and velocities `x_dot`), without the orifice flows.
     pub fn evaluate_six(&self, s: &LegLanes, u: &Lanes, x: &Lanes, x_dot: &Lanes) -> LegRateLanes {
-        let (v, c, f) = (&self.valve, &self.cylinder, &self.friction);
+        let f = &self.friction;
+        let c = &self.cylinder;
+        let mut out = LegRateLanes { force: [0.0; LANES], rate: LegLanes::default() };
+        out.rate.x_v = s.v_v;
+        out.rate.v_v = self.spool_accelerations(u, &s.x_v, &s.v_v);
+        let stop = if self.in_working_range(s, x) {
+            self.working_pressure_rates(s, x, x_dot, &mut out.rate);
+            [0.0; LANES]
+        } else {
+            self.pressure_rates_and_stops(s, x, x_dot, &mut out.rate)
+        };
+        // Friction (Friction::force); its transcendentals per lane, only where their
+        // value is not known exactly.
+        let stribeck_amplitude = f.f_s - f.f_c;
+        let mut decay = [0.0; LANES];
+        let mut sign = [0.0; LANES];
+        for i in 0..LANES {
+            let r = x_dot[i] * f.inv_v_s;
+            decay[i] = f.stribeck_decay(-r * r);
+            sign[i] = smooth_sign(x_dot[i] * f.inv_v_eps);
+        }
+        for i in 0..LANES {
+            let friction = (f.f_c + stribeck_amplitude * decay[i]) * sign[i] + f.b * x_dot[i];
+            // Cylinder::pressure_force − friction + Cylinder::stop_force.
+            out.force[i] = c.a1 * s.p_a[i] - c.a2 * s.p_b[i] - friction + stop[i];
+        }
+        out
+    }
+
+    /// Whether every leg is where the regularizations are idle: spool within its limit,
+    /// both land drops beyond the laminar transition, both chambers above the
+    /// cavitation band and below the relief valves' cracking pressure, piston off its end
+    /// stops. There the general pass's selects all pick the plain law, so
+    /// [`Self::working_pressure_rates`] gives the same numbers with a third of the work.
+    #[inline]
+    fn in_working_range(&self, s: &LegLanes, x: &Lanes) -> bool {
+        let (v, c) = (&self.valve, &self.cylinder);
+        let inv_band = 1.0 / c.cavitation_band;
+        let mut working = true;
+        for i in 0..LANES {
+            let (p_a, p_b) = (s.p_a[i], s.p_b[i]);
+            let extending = s.x_v[i] >= 0.0;
+            let drop_a = select(extending, v.p_s - p_a, p_a - v.p_t);
+            let drop_b = select(extending, p_b - v.p_t, v.p_s - p_b);
+            working &= (s.x_v[i].abs() <= v.xv_max)
+                & (drop_a.abs() >= v.root.p_tr)
+                & (drop_b.abs() >= v.root.p_tr)
+                & ((p_a - c.p_cav) * inv_band >= 1.0)
+                & ((p_b - c.p_cav) * inv_band >= 1.0)
+                & (p_a - c.p_relief <= 0.0)
+                & (p_b - c.p_relief <= 0.0)
+                & (x[i] >= 0.0)
+                & (x[i] <= c.stroke);
+        }
+        working
+    }
+
+    /// The pressure rates where [`Self::in_working_range`] holds: turbulent orifices,
+    /// the full bulk modulus, no relief flow, chamber volumes above their floor.
+    #[inline]
+    fn working_pressure_rates(&self, s: &LegLanes, x: &Lanes, x_dot: &Lanes, rate: &mut LegLanes) {
+        let (v, c) = (&self.valve, &self.cylinder);
+        for i in 0..LANES {
+            let (p_a, p_b, vi) = (s.p_a[i], s.p_b[i], x_dot[i]);
+            let k = v.flow_gain * s.x_v[i];
+            let extending = s.x_v[i] >= 0.0;
+            let drop_a = select(extending, v.p_s - p_a, p_a - v.p_t);
+            let drop_b = select(extending, p_b - v.p_t, v.p_s - p_b);
+            let q_a = k * drop_a.abs().sqrt().copysign(drop_a);
+            let q_b = -k * drop_b.abs().sqrt().copysign(drop_b);
+            let v_a = c.v_0a + c.a1 * x[i];
+            let v_b = c.v_0b + c.a2 * (c.stroke - x[i]);
+            let internal = c.c_ip * (p_a - p_b);
+            let net_a = q_a - c.a1 * vi - internal - c.c_ep * p_a;
+            let net_b = q_b + c.a2 * vi + internal - c.c_ep * p_b;
+            rate.p_a[i] = c.bulk_modulus / v_a * net_a;
+            rate.p_b[i] = c.bulk_modulus / v_b * net_b;
+        }
+    }
+
+    /// The pressure rates with every regularization, and the end-stop forces (N).
+    fn pressure_rates_and_stops(&self, s: &LegLanes, x: &Lanes, x_dot: &Lanes, rate: &mut LegLanes) -> Lanes {
+        let (v, c) = (&self.valve, &self.cylinder);
         let root = &v.root;
         let (v_a_floor, v_b_floor) = (0.1 * c.v_0a, 0.1 * c.v_0b);
         let inv_band = 1.0 / c.cavitation_band;
         let relief_half_inv_width = 0.5 / c.relief_width;
         let stop_inv_depth = 1.0 / c.stop_damping_depth;
         let inv_refill = 1.0 / super::cylinder::REFILL_FLOW;
-        let stribeck_amplitude = f.f_s - f.f_c;
-
-        let mut out = LegRateLanes { force: [0.0; LANES], rate: LegLanes::default() };
-        out.rate.x_v = s.v_v;
-        out.rate.v_v = self.spool_accelerations(u, &s.x_v, &s.v_v);
-        // Everything but the friction's transcendentals, all lanes, all branches.
-        let mut seal_arg = [0.0; LANES];
-        let mut sign_arg = [0.0; LANES];
-        let mut rest = [0.0; LANES];
+        let mut stop = [0.0; LANES];
         for i in 0..LANES {
             let (p_a, p_b, xi, vi) = (s.p_a[i], s.p_b[i], x[i], x_dot[i]);
             // Orifices (ServoValve::flows): the lands the spool's side opens.
@@ -180,33 +254,17 @@ impl LegModel {
                 let refill = s * s * (3.0 - 2.0 * s);
                 select(net <= 0.0, softened, softened + (e - softened) * refill)
             };
-            out.rate.p_a[i] = modulus(p_a, net_a) / v_a * net_a;
-            out.rate.p_b[i] = modulus(p_b, net_b) / v_b * net_b;
-            // Friction arguments (Friction::force).
-            let r = vi * f.inv_v_s;
-            seal_arg[i] = -r * r;
-            sign_arg[i] = vi * f.inv_v_eps;
-            // Pressure force and end stops (Cylinder::pressure_force, stop_force).
+            rate.p_a[i] = modulus(p_a, net_a) / v_a * net_a;
+            rate.p_b[i] = modulus(p_b, net_b) / v_b * net_b;
+            // End stops (Cylinder::stop_force).
             let below = xi < 0.0;
             let depth = select(below, -xi, xi - c.stroke);
             let rate = select(below, -vi, vi);
             let fade = min(depth * stop_inv_depth, 1.0);
             let cushion = max(c.k_stop * depth + c.c_stop * rate * fade, 0.0);
-            let stop = select(below, cushion, select(xi > c.stroke, -cushion, 0.0));
-            rest[i] = stop;
+            stop[i] = select(below, cushion, select(xi > c.stroke, -cushion, 0.0));
         }
-        // The transcendentals, per lane, only where their value is not known exactly.
-        let mut decay = [0.0; LANES];
-        let mut sign = [0.0; LANES];
-        for i in 0..LANES {
-            decay[i] = f.stribeck_decay(seal_arg[i]);
-            sign[i] = smooth_sign(sign_arg[i]);
-        }
-        for i in 0..LANES {
-            let friction = (f.f_c + stribeck_amplitude * decay[i]) * sign[i] + f.b * x_dot[i];
-            out.force[i] = c.a1 * s.p_a[i] - c.a2 * s.p_b[i] - friction + rest[i];
-        }
-        out
+        stop
     }
 }
 
@@ -238,10 +296,14 @@ mod tests {
         }
     }
 
-    fn assert_six_equal_scalar(leg: &LegModel, rng: &mut Uniform, rounds: usize) {
+    /// Compares `rounds` random six-leg evaluations with the scalar leg, every other one
+    /// with all six legs in the working range (so both passes are held to it); returns
+    /// how many took the working-range pass.
+    fn assert_six_equal_scalar(leg: &LegModel, rng: &mut Uniform, rounds: usize) -> usize {
         let (v, c, f) = (leg.valve, leg.cylinder, leg.friction);
         let r2 = f.stribeck_cut.sqrt() * f.v_s;
-        for _ in 0..rounds {
+        let mut working_rounds = 0;
+        for round in 0..rounds {
             let mut s = LegLanes::default();
             let (mut u, mut x, mut x_dot) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
             for i in 0..LANES {
@@ -256,7 +318,14 @@ mod tests {
                 x[i] = rng.around(-2e-3, c.stroke + 2e-3, &[0.0, c.stroke, -c.stop_damping_depth, c.stroke + c.stop_damping_depth]);
                 let tanh_edge = TANH_SATURATED * f.v_eps;
                 x_dot[i] = rng.around(-0.5, 0.5, &[0.0, -tanh_edge, tanh_edge, -r2, r2]);
+                if round % 2 == 1 {
+                    s.x_v[i] = rng.within(-xm, xm);
+                    s.p_a[i] = rng.within(band_top + v.p_transition, v.p_s - v.p_transition);
+                    s.p_b[i] = rng.within(band_top + v.p_transition, v.p_s - v.p_transition);
+                    x[i] = rng.within(0.0, c.stroke);
+                }
             }
+            working_rounds += leg.in_working_range(&s, &x) as usize;
             let six = leg.evaluate_six(&s, &u, &x, &x_dot);
             for i in 0..LANES {
                 let state = LegState { x_v: s.x_v[i], v_v: s.v_v[i], p_a: s.p_a[i], p_b: s.p_b[i] };
@@ -266,12 +335,14 @@ mod tests {
                 assert_eq!(lane, scalar, "lane {i}: {state:?}, u {}, x {}, x_dot {}", u[i], x[i], x_dot[i]);
             }
         }
+        working_rounds
     }
 
     #[test]
     fn six_lanes_equal_the_scalar_legs_bit_for_bit() {
         let mut rng = Uniform(0x9e37_79b9_7f4a_7c15);
-        assert_six_equal_scalar(&LegModel::new(&HydraulicParams::default()).unwrap(), &mut rng, 20_000);
+        let working = assert_six_equal_scalar(&LegModel::new(&HydraulicParams::default()).unwrap(), &mut rng, 20_000);
+        assert!((9_000..=10_100).contains(&working), "{working} of 20000 rounds in the working range");
         // Other friction levels move the Stribeck cut (F_c = 0: only underflow; F_s = F_c:
         // the term vanishes), and a power-of-two F_c has a smaller ulp below it.
         for (f_c, f_s) in [(0.0, 250.0), (150.0, 150.0), (128.0, 250.0), (300.0, 100.0), (1e-3, 1e5)] {
