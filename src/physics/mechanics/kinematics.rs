@@ -4,7 +4,7 @@
 use super::geometry::Joints;
 use super::pose::PoseState;
 use super::{MechanicsError, Result};
-use nalgebra::{Matrix3, Matrix6, RowVector6, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
 /// Shorter legs than this have no usable direction.
 const MIN_LEG_LENGTH: f64 = 1e-9;
@@ -77,6 +77,98 @@ impl LegKinematics {
     }
 }
 
+/// Lengths `l_i` and the leg Jacobian `J_l` at one pose ([`Joints::leg_jacobian_into`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LegJacobian {
+    pub lengths: [f64; 6],
+    /// Rows `[n_iᵀ, ((R a_i) × n_i)ᵀ]`, as [`LegKinematics::jacobian`].
+    pub jacobian: Matrix6<f64>,
+}
+
+impl Default for LegJacobian {
+    /// All zeros (no pose): a buffer for [`Joints::leg_jacobian_into`].
+    fn default() -> Self {
+        Self { lengths: [0.0; 6], jacobian: Matrix6::zeros() }
+    }
+}
+
+impl LegJacobian {
+    /// `l̇ = J_l q̄̇`, column by column over the six legs.
+    pub fn length_rates(&self, twist: &Vector6<f64>) -> [f64; 6] {
+        let mut rates = [0.0; 6];
+        for (k, column) in self.jacobian.column_iter().enumerate() {
+            for i in 0..6 {
+                rates[i] += column[i] * twist[k];
+            }
+        }
+        rates
+    }
+
+    /// `J_lᵀ F`, as [`LegKinematics::wrench_from_leg_forces`].
+    pub fn wrench_from_leg_forces(&self, forces: &[f64; 6]) -> Vector6<f64> {
+        self.jacobian.tr_mul(&Vector6::from(*forces))
+    }
+}
+
+/// The joints `a_i` (in U) and `b_i` (in L) over lanes, `[coordinate][leg]`: the
+/// layout in which the six legs' kinematics vectorizes (one leg per lane; `J_l`'s
+/// columns are such lanes). [`Joints::lanes`] makes it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointLanes {
+    upper: [[f64; 6]; 3],
+    lower: [[f64; 6]; 3],
+}
+
+/// `R a_i` and `L_i` over lanes (what [`LegKinematics`] keeps beyond `l` and `J_l`).
+#[derive(Default)]
+struct LegVectors {
+    upper_joint: [[f64; 6]; 3],
+    vector: [[f64; 6]; 3],
+}
+
+impl JointLanes {
+    /// Lengths and `J_l` alone (what a right-hand side with the 13-body terms frozen
+    /// needs), the same numbers as [`Joints::inverse_kinematics`].
+    pub fn leg_jacobian_into(&self, pose: &PoseState, out: &mut LegJacobian) -> Result<()> {
+        self.legs_into(pose, &mut LegVectors::default(), &mut out.lengths, &mut out.jacobian.data.0)?;
+        Ok(())
+    }
+
+    /// The closed-form inverse kinematics over lanes: `R a_i`, `L_i = c + R a_i − b_i`,
+    /// `l_i = |L_i|`, `n_i = L_i / l_i` and `(R a_i) × n_i`, the last two as `J_l`'s
+    /// columns. Returns `R`.
+    fn legs_into(&self, pose: &PoseState, v: &mut LegVectors, lengths: &mut [f64; 6], columns: &mut [[f64; 6]; 6]) -> Result<Matrix3<f64>> {
+        let rotation = pose.rotation();
+        let c = pose.position;
+        if !c.iter().chain(rotation.iter()).all(|v| v.is_finite()) {
+            return Err(MechanicsError::NonFiniteInput { what: "pose" });
+        }
+        let [ax, ay, az] = &self.upper;
+        for row in 0..3 {
+            let (r0, r1, r2) = (rotation[(row, 0)], rotation[(row, 1)], rotation[(row, 2)]);
+            for i in 0..6 {
+                v.upper_joint[row][i] = r0 * ax[i] + r1 * ay[i] + r2 * az[i];
+                v.vector[row][i] = c[row] + v.upper_joint[row][i] - self.lower[row][i];
+            }
+        }
+        let [lx, ly, lz] = &v.vector;
+        let [ux, uy, uz] = &v.upper_joint;
+        let [nx, ny, nz, mx, my, mz] = columns;
+        for i in 0..6 {
+            lengths[i] = (lx[i] * lx[i] + ly[i] * ly[i] + lz[i] * lz[i]).sqrt();
+            let inv = 1.0 / lengths[i];
+            (nx[i], ny[i], nz[i]) = (lx[i] * inv, ly[i] * inv, lz[i] * inv);
+            mx[i] = uy[i] * nz[i] - uz[i] * ny[i];
+            my[i] = uz[i] * nx[i] - ux[i] * nz[i];
+            mz[i] = ux[i] * ny[i] - uy[i] * nx[i];
+        }
+        if let Some(i) = lengths.iter().position(|&length| !(length > MIN_LEG_LENGTH)) {
+            return Err(MechanicsError::DegenerateLeg { leg: i + 1, length: lengths[i] });
+        }
+        Ok(rotation)
+    }
+}
+
 /// Result of [`Joints::forward_kinematics`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ForwardKinematics {
@@ -97,36 +189,26 @@ impl Joints {
         Ok(out)
     }
 
-    /// [`Self::inverse_kinematics`] into `out` (the right-hand side's form: no copy of
-    /// the result).
+    /// [`Self::inverse_kinematics`] into `out` (no copy of the result).
     pub fn inverse_kinematics_into(&self, pose: &PoseState, out: &mut LegKinematics) -> Result<()> {
-        let rotation = pose.rotation();
-        let c = pose.position;
-        if !c.iter().chain(rotation.iter()).all(|v| v.is_finite()) {
-            return Err(MechanicsError::NonFiniteInput { what: "pose" });
-        }
-        out.rotation = rotation;
+        let mut vectors = LegVectors::default();
+        let mut lengths = [0.0; 6];
+        out.rotation = self.lanes().legs_into(pose, &mut vectors, &mut lengths, &mut out.jacobian.data.0)?;
         for i in 0..6 {
-            let upper_joint = rotation * self.upper[i];
-            let vector = c + upper_joint - self.lower[i];
-            let length = vector.norm();
-            if length.is_nan() || length <= MIN_LEG_LENGTH {
-                return Err(MechanicsError::DegenerateLeg { leg: i + 1, length });
-            }
-            let unit = vector / length;
-            let moment = upper_joint.cross(&unit);
-            out.jacobian.set_row(
-                i,
-                &RowVector6::new(unit.x, unit.y, unit.z, moment.x, moment.y, moment.z),
-            );
-            out.legs[i] = Leg {
-                upper_joint,
-                vector,
-                length,
-                unit,
-            };
+            let at = |v: &[[f64; 6]; 3]| Vector3::new(v[0][i], v[1][i], v[2][i]);
+            let unit = out.jacobian.fixed_view::<1, 3>(i, 0).transpose();
+            out.legs[i] = Leg { upper_joint: at(&vectors.upper_joint), vector: at(&vectors.vector), length: lengths[i], unit };
         }
         Ok(())
+    }
+
+    /// The joints as lanes, for [`JointLanes::leg_jacobian_into`].
+    pub fn lanes(&self) -> JointLanes {
+        let coordinate = |v: &[Vector3<f64>; 6], k: usize| -> [f64; 6] { std::array::from_fn(|i| v[i][k]) };
+        JointLanes {
+            upper: std::array::from_fn(|k| coordinate(&self.upper, k)),
+            lower: std::array::from_fn(|k| coordinate(&self.lower, k)),
+        }
     }
 
     /// Pose from six measured lengths: Newton–Raphson on `l(q) − l_meas`, starting at

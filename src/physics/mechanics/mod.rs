@@ -21,7 +21,7 @@ pub mod pose;
 
 pub use dynamics::{DynamicsTerms, MassProperties, Mechanics};
 pub use geometry::{Geometry, Joints};
-pub use kinematics::{ForwardKinematics, Leg, LegKinematics};
+pub use kinematics::{ForwardKinematics, JointLanes, Leg, LegJacobian, LegKinematics};
 pub use pose::{
     angular_acceleration_from_euler, angular_velocity_from_euler_rates,
     euler_rates_from_angular_velocity, pose_dot, twist_from_pose_dot, twist_rate_from_pose_ddot,

@@ -311,6 +311,45 @@ fn rhs(plant: &Plant, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>,
     plant.derivative(y, inputs, terms)
 }
 
+/// `out = base + Σ_j w_j rows_j`, component by component, summed in row order (the
+/// same operations as the textbook loop). `S` is a constant, so the row loop unrolls
+/// and the component loop vectorizes (a zero `w_j` adds an exact 0: the rates are
+/// finite).
+#[inline(always)]
+fn weighted_sum<const S: usize>(base: Option<&Flat>, w: &[f64; S], rows: [&Flat; S], out: &mut Flat) {
+    for i in 0..N_STATE {
+        let mut acc = match base {
+            Some(b) => b[i],
+            None => 0.0,
+        };
+        for j in 0..S {
+            acc += w[j] * rows[j][i];
+        }
+        out[i] = acc;
+    }
+}
+
+/// [`weighted_sum`] over the first `stages` rows of `k` (at most 7), dispatched to the
+/// constant-size form.
+fn stage_sum(base: Option<&Flat>, w: &[f64; 7], k: &[&Flat; 7], stages: usize, out: &mut Flat) {
+    macro_rules! sum {
+        ($n:literal) => {{
+            let w: &[f64; $n] = w[..$n].try_into().expect("length $n");
+            let rows: [&Flat; $n] = std::array::from_fn(|j| k[j]);
+            weighted_sum::<$n>(base, w, rows, out)
+        }};
+    }
+    match stages {
+        1 => sum!(1),
+        2 => sum!(2),
+        3 => sum!(3),
+        4 => sum!(4),
+        5 => sum!(5),
+        6 => sum!(6),
+        _ => sum!(7),
+    }
+}
+
 /// One step of the pair `tab` of size `h` from `y` with `k1 = f(y)`: the error estimate
 /// vector; into `last`, the solution (its quaternion renormalized) and the derivative
 /// there (FSAL, evaluated after the projection, so it is exactly the next step's `f(y)`).
@@ -326,23 +365,26 @@ fn erk_step(
     stats: &mut Stats,
     last: &mut StateDerivative,
 ) -> Result<Flat, PlantError> {
-    let mut k = [[0.0; N_STATE]; 7];
-    k[0] = *k1;
+    // Stages 2 … n−1 (the first is `k1`, the last is evaluated into `last.rate`).
+    let mut k = [[0.0; N_STATE]; 5];
     let n = tab.stages;
+    let mut ys = [0.0; N_STATE];
     for s in 1..n {
-        // y + h Σ a_sj k_j, summed in stage order per component, in registers (a zero
-        // a_sj adds an exact 0: the rates are finite).
-        let a: [f64; 6] = std::array::from_fn(|j| tab.a[s][j] * h);
-        let mut ys = [0.0; N_STATE];
-        for i in 0..N_STATE {
-            let mut acc = y[i];
-            for j in 0..s {
-                acc += a[j] * k[j][i];
-            }
-            ys[i] = acc;
+        // y + h Σ a_sj k_j, summed in stage order per component.
+        let mut a = [0.0; 7];
+        for j in 0..s {
+            a[j] = tab.a[s][j] * h;
+        }
+        {
+            let rows: [&Flat; 7] = std::array::from_fn(|j| if j == 0 { k1 } else { &k[(j - 1).min(4)] });
+            stage_sum(Some(y), &a, &rows, s, &mut ys);
         }
         if s < n - 1 {
-            k[s] = rhs(plant, &ys, inputs, terms, stats)?;
+            stats.rhs += 1;
+            if terms.is_none() {
+                stats.mechanics_terms += 1;
+            }
+            plant.derivative_into(&ys, inputs, terms, &mut k[s - 1])?;
             continue;
         }
         // The last stage is evaluated at the solution (FSAL). The projection onto
@@ -353,16 +395,15 @@ fn erk_step(
         if terms.is_none() {
             stats.mechanics_terms += 1;
         }
-        k[s] = plant.derivative_keeping(&ys, inputs, terms, last)?;
+        plant.derivative_keeping(&ys, inputs, terms, last)?;
         let e: [f64; 7] = std::array::from_fn(|j| tab.e[j] * h);
+        let rows: [&Flat; 7] = std::array::from_fn(|j| match j {
+            0 => k1,
+            j if j == n - 1 => &last.rate,
+            j => &k[(j - 1).min(4)],
+        });
         let mut err = [0.0; N_STATE];
-        for i in 0..N_STATE {
-            let mut acc = 0.0;
-            for j in 0..n {
-                acc += e[j] * k[j][i];
-            }
-            err[i] = acc;
-        }
+        stage_sum(None, &e, &rows, n, &mut err);
         return Ok(err);
     }
     unreachable!("the loop returns at its last stage")
@@ -393,7 +434,9 @@ pub fn advance(
 ) -> Result<(), PlantError> {
     let n = macro_steps(duration, settings.macro_step);
     let big_h = duration / n as f64;
-    let w = scales(plant);
+    // The error norm multiplies by 1/(tolerance · scale) (a division per component
+    // cost more than the rest of the norm).
+    let inv_tolerance = scales(plant).map(|w| 1.0 / (settings.tolerance * w));
     let multirate = settings.multirate && inputs.actuation == Actuation::Hydraulic;
     let mut budget = Budget {
         limit: settings.max_rhs_per_ms.saturating_mul(macro_steps(duration, 1e-3) as u64),
@@ -409,7 +452,7 @@ pub fn advance(
         } else {
             None
         };
-        macro_step(plant, y, inputs, big_h, terms.as_ref(), settings, &w, stepper, &budget)?;
+        macro_step(plant, y, inputs, big_h, terms.as_ref(), settings, &inv_tolerance, stepper, &budget)?;
     }
     Ok(())
 }
@@ -449,7 +492,7 @@ fn macro_step(
     big_h: f64,
     terms: Option<&MechanicsTerms>,
     settings: &Settings,
-    w: &Flat,
+    inv_tolerance: &Flat,
     stepper: &mut Stepper,
     budget: &Budget,
 ) -> Result<(), PlantError> {
@@ -475,7 +518,7 @@ fn macro_step(
             Ok(err) => {
                 let (mut worst, mut at) = (0.0f64, 0);
                 for i in 0..N_STATE {
-                    let e = (err[i] / (settings.tolerance * w[i])).abs();
+                    let e = (err[i] * inv_tolerance[i]).abs();
                     if !(e <= worst) {
                         worst = e;
                         at = i;

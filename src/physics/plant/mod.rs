@@ -26,7 +26,7 @@ use std::ops::Range;
 use nalgebra::{Cholesky, Vector6, U6};
 
 use super::hydraulics::{HydraulicParamError, HydraulicParams, LegLanes, LegModel, LegState};
-use super::mechanics::{Geometry, LegKinematics, MassProperties, Mechanics, MechanicsError, PoseState};
+use super::mechanics::{Geometry, JointLanes, LegJacobian, LegKinematics, MassProperties, Mechanics, MechanicsError, PoseState};
 
 // The flat state layout, `[c (3), q (4: w, i, j, k), ċ (3), ω (3), leg 1, …, leg 6]`,
 // each leg a `LegState::to_array()`. Every offset and size below follows from the
@@ -71,14 +71,19 @@ pub fn set_leg_state(y: &mut Flat, i: usize, s: &LegState) {
 /// The six legs' states (or rates) of a flat state, in lanes.
 #[inline]
 pub fn leg_lanes(y: &Flat) -> LegLanes {
-    LegLanes::from_states(&std::array::from_fn(|i| leg_state(y, i)))
+    let mut lanes = LegLanes::default();
+    for i in 0..N_LEGS {
+        let s = leg_state(y, i);
+        (lanes.x_v[i], lanes.v_v[i], lanes.p_a[i], lanes.p_b[i]) = (s.x_v, s.v_v, s.p_a, s.p_b);
+    }
+    lanes
 }
 
 /// Writes the six legs' lanes into a flat state (or rate).
 #[inline]
 pub fn set_leg_lanes(y: &mut Flat, s: &LegLanes) {
-    for (i, leg) in s.to_states().iter().enumerate() {
-        set_leg_state(y, i, leg);
+    for i in 0..N_LEGS {
+        set_leg_state(y, i, &LegState { x_v: s.x_v[i], v_v: s.v_v[i], p_a: s.p_a[i], p_b: s.p_b[i] });
     }
 }
 
@@ -193,6 +198,28 @@ pub fn component_name(k: usize) -> String {
     }
 }
 
+/// The first entry of `v` that is NaN or infinite. `x · 0` is 0 for every finite `x`
+/// and NaN otherwise, so one branch-free sum (in four independent lanes, so that it
+/// vectorizes) answers for the common case, and only a non-finite entry is searched for.
+#[inline]
+pub fn first_non_finite(v: &[f64]) -> Option<usize> {
+    let mut probe = [0.0f64; 4];
+    let chunks = v.chunks_exact(4);
+    for (p, x) in probe.iter_mut().zip(chunks.remainder()) {
+        *p += x * 0.0;
+    }
+    for chunk in chunks {
+        for k in 0..4 {
+            probe[k] += chunk[k] * 0.0;
+        }
+    }
+    if probe.iter().sum::<f64>() == 0.0 {
+        None
+    } else {
+        v.iter().position(|x| !x.is_finite())
+    }
+}
+
 /// The plant's state in structured form.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlantState {
@@ -299,7 +326,7 @@ impl StateDerivative {
         }
         let generalized = self.jacobian.transpose() * Vector6::from(forces) + inputs.wrench;
         dy[TWIST].copy_from_slice(terms.acceleration(&generalized).as_slice());
-        Some(match dy.iter().position(|v| !v.is_finite()) {
+        Some(match first_non_finite(&dy) {
             Some(k) => Err(PlantError::NonFinite { quantity: format!("rate of {}", component_name(k)) }),
             None => Ok(dy),
         })
@@ -332,6 +359,8 @@ pub struct Plant {
     pub leg: LegModel,
     /// `l0 − S/2`: the leg length at which the piston is at its retracted end.
     pub retracted_length: f64,
+    /// The mechanics' joints laid out for the right-hand side's kinematics.
+    pub joint_lanes: JointLanes,
 }
 
 /// Parameter sets of the plant.
@@ -370,7 +399,7 @@ impl Plant {
                 3.3 / rate
             )));
         }
-        Ok(Self { mechanics, leg, retracted_length: mechanics.joints.min_length() })
+        Ok(Self { mechanics, leg, retracted_length: mechanics.joints.min_length(), joint_lanes: mechanics.joints.lanes() })
     }
 
     /// `M⁻¹` and `G − C q̄̇` at this state (one 13-body pass and a Cholesky factorization).
@@ -387,47 +416,53 @@ impl Plant {
         self.mechanics_terms(&legs, &s.twist)
     }
 
-    /// Leg forces and leg-state rates at one state (hydraulic or force mode): the six
-    /// legs in lanes ([`LegModel::evaluate_six`]).
-    fn leg_forces_at(&self, y: &Flat, twist: &Vector6<f64>, legs: &LegKinematics, inputs: &Inputs, dy: &mut Flat) -> Observation {
+    /// Leg forces (N) and leg-state rates at one state (hydraulic or force mode): the
+    /// six legs in lanes ([`LegModel::evaluate_six`]). Also the length rates (m/s).
+    #[inline]
+    fn leg_forces_at(&self, y: &Flat, twist: &Vector6<f64>, legs: &LegJacobian, inputs: &Inputs, dy: &mut Flat) -> ([f64; 6], [f64; 6]) {
         let length_rates = legs.length_rates(twist);
-        let lengths = legs.lengths();
-        let pistons = lengths.map(|l| l - self.retracted_length);
-        let mut obs = Observation { lengths, length_rates, pistons, forces: [0.0; 6] };
+        let pistons = legs.lengths.map(|l| l - self.retracted_length);
+        let mut forces = [0.0; 6];
         match inputs.actuation {
             Actuation::Hydraulic => {
                 let r = self.leg.evaluate_six(&leg_lanes(y), &inputs.u, &pistons, &length_rates);
-                obs.forces = r.force;
+                forces = r.force;
                 set_leg_lanes(dy, &r.rate);
             }
             Actuation::Force => {
                 for i in 0..N_LEGS {
-                    obs.forces[i] = inputs.force_cmd[i] + self.leg.cylinder.stop_force(pistons[i], length_rates[i]);
+                    forces[i] = inputs.force_cmd[i] + self.leg.cylinder.stop_force(pistons[i], length_rates[i]);
                 }
                 dy[LEGS].fill(0.0);
             }
         }
-        obs
+        (forces, length_rates)
     }
 
     /// Time derivative of the flat state. With `terms`, the mechanics' `M⁻¹` and
     /// `G − C q̄̇` are taken from there (evaluated earlier); without, they are evaluated
     /// here, exactly. Kinematics (`l`, `J_l`) and hydraulics are always exact.
     pub fn derivative(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>) -> Result<Flat, PlantError> {
-        self.evaluate(y, inputs, terms, None)
+        let mut dy = [0.0; N_STATE];
+        self.evaluate(y, inputs, terms, None, &mut dy)?;
+        Ok(dy)
     }
 
-    /// [`Self::derivative`], also keeping in `keep` the parts of it that the inputs do not
-    /// change, so the derivative at the same state under new inputs can be had without a
-    /// new evaluation ([`StateDerivative::with_inputs`]).
-    pub fn derivative_keeping(
-        &self,
-        y: &Flat,
-        inputs: &Inputs,
-        terms: Option<&MechanicsTerms>,
-        keep: &mut StateDerivative,
-    ) -> Result<Flat, PlantError> {
-        self.evaluate(y, inputs, terms, Some(keep))
+    /// [`Self::derivative`] into `dy` (the integrator's form: no copy of the result).
+    pub fn derivative_into(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, dy: &mut Flat) -> Result<(), PlantError> {
+        self.evaluate(y, inputs, terms, None, dy)
+    }
+
+    /// [`Self::derivative_into`], also keeping in `keep` the parts of it that the inputs
+    /// do not change, so the derivative at the same state under new inputs can be had
+    /// without a new evaluation ([`StateDerivative::with_inputs`]). `keep.rate` is the
+    /// derivative; on an error `keep` matches no state.
+    pub fn derivative_keeping(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, keep: &mut StateDerivative) -> Result<(), PlantError> {
+        let mut rate = std::mem::replace(&mut keep.rate, [0.0; N_STATE]);
+        keep.state[0] = f64::NAN;
+        let result = self.evaluate(y, inputs, terms, Some(&mut *keep), &mut rate);
+        keep.rate = rate;
+        result
     }
 
     fn evaluate(
@@ -436,42 +471,49 @@ impl Plant {
         inputs: &Inputs,
         terms: Option<&MechanicsTerms>,
         keep: Option<&mut StateDerivative>,
-    ) -> Result<Flat, PlantError> {
-        if let Some(k) = y.iter().position(|v| !v.is_finite()) {
+        dy: &mut Flat,
+    ) -> Result<(), PlantError> {
+        if let Some(k) = first_non_finite(y) {
             return Err(PlantError::NonFinite { quantity: component_name(k) });
         }
         let mut pose = [0.0; PoseState::COORDINATES];
         pose.copy_from_slice(&y[POSE]);
         let pose = PoseState::from_coordinates(&pose)?;
         let twist = Vector6::from_column_slice(&y[TWIST]);
-        let mut legs = LegKinematics::default();
-        self.mechanics.joints.inverse_kinematics_into(&pose, &mut legs)?;
-        let mut dy = [0.0; N_STATE];
-        let obs = self.leg_forces_at(y, &twist, &legs, inputs, &mut dy);
-        let generalized = legs.wrench_from_leg_forces(&obs.forces) + inputs.wrench;
-        let own_terms = match terms {
-            Some(_) => None,
-            None => Some(self.mechanics_terms(&legs, &twist)?),
-        };
+        // With the 13-body terms frozen only `l` and `J_l` are needed; without, the
+        // whole inverse kinematics (the same numbers) for the 13-body pass.
+        let mut legs = LegJacobian::default();
+        let mut own_terms = None;
+        match terms {
+            Some(_) => self.joint_lanes.leg_jacobian_into(&pose, &mut legs)?,
+            None => {
+                let full = self.mechanics.joints.inverse_kinematics(&pose)?;
+                own_terms = Some(self.mechanics_terms(&full, &twist)?);
+                (legs.lengths, legs.jacobian) = (full.lengths(), full.jacobian);
+            }
+        }
+        let (forces, length_rates) = self.leg_forces_at(y, &twist, &legs, inputs, dy);
+        let generalized = legs.wrench_from_leg_forces(&forces) + inputs.wrench;
         let twist_rate = terms.or(own_terms.as_ref()).expect("one of the two is set").acceleration(&generalized);
         dy[POSE].copy_from_slice(&pose.rate(&twist).coordinates());
         dy[TWIST].copy_from_slice(twist_rate.as_slice());
-        if let Some(k) = dy.iter().position(|v| !v.is_finite()) {
+        if let Some(k) = first_non_finite(dy) {
             return Err(PlantError::NonFinite { quantity: format!("rate of {}", component_name(k)) });
         }
         if let Some(keep) = keep {
             keep.state = *y;
-            keep.rate = dy;
             keep.actuation = inputs.actuation;
             keep.jacobian = legs.jacobian;
             keep.state_forces = match inputs.actuation {
-                Actuation::Hydraulic => obs.forces,
-                // The same numbers `leg_forces` added the command to.
-                Actuation::Force => std::array::from_fn(|i| self.leg.cylinder.stop_force(obs.pistons[i], obs.length_rates[i])),
+                Actuation::Hydraulic => forces,
+                // The same numbers `leg_forces_at` added the command to.
+                Actuation::Force => std::array::from_fn(|i| {
+                    self.leg.cylinder.stop_force(legs.lengths[i] - self.retracted_length, length_rates[i])
+                }),
             };
             keep.terms = own_terms;
         }
-        Ok(dy)
+        Ok(())
     }
 
     /// Lengths, rates, piston positions and actuator forces at a state.
