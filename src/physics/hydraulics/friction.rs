@@ -15,34 +15,11 @@ pub struct Friction {
     /// `1/v_s`, `1/v_ε`: the force multiplies by them (a division costs ≈ 10× more).
     pub inv_v_s: f64,
     pub inv_v_eps: f64,
-    /// `(v/v_s)²` beyond which `(F_s − F_c) exp(−(v/v_s)²)` is below a quarter ulp of
-    /// `F_c`, so that `F_c + (F_s − F_c) exp(…)` rounds to `F_c` exactly (with `F_c = 0`:
-    /// where `exp` underflows to 0). The six-lane legs skip the `exp` beyond it.
-    pub stribeck_cut: f64,
-}
-
-/// `exp(x)` is 0 in double precision for `x ≤ −745.2`.
-const EXP_UNDERFLOW: f64 = 746.0;
-
-/// See [`Friction::stribeck_cut`].
-fn stribeck_cut(f_c: f64, f_s: f64) -> f64 {
-    let amplitude = (f_s - f_c).abs();
-    if amplitude == 0.0 {
-        return 0.0; // 0 · exp(…) = 0 everywhere
-    }
-    if f_c <= 0.0 || !f_c.is_finite() {
-        return EXP_UNDERFLOW;
-    }
-    // The ulp below F_c (the smaller one at a power of two); a quarter of it leaves a
-    // factor 2 for the rounding of exp and of the product. One more unit of r² (a
-    // factor e) for the rounding of the logarithm.
-    let quarter_ulp = 0.25 * (f_c - f64::from_bits(f_c.to_bits() - 1));
-    ((amplitude / quarter_ulp).ln() + 1.0).clamp(0.0, EXP_UNDERFLOW)
 }
 
 impl Friction {
     pub fn new(p: &HydraulicParams) -> Self {
-        Self { f_c: p.f_c, f_s: p.f_s, v_s: p.v_s, v_eps: p.v_eps, b: p.b, inv_v_s: 1.0 / p.v_s, inv_v_eps: 1.0 / p.v_eps, stribeck_cut: stribeck_cut(p.f_c, p.f_s) }
+        Self { f_c: p.f_c, f_s: p.f_s, v_s: p.v_s, v_eps: p.v_eps, b: p.b, inv_v_s: 1.0 / p.v_s, inv_v_eps: 1.0 / p.v_eps }
     }
 
     /// Friction force (N) at piston velocity `v` (m/s); it opposes motion, so the

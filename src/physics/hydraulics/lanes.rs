@@ -10,31 +10,24 @@
 //!
 //! It is the same arithmetic as the scalar [`LegModel::evaluate`], operation for
 //! operation (reciprocals are precomputed as `1/x` and the scalar functions multiply
-//! by the same `1/x`), so the two agree bit for bit (test
-//! `six_lanes_equal_the_scalar_legs_bit_for_bit`); the scalar one stays the readable
-//! reference. `max`/`min` here are `a > b ? a : b`, which differ from `f64::max` only
-//! for NaN operands; every input is finite (the plant checks its state, a command is
-//! clamped the same way for NaN).
+//! by the same `1/x`), so the state rates agree bit for bit (test
+//! `six_lanes_equal_the_scalar_legs`); the scalar one stays the readable reference.
+//! `max`/`min` here are `a > b ? a : b`, which differ from `f64::max` only for NaN
+//! operands; every input is finite (the plant checks its state, a command is clamped
+//! the same way for NaN).
 //!
-//! The friction's `exp(−(v/v_s)²)` and `tanh(v/v_ε)` stay libm calls (no vector
-//! `exp` that is bit-equal to the platform's libm exists; a polynomial of our own would
-//! be a second friction law to keep in step), but are skipped where their result is
-//! known exactly: `tanh(z)` rounds to `±1` for `|z| ≥ 19.1` (so at `|v| ≥ 20 v_ε`),
-//! and `(F_s − F_c) exp(−r²)` is below a quarter ulp of `F_c` beyond
-//! [`Friction::stribeck_cut`], so `F_c + (F_s − F_c) exp(−r²)` rounds to `F_c` whatever
-//! the `exp` gives. Away from a velocity reversal both are skipped.
+//! The one difference is the friction's `exp(−(v/v_s)²)` and `tanh(v/v_ε)`: here the
+//! vectorizable [`lane_math`](super::lane_math) functions instead of two libm calls
+//! per leg, within 1 and 3 ulp of libm, so the actuator force agrees with the scalar
+//! one to a few ulps of `F_s` (the same test bounds it).
 
-use super::{Friction, LegModel, LegState};
+use super::{lane_math, LegModel, LegState};
 
 /// Number of lanes: the plant's legs.
 pub const LANES: usize = 6;
 
 /// One value per leg.
 pub type Lanes = [f64; LANES];
-
-/// `|z|` from which `tanh(z)` is `±1` in double precision: `1 − tanh z ≈ 2 e^{−2z}` is
-/// below half an ulp of 1 (2⁻⁵⁴) from `z` = 19.06 on.
-pub const TANH_SATURATED: f64 = 20.0;
 
 /// The six legs' states, one field per lane vector.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -85,29 +78,6 @@ fn min(a: f64, b: f64) -> f64 {
     select(a < b, a, b)
 }
 
-impl Friction {
-    /// `exp(−r²)` as the lanes take it: 0 where the Stribeck term cannot change
-    /// `F_c + (F_s − F_c) exp(−r²)` ([`Friction::stribeck_cut`]).
-    #[inline]
-    fn stribeck_decay(&self, minus_r2: f64) -> f64 {
-        if minus_r2 > -self.stribeck_cut {
-            minus_r2.exp()
-        } else {
-            0.0
-        }
-    }
-}
-
-/// `tanh(z)`, with the saturated tails (exactly `±1`) without the libm call.
-#[inline]
-fn smooth_sign(z: f64) -> f64 {
-    if z.abs() < TANH_SATURATED {
-        z.tanh()
-    } else {
-        1f64.copysign(z)
-    }
-}
-
 impl LegModel {
     /// Spool accelerations of the six legs ([`super::ServoValve::spool_acceleration`]).
     #[inline]
@@ -129,9 +99,15 @@ impl LegModel {
     /// [`LegModel::evaluate`] for six legs at once (commands `u`, piston positions `x`
     /// and velocities `x_dot`), without the orifice flows.
     pub fn evaluate_six(&self, s: &LegLanes, u: &Lanes, x: &Lanes, x_dot: &Lanes) -> LegRateLanes {
+        let mut out = LegRateLanes::default();
+        self.evaluate_six_into(s, u, x, x_dot, &mut out);
+        out
+    }
+
+    /// [`Self::evaluate_six`] into `out` (the right-hand side's form: no copy).
+    pub fn evaluate_six_into(&self, s: &LegLanes, u: &Lanes, x: &Lanes, x_dot: &Lanes, out: &mut LegRateLanes) {
         let f = &self.friction;
         let c = &self.cylinder;
-        let mut out = LegRateLanes { force: [0.0; LANES], rate: LegLanes::default() };
         out.rate.x_v = s.v_v;
         out.rate.v_v = self.spool_accelerations(u, &s.x_v, &s.v_v);
         let stop = if self.in_working_range(s, x) {
@@ -140,22 +116,16 @@ impl LegModel {
         } else {
             self.pressure_rates_and_stops(s, x, x_dot, &mut out.rate)
         };
-        // Friction (Friction::force); its transcendentals per lane, only where their
-        // value is not known exactly.
+        // Friction (Friction::force), its exp and tanh vectorized.
         let stribeck_amplitude = f.f_s - f.f_c;
-        let mut decay = [0.0; LANES];
-        let mut sign = [0.0; LANES];
         for i in 0..LANES {
             let r = x_dot[i] * f.inv_v_s;
-            decay[i] = f.stribeck_decay(-r * r);
-            sign[i] = smooth_sign(x_dot[i] * f.inv_v_eps);
-        }
-        for i in 0..LANES {
-            let friction = (f.f_c + stribeck_amplitude * decay[i]) * sign[i] + f.b * x_dot[i];
+            let decay = lane_math::exp_nonpositive(-r * r);
+            let sign = lane_math::tanh(x_dot[i] * f.inv_v_eps);
+            let friction = (f.f_c + stribeck_amplitude * decay) * sign + f.b * x_dot[i];
             // Cylinder::pressure_force − friction + Cylinder::stop_force.
             out.force[i] = c.a1 * s.p_a[i] - c.a2 * s.p_b[i] - friction + stop[i];
         }
-        out
     }
 
     /// Whether every leg is where the regularizations are idle: spool within its limit,
@@ -301,7 +271,7 @@ mod tests {
     /// how many took the working-range pass.
     fn assert_six_equal_scalar(leg: &LegModel, rng: &mut Uniform, rounds: usize) -> usize {
         let (v, c, f) = (leg.valve, leg.cylinder, leg.friction);
-        let r2 = f.stribeck_cut.sqrt() * f.v_s;
+        let (mut worst_force_ulps, mut force_lanes) = (0.0f64, 0);
         let mut working_rounds = 0;
         for round in 0..rounds {
             let mut s = LegLanes::default();
@@ -316,8 +286,8 @@ mod tests {
                 s.p_b[i] = rng.around(c.p_cav - 1e5, c.p_relief + 1e6, &edges);
                 u[i] = rng.around(-1.5 * v.u_max, 1.5 * v.u_max, &[-v.u_max, 0.0, v.u_max]);
                 x[i] = rng.around(-2e-3, c.stroke + 2e-3, &[0.0, c.stroke, -c.stop_damping_depth, c.stroke + c.stop_damping_depth]);
-                let tanh_edge = TANH_SATURATED * f.v_eps;
-                x_dot[i] = rng.around(-0.5, 0.5, &[0.0, -tanh_edge, tanh_edge, -r2, r2]);
+                let tanh_edge = 20.0 * f.v_eps;
+                x_dot[i] = rng.around(-0.5, 0.5, &[0.0, -tanh_edge, tanh_edge, -f.v_s, f.v_s]);
                 if round % 2 == 1 {
                     s.x_v[i] = rng.within(-xm, xm);
                     s.p_a[i] = rng.within(band_top + v.p_transition, v.p_s - v.p_transition);
@@ -330,42 +300,34 @@ mod tests {
             for i in 0..LANES {
                 let state = LegState { x_v: s.x_v[i], v_v: s.v_v[i], p_a: s.p_a[i], p_b: s.p_b[i] };
                 let one = leg.evaluate(&state, u[i], x[i], x_dot[i]);
-                let lane = [six.rate.x_v[i], six.rate.v_v[i], six.rate.p_a[i], six.rate.p_b[i], six.force[i]];
-                let scalar = [one.d_state.x_v, one.d_state.v_v, one.d_state.p_a, one.d_state.p_b, one.force];
+                let lane = [six.rate.x_v[i], six.rate.v_v[i], six.rate.p_a[i], six.rate.p_b[i]];
+                let scalar = [one.d_state.x_v, one.d_state.v_v, one.d_state.p_a, one.d_state.p_b];
                 assert_eq!(lane, scalar, "lane {i}: {state:?}, u {}, x {}, x_dot {}", u[i], x[i], x_dot[i]);
+                // The force: a few ulps of the largest term it sums (the friction's exp
+                // and tanh are within 1 and 3 ulp of libm's).
+                let stop = c.stop_force(x[i], x_dot[i]);
+                let terms = (c.a1 * state.p_a).abs() + (c.a2 * state.p_b).abs() + f.f_s.max(f.f_c) + (f.b * x_dot[i]).abs() + stop.abs();
+                let ulp = f64::EPSILON * terms;
+                let off = (six.force[i] - one.force).abs() / ulp;
+                assert!(off <= 4.0, "lane {i}: force {} vs {} ({off} ulp of {terms} N)", six.force[i], one.force);
+                worst_force_ulps = worst_force_ulps.max(off);
+                force_lanes += (six.force[i] != one.force) as usize;
             }
         }
+        eprintln!("six lanes vs scalar: {force_lanes} forces differ, by at most {worst_force_ulps:.2} ulp of their terms' sum");
         working_rounds
     }
 
     #[test]
-    fn six_lanes_equal_the_scalar_legs_bit_for_bit() {
+    fn six_lanes_equal_the_scalar_legs() {
         let mut rng = Uniform(0x9e37_79b9_7f4a_7c15);
         let working = assert_six_equal_scalar(&LegModel::new(&HydraulicParams::default()).unwrap(), &mut rng, 20_000);
         assert!((9_000..=10_100).contains(&working), "{working} of 20000 rounds in the working range");
-        // Other friction levels move the Stribeck cut (F_c = 0: only underflow; F_s = F_c:
-        // the term vanishes), and a power-of-two F_c has a smaller ulp below it.
+        // Other friction levels (none, no Stribeck peak, a dip instead of a peak, huge).
         for (f_c, f_s) in [(0.0, 250.0), (150.0, 150.0), (128.0, 250.0), (300.0, 100.0), (1e-3, 1e5)] {
             let p = HydraulicParams { f_c, f_s, ..HydraulicParams::default() };
             assert_six_equal_scalar(&LegModel::new(&p).unwrap(), &mut rng, 2_000);
         }
     }
 
-    #[test]
-    fn the_friction_shortcuts_are_exact_at_their_edges() {
-        let f = LegModel::new(&HydraulicParams::default()).unwrap().friction;
-        // tanh is ±1 at and beyond the saturation (and not just below 19).
-        for z in [TANH_SATURATED, 20.5, 40.0, 1e3, f64::MAX] {
-            assert_eq!(z.tanh(), 1.0);
-            assert_eq!((-z).tanh(), -1.0);
-        }
-        assert!(19.0f64.tanh() < 1.0);
-        // Just inside the Stribeck cut the term is already below a quarter ulp of F_c,
-        // so the sum is F_c either way; well inside it is not.
-        let r2 = f.stribeck_cut;
-        let term = |r2: f64| (f.f_s - f.f_c) * (-r2).exp();
-        assert_eq!(f.f_c + term(r2 * (1.0 - 1e-12)), f.f_c);
-        assert!(f.f_c + term(0.8 * r2) != f.f_c, "the cut is not needlessly far out");
-        assert!(r2 > 30.0 && r2 < 45.0, "{r2}");
-    }
 }

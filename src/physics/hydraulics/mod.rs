@@ -15,6 +15,7 @@
 
 mod cylinder;
 mod friction;
+mod lane_math;
 pub mod lanes;
 mod noise;
 mod nominal;

@@ -25,7 +25,7 @@ use std::ops::Range;
 
 use nalgebra::{Cholesky, Vector6, U6};
 
-use super::hydraulics::{HydraulicParamError, HydraulicParams, LegLanes, LegModel, LegState};
+use super::hydraulics::{HydraulicParamError, HydraulicParams, LegLanes, LegModel, LegRateLanes, LegState};
 use super::mechanics::{Geometry, JointLanes, LegJacobian, LegKinematics, MassProperties, Mechanics, MechanicsError, PoseState};
 
 // The flat state layout, `[c (3), q (4: w, i, j, k), ċ (3), ω (3), leg 1, …, leg 6]`,
@@ -425,7 +425,8 @@ impl Plant {
         let mut forces = [0.0; 6];
         match inputs.actuation {
             Actuation::Hydraulic => {
-                let r = self.leg.evaluate_six(&leg_lanes(y), &inputs.u, &pistons, &length_rates);
+                let mut r = LegRateLanes::default();
+                self.leg.evaluate_six_into(&leg_lanes(y), &inputs.u, &pistons, &length_rates, &mut r);
                 forces = r.force;
                 set_leg_lanes(dy, &r.rate);
             }
