@@ -16,9 +16,10 @@
 //! `lane_exp_and_tanh_are_within_a_few_ulps_of_libm` (≤ 2 ulp for `exp`, `e^x − 1`,
 //! ≤ 4 ulp for `tanh`).
 
-/// `ln 2` split so that `k · LN2_HI` is exact for `|k| < 2^21`.
-const LN2_HI: f64 = 6.931_471_803_691_238_164_90e-1;
-const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
+/// `ln 2` split so that `k · LN2_HI` is exact for `|k| < 2^21` (its low 32 bits are 0):
+/// 6.93147180369123816490e-1 and 1.90821492927058770002e-10.
+const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
+const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
 /// `1.5 · 2^52`: adding it rounds a number of magnitude below 2^51 to an integer, which
 /// then sits in the low bits of the sum.
 const ROUNDING: f64 = 6_755_399_441_055_744.0;

@@ -106,26 +106,58 @@ impl LegModel {
 
     /// [`Self::evaluate_six`] into `out` (the right-hand side's form: no copy).
     pub fn evaluate_six_into(&self, s: &LegLanes, u: &Lanes, x: &Lanes, x_dot: &Lanes, out: &mut LegRateLanes) {
-        let f = &self.friction;
-        let c = &self.cylinder;
         out.rate.x_v = s.v_v;
         out.rate.v_v = self.spool_accelerations(u, &s.x_v, &s.v_v);
         let stop = if self.in_working_range(s, x) {
             self.working_pressure_rates(s, x, x_dot, &mut out.rate);
             [0.0; LANES]
         } else {
-            self.pressure_rates_and_stops(s, x, x_dot, &mut out.rate)
+            self.pressure_rates(s, x, x_dot, &mut out.rate);
+            self.stop_forces(x, x_dot)
         };
-        // Friction (Friction::force), its exp and tanh vectorized.
+        self.forces_with_stops(s, x_dot, &stop, &mut out.force);
+    }
+
+    /// The actuator forces alone (N), as [`Self::evaluate_six`] gives them
+    /// ([`LegModel::actuator_force`] for six legs).
+    pub fn actuator_forces_six(&self, s: &LegLanes, x: &Lanes, x_dot: &Lanes) -> Lanes {
+        let mut forces = [0.0; LANES];
+        self.forces_with_stops(s, x_dot, &self.stop_forces(x, x_dot), &mut forces);
+        forces
+    }
+
+    /// `A1 p_A − A2 p_B − F_f(ẋ) + F_stop`, the friction's exp and tanh vectorized.
+    #[inline]
+    fn forces_with_stops(&self, s: &LegLanes, x_dot: &Lanes, stop: &Lanes, forces: &mut Lanes) {
+        let (c, f) = (&self.cylinder, &self.friction);
         let stribeck_amplitude = f.f_s - f.f_c;
         for i in 0..LANES {
+            // Friction::force
             let r = x_dot[i] * f.inv_v_s;
             let decay = lane_math::exp_nonpositive(-r * r);
             let sign = lane_math::tanh(x_dot[i] * f.inv_v_eps);
             let friction = (f.f_c + stribeck_amplitude * decay) * sign + f.b * x_dot[i];
-            // Cylinder::pressure_force − friction + Cylinder::stop_force.
-            out.force[i] = c.a1 * s.p_a[i] - c.a2 * s.p_b[i] - friction + stop[i];
+            // Cylinder::pressure_force − friction + Cylinder::stop_force
+            forces[i] = c.a1 * s.p_a[i] - c.a2 * s.p_b[i] - friction + stop[i];
         }
+    }
+
+    /// End-stop cushion forces (N) ([`super::Cylinder::stop_force`]).
+    #[inline]
+    fn stop_forces(&self, x: &Lanes, x_dot: &Lanes) -> Lanes {
+        let c = &self.cylinder;
+        let inv_depth = 1.0 / c.stop_damping_depth;
+        let mut stop = [0.0; LANES];
+        for i in 0..LANES {
+            let (xi, vi) = (x[i], x_dot[i]);
+            let below = xi < 0.0;
+            let depth = select(below, -xi, xi - c.stroke);
+            let rate = select(below, -vi, vi);
+            let fade = min(depth * inv_depth, 1.0);
+            let cushion = max(c.k_stop * depth + c.c_stop * rate * fade, 0.0);
+            stop[i] = select(below, cushion, select(xi > c.stroke, -cushion, 0.0));
+        }
+        stop
     }
 
     /// Whether every leg is where the regularizations are idle: spool within its limit,
@@ -179,16 +211,14 @@ impl LegModel {
         }
     }
 
-    /// The pressure rates with every regularization, and the end-stop forces (N).
-    fn pressure_rates_and_stops(&self, s: &LegLanes, x: &Lanes, x_dot: &Lanes, rate: &mut LegLanes) -> Lanes {
+    /// The pressure rates with every regularization.
+    fn pressure_rates(&self, s: &LegLanes, x: &Lanes, x_dot: &Lanes, rate: &mut LegLanes) {
         let (v, c) = (&self.valve, &self.cylinder);
         let root = &v.root;
         let (v_a_floor, v_b_floor) = (0.1 * c.v_0a, 0.1 * c.v_0b);
         let inv_band = 1.0 / c.cavitation_band;
         let relief_half_inv_width = 0.5 / c.relief_width;
-        let stop_inv_depth = 1.0 / c.stop_damping_depth;
         let inv_refill = 1.0 / super::cylinder::REFILL_FLOW;
-        let mut stop = [0.0; LANES];
         for i in 0..LANES {
             let (p_a, p_b, xi, vi) = (s.p_a[i], s.p_b[i], x[i], x_dot[i]);
             // Orifices (ServoValve::flows): the lands the spool's side opens.
@@ -226,15 +256,7 @@ impl LegModel {
             };
             rate.p_a[i] = modulus(p_a, net_a) / v_a * net_a;
             rate.p_b[i] = modulus(p_b, net_b) / v_b * net_b;
-            // End stops (Cylinder::stop_force).
-            let below = xi < 0.0;
-            let depth = select(below, -xi, xi - c.stroke);
-            let rate = select(below, -vi, vi);
-            let fade = min(depth * stop_inv_depth, 1.0);
-            let cushion = max(c.k_stop * depth + c.c_stop * rate * fade, 0.0);
-            stop[i] = select(below, cushion, select(xi > c.stroke, -cushion, 0.0));
         }
-        stop
     }
 }
 
@@ -297,6 +319,7 @@ mod tests {
             }
             working_rounds += leg.in_working_range(&s, &x) as usize;
             let six = leg.evaluate_six(&s, &u, &x, &x_dot);
+            assert_eq!(leg.actuator_forces_six(&s, &x, &x_dot), six.force, "the forces alone are the evaluation's");
             for i in 0..LANES {
                 let state = LegState { x_v: s.x_v[i], v_v: s.v_v[i], p_a: s.p_a[i], p_b: s.p_b[i] };
                 let one = leg.evaluate(&state, u[i], x[i], x_dot[i]);

@@ -162,7 +162,7 @@ impl JointLanes {
             my[i] = uz[i] * nx[i] - ux[i] * nz[i];
             mz[i] = ux[i] * ny[i] - uy[i] * nx[i];
         }
-        if let Some(i) = lengths.iter().position(|&length| !(length > MIN_LEG_LENGTH)) {
+        if let Some(i) = lengths.iter().position(|&length| length.is_nan() || length <= MIN_LEG_LENGTH) {
             return Err(MechanicsError::DegenerateLeg { leg: i + 1, length: lengths[i] });
         }
         Ok(rotation)

@@ -517,22 +517,25 @@ impl Plant {
         Ok(())
     }
 
-    /// Lengths, rates, piston positions and actuator forces at a state.
+    /// Lengths, rates, piston positions and actuator forces at a state: the same
+    /// kinematics and forces as a right-hand side's ([`LegModel::actuator_forces_six`]).
     pub fn observe(&self, y: &Flat, inputs: &Inputs) -> Result<Observation, PlantError> {
-        let s = PlantState::from_flat(y)?;
-        let legs = self.mechanics.leg_kinematics(&s.pose)?;
-        let length_rates = legs.length_rates(&s.twist);
-        let mut obs = Observation { lengths: legs.lengths(), length_rates, pistons: [0.0; 6], forces: [0.0; 6] };
-        for i in 0..N_LEGS {
-            let (x, x_dot) = (obs.lengths[i] - self.retracted_length, length_rates[i]);
-            obs.pistons[i] = x;
-            // The force alone (no flows): what `LegModel::evaluate` computes it with.
-            obs.forces[i] = match inputs.actuation {
-                Actuation::Hydraulic => self.leg.actuator_force(&s.legs[i], x, x_dot),
-                Actuation::Force => inputs.force_cmd[i] + self.leg.cylinder.stop_force(x, x_dot),
-            };
+        if let Some(k) = first_non_finite(y) {
+            return Err(PlantError::NonFinite { quantity: component_name(k) });
         }
-        Ok(obs)
+        let mut pose = [0.0; PoseState::COORDINATES];
+        pose.copy_from_slice(&y[POSE]);
+        let pose = PoseState::from_coordinates(&pose)?;
+        let twist = Vector6::from_column_slice(&y[TWIST]);
+        let mut legs = LegJacobian::default();
+        self.joint_lanes.leg_jacobian_into(&pose, &mut legs)?;
+        let length_rates = legs.length_rates(&twist);
+        let pistons = legs.lengths.map(|l| l - self.retracted_length);
+        let forces = match inputs.actuation {
+            Actuation::Hydraulic => self.leg.actuator_forces_six(&leg_lanes(y), &pistons, &length_rates),
+            Actuation::Force => std::array::from_fn(|i| inputs.force_cmd[i] + self.leg.cylinder.stop_force(pistons[i], length_rates[i])),
+        };
+        Ok(Observation { lengths: legs.lengths, length_rates, pistons, forces })
     }
 
     /// At rest at `pose`, valves centred, chamber pressures that statically hold the
