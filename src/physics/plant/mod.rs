@@ -488,7 +488,8 @@ impl Plant {
         match terms {
             Some(_) => self.joint_lanes.leg_jacobian_into(&pose, &mut legs)?,
             None => {
-                let full = self.mechanics.joints.inverse_kinematics(&pose)?;
+                let mut full = LegKinematics::default();
+                self.mechanics.joints.inverse_kinematics_into(&pose, &mut full)?;
                 own_terms = Some(self.mechanics_terms(&full, &twist)?);
                 (legs.lengths, legs.jacobian) = (full.lengths(), full.jacobian);
             }
