@@ -17,7 +17,7 @@
 //! the same way for NaN).
 //!
 //! The one difference is the friction's `exp(−(v/v_s)²)` and `tanh(v/v_ε)`: here the
-//! vectorizable [`lane_math`](super::lane_math) functions instead of two libm calls
+//! vectorizable [`lane_math`] functions instead of two libm calls
 //! per leg, within 1 and 3 ulp of libm, so the actuator force agrees with the scalar
 //! one to a few ulps of `F_s` (the same test bounds it).
 

@@ -6,6 +6,9 @@
 //! - [`LegModel`]: one leg (servo valve + cylinder + friction), built once from validated
 //!   parameters; [`LegModel::evaluate`] gives the time derivative of a [`LegState`] and
 //!   the actuator force. No allocation, no panics, no NaN for finite inputs.
+//!   [`LegModel::evaluate_six`] ([`lanes`]) is the same for the plant's six legs at once,
+//!   vectorized, with the friction's `exp`/`tanh` from [`lane_math`]; the scalar one is
+//!   its reference.
 //! - [`NominalHydraulics`]: `n`, `p_L`, `c_lc`, `c_lic`, `C_v`, `k_q`, `k_c` for controllers.
 //! - [`GaussianNoise`]: seeded, reproducible sensor noise.
 //!
@@ -15,7 +18,7 @@
 
 mod cylinder;
 mod friction;
-mod lane_math;
+pub mod lane_math;
 pub mod lanes;
 mod noise;
 mod nominal;

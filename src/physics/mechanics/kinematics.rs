@@ -77,7 +77,7 @@ impl LegKinematics {
     }
 }
 
-/// Lengths `l_i` and the leg Jacobian `J_l` at one pose ([`Joints::leg_jacobian_into`]).
+/// Lengths `l_i` and the leg Jacobian `J_l` at one pose ([`JointLanes::leg_jacobian_into`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LegJacobian {
     pub lengths: [f64; 6],
@@ -86,7 +86,7 @@ pub struct LegJacobian {
 }
 
 impl Default for LegJacobian {
-    /// All zeros (no pose): a buffer for [`Joints::leg_jacobian_into`].
+    /// All zeros (no pose): a buffer for [`JointLanes::leg_jacobian_into`].
     fn default() -> Self {
         Self { lengths: [0.0; 6], jacobian: Matrix6::zeros() }
     }

@@ -102,27 +102,29 @@
 //! 7.25 µs before and 7.1–7.3 µs after (criterion), force mode 7.96 → 6.5–7.3 µs, so the
 //! old ≈ 10 instructions per ns does not hold for the leaner step:
 //!
-//! | scenario | RHS / ms | rejected / s | instructions / ms, before → now |
+//! | scenario | RHS / ms | rejected / s | instructions / ms, before → 75f1831 → six-lane RHS |
 //! |---|---|---|---|
-//! | roll test, closed loop | 8.3 → 7.3 | 64 | 78 k → 57 k |
-//! | open-loop sines 2–5 Hz | 10.0 → 9.0 | 158 | 87 k → 66 k |
-//! | valves slammed into the end stops | 35.8 → 34.7 | 1459 | 362 k → 293 k |
-//! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 57 → 66 | 112 k → 52 k |
+//! | roll test, closed loop | 8.3 → 7.3 | 64 | 78 k → 57.6 k → 44.7 k |
+//! | open-loop sines 2–5 Hz | 10.0 → 9.0 | 158 | 87 k → 65.7 k → 50.8 k |
+//! | valves slammed into the end stops | 35.8 → 34.7 | 1459 | 362 k → 288.5 k → 222.4 k |
+//! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 57 → 66 | 112 k → 53.3 k → 51.6 k |
 //!
-//! Where one roll-test millisecond goes (instructions, ≈ 60 k per doStep): the
-//! right-hand sides 35 k (≈ 4.4 k each: six legs 2.4 k, i.e. ≈ 400 per leg for its
-//! `exp`, `tanh`, two roots, two divisions and the branches of its regularizations;
-//! inverse kinematics 0.7 k; `J_lᵀ F`, Cholesky solve, pose rate, checks 1.3 k); stage
-//! sums and error estimate ≈ 6.5 k; the 13-body terms once, 6.3 k (of which the closed
-//! form of `M`, `C q̄̇`, `G` 4.4 k); outputs 7 k (one observation, Euler angles and
-//! rates); the FMI layer's trial copy and the model's bookkeeping ≈ 2.5 k. Force mode
-//! (≈ 41 k per doStep): 4.1 right-hand sides of 6.7 k, two thirds of which the 13-body
-//! terms, and the same outputs.
+//! Where one roll-test millisecond goes now (instructions, ≈ 45 k per doStep): the
+//! right-hand sides 19 k (≈ 2.6 k each, was 4.4 k: the six legs 1.2 k in
+//! [`LegModel::evaluate_six`](crate::physics::hydraulics::LegModel::evaluate_six), two
+//! legs per SSE2 instruction, of which the friction's vectorized `exp` and `tanh`
+//! 0.3 k; the kinematics over lanes, `l` and `J_l` only, 0.5 k; finiteness checks 0.2 k;
+//! Cholesky solve, `J_lᵀ F`, `J_l q̄̇`, pose rate and the lane gathers the rest);
+//! stage sums and error estimate 4.5 k (constant-size, vectorized); the 13-body terms
+//! once, 6.3 k (the closed form of `M`, `C q̄̇`, `G` 4.3 k); outputs 5 k (one
+//! observation 1.5 k, Euler angles and rates); the step control, the first-same-as-last
+//! rebuild and copies ≈ 3.5 k; the FMI layer's trial copy, end-stop check and the
+//! model's bookkeeping ≈ 4.5 k. Force mode (≈ 52 k per doStep): 4.1 right-hand sides,
+//! two thirds of each the 13-body terms, and the same outputs.
 //!
-//! What bounds it: one DP5 step per communication step is 6 new evaluations; even a
-//! right-hand side stripped to its ≈ 2.5 k arithmetic instructions would leave ≈ 30 k
-//! per ms with the stage sums, outputs and FMI layer, ≈ 3 µs at the old 10 instructions
-//! per ns (more at the rate the leaner step runs): the 2 µs target needs
+//! What bounds it: one DP5 step per communication step is 6 new evaluations; with the
+//! right-hand side at 2.6 k the rest of a doStep (13-body terms, stage sums, outputs,
+//! FMI layer, ≈ 25 k) is more than the evaluations: the 2 µs target needs
 //! fewer evaluations per ms than a 5th-order step per 1 ms, which the 1 µm bound at the
 //! friction reversals does not allow (a 3rd-order pair needs 25 % more there). The slam
 //! is stability-limited: a wide-open valve against a blocked piston puts a pressure

@@ -9,7 +9,9 @@
 //!
 //! Right-hand side, [`Plant::derivative`]:
 //! - hydraulic mode: each leg's [`LegModel::evaluate`] at `(x_i, ẋ_i, u_i)` gives its
-//!   state rate and the actuator force `F_i = A1 p_A − A2 p_B − F_f(ẋ) + F_stop(x, ẋ)`;
+//!   state rate and the actuator force `F_i = A1 p_A − A2 p_B − F_f(ẋ) + F_stop(x, ẋ)`
+//!   (all six at once in lanes, [`LegModel::evaluate_six`]; `l`, `J_l` likewise,
+//!   [`JointLanes`]);
 //! - force mode: `F_i = force_cmd_i + F_stop(x_i, ẋ_i)` (the commanded forces act
 //!   directly; hydraulics and friction are bypassed and their states held; the end-stop
 //!   cushion stays, since no force command can pull a rod out of its barrel);
