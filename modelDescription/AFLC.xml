@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AFLC" guid="{eaf4eeed-24ad-5e89-8535-446f94c3a0fa}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AFLC" guid="{49fb7c26-4e05-51fb-9350-e41a964ba487}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AFLC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -147,40 +147,40 @@
       <Real unit="m" displayUnit="mm" min="0" max="150" start="1.83"/>
     </ScalarVariable>
     <ScalarVariable name="pA[1]" valueReference="24" description="Measured cap-side pressure of leg 1" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142342"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142345"/>
     </ScalarVariable>
     <ScalarVariable name="pA[2]" valueReference="25" description="Measured cap-side pressure of leg 2" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142343"/>
-    </ScalarVariable>
-    <ScalarVariable name="pA[3]" valueReference="26" description="Measured cap-side pressure of leg 3" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.51491423434"/>
-    </ScalarVariable>
-    <ScalarVariable name="pA[4]" valueReference="27" description="Measured cap-side pressure of leg 4" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.51491423417"/>
-    </ScalarVariable>
-    <ScalarVariable name="pA[5]" valueReference="28" description="Measured cap-side pressure of leg 5" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.51491423446"/>
-    </ScalarVariable>
-    <ScalarVariable name="pA[6]" valueReference="29" description="Measured cap-side pressure of leg 6" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142343"/>
-    </ScalarVariable>
-    <ScalarVariable name="pB[1]" valueReference="30" description="Measured rod-side pressure of leg 1" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142342"/>
     </ScalarVariable>
-    <ScalarVariable name="pB[2]" valueReference="31" description="Measured rod-side pressure of leg 2" causality="input" variability="continuous">
+    <ScalarVariable name="pA[3]" valueReference="26" description="Measured cap-side pressure of leg 3" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142343"/>
     </ScalarVariable>
-    <ScalarVariable name="pB[3]" valueReference="32" description="Measured rod-side pressure of leg 3" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.51491423434"/>
+    <ScalarVariable name="pA[4]" valueReference="27" description="Measured cap-side pressure of leg 4" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142341"/>
     </ScalarVariable>
-    <ScalarVariable name="pB[4]" valueReference="33" description="Measured rod-side pressure of leg 4" causality="input" variability="continuous">
+    <ScalarVariable name="pA[5]" valueReference="28" description="Measured cap-side pressure of leg 5" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142345"/>
+    </ScalarVariable>
+    <ScalarVariable name="pA[6]" valueReference="29" description="Measured cap-side pressure of leg 6" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.51491423417"/>
     </ScalarVariable>
+    <ScalarVariable name="pB[1]" valueReference="30" description="Measured rod-side pressure of leg 1" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142345"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[2]" valueReference="31" description="Measured rod-side pressure of leg 2" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142342"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[3]" valueReference="32" description="Measured rod-side pressure of leg 3" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142343"/>
+    </ScalarVariable>
+    <ScalarVariable name="pB[4]" valueReference="33" description="Measured rod-side pressure of leg 4" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142341"/>
+    </ScalarVariable>
     <ScalarVariable name="pB[5]" valueReference="34" description="Measured rod-side pressure of leg 5" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.51491423446"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142345"/>
     </ScalarVariable>
     <ScalarVariable name="pB[6]" valueReference="35" description="Measured rod-side pressure of leg 6" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.5149142343"/>
+      <Real unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000" start="268148.51491423417"/>
     </ScalarVariable>
     <ScalarVariable name="u[1]" valueReference="36" description="Valve command of leg 1" causality="output" variability="discrete" initial="calculated">
       <Real unit="V" min="-100" max="100"/>

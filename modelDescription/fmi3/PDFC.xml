@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PDFC" instantiationToken="{be293938-f227-5182-8c43-54b20ef84881}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PDFC" instantiationToken="{738f5880-bddc-59ec-8085-c462362aa02d}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PDFC" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -104,10 +104,10 @@
     <Float64 name="length" valueReference="18" description="Measured length of leg 1" causality="input" variability="continuous" start="1.83 1.83 1.83 1.83 1.83 1.83" unit="m" displayUnit="mm" min="0" max="150">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="pA" valueReference="24" description="Measured cap-side pressure of leg 1" causality="input" variability="continuous" start="268148.5149142342 268148.5149142343 268148.51491423434 268148.51491423417 268148.51491423446 268148.5149142343" unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000">
+    <Float64 name="pA" valueReference="24" description="Measured cap-side pressure of leg 1" causality="input" variability="continuous" start="268148.5149142345 268148.5149142342 268148.5149142343 268148.5149142341 268148.5149142345 268148.51491423417" unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="pB" valueReference="30" description="Measured rod-side pressure of leg 1" causality="input" variability="continuous" start="268148.5149142342 268148.5149142343 268148.51491423434 268148.51491423417 268148.51491423446 268148.5149142343" unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000">
+    <Float64 name="pB" valueReference="30" description="Measured rod-side pressure of leg 1" causality="input" variability="continuous" start="268148.5149142345 268148.5149142342 268148.5149142343 268148.5149142341 268148.5149142345 268148.51491423417" unit="Pa" displayUnit="bar" min="-1000000000" max="1000000000">
       <Dimension start="6"/>
     </Float64>
     <Float64 name="u" valueReference="36" description="Valve command of leg 1" causality="output" variability="discrete" initial="calculated" unit="V" min="-100" max="100">
