@@ -1,4 +1,5 @@
-//! `exp` and `tanh` in a form that vectorizes, for the friction of the six-lane legs.
+//! `exp` and `tanh` in a form that vectorizes, for the friction ([`super::Friction`],
+//! the six-lane legs).
 //!
 //! Why our own: the platform's libm is a call per value that no compiler vectorizes
 //! (and differs between glibc, mingw and others in the last bit); the six legs' two

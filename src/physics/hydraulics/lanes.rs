@@ -10,16 +10,16 @@
 //!
 //! It is the same arithmetic as the scalar [`LegModel::evaluate`], operation for
 //! operation (reciprocals are precomputed as `1/x` and the scalar functions multiply
-//! by the same `1/x`), so the state rates agree bit for bit (test
-//! `six_lanes_equal_the_scalar_legs`); the scalar one stays the readable reference.
+//! by the same `1/x`), so the two agree bit for bit (test
+//! `six_lanes_equal_the_scalar_legs_bit_for_bit`); the scalar one stays the readable
+//! reference.
 //! `max`/`min` here are `a > b ? a : b`, which differ from `f64::max` only for NaN
 //! operands; every input is finite (the plant checks its state, a command is clamped
 //! the same way for NaN).
 //!
-//! The one difference is the friction's `exp(−(v/v_s)²)` and `tanh(v/v_ε)`: here the
-//! vectorizable [`lane_math`] functions instead of two libm calls
-//! per leg, within 1 and 3 ulp of libm, so the actuator force agrees with the scalar
-//! one to a few ulps of `F_s` (the same test bounds it).
+//! The friction's `exp(−(v/v_s)²)` and `tanh(v/v_ε)` are the vectorizable
+//! [`lane_math`] functions (in [`super::Friction::force`] too) instead of two libm calls
+//! per leg.
 
 use super::{lane_math, LegModel, LegState};
 
@@ -293,7 +293,6 @@ mod tests {
     /// how many took the working-range pass.
     fn assert_six_equal_scalar(leg: &LegModel, rng: &mut Uniform, rounds: usize) -> usize {
         let (v, c, f) = (leg.valve, leg.cylinder, leg.friction);
-        let (mut worst_force_ulps, mut force_lanes) = (0.0f64, 0);
         let mut working_rounds = 0;
         for round in 0..rounds {
             let mut s = LegLanes::default();
@@ -323,26 +322,16 @@ mod tests {
             for i in 0..LANES {
                 let state = LegState { x_v: s.x_v[i], v_v: s.v_v[i], p_a: s.p_a[i], p_b: s.p_b[i] };
                 let one = leg.evaluate(&state, u[i], x[i], x_dot[i]);
-                let lane = [six.rate.x_v[i], six.rate.v_v[i], six.rate.p_a[i], six.rate.p_b[i]];
-                let scalar = [one.d_state.x_v, one.d_state.v_v, one.d_state.p_a, one.d_state.p_b];
+                let lane = [six.rate.x_v[i], six.rate.v_v[i], six.rate.p_a[i], six.rate.p_b[i], six.force[i]];
+                let scalar = [one.d_state.x_v, one.d_state.v_v, one.d_state.p_a, one.d_state.p_b, one.force];
                 assert_eq!(lane, scalar, "lane {i}: {state:?}, u {}, x {}, x_dot {}", u[i], x[i], x_dot[i]);
-                // The force: a few ulps of the largest term it sums (the friction's exp
-                // and tanh are within 1 and 3 ulp of libm's).
-                let stop = c.stop_force(x[i], x_dot[i]);
-                let terms = (c.a1 * state.p_a).abs() + (c.a2 * state.p_b).abs() + f.f_s.max(f.f_c) + (f.b * x_dot[i]).abs() + stop.abs();
-                let ulp = f64::EPSILON * terms;
-                let off = (six.force[i] - one.force).abs() / ulp;
-                assert!(off <= 4.0, "lane {i}: force {} vs {} ({off} ulp of {terms} N)", six.force[i], one.force);
-                worst_force_ulps = worst_force_ulps.max(off);
-                force_lanes += (six.force[i] != one.force) as usize;
             }
         }
-        eprintln!("six lanes vs scalar: {force_lanes} forces differ, by at most {worst_force_ulps:.2} ulp of their terms' sum");
         working_rounds
     }
 
     #[test]
-    fn six_lanes_equal_the_scalar_legs() {
+    fn six_lanes_equal_the_scalar_legs_bit_for_bit() {
         let mut rng = Uniform(0x9e37_79b9_7f4a_7c15);
         let working = assert_six_equal_scalar(&LegModel::new(&HydraulicParams::default()).unwrap(), &mut rng, 20_000);
         assert!((9_000..=10_100).contains(&working), "{working} of 20000 rounds in the working range");

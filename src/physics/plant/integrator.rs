@@ -411,6 +411,16 @@ fn erk_step(
     unreachable!("the loop returns at its last stage")
 }
 
+/// `worst^(−exponent)`, the step-size factor before safety and clamps. Through the `libm`
+/// crate (Rust, the same on every target) rather than the platform's `pow`: the right-hand
+/// side uses no libm function, so with this the plant's sub-steps, hence its states, are
+/// bit for bit the same on Linux and Windows for the same inputs (a last-bit difference in
+/// a sub-step grows to ~1e-9 of the force where a leg's velocity crosses the friction's
+/// steep zero, see tests/windows).
+fn step_factor(worst: f64, exponent: f64) -> f64 {
+    libm::pow(worst, -exponent)
+}
+
 fn normalize_quaternion(y: &mut Flat) {
     let q = &mut y[QUATERNION];
     let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
@@ -530,13 +540,13 @@ fn macro_step(
                 if worst <= 1.0 {
                     *y = stepper.last.state;
                     k1 = stepper.last.rate;
-                    let f = if worst == 0.0 { 5.0 } else { (0.9 * worst.powf(-tab.exponent)).clamp(0.2, 5.0) };
+                    let f = if worst == 0.0 { 5.0 } else { (0.9 * step_factor(worst, tab.exponent)).clamp(0.2, 5.0) };
                     (f, Some(at))
                 } else {
                     if h_try <= settings.min_step {
                         return Err(PlantError::StepTooSmall { time: t, step: h_try, worst: component_name(at) });
                     }
-                    let f = if worst.is_finite() { (0.9 * worst.powf(-tab.exponent)).clamp(0.1, 0.9) } else { 0.1 };
+                    let f = if worst.is_finite() { (0.9 * step_factor(worst, tab.exponent)).clamp(0.1, 0.9) } else { 0.1 };
                     (f, None)
                 }
             }
