@@ -104,10 +104,10 @@
 //!
 //! | scenario | RHS / ms | rejected / s | instructions / ms, before → 75f1831 → six-lane RHS |
 //! |---|---|---|---|
-//! | roll test, closed loop | 8.3 → 7.3 | 64 | 78 k → 57.6 k → 44.7 k |
-//! | open-loop sines 2–5 Hz | 10.0 → 9.0 | 158 | 87 k → 65.7 k → 50.8 k |
-//! | valves slammed into the end stops | 35.8 → 34.7 | 1459 | 362 k → 288.5 k → 222.4 k |
-//! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 57 → 66 | 112 k → 53.3 k → 51.6 k |
+//! | roll test, closed loop | 8.3 → 7.3 | 64 | 78 k → 57.6 k → 44.9 k |
+//! | open-loop sines 2–5 Hz | 10.0 → 9.0 | 158 | 87 k → 65.7 k → 51.0 k |
+//! | valves slammed into the end stops | 35.8 → 34.7 | 1459 | 362 k → 288.5 k → 222.5 k |
+//! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 57 → 66 | 112 k → 53.3 k → 51.8 k |
 //!
 //! Where one roll-test millisecond goes now (instructions, ≈ 45 k per doStep): the
 //! right-hand sides 19 k (≈ 2.6 k each, was 4.4 k: the six legs 1.2 k in
