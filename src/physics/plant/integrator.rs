@@ -106,8 +106,13 @@
 //! |---|---|---|---|
 //! | roll test, closed loop | 8.3 → 7.3 | 64 | 78 k → 57.6 k → 44.9 k |
 //! | open-loop sines 2–5 Hz | 10.0 → 9.0 | 158 | 87 k → 65.7 k → 51.0 k |
-//! | valves slammed into the end stops | 35.8 → 34.7 | 1459 | 362 k → 288.5 k → 222.5 k |
+//! | valves slammed into the end stops | 35.8 → 34.6 | 1459 → 1449 | 362 k → 288.5 k → 222.5 k |
 //! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 57 → 66 | 112 k → 53.3 k → 51.8 k |
+//!
+//! Wall clock of the six-lane right-hand side (`cargo bench --bench scenarios`, µs per
+//! simulated ms, best of 3–4 runs of 9-run medians on the shared machine at load
+//! 0.5–0.9, 75f1831 built and run in the same session; single runs varied by up to
+//! 1.7×): roll 6.11 → 5.08, sines 7.18 → 5.69, slam 22.3 → 17.7, force mode 4.32 → 4.22.
 //!
 //! Where one roll-test millisecond goes now (instructions, ≈ 45 k per doStep): the
 //! right-hand sides 19 k (≈ 2.6 k each, was 4.4 k: the six legs 1.2 k in
