@@ -106,7 +106,7 @@
 //! |---|---|---|---|
 //! | roll test, closed loop | 8.3 → 7.3 | 64 | 78 k → 57.6 k → 44.9 k |
 //! | open-loop sines 2–5 Hz | 10.0 → 9.0 | 158 | 87 k → 65.7 k → 51.0 k |
-//! | valves slammed into the end stops | 35.8 → 34.6 | 1459 → 1449 | 362 k → 288.5 k → 222.5 k |
+//! | valves slammed into the end stops | 35.8 → 34.2 → 34.6 | 1385 → 1449 | 362 k → 288.5 k → 222.5 k |
 //! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 57 → 66 | 112 k → 53.3 k → 51.8 k |
 //!
 //! Wall clock of the six-lane right-hand side (`cargo bench --bench scenarios`, µs per
