@@ -1,6 +1,6 @@
 //! Smooth Stribeck friction of the piston and rod seals (MODEL.md section 3).
 
-use super::HydraulicParams;
+use super::{lane_math, HydraulicParams};
 
 /// `F_f(v) = [F_c + (F_s − F_c) exp(−(v/v_s)²)] tanh(v/v_ε) + b v`: Coulomb level `F_c`,
 /// breakaway peak towards `F_s` at low speed, viscous `b v`; the `tanh` replaces the sign
@@ -12,19 +12,24 @@ pub struct Friction {
     pub v_s: f64,
     pub v_eps: f64,
     pub b: f64,
+    /// `1/v_s`, `1/v_ε`: the force multiplies by them (a division costs ≈ 10× more).
+    pub inv_v_s: f64,
+    pub inv_v_eps: f64,
 }
 
 impl Friction {
     pub fn new(p: &HydraulicParams) -> Self {
-        Self { f_c: p.f_c, f_s: p.f_s, v_s: p.v_s, v_eps: p.v_eps, b: p.b }
+        Self { f_c: p.f_c, f_s: p.f_s, v_s: p.v_s, v_eps: p.v_eps, b: p.b, inv_v_s: 1.0 / p.v_s, inv_v_eps: 1.0 / p.v_eps }
     }
 
     /// Friction force (N) at piston velocity `v` (m/s); it opposes motion, so the
-    /// actuator force is `… − F_f(ẋ)`.
+    /// actuator force is `… − F_f(ẋ)`. `exp` and `tanh` are [`lane_math`]'s (within 1
+    /// and 3 ulp of libm), so this is bit for bit the six-lane legs' friction and the same
+    /// on every platform (the plant and the controllers' friction compensation alike).
     #[inline]
     pub fn force(&self, v: f64) -> f64 {
-        let r = v / self.v_s;
-        (self.f_c + (self.f_s - self.f_c) * (-r * r).exp()) * (v / self.v_eps).tanh() + self.b * v
+        let r = v * self.inv_v_s;
+        (self.f_c + (self.f_s - self.f_c) * lane_math::exp_nonpositive(-r * r)) * lane_math::tanh(v * self.inv_v_eps) + self.b * v
     }
 }
 

@@ -6,6 +6,9 @@
 //! - [`LegModel`]: one leg (servo valve + cylinder + friction), built once from validated
 //!   parameters; [`LegModel::evaluate`] gives the time derivative of a [`LegState`] and
 //!   the actuator force. No allocation, no panics, no NaN for finite inputs.
+//!   [`LegModel::evaluate_six`] ([`lanes`]) is the same for the plant's six legs at once,
+//!   vectorized, with the friction's `exp`/`tanh` from [`lane_math`]; the scalar one is
+//!   its reference.
 //! - [`NominalHydraulics`]: `n`, `p_L`, `c_lc`, `c_lic`, `C_v`, `k_q`, `k_c` for controllers.
 //! - [`GaussianNoise`]: seeded, reproducible sensor noise.
 //!
@@ -15,12 +18,15 @@
 
 mod cylinder;
 mod friction;
+pub mod lane_math;
+pub mod lanes;
 mod noise;
 mod nominal;
 mod valve;
 
 pub use cylinder::Cylinder;
 pub use friction::Friction;
+pub use lanes::{LegLanes, LegRateLanes, Lanes};
 pub use noise::GaussianNoise;
 pub use nominal::{NominalHydraulics, ValveGains};
 pub use valve::ServoValve;

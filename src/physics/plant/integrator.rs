@@ -102,27 +102,34 @@
 //! 7.25 µs before and 7.1–7.3 µs after (criterion), force mode 7.96 → 6.5–7.3 µs, so the
 //! old ≈ 10 instructions per ns does not hold for the leaner step:
 //!
-//! | scenario | RHS / ms | rejected / s | instructions / ms, before → now |
+//! | scenario | RHS / ms | rejected / s | instructions / ms, before → 75f1831 → six-lane RHS |
 //! |---|---|---|---|
-//! | roll test, closed loop | 8.3 → 7.3 | 64 | 78 k → 57 k |
-//! | open-loop sines 2–5 Hz | 10.0 → 9.0 | 158 | 87 k → 66 k |
-//! | valves slammed into the end stops | 35.8 → 34.7 | 1459 | 362 k → 293 k |
-//! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 57 → 66 | 112 k → 52 k |
+//! | roll test, closed loop | 8.3 → 7.3 | 64 | 78 k → 57.6 k → 44.9 k |
+//! | open-loop sines 2–5 Hz | 10.0 → 9.0 | 158 | 87 k → 65.7 k → 51.0 k |
+//! | valves slammed into the end stops | 35.8 → 34.2 → 34.6 | 1385 → 1449 | 362 k → 288.5 k → 222.5 k |
+//! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 57 → 66 | 112 k → 53.3 k → 51.8 k |
 //!
-//! Where one roll-test millisecond goes (instructions, ≈ 60 k per doStep): the
-//! right-hand sides 35 k (≈ 4.4 k each: six legs 2.4 k, i.e. ≈ 400 per leg for its
-//! `exp`, `tanh`, two roots, two divisions and the branches of its regularizations;
-//! inverse kinematics 0.7 k; `J_lᵀ F`, Cholesky solve, pose rate, checks 1.3 k); stage
-//! sums and error estimate ≈ 6.5 k; the 13-body terms once, 6.3 k (of which the closed
-//! form of `M`, `C q̄̇`, `G` 4.4 k); outputs 7 k (one observation, Euler angles and
-//! rates); the FMI layer's trial copy and the model's bookkeeping ≈ 2.5 k. Force mode
-//! (≈ 41 k per doStep): 4.1 right-hand sides of 6.7 k, two thirds of which the 13-body
-//! terms, and the same outputs.
+//! Wall clock of the six-lane right-hand side (`cargo bench --bench scenarios`, µs per
+//! simulated ms, best of 3–4 runs of 9-run medians on the shared machine at load
+//! 0.5–0.9, 75f1831 built and run in the same session; single runs varied by up to
+//! 1.7×): roll 6.11 → 5.08, sines 7.18 → 5.69, slam 22.3 → 17.7, force mode 4.32 → 4.22.
 //!
-//! What bounds it: one DP5 step per communication step is 6 new evaluations; even a
-//! right-hand side stripped to its ≈ 2.5 k arithmetic instructions would leave ≈ 30 k
-//! per ms with the stage sums, outputs and FMI layer, ≈ 3 µs at the old 10 instructions
-//! per ns (more at the rate the leaner step runs): the 2 µs target needs
+//! Where one roll-test millisecond goes now (instructions, ≈ 45 k per doStep): the
+//! right-hand sides 19 k (≈ 2.6 k each, was 4.4 k: the six legs 1.2 k in
+//! [`LegModel::evaluate_six`](crate::physics::hydraulics::LegModel::evaluate_six), two
+//! legs per SSE2 instruction, of which the friction's vectorized `exp` and `tanh`
+//! 0.3 k; the kinematics over lanes, `l` and `J_l` only, 0.5 k; finiteness checks 0.2 k;
+//! Cholesky solve, `J_lᵀ F`, `J_l q̄̇`, pose rate and the lane gathers the rest);
+//! stage sums and error estimate 4.5 k (constant-size, vectorized); the 13-body terms
+//! once, 6.3 k (the closed form of `M`, `C q̄̇`, `G` 4.3 k); outputs 5 k (one
+//! observation 1.5 k, Euler angles and rates); the step control, the first-same-as-last
+//! rebuild and copies ≈ 3.5 k; the FMI layer's trial copy, end-stop check and the
+//! model's bookkeeping ≈ 4.5 k. Force mode (≈ 52 k per doStep): 4.1 right-hand sides,
+//! two thirds of each the 13-body terms, and the same outputs.
+//!
+//! What bounds it: one DP5 step per communication step is 6 new evaluations; with the
+//! right-hand side at 2.6 k the rest of a doStep (13-body terms, stage sums, outputs,
+//! FMI layer, ≈ 25 k) is more than the evaluations: the 2 µs target needs
 //! fewer evaluations per ms than a 5th-order step per 1 ms, which the 1 µm bound at the
 //! friction reversals does not allow (a 3rd-order pair needs 25 % more there). The slam
 //! is stability-limited: a wide-open valve against a blocked piston puts a pressure
@@ -313,6 +320,45 @@ fn rhs(plant: &Plant, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>,
     plant.derivative(y, inputs, terms)
 }
 
+/// `out = base + Σ_j w_j rows_j`, component by component, summed in row order (the
+/// same operations as the textbook loop). `S` is a constant, so the row loop unrolls
+/// and the component loop vectorizes (a zero `w_j` adds an exact 0: the rates are
+/// finite).
+#[inline(always)]
+fn weighted_sum<const S: usize>(base: Option<&Flat>, w: &[f64; S], rows: [&Flat; S], out: &mut Flat) {
+    for i in 0..N_STATE {
+        let mut acc = match base {
+            Some(b) => b[i],
+            None => 0.0,
+        };
+        for j in 0..S {
+            acc += w[j] * rows[j][i];
+        }
+        out[i] = acc;
+    }
+}
+
+/// [`weighted_sum`] over the first `stages` rows of `k` (at most 7), dispatched to the
+/// constant-size form.
+fn stage_sum(base: Option<&Flat>, w: &[f64; 7], k: &[&Flat; 7], stages: usize, out: &mut Flat) {
+    macro_rules! sum {
+        ($n:literal) => {{
+            let w: &[f64; $n] = w[..$n].try_into().expect("length $n");
+            let rows: [&Flat; $n] = std::array::from_fn(|j| k[j]);
+            weighted_sum::<$n>(base, w, rows, out)
+        }};
+    }
+    match stages {
+        1 => sum!(1),
+        2 => sum!(2),
+        3 => sum!(3),
+        4 => sum!(4),
+        5 => sum!(5),
+        6 => sum!(6),
+        _ => sum!(7),
+    }
+}
+
 /// One step of the pair `tab` of size `h` from `y` with `k1 = f(y)`: the error estimate
 /// vector; into `last`, the solution (its quaternion renormalized) and the derivative
 /// there (FSAL, evaluated after the projection, so it is exactly the next step's `f(y)`).
@@ -328,23 +374,26 @@ fn erk_step(
     stats: &mut Stats,
     last: &mut StateDerivative,
 ) -> Result<Flat, PlantError> {
-    let mut k = [[0.0; N_STATE]; 7];
-    k[0] = *k1;
+    // Stages 2 … n−1 (the first is `k1`, the last is evaluated into `last.rate`).
+    let mut k = [[0.0; N_STATE]; 5];
     let n = tab.stages;
+    let mut ys = [0.0; N_STATE];
     for s in 1..n {
-        // y + h Σ a_sj k_j, summed in stage order per component, in registers (a zero
-        // a_sj adds an exact 0: the rates are finite).
-        let a: [f64; 6] = std::array::from_fn(|j| tab.a[s][j] * h);
-        let mut ys = [0.0; N_STATE];
-        for i in 0..N_STATE {
-            let mut acc = y[i];
-            for j in 0..s {
-                acc += a[j] * k[j][i];
-            }
-            ys[i] = acc;
+        // y + h Σ a_sj k_j, summed in stage order per component.
+        let mut a = [0.0; 7];
+        for j in 0..s {
+            a[j] = tab.a[s][j] * h;
+        }
+        {
+            let rows: [&Flat; 7] = std::array::from_fn(|j| if j == 0 { k1 } else { &k[(j - 1).min(4)] });
+            stage_sum(Some(y), &a, &rows, s, &mut ys);
         }
         if s < n - 1 {
-            k[s] = rhs(plant, &ys, inputs, terms, stats)?;
+            stats.rhs += 1;
+            if terms.is_none() {
+                stats.mechanics_terms += 1;
+            }
+            plant.derivative_into(&ys, inputs, terms, &mut k[s - 1])?;
             continue;
         }
         // The last stage is evaluated at the solution (FSAL). The projection onto
@@ -355,19 +404,28 @@ fn erk_step(
         if terms.is_none() {
             stats.mechanics_terms += 1;
         }
-        k[s] = plant.derivative_keeping(&ys, inputs, terms, last)?;
+        plant.derivative_keeping(&ys, inputs, terms, last)?;
         let e: [f64; 7] = std::array::from_fn(|j| tab.e[j] * h);
+        let rows: [&Flat; 7] = std::array::from_fn(|j| match j {
+            0 => k1,
+            j if j == n - 1 => &last.rate,
+            j => &k[(j - 1).min(4)],
+        });
         let mut err = [0.0; N_STATE];
-        for i in 0..N_STATE {
-            let mut acc = 0.0;
-            for j in 0..n {
-                acc += e[j] * k[j][i];
-            }
-            err[i] = acc;
-        }
+        stage_sum(None, &e, &rows, n, &mut err);
         return Ok(err);
     }
     unreachable!("the loop returns at its last stage")
+}
+
+/// `worst^(−exponent)`, the step-size factor before safety and clamps. Through the `libm`
+/// crate (Rust, the same on every target) rather than the platform's `pow`: the right-hand
+/// side uses no libm function, so with this the plant's sub-steps, hence its states, are
+/// bit for bit the same on Linux and Windows for the same inputs (a last-bit difference in
+/// a sub-step grows to ~1e-9 of the force where a leg's velocity crosses the friction's
+/// steep zero, see tests/windows).
+fn step_factor(worst: f64, exponent: f64) -> f64 {
+    libm::pow(worst, -exponent)
 }
 
 fn normalize_quaternion(y: &mut Flat) {
@@ -406,7 +464,9 @@ pub fn advance(
 ) -> Result<(), PlantError> {
     let n = macro_steps(duration, settings.macro_step);
     let big_h = duration / n as f64;
-    let w = scales(plant);
+    // The error norm multiplies by 1/(tolerance · scale) (a division per component
+    // cost more than the rest of the norm).
+    let inv_tolerance = scales(plant).map(|w| 1.0 / (settings.tolerance * w));
     let multirate = settings.multirate && inputs.actuation == Actuation::Hydraulic;
     let mut budget = Budget {
         limit: settings.max_rhs_per_ms.saturating_mul(macro_steps(duration, 1e-3) as u64),
@@ -422,7 +482,7 @@ pub fn advance(
         } else {
             None
         };
-        macro_step(plant, y, inputs, big_h, terms.as_ref(), settings, &w, stepper, &budget)?;
+        macro_step(plant, y, inputs, big_h, terms.as_ref(), settings, &inv_tolerance, stepper, &budget)?;
     }
     Ok(())
 }
@@ -462,7 +522,7 @@ fn macro_step(
     big_h: f64,
     terms: Option<&MechanicsTerms>,
     settings: &Settings,
-    w: &Flat,
+    inv_tolerance: &Flat,
     stepper: &mut Stepper,
     budget: &Budget,
 ) -> Result<(), PlantError> {
@@ -488,7 +548,7 @@ fn macro_step(
             Ok(err) => {
                 let (mut worst, mut at) = (0.0f64, 0);
                 for i in 0..N_STATE {
-                    let e = (err[i] / (settings.tolerance * w[i])).abs();
+                    let e = (err[i] * inv_tolerance[i]).abs();
                     if !(e <= worst) {
                         worst = e;
                         at = i;
@@ -498,7 +558,7 @@ fn macro_step(
                 if worst <= 1.0 {
                     *y = stepper.last.state;
                     k1 = stepper.last.rate;
-                    let f = if worst == 0.0 { 5.0 } else { (0.9 * worst.powf(-tab.exponent)).clamp(0.2, 5.0) };
+                    let f = if worst == 0.0 { 5.0 } else { (0.9 * step_factor(worst, tab.exponent)).clamp(0.2, 5.0) };
                     let f = if stepper.hold > 0 { f.min(1.0) } else { f };
                     stepper.hold = stepper.hold.saturating_sub(1);
                     (f, Some(at))
@@ -506,7 +566,7 @@ fn macro_step(
                     if h_try <= settings.min_step {
                         return Err(PlantError::StepTooSmall { time: t, step: h_try, worst: component_name(at) });
                     }
-                    let f = if worst.is_finite() { (0.9 * worst.powf(-tab.exponent)).clamp(0.1, 0.9) } else { 0.1 };
+                    let f = if worst.is_finite() { (0.9 * step_factor(worst, tab.exponent)).clamp(0.1, 0.9) } else { 0.1 };
                     stepper.hold = HOLD_AFTER_REJECTION;
                     (f, None)
                 }
