@@ -71,6 +71,15 @@ impl PoseState {
         Vector6::new(c.x, c.y, c.z, roll, pitch, yaw)
     }
 
+    /// [`Self::pose`] and [`pose_dot`] at `twist` together, the Euler angles computed
+    /// once for both (bit for bit what the two give separately): what an output step
+    /// needs, at half the cost of the two calls.
+    pub fn pose_and_rate(&self, twist: &Vector6<f64>) -> Result<(Vector6<f64>, Vector6<f64>)> {
+        let pose = self.pose();
+        let euler: Vector3<f64> = pose.fixed_rows::<3>(3).into();
+        Ok((pose, pose_dot_at(&euler, twist)?))
+    }
+
     /// The Euler angles `(φ, θ, ψ)` alone.
     pub fn euler_angles(&self) -> Vector3<f64> {
         let (roll, pitch, yaw) = self.orientation.euler_angles();
@@ -212,8 +221,13 @@ pub fn angular_acceleration_from_euler(
 
 /// `pose_dot = (ċ, φ̇, θ̇, ψ̇)` from the state and the twist `(ċ, ω)`.
 pub fn pose_dot(pose: &PoseState, twist: &Vector6<f64>) -> Result<Vector6<f64>> {
+    pose_dot_at(&pose.euler_angles(), twist)
+}
+
+/// [`pose_dot`] at the pose's Euler angles `euler`.
+fn pose_dot_at(euler: &Vector3<f64>, twist: &Vector6<f64>) -> Result<Vector6<f64>> {
     let omega: Vector3<f64> = twist.fixed_rows::<3>(3).into();
-    let rates = euler_rates_from_angular_velocity(&pose.euler_angles(), &omega)?;
+    let rates = euler_rates_from_angular_velocity(euler, &omega)?;
     Ok(Vector6::new(
         twist[0], twist[1], twist[2], rates[0], rates[1], rates[2],
     ))
@@ -310,6 +324,21 @@ mod tests {
             let alpha_fd = (w(h) - w(-h)) / (2.0 * h);
             assert!((alpha - alpha_fd).norm() < 1e-7, "{alpha} vs {alpha_fd}");
         }
+    }
+
+    #[test]
+    fn pose_and_rate_is_pose_and_pose_dot_bit_for_bit() {
+        let mut rng = Prng::new(13);
+        for _ in 0..200 {
+            let state = PoseState::from_pose(&rng.vector6(1.2)).unwrap();
+            let twist = rng.vector6(2.0);
+            let (pose, rate) = state.pose_and_rate(&twist).unwrap();
+            let bits = |v: &Vector6<f64>| v.map(f64::to_bits);
+            assert_eq!(bits(&pose), bits(&state.pose()));
+            assert_eq!(bits(&rate), bits(&pose_dot(&state, &twist).unwrap()));
+        }
+        let locked = PoseState::from_pose(&Vector6::new(0.0, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0)).unwrap();
+        assert!(locked.pose_and_rate(&Vector6::new(0.0, 0.0, 0.0, 1.0, 0.0, 0.0)).is_err());
     }
 
     #[test]

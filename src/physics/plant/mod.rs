@@ -464,7 +464,11 @@ impl Plant {
 
     /// Lengths, rates, piston positions and actuator forces at a state.
     pub fn observe(&self, y: &Flat, inputs: &Inputs) -> Result<Observation, PlantError> {
-        let s = PlantState::from_flat(y)?;
+        self.observe_state(&PlantState::from_flat(y)?, inputs)
+    }
+
+    /// [`Self::observe`] at a state already read from its flat form.
+    pub fn observe_state(&self, s: &PlantState, inputs: &Inputs) -> Result<Observation, PlantError> {
         let legs = self.mechanics.leg_kinematics(&s.pose)?;
         let length_rates = legs.length_rates(&s.twist);
         let mut obs = Observation { lengths: legs.lengths(), length_rates, pistons: [0.0; 6], forces: [0.0; 6] };
