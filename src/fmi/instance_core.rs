@@ -19,11 +19,31 @@ pub fn initialize<M: Model>(io: &M::Io, values: &mut Values, start_time: f64, lo
     Ok(model)
 }
 
-/// Advance `model` from `time` by `step` on trial copies; on success the copies
-/// become the model and values, on failure both stay at their last good state.
-/// `scratch` is a reused buffer, so a good step allocates nothing.
+/// Advance `model` from `time` by `step`; on failure the model and values stay at
+/// their last good state. A model whose `do_step` keeps that rule itself
+/// ([`Model::ATOMIC_DO_STEP`]) steps in place; any other on trial copies, which
+/// become the model and values on success. `scratch` is a reused buffer, so a good
+/// step allocates nothing either way.
 #[allow(clippy::too_many_arguments)]
 pub fn trial_step<M: Model>(
+    io: &M::Io,
+    model: &mut M,
+    values: &mut Values,
+    scratch: &mut Values,
+    time: f64,
+    step: f64,
+    log: &Logger,
+) -> Result<(), ModelError> {
+    if M::ATOMIC_DO_STEP {
+        return model.do_step(io, values, time, step, log);
+    }
+    step_on_copies(io, model, values, scratch, time, step, log)
+}
+
+/// [`trial_step`] on copies, whatever the model: the general way, and the reference
+/// an all-or-nothing model's own `do_step` is tested against.
+#[allow(clippy::too_many_arguments)]
+pub fn step_on_copies<M: Model>(
     io: &M::Io,
     model: &mut M,
     values: &mut Values,
@@ -41,11 +61,19 @@ pub fn trial_step<M: Model>(
 }
 
 /// Recompute the outputs with direct feedthrough after inputs changed between
-/// steps, without advancing the model. On failure `values` is unchanged.
-pub fn refresh_outputs<M: Model>(io: &M::Io, model: &M, values: &mut Values, time: f64, log: &Logger) -> Result<(), ModelError> {
-    let mut trial = values.clone();
-    model.update_outputs(io, &mut trial, time, log)?;
-    *values = trial;
+/// steps, without advancing the model, on a copy in the reused `scratch`. On failure
+/// `values` is unchanged.
+pub fn refresh_outputs<M: Model>(
+    io: &M::Io,
+    model: &M,
+    values: &mut Values,
+    scratch: &mut Values,
+    time: f64,
+    log: &Logger,
+) -> Result<(), ModelError> {
+    scratch.clone_from(values);
+    model.update_outputs(io, scratch, time, log)?;
+    std::mem::swap(values, scratch);
     Ok(())
 }
 

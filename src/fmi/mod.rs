@@ -102,6 +102,14 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
     /// when outputs are read during it). Reject inconsistent parameters here.
     fn initialize(io: &Self::Io, values: &mut Values, start_time: f64, log: &Logger) -> Result<Self, ModelError>;
 
+    /// Whether [`Model::do_step`] is all or nothing by itself: when it fails it has
+    /// written no variable and changed nothing in `self` that a later call could tell
+    /// (it works on copies and stores them only once nothing can fail any more). The
+    /// instance then steps the model in place, without first copying the model and
+    /// every value for the step to work on ([`instance_core::trial_step`]). The
+    /// default, `false`, is right for any model.
+    const ATOMIC_DO_STEP: bool = false;
+
     /// Advance from `time` to `time + step` with inputs held constant, and write
     /// the outputs at the new time.
     fn do_step(&mut self, io: &Self::Io, values: &mut Values, time: f64, step: f64, log: &Logger) -> Result<(), ModelError>;

@@ -83,6 +83,7 @@ pub struct Variable {
 
 impl Variable {
     /// Check a candidate real value against this variable's declared range.
+    #[inline]
     pub fn check_real(&self, value: f64) -> Result<(), String> {
         if !value.is_finite() {
             return Err(format!("{} = {value}: the value must be finite", self.name));
@@ -90,19 +91,26 @@ impl Variable {
         self.check_range(value)
     }
 
+    /// (Inline: it runs for every value a master sets; the messages are built out of line.)
+    #[inline]
     pub fn check_range(&self, value: f64) -> Result<(), String> {
-        let unit = self.unit.map(|u| u.name).unwrap_or("");
-        if let Some(min) = self.min {
-            if value < min {
-                return Err(format!("{} = {value} {unit} is below its minimum {min}", self.name));
-            }
-        }
-        if let Some(max) = self.max {
-            if value > max {
-                return Err(format!("{} = {value} {unit} is above its maximum {max}", self.name));
-            }
+        let below = self.min.is_some_and(|min| value < min);
+        let above = self.max.is_some_and(|max| value > max);
+        if below || above {
+            return Err(self.out_of_range(value));
         }
         Ok(())
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn out_of_range(&self, value: f64) -> String {
+        let unit = self.unit.map(|u| u.name).unwrap_or("");
+        match (self.min, self.max) {
+            (Some(min), _) if value < min => format!("{} = {value} {unit} is below its minimum {min}", self.name),
+            (_, Some(max)) => format!("{} = {value} {unit} is above its maximum {max}", self.name),
+            _ => unreachable!("called for a value out of its range"),
+        }
     }
 }
 
@@ -358,12 +366,27 @@ impl Declarations {
 }
 
 /// The current values of all variables, stored per type and indexed by slot.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Values {
     pub real: Vec<f64>,
     pub integer: Vec<i32>,
     pub boolean: Vec<bool>,
     pub string: Vec<String>,
+}
+
+impl Clone for Values {
+    fn clone(&self) -> Self {
+        Values { real: self.real.clone(), integer: self.integer.clone(), boolean: self.boolean.clone(), string: self.string.clone() }
+    }
+
+    /// Field by field into the buffers `self` has (the derived one would build new
+    /// ones): a trial copy into a reused scratch `Values` allocates nothing.
+    fn clone_from(&mut self, source: &Self) {
+        self.real.clone_from(&source.real);
+        self.integer.clone_from(&source.integer);
+        self.boolean.clone_from(&source.boolean);
+        self.string.clone_from(&source.string);
+    }
 }
 
 impl Values {
@@ -407,6 +430,7 @@ impl Values {
         &self.real[array.first_slot..array.first_slot + array.len]
     }
 
+    #[inline]
     pub fn set_array(&mut self, array: RealArray, value: &[f64]) {
         assert_eq!(array.len, value.len(), "array length mismatch");
         self.real[array.first_slot..array.first_slot + array.len].copy_from_slice(value);

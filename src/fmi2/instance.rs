@@ -399,15 +399,25 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    /// Look up a value reference of the expected type.
+    /// Look up a value reference of the expected type. (Inline: it runs for every value
+    /// a master gets or sets; the refusals are out of line.)
+    #[inline]
     fn variable(&self, call: Call, value_reference: u32, var_type: VarType) -> Result<&Variable, Status> {
         match self.definition.variable(value_reference) {
             Some(v) if v.var_type == var_type => Ok(v),
-            Some(v) => Err(self.reject(
+            _ => Err(self.unknown_variable(call, value_reference, var_type)),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn unknown_variable(&self, call: Call, value_reference: u32, var_type: VarType) -> Status {
+        match self.definition.variable(value_reference) {
+            Some(v) => self.reject(
                 call,
                 format!("value reference {value_reference} ({}) is a {:?}, not a {var_type:?}", v.name, v.var_type),
-            )),
-            None => Err(self.reject(call, format!("unknown value reference {value_reference}"))),
+            ),
+            None => self.reject(call, format!("unknown value reference {value_reference}")),
         }
     }
 
@@ -426,8 +436,14 @@ impl<M: Model> Instance<M> {
             Phase::EventMode | Phase::ContinuousTimeMode => self.evaluate_continuous(Call::Get)?,
             Phase::StepComplete => {
                 if let Some(model) = self.state.model.as_ref() {
-                    let refreshed =
-                        instance_core::refresh_outputs(&self.definition.io, model, &mut self.state.values, self.state.time, &self.logger);
+                    let refreshed = instance_core::refresh_outputs(
+                        &self.definition.io,
+                        model,
+                        &mut self.state.values,
+                        &mut self.trial_values,
+                        self.state.time,
+                        &self.logger,
+                    );
                     if let Err(e) = refreshed {
                         return Err(self.reject(Call::Get, e.message));
                     }
