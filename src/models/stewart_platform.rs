@@ -8,12 +8,12 @@ use crate::fmi::units;
 use crate::fmi::variables::IntegerVar;
 use crate::fmi::{ContinuousStates, Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
-use crate::physics::mechanics::{pose_dot, Geometry, PoseState};
+use crate::physics::mechanics::{Geometry, PoseState};
 
 use super::parameters::{hydraulic_error, mechanics_error, parameter_error, plant_hydraulics, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo, HYDRAULIC};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
 use crate::physics::hydraulics::LegState;
-use crate::physics::plant::{self, component_name, Actuation, Flat, Inputs, Observation, Plant, PlantParamError, PlantParams, N_LEGS, N_STATE, RIGID};
+use crate::physics::plant::{self, component_name, Actuation, Flat, Inputs, Observation, Plant, PlantError, PlantParamError, PlantParams, PlantState, N_LEGS, N_STATE, RIGID};
 
 const DOF: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
 
@@ -182,26 +182,22 @@ impl StewartPlatform {
         }
     }
 
-    /// Sensor values and the true pose into the outputs; refuses to output NaN. `obs`:
-    /// the observation of the current state if the caller has it.
-    fn write_outputs(&mut self, plant: &Plant, io: &Io, values: &mut Values, inputs: &Inputs, obs: Option<Observation>) -> Result<(), ModelError> {
-        let y = self.flat();
-        let obs = match obs {
-            Some(obs) => obs,
-            None => plant.observe(&y, inputs).map_err(|e| ModelError::error(format!("outputs: {e}")))?,
-        };
-        let s = crate::physics::plant::PlantState::from_flat(&y).map_err(|e| ModelError::error(e.to_string()))?;
-        let pose = s.pose.pose();
-        let rates = pose_dot(&s.pose, &s.twist).map_err(|e| ModelError::discard(format!("pose_dot: {e}")))?;
+    /// The outputs at state `y` (`s`, observed as `obs`), checked, with the sensor noise
+    /// drawn from copies of the generators: computed without changing anything, so a
+    /// step that fails here has written nothing ([`Self::write`] stores them). Refuses to
+    /// output NaN.
+    fn outputs(&self, plant: &Plant, y: &Flat, s: &PlantState, inputs: &Inputs, obs: &Observation) -> Result<Outputs, ModelError> {
+        let (pose, pose_dot) = s.pose.pose_and_rate(&s.twist).map_err(|e| ModelError::discard(format!("pose_dot: {e}")))?;
         let xv_max = plant.leg.valve.xv_max;
+        let (mut length_noise, mut pressure_noise) = (self.length_noise.clone(), self.pressure_noise.clone());
         let mut length = [0.0; 6];
         let mut p_a = [0.0; 6];
         let mut p_b = [0.0; 6];
         let mut spool = [0.0; 6];
         for (i, leg) in s.legs.iter().enumerate() {
-            length[i] = self.length_noise.measure(obs.lengths[i]);
-            p_a[i] = self.pressure_noise.measure(leg.p_a);
-            p_b[i] = self.pressure_noise.measure(leg.p_b);
+            length[i] = sensed(&mut length_noise, obs.lengths[i]);
+            p_a[i] = sensed(&mut pressure_noise, leg.p_a);
+            p_b[i] = sensed(&mut pressure_noise, leg.p_b);
             spool[i] = leg.x_v / xv_max;
         }
         let all: [(&str, &[f64]); 8] = [
@@ -212,55 +208,131 @@ impl StewartPlatform {
             ("force", &obs.forces),
             ("spool", &spool),
             ("pose", pose.as_slice()),
-            ("pose_dot", rates.as_slice()),
+            ("pose_dot", pose_dot.as_slice()),
         ];
         for (name, v) in all {
             if let Some(k) = v.iter().position(|x| !x.is_finite()) {
                 return Err(ModelError::error(format!("output {name}[{}] is not finite", k + 1)));
             }
         }
-        values.set_array(io.length, &length);
-        values.set_array(io.length_dot, &obs.length_rates);
-        values.set_array(io.p_a, &p_a);
-        values.set_array(io.p_b, &p_b);
-        values.set_array(io.force, &obs.forces);
-        values.set_array(io.spool, &spool);
-        values.set_array(io.pose, pose.as_slice());
-        values.set_array(io.pose_dot, rates.as_slice());
-        values.set_array(io.continuous.states, &y);
         // The derivative the integrator ended its last step with (its 13-body terms held
         // over the macro step), or, before any step, a full evaluation.
-        let rate = if self.stepper.last.state == y {
-            self.stepper.last.rate
+        let rate = if self.stepper.last.state == *y {
+            None
         } else {
-            plant.derivative(&y, inputs, None).map_err(|e| ModelError::error(format!("derivatives: {e}")))?
+            Some(plant.derivative(y, inputs, None).map_err(|e| ModelError::error(format!("derivatives: {e}")))?)
         };
-        values.set_array(io.continuous.derivatives, &rate);
+        Ok(Outputs { length, length_dot: obs.length_rates, p_a, p_b, force: obs.forces, spool, pose, pose_dot, rate, length_noise, pressure_noise })
+    }
+
+    /// Stores outputs made by [`Self::outputs`] at the model's current state: into the
+    /// variables, and their noise generators, advanced, into the model. Cannot fail.
+    fn write(&mut self, io: &Io, values: &mut Values, out: Outputs) {
+        values.set_array(io.length, &out.length);
+        values.set_array(io.length_dot, &out.length_dot);
+        values.set_array(io.p_a, &out.p_a);
+        values.set_array(io.p_b, &out.p_b);
+        values.set_array(io.force, &out.force);
+        values.set_array(io.spool, &out.spool);
+        values.set_array(io.pose, out.pose.as_slice());
+        values.set_array(io.pose_dot, out.pose_dot.as_slice());
+        values.set_array(io.continuous.states, &self.flat());
+        values.set_array(io.continuous.derivatives, out.rate.as_ref().unwrap_or(&self.stepper.last.rate));
+        self.length_noise = out.length_noise;
+        self.pressure_noise = out.pressure_noise;
+    }
+
+    /// The outputs at the model's current state, observed here, into the variables
+    /// (initialization, Model Exchange); on failure nothing is written.
+    fn write_outputs(&mut self, plant: &Plant, io: &Io, values: &mut Values, inputs: &Inputs) -> Result<(), ModelError> {
+        let y = self.flat();
+        let outputs = |e: PlantError| ModelError::error(format!("outputs: {e}"));
+        let s = PlantState::from_flat(&y).map_err(outputs)?;
+        let obs = plant.observe_state(&s, inputs).map_err(outputs)?;
+        let out = self.outputs(plant, &y, &s, inputs, &obs)?;
+        self.write(io, values, out);
         Ok(())
     }
 
-    /// Warn once per leg the first time its piston leaves `[0, S]`; returns the
-    /// observation it made.
-    fn check_end_stops(&mut self, plant: &Plant, y: &Flat, inputs: &Inputs, time: f64, log: &Logger) -> Result<Observation, ModelError> {
-        let obs = plant.observe(y, inputs).map_err(|e| ModelError::discard(e.to_string()))?;
-        let stroke = plant.leg.cylinder.stroke;
-        for i in 0..6 {
-            let x = obs.pistons[i];
-            if !self.end_stop_warned[i] && !(0.0..=stroke).contains(&x) {
-                self.end_stop_warned[i] = true;
-                let which = if x < 0.0 { "retracted" } else { "extended" };
-                log.warning(&format!(
-                    "leg {} reached its {which} end stop at t = {time:.4} s (piston at {x:.5} m, stroke {stroke} m)",
-                    i + 1
-                ));
-            }
+    /// Advances `y` over one communication step, macro step by macro step (the grid
+    /// `advance` would use), so that an end stop is noticed within one macro step of the
+    /// contact ([`warn_at_end_stops`], into `warned`); returns the final state read and
+    /// observed. Changes nothing but its arguments (on failure the caller puts `stepper`
+    /// back: see `do_step` below).
+    #[allow(clippy::too_many_arguments)]
+    fn advance_watching_end_stops(
+        plant: &Plant,
+        settings: &Settings,
+        stepper: &mut Stepper,
+        y: &mut Flat,
+        warned: &mut [bool; 6],
+        inputs: &Inputs,
+        time: f64,
+        step: f64,
+        log: &Logger,
+    ) -> Result<(PlantState, Observation), ModelError> {
+        let n = integrator::macro_steps(step, settings.macro_step);
+        let h = step / n as f64;
+        let mut observed = None;
+        for k in 0..n {
+            integrator::advance(plant, y, inputs, h, settings, stepper)
+                .map_err(|e| ModelError::discard(format!("at t = {:.6} s: {e}", time + k as f64 * h)))?;
+            let s = PlantState::from_flat(y).map_err(|e| ModelError::discard(e.to_string()))?;
+            let obs = plant.observe_state(&s, inputs).map_err(|e| ModelError::discard(e.to_string()))?;
+            warn_at_end_stops(plant, &obs, warned, time + (k + 1) as f64 * h, log);
+            observed = Some((s, obs));
         }
-        Ok(obs)
+        Ok(observed.expect("a communication step has at least one macro step"))
+    }
+}
+
+/// What a step writes into the variables, computed and checked before any of it is
+/// written ([`StewartPlatform::outputs`]).
+struct Outputs {
+    length: [f64; 6],
+    length_dot: [f64; 6],
+    p_a: [f64; 6],
+    p_b: [f64; 6],
+    force: [f64; 6],
+    spool: [f64; 6],
+    pose: Vector6<f64>,
+    pose_dot: Vector6<f64>,
+    /// The state derivative; `None`: the integrator's kept last stage (`stepper.last`).
+    rate: Option<Flat>,
+    /// The generators after this step's draws.
+    length_noise: GaussianNoise,
+    pressure_noise: GaussianNoise,
+}
+
+/// `value` as the sensor reads it. An ideal sensor (σ = 0) reads `value` and leaves its
+/// generator where it is: each generator serves one σ, fixed at initialization, so with
+/// σ = 0 no draw of it is ever seen (`value + 0·z` is `value`, up to the sign of a zero), and skipping the draws
+/// (a logarithm and a sine-cosine per pair) is a third of the outputs' cost.
+fn sensed(noise: &mut GaussianNoise, value: f64) -> f64 {
+    if noise.sigma() == 0.0 { value } else { noise.measure(value) }
+}
+
+/// Warn once per leg the first time its piston leaves `[0, S]` (`warned`: the legs that
+/// have).
+fn warn_at_end_stops(plant: &Plant, obs: &Observation, warned: &mut [bool; 6], time: f64, log: &Logger) {
+    let stroke = plant.leg.cylinder.stroke;
+    for i in 0..6 {
+        let x = obs.pistons[i];
+        if !warned[i] && !(0.0..=stroke).contains(&x) {
+            warned[i] = true;
+            let which = if x < 0.0 { "retracted" } else { "extended" };
+            log.warning(&format!(
+                "leg {} reached its {which} end stop at t = {time:.4} s (piston at {x:.5} m, stroke {stroke} m)",
+                i + 1
+            ));
+        }
     }
 }
 
 impl Model for StewartPlatform {
     type Io = Io;
+
+    const ATOMIC_DO_STEP: bool = true;
 
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "StewartPlatform",
@@ -413,7 +485,7 @@ noise if its standard deviation is set).</p>"#,
         };
         model.store(&held.to_flat());
         let inputs = model.inputs(io, values);
-        model.write_outputs(&plant, io, values, &inputs, None)?;
+        model.write_outputs(&plant, io, values, &inputs)?;
         let p_a: Vec<String> = held.legs.iter().map(|l| format!("{:.2}", l.p_a * 1e-5)).collect();
         log.event(&format!(
             "StewartPlatform initialized: {} actuation, base height H = {:.4} m, holding pA = [{}] bar",
@@ -424,25 +496,40 @@ noise if its standard deviation is set).</p>"#,
         Ok(model)
     }
 
+    /// All or nothing ([`Model::ATOMIC_DO_STEP`]): the step advances a copy of the state
+    /// and of the end-stop flags, draws the noise from copies of the generators, and
+    /// only once nothing can fail any more stores them and writes the variables. The
+    /// one part it changes in place is the integrator's `stepper` (≈ 1.3 kB, most of it
+    /// the kept last stage), which a failure puts back from a copy: otherwise the next
+    /// step would evaluate the stage the failed one overwrote and count one more
+    /// right-hand side than the instance restored from before the failure.
     fn do_step(&mut self, io: &Io, values: &mut Values, time: f64, step: f64, log: &Logger) -> Result<(), ModelError> {
         let plant = self.plant()?;
         let inputs = self.inputs(io, values);
-        if let Some(k) = inputs.u.iter().chain(&inputs.force_cmd).chain(inputs.wrench.iter()).position(|x| !x.is_finite()) {
+        let finite = |v: &[f64]| v.iter().position(|x| !x.is_finite());
+        let not_finite = finite(&inputs.u)
+            .or_else(|| finite(&inputs.force_cmd).map(|k| k + 6))
+            .or_else(|| finite(inputs.wrench.as_slice()).map(|k| k + 12));
+        if let Some(k) = not_finite {
             return Err(ModelError::discard(format!("input {k} (u, force_cmd, wrench_ext in order) is not finite")));
         }
+        let stepper = self.stepper.clone();
         let mut y = self.flat();
-        // Macro step by macro step (the grid `advance` would use), so end stops are
-        // noticed within one macro step of the contact.
-        let n = integrator::macro_steps(step, self.settings.macro_step);
-        let h = step / n as f64;
-        let mut obs = None;
-        for k in 0..n {
-            integrator::advance(&plant, &mut y, &inputs, h, &self.settings, &mut self.stepper)
-                .map_err(|e| ModelError::discard(format!("at t = {:.6} s: {e}", time + k as f64 * h)))?;
-            obs = Some(self.check_end_stops(&plant, &y, &inputs, time + (k + 1) as f64 * h, log)?);
+        let mut warned = self.end_stop_warned;
+        let attempt = Self::advance_watching_end_stops(&plant, &self.settings, &mut self.stepper, &mut y, &mut warned, &inputs, time, step, log)
+            .and_then(|(s, obs)| self.outputs(&plant, &y, &s, &inputs, &obs));
+        match attempt {
+            Ok(out) => {
+                self.store(&y);
+                self.end_stop_warned = warned;
+                self.write(io, values, out);
+                Ok(())
+            }
+            Err(e) => {
+                self.stepper = stepper;
+                Err(e)
+            }
         }
-        self.store(&y);
-        self.write_outputs(&plant, io, values, &inputs, obs)
     }
 
     // Model Exchange: the same 37 states the CS integrator advances, the exact
@@ -460,7 +547,7 @@ noise if its standard deviation is set).</p>"#,
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
         let y: Flat = x.try_into().map_err(|_| ModelError::error(format!("{} states given, the plant has {N_STATE}", x.len())))?;
         // The states must describe a pose (a quaternion of non-zero norm).
-        crate::physics::plant::PlantState::from_flat(&y).map_err(|e| ModelError::error(format!("states: {e}")))?;
+        PlantState::from_flat(&y).map_err(|e| ModelError::error(format!("states: {e}")))?;
         self.store(&y);
         Ok(())
     }
@@ -487,14 +574,14 @@ noise if its standard deviation is set).</p>"#,
         let y = self.flat();
         // Kept in the stepper, which `write_outputs` takes the derivatives from: one evaluation.
         plant.derivative_keeping(&y, &inputs, None, &mut self.stepper.last).map_err(|e| ModelError::error(e.to_string()))?;
-        self.write_outputs(&plant, io, values, &inputs, None)
+        self.write_outputs(&plant, io, values, &inputs)
     }
 
     fn completed_integrator_step(&mut self, io: &Io, values: &Values, time: f64, log: &Logger) -> Result<(), ModelError> {
         let plant = self.plant()?;
         let inputs = self.inputs(io, values);
-        let y = self.flat();
-        self.check_end_stops(&plant, &y, &inputs, time, log)?;
+        let obs = plant.observe(&self.flat(), &inputs).map_err(|e| ModelError::discard(e.to_string()))?;
+        warn_at_end_stops(&plant, &obs, &mut self.end_stop_warned, time, log);
         Ok(())
     }
 }
@@ -551,6 +638,64 @@ mod tests {
         }
         for name in "R_u R_d alpha_u alpha_d z_a l0 stroke m_p I_p[1] I_p[2] I_p[3] m_a e_a I_a[1] I_a[2] m_b e_b I_b[1] I_b[2] A1 A2 p_s p_t E rho V_0A V_0B C_d w xv_max k_0 u_max omega_v zeta_v C_ip C_ep F_c F_s v_s v_eps b g actuation".split(' ') {
             vr(name);
+        }
+    }
+
+    /// The model's variables with these parameters (by name), initialized.
+    fn initialized(reals: &[(&str, f64)], integers: &[(&str, i32)]) -> (StewartPlatform, Values) {
+        let mut values = Values::from_start(&DEFINITION.variables);
+        let slot = |name: &str| DEFINITION.variables[vr(name) as usize].slot;
+        for (name, v) in reals {
+            values.real[slot(name)] = *v;
+        }
+        for (name, v) in integers {
+            values.integer[slot(name)] = *v;
+        }
+        let model = StewartPlatform::initialize(&DEFINITION.io, &mut values, 0.0, &Logger::new(Box::new(crate::fmi::logging::NoSink), false));
+        (model.expect("valid parameters"), values)
+    }
+
+    /// The model and values as bits: an FMU state's payload and the Reals' bit patterns.
+    fn bits(model: &StewartPlatform, values: &Values) -> (Vec<u8>, Vec<u64>) {
+        (postcard::to_allocvec(model).unwrap(), values.real.iter().map(|x| x.to_bits()).collect())
+    }
+
+    /// `ATOMIC_DO_STEP`, which lets the instance skip its trial copies: a step the
+    /// integrator gives up on (issue 8's stiff plant, a small work budget, valves wide
+    /// open into the end stops) leaves the model and every variable as they were, and
+    /// from there the model steps on exactly as its copy taken before the failed step.
+    #[test]
+    fn a_failed_step_changes_nothing_and_the_model_steps_on_as_its_copy_from_before() {
+        assert!(StewartPlatform::ATOMIC_DO_STEP);
+        let stiff = [("stroke", 0.0037617502863676083), ("V_0B", 1.6486926966122056e-07), ("sigma_pressure", 1e4)];
+        let (mut model, mut values) = initialized(&stiff, &[("max_rhs_per_ms", 2000)]);
+        for k in 1..=6 {
+            values.real[DEFINITION.variables[vr(&format!("u[{k}]")) as usize].slot] = 10.0;
+        }
+        let io = &DEFINITION.io;
+        let (log, dt) = (Logger::new(Box::new(crate::fmi::logging::NoSink), false), 1e-3);
+        let mut k = 0;
+        let (copy, copied_values, error) = loop {
+            assert!(k < 100, "no step failed in 100 ms");
+            let (copy, copied_values) = (model.clone(), values.clone());
+            match model.do_step(io, &mut values, k as f64 * dt, dt, &log) {
+                Ok(()) => k += 1,
+                Err(e) => break (copy, copied_values, e),
+            }
+        };
+        println!("step {k} failed: {}", error.message);
+        assert_eq!(error.status, Status::Discard);
+        assert!(error.message.contains("work budget exhausted"), "{}", error.message);
+        assert!(k > 0, "the first step failed: nothing to compare the failed one against");
+        assert_eq!(bits(&model, &values), bits(&copy, &copied_values), "the failed step changed the model or a variable");
+        // On by shorter steps (each has a millisecond's budget), the failed model as its
+        // copy from before (also in the work counters of the FMU state).
+        let (mut from_copy, mut copy_values) = (copy, copied_values);
+        for j in 0..5 {
+            let t = k as f64 * dt + j as f64 * dt / 100.0;
+            model.do_step(io, &mut values, t, dt / 100.0, &log).unwrap();
+            from_copy.do_step(io, &mut copy_values, t, dt / 100.0, &log).unwrap();
+            assert_eq!(bits(&model, &values), bits(&from_copy, &copy_values), "retry step {j}");
         }
     }
 
