@@ -306,8 +306,9 @@ struct Outputs {
 
 /// `value` as the sensor reads it. An ideal sensor (σ = 0) reads `value` and leaves its
 /// generator where it is: each generator serves one σ, fixed at initialization, so with
-/// σ = 0 no draw of it is ever seen (`value + 0·z` is `value`, up to the sign of a zero), and skipping the draws
-/// (a logarithm and a sine-cosine per pair) is a third of the outputs' cost.
+/// σ = 0 no draw of it is ever seen (`value + 0·z` is `value`, up to the sign of a
+/// zero), and skipping the draws (a logarithm and a sine-cosine per pair) is a third of
+/// the outputs' cost.
 fn sensed(noise: &mut GaussianNoise, value: f64) -> f64 {
     if noise.sigma() == 0.0 { value } else { noise.measure(value) }
 }
