@@ -163,14 +163,20 @@ impl StewartPlatform {
         self.legs = std::array::from_fn(|i| plant::leg_state(y, i));
     }
 
-    /// The plant (rebuilt after an FMU state was deserialized: only parameters are stored).
-    fn plant(&mut self) -> Result<Plant, ModelError> {
-        if let Some(p) = self.plant {
-            return Ok(p);
+    /// Builds the plant from the parameters unless it is there (it is not after an FMU
+    /// state was deserialized: only parameters are stored).
+    fn ensure_plant(&mut self) -> Result<(), ModelError> {
+        if self.plant.is_none() {
+            self.plant = Some(self.config.plant()?);
         }
-        let p = self.config.plant()?;
-        self.plant = Some(p);
-        Ok(p)
+        Ok(())
+    }
+
+    /// A copy of the plant (for a step, [`Self::ensure_plant`] and a reference to the
+    /// field save copying its ≈ 1 kB).
+    fn plant(&mut self) -> Result<Plant, ModelError> {
+        self.ensure_plant()?;
+        Ok(self.plant.expect("built above"))
     }
 
     fn inputs(&self, io: &Io, values: &Values) -> Inputs {
@@ -217,7 +223,7 @@ impl StewartPlatform {
         }
         // The derivative the integrator ended its last step with (its 13-body terms held
         // over the macro step), or, before any step, a full evaluation.
-        let rate = if self.stepper.last.state == *y {
+        let rate = if same_state(&self.stepper.last.state, y) {
             None
         } else {
             Some(plant.derivative(y, inputs, None).map_err(|e| ModelError::error(format!("derivatives: {e}")))?)
@@ -227,7 +233,7 @@ impl StewartPlatform {
 
     /// Stores outputs made by [`Self::outputs`] at the model's current state: into the
     /// variables, and their noise generators, advanced, into the model. Cannot fail.
-    fn write(&mut self, io: &Io, values: &mut Values, out: Outputs) {
+    fn write(&mut self, io: &Io, values: &mut Values, out: &Outputs) {
         values.set_array(io.length, &out.length);
         values.set_array(io.length_dot, &out.length_dot);
         values.set_array(io.p_a, &out.p_a);
@@ -238,8 +244,8 @@ impl StewartPlatform {
         values.set_array(io.pose_dot, out.pose_dot.as_slice());
         values.set_array(io.continuous.states, &self.flat());
         values.set_array(io.continuous.derivatives, out.rate.as_ref().unwrap_or(&self.stepper.last.rate));
-        self.length_noise = out.length_noise;
-        self.pressure_noise = out.pressure_noise;
+        self.length_noise = out.length_noise.clone();
+        self.pressure_noise = out.pressure_noise.clone();
     }
 
     /// The outputs at the model's current state, observed here, into the variables
@@ -250,7 +256,7 @@ impl StewartPlatform {
         let s = PlantState::from_flat(&y).map_err(outputs)?;
         let obs = plant.observe_state(&s, inputs).map_err(outputs)?;
         let out = self.outputs(plant, &y, &s, inputs, &obs)?;
-        self.write(io, values, out);
+        self.write(io, values, &out);
         Ok(())
     }
 
@@ -302,6 +308,12 @@ struct Outputs {
     /// The generators after this step's draws.
     length_noise: GaussianNoise,
     pressure_noise: GaussianNoise,
+}
+
+/// `a == b`, without stopping at the first difference: a branch-free pass the compiler
+/// vectorizes (a few dozen instructions instead of ≈ 190); the answer is the same.
+fn same_state(a: &Flat, b: &Flat) -> bool {
+    a.iter().zip(b).fold(true, |same, (x, y)| same & (x == y))
 }
 
 /// `value` as the sensor reads it. An ideal sensor (σ = 0) reads `value` and leaves its
@@ -505,7 +517,7 @@ noise if its standard deviation is set).</p>"#,
     /// step would evaluate the stage the failed one overwrote and count one more
     /// right-hand side than the instance restored from before the failure.
     fn do_step(&mut self, io: &Io, values: &mut Values, time: f64, step: f64, log: &Logger) -> Result<(), ModelError> {
-        let plant = self.plant()?;
+        self.ensure_plant()?;
         let inputs = self.inputs(io, values);
         let finite = |v: &[f64]| v.iter().position(|x| !x.is_finite());
         let not_finite = finite(&inputs.u)
@@ -517,13 +529,14 @@ noise if its standard deviation is set).</p>"#,
         let stepper = self.stepper.clone();
         let mut y = self.flat();
         let mut warned = self.end_stop_warned;
-        let attempt = Self::advance_watching_end_stops(&plant, &self.settings, &mut self.stepper, &mut y, &mut warned, &inputs, time, step, log)
-            .and_then(|(s, obs)| self.outputs(&plant, &y, &s, &inputs, &obs));
+        let plant = self.plant.as_ref().expect("built above");
+        let attempt = Self::advance_watching_end_stops(plant, &self.settings, &mut self.stepper, &mut y, &mut warned, &inputs, time, step, log)
+            .and_then(|(s, obs)| self.outputs(plant, &y, &s, &inputs, &obs));
         match attempt {
             Ok(out) => {
                 self.store(&y);
                 self.end_stop_warned = warned;
-                self.write(io, values, out);
+                self.write(io, values, &out);
                 Ok(())
             }
             Err(e) => {
