@@ -114,8 +114,10 @@
 //! `exp`, `tanh`, two roots, two divisions and the branches of its regularizations;
 //! inverse kinematics 0.7 k; `J_lᵀ F`, Cholesky solve, pose rate, checks 1.3 k); stage
 //! sums and error estimate ≈ 6.5 k; the 13-body terms once, 6.3 k (of which the closed
-//! form of `M`, `C q̄̇`, `G` 4.4 k); outputs 7 k (one observation, Euler angles and
-//! rates); the FMI layer's trial copy and the model's bookkeeping ≈ 2.5 k. Force mode
+//! form of `M`, `C q̄̇`, `G` 4.4 k); outputs and the model's bookkeeping 5.0 k (the
+//! observation 1.7 k, Euler angles and rates 0.7 k; 8.3 k before the FMU's step became
+//! all-or-nothing in place, `Model::ATOMIC_DO_STEP`); the FMI layer 0.1 k (was 2.0 k
+//! with its trial copies) and a master's get/set of 12 values 0.9 k (was 1.3 k). Force mode
 //! (≈ 41 k per doStep): 4.1 right-hand sides of 6.7 k, two thirds of which the 13-body
 //! terms, and the same outputs.
 //!
