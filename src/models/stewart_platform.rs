@@ -713,6 +713,47 @@ mod tests {
         }
     }
 
+    /// The sensor noise is the documented stream: at initialization and after each
+    /// step, length `i` is the ideal reading plus the next draw of generator `2·seed`,
+    /// the pressures pA[i], pB[i] in turn plus the next two of generator `2·seed + 1`;
+    /// an ideal sensor (σ = 0) reads the state itself.
+    #[test]
+    fn sensor_noise_is_the_seeded_streams_in_leg_order_on_the_ideal_readings() {
+        // noise_seed at its start value, 1.
+        let (sigma_l, sigma_p, seed) = (1e-5, 1e4, 1);
+        let (mut noisy, _) = instance(&[("sigma_length", sigma_l), ("sigma_pressure", sigma_p)]);
+        let (mut ideal, _) = instance(&[]);
+        let p_a0: Vec<f64> = (1..=6).map(|i| get(&mut ideal, &format!("pA[{i}]"))).collect();
+        let mut lengths = GaussianNoise::new(2 * seed, sigma_l);
+        let mut pressures = GaussianNoise::new(2 * seed + 1, sigma_p);
+        let u: Vec<u32> = (1..=6).map(|k| vr(&format!("u[{k}]"))).collect();
+        let command = [1.0, -0.5, 0.3, 0.8, -1.0, 0.2];
+        let mut moved = 0.0f64;
+        // The initial outputs, then those after each step.
+        for k in 0..=20 {
+            if k > 0 {
+                for inst in [&mut noisy, &mut ideal] {
+                    assert_eq!(inst.set_real(&u, &command), Status::Ok);
+                    assert_eq!(inst.do_step((k - 1) as f64 * 1e-3, 1e-3), Status::Ok);
+                }
+            }
+            for i in 1..=6 {
+                let length = get(&mut ideal, &format!("length[{i}]"));
+                assert_eq!(get(&mut noisy, &format!("length[{i}]")), length + lengths.sample(), "step {k}, length[{i}]");
+                for p in ["pA", "pB"] {
+                    let name = format!("{p}[{i}]");
+                    assert_eq!(get(&mut noisy, &name), get(&mut ideal, &name) + pressures.sample(), "step {k}, {name}");
+                }
+                moved = moved.max((get(&mut ideal, &format!("pA[{i}]")) - p_a0[i - 1]).abs());
+            }
+        }
+        // The ideal readings are the states themselves.
+        let states: Vec<f64> = (1..=6).map(|i| get(&mut ideal, &format!("state.leg[{i}].pA"))).collect();
+        let readings: Vec<f64> = (1..=6).map(|i| get(&mut ideal, &format!("pA[{i}]"))).collect();
+        assert_eq!(states, readings);
+        assert!(moved > 1e4, "the valves moved nothing: a test of constant readings ({moved} Pa)");
+    }
+
     #[test]
     fn valve_slammed_open_against_the_end_stop_keeps_pressures_in_bounds_and_warns_once() {
         let (mut inst, log) = instance(&[]);
