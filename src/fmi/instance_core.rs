@@ -40,10 +40,9 @@ pub fn trial_step<M: Model>(
     step_on_copies(io, model, values, scratch, time, step, log)
 }
 
-/// [`trial_step`] on copies, whatever the model: the general way, and the reference
-/// an all-or-nothing model's own `do_step` is tested against.
+/// [`trial_step`] on copies: right for any model.
 #[allow(clippy::too_many_arguments)]
-pub fn step_on_copies<M: Model>(
+fn step_on_copies<M: Model>(
     io: &M::Io,
     model: &mut M,
     values: &mut Values,

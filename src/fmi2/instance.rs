@@ -405,13 +405,13 @@ impl<M: Model> Instance<M> {
     fn variable(&self, call: Call, value_reference: u32, var_type: VarType) -> Result<&Variable, Status> {
         match self.definition.variable(value_reference) {
             Some(v) if v.var_type == var_type => Ok(v),
-            _ => Err(self.unknown_variable(call, value_reference, var_type)),
+            _ => Err(self.refuse_variable(call, value_reference, var_type)),
         }
     }
 
     #[cold]
     #[inline(never)]
-    fn unknown_variable(&self, call: Call, value_reference: u32, var_type: VarType) -> Status {
+    fn refuse_variable(&self, call: Call, value_reference: u32, var_type: VarType) -> Status {
         match self.definition.variable(value_reference) {
             Some(v) => self.reject(
                 call,
