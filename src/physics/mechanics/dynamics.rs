@@ -137,9 +137,44 @@ fn upper_joint_jacobian(upper_joint: &Vector3<f64>) -> Matrix3x6<f64> {
 }
 
 /// Generalized force of a force `f` applied at the upper joint: `J_aiᵀ f = (f, R a_i × f)`.
+#[cfg(test)]
 fn at_upper_joint(upper_joint: &Vector3<f64>, force: &Vector3<f64>) -> Vector6<f64> {
     let torque = upper_joint.cross(force);
     Vector6::new(force.x, force.y, force.z, torque.x, torque.y, torque.z)
+}
+
+/// A symmetric 3×3 matrix by its upper triangle (`xx, xy, xz, yy, yz, zz`): sums of
+/// outer products at six products each, exactly symmetric.
+#[derive(Debug, Clone, Copy, Default)]
+struct Symmetric3([f64; 6]);
+
+impl Symmetric3 {
+    /// `self += u vᵀ` for `u` a multiple of `v` (so the product is symmetric).
+    #[inline]
+    fn add_outer(&mut self, u: &Vector3<f64>, v: &Vector3<f64>) {
+        let e = &mut self.0;
+        e[0] += u.x * v.x;
+        e[1] += u.x * v.y;
+        e[2] += u.x * v.z;
+        e[3] += u.y * v.y;
+        e[4] += u.y * v.z;
+        e[5] += u.z * v.z;
+    }
+
+    #[inline]
+    fn get(&self, i: usize, j: usize) -> f64 {
+        const INDEX: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
+        self.0[INDEX[i][j]]
+    }
+
+    fn mul(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        let e = &self.0;
+        Vector3::new(
+            e[0] * v.x + e[1] * v.y + e[2] * v.z,
+            e[1] * v.x + e[3] * v.y + e[4] * v.z,
+            e[2] * v.x + e[4] * v.y + e[5] * v.z,
+        )
+    }
 }
 
 fn twist_parts(twist: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
@@ -165,6 +200,7 @@ impl Mechanics {
     }
 
     /// Platform inertia in L, `I_p = R I_p^U Rᵀ`.
+    #[cfg(test)]
     fn platform_inertia(&self, rotation: &Matrix3<f64>) -> Matrix3<f64> {
         let i_p = &self.mass.i_p;
         rotation
@@ -188,7 +224,8 @@ impl Mechanics {
     }
 
     /// The platform body's own share of `M`, `C q̄̇` and `G`, which the legs' terms are
-    /// added to.
+    /// added to (in the body-by-body reference).
+    #[cfg(test)]
     fn platform_terms(&self, legs: &LegKinematics, omega: &Vector3<f64>) -> DynamicsTerms {
         let m = &self.mass;
         let platform_inertia = self.platform_inertia(&legs.rotation);
@@ -209,69 +246,105 @@ impl Mechanics {
 
     /// `M`, `C q̄̇` and `G` in one pass (what a computed-force controller needs).
     ///
-    /// Per leg in closed form, with `P = I − n nᵀ`: the rod, cylinder and swing maps of
-    /// [`LegBodyJacobians`] are all `α I + β P` or `[n]×/l`, so the leg's inertia at its
-    /// upper joint is `m_a I + c P`, `c = m_a (k_a² − 2 k_a) + m_b k_b² + (I_ay + I_by)/l²`
-    /// (`k = e/l`; the swing term `−[n]× I_leg [n]×/l² = (I_ay + I_by) P/l²`), and mapped
-    /// by `J_ai = [I₃, −[R a_i]×]` it is `(m_a + c) J_aiᵀ J_ai − c j jᵀ` with `j = J_aiᵀ n`,
-    /// the leg's Jacobian row. Same terms as the body-by-body products (tested against
-    /// them), at a fifth of the cost.
+    /// Per leg in closed form, with `P = I − n nᵀ` and `k = e/l`: the rod, cylinder and
+    /// swing maps of [`LegBodyJacobians`] are all `α I + β P` or `[n]×/l`, so the leg's
+    /// inertia at its upper joint is `m_a I + c P`,
+    /// `c = m_a (k_a² − 2 k_a) + m_b k_b² + (I_ay + I_by)/l²` (the swing term
+    /// `−[n]× I_leg [n]×/l² = (I_ay + I_by) P/l²`; the axial inertias drop out: the legs do
+    /// not spin), and mapped by `J_ai = [I₃, −[R a_i]×]` it is
+    /// `a J_aiᵀ J_ai − c j jᵀ`, `a = m_a + c`, `j = (n, m)`, `m = r × n`, `r = R a_i` (the
+    /// leg's Jacobian row). Summed over the legs, one symmetric sum per block (so `M` is
+    /// exactly symmetric):
+    ///
+    /// `M = [[(m_p + Σ a) I − Σ c n nᵀ, −[Σ a r]× − Σ c n mᵀ], [sym., I_p + Σ a (|r|² I − r rᵀ) − Σ c m mᵀ]]`.
+    ///
+    /// `C q̄̇` and `G` are the same map applied to the bodies' bias accelerations and
+    /// weights. With the upper joint's velocity `v_a = ċ + ω × r` and bias acceleration
+    /// `b = ω × (ω × r)`, `l̇ = n·v_a`, `|ṅ|² = (|v_a|² − l̇²)/l²` and `d = (c + m_a k_a)/l`,
+    /// the rod's, cylinder's and swing's inertial forces at the joint add up to
+    /// `a b − 2 l̇ d v_a + (m_a e_a |ṅ|² + 2 l̇² d − c n·b) n` (the swing's gyroscopic
+    /// torque vanishes: its angular velocity is across the leg), and the weights to
+    /// `(m_a + s) g − s (n·g) n`, `s = (m_b e_b − m_a e_a)/l`. Same terms as the
+    /// body-by-body products (tested against them to 1e-12), at a ninth of their cost.
     pub fn dynamics_terms(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> DynamicsTerms {
         let m = &self.mass;
         let (velocity, omega) = twist_parts(twist);
-        let DynamicsTerms { mut mass_matrix, mut velocity_product, mut gravity } = self.platform_terms(legs, &omega);
-        let (axial, transverse) = (m.i_a[0] + m.i_b[0], m.i_a[1] + m.i_b[1]);
+        let transverse = m.i_a[1] + m.i_b[1];
+        let (unbalance, rod_moment) = (m.m_b * m.e_b - m.m_a * m.e_a, m.m_a * m.e_a);
+
+        // The sums over the legs of the blocks of M ...
+        let mut sum_a = 0.0; // Σ a
+        let mut sum_a_r = Vector3::zeros(); // Σ a r
+        let mut sum_a_r2 = 0.0; // Σ a |r|²
+        let mut translational = Symmetric3::default(); // Σ c n nᵀ
+        let mut coupling = Matrix3::zeros(); // Σ c n mᵀ
+        let mut rotational = Symmetric3::default(); // Σ (a r rᵀ + c m mᵀ)
+        // ... and of the forces at the upper joints, with their moments about the COM.
+        let (mut weight_sum, mut weight_moment) = (Vector3::zeros(), Vector3::zeros());
+        let (mut bias_sum, mut bias_moment) = (Vector3::zeros(), Vector3::zeros());
 
         for leg in &legs.legs {
             let (n, l, r) = (leg.unit, leg.length, leg.upper_joint);
             let inv_l = 1.0 / l;
             let (k_a, k_b) = (m.e_a * inv_l, m.e_b * inv_l);
-            let across = |v: &Vector3<f64>| v - n * n.dot(v);
-            let inertia = |v: &Vector3<f64>| n * (axial * n.dot(v)) + across(v) * transverse;
-
-            // Eq (13): (m_a + c) J_aᵀ J_a − c j jᵀ.
             let c = m.m_a * (k_a * k_a - 2.0 * k_a) + m.m_b * k_b * k_b + transverse * inv_l * inv_l;
             let a = m.m_a + c;
             let moment = r.cross(&n);
-            let j = Vector6::new(n.x, n.y, n.z, moment.x, moment.y, moment.z);
-            mass_matrix -= (j * j.transpose()) * c;
-            let r_cross = r.cross_matrix() * a;
-            for d in 0..3 {
-                mass_matrix[(d, d)] += a;
-            }
-            let mut upper_right = mass_matrix.fixed_view_mut::<3, 3>(0, 3);
-            upper_right -= &r_cross;
-            let mut lower_left = mass_matrix.fixed_view_mut::<3, 3>(3, 0);
-            lower_left += &r_cross;
-            let mut rotational = mass_matrix.fixed_view_mut::<3, 3>(3, 3);
-            rotational += (Matrix3::identity() * r.norm_squared() - r * r.transpose()) * a;
 
-            // Eq (11) with the sum over legs: (rodᵀ m_a + cylinderᵀ m_b) g.
-            let weight = m.gravity * m.m_a + across(&m.gravity) * ((m.m_b * m.e_b - m.m_a * m.e_a) * inv_l);
-            gravity += at_upper_joint(&r, &weight);
+            // Eq (13).
+            let (c_n, a_r) = (n * c, r * a);
+            sum_a += a;
+            sum_a_r += a_r;
+            sum_a_r2 += a_r.dot(&r);
+            translational.add_outer(&c_n, &n);
+            coupling += c_n * moment.transpose();
+            rotational.add_outer(&a_r, &r);
+            rotational.add_outer(&(moment * c), &moment);
 
-            // Bias accelerations (the part of each body's acceleration not ∝ q̄̈):
-            let v_a = velocity + omega.cross(&r);
-            let bias_a = omega.cross(&omega.cross(&r)); // d/dt(ω × r) at fixed ω
+            // Eq (11) with the sum over legs.
+            let s = unbalance * inv_l;
+            let weight = m.gravity * (m.m_a + s) - n * (s * n.dot(&m.gravity));
+            weight_sum += weight;
+            weight_moment += r.cross(&weight);
+
+            // Eq (14): the bias accelerations (the part of each body's acceleration not ∝ q̄̈).
+            let omega_r = omega.cross(&r);
+            let v_a = velocity + omega_r;
+            let bias_joint = omega.cross(&omega_r);
             let length_rate = n.dot(&v_a);
-            let n_dot = across(&v_a) * inv_l;
-            let omega_leg = n.cross(&v_a) * inv_l;
-            // n̈ = P a_a / l − 2 ṅ l̇ / l − n |ṅ|²  (from ṅ = P v_a / l).
-            let bias_n = across(&bias_a) * inv_l - n_dot * (2.0 * length_rate * inv_l) - n * n_dot.norm_squared();
-            let bias_rod = bias_a - bias_n * m.e_a;
-            let bias_cylinder = bias_n * m.e_b;
-            // ω̇_l = (n × a_a − 2 l̇ ω_l) / l  (ṅ × v_a = −l̇ ω_l).
-            let bias_swing = (n.cross(&bias_a) - omega_leg * (2.0 * length_rate)) * inv_l;
-            let swing_torque = inertia(&bias_swing) + omega_leg.cross(&inertia(&omega_leg));
-            // rodᵀ = I − k_a P, cylinderᵀ = k_b P, swingᵀ τ = −n × τ / l.
-            let bias_force = (bias_rod - across(&bias_rod) * k_a) * m.m_a + across(&bias_cylinder) * (k_b * m.m_b)
-                - n.cross(&swing_torque) * inv_l;
-            velocity_product += at_upper_joint(&r, &bias_force);
+            let n_dot_squared = (v_a.norm_squared() - length_rate * length_rate) * inv_l * inv_l;
+            let d = (c + m.m_a * k_a) * inv_l;
+            let along = rod_moment * n_dot_squared + 2.0 * length_rate * length_rate * d - c * n.dot(&bias_joint);
+            let force = bias_joint * a - v_a * (2.0 * length_rate * d) + n * along;
+            bias_sum += force;
+            bias_moment += r.cross(&force);
         }
+
+        // The platform's own share: `m_p`, `I_p = R I_p^U Rᵀ` and its gyroscopic torque.
+        let mut platform_inertia = Symmetric3::default();
+        for (column, i_k) in legs.rotation.column_iter().zip(m.i_p) {
+            platform_inertia.add_outer(&(column * i_k), &column.into_owned());
+        }
+        let gyroscopic = omega.cross(&platform_inertia.mul(&omega));
+
+        let translational_diagonal = m.m_p + sum_a;
+        let cross = sum_a_r.cross_matrix();
+        let mut mass_matrix = Matrix6::zeros();
+        for i in 0..3 {
+            for j in 0..3 {
+                let identity = if i == j { 1.0 } else { 0.0 };
+                mass_matrix[(i, j)] = translational_diagonal * identity - translational.get(i, j);
+                let upper_right = -cross[(i, j)] - coupling[(i, j)];
+                mass_matrix[(i, j + 3)] = upper_right;
+                mass_matrix[(j + 3, i)] = upper_right;
+                mass_matrix[(i + 3, j + 3)] = platform_inertia.get(i, j) + sum_a_r2 * identity - rotational.get(i, j);
+            }
+        }
+        let stack = |f: Vector3<f64>, t: Vector3<f64>| Vector6::new(f.x, f.y, f.z, t.x, t.y, t.z);
         DynamicsTerms {
             mass_matrix,
-            velocity_product,
-            gravity,
+            velocity_product: stack(bias_sum, bias_moment + gyroscopic),
+            gravity: stack(weight_sum + m.gravity * m.m_p, weight_moment),
         }
     }
 
