@@ -3,8 +3,10 @@
 //! against (`bash scripts/bench_mujoco.sh`).
 //!
 //! ```sh
-//! cargo bench --bench force_machine            # default parameters, the `force` scenario of benches/scenarios.rs
+//! cargo bench --bench force_machine -- --json   # default parameters, the `force` scenario of benches/scenarios.rs
 //! ```
+//!
+//! (Without `--json`, as in a plain `cargo bench`, it says only what it is for.)
 //!
 //! Printed: joint positions (upper `a_i` in U relative to the platform COM, lower `b_i`
 //! in L), `l0`, stroke, mass properties, the end-stop cushion, the static holding forces
@@ -45,6 +47,10 @@ fn run(plant: &Plant, force: impl Fn(f64) -> [f64; 6]) -> (Vec<f64>, Vec<[f64; 6
 }
 
 fn main() {
+    if !std::env::args().any(|a| a == "--json") {
+        println!("force_machine: our machine and force-mode run as JSON for benches/force_vs_mujoco.py; pass --json (scripts/bench_mujoco.sh does)");
+        return;
+    }
     let plant = Plant::new(&PlantParams::default()).unwrap();
     let mech = &plant.mechanics;
     let (joints, m, cyl) = (&mech.joints, &mech.mass, &plant.leg.cylinder);

@@ -16,6 +16,25 @@ and builds the two Rust benchmark binaries). In one run:
    5 Hz per leg, 2000 ms at 1 ms steps) in MuJoCo (`mujoco.rollout`: the loop in C,
    integrator RK4, timestep 1 ms) and in our FMU instance (the `scenarios force 2000`
    binary), interleaved, `--repeats` times each; prints both medians and their ratio.
+
+What differs between the two (and why the agreement is "rough", tens of µm):
+- closing the loops: MuJoCo has 24 joint coordinates (free platform, 2 hinges + 1 slide
+  per leg) and 6 `connect` equalities (18 rows) that its constraint solver enforces at
+  every RK4 stage as *soft* constraints (here `solref` 2 ms, critically damped): they sag
+  under load (the static run's ≈ 40 µm) and cost a constraint solve per stage. Ours is a
+  minimal-coordinate model: the platform's 6 DOFs, the legs' motion from closed-form
+  inverse kinematics, `M`, `C q̄̇`, `G` projected exactly (MODEL.md section 2);
+- leg spin: two hinges at the base fix the legs' spin about their axes to what the
+  universal joint's kinematics gives; ours neglects the spin (`ω_l = n × v_a / l`,
+  MODEL.md), so the axial inertias (0.054 kg·m² per leg) enter MuJoCo's run only;
+- end stops: ours is the cushion `k δ + c δ̇` (1e8 N/m, 2e5 N·s/m), MuJoCo's a soft
+  joint limit on the slide (`solreflimit`, `--limit-timeconst`): the runs part after the
+  first contact;
+- integration: MuJoCo RK4 at a fixed 1 ms (4 evaluations per ms, no error control);
+  ours Bogacki–Shampine 3(2) with error control inside each 1 ms doStep (3 evaluations per
+  ms in smooth motion, more through the end-stop contacts);
+- what is timed: MuJoCo's C loop (`rollout`, no Python per step); ours the whole FMI
+  instance (`fmi2SetReal`, `fmi2DoStep`, outputs), as a master pays it.
 """
 
 from __future__ import annotations
@@ -202,7 +221,9 @@ def main() -> int:
     print("|---|---|---|---|")
     print(f"| MuJoCo {mujoco.__version__}, RK4 1 ms (rollout, C loop) | {m_med:.2f} | {1e3 / m_med:.0f}× | {min(mujoco_us):.2f}–{max(mujoco_us):.2f} |")
     print(f"| ours, force mode through the FMI instance | {o_med:.2f} | {1e3 / o_med:.0f}× | {min(ours_us):.2f}–{max(ours_us):.2f} |")
-    print(f"ratio ours / MuJoCo: {o_med / m_med:.3f}  (MuJoCo's mj_step from a Python loop: {loop_us:.2f} µs per ms)")
+    print(f"ratio ours / MuJoCo: {o_med / m_med:.3f} of the medians, {min(ours_us) / min(mujoco_us):.3f} of the fastest runs "
+          f"(on a loaded machine the fastest runs are the better estimate of the unloaded cost)")
+    print(f"(MuJoCo's mj_step from a Python loop, setting ctrl each step: {loop_us:.2f} µs per ms)")
     return 0
 
 

@@ -18,5 +18,5 @@ exe() { # bench name -> its executable
 scenarios=$(exe scenarios); machine_bin=$(exe force_machine)
 [ -x "$scenarios" ] && [ -x "$machine_bin" ] || { echo "bench_mujoco: could not build the benches"; exit 1; }
 out=$(mktemp -d); trap 'rm -rf "$out"' EXIT
-"$machine_bin" > "$out/machine.json"
+"$machine_bin" --json > "$out/machine.json"
 .venv/bin/python benches/force_vs_mujoco.py --machine "$out/machine.json" --scenarios-bin "$scenarios" "$@"

@@ -25,9 +25,9 @@
 //!
 //! # Multirate: the mechanics' expensive terms once per macro step
 //!
-//! One 13-body pass (`M`, `C q̄̇`, `G`) plus its Cholesky factorization costs ≈ 1.5 µs,
-//! ten times the rest of a right-hand side (inverse kinematics, six legs, two 6×6
-//! products). Those terms vary on the time scale of the motion, not of the hydraulics:
+//! One 13-body pass (`M`, `C q̄̇`, `G`) plus its Cholesky factorization costs ≈ 2.8 k
+//! instructions, more than half of a cheap right-hand side (inverse kinematics, six
+//! legs, two 6×6 products: ≈ 4.4 k). Those terms vary on the time scale of the motion, not of the hydraulics:
 //! `M(q)` changes by ≈ |q̄̇|·H/(1 m) ≈ 4e-4 relative over a 1 ms macro step. So per macro
 //! step H (≤ `macro_step`, 1 ms by default, aligned with the communication step) the
 //! integrator evaluates `M⁻¹` and `G − C q̄̇` once, at the macro step's start, and the
@@ -107,7 +107,7 @@
 //! | roll test, closed loop | 8.3 → 7.3 | 64 | 78 k → 57 k |
 //! | open-loop sines 2–5 Hz | 10.0 → 9.0 | 158 | 87 k → 66 k |
 //! | valves slammed into the end stops | 35.8 → 34.7 | 1459 | 362 k → 293 k |
-//! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 57 → 66 | 112 k → 52 k |
+//! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 57 → 66 | 112 k → 53 k → 43.2 k |
 //!
 //! Where one roll-test millisecond goes (instructions, ≈ 60 k per doStep): the
 //! right-hand sides 35 k (≈ 4.4 k each: six legs 2.4 k, i.e. ≈ 400 per leg for its
@@ -116,8 +116,13 @@
 //! sums and error estimate ≈ 6.5 k; the 13-body terms once, 6.3 k (of which the closed
 //! form of `M`, `C q̄̇`, `G` 4.4 k); outputs 7 k (one observation, Euler angles and
 //! rates); the FMI layer's trial copy and the model's bookkeeping ≈ 2.5 k. Force mode
-//! (≈ 41 k per doStep): 4.1 right-hand sides of 6.7 k, two thirds of which the 13-body
-//! terms, and the same outputs.
+//! (≈ 34 k per doStep over the whole 2 s; the measured second half has the end-stop
+//! contacts, 5.2 right-hand sides per ms instead of 3): right-hand sides of 4.9 k (was
+//! 6.7 k), of which the 13-body terms 2.4 k (was 4.3 k: the legs' shares as sums of
+//! closed-form pieces, [`crate::physics::mechanics::Mechanics::dynamics_terms`]), their
+//! Cholesky factorization and solve 0.55 k, inverse kinematics 0.6 k, leg forces,
+//! `J_lᵀ F`, pose rate and checks 1.3 k; and the same outputs. Against MuJoCo (`bash scripts/bench_mujoco.sh`:
+//! the same 13 bodies and forces, its RK4 at 1 ms): FORCE_VS_MUJOCO.
 //!
 //! What bounds it: one DP5 step per communication step is 6 new evaluations; even a
 //! right-hand side stripped to its ≈ 2.5 k arithmetic instructions would leave ≈ 30 k
