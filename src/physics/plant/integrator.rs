@@ -121,8 +121,11 @@
 //! 6.7 k), of which the 13-body terms 2.4 k (was 4.3 k: the legs' shares as sums of
 //! closed-form pieces, [`crate::physics::mechanics::Mechanics::dynamics_terms`]), their
 //! Cholesky factorization and solve 0.55 k, inverse kinematics 0.6 k, leg forces,
-//! `J_lᵀ F`, pose rate and checks 1.3 k; and the same outputs. Against MuJoCo (`bash scripts/bench_mujoco.sh`:
-//! the same 13 bodies and forces, its RK4 at 1 ms): FORCE_VS_MUJOCO.
+//! `J_lᵀ F`, pose rate and checks 1.3 k; and the same outputs. Against MuJoCo
+//! (`bash scripts/bench_mujoco.sh`:
+//! the same 13 bodies and forces, its RK4 at 1 ms) MuJoCo takes 40.4 µs per simulated ms,
+//! our force mode 3.89 µs, ratio 0.096 (medians of 15 interleaved runs on the quiet
+//! machine; 4.49 µs before the cheaper 13-body terms, ratio 0.106).
 //!
 //! What bounds it: one DP5 step per communication step is 6 new evaluations; even a
 //! right-hand side stripped to its ≈ 2.5 k arithmetic instructions would leave ≈ 30 k
