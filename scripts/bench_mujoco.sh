@@ -7,10 +7,16 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 [ -x .venv/bin/python ] || bash scripts/setup.sh
-if ! .venv/bin/pip freeze --disable-pip-version-check 2>/dev/null | grep -qxF -f benches/requirements-mujoco.txt; then
-    echo "bench_mujoco: installing $(cat benches/requirements-mujoco.txt) into .venv"
-    .venv/bin/pip install -q --disable-pip-version-check -r benches/requirements-mujoco.txt
-fi
+pins=$(grep -v '^#' benches/requirements-mujoco.txt)
+installed=$(.venv/bin/pip freeze --disable-pip-version-check 2>/dev/null)
+for pin in $pins; do
+    if ! grep -qixF "$pin" <<<"$installed"; then
+        echo "bench_mujoco: installing benches/requirements-mujoco.txt into .venv"
+        # requirements.txt as constraints: the test environment's pins stay as they are.
+        .venv/bin/pip install -q --disable-pip-version-check -r benches/requirements-mujoco.txt -c requirements.txt
+        break
+    fi
+done
 exe() { # bench name -> its executable
   cargo bench --bench "$1" --no-run --message-format=json 2>/dev/null \
     | sed -n "s/.*\"executable\":\"\([^\"]*$1[^\"]*\)\".*/\1/p" | tail -1
