@@ -13,7 +13,8 @@ use serde::{de::DeserializeOwned, Serialize};
 const MAGIC: &[u8; 8] = b"STEWFMU\0";
 /// Bump when the snapshot layout changes; older states are then refused.
 /// 2: the snapshot records its interface type (Co-Simulation or Model Exchange) first.
-/// 3: the plant's integrator records how many sub-steps it still holds after a rejection.
+/// 3: the plant's integrator records how many sub-steps it still holds after a rejection
+/// and how many macro steps it stays with its stiff pair.
 pub const FORMAT_VERSION: u16 = 3;
 
 #[derive(Debug, Clone, PartialEq)]

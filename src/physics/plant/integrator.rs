@@ -190,6 +190,10 @@ pub struct Settings {
     /// the contact's kink it is far more accurate at the same tolerance (0.2 µm against
     /// 140 µm for DP5; test `force_mode_into_the_end_stops_*`).
     pub force_method: Method,
+    /// The pair in hydraulic mode where the step is bounded by stability, not accuracy
+    /// (see [`STIFF_MACRO_STEPS`]): Bogacki–Shampine 3(2), whose real stability interval
+    /// per evaluation (2.5 / 3) is 1.5× Dormand–Prince's (3.3 / 6). `None`: never switch.
+    pub stiff_method: Option<Method>,
 }
 
 impl Settings {
@@ -210,6 +214,7 @@ impl Default for Settings {
             multirate: true,
             max_rhs_per_ms: DEFAULT_MAX_RHS_PER_MS,
             hydraulic_method: Method::Dp5,
+            stiff_method: Some(Method::Bs3),
             force_method: Method::Bs3,
         }
     }
@@ -243,6 +248,8 @@ pub struct Stepper {
     pub step: f64,
     /// Accepted sub-steps still to come that may not grow the step (see [`HOLD_AFTER_REJECTION`]).
     pub hold: u8,
+    /// Macro steps still to integrate with [`Settings::stiff_method`] (see [`STIFF_MACRO_STEPS`]).
+    pub stiff_for: u8,
     pub stats: Stats,
     /// The derivative at the last accepted state (first-same-as-last across macro steps
     /// and calls): the next macro step starts from it under its new inputs and frozen
@@ -256,7 +263,7 @@ pub struct Stepper {
 
 impl Default for Stepper {
     fn default() -> Self {
-        Self { step: 1e-4, hold: 0, stats: Stats::default(), last: StateDerivative::default() }
+        Self { step: 1e-4, hold: 0, stiff_for: 0, stats: Stats::default(), last: StateDerivative::default() }
     }
 }
 
@@ -278,6 +285,9 @@ pub fn scales(plant: &Plant) -> Flat {
 /// lower-order weights) and the step-size exponent `1/(lower order + 1)`.
 struct Tableau {
     stages: usize,
+    /// Whether the last two stages are both at `c = 1` (DP5): then
+    /// `h ‖k_n − k_{n−1}‖ / ‖y_n − y_{n−1}‖` estimates `h |λ|` of the dominant mode.
+    stiffness_estimate: bool,
     a: [[f64; 6]; 7],
     e: [f64; 7],
     exponent: f64,
@@ -286,6 +296,7 @@ struct Tableau {
 /// Dormand–Prince 5(4).
 const DP5: Tableau = Tableau {
     stages: 7,
+    stiffness_estimate: true,
     a: [
         [0.0; 6],
         [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -302,6 +313,7 @@ const DP5: Tableau = Tableau {
 /// Bogacki–Shampine 3(2).
 const BS3: Tableau = Tableau {
     stages: 4,
+    stiffness_estimate: false,
     a: [
         [0.0; 6],
         [1.0 / 2.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -395,11 +407,13 @@ fn erk_step(
     terms: Option<&MechanicsTerms>,
     stats: &mut Stats,
     last: &mut StateDerivative,
-) -> Result<Flat, PlantError> {
+    weights: &Flat,
+) -> Result<(Flat, Option<f64>), PlantError> {
     // Stages 2 … n−1 (the first is `k1`, the last is evaluated into `last.rate`).
     let mut k = [[0.0; N_STATE]; 5];
     let n = tab.stages;
     let mut ys = [0.0; N_STATE];
+    let mut before_last = [0.0; N_STATE];
     for s in 1..n {
         // y + h Σ a_sj k_j, summed in stage order per component.
         let mut a = [0.0; 7];
@@ -416,6 +430,9 @@ fn erk_step(
                 stats.mechanics_terms += 1;
             }
             plant.derivative_into(&ys, inputs, terms, &mut k[s - 1])?;
+            if tab.stiffness_estimate && s == n - 2 {
+                before_last = ys;
+            }
             continue;
         }
         // The last stage is evaluated at the solution (FSAL). The projection onto
@@ -435,7 +452,18 @@ fn erk_step(
         });
         let mut err = [0.0; N_STATE];
         stage_sum(None, &e, &rows, n, &mut err);
-        return Ok(err);
+        let stiffness = tab.stiffness_estimate.then(|| {
+            let (mut dk, mut dy) = (0.0, 0.0);
+            let k_before = &k[n - 3];
+            for i in 0..N_STATE {
+                let a = (last.rate[i] - k_before[i]) * weights[i];
+                let b = (ys[i] - before_last[i]) * weights[i];
+                dk += a * a;
+                dy += b * b;
+            }
+            if dy > 0.0 { h * (dk / dy).sqrt() } else { 0.0 }
+        });
+        return Ok((err, stiffness));
     }
     unreachable!("the loop returns at its last stage")
 }
@@ -468,6 +496,24 @@ fn normalize_quaternion(y: &mut Flat) {
 /// accuracy-limited, the roll test and the sines cost the same (8.36 and 9.00 per ms) and
 /// their errors are unchanged or smaller (`tests::every_cost_scenario_*` prints them).
 pub const HOLD_AFTER_REJECTION: u8 = 3;
+
+/// `h |λ|` estimate (last two Dormand–Prince stages, both at `c = 1`) taken as "at the
+/// stability limit": the region ends at 3.3 on the negative real axis, and the step
+/// controller keeps the step a little inside it, where the error estimate starts to grow.
+const STABILITY_LIMIT: f64 = 2.5;
+/// Accepted sub-steps at the stability limit within one macro step that mark it stiff
+/// (one alone can be a friction reversal's transient).
+const STIFF_DETECTIONS: u32 = 2;
+/// A macro step found stiff makes this many following ones use
+/// [`Settings::stiff_method`]; then one macro step with the hydraulic pair probes again.
+///
+/// Why: valves wide open against blocked pistons (the slam) put a pressure eigenvalue of
+/// ≈ 2.5e4 1/s on a chamber, so the sub-steps are set by stability for as long as the
+/// legs stay pressed, and there Bogacki–Shampine 3(2) gets 1.5× further per evaluation.
+/// Measured (`tests::every_cost_scenario_*`): slam out 29.3 → 21.8 evaluations per ms,
+/// slam in 23.1 → 18.4, errors unchanged; the roll test 8.36 → 8.12 (a few stiff macro
+/// steps), the sines unchanged (never stiff).
+pub const STIFF_MACRO_STEPS: u8 = 10;
 
 /// Number of equal macro steps for a communication step of length `duration`.
 pub fn macro_steps(duration: f64, macro_step: f64) -> usize {
@@ -559,15 +605,21 @@ fn macro_step(
     let mut h = stepper.step.min(big_h).max(settings.min_step);
     // The component whose error estimate last set the step (for the budget's message).
     let mut limiter = None;
+    let method = match settings.stiff_method {
+        Some(m) if stepper.stiff_for > 0 && inputs.actuation == Actuation::Hydraulic => m,
+        _ => settings.method_for(inputs.actuation),
+    };
+    let tab = method.tableau();
+    // Accepted sub-steps whose `h |λ|` estimate lay at the stability limit.
+    let mut at_stability_limit = 0;
     loop {
         let remaining = big_h - t;
         let last = h >= remaining * (1.0 - 1e-9);
         let h_try = if last { remaining } else { h };
         budget.check(&stepper.stats, t, h_try, limiter)?;
-        let tab = settings.method_for(inputs.actuation).tableau();
-        let outcome = erk_step(tab, plant, y, &k1, h_try, inputs, terms, &mut stepper.stats, &mut stepper.last);
+        let outcome = erk_step(tab, plant, y, &k1, h_try, inputs, terms, &mut stepper.stats, &mut stepper.last, inv_tolerance);
         let (factor, accepted) = match outcome {
-            Ok(err) => {
+            Ok((err, stiffness)) => {
                 let (mut worst, mut at) = (0.0f64, 0);
                 for i in 0..N_STATE {
                     let e = (err[i] * inv_tolerance[i]).abs();
@@ -578,6 +630,9 @@ fn macro_step(
                 }
                 limiter = Some(at);
                 if worst <= 1.0 {
+                    if stiffness.is_some_and(|hl| hl > STABILITY_LIMIT) {
+                        at_stability_limit += 1;
+                    }
                     *y = stepper.last.state;
                     k1 = stepper.last.rate;
                     let f = if worst == 0.0 { 5.0 } else { (0.9 * step_factor(worst, tab.exponent)).clamp(0.2, 5.0) };
@@ -611,6 +666,11 @@ fn macro_step(
                 h = if last { h.max(h_try * factor) } else { h_try * factor };
                 if last {
                     stepper.step = h;
+                    stepper.stiff_for = if at_stability_limit >= STIFF_DETECTIONS {
+                        STIFF_MACRO_STEPS
+                    } else {
+                        stepper.stiff_for.saturating_sub(1)
+                    };
                     return Ok(());
                 }
             }
@@ -646,7 +706,7 @@ pub fn fixed_steps(
         }
         let k1 = rhs(plant, y, inputs, terms.as_ref(), stats)?;
         let mut last = StateDerivative::default();
-        erk_step(&DP5, plant, y, &k1, h, inputs, terms.as_ref(), stats, &mut last)?;
+        erk_step(&DP5, plant, y, &k1, h, inputs, terms.as_ref(), stats, &mut last, &[1.0; N_STATE])?;
         *y = last.state;
         stats.accepted += 1;
     }
