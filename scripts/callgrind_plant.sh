@@ -3,7 +3,9 @@
 # benches/scenarios.rs, counted by valgrind's callgrind (independent of machine load).
 # Each scenario runs twice, with measured windows of N/2 and N ms after the same
 # warm-up; the difference over N/2 ms is the steady cost per ms, without start-up.
-# Usage: bash scripts/callgrind_plant.sh [scenario ...]   (needs valgrind)
+# With PROFILE=1, also where each scenario's steady millisecond goes, function by function
+# (scripts/callgrind_split.py on the same two runs).
+# Usage: [PROFILE=1] bash scripts/callgrind_plant.sh [scenario ...]   (needs valgrind)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 command -v valgrind >/dev/null || { echo "callgrind_plant: valgrind not installed (apt-get install valgrind)"; exit 1; }
@@ -22,6 +24,10 @@ for s in "${@:-roll sines slam force}"; do
     n=$([ "$name" = slam ] && echo 1500 || echo 2000)
     a=$(count "$name" $((n / 2))); b=$(count "$name" "$n")
     echo "| $name | $(( (b - a) / (n / 2) )) |"
+    if [ "${PROFILE:-0}" = 1 ]; then
+      python3 scripts/callgrind_split.py "$out/cg.$name.$((n / 2))" "$out/cg.$name.$n" $((n / 2)) "$name" >>"$out/split.md"
+    fi
   done
 done
+[ -f "$out/split.md" ] && cat "$out/split.md"
 echo "(profiles: $out/cg.<scenario>.<ms>; callgrind_annotate --inclusive=yes <file>)"
