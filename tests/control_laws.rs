@@ -551,7 +551,7 @@ fn tfl_force_through_the_forward_dynamics_gives_the_computed_acceleration() {
     }
     // The velocity product is far above that tolerance here, so its sign is tested.
     let dyn_terms = c.params.mechanics.dynamics_terms(&kin, &true_twist);
-    let c_effect = terms.mass_cholesky.solve(&(dyn_terms.velocity_product * 2.0));
+    let c_effect = terms.mass_factors.solve(&(dyn_terms.velocity_product * 2.0));
     assert!(c_effect.amax() > 1e3 * 1e-6 * scale, "C q̄̇ too small to matter: {c_effect}");
     // And the estimated pose is the true one.
     for k in 0..6 {

@@ -7,6 +7,7 @@
 //!   Newton–Raphson forward kinematics.
 //! - [`dynamics`]: mass properties and the equations of motion (12)–(14):
 //!   `M(q) q̄̈ + C(q, q̄̇) q̄̇ − G(q) = J_lᵀ F_a + W_ext`.
+//! - [`ldl`]: `M = L D Lᵀ` and solves with it, for the forward dynamics.
 //!
 //! Conventions: the generalized velocity ("twist") is `q̄̇ = (ċ, ω)` with `ω` the
 //! platform's angular velocity in L; a small displacement of the same shape
@@ -17,11 +18,13 @@ use std::fmt;
 pub mod dynamics;
 pub mod geometry;
 pub mod kinematics;
+pub mod ldl;
 pub mod pose;
 
 pub use dynamics::{DynamicsTerms, MassProperties, Mechanics};
 pub use geometry::{Geometry, Joints};
 pub use kinematics::{ForwardKinematics, JointLanes, Leg, LegJacobian, LegKinematics};
+pub use ldl::Ldl6;
 pub use pose::{
     angular_acceleration_from_euler, angular_velocity_from_euler_rates,
     euler_rates_from_angular_velocity, pose_dot, twist_from_pose_dot, twist_rate_from_pose_ddot,

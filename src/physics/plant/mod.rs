@@ -25,10 +25,10 @@ pub mod integrator;
 
 use std::ops::Range;
 
-use nalgebra::{Cholesky, Vector6, U6};
+use nalgebra::Vector6;
 
 use super::hydraulics::{HydraulicParamError, HydraulicParams, LegLanes, LegModel, LegRateLanes, LegState};
-use super::mechanics::{Geometry, JointLanes, LegJacobian, LegKinematics, MassProperties, Mechanics, MechanicsError, PoseState};
+use super::mechanics::{Geometry, JointLanes, Ldl6, LegJacobian, LegKinematics, MassProperties, Mechanics, MechanicsError, PoseState};
 
 // The flat state layout, `[c (3), q (4: w, i, j, k), ċ (3), ω (3), leg 1, …, leg 6]`,
 // each leg a `LegState::to_array()`. Every offset and size below follows from the
@@ -255,19 +255,19 @@ impl PlantState {
     }
 }
 
-/// The expensive, slowly varying part of the mechanics at one state: the Cholesky
-/// factor of `M` and `G − C q̄̇` (N, N·m). (Solving with the factor costs ≈ 50 ns; forming
-/// `M⁻¹` explicitly cost 1.4 µs, more than the 13-body pass itself.)
+/// The expensive, slowly varying part of the mechanics at one state: the `L D Lᵀ`
+/// factors of `M` and `G − C q̄̇` (N, N·m). (Solving with the factors costs ≈ 70
+/// operations; forming `M⁻¹` explicitly cost 1.4 µs, more than the 13-body pass itself.)
 #[derive(Clone, Debug)]
 pub struct MechanicsTerms {
-    pub mass_cholesky: Cholesky<f64, U6>,
+    pub mass_factors: Ldl6,
     pub bias: Vector6<f64>,
 }
 
 impl MechanicsTerms {
     /// `q̄̈ = M⁻¹ (generalized force + G − C q̄̇)`.
     pub fn acceleration(&self, generalized: &Vector6<f64>) -> Vector6<f64> {
-        self.mass_cholesky.solve(&(generalized + self.bias))
+        self.mass_factors.solve(&(generalized + self.bias))
     }
 }
 
@@ -407,8 +407,8 @@ impl Plant {
     /// `M⁻¹` and `G − C q̄̇` at this state (one 13-body pass and a Cholesky factorization).
     pub fn mechanics_terms(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> Result<MechanicsTerms, PlantError> {
         let t = self.mechanics.dynamics_terms(legs, twist);
-        let mass_cholesky = t.mass_matrix.cholesky().ok_or(MechanicsError::MassMatrixNotPositiveDefinite)?;
-        Ok(MechanicsTerms { mass_cholesky, bias: t.gravity - t.velocity_product })
+        let mass_factors = Ldl6::new(&t.mass_matrix).ok_or(MechanicsError::MassMatrixNotPositiveDefinite)?;
+        Ok(MechanicsTerms { mass_factors, bias: t.gravity - t.velocity_product })
     }
 
     /// [`Self::mechanics_terms`] from a flat state.
