@@ -89,8 +89,15 @@ fn do_step(c: &mut Criterion) {
     let mut k = 0usize;
     c.bench_function("doStep 1 ms, force mode, static forces + 50 N at 5 Hz", |b| {
         b.iter(|| {
+            // The scenario of benches/scenarios.rs: 2 s from home, the platform sinking into
+            // its end stops at 1.4 s; then a fresh instance (without the restart the
+            // average would be that of a platform pressed into its stops for minutes).
+            if k == 2000 {
+                inst = instance(1);
+                k = 0;
+            }
             let t = k as f64 * 1e-3;
-            let f: Vec<f64> = (0..6).map(|i| forces[i] + 50.0 * (std::f64::consts::TAU * 5.0 * t + i as f64).cos()).collect();
+            let f: [f64; 6] = std::array::from_fn(|i| forces[i] + 50.0 * (std::f64::consts::TAU * 5.0 * t + i as f64).cos());
             inst.set_real(&f_refs, &f);
             let status = inst.do_step(t, 1e-3);
             assert!(matches!(status, Status::Ok | Status::Warning), "{status:?}");
