@@ -247,7 +247,7 @@ impl Mechanics {
     /// `M`, `C q̄̇` and `G` in one pass (what a computed-force controller needs).
     ///
     /// Per leg in closed form, with `P = I − n nᵀ` and `k = e/l`: the rod, cylinder and
-    /// swing maps of [`LegBodyJacobians`] are all `α I + β P` or `[n]×/l`, so the leg's
+    /// swing maps of `LegBodyJacobians` are all `α I + β P` or `[n]×/l`, so the leg's
     /// inertia at its upper joint is `m_a I + c P`,
     /// `c = m_a (k_a² − 2 k_a) + m_b k_b² + (I_ay + I_by)/l²` (the swing term
     /// `−[n]× I_leg [n]×/l² = (I_ay + I_by) P/l²`; the axial inertias drop out: the legs do
@@ -350,7 +350,7 @@ impl Mechanics {
     }
 
 #[cfg(test)]
-    /// The body-by-body products of [`LegBodyJacobians`]: the reference the closed form
+    /// The body-by-body products of `LegBodyJacobians`: the reference the closed form
     /// of [`Mechanics::dynamics_terms`] is tested against.
     pub(crate) fn dynamics_terms_by_body_jacobians(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> DynamicsTerms {
         let m = &self.mass;

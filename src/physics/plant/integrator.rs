@@ -94,70 +94,50 @@
 //! Parameters whose fastest local mode exceeds [`super::MAX_STIFFEST_RATE`] (1e8 1/s,
 //! sub-steps ≤ 33 ns: no budget could integrate them) are refused by [`Plant::new`].
 //!
-//! # Cost (issue 14; `cargo bench --bench scenarios`, `bash scripts/callgrind_plant.sh`)
+//! # Cost (issue 14; `bash scripts/bench_plant.sh`, `PROFILE=1 bash scripts/callgrind_plant.sh`)
 //!
-//! Instructions per simulated ms through the FMI instance at 1 ms steps (callgrind,
-//! independent of load; the second half of each run, so start-up is left out). Wall
-//! clock did not follow in hydraulic mode: on the quiet machine the roll doStep took
-//! 7.25 µs before and 7.1–7.3 µs after (criterion), force mode 7.96 → 6.5–7.3 µs, so the
-//! old ≈ 10 instructions per ns does not hold for the leaner step:
+//! Per simulated ms through the FMI instance at 1 ms steps, before (0382702, the plant as
+//! issue 14 found it) → now. Wall clock: medians, quiet machine, both binaries built and
+//! run alternately by `bench_plant.sh`; instructions: callgrind, the difference of a run
+//! and one half as long, so start-up cancels (independent of load).
 //!
-//! | scenario | RHS / ms | rejected / s | instructions / ms, before → 75f1831 → six-lane RHS |
-//! |---|---|---|---|
-//! | roll test, closed loop | 8.3 → 7.3 | 64 | 78 k → 57.6 k → 44.9 k |
-//! | open-loop sines 2–5 Hz | 10.0 → 9.0 | 158 | 87 k → 65.7 k → 51.0 k |
-//! | valves slammed into the end stops | 35.8 → 34.2 → 34.6 | 1385 → 1449 | 362 k → 288.5 k → 222.5 k |
-//! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 57 → 66 | 112 k → 53.3 k → 51.8 k |
+//! | scenario | µs / ms | instructions / ms | RHS / ms | rejected / s |
+//! |---|---|---|---|---|
+//! | roll test, closed loop | 7.59 → 3.87 | 77.7 k → 38.2 k | 8.29 → 7.25 | 64 → 51 |
+//! | open-loop sines 2–5 Hz | 10.6 → 4.64 | 87.5 k → 44.6 k | 10.0 → 9.0 | 158 → 133 |
+//! | valves slammed into the end stops | 48.4 → 10.6 | 362 k → 134 k | 35.8 → 21.8 | 1477 → 1137 |
+//! | force mode, static + 50 N at 5 Hz | 8.94 → 2.93 | 112 k → 37.3 k | 7.8 → 4.2 | 57 → 43 |
 //!
-//! Wall clock of the six-lane right-hand side (`cargo bench --bench scenarios`, µs per
-//! simulated ms, best of 3–4 runs of 9-run medians on the shared machine at load
-//! 0.5–0.9, 75f1831 built and run in the same session; single runs varied by up to
-//! 1.7×): roll 6.11 → 5.08, sines 7.18 → 5.69, slam 22.3 → 17.7, force mode 4.32 → 4.22.
-//! | roll test, closed loop | 8.3 → 7.3 | 64 | 78 k → 57 k |
-//! | open-loop sines 2–5 Hz | 10.0 → 9.0 | 158 | 87 k → 66 k |
-//! | valves slammed into the end stops | 35.8 → 34.7 | 1459 | 362 k → 293 k |
-//! | force mode, static + 50 N at 5 Hz (into the end stops) | 7.8 → 4.1 | 57 → 66 | 112 k → 53 k → 43.2 k |
+//! Where a roll-test millisecond goes (38.2 k; each function's own instructions per ms):
+//! the six legs 8.4 k ([`LegModel::evaluate_six`](crate::physics::hydraulics::LegModel::evaluate_six):
+//! two legs per SSE2 instruction, the friction's `exp` and `tanh` our own and
+//! vectorized; their forces and flows 3.8 k of it), the kinematics over lanes 4.9 k (`l`,
+//! `J_l`, `J_l q̄̇`), the stage sums and error estimate 4.4 k, the right-hand side's glue
+//! 2.7 k, the 13-body terms once 2.4 k, step control 2.3 k, copies and zeroing 3.1 k,
+//! finiteness checks 1.5 k, the L D Lᵀ solves 1.0 k, `J_lᵀ F` 0.7 k, the outputs and the
+//! FMI layer ≈ 2.5 k. Force mode (37.3 k): the 13-body terms at every stage 12.7 k, their
+//! factorization 1.9 k, kinematics 4.2 k, stage sums 2.2 k, copies 3.3 k, the rest as
+//! above. Wall clock fell further than the instructions where dependent chains went:
+//! nalgebra's Cholesky of `M` costs about the instructions of the L D Lᵀ that replaced it,
+//! but its six square roots and divisions wait on each other (roll 4.9 → 3.9 µs).
 //!
-//! Where one roll-test millisecond goes (instructions, ≈ 60 k per doStep): the
-//! right-hand sides 35 k (≈ 4.4 k each: six legs 2.4 k, i.e. ≈ 400 per leg for its
-//! `exp`, `tanh`, two roots, two divisions and the branches of its regularizations;
-//! inverse kinematics 0.7 k; `J_lᵀ F`, Cholesky solve, pose rate, checks 1.3 k); stage
-//! sums and error estimate ≈ 6.5 k; the 13-body terms once, 6.3 k (of which the closed
-//! form of `M`, `C q̄̇`, `G` 4.4 k); outputs 7 k (one observation, Euler angles and
-//! rates); the FMI layer's trial copy and the model's bookkeeping ≈ 2.5 k. Force mode
-//! (≈ 34 k per doStep over the whole 2 s; the measured second half has the end-stop
-//! contacts, 5.2 right-hand sides per ms instead of 3): right-hand sides of 4.9 k (was
-//! 6.7 k), of which the 13-body terms 2.4 k (was 4.3 k: the legs' shares as sums of
-//! closed-form pieces, [`crate::physics::mechanics::Mechanics::dynamics_terms`]), their
-//! Cholesky factorization and solve 0.55 k, inverse kinematics 0.6 k, leg forces,
-//! `J_lᵀ F`, pose rate and checks 1.3 k; and the same outputs. Against MuJoCo
-//! (`bash scripts/bench_mujoco.sh`:
-//! the same 13 bodies and forces, its RK4 at 1 ms) MuJoCo takes 40.4 µs per simulated ms,
-//! our force mode 3.89 µs, ratio 0.096 (medians of 15 interleaved runs on the quiet
-//! machine; 4.49 µs before the cheaper 13-body terms, ratio 0.106).
-//!
-//! Where one roll-test millisecond goes now (instructions, ≈ 45 k per doStep): the
-//! right-hand sides 19 k (≈ 2.6 k each, was 4.4 k: the six legs 1.2 k in
-//! [`LegModel::evaluate_six`](crate::physics::hydraulics::LegModel::evaluate_six), two
-//! legs per SSE2 instruction, of which the friction's vectorized `exp` and `tanh`
-//! 0.3 k; the kinematics over lanes, `l` and `J_l` only, 0.5 k; finiteness checks 0.2 k;
-//! Cholesky solve, `J_lᵀ F`, `J_l q̄̇`, pose rate and the lane gathers the rest);
-//! stage sums and error estimate 4.5 k (constant-size, vectorized); the 13-body terms
-//! once, 6.3 k (the closed form of `M`, `C q̄̇`, `G` 4.3 k); outputs 5 k (one
-//! observation 1.5 k, Euler angles and rates); the step control, the first-same-as-last
-//! rebuild and copies ≈ 3.5 k; the FMI layer's trial copy, end-stop check and the
-//! model's bookkeeping ≈ 4.5 k. Force mode (≈ 52 k per doStep): 4.1 right-hand sides,
-//! two thirds of each the 13-body terms, and the same outputs.
-//!
-//! What bounds it: one DP5 step per communication step is 6 new evaluations; with the
-//! right-hand side at 2.6 k the rest of a doStep (13-body terms, stage sums, outputs,
-//! FMI layer, ≈ 25 k) is more than the evaluations: the 2 µs target needs
-//! fewer evaluations per ms than a 5th-order step per 1 ms, which the 1 µm bound at the
-//! friction reversals does not allow (a 3rd-order pair needs 25 % more there). The slam
-//! is stability-limited: a wide-open valve against a blocked piston puts a pressure
-//! eigenvalue of ≈ 2.5e4 1/s on each chamber, so explicit sub-steps stay ≲ 0.13 ms
-//! (4.3 accepted and 1.5 rejected per ms); only a per-leg implicit (Rosenbrock)
-//! treatment of the pressures would lift that.
+//! What bounds it. One Dormand–Prince step per communication step is 6 new evaluations
+//! (the first is kept from the last step, see above); the roll test needs 7.25 (1.16
+//! sub-steps per ms: the friction reversals and 51 rejections per second). A cheaper pair
+//! does not do better: classical RK4 with a first-same-as-last 3rd-order estimate (4 new
+//! evaluations per step) matches DP5's cost only at a tolerance where the sines' pressure
+//! error is 12× the bound, and Bogacki–Shampine 3(2) needs 11.2 evaluations per ms for
+//! the roll test's accuracy. At 2.6 k instructions per right-hand side the evaluations
+//! alone are ≈ 19 k instructions, about 2 µs at this machine's ≈ 9–10 instructions per
+//! ns, and the rest of a step (stage sums, step control, 13-body terms, outputs) is as
+//! much again: the 2 µs target needs a right-hand side and stage arithmetic another ≈ 2×
+//! cheaper, i.e. wider lanes than baseline SSE2 (AVX2 would need run-time dispatch, and
+//! `unsafe` or a crate that hides it, with results identical across paths). The slam is
+//! bounded by stability, not accuracy: a wide-open valve against a blocked piston puts a
+//! pressure eigenvalue of ≈ 2.5e4 1/s on each chamber; Bogacki–Shampine there (see
+//! [`STIFF_MACRO_STEPS`]) gets 1.5× further per evaluation, and only an implicit
+//! treatment of the pressures (a Rosenbrock or W-method on their diagonal Jacobian) would
+//! take 1 ms steps there.
 //!
 //! Every sub-step ends exactly on the macro grid, and the macro grid depends only on
 //! the communication step's length (`ceil(Δt / macro_step)` equal parts), so a 1 s
