@@ -53,14 +53,16 @@
 //!
 //! | tolerance | multirate | max abs(Δl) | max abs(Δp)/p | RHS / ms | 13-body terms / ms |
 //! |---|---|---|---|---|---|
-//! | 1e-5 | yes | 1.6e-6 m | 1.7e-3 | 8.3 | 1 |
-//! | **1e-6** (default) | yes | **1.5e-8 m** | **6.4e-5** | 9.5 | 1 |
-//! | 1e-6 | no | 1.5e-8 m | 6.4e-5 | 9.5 | 9.5 |
-//! | 1e-7 | yes | 4.7e-9 m | 1.2e-5 | 15.7 | 1 |
-//! | 1e-8 | yes | 4.1e-9 m | 4.4e-6 | 19.7 | 1 |
+//! | 1e-5 | yes | 1.6e-6 m | 1.7e-3 | 7.8 | 1 |
+//! | **1e-6** (default) | yes | **5.7e-8 m** | **6.2e-5** | 9.0 | 1 |
+//! | 1e-6 | no | 6.8e-8 m | 2.3e-4 | 9.0 | 9.0 |
+//! | 1e-7 | yes | 4.6e-9 m | 1.3e-5 | 14.6 | 1 |
+//! | 1e-8 | yes | 4.1e-9 m | 4.4e-6 | 19.4 | 1 |
 //!
-//! The default meets 1 µm / 0.1 % with margins 65× / 15× over 1 s, and over the 2 s of
-//! `roll_test_*` (three full periods): abs(Δl) = 1.0e-7 m, abs(Δp)/p = 1.4e-4 (9.6× / 7×).
+//! The default meets 1 µm / 0.1 % with margins 17× / 16× over 1 s, and over the 2 s of
+//! `roll_test_*` (three full periods): abs(Δl) = 5.7e-8 m, abs(Δp)/p = 6.2e-5 (17× / 16×;
+//! `every_cost_scenario_*` holds the other scenarios of the cost table below to the same
+//! bounds).
 //! The multirate error floor (≈ 4 nm) only shows below tolerance 1e-7. The floor is one
 //! DP5 step per 1 ms communication step, 6 new evaluations: the first stage is kept from
 //! the last one (first same as last) across macro steps and calls, see below; the rest

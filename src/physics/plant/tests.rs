@@ -94,7 +94,7 @@ fn convergence_study_error_vs_tolerance_and_cost() {
     let reference = roll_run(&plant, &reference_settings(), duration);
     println!("tolerance  multirate  max|Δl| (m)  max|Δp|/p  RHS/ms  terms/ms  steps/ms  rejected");
     let mut errors = vec![];
-    for tol in [1e-6] {
+    for tol in [1e-5, 1e-6, 1e-7, 1e-8] {
         for multirate in [true, false] {
             let s = Settings { tolerance: tol, multirate, ..Settings::default() };
             let run = roll_run(&plant, &s, duration);
