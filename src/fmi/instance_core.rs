@@ -37,20 +37,6 @@ pub fn trial_step<M: Model>(
     if M::ATOMIC_DO_STEP {
         return model.do_step(io, values, time, step, log);
     }
-    step_on_copies(io, model, values, scratch, time, step, log)
-}
-
-/// [`trial_step`] on copies: right for any model.
-#[allow(clippy::too_many_arguments)]
-fn step_on_copies<M: Model>(
-    io: &M::Io,
-    model: &mut M,
-    values: &mut Values,
-    scratch: &mut Values,
-    time: f64,
-    step: f64,
-    log: &Logger,
-) -> Result<(), ModelError> {
     let mut trial = model.clone();
     scratch.clone_from(values);
     trial.do_step(io, scratch, time, step, log)?;
