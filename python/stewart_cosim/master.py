@@ -122,8 +122,6 @@ def unzipped(fmu: pathlib.Path) -> str:
     if key not in _UNZIPPED:
         if not _UNZIP_ROOT:
             _UNZIP_ROOT.append(tempfile.mkdtemp(prefix="stewart_fmus_"))
-            # Removed at exit even where nobody calls cleanup() (a test run, a script).
-            atexit.register(_remove_unzip_root)
         d = pathlib.Path(_UNZIP_ROOT[0]) / f"{fmu.stem}_{len(_UNZIPPED)}"
         extract(str(fmu), unzipdir=str(d))
         _UNZIPPED[key] = str(d)
@@ -140,6 +138,10 @@ def _remove_unzip_root():
 def cleanup():
     release_libraries()
     _remove_unzip_root()
+
+
+# Removed at exit even where nobody calls cleanup() (a test run, a script).
+atexit.register(_remove_unzip_root)
 
 
 # ------------------------------------------------------------ libraries kept loaded

@@ -278,10 +278,6 @@ _EXTRACTED: dict = {}
 def _unpack(path: pathlib.Path) -> pathlib.Path:
     key = (str(path.resolve()), path.stat().st_mtime_ns)
     if key not in _EXTRACTED:
-        if not _EXTRACTED:
-            # Each read unpacks into a temporary folder; without this every process that
-            # read an SSP (a test run, a study's workers) left its folders behind.
-            atexit.register(cleanup)
         d = pathlib.Path(tempfile.mkdtemp(prefix=f"ssp_{path.stem}_"))
         with zipfile.ZipFile(path) as z:
             z.extractall(d)
@@ -293,6 +289,11 @@ def cleanup():
     for d in _EXTRACTED.values():
         shutil.rmtree(d, ignore_errors=True)
     _EXTRACTED.clear()
+
+
+# Each read unpacks into a temporary folder; without this every process that read an SSP
+# (a test run, a study's workers) left its folders behind.
+atexit.register(cleanup)
 
 
 def _schema_check(root) -> None:
