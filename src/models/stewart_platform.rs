@@ -284,7 +284,7 @@ impl StewartPlatform {
             integrator::advance(plant, y, inputs, h, settings, stepper)
                 .map_err(|e| ModelError::discard(format!("at t = {:.6} s: {e}", time + k as f64 * h)))?;
             let s = PlantState::from_flat(y).map_err(|e| ModelError::discard(e.to_string()))?;
-            let obs = plant.observe(y, inputs).map_err(|e| ModelError::discard(e.to_string()))?;
+            let obs = plant.observe_reusing(y, inputs, &stepper.last).map_err(|e| ModelError::discard(e.to_string()))?;
             warn_at_end_stops(plant, &obs, warned, time + (k + 1) as f64 * h, log);
             observed = Some((s, obs));
         }

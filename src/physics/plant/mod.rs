@@ -285,6 +285,10 @@ pub struct StateDerivative {
     pub actuation: Actuation,
     jacobian: nalgebra::Matrix6<f64>,
     state_forces: [f64; 6],
+    /// Leg lengths and their rates at [`Self::state`]: with `state_forces`, what
+    /// [`Plant::observe`] would compute there ([`Plant::observe_reusing`]).
+    lengths: [f64; 6],
+    length_rates: [f64; 6],
     terms: Option<MechanicsTerms>,
 }
 
@@ -296,6 +300,8 @@ impl Default for StateDerivative {
             actuation: Actuation::Hydraulic,
             jacobian: nalgebra::Matrix6::zeros(),
             state_forces: [0.0; 6],
+            lengths: [0.0; 6],
+            length_rates: [0.0; 6],
             terms: None,
         }
     }
@@ -508,6 +514,8 @@ impl Plant {
             keep.state = *y;
             keep.actuation = inputs.actuation;
             keep.jacobian = legs.jacobian;
+            keep.lengths = legs.lengths;
+            keep.length_rates = length_rates;
             keep.state_forces = match inputs.actuation {
                 Actuation::Hydraulic => forces,
                 // The same numbers `leg_forces_at` added the command to.
@@ -539,6 +547,21 @@ impl Plant {
             Actuation::Force => std::array::from_fn(|i| inputs.force_cmd[i] + self.leg.cylinder.stop_force(pistons[i], length_rates[i])),
         };
         Ok(Observation { lengths: legs.lengths, length_rates, pistons, forces })
+    }
+
+    /// [`Self::observe`], taken from `last` where it was evaluated at `y` under the same
+    /// actuation (the integrator's last stage, after a step): the same numbers from the
+    /// same operations, without evaluating the kinematics and forces again.
+    pub fn observe_reusing(&self, y: &Flat, inputs: &Inputs, last: &StateDerivative) -> Result<Observation, PlantError> {
+        if last.state != *y || last.actuation != inputs.actuation {
+            return self.observe(y, inputs);
+        }
+        let forces = match inputs.actuation {
+            Actuation::Hydraulic => last.state_forces,
+            Actuation::Force => std::array::from_fn(|i| inputs.force_cmd[i] + last.state_forces[i]),
+        };
+        let pistons = last.lengths.map(|l| l - self.retracted_length);
+        Ok(Observation { lengths: last.lengths, length_rates: last.length_rates, pistons, forces })
     }
 
     /// At rest at `pose`, valves centred, chamber pressures that statically hold the

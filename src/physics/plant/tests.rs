@@ -344,6 +344,38 @@ fn first_same_as_last_across_steps_equals_a_new_evaluation_bit_for_bit() {
 }
 
 #[test]
+fn observing_after_a_step_reuses_the_last_stage_bit_for_bit() {
+    // After a step the integrator's last stage was evaluated at the new state: its
+    // lengths, rates and forces must be exactly what observing that state computes.
+    let plant = plant_with(|_| {});
+    let forces = plant.mechanics.static_leg_forces(&PoseState::home()).unwrap();
+    for actuation in [Actuation::Hydraulic, Actuation::Force] {
+        let mut y = home_state(&plant);
+        let mut stepper = Stepper::default();
+        let mut moved = 0.0f64;
+        for k in 0..300 {
+            let t = k as f64 * 1e-3;
+            let wave: [f64; 6] = std::array::from_fn(|i| (std::f64::consts::TAU * (2.0 + 0.6 * i as f64) * t + i as f64).sin());
+            let inputs = match actuation {
+                Actuation::Hydraulic => Inputs::hydraulic(wave.map(|w| 2.0 * w)),
+                Actuation::Force => Inputs::force(std::array::from_fn(|i| forces[i] + 50.0 * wave[i])),
+            };
+            advance(&plant, &mut y, &inputs, 1e-3, &Settings::default(), &mut stepper).unwrap();
+            assert_eq!(stepper.last.state, y, "{actuation:?}: the last stage is not at the state");
+            let observed = plant.observe(&y, &inputs).unwrap();
+            assert_eq!(plant.observe_reusing(&y, &inputs, &stepper.last).unwrap(), observed, "{actuation:?}, step {k}");
+            moved = moved.max(observed.length_rates.iter().fold(0.0, |m, v| m.max(v.abs())));
+        }
+        assert!(moved > 1e-3, "{actuation:?}: the legs did not move ({moved} m/s)");
+        // Another state (or actuation) is observed anew.
+        let other = Inputs::hydraulic([0.0; 6]);
+        let mut z = y;
+        z[2] += 1e-6;
+        assert_eq!(plant.observe_reusing(&z, &other, &stepper.last).unwrap(), plant.observe(&z, &other).unwrap());
+    }
+}
+
+#[test]
 fn force_mode_into_the_end_stops_meets_1um_against_a_10000x_tighter_reference() {
     // Static holding forces plus 50 N at 5 Hz per leg (the benchmark's force scenario):
     // the phase offsets leave a net impulse, so the legs drift into their cushioned end
