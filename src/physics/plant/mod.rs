@@ -222,6 +222,18 @@ pub fn first_non_finite(v: &[f64]) -> Option<usize> {
     }
 }
 
+/// The pose and twist of a flat state whose every entry is finite (else the first
+/// that is not, named).
+#[inline(always)]
+fn checked_pose_and_twist(y: &Flat) -> Result<(PoseState, Vector6<f64>), PlantError> {
+    if let Some(k) = first_non_finite(y) {
+        return Err(PlantError::NonFinite { quantity: component_name(k) });
+    }
+    let mut pose = [0.0; PoseState::COORDINATES];
+    pose.copy_from_slice(&y[POSE]);
+    Ok((PoseState::from_coordinates(&pose)?, Vector6::from_column_slice(&y[TWIST])))
+}
+
 /// The plant's state in structured form.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlantState {
@@ -482,13 +494,7 @@ impl Plant {
         keep: Option<&mut StateDerivative>,
         dy: &mut Flat,
     ) -> Result<(), PlantError> {
-        if let Some(k) = first_non_finite(y) {
-            return Err(PlantError::NonFinite { quantity: component_name(k) });
-        }
-        let mut pose = [0.0; PoseState::COORDINATES];
-        pose.copy_from_slice(&y[POSE]);
-        let pose = PoseState::from_coordinates(&pose)?;
-        let twist = Vector6::from_column_slice(&y[TWIST]);
+        let (pose, twist) = checked_pose_and_twist(y)?;
         // With the 13-body terms frozen only `l` and `J_l` are needed; without, the
         // whole inverse kinematics (the same numbers) for the 13-body pass.
         let mut legs = LegJacobian::default();
@@ -531,13 +537,7 @@ impl Plant {
     /// Lengths, rates, piston positions and actuator forces at a state: the same
     /// kinematics and forces as a right-hand side's ([`LegModel::actuator_forces_six`]).
     pub fn observe(&self, y: &Flat, inputs: &Inputs) -> Result<Observation, PlantError> {
-        if let Some(k) = first_non_finite(y) {
-            return Err(PlantError::NonFinite { quantity: component_name(k) });
-        }
-        let mut pose = [0.0; PoseState::COORDINATES];
-        pose.copy_from_slice(&y[POSE]);
-        let pose = PoseState::from_coordinates(&pose)?;
-        let twist = Vector6::from_column_slice(&y[TWIST]);
+        let (pose, twist) = checked_pose_and_twist(y)?;
         let mut legs = LegJacobian::default();
         self.joint_lanes.leg_jacobian_into(&pose, &mut legs)?;
         let length_rates = legs.length_rates(&twist);
