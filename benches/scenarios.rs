@@ -9,159 +9,45 @@
 //! bash scripts/callgrind_plant.sh                # instructions per simulated ms, load-independent
 //! ```
 //!
-//! Scenarios (each from a fresh instance at home):
-//! - `roll`: the paper's roll test (5°, 1.5 Hz) under a proportional leg-space loop
-//!   `u = 100 V/m (l_d − l)`, from t = 0.6 s (past the fade-in);
-//! - `sines`: open loop, `u_i = 2 V sin(2π f_i t + i)` with `f_i` = 2, 2.6, …, 5 Hz: every
-//!   leg reverses (and crosses the friction band) 4–10 times per second;
-//! - `slam`: every valve at +u_max from rest: the legs run out at full speed and stay
-//!   pressed into their extended end stops;
-//! - `force`: force mode, the static holding forces plus 50 N at 5 Hz per leg.
+//! Scenarios (each from a fresh instance at home): see `benches/common`.
 //!
 //! Wall-clock figures are medians over repeats on whatever else the machine is doing;
 //! instruction counts (valgrind --tool=callgrind on the single-run form) do not depend
 //! on load.
 
-use std::f64::consts::TAU;
+mod common;
+
 use std::hint::black_box;
-use std::sync::LazyLock;
 use std::time::Instant;
 
+use common::{refs, Driver, FmuRun, Scenario, DT};
 use nalgebra::Vector6;
-use stewart::fmi2::instance::Instance;
-use stewart::fmi::logging::NoSink;
-use stewart::fmi::{Logger, Status};
-use stewart::fmi2::Definition;
-use stewart::models::StewartPlatform;
 use stewart::physics::mechanics::PoseState;
 use stewart::physics::plant::integrator::{advance, Settings, Stepper};
 use stewart::physics::plant::{Inputs, Plant, PlantParams};
-use stewart::signals::FadedSinusoid;
-
-static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(Default::default);
-
-const DT: f64 = 1e-3;
-
-fn vr(name: &str) -> u32 {
-    DEFINITION.variables.iter().find(|v| v.name == name).expect(name).value_reference
-}
-
-fn refs(base: &str) -> Vec<u32> {
-    (1..=6).map(|k| vr(&format!("{base}[{k}]"))).collect()
-}
-
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-enum Scenario {
-    Roll,
-    Sines,
-    Slam,
-    Force,
-}
-
-impl Scenario {
-    const ALL: [Scenario; 4] = [Scenario::Roll, Scenario::Sines, Scenario::Slam, Scenario::Force];
-
-    fn name(self) -> &'static str {
-        match self {
-            Scenario::Roll => "roll",
-            Scenario::Sines => "sines",
-            Scenario::Slam => "slam",
-            Scenario::Force => "force",
-        }
-    }
-
-    fn describe(self) -> &'static str {
-        match self {
-            Scenario::Roll => "roll test, closed loop (P, 100 V/m)",
-            Scenario::Sines => "open-loop sines 2-5 Hz, all legs",
-            Scenario::Slam => "all valves +u_max into the end stops",
-            Scenario::Force => "force mode, static + 50 N at 5 Hz",
-        }
-    }
-
-    /// Steps before the measured window (the roll test's fade-in) and measured steps.
-    fn window(self) -> (usize, usize) {
-        match self {
-            Scenario::Roll => (600, 2000),
-            Scenario::Sines => (0, 2000),
-            Scenario::Slam => (0, 1500),
-            Scenario::Force => (0, 2000),
-        }
-    }
-}
-
-/// The command of step `k` given the measured lengths (closed loop) — the same for the
-/// FMU run and the physics-level run.
-struct Driver {
-    scenario: Scenario,
-    roll_lengths: Vec<[f64; 6]>,
-    static_forces: [f64; 6],
-}
-
-impl Driver {
-    fn new(scenario: Scenario, plant: &Plant) -> Self {
-        let roll = FadedSinusoid { amplitude: 5f64.to_radians(), frequency: 1.5, phase: 0.0, offset: 0.0, ramp_time: 0.5 };
-        let (warm, n) = scenario.window();
-        let roll_lengths = if scenario == Scenario::Roll {
-            (0..warm + n)
-                .map(|k| {
-                    let pose = PoseState::from_pose(&Vector6::new(0.0, 0.0, 0.0, roll.sample(k as f64 * DT).value, 0.0, 0.0)).unwrap();
-                    plant.mechanics.leg_kinematics(&pose).unwrap().lengths()
-                })
-                .collect()
-        } else {
-            vec![]
-        };
-        let static_forces = plant.mechanics.static_leg_forces(&PoseState::home()).unwrap();
-        Self { scenario, roll_lengths, static_forces }
-    }
-
-    fn command(&self, k: usize, lengths: &[f64; 6]) -> [f64; 6] {
-        let t = k as f64 * DT;
-        match self.scenario {
-            Scenario::Roll => std::array::from_fn(|i| 100.0 * (self.roll_lengths[k][i] - lengths[i])),
-            Scenario::Sines => std::array::from_fn(|i| 2.0 * (TAU * (2.0 + 0.6 * i as f64) * t + i as f64).sin()),
-            Scenario::Slam => [10.0; 6],
-            Scenario::Force => std::array::from_fn(|i| self.static_forces[i] + 50.0 * (TAU * 5.0 * t + i as f64).cos()),
-        }
-    }
-}
 
 /// Runs the scenario through a fresh FMU instance for its warm-up and `n` measured
 /// steps; returns the seconds the measured steps took.
-fn run_fmu(scenario: Scenario, driver: &Driver, n: usize) -> f64 {
-    let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(NoSink), false));
-    inst.setup_experiment(None, 0.0, None);
-    inst.set_integer(&[vr("actuation")], &[(scenario == Scenario::Force) as i32]);
-    inst.enter_initialization_mode();
-    assert_eq!(inst.exit_initialization_mode(), Status::Ok);
-    let (u_refs, f_refs, l_refs) = (refs("u"), refs("force_cmd"), refs("length"));
-    let input_refs = if scenario == Scenario::Force { &f_refs } else { &u_refs };
-    let warm = scenario.window().0;
-    // STEWART_DUMP=<file>: every step's lengths and pressures, to compare versions.
+fn run_fmu(driver: &Driver, n: usize) -> f64 {
+    let mut run = FmuRun::warmed_up(driver);
+    // STEWART_DUMP=<file>: every measured step's lengths and pressures, to compare versions.
     let mut dump = std::env::var_os("STEWART_DUMP").map(|p| std::io::BufWriter::new(std::fs::File::create(p).unwrap()));
-    let pressure_refs: Vec<u32> = refs("pA").into_iter().chain(refs("pB")).collect();
-    let mut start = Instant::now();
-    for k in 0..warm + n {
-        if k == warm {
-            start = Instant::now();
-        }
-        let mut l = [0.0; 6];
-        inst.get_real(&l_refs, &mut l);
-        inst.set_real(input_refs, &driver.command(k, &l));
-        let status = inst.do_step(k as f64 * DT, DT);
-        assert!(matches!(status, Status::Ok | Status::Warning), "{scenario:?} step {k}: {status:?}");
+    let (length_refs, pressure_refs): (Vec<u32>, Vec<u32>) = (refs("length"), refs("pA").into_iter().chain(refs("pB")).collect());
+    let start = Instant::now();
+    for _ in 0..n {
+        run.step();
         if let Some(out) = dump.as_mut() {
             use std::io::Write;
-            let mut p = [0.0; 12];
-            inst.get_real(&l_refs, &mut l);
-            inst.get_real(&pressure_refs, &mut p);
+            let (mut l, mut p) = ([0.0; 6], [0.0; 12]);
+            run.inst.get_real(&length_refs, &mut l);
+            run.inst.get_real(&pressure_refs, &mut p);
             let row: Vec<String> = l.iter().chain(&p).map(|v| format!("{v:e}")).collect();
             writeln!(out, "{}", row.join(" ")).unwrap();
         }
     }
-    black_box(&inst);
-    start.elapsed().as_secs_f64()
+    let seconds = start.elapsed().as_secs_f64();
+    black_box(&run.inst);
+    seconds
 }
 
 /// The same run at the physics level: (RHS, rejected, accepted, 13-body terms) in the window.
@@ -201,7 +87,7 @@ fn main() {
         let driver = Driver::new(scenario, &plant);
         let n = args.get(1).map(|a| a.parse().expect("a number of ms")).unwrap_or(scenario.window().1);
         assert!(n <= scenario.window().1, "at most {} ms", scenario.window().1);
-        let seconds = run_fmu(scenario, &driver, n);
+        let seconds = run_fmu(&driver, n);
         println!("{}: {:.3} µs per simulated ms (one run, {n} ms after {} ms warm-up)", scenario.name(), seconds / n as f64 * 1e6, scenario.window().0);
         return;
     }
@@ -213,7 +99,7 @@ fn main() {
         let driver = Driver::new(scenario, &plant);
         let steps = scenario.window().1;
         let n = steps as f64;
-        let times: Vec<f64> = (0..repeats).map(|_| run_fmu(scenario, &driver, steps) / n).collect();
+        let times: Vec<f64> = (0..repeats).map(|_| run_fmu(&driver, steps) / n).collect();
         let per_ms = median(times);
         let (rhs, rejected, accepted, terms) = run_counts(scenario, &plant, &driver);
         println!(
