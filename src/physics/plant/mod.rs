@@ -431,9 +431,9 @@ impl Plant {
 
     /// [`Self::mechanics_terms`] from a flat state.
     pub fn mechanics_terms_at(&self, y: &Flat) -> Result<MechanicsTerms, PlantError> {
-        let s = PlantState::from_flat(y)?;
-        let legs = self.mechanics.leg_kinematics(&s.pose)?;
-        self.mechanics_terms(&legs, &s.twist)
+        let (pose, twist) = checked_pose_and_twist(y)?;
+        let legs = self.mechanics.leg_kinematics(&pose)?;
+        self.mechanics_terms(&legs, &twist)
     }
 
     /// Leg forces (N) and leg-state rates at one state (hydraulic or force mode): the
