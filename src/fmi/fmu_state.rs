@@ -15,7 +15,9 @@ const MAGIC: &[u8; 8] = b"STEWFMU\0";
 /// 2: the snapshot records its interface type (Co-Simulation or Model Exchange) first.
 /// 3: the plant's integrator records how many sub-steps it still holds after a rejection
 /// and how many macro steps it stays with its stiff pair.
-pub const FORMAT_VERSION: u16 = 3;
+/// 4: the integrator settings record the linearly implicit method (ROS34PW2) it may
+/// switch to.
+pub const FORMAT_VERSION: u16 = 4;
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum StateError {

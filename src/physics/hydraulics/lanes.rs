@@ -60,7 +60,7 @@ pub struct LegRateLanes {
 }
 
 #[inline(always)]
-fn select(c: bool, a: f64, b: f64) -> f64 {
+pub(crate) fn select(c: bool, a: f64, b: f64) -> f64 {
     if c {
         a
     } else {
@@ -69,12 +69,12 @@ fn select(c: bool, a: f64, b: f64) -> f64 {
 }
 
 #[inline(always)]
-fn max(a: f64, b: f64) -> f64 {
+pub(crate) fn max(a: f64, b: f64) -> f64 {
     select(a > b, a, b)
 }
 
 #[inline(always)]
-fn min(a: f64, b: f64) -> f64 {
+pub(crate) fn min(a: f64, b: f64) -> f64 {
     select(a < b, a, b)
 }
 

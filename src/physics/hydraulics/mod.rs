@@ -18,6 +18,7 @@
 
 mod cylinder;
 mod friction;
+mod jacobian;
 pub mod lane_math;
 pub mod lanes;
 mod noise;

@@ -148,6 +148,8 @@
 use super::{component_name, set_leg_state, Actuation, Flat, Inputs, MechanicsTerms, Plant, PlantError, StateDerivative, N_LEGS, N_STATE, QUATERNION};
 use crate::physics::hydraulics::LegState;
 
+mod rosenbrock;
+
 /// Integrator settings.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Settings {
@@ -176,6 +178,12 @@ pub struct Settings {
     /// (see [`STIFF_MACRO_STEPS`]): Bogacki–Shampine 3(2), whose real stability interval
     /// per evaluation (2.5 / 3) is 1.5× Dormand–Prince's (3.3 / 6). `None`: never switch.
     pub stiff_method: Option<Method>,
+    /// The method in hydraulic mode where the step is bounded by stability and what
+    /// bounds it is the part of the Jacobian that [`Method::Ros34pw2`] treats implicitly
+    /// (a chamber behind a wide-open valve near zero land drop, the damping of a leg
+    /// pressed into its end stop; see [`STIFF_MACRO_STEPS`]): ROS34PW2, whose steps there
+    /// are set by accuracy. `None`: the stiff explicit pair takes those stretches too.
+    pub implicit_method: Option<Method>,
 }
 
 impl Settings {
@@ -197,6 +205,7 @@ impl Default for Settings {
             max_rhs_per_ms: DEFAULT_MAX_RHS_PER_MS,
             hydraulic_method: Method::Dp5,
             stiff_method: Some(Method::Bs3),
+            implicit_method: Some(Method::Ros34pw2),
             force_method: Method::Bs3,
         }
     }
@@ -316,13 +325,32 @@ pub enum Method {
     Dp5,
     /// Bogacki–Shampine 3(2): 3 new evaluations per step.
     Bs3,
+    /// The Rosenbrock-W method ROS34PW2, 3(2), linearly implicit in the chamber
+    /// pressures only ([`rosenbrock`]): 4 new evaluations per step.
+    Ros34pw2,
+}
+
+/// How a [`Method`] steps.
+enum Scheme {
+    Explicit(&'static Tableau),
+    LinearlyImplicit(&'static rosenbrock::WTableau),
 }
 
 impl Method {
-    fn tableau(self) -> &'static Tableau {
+    fn scheme(self) -> Scheme {
         match self {
-            Method::Dp5 => &DP5,
-            Method::Bs3 => &BS3,
+            Method::Dp5 => Scheme::Explicit(&DP5),
+            Method::Bs3 => Scheme::Explicit(&BS3),
+            Method::Ros34pw2 => Scheme::LinearlyImplicit(&rosenbrock::ROS34PW2),
+        }
+    }
+}
+
+impl Scheme {
+    fn exponent(&self) -> f64 {
+        match self {
+            Scheme::Explicit(tab) => tab.exponent,
+            Scheme::LinearlyImplicit(tab) => tab.exponent,
         }
     }
 }
@@ -564,6 +592,32 @@ impl Budget {
     }
 }
 
+/// The method of a macro step of `big_h` from `y`: the hydraulic or force pair; in a stiff
+/// stretch (`stiff_for > 0`, hydraulic mode) the linearly implicit method if what it treats
+/// implicitly is what bounds explicit steps of `big_h` (see [`STIFF_MACRO_STEPS`]), else
+/// the stiff explicit pair.
+#[allow(clippy::too_many_arguments)]
+fn stepping_method(
+    plant: &Plant,
+    y: &Flat,
+    inputs: &Inputs,
+    big_h: f64,
+    terms: Option<&MechanicsTerms>,
+    settings: &Settings,
+    stiff_for: u8,
+    stiff_part: &mut rosenbrock::StiffPartCache,
+) -> Result<Method, PlantError> {
+    if stiff_for == 0 || inputs.actuation != Actuation::Hydraulic {
+        return Ok(settings.method_for(inputs.actuation));
+    }
+    if let Some(m) = settings.implicit_method {
+        if big_h * stiff_part.at(plant, y, terms)?.stiffest_rate() > STABILITY_LIMIT {
+            return Ok(m);
+        }
+    }
+    Ok(settings.stiff_method.unwrap_or(settings.hydraulic_method))
+}
+
 #[allow(clippy::too_many_arguments)]
 fn macro_step(
     plant: &Plant,
@@ -587,11 +641,19 @@ fn macro_step(
     let mut h = stepper.step.min(big_h).max(settings.min_step);
     // The component whose error estimate last set the step (for the budget's message).
     let mut limiter = None;
-    let method = match settings.stiff_method {
-        Some(m) if stepper.stiff_for > 0 && inputs.actuation == Actuation::Hydraulic => m,
-        _ => settings.method_for(inputs.actuation),
+    // The linearly implicit method's Jacobian, kept while the state stays (the decision
+    // below and the first W-step, a retry after a rejection).
+    let mut stiff_part = rosenbrock::StiffPartCache::default();
+    let method = stepping_method(plant, y, inputs, big_h, terms, settings, stepper.stiff_for, &mut stiff_part)?;
+    let scheme = method.scheme();
+    let exponent = scheme.exponent();
+    // Detections that mark this macro step stiff: two with an explicit pair (one can be a
+    // friction reversal's transient); one with the linearly implicit method, whose steps
+    // are long: one beyond the explicit limit means the explicit pair would be held down.
+    let detections_needed = match scheme {
+        Scheme::Explicit(_) => STIFF_DETECTIONS,
+        Scheme::LinearlyImplicit(_) => 1,
     };
-    let tab = method.tableau();
     // Accepted sub-steps whose `h |λ|` estimate lay at the stability limit.
     let mut at_stability_limit = 0;
     loop {
@@ -599,7 +661,10 @@ fn macro_step(
         let last = h >= remaining * (1.0 - 1e-9);
         let h_try = if last { remaining } else { h };
         budget.check(&stepper.stats, t, h_try, limiter)?;
-        let outcome = erk_step(tab, plant, y, &k1, h_try, inputs, terms, &mut stepper.stats, &mut stepper.last, inv_tolerance);
+        let outcome = match scheme {
+            Scheme::Explicit(tab) => erk_step(tab, plant, y, &k1, h_try, inputs, terms, &mut stepper.stats, &mut stepper.last, inv_tolerance),
+            Scheme::LinearlyImplicit(tab) => rosenbrock::plant_step(tab, plant, y, &k1, h_try, inputs, terms, &mut stiff_part, &mut stepper.stats, &mut stepper.last),
+        };
         let (factor, accepted) = match outcome {
             Ok((err, stiffness)) => {
                 let (mut worst, mut at) = (0.0f64, 0);
@@ -617,7 +682,7 @@ fn macro_step(
                     }
                     *y = stepper.last.state;
                     k1 = stepper.last.rate;
-                    let f = if worst == 0.0 { 5.0 } else { (0.9 * step_factor(worst, tab.exponent)).clamp(0.2, 5.0) };
+                    let f = if worst == 0.0 { 5.0 } else { (0.9 * step_factor(worst, exponent)).clamp(0.2, 5.0) };
                     let f = if stepper.hold > 0 { f.min(1.0) } else { f };
                     stepper.hold = stepper.hold.saturating_sub(1);
                     (f, Some(at))
@@ -625,7 +690,7 @@ fn macro_step(
                     if h_try <= settings.min_step {
                         return Err(PlantError::StepTooSmall { time: t, step: h_try, worst: component_name(at) });
                     }
-                    let f = if worst.is_finite() { (0.9 * step_factor(worst, tab.exponent)).clamp(0.1, 0.9) } else { 0.1 };
+                    let f = if worst.is_finite() { (0.9 * step_factor(worst, exponent)).clamp(0.1, 0.9) } else { 0.1 };
                     stepper.hold = HOLD_AFTER_REJECTION;
                     (f, None)
                 }
@@ -648,7 +713,7 @@ fn macro_step(
                 h = if last { h.max(h_try * factor) } else { h_try * factor };
                 if last {
                     stepper.step = h;
-                    stepper.stiff_for = if at_stability_limit >= STIFF_DETECTIONS {
+                    stepper.stiff_for = if at_stability_limit >= detections_needed {
                         STIFF_MACRO_STEPS
                     } else {
                         stepper.stiff_for.saturating_sub(1)

@@ -455,22 +455,36 @@ fn every_cost_scenario_meets_1um_and_0_1_percent_against_a_10000x_tighter_refere
 }
 
 /// Where the sub-steps are bounded by stability (valves slammed open against the end
-/// stops), the integrator notices and switches to its stiff pair: fewer evaluations for
-/// the same accuracy; where they are bounded by accuracy (the sines) it never switches.
+/// stops), the integrator notices and switches: to ROS34PW2, linearly implicit in what
+/// holds the explicit steps down there (pressures behind wide-open valves, the damping of
+/// the pressed legs), so its steps are set by accuracy; where they are bounded by
+/// accuracy (the sines) it never switches, and where the stiffness is not that part (the
+/// roll test's friction reversals) it keeps to the explicit pairs.
 #[test]
 fn the_stiff_pair_takes_over_where_stability_bounds_the_step() {
     let plant = plant_with(|_| {});
-    let never = Settings { stiff_method: None, ..Settings::default() };
+    let explicit = Settings { implicit_method: None, ..Settings::default() };
+    let never = Settings { stiff_method: None, implicit_method: None, ..Settings::default() };
     for (drive, duration) in [(Drive::SlamOut, 1.0), (Drive::SlamIn, 1.0)] {
         let reference = drive_run(&plant, &reference_settings(), drive, duration);
         let switching = drive_run(&plant, &Settings::default(), drive, duration);
+        let bs3 = drive_run(&plant, &explicit, drive, duration);
         let fixed = drive_run(&plant, &never, drive, duration);
         let ((dl_s, dp_s), (dl_f, dp_f)) = (compare(&switching, &reference), compare(&fixed, &reference));
-        println!("{drive:?}: RHS {} with the stiff pair, {} without; errors {dl_s:.2e} m {dp_s:.2e} / {dl_f:.2e} m {dp_f:.2e}", switching.stats.rhs, fixed.stats.rhs);
-        assert!((switching.stats.rhs as f64) < 0.85 * fixed.stats.rhs as f64, "{drive:?}: the switch saved too little");
+        println!(
+            "{drive:?}: RHS {} with ROS34PW2, {} with Bogacki-Shampine only, {} with neither; rejected {} / {} / {}; \
+             errors {dl_s:.2e} m {dp_s:.2e} / {dl_f:.2e} m {dp_f:.2e} (neither)",
+            switching.stats.rhs, bs3.stats.rhs, fixed.stats.rhs, switching.stats.rejected, bs3.stats.rejected, fixed.stats.rejected
+        );
+        assert!((switching.stats.rhs as f64) < 0.5 * bs3.stats.rhs as f64, "{drive:?}: the implicit method saved too little");
+        assert!((bs3.stats.rhs as f64) < 0.85 * fixed.stats.rhs as f64, "{drive:?}: the explicit stiff pair saved too little");
         assert!(dl_s < 1e-6 && dl_s < 2.0 * dl_f.max(1e-8), "{drive:?}: length error {dl_s:e} m");
+        assert!(dp_s < 2.0 * dp_f.max(1e-5), "{drive:?}: pressure error {dp_s:e}");
     }
     let sines = drive_run(&plant, &Settings::default(), Drive::Sines, 1.0);
     let sines_never = drive_run(&plant, &never, Drive::Sines, 1.0);
     assert_eq!(sines.final_state, sines_never.final_state, "the sines are accuracy-bound: no switch");
+    let roll = drive_run(&plant, &Settings::default(), Drive::Roll, 1.0);
+    let roll_explicit = drive_run(&plant, &explicit, Drive::Roll, 1.0);
+    assert_eq!(roll.final_state, roll_explicit.final_state, "the roll test's stiffness is not the implicit part's");
 }
