@@ -112,26 +112,29 @@ fn the_pathological_plant_is_discarded_within_its_budget_with_the_reason_and_can
 }
 
 #[test]
-fn the_default_budget_bounds_the_pathological_plant_too() {
-    // Same plant, default budget: the slam is discarded, not run for 260 ms per step.
+fn the_default_budget_holds_the_pathological_plant_now_that_its_stiffness_is_implicit() {
+    // Same plant, default budget. Its slam was discarded within the first few steps while
+    // every sub-step was explicit (≈ 0.1 µs sub-steps against the end stops); the
+    // integrator's linearly implicit method (ROS34PW2 on the pressures and the pressed
+    // legs' damping) takes that stiffness, so the first 100 ms now run within the default
+    // budget (≈ 74 right-hand sides per ms on average, ≈ 4.6 k in the costliest ms;
+    // plant::tests prints them), while the budget of 2000 above still stops it.
     let (mut inst, log) = instance(&PATHOLOGICAL, &[]);
     assert_eq!(inst.exit_initialization_mode(), Status::Ok, "{:?}", log.borrow());
     assert_eq!(inst.set_real(&refs("u"), &[10.0; 6]), Status::Ok);
-    let mut discarded = None;
+    let length = refs("length");
+    let mut first = [0.0; 6];
+    inst.get_real(&length, &mut first);
     for k in 0..100 {
-        match inst.do_step(k as f64 * 1e-3, 1e-3) {
-            Status::Ok | Status::Warning => {}
-            Status::Discard => {
-                discarded = Some(k);
-                break;
-            }
-            other => panic!("step {k}: {other:?}"),
-        }
+        let status = inst.do_step(k as f64 * 1e-3, 1e-3);
+        assert!(matches!(status, Status::Ok | Status::Warning), "step {k}: {status:?} {:?}", log.borrow().last());
     }
-    let message = log.borrow().iter().rev().find(|(s, _)| *s == Status::Discard).map(|m| m.1.clone()).unwrap_or_default();
-    println!("default budget: discarded at step {discarded:?}: {message}");
-    assert!(discarded.is_some(), "the stiff slam ran 100 ms inside the default budget");
-    assert!(spent(&message) <= 10_000, "{message}");
+    // It did slam: from mid-stroke the legs ran out the half of their 3.8 mm stroke
+    // into the extended end stops.
+    let mut last = [0.0; 6];
+    inst.get_real(&length, &mut last);
+    let half_stroke = 0.5 * PATHOLOGICAL[0].1;
+    assert!((0..6).all(|i| last[i] - first[i] > half_stroke), "{first:?} -> {last:?}");
 }
 
 #[test]

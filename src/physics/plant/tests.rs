@@ -1,7 +1,7 @@
 //! Whole-plant tests: the integrator's convergence and accuracy, statics, the heave mode,
 //! energy in force mode, communication-step independence.
 
-use super::integrator::{advance, fixed_steps, Method, Settings, Stats, Stepper};
+use super::integrator::{advance, fixed_steps, Method, Settings, Stats, Stepper, DEFAULT_MAX_RHS_PER_MS};
 use super::*;
 use crate::signals::FadedSinusoid;
 use nalgebra::Vector3;
@@ -487,4 +487,41 @@ fn the_stiff_pair_takes_over_where_stability_bounds_the_step() {
     let roll = drive_run(&plant, &Settings::default(), Drive::Roll, 1.0);
     let roll_explicit = drive_run(&plant, &explicit, Drive::Roll, 1.0);
     assert_eq!(roll.final_state, roll_explicit.final_state, "the roll test's stiffness is not the implicit part's");
+}
+
+/// The plant of issue 8 (a 3.8 mm stroke, a 0.16 cm³ dead volume B) slammed into its
+/// end stops: with explicit sub-steps alone it needs ≈ 0.04 µs ones and exhausts the work
+/// budget within a few ms; with the pressures and the pressed legs' damping implicit
+/// (ROS34PW2) it runs, inside the budget.
+#[test]
+fn the_implicit_method_integrates_the_issue_8_plant_inside_the_work_budget() {
+    let stroke = 0.0037617502863676083;
+    let plant = plant_with(|p| {
+        (p.geometry.stroke, p.hydraulics.stroke, p.hydraulics.v_0b) = (stroke, stroke, 1.6486926966122056e-07);
+    });
+    let run = |s: Settings| {
+        let mut y = home_state(&plant);
+        let mut stepper = Stepper::default();
+        let mut costliest = 0;
+        for k in 0..100 {
+            let before = stepper.stats.rhs;
+            if let Err(e) = advance(&plant, &mut y, &Inputs::hydraulic([10.0; 6]), 1e-3, &s, &mut stepper) {
+                return Err((k, e));
+            }
+            costliest = costliest.max(stepper.stats.rhs - before);
+        }
+        Ok((y, costliest, stepper.stats))
+    };
+    let (y, costliest, stats) = run(Settings::default()).expect("the implicit method integrates it");
+    println!("issue-8 plant, 100 ms: {:.1} RHS per ms, costliest ms {costliest}; {stats:?}", stats.rhs as f64 / 100.0);
+    assert!(costliest < DEFAULT_MAX_RHS_PER_MS, "{costliest}");
+    let pistons = plant.observe(&y, &Inputs::hydraulic([10.0; 6])).unwrap().pistons;
+    assert!(pistons.iter().all(|&x| x > stroke), "not in the extended end stops: {pistons:?}");
+    match run(Settings { implicit_method: None, ..Settings::default() }) {
+        Err((k, e)) => {
+            println!("explicit only: {e} (ms {k})");
+            assert!(matches!(e, PlantError::WorkBudget { .. }), "{e}");
+        }
+        Ok(_) => panic!("the explicit pairs alone integrated the issue-8 plant: it is no test of the implicit method"),
+    }
 }
