@@ -1,5 +1,7 @@
 //! The integrator inside `fmi2DoStep`: multirate, error-controlled Dormand–Prince 5(4)
-//! (hydraulic mode) and Bogacki–Shampine 3(2) (force mode).
+//! (hydraulic mode) and Bogacki–Shampine 3(2) (force mode), and, where the pistons are
+//! pressed into their end stops, the Rosenbrock-W method ROS34PW2 linearly implicit in
+//! the part that is stiff there (submodule `rosenbrock`).
 //!
 //! # What is stiff, and what limits the step
 //!
@@ -23,6 +25,17 @@
 //! motion, shrinks automatically at each reversal, end-stop contact or valve slam, and
 //! never needs a Jacobian. Dormand–Prince 5(4) (FSAL, 6 evaluations per step) is used.
 //!
+//! The exception is a leg held in its end stop with its valve wide open (the slam): then
+//! the orifice near zero land drop (≈ 2.5e4 1/s on the chamber) and the cushion's damping
+//! with the friction's slope at rest (≈ 1e4 1/s on the platform's inertia) stay stiff for
+//! as long as the leg stays pressed, while nothing moves: the explicit steps are set by
+//! stability, ≈ 0.1 ms, where accuracy would allow the whole 1 ms. There (see
+//! [`STIFF_MACRO_STEPS`]) the integrator switches to ROS34PW2, a W-method (its order holds
+//! with any Jacobian) with just that part of the Jacobian: the chamber pressures' own
+//! slopes and the pressed legs' damping in the twist block (analytic,
+//! `hydraulics::jacobian`), so `I − h γ J` is twelve divisions and one 6×6 LU per step.
+//! Friction reversals in free motion stay explicit: a transient the steps must resolve
+//! anyway, and where a W-method with a lagging `J` would estimate its error poorly.
 //! # Multirate: the mechanics' expensive terms once per macro step
 //!
 //! One 13-body pass (`M`, `C q̄̇`, `G`) plus its Cholesky factorization costs ≈ 2.8 k
@@ -86,13 +99,16 @@
 //! # Work budget
 //!
 //! A valid but needlessly stiff plant (issue 8: a 3.8 mm stroke with a 0.16 cm³ dead
-//! volume, every valve wide open) needs sub-steps of ~0.1 µs against its end stops:
-//! 10⁴–10⁵ evaluations per ms, for as long as it runs. [`Settings::max_rhs_per_ms`]
+//! volume, every valve wide open) needs explicit sub-steps of ~0.04 µs against its end
+//! stops: 10⁴–10⁵ evaluations per ms, for as long as it runs. (With the pressures
+//! implicit it runs at ≈ 74 evaluations per ms over its first 100 ms, 4.6 k in the
+//! costliest ms, test `the_implicit_method_integrates_the_issue_8_plant_*`; a stiffness
+//! outside that part, or an explicit setting, can still need that many.) [`Settings::max_rhs_per_ms`]
 //! bounds the work of one [`advance`] to that many evaluations per millisecond it covers
 //! (at least one millisecond's worth, so a retry with a shorter step gets further per
 //! simulated second); past it [`PlantError::WorkBudget`] says how far the step got, the
 //! sub-step reached and the state component (leg, state) whose error estimate held it
-//! down. The default, 10⁴, is ≈ 250× the costliest normal case (the slam, ≈ 35 per ms).
+//! down. The default, 10⁴, is ≈ 1000× the costliest normal case (the sines, ≈ 9 per ms).
 //! Parameters whose fastest local mode exceeds [`super::MAX_STIFFEST_RATE`] (1e8 1/s,
 //! sub-steps ≤ 33 ns: no budget could integrate them) are refused by [`Plant::new`].
 //!
@@ -134,12 +150,13 @@
 //! ns, and the rest of a step (stage sums, step control, 13-body terms, outputs) is as
 //! much again: the 2 µs target needs a right-hand side and stage arithmetic another ≈ 2×
 //! cheaper, i.e. wider lanes than baseline SSE2 (AVX2 would need run-time dispatch, and
-//! `unsafe` or a crate that hides it, with results identical across paths). The slam is
-//! bounded by stability, not accuracy: a wide-open valve against a blocked piston puts a
-//! pressure eigenvalue of ≈ 2.5e4 1/s on each chamber; Bogacki–Shampine there (see
-//! [`STIFF_MACRO_STEPS`]) gets 1.5× further per evaluation, and only an implicit
-//! treatment of the pressures (a Rosenbrock or W-method on their diagonal Jacobian) would
-//! take 1 ms steps there.
+//! `unsafe` or a crate that hides it, with results identical across paths). The slam was
+//! bounded by stability, not accuracy (the pressed legs' pressures and damping, see
+//! "What is stiff"); with those implicit (ROS34PW2, [`STIFF_MACRO_STEPS`]) its pressed
+//! legs take ≈ 1 step of 4 new evaluations per ms. What remains there: the right-hand
+//! side outside the legs' working range (the general pressure pass, the end-stop forces)
+//! and the W-step's own Jacobian (kinematics, the pressures' slopes, the legs' damping,
+//! six `M⁻¹` solves for the twist block and its 6×6 LU: ≈ 5 k per step).
 //!
 //! Every sub-step ends exactly on the macro grid, and the macro grid depends only on
 //! the communication step's length (`ceil(Δt / macro_step)` equal parts), so a 1 s
@@ -174,9 +191,10 @@ pub struct Settings {
     /// the contact's kink it is far more accurate at the same tolerance (0.2 µm against
     /// 140 µm for DP5; test `force_mode_into_the_end_stops_*`).
     pub force_method: Method,
-    /// The pair in hydraulic mode where the step is bounded by stability, not accuracy
-    /// (see [`STIFF_MACRO_STEPS`]): Bogacki–Shampine 3(2), whose real stability interval
-    /// per evaluation (2.5 / 3) is 1.5× Dormand–Prince's (3.3 / 6). `None`: never switch.
+    /// The pair in hydraulic mode where the step is bounded by stability, not accuracy,
+    /// and [`Self::implicit_method`] would not help (see [`STIFF_MACRO_STEPS`]):
+    /// Bogacki–Shampine 3(2), whose real stability interval per evaluation (2.5 / 3) is
+    /// 1.5× Dormand–Prince's (3.3 / 6). `None`: the hydraulic pair there.
     pub stiff_method: Option<Method>,
     /// The method in hydraulic mode where the step is bounded by stability and what
     /// bounds it is the part of the Jacobian that [`Method::Ros34pw2`] treats implicitly
@@ -211,9 +229,9 @@ impl Default for Settings {
     }
 }
 
-/// Default work budget per simulated millisecond. Normal operation needs 8–40 (see the
+/// Default work budget per simulated millisecond. Normal operation needs 4–9 (see the
 /// module doc, "Cost"), a tolerance of 1e-10 about 60; 10⁴ is ≈ 5 ms of one core per
-/// simulated ms, 250× the worst normal case, and 50× below what a needlessly stiff
+/// simulated ms, 1000× the worst normal case, and 50× below what a needlessly stiff
 /// plant would spend (issue 8: ≈ 5·10⁵ per ms against an end stop).
 pub const DEFAULT_MAX_RHS_PER_MS: u64 = 10_000;
 
@@ -326,7 +344,8 @@ pub enum Method {
     /// Bogacki–Shampine 3(2): 3 new evaluations per step.
     Bs3,
     /// The Rosenbrock-W method ROS34PW2, 3(2), linearly implicit in the chamber
-    /// pressures only ([`rosenbrock`]): 4 new evaluations per step.
+    /// pressures and the damping of legs in an end stop (submodule `rosenbrock`): 4 new
+    /// evaluations per step.
     Ros34pw2,
 }
 
@@ -514,15 +533,25 @@ const STABILITY_LIMIT: f64 = 2.5;
 /// Accepted sub-steps at the stability limit within one macro step that mark it stiff
 /// (one alone can be a friction reversal's transient).
 const STIFF_DETECTIONS: u32 = 2;
-/// A macro step found stiff makes this many following ones use
-/// [`Settings::stiff_method`]; then one macro step with the hydraulic pair probes again.
+/// A macro step found stiff makes this many following ones use a stiff method: the
+/// linearly implicit [`Settings::implicit_method`] if what it treats implicitly would
+/// bound explicit steps of the macro step's length (`H · ‖J‖ > STABILITY_LIMIT`),
+/// otherwise [`Settings::stiff_method`]; then one macro step with the hydraulic pair
+/// probes again. A macro step is found stiff by two accepted explicit sub-steps at the
+/// stability limit, or by one W-step longer than an explicit pair could take, so the
+/// implicit method stays as long as the legs stay pressed.
 ///
 /// Why: valves wide open against blocked pistons (the slam) put a pressure eigenvalue of
-/// ≈ 2.5e4 1/s on a chamber, so the sub-steps are set by stability for as long as the
-/// legs stay pressed, and there Bogacki–Shampine 3(2) gets 1.5× further per evaluation.
-/// Measured (`tests::every_cost_scenario_*`): slam out 29.3 → 21.8 evaluations per ms,
-/// slam in 23.1 → 18.4, errors unchanged; the roll test 8.36 → 8.12 (a few stiff macro
-/// steps), the sines unchanged (never stiff).
+/// ≈ 2.5e4 1/s on a chamber and the pressed legs' damping ≈ 1e4 1/s on the platform, so
+/// explicit sub-steps are set by stability for as long as the legs stay pressed.
+/// Measured (`tests::every_cost_scenario_*`, evaluations per ms): slam out 29.3 → 21.8
+/// with Bogacki–Shampine 3(2) (1.5× further per evaluation) → 5.68 with ROS34PW2
+/// (rejections 1137 → 25 per s), slam in 23.1 → 18.4 → 5.59 (878 → 15), errors unchanged;
+/// the roll test 8.36 → 8.12 with Bogacki–Shampine at its friction reversals (ROS34PW2
+/// never chosen there: the stiffness is not its part), the sines unchanged (never stiff).
+/// The count hardly matters any more: 2, 5, 10 or 30 give slam costs within 1 %, and
+/// longer Bogacki–Shampine stretches cost the roll test accuracy (30 with one detection:
+/// 5.6e-4 pressure error against 6.2e-5).
 pub const STIFF_MACRO_STEPS: u8 = 10;
 
 /// Number of equal macro steps for a communication step of length `duration`.

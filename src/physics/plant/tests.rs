@@ -341,6 +341,27 @@ fn first_same_as_last_across_steps_equals_a_new_evaluation_bit_for_bit() {
         assert!(kept_stats.rhs + 299 <= fresh_stats.rhs, "{actuation:?}: nothing was reused");
         assert!((kept[2] - home_state(&plant)[2]).abs() > 1e-7, "{actuation:?}: the platform did not move");
     }
+    // And through the slam's pressed end stops, where ROS34PW2 steps (its last stage is
+    // kept the same way).
+    let s = Settings::default();
+    let slam = |forget: bool| {
+        let mut y = home_state(&plant);
+        let mut stepper = Stepper::default();
+        for _ in 0..1000 {
+            if forget {
+                stepper.last = StateDerivative::default();
+            }
+            advance(&plant, &mut y, &Inputs::hydraulic([10.0; 6]), 1e-3, &s, &mut stepper).unwrap();
+        }
+        (y, stepper.stats)
+    };
+    let ((kept, kept_stats), (fresh, fresh_stats)) = (slam(false), slam(true));
+    assert_eq!(kept, fresh, "slam: reusing the last stage changed the result");
+    assert!(kept_stats.rhs + 999 <= fresh_stats.rhs, "slam: nothing was reused");
+    // (≈ 6 per ms with ROS34PW2 in the stops, ≈ 20 with the explicit pairs alone.)
+    assert!(kept_stats.rhs < 10 * 1000, "slam: the implicit method did not take the pressed legs: {kept_stats:?}");
+    let pistons = plant.observe(&kept, &Inputs::hydraulic([10.0; 6])).unwrap().pistons;
+    assert!(pistons.iter().all(|&x| x > plant.leg.cylinder.stroke), "slam: not pressed into the stops: {pistons:?}");
 }
 
 #[test]
