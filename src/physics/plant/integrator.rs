@@ -123,8 +123,17 @@
 //! |---|---|---|---|---|
 //! | roll test, closed loop | 7.59 → 3.87 | 77.7 k → 38.2 k | 8.29 → 7.25 | 64 → 51 |
 //! | open-loop sines 2–5 Hz | 10.6 → 4.64 | 87.5 k → 44.6 k | 10.0 → 9.0 | 158 → 133 |
-//! | valves slammed into the end stops | 48.4 → 10.6 | 362 k → 134 k | 35.8 → 21.8 | 1477 → 1137 |
+//! | valves slammed into the end stops | 48.4 → 5.0 | 362 k → 35.2 k | 35.8 → 5.68 | 1477 → 25 |
 //! | force mode, static + 50 N at 5 Hz | 8.94 → 2.93 | 112 k → 37.3 k | 7.8 → 4.2 | 57 → 43 |
+//!
+//! The slam went 10.9–12.7 → 5.0–5.4 µs, 134.7 k → 35.2 k instructions with ROS34PW2 in
+//! the pressed end stops (two runs of `bench_plant.sh e442469`, loaded machine: the
+//! unchanged scenarios moved by up to ±25 % between them; instructions of the roll test,
+//! sines and force mode unchanged within 0.05 %). Its millisecond (35.2 k): the six legs
+//! 4.4 k (outside their working range: the general pressure pass) and their forces 2.3 k,
+//! kinematics 3.3 k, the 13-body terms 2.4 k, the W-step's Jacobian ≈ 5 k (its own
+//! kinematics, the pressures' slopes 0.5 k, the legs' damping 0.6 k, six `M⁻¹` solves,
+//! the 6×6 LU 1.2 k and its solves 0.8 k), copies 2.6 k.
 //!
 //! Where a roll-test millisecond goes (38.2 k; each function's own instructions per ms):
 //! the six legs 8.4 k ([`LegModel::evaluate_six`](crate::physics::hydraulics::LegModel::evaluate_six):
