@@ -546,3 +546,24 @@ fn the_implicit_method_integrates_the_issue_8_plant_inside_the_work_budget() {
         Ok(_) => panic!("the explicit pairs alone integrated the issue-8 plant: it is no test of the implicit method"),
     }
 }
+
+/// In the pressed end stops ROS34PW2 at the default tolerance is as accurate as the
+/// explicit pair at 1e-10, and it does not bias the references of the tests above (which
+/// switch to it too): against a reference with Dormand–Prince alone, the references agree
+/// to ≈ 2e-13 m and 2e-9 in pressure, and the default run after 0.8 s (legs pressed since
+/// ≈ 0.5 s) to ≈ 1e-15 m and 1e-9 (the slam's larger errors are at the contact, explicit).
+#[test]
+fn the_implicit_method_is_as_accurate_as_the_reference_in_the_pressed_stops() {
+    let plant = plant_with(|_| {});
+    let explicit_reference = Settings { implicit_method: None, stiff_method: None, ..reference_settings() };
+    let pressed = |r: &Run| Run { lengths: r.lengths[800..].to_vec(), pressures: r.pressures[800..].to_vec(), stats: r.stats, final_state: r.final_state };
+    for drive in [Drive::SlamOut, Drive::SlamIn] {
+        let (reference, dp5_only) = (drive_run(&plant, &reference_settings(), drive, 1.5), drive_run(&plant, &explicit_reference, drive, 1.5));
+        let run = drive_run(&plant, &Settings::default(), drive, 1.5);
+        let (dl_ref, dp_ref) = compare(&reference, &dp5_only);
+        let (dl, dp) = compare(&pressed(&run), &pressed(&dp5_only));
+        println!("{drive:?}: references {dl_ref:.1e} m {dp_ref:.1e}; default after 0.8 s {dl:.1e} m {dp:.1e}; reference RHS {} vs {}", reference.stats.rhs, dp5_only.stats.rhs);
+        assert!(dl_ref < 1e-10 && dp_ref < 1e-7, "{drive:?}: the references differ by {dl_ref:e} m, {dp_ref:e}");
+        assert!(dl < 1e-10 && dp < 1e-7, "{drive:?}: pressed, the default run is off by {dl:e} m, {dp:e}");
+    }
+}
