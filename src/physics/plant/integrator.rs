@@ -266,7 +266,8 @@ pub struct Stepper {
     pub step: f64,
     /// Accepted sub-steps still to come that may not grow the step (see [`HOLD_AFTER_REJECTION`]).
     pub hold: u8,
-    /// Macro steps still to integrate with [`Settings::stiff_method`] (see [`STIFF_MACRO_STEPS`]).
+    /// Macro steps still to integrate with a stiff method, [`Settings::implicit_method`] or
+    /// [`Settings::stiff_method`] (see [`STIFF_MACRO_STEPS`]).
     pub stiff_for: u8,
     pub stats: Stats,
     /// The derivative at the last accepted state (first-same-as-last across macro steps
