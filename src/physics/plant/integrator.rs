@@ -1,5 +1,7 @@
 //! The integrator inside `fmi2DoStep`: multirate, error-controlled Dormand–Prince 5(4)
-//! (hydraulic mode) and Bogacki–Shampine 3(2) (force mode).
+//! (hydraulic mode) and Bogacki–Shampine 3(2) (force mode), and, where the pistons are
+//! pressed into their end stops, the Rosenbrock-W method ROS34PW2 linearly implicit in
+//! the part that is stiff there (submodule `rosenbrock`).
 //!
 //! # What is stiff, and what limits the step
 //!
@@ -23,6 +25,17 @@
 //! motion, shrinks automatically at each reversal, end-stop contact or valve slam, and
 //! never needs a Jacobian. Dormand–Prince 5(4) (FSAL, 6 evaluations per step) is used.
 //!
+//! The exception is a leg held in its end stop with its valve wide open (the slam): then
+//! the orifice near zero land drop (≈ 2.5e4 1/s on the chamber) and the cushion's damping
+//! with the friction's slope at rest (≈ 1e4 1/s on the platform's inertia) stay stiff for
+//! as long as the leg stays pressed, while nothing moves: the explicit steps are set by
+//! stability, ≈ 0.1 ms, where accuracy would allow the whole 1 ms. There (see
+//! [`STIFF_MACRO_STEPS`]) the integrator switches to ROS34PW2, a W-method (its order holds
+//! with any Jacobian) with just that part of the Jacobian: the chamber pressures' own
+//! slopes and the pressed legs' damping in the twist block (analytic,
+//! `hydraulics::jacobian`), so `I − h γ J` is twelve divisions and one 6×6 LU per step.
+//! Friction reversals in free motion stay explicit: a transient the steps must resolve
+//! anyway, and where a W-method with a lagging `J` would estimate its error poorly.
 //! # Multirate: the mechanics' expensive terms once per macro step
 //!
 //! One 13-body pass (`M`, `C q̄̇`, `G`) plus its Cholesky factorization costs ≈ 2.8 k
@@ -86,13 +99,16 @@
 //! # Work budget
 //!
 //! A valid but needlessly stiff plant (issue 8: a 3.8 mm stroke with a 0.16 cm³ dead
-//! volume, every valve wide open) needs sub-steps of ~0.1 µs against its end stops:
-//! 10⁴–10⁵ evaluations per ms, for as long as it runs. [`Settings::max_rhs_per_ms`]
+//! volume, every valve wide open) needs explicit sub-steps of ~0.04 µs against its end
+//! stops: 10⁴–10⁵ evaluations per ms, for as long as it runs. (With the pressures
+//! implicit it runs at ≈ 74 evaluations per ms over its first 100 ms, 4.6 k in the
+//! costliest ms, test `the_implicit_method_integrates_the_issue_8_plant_*`; a stiffness
+//! outside that part, or an explicit setting, can still need that many.) [`Settings::max_rhs_per_ms`]
 //! bounds the work of one [`advance`] to that many evaluations per millisecond it covers
 //! (at least one millisecond's worth, so a retry with a shorter step gets further per
 //! simulated second); past it [`PlantError::WorkBudget`] says how far the step got, the
 //! sub-step reached and the state component (leg, state) whose error estimate held it
-//! down. The default, 10⁴, is ≈ 250× the costliest normal case (the slam, ≈ 35 per ms).
+//! down. The default, 10⁴, is ≈ 1000× the costliest normal case (the sines, ≈ 9 per ms).
 //! Parameters whose fastest local mode exceeds [`super::MAX_STIFFEST_RATE`] (1e8 1/s,
 //! sub-steps ≤ 33 ns: no budget could integrate them) are refused by [`Plant::new`].
 //!
@@ -107,8 +123,17 @@
 //! |---|---|---|---|---|
 //! | roll test, closed loop | 7.59 → 3.87 | 77.7 k → 38.2 k | 8.29 → 7.25 | 64 → 51 |
 //! | open-loop sines 2–5 Hz | 10.6 → 4.64 | 87.5 k → 44.6 k | 10.0 → 9.0 | 158 → 133 |
-//! | valves slammed into the end stops | 48.4 → 10.6 | 362 k → 134 k | 35.8 → 21.8 | 1477 → 1137 |
+//! | valves slammed into the end stops | 48.4 → 5.0 | 362 k → 35.2 k | 35.8 → 5.68 | 1477 → 25 |
 //! | force mode, static + 50 N at 5 Hz | 8.94 → 2.93 | 112 k → 37.3 k | 7.8 → 4.2 | 57 → 43 |
+//!
+//! The slam went 10.9–12.7 → 5.0–5.4 µs, 134.7 k → 35.2 k instructions with ROS34PW2 in
+//! the pressed end stops (two runs of `bench_plant.sh e442469`, loaded machine: the
+//! unchanged scenarios moved by up to ±25 % between them; instructions of the roll test,
+//! sines and force mode unchanged within 0.05 %). Its millisecond (35.2 k): the six legs
+//! 4.4 k (outside their working range: the general pressure pass) and their forces 2.3 k,
+//! kinematics 3.3 k, the 13-body terms 2.4 k, the W-step's Jacobian ≈ 5 k (its own
+//! kinematics, the pressures' slopes 0.5 k, the legs' damping 0.6 k, six `M⁻¹` solves,
+//! the 6×6 LU 1.2 k and its solves 0.8 k), copies 2.6 k.
 //!
 //! Where a roll-test millisecond goes (38.2 k; each function's own instructions per ms):
 //! the six legs 8.4 k ([`LegModel::evaluate_six`](crate::physics::hydraulics::LegModel::evaluate_six):
@@ -134,12 +159,13 @@
 //! ns, and the rest of a step (stage sums, step control, 13-body terms, outputs) is as
 //! much again: the 2 µs target needs a right-hand side and stage arithmetic another ≈ 2×
 //! cheaper, i.e. wider lanes than baseline SSE2 (AVX2 would need run-time dispatch, and
-//! `unsafe` or a crate that hides it, with results identical across paths). The slam is
-//! bounded by stability, not accuracy: a wide-open valve against a blocked piston puts a
-//! pressure eigenvalue of ≈ 2.5e4 1/s on each chamber; Bogacki–Shampine there (see
-//! [`STIFF_MACRO_STEPS`]) gets 1.5× further per evaluation, and only an implicit
-//! treatment of the pressures (a Rosenbrock or W-method on their diagonal Jacobian) would
-//! take 1 ms steps there.
+//! `unsafe` or a crate that hides it, with results identical across paths). The slam was
+//! bounded by stability, not accuracy (the pressed legs' pressures and damping, see
+//! "What is stiff"); with those implicit (ROS34PW2, [`STIFF_MACRO_STEPS`]) its pressed
+//! legs take ≈ 1 step of 4 new evaluations per ms. What remains there: the right-hand
+//! side outside the legs' working range (the general pressure pass, the end-stop forces)
+//! and the W-step's own Jacobian (kinematics, the pressures' slopes, the legs' damping,
+//! six `M⁻¹` solves for the twist block and its 6×6 LU: ≈ 5 k per step).
 //!
 //! Every sub-step ends exactly on the macro grid, and the macro grid depends only on
 //! the communication step's length (`ceil(Δt / macro_step)` equal parts), so a 1 s
@@ -147,6 +173,8 @@
 
 use super::{component_name, set_leg_state, Actuation, Flat, Inputs, MechanicsTerms, Plant, PlantError, StateDerivative, N_LEGS, N_STATE, QUATERNION};
 use crate::physics::hydraulics::LegState;
+
+mod rosenbrock;
 
 /// Integrator settings.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -172,10 +200,17 @@ pub struct Settings {
     /// the contact's kink it is far more accurate at the same tolerance (0.2 µm against
     /// 140 µm for DP5; test `force_mode_into_the_end_stops_*`).
     pub force_method: Method,
-    /// The pair in hydraulic mode where the step is bounded by stability, not accuracy
-    /// (see [`STIFF_MACRO_STEPS`]): Bogacki–Shampine 3(2), whose real stability interval
-    /// per evaluation (2.5 / 3) is 1.5× Dormand–Prince's (3.3 / 6). `None`: never switch.
+    /// The pair in hydraulic mode where the step is bounded by stability, not accuracy,
+    /// and [`Self::implicit_method`] would not help (see [`STIFF_MACRO_STEPS`]):
+    /// Bogacki–Shampine 3(2), whose real stability interval per evaluation (2.5 / 3) is
+    /// 1.5× Dormand–Prince's (3.3 / 6). `None`: the hydraulic pair there.
     pub stiff_method: Option<Method>,
+    /// The method in hydraulic mode where the step is bounded by stability and what
+    /// bounds it is the part of the Jacobian that [`Method::Ros34pw2`] treats implicitly
+    /// (a chamber behind a wide-open valve near zero land drop, the damping of a leg
+    /// pressed into its end stop; see [`STIFF_MACRO_STEPS`]): ROS34PW2, whose steps there
+    /// are set by accuracy. `None`: the stiff explicit pair takes those stretches too.
+    pub implicit_method: Option<Method>,
 }
 
 impl Settings {
@@ -197,14 +232,15 @@ impl Default for Settings {
             max_rhs_per_ms: DEFAULT_MAX_RHS_PER_MS,
             hydraulic_method: Method::Dp5,
             stiff_method: Some(Method::Bs3),
+            implicit_method: Some(Method::Ros34pw2),
             force_method: Method::Bs3,
         }
     }
 }
 
-/// Default work budget per simulated millisecond. Normal operation needs 8–40 (see the
+/// Default work budget per simulated millisecond. Normal operation needs 4–9 (see the
 /// module doc, "Cost"), a tolerance of 1e-10 about 60; 10⁴ is ≈ 5 ms of one core per
-/// simulated ms, 250× the worst normal case, and 50× below what a needlessly stiff
+/// simulated ms, 1000× the worst normal case, and 50× below what a needlessly stiff
 /// plant would spend (issue 8: ≈ 5·10⁵ per ms against an end stop).
 pub const DEFAULT_MAX_RHS_PER_MS: u64 = 10_000;
 
@@ -230,7 +266,8 @@ pub struct Stepper {
     pub step: f64,
     /// Accepted sub-steps still to come that may not grow the step (see [`HOLD_AFTER_REJECTION`]).
     pub hold: u8,
-    /// Macro steps still to integrate with [`Settings::stiff_method`] (see [`STIFF_MACRO_STEPS`]).
+    /// Macro steps still to integrate with a stiff method, [`Settings::implicit_method`] or
+    /// [`Settings::stiff_method`] (see [`STIFF_MACRO_STEPS`]).
     pub stiff_for: u8,
     pub stats: Stats,
     /// The derivative at the last accepted state (first-same-as-last across macro steps
@@ -316,13 +353,33 @@ pub enum Method {
     Dp5,
     /// Bogacki–Shampine 3(2): 3 new evaluations per step.
     Bs3,
+    /// The Rosenbrock-W method ROS34PW2, 3(2), linearly implicit in the chamber
+    /// pressures and the damping of legs in an end stop (submodule `rosenbrock`): 4 new
+    /// evaluations per step.
+    Ros34pw2,
+}
+
+/// How a [`Method`] steps.
+enum Scheme {
+    Explicit(&'static Tableau),
+    LinearlyImplicit(&'static rosenbrock::WTableau),
 }
 
 impl Method {
-    fn tableau(self) -> &'static Tableau {
+    fn scheme(self) -> Scheme {
         match self {
-            Method::Dp5 => &DP5,
-            Method::Bs3 => &BS3,
+            Method::Dp5 => Scheme::Explicit(&DP5),
+            Method::Bs3 => Scheme::Explicit(&BS3),
+            Method::Ros34pw2 => Scheme::LinearlyImplicit(&rosenbrock::ROS34PW2),
+        }
+    }
+}
+
+impl Scheme {
+    fn exponent(&self) -> f64 {
+        match self {
+            Scheme::Explicit(tab) => tab.exponent,
+            Scheme::LinearlyImplicit(tab) => tab.exponent,
         }
     }
 }
@@ -486,15 +543,25 @@ const STABILITY_LIMIT: f64 = 2.5;
 /// Accepted sub-steps at the stability limit within one macro step that mark it stiff
 /// (one alone can be a friction reversal's transient).
 const STIFF_DETECTIONS: u32 = 2;
-/// A macro step found stiff makes this many following ones use
-/// [`Settings::stiff_method`]; then one macro step with the hydraulic pair probes again.
+/// A macro step found stiff makes this many following ones use a stiff method: the
+/// linearly implicit [`Settings::implicit_method`] if what it treats implicitly would
+/// bound explicit steps of the macro step's length (`H · ‖J‖ > STABILITY_LIMIT`),
+/// otherwise [`Settings::stiff_method`]; then one macro step with the hydraulic pair
+/// probes again. A macro step is found stiff by two accepted explicit sub-steps at the
+/// stability limit, or by one W-step longer than an explicit pair could take, so the
+/// implicit method stays as long as the legs stay pressed.
 ///
 /// Why: valves wide open against blocked pistons (the slam) put a pressure eigenvalue of
-/// ≈ 2.5e4 1/s on a chamber, so the sub-steps are set by stability for as long as the
-/// legs stay pressed, and there Bogacki–Shampine 3(2) gets 1.5× further per evaluation.
-/// Measured (`tests::every_cost_scenario_*`): slam out 29.3 → 21.8 evaluations per ms,
-/// slam in 23.1 → 18.4, errors unchanged; the roll test 8.36 → 8.12 (a few stiff macro
-/// steps), the sines unchanged (never stiff).
+/// ≈ 2.5e4 1/s on a chamber and the pressed legs' damping ≈ 1e4 1/s on the platform, so
+/// explicit sub-steps are set by stability for as long as the legs stay pressed.
+/// Measured (`tests::every_cost_scenario_*`, evaluations per ms): slam out 29.3 → 21.8
+/// with Bogacki–Shampine 3(2) (1.5× further per evaluation) → 5.68 with ROS34PW2
+/// (rejections 1137 → 25 per s), slam in 23.1 → 18.4 → 5.59 (878 → 15), errors unchanged;
+/// the roll test 8.36 → 8.12 with Bogacki–Shampine at its friction reversals (ROS34PW2
+/// never chosen there: the stiffness is not its part), the sines unchanged (never stiff).
+/// The count hardly matters any more: 2, 5, 10 or 30 give slam costs within 1 %, and
+/// longer Bogacki–Shampine stretches cost the roll test accuracy (30 with one detection:
+/// 5.6e-4 pressure error against 6.2e-5).
 pub const STIFF_MACRO_STEPS: u8 = 10;
 
 /// Number of equal macro steps for a communication step of length `duration`.
@@ -564,6 +631,32 @@ impl Budget {
     }
 }
 
+/// The method of a macro step of `big_h` from `y`: the hydraulic or force pair; in a stiff
+/// stretch (`stiff_for > 0`, hydraulic mode) the linearly implicit method if what it treats
+/// implicitly is what bounds explicit steps of `big_h` (see [`STIFF_MACRO_STEPS`]), else
+/// the stiff explicit pair.
+#[allow(clippy::too_many_arguments)]
+fn stepping_method(
+    plant: &Plant,
+    y: &Flat,
+    inputs: &Inputs,
+    big_h: f64,
+    terms: Option<&MechanicsTerms>,
+    settings: &Settings,
+    stiff_for: u8,
+    stiff_part: &mut rosenbrock::StiffPartCache,
+) -> Result<Method, PlantError> {
+    if stiff_for == 0 || inputs.actuation != Actuation::Hydraulic {
+        return Ok(settings.method_for(inputs.actuation));
+    }
+    if let Some(m) = settings.implicit_method {
+        if big_h * stiff_part.at(plant, y, terms)?.stiffest_rate() > STABILITY_LIMIT {
+            return Ok(m);
+        }
+    }
+    Ok(settings.stiff_method.unwrap_or(settings.hydraulic_method))
+}
+
 #[allow(clippy::too_many_arguments)]
 fn macro_step(
     plant: &Plant,
@@ -587,11 +680,19 @@ fn macro_step(
     let mut h = stepper.step.min(big_h).max(settings.min_step);
     // The component whose error estimate last set the step (for the budget's message).
     let mut limiter = None;
-    let method = match settings.stiff_method {
-        Some(m) if stepper.stiff_for > 0 && inputs.actuation == Actuation::Hydraulic => m,
-        _ => settings.method_for(inputs.actuation),
+    // The linearly implicit method's Jacobian, kept while the state stays (the decision
+    // below and the first W-step, a retry after a rejection).
+    let mut stiff_part = rosenbrock::StiffPartCache::default();
+    let method = stepping_method(plant, y, inputs, big_h, terms, settings, stepper.stiff_for, &mut stiff_part)?;
+    let scheme = method.scheme();
+    let exponent = scheme.exponent();
+    // Detections that mark this macro step stiff: two with an explicit pair (one can be a
+    // friction reversal's transient); one with the linearly implicit method, whose steps
+    // are long: one beyond the explicit limit means the explicit pair would be held down.
+    let detections_needed = match scheme {
+        Scheme::Explicit(_) => STIFF_DETECTIONS,
+        Scheme::LinearlyImplicit(_) => 1,
     };
-    let tab = method.tableau();
     // Accepted sub-steps whose `h |λ|` estimate lay at the stability limit.
     let mut at_stability_limit = 0;
     loop {
@@ -599,7 +700,10 @@ fn macro_step(
         let last = h >= remaining * (1.0 - 1e-9);
         let h_try = if last { remaining } else { h };
         budget.check(&stepper.stats, t, h_try, limiter)?;
-        let outcome = erk_step(tab, plant, y, &k1, h_try, inputs, terms, &mut stepper.stats, &mut stepper.last, inv_tolerance);
+        let outcome = match scheme {
+            Scheme::Explicit(tab) => erk_step(tab, plant, y, &k1, h_try, inputs, terms, &mut stepper.stats, &mut stepper.last, inv_tolerance),
+            Scheme::LinearlyImplicit(tab) => rosenbrock::plant_step(tab, plant, y, &k1, h_try, inputs, terms, &mut stiff_part, &mut stepper.stats, &mut stepper.last),
+        };
         let (factor, accepted) = match outcome {
             Ok((err, stiffness)) => {
                 let (mut worst, mut at) = (0.0f64, 0);
@@ -617,7 +721,7 @@ fn macro_step(
                     }
                     *y = stepper.last.state;
                     k1 = stepper.last.rate;
-                    let f = if worst == 0.0 { 5.0 } else { (0.9 * step_factor(worst, tab.exponent)).clamp(0.2, 5.0) };
+                    let f = if worst == 0.0 { 5.0 } else { (0.9 * step_factor(worst, exponent)).clamp(0.2, 5.0) };
                     let f = if stepper.hold > 0 { f.min(1.0) } else { f };
                     stepper.hold = stepper.hold.saturating_sub(1);
                     (f, Some(at))
@@ -625,7 +729,7 @@ fn macro_step(
                     if h_try <= settings.min_step {
                         return Err(PlantError::StepTooSmall { time: t, step: h_try, worst: component_name(at) });
                     }
-                    let f = if worst.is_finite() { (0.9 * step_factor(worst, tab.exponent)).clamp(0.1, 0.9) } else { 0.1 };
+                    let f = if worst.is_finite() { (0.9 * step_factor(worst, exponent)).clamp(0.1, 0.9) } else { 0.1 };
                     stepper.hold = HOLD_AFTER_REJECTION;
                     (f, None)
                 }
@@ -648,7 +752,7 @@ fn macro_step(
                 h = if last { h.max(h_try * factor) } else { h_try * factor };
                 if last {
                     stepper.step = h;
-                    stepper.stiff_for = if at_stability_limit >= STIFF_DETECTIONS {
+                    stepper.stiff_for = if at_stability_limit >= detections_needed {
                         STIFF_MACRO_STEPS
                     } else {
                         stepper.stiff_for.saturating_sub(1)

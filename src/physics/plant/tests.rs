@@ -1,7 +1,7 @@
 //! Whole-plant tests: the integrator's convergence and accuracy, statics, the heave mode,
 //! energy in force mode, communication-step independence.
 
-use super::integrator::{advance, fixed_steps, Method, Settings, Stats, Stepper};
+use super::integrator::{advance, fixed_steps, Method, Settings, Stats, Stepper, DEFAULT_MAX_RHS_PER_MS};
 use super::*;
 use crate::signals::FadedSinusoid;
 use nalgebra::Vector3;
@@ -341,6 +341,27 @@ fn first_same_as_last_across_steps_equals_a_new_evaluation_bit_for_bit() {
         assert!(kept_stats.rhs + 299 <= fresh_stats.rhs, "{actuation:?}: nothing was reused");
         assert!((kept[2] - home_state(&plant)[2]).abs() > 1e-7, "{actuation:?}: the platform did not move");
     }
+    // And through the slam's pressed end stops, where ROS34PW2 steps (its last stage is
+    // kept the same way).
+    let s = Settings::default();
+    let slam = |forget: bool| {
+        let mut y = home_state(&plant);
+        let mut stepper = Stepper::default();
+        for _ in 0..1000 {
+            if forget {
+                stepper.last = StateDerivative::default();
+            }
+            advance(&plant, &mut y, &Inputs::hydraulic([10.0; 6]), 1e-3, &s, &mut stepper).unwrap();
+        }
+        (y, stepper.stats)
+    };
+    let ((kept, kept_stats), (fresh, fresh_stats)) = (slam(false), slam(true));
+    assert_eq!(kept, fresh, "slam: reusing the last stage changed the result");
+    assert!(kept_stats.rhs + 999 <= fresh_stats.rhs, "slam: nothing was reused");
+    // (≈ 6 per ms with ROS34PW2 in the stops, ≈ 20 with the explicit pairs alone.)
+    assert!(kept_stats.rhs < 10 * 1000, "slam: the implicit method did not take the pressed legs: {kept_stats:?}");
+    let pistons = plant.observe(&kept, &Inputs::hydraulic([10.0; 6])).unwrap().pistons;
+    assert!(pistons.iter().all(|&x| x > plant.leg.cylinder.stroke), "slam: not pressed into the stops: {pistons:?}");
 }
 
 #[test]
@@ -487,22 +508,94 @@ fn every_cost_scenario_meets_1um_and_0_1_percent_against_a_10000x_tighter_refere
 }
 
 /// Where the sub-steps are bounded by stability (valves slammed open against the end
-/// stops), the integrator notices and switches to its stiff pair: fewer evaluations for
-/// the same accuracy; where they are bounded by accuracy (the sines) it never switches.
+/// stops), the integrator notices and switches: to ROS34PW2, linearly implicit in what
+/// holds the explicit steps down there (pressures behind wide-open valves, the damping of
+/// the pressed legs), so its steps are set by accuracy; where they are bounded by
+/// accuracy (the sines) it never switches, and where the stiffness is not that part (the
+/// roll test's friction reversals) it keeps to the explicit pairs.
 #[test]
 fn the_stiff_pair_takes_over_where_stability_bounds_the_step() {
     let plant = plant_with(|_| {});
-    let never = Settings { stiff_method: None, ..Settings::default() };
+    let explicit = Settings { implicit_method: None, ..Settings::default() };
+    let never = Settings { stiff_method: None, implicit_method: None, ..Settings::default() };
     for (drive, duration) in [(Drive::SlamOut, 1.0), (Drive::SlamIn, 1.0)] {
         let reference = drive_run(&plant, &reference_settings(), drive, duration);
         let switching = drive_run(&plant, &Settings::default(), drive, duration);
+        let bs3 = drive_run(&plant, &explicit, drive, duration);
         let fixed = drive_run(&plant, &never, drive, duration);
         let ((dl_s, dp_s), (dl_f, dp_f)) = (compare(&switching, &reference), compare(&fixed, &reference));
-        println!("{drive:?}: RHS {} with the stiff pair, {} without; errors {dl_s:.2e} m {dp_s:.2e} / {dl_f:.2e} m {dp_f:.2e}", switching.stats.rhs, fixed.stats.rhs);
-        assert!((switching.stats.rhs as f64) < 0.85 * fixed.stats.rhs as f64, "{drive:?}: the switch saved too little");
+        println!(
+            "{drive:?}: RHS {} with ROS34PW2, {} with Bogacki-Shampine only, {} with neither; rejected {} / {} / {}; \
+             errors {dl_s:.2e} m {dp_s:.2e} / {dl_f:.2e} m {dp_f:.2e} (neither)",
+            switching.stats.rhs, bs3.stats.rhs, fixed.stats.rhs, switching.stats.rejected, bs3.stats.rejected, fixed.stats.rejected
+        );
+        assert!((switching.stats.rhs as f64) < 0.5 * bs3.stats.rhs as f64, "{drive:?}: the implicit method saved too little");
+        assert!((bs3.stats.rhs as f64) < 0.85 * fixed.stats.rhs as f64, "{drive:?}: the explicit stiff pair saved too little");
         assert!(dl_s < 1e-6 && dl_s < 2.0 * dl_f.max(1e-8), "{drive:?}: length error {dl_s:e} m");
+        assert!(dp_s < 2.0 * dp_f.max(1e-5), "{drive:?}: pressure error {dp_s:e}");
     }
     let sines = drive_run(&plant, &Settings::default(), Drive::Sines, 1.0);
     let sines_never = drive_run(&plant, &never, Drive::Sines, 1.0);
     assert_eq!(sines.final_state, sines_never.final_state, "the sines are accuracy-bound: no switch");
+    let roll = drive_run(&plant, &Settings::default(), Drive::Roll, 1.0);
+    let roll_explicit = drive_run(&plant, &explicit, Drive::Roll, 1.0);
+    assert_eq!(roll.final_state, roll_explicit.final_state, "the roll test's stiffness is not the implicit part's");
+}
+
+/// The plant of issue 8 (a 3.8 mm stroke, a 0.16 cm³ dead volume B) slammed into its
+/// end stops: with explicit sub-steps alone it needs ≈ 0.04 µs ones and exhausts the work
+/// budget within a few ms; with the pressures and the pressed legs' damping implicit
+/// (ROS34PW2) it runs, inside the budget.
+#[test]
+fn the_implicit_method_integrates_the_issue_8_plant_inside_the_work_budget() {
+    let stroke = 0.0037617502863676083;
+    let plant = plant_with(|p| {
+        (p.geometry.stroke, p.hydraulics.stroke, p.hydraulics.v_0b) = (stroke, stroke, 1.6486926966122056e-07);
+    });
+    let run = |s: Settings| {
+        let mut y = home_state(&plant);
+        let mut stepper = Stepper::default();
+        let mut costliest = 0;
+        for k in 0..100 {
+            let before = stepper.stats.rhs;
+            if let Err(e) = advance(&plant, &mut y, &Inputs::hydraulic([10.0; 6]), 1e-3, &s, &mut stepper) {
+                return Err((k, e));
+            }
+            costliest = costliest.max(stepper.stats.rhs - before);
+        }
+        Ok((y, costliest, stepper.stats))
+    };
+    let (y, costliest, stats) = run(Settings::default()).expect("the implicit method integrates it");
+    println!("issue-8 plant, 100 ms: {:.1} RHS per ms, costliest ms {costliest}; {stats:?}", stats.rhs as f64 / 100.0);
+    assert!(costliest < DEFAULT_MAX_RHS_PER_MS, "{costliest}");
+    let pistons = plant.observe(&y, &Inputs::hydraulic([10.0; 6])).unwrap().pistons;
+    assert!(pistons.iter().all(|&x| x > stroke), "not in the extended end stops: {pistons:?}");
+    match run(Settings { implicit_method: None, ..Settings::default() }) {
+        Err((k, e)) => {
+            println!("explicit only: {e} (ms {k})");
+            assert!(matches!(e, PlantError::WorkBudget { .. }), "{e}");
+        }
+        Ok(_) => panic!("the explicit pairs alone integrated the issue-8 plant: it is no test of the implicit method"),
+    }
+}
+
+/// In the pressed end stops ROS34PW2 at the default tolerance is as accurate as the
+/// explicit pair at 1e-10, and it does not bias the references of the tests above (which
+/// switch to it too): against a reference with Dormand–Prince alone, the references agree
+/// to ≈ 2e-13 m and 2e-9 in pressure, and the default run after 0.8 s (legs pressed since
+/// ≈ 0.5 s) to ≈ 1e-15 m and 1e-9 (the slam's larger errors are at the contact, explicit).
+#[test]
+fn the_implicit_method_is_as_accurate_as_the_reference_in_the_pressed_stops() {
+    let plant = plant_with(|_| {});
+    let explicit_reference = Settings { implicit_method: None, stiff_method: None, ..reference_settings() };
+    let pressed = |r: &Run| Run { lengths: r.lengths[800..].to_vec(), pressures: r.pressures[800..].to_vec(), stats: r.stats, final_state: r.final_state };
+    for drive in [Drive::SlamOut, Drive::SlamIn] {
+        let (reference, dp5_only) = (drive_run(&plant, &reference_settings(), drive, 1.5), drive_run(&plant, &explicit_reference, drive, 1.5));
+        let run = drive_run(&plant, &Settings::default(), drive, 1.5);
+        let (dl_ref, dp_ref) = compare(&reference, &dp5_only);
+        let (dl, dp) = compare(&pressed(&run), &pressed(&dp5_only));
+        println!("{drive:?}: references {dl_ref:.1e} m {dp_ref:.1e}; default after 0.8 s {dl:.1e} m {dp:.1e}; reference RHS {} vs {}", reference.stats.rhs, dp5_only.stats.rhs);
+        assert!(dl_ref < 1e-10 && dp_ref < 1e-7, "{drive:?}: the references differ by {dl_ref:e} m, {dp_ref:e}");
+        assert!(dl < 1e-10 && dp < 1e-7, "{drive:?}: pressed, the default run is off by {dl:e} m, {dp:e}");
+    }
 }
