@@ -364,12 +364,15 @@ pub struct Observation {
 }
 
 /// The fastest local rate of a leg ([`LegModel::stiffest_mode`], 1/s) that [`Plant::new`]
-/// accepts. Above it the explicit sub-steps a wide-open valve against a blocked piston
-/// needs (≤ 3.3/rate = 33 ns) mean ≥ 2·10⁵ right-hand sides per simulated ms, 20× the
-/// default work budget: the plant could not hold an end-stop contact at all, so it is
-/// refused at initialization with the reason instead of discarding its first such step.
-/// (At the defaults the rate is 2.5·10⁴ 1/s; the issue-8 case, V_0B = 1.6e-7 m³ with a
-/// 3.8 mm stroke, is 1.5·10⁷ 1/s: accepted, and bounded by the work budget.)
+/// accepts. In the pressed end stops the integrator's Rosenbrock-W step takes that mode
+/// implicitly, but it gets there through explicit steps, and every macro step that probes
+/// with the explicit pair again, and every contact transient, needs sub-steps within the
+/// explicit stability limit (≤ 3.3/rate = 33 ns): ≥ 2·10⁵ right-hand sides per simulated
+/// ms, 20× the default work budget. Such a plant could not make or hold an end-stop
+/// contact, so it is refused at initialization with the reason instead of discarding its
+/// first such step. (At the defaults the rate is 2.5·10⁴ 1/s; the issue-8 case,
+/// V_0B = 1.6e-7 m³ with a 3.8 mm stroke, is 1.5·10⁷ 1/s: accepted, and within the
+/// default budget since the W-step: ≈ 74 right-hand sides per ms, tests/work_budget.rs.)
 pub const MAX_STIFFEST_RATE: f64 = 1e8;
 
 /// Mechanics + six identical legs, built from validated parameters.
