@@ -80,7 +80,7 @@ fn min(a: f64, b: f64) -> f64 {
 
 impl LegModel {
     /// Spool accelerations of the six legs ([`super::ServoValve::spool_acceleration`]).
-    #[inline]
+    #[inline(always)]
     pub fn spool_accelerations(&self, u: &Lanes, x_v: &Lanes, v_v: &Lanes) -> Lanes {
         let v = &self.valve;
         let omega2 = v.omega * v.omega;
@@ -105,6 +105,7 @@ impl LegModel {
     }
 
     /// [`Self::evaluate_six`] into `out` (the right-hand side's form: no copy).
+    #[inline(always)]
     pub fn evaluate_six_into(&self, s: &LegLanes, u: &Lanes, x: &Lanes, x_dot: &Lanes, out: &mut LegRateLanes) {
         out.rate.x_v = s.v_v;
         out.rate.v_v = self.spool_accelerations(u, &s.x_v, &s.v_v);
@@ -127,7 +128,7 @@ impl LegModel {
     }
 
     /// `A1 p_A − A2 p_B − F_f(ẋ) + F_stop`, the friction's exp and tanh vectorized.
-    #[inline]
+    #[inline(always)]
     fn forces_with_stops(&self, s: &LegLanes, x_dot: &Lanes, stop: &Lanes, forces: &mut Lanes) {
         let (c, f) = (&self.cylinder, &self.friction);
         let stribeck_amplitude = f.f_s - f.f_c;
@@ -143,7 +144,7 @@ impl LegModel {
     }
 
     /// End-stop cushion forces (N) ([`super::Cylinder::stop_force`]).
-    #[inline]
+    #[inline(always)]
     fn stop_forces(&self, x: &Lanes, x_dot: &Lanes) -> Lanes {
         let c = &self.cylinder;
         let inv_depth = 1.0 / c.stop_damping_depth;
@@ -165,7 +166,7 @@ impl LegModel {
     /// cavitation band and below the relief valves' cracking pressure, piston off its end
     /// stops. There the general pass's selects all pick the plain law, so
     /// [`Self::working_pressure_rates`] gives the same numbers with a third of the work.
-    #[inline]
+    #[inline(always)]
     fn in_working_range(&self, s: &LegLanes, x: &Lanes) -> bool {
         let (v, c) = (&self.valve, &self.cylinder);
         let inv_band = 1.0 / c.cavitation_band;
@@ -190,7 +191,7 @@ impl LegModel {
 
     /// The pressure rates where [`Self::in_working_range`] holds: turbulent orifices,
     /// the full bulk modulus, no relief flow, chamber volumes above their floor.
-    #[inline]
+    #[inline(always)]
     fn working_pressure_rates(&self, s: &LegLanes, x: &Lanes, x_dot: &Lanes, rate: &mut LegLanes) {
         let (v, c) = (&self.valve, &self.cylinder);
         for i in 0..LANES {
@@ -212,6 +213,7 @@ impl LegModel {
     }
 
     /// The pressure rates with every regularization.
+    #[inline(always)]
     fn pressure_rates(&self, s: &LegLanes, x: &Lanes, x_dot: &Lanes, rate: &mut LegLanes) {
         let (v, c) = (&self.valve, &self.cylinder);
         let root = &v.root;

@@ -94,6 +94,7 @@ impl Default for LegJacobian {
 
 impl LegJacobian {
     /// `l̇ = J_l q̄̇`, column by column over the six legs.
+    #[inline(always)]
     pub fn length_rates(&self, twist: &Vector6<f64>) -> [f64; 6] {
         let mut rates = [0.0; 6];
         for (k, column) in self.jacobian.column_iter().enumerate() {
@@ -105,6 +106,7 @@ impl LegJacobian {
     }
 
     /// `J_lᵀ F`, as [`LegKinematics::wrench_from_leg_forces`].
+    #[inline(always)]
     pub fn wrench_from_leg_forces(&self, forces: &[f64; 6]) -> Vector6<f64> {
         self.jacobian.tr_mul(&Vector6::from(*forces))
     }
@@ -129,6 +131,7 @@ struct LegVectors {
 impl JointLanes {
     /// Lengths and `J_l` alone (what a right-hand side with the 13-body terms frozen
     /// needs), the same numbers as [`Joints::inverse_kinematics`].
+    #[inline(always)]
     pub fn leg_jacobian_into(&self, pose: &PoseState, out: &mut LegJacobian) -> Result<()> {
         self.legs_into(pose, &mut LegVectors::default(), &mut out.lengths, &mut out.jacobian.data.0)?;
         Ok(())
@@ -137,6 +140,7 @@ impl JointLanes {
     /// The closed-form inverse kinematics over lanes: `R a_i`, `L_i = c + R a_i − b_i`,
     /// `l_i = |L_i|`, `n_i = L_i / l_i` and `(R a_i) × n_i`, the last two as `J_l`'s
     /// columns. Returns `R`.
+    #[inline(always)]
     fn legs_into(&self, pose: &PoseState, v: &mut LegVectors, lengths: &mut [f64; 6], columns: &mut [[f64; 6]; 6]) -> Result<Matrix3<f64>> {
         let rotation = pose.rotation();
         let c = pose.position;

@@ -147,6 +147,10 @@
 
 use super::{component_name, set_leg_state, Actuation, Flat, Inputs, MechanicsTerms, Plant, PlantError, StateDerivative, N_LEGS, N_STATE, QUATERNION};
 use crate::physics::hydraulics::LegState;
+use multiversion::multiversion;
+
+#[cfg(test)]
+mod tests;
 
 /// Integrator settings.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -328,6 +332,7 @@ impl Method {
 }
 
 /// One right-hand side, counting the work.
+#[inline(always)]
 fn rhs(plant: &Plant, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, stats: &mut Stats) -> Result<Flat, PlantError> {
     stats.rhs += 1;
     if terms.is_none() {
@@ -356,6 +361,7 @@ fn weighted_sum<const S: usize>(base: Option<&Flat>, w: &[f64; S], rows: [&Flat;
 
 /// [`weighted_sum`] over the first `stages` rows of `k` (at most 7), dispatched to the
 /// constant-size form.
+#[inline(always)]
 fn stage_sum(base: Option<&Flat>, w: &[f64; 7], k: &[&Flat; 7], stages: usize, out: &mut Flat) {
     macro_rules! sum {
         ($n:literal) => {{
@@ -379,6 +385,7 @@ fn stage_sum(base: Option<&Flat>, w: &[f64; 7], k: &[&Flat; 7], stages: usize, o
 /// vector; into `last`, the solution (its quaternion renormalized) and the derivative
 /// there (FSAL, evaluated after the projection, so it is exactly the next step's `f(y)`).
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn erk_step(
     tab: &Tableau,
     plant: &Plant,
@@ -504,7 +511,45 @@ pub fn macro_steps(duration: f64, macro_step: f64) -> usize {
 
 /// Advances `y` by `duration` with inputs held constant: equal macro steps of at most
 /// `settings.macro_step`, each sub-stepped with error control.
+///
+/// Run-time dispatch (the `multiversion` crate, which keeps the `unsafe` of calling a
+/// `#[target_feature]` function): [`advance_baseline`]'s sub-step loop, with the
+/// right-hand side and the stage arithmetic inlined into it, is compiled a second time
+/// for AVX2, taken where the CPU has it (chosen at the first call). The lanes are
+/// `[f64; 6]` (one per leg): a 256-bit and a 128-bit operation instead of three 128-bit
+/// ones. Not AVX-512: its copy packs the six lanes (and the 37 states) into 512-bit
+/// registers with shuffles and masks and measured no faster than the baseline (`cargo
+/// bench --bench vector_paths`). The same numbers on every path, bit for bit: only IEEE
+/// operations that round alike at any width (+ − × ÷ √, compare, select) in the same
+/// order, and no `fma` target feature, so nothing can fuse a product into a sum (test
+/// `integrator::tests::every_vector_unit_integrates_bit_for_bit_alike`).
+#[multiversion(targets("x86_64+avx2"))]
 pub fn advance(
+    plant: &Plant,
+    y: &mut Flat,
+    inputs: &Inputs,
+    duration: f64,
+    settings: &Settings,
+    stepper: &mut Stepper,
+) -> Result<(), PlantError> {
+    advance_baseline(plant, y, inputs, duration, settings, stepper)
+}
+
+/// Which of [`advance`]'s paths this CPU takes: `"avx2"` or `"baseline"` (SSE2 on
+/// x86-64, the compile target's own elsewhere).
+#[multiversion(targets("x86_64+avx2"))]
+pub fn vector_path() -> &'static str {
+    multiversion::target::match_target! {
+        "x86_64+avx2" => "avx2",
+        _ => "baseline",
+    }
+}
+
+/// [`advance`] on the compile target's baseline vector unit alone (SSE2 on x86-64): the
+/// body that every path compiles, everything hot in it `#[inline(always)]` so that each
+/// path's copy is compiled whole for its unit.
+#[inline(always)]
+pub fn advance_baseline(
     plant: &Plant,
     y: &mut Flat,
     inputs: &Inputs,
@@ -565,6 +610,7 @@ impl Budget {
 }
 
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn macro_step(
     plant: &Plant,
     y: &mut Flat,

@@ -203,7 +203,7 @@ pub fn component_name(k: usize) -> String {
 /// The first entry of `v` that is NaN or infinite. `x · 0` is 0 for every finite `x`
 /// and NaN otherwise, so one branch-free sum (in four independent lanes, so that it
 /// vectorizes) answers for the common case, and only a non-finite entry is searched for.
-#[inline]
+#[inline(always)]
 pub fn first_non_finite(v: &[f64]) -> Option<usize> {
     let mut probe = [0.0f64; 4];
     let chunks = v.chunks_exact(4);
@@ -305,6 +305,7 @@ impl StateDerivative {
     /// The derivative at [`Self::state`] under `inputs` and mechanics `terms` (as
     /// [`Plant::derivative`] takes them); `None` if it cannot be had without a new
     /// evaluation (other actuation, or the 13-body terms are needed and were not kept).
+    #[inline(always)]
     pub fn with_inputs(&self, plant: &Plant, inputs: &Inputs, terms: Option<&MechanicsTerms>) -> Option<Result<Flat, PlantError>> {
         if inputs.actuation != self.actuation {
             return None;
@@ -420,7 +421,7 @@ impl Plant {
 
     /// Leg forces (N) and leg-state rates at one state (hydraulic or force mode): the
     /// six legs in lanes ([`LegModel::evaluate_six`]). Also the length rates (m/s).
-    #[inline]
+    #[inline(always)]
     fn leg_forces_at(&self, y: &Flat, twist: &Vector6<f64>, legs: &LegJacobian, inputs: &Inputs, dy: &mut Flat) -> ([f64; 6], [f64; 6]) {
         let length_rates = legs.length_rates(twist);
         let pistons = legs.lengths.map(|l| l - self.retracted_length);
@@ -452,6 +453,7 @@ impl Plant {
     }
 
     /// [`Self::derivative`] into `dy` (the integrator's form: no copy of the result).
+    #[inline(always)]
     pub fn derivative_into(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, dy: &mut Flat) -> Result<(), PlantError> {
         self.evaluate(y, inputs, terms, None, dy)
     }
@@ -460,6 +462,7 @@ impl Plant {
     /// do not change, so the derivative at the same state under new inputs can be had
     /// without a new evaluation ([`StateDerivative::with_inputs`]). `keep.rate` is the
     /// derivative; on an error `keep` matches no state.
+    #[inline(always)]
     pub fn derivative_keeping(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, keep: &mut StateDerivative) -> Result<(), PlantError> {
         let mut rate = std::mem::replace(&mut keep.rate, [0.0; N_STATE]);
         keep.state[0] = f64::NAN;
@@ -468,6 +471,7 @@ impl Plant {
         result
     }
 
+    #[inline(always)]
     fn evaluate(
         &self,
         y: &Flat,
