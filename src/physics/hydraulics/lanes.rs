@@ -5,8 +5,11 @@
 //! stops) and two libm calls; over six legs that was ≈ 2.4 k instructions per
 //! right-hand side. Here every branch is computed and selected (`if c { a } else { b }`
 //! on values already computed, which LLVM turns into compare-and-mask), so the pass
-//! vectorizes two legs per instruction on the x86-64 baseline (SSE2; nothing above it,
-//! so no CPU the FMUs ship for lacks an instruction) and as NEON on aarch64.
+//! vectorizes two legs per instruction on the x86-64 baseline (SSE2, so no CPU the
+//! FMUs ship for lacks an instruction) and as NEON on aarch64, and four per instruction
+//! where the CPU has AVX2: the integrator compiles its whole sub-step loop, this pass
+//! inlined (hence the `#[inline(always)]`s), a second time for AVX2 and picks it at run
+//! time, with the same results bit for bit (see [`crate::physics::plant::integrator::advance`]).
 //!
 //! It is the same arithmetic as the scalar [`LegModel::evaluate`], operation for
 //! operation (reciprocals are precomputed as `1/x` and the scalar functions multiply

@@ -99,9 +99,10 @@
 //! # Cost (issue 14; `bash scripts/bench_plant.sh`, `PROFILE=1 bash scripts/callgrind_plant.sh`)
 //!
 //! Per simulated ms through the FMI instance at 1 ms steps, before (0382702, the plant as
-//! issue 14 found it) → now. Wall clock: medians, quiet machine, both binaries built and
-//! run alternately by `bench_plant.sh`; instructions: callgrind, the difference of a run
-//! and one half as long, so start-up cancels (independent of load).
+//! issue 14 found it) → e442469 (SSE2 only; the AVX2 dispatch below came after). Wall
+//! clock: medians, quiet machine, both binaries built and run alternately by
+//! `bench_plant.sh`; instructions: callgrind, the difference of a run and one half as
+//! long, so start-up cancels (independent of load).
 //!
 //! | scenario | µs / ms | instructions / ms | RHS / ms | rejected / s |
 //! |---|---|---|---|---|
@@ -110,7 +111,8 @@
 //! | valves slammed into the end stops | 48.4 → 10.6 | 362 k → 134 k | 35.8 → 21.8 | 1477 → 1137 |
 //! | force mode, static + 50 N at 5 Hz | 8.94 → 2.93 | 112 k → 37.3 k | 7.8 → 4.2 | 57 → 43 |
 //!
-//! Where a roll-test millisecond goes (38.2 k; each function's own instructions per ms):
+//! Where a roll-test millisecond went at e442469 (38.2 k; each function's own instructions
+//! per ms; since the AVX2 dispatch the sub-step loop is one function, see below):
 //! the six legs 8.4 k ([`LegModel::evaluate_six`](crate::physics::hydraulics::LegModel::evaluate_six):
 //! two legs per SSE2 instruction, the friction's `exp` and `tanh` our own and
 //! vectorized; their forces and flows 3.8 k of it), the kinematics over lanes 4.9 k (`l`,
@@ -123,6 +125,26 @@
 //! nalgebra's Cholesky of `M` costs about the instructions of the L D Lᵀ that replaced it,
 //! but its six square roots and divisions wait on each other (roll 4.9 → 3.9 µs).
 //!
+//! AVX2 (run-time dispatch, [`advance`]): the sub-step loop with the right-hand side and
+//! stage arithmetic inlined, compiled for SSE2 and for AVX2, bit for bit alike.
+//! Instructions per ms (`bash scripts/callgrind_plant.sh`, which valgrind runs on the AVX2
+//! path; the SSE2 path counted with a build whose dispatch offered only AVX-512, which
+//! valgrind lacks), e442469 → inlined SSE2 → AVX2: roll 38.2 k → 33.7 k → 27.3 k, sines
+//! 44.6 k → 39.1 k → 31.3 k, slam 134 k → 115 k → 85.9 k, force 37.3 k → 36.0 k → 33.4 k
+//! (its 13-body terms, 12.7 k, are outside the loop). Wall clock, taken on a loaded
+//! machine (load 1–3 on 2 cores, so the absolute figures are high): `cargo bench --bench
+//! vector_paths` (both paths alternately in one process, fastest of 15 runs; three runs)
+//! SSE2 → AVX2: roll 3.05–3.11 → 2.56–2.65 µs (1.17–1.19×), sines 3.57–3.62 →
+//! 2.96–3.00 µs (1.21×), slam 9.08 → 8.08–8.19 µs (1.11–1.12×); through the FMI instance
+//! against e442469 (`ROUNDS=3 bash scripts/bench_plant.sh e442469`, two runs): roll
+//! 4.92 → 3.30 and 5.65 → 3.91 µs (1.45–1.49×), sines 1.47–1.52×, slam 1.38–1.46×, force
+//! 1.17–1.25×. The AVX2 path has 19–25 % fewer instructions than the SSE2 one but saves
+//! less time, presumably because each leg's chains of dependent divisions and square
+//! roots (orifice roots, `1/V` per chamber, `tanh`'s division) take as long at any width.
+//! An AVX-512 copy (LLVM packs the six lanes and the 37 states into 512-bit registers
+//! with shuffles and masks) measured no faster than SSE2 (0.94–1.06×), so the dispatch
+//! does not offer it.
+//!
 //! What bounds it. One Dormand–Prince step per communication step is 6 new evaluations
 //! (the first is kept from the last step, see above); the roll test needs 7.25 (1.16
 //! sub-steps per ms: the friction reversals and 51 rejections per second). A cheaper pair
@@ -133,8 +155,7 @@
 //! alone are ≈ 19 k instructions, about 2 µs at this machine's ≈ 9–10 instructions per
 //! ns, and the rest of a step (stage sums, step control, 13-body terms, outputs) is as
 //! much again: the 2 µs target needs a right-hand side and stage arithmetic another ≈ 2×
-//! cheaper, i.e. wider lanes than baseline SSE2 (AVX2 would need run-time dispatch, and
-//! `unsafe` or a crate that hides it, with results identical across paths). The slam is
+//! cheaper; the AVX2 path above gives 1.2× of it at the physics level. The slam is
 //! bounded by stability, not accuracy: a wide-open valve against a blocked piston puts a
 //! pressure eigenvalue of ≈ 2.5e4 1/s on each chamber; Bogacki–Shampine there (see
 //! [`STIFF_MACRO_STEPS`]) gets 1.5× further per evaluation, and only an implicit
