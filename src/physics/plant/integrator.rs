@@ -135,12 +135,16 @@
 //! machine (load 1–3 on 2 cores, so the absolute figures are high): `cargo bench --bench
 //! vector_paths` (both paths alternately in one process, fastest of 15 runs; three runs)
 //! SSE2 → AVX2: roll 3.05–3.11 → 2.56–2.65 µs (1.17–1.19×), sines 3.57–3.62 →
-//! 2.96–3.00 µs (1.21×), slam 9.08 → 8.08–8.19 µs (1.11–1.12×); through the FMI instance
-//! against e442469 (`ROUNDS=3 bash scripts/bench_plant.sh e442469`, two runs): roll
-//! 4.92 → 3.30 and 5.65 → 3.91 µs (1.45–1.49×), sines 1.47–1.52×, slam 1.38–1.46×, force
-//! 1.17–1.25×. The AVX2 path has 19–25 % fewer instructions than the SSE2 one but saves
-//! less time, presumably because each leg's chains of dependent divisions and square
-//! roots (orifice roots, `1/V` per chamber, `tanh`'s division) take as long at any width.
+//! 2.96–3.00 µs (1.21×), slam 9.08 → 8.08–8.19 µs (1.11–1.12×). Through the FMI
+//! instance against e442469 (`bench_plant.sh`'s two binaries alternately, 20 rounds, i.e.
+//! `ROUNDS=20 bash scripts/bench_plant.sh e442469`), median and fastest round: roll
+//! 4.08 → 3.16 and 3.81 → 3.04 µs (1.29×, 1.25×), sines 4.63 → 3.90 and 4.49 → 3.55 µs
+//! (1.19×, 1.26×), slam 11.01 → 8.97 and 10.41 → 8.64 µs (1.23×, 1.20×), force 2.95 → 2.73
+//! and 2.84 → 2.63 µs (1.08×); runs of 3 rounds gave 1.04× to 1.49× for the roll test, as
+//! the load came and went. The AVX2 path has 19–25 % fewer instructions than the SSE2
+//! one but saves less time, presumably because each leg's chains of dependent divisions
+//! and square roots (orifice roots, `1/V` per chamber, `tanh`'s division) take as long at
+//! any width.
 //! An AVX-512 copy (LLVM packs the six lanes and the 37 states into 512-bit registers
 //! with shuffles and masks) measured no faster than SSE2 (0.94–1.06×), so the dispatch
 //! does not offer it.
