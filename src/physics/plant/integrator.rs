@@ -115,9 +115,10 @@
 //! # Cost (issue 14; `bash scripts/bench_plant.sh`, `PROFILE=1 bash scripts/callgrind_plant.sh`)
 //!
 //! Per simulated ms through the FMI instance at 1 ms steps, before (0382702, the plant as
-//! issue 14 found it) → now. Wall clock: medians, quiet machine, both binaries built and
-//! run alternately by `bench_plant.sh`; instructions: callgrind, the difference of a run
-//! and one half as long, so start-up cancels (independent of load).
+//! issue 14 found it) → e442469 (SSE2 only; the AVX2 dispatch below came after). Wall
+//! clock: medians, quiet machine, both binaries built and run alternately by
+//! `bench_plant.sh`; instructions: callgrind, the difference of a run and one half as
+//! long, so start-up cancels (independent of load).
 //!
 //! | scenario | µs / ms | instructions / ms | RHS / ms | rejected / s |
 //! |---|---|---|---|---|
@@ -135,7 +136,8 @@
 //! kinematics, the pressures' slopes 0.5 k, the legs' damping 0.6 k, six `M⁻¹` solves,
 //! the 6×6 LU 1.2 k and its solves 0.8 k), copies 2.6 k.
 //!
-//! Where a roll-test millisecond goes (38.2 k; each function's own instructions per ms):
+//! Where a roll-test millisecond went at e442469 (38.2 k; each function's own instructions
+//! per ms; since the AVX2 dispatch the sub-step loop is one function, see below):
 //! the six legs 8.4 k ([`LegModel::evaluate_six`](crate::physics::hydraulics::LegModel::evaluate_six):
 //! two legs per SSE2 instruction, the friction's `exp` and `tanh` our own and
 //! vectorized; their forces and flows 3.8 k of it), the kinematics over lanes 4.9 k (`l`,
@@ -148,6 +150,30 @@
 //! nalgebra's Cholesky of `M` costs about the instructions of the L D Lᵀ that replaced it,
 //! but its six square roots and divisions wait on each other (roll 4.9 → 3.9 µs).
 //!
+//! AVX2 (run-time dispatch, [`advance`]): the sub-step loop with the right-hand side and
+//! stage arithmetic inlined, compiled for SSE2 and for AVX2, bit for bit alike.
+//! Instructions per ms (`bash scripts/callgrind_plant.sh`, which valgrind runs on the AVX2
+//! path; the SSE2 path counted with a build whose dispatch offered only AVX-512, which
+//! valgrind lacks), e442469 → inlined SSE2 → AVX2: roll 38.2 k → 33.7 k → 27.3 k, sines
+//! 44.6 k → 39.1 k → 31.3 k, slam 134 k → 115 k → 85.9 k, force 37.3 k → 36.0 k → 33.4 k
+//! (its 13-body terms, 12.7 k, are outside the loop). Wall clock, taken on a loaded
+//! machine (load 1–3 on 2 cores, so the absolute figures are high): `cargo bench --bench
+//! vector_paths` (both paths alternately in one process, fastest of 15 runs; three runs)
+//! SSE2 → AVX2: roll 3.05–3.11 → 2.56–2.65 µs (1.17–1.19×), sines 3.57–3.62 →
+//! 2.96–3.00 µs (1.21×), slam 9.08 → 8.08–8.19 µs (1.11–1.12×). Through the FMI
+//! instance against e442469 (`bench_plant.sh`'s two binaries alternately, 20 rounds, i.e.
+//! `ROUNDS=20 bash scripts/bench_plant.sh e442469`), median and fastest round: roll
+//! 4.08 → 3.16 and 3.81 → 3.04 µs (1.29×, 1.25×), sines 4.63 → 3.90 and 4.49 → 3.55 µs
+//! (1.19×, 1.26×), slam 11.01 → 8.97 and 10.41 → 8.64 µs (1.23×, 1.20×), force 2.95 → 2.73
+//! and 2.84 → 2.63 µs (1.08×); runs of 3 rounds gave 1.04× to 1.49× for the roll test, as
+//! the load came and went. The AVX2 path has 19–25 % fewer instructions than the SSE2
+//! one but saves less time, presumably because each leg's chains of dependent divisions
+//! and square roots (orifice roots, `1/V` per chamber, `tanh`'s division) take as long at
+//! any width.
+//! An AVX-512 copy (LLVM packs the six lanes and the 37 states into 512-bit registers
+//! with shuffles and masks) measured no faster than SSE2 (0.94–1.06×), so the dispatch
+//! does not offer it.
+//!
 //! What bounds it. One Dormand–Prince step per communication step is 6 new evaluations
 //! (the first is kept from the last step, see above); the roll test needs 7.25 (1.16
 //! sub-steps per ms: the friction reversals and 51 rejections per second). A cheaper pair
@@ -158,8 +184,7 @@
 //! alone are ≈ 19 k instructions, about 2 µs at this machine's ≈ 9–10 instructions per
 //! ns, and the rest of a step (stage sums, step control, 13-body terms, outputs) is as
 //! much again: the 2 µs target needs a right-hand side and stage arithmetic another ≈ 2×
-//! cheaper, i.e. wider lanes than baseline SSE2 (AVX2 would need run-time dispatch, and
-//! `unsafe` or a crate that hides it, with results identical across paths). The slam was
+//! cheaper; the AVX2 path above gives 1.2× of it at the physics level. The slam was
 //! bounded by stability, not accuracy (the pressed legs' pressures and damping, see
 //! "What is stiff"); with those implicit (ROS34PW2, [`STIFF_MACRO_STEPS`]) its pressed
 //! legs take ≈ 1 step of 4 new evaluations per ms. What remains there: the right-hand
@@ -173,6 +198,10 @@
 
 use super::{component_name, set_leg_state, Actuation, Flat, Inputs, MechanicsTerms, Plant, PlantError, StateDerivative, N_LEGS, N_STATE, QUATERNION};
 use crate::physics::hydraulics::LegState;
+use multiversion::multiversion;
+
+#[cfg(test)]
+mod tests;
 
 mod rosenbrock;
 
@@ -385,6 +414,7 @@ impl Scheme {
 }
 
 /// One right-hand side, counting the work.
+#[inline(always)]
 fn rhs(plant: &Plant, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, stats: &mut Stats) -> Result<Flat, PlantError> {
     stats.rhs += 1;
     if terms.is_none() {
@@ -413,6 +443,7 @@ fn weighted_sum<const S: usize>(base: Option<&Flat>, w: &[f64; S], rows: [&Flat;
 
 /// [`weighted_sum`] over the first `stages` rows of `k` (at most 7), dispatched to the
 /// constant-size form.
+#[inline(always)]
 fn stage_sum(base: Option<&Flat>, w: &[f64; 7], k: &[&Flat; 7], stages: usize, out: &mut Flat) {
     macro_rules! sum {
         ($n:literal) => {{
@@ -436,6 +467,7 @@ fn stage_sum(base: Option<&Flat>, w: &[f64; 7], k: &[&Flat; 7], stages: usize, o
 /// vector; into `last`, the solution (its quaternion renormalized) and the derivative
 /// there (FSAL, evaluated after the projection, so it is exactly the next step's `f(y)`).
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn erk_step(
     tab: &Tableau,
     plant: &Plant,
@@ -571,7 +603,45 @@ pub fn macro_steps(duration: f64, macro_step: f64) -> usize {
 
 /// Advances `y` by `duration` with inputs held constant: equal macro steps of at most
 /// `settings.macro_step`, each sub-stepped with error control.
+///
+/// Run-time dispatch (the `multiversion` crate, which keeps the `unsafe` of calling a
+/// `#[target_feature]` function): [`advance_baseline`]'s sub-step loop, with the
+/// right-hand side and the stage arithmetic inlined into it, is compiled a second time
+/// for AVX2, taken where the CPU has it (chosen at the first call). The lanes are
+/// `[f64; 6]` (one per leg): a 256-bit and a 128-bit operation instead of three 128-bit
+/// ones. Not AVX-512: its copy packs the six lanes (and the 37 states) into 512-bit
+/// registers with shuffles and masks and measured no faster than the baseline (`cargo
+/// bench --bench vector_paths`). The same numbers on every path, bit for bit: only IEEE
+/// operations that round alike at any width (+ − × ÷ √, compare, select) in the same
+/// order, and no `fma` target feature, so nothing can fuse a product into a sum (test
+/// `integrator::tests::every_vector_unit_integrates_bit_for_bit_alike`).
+#[multiversion(targets("x86_64+avx2"))]
 pub fn advance(
+    plant: &Plant,
+    y: &mut Flat,
+    inputs: &Inputs,
+    duration: f64,
+    settings: &Settings,
+    stepper: &mut Stepper,
+) -> Result<(), PlantError> {
+    advance_baseline(plant, y, inputs, duration, settings, stepper)
+}
+
+/// Which of [`advance`]'s paths this CPU takes: `"avx2"` or `"baseline"` (SSE2 on
+/// x86-64, the compile target's own elsewhere).
+#[multiversion(targets("x86_64+avx2"))]
+pub fn vector_path() -> &'static str {
+    multiversion::target::match_target! {
+        "x86_64+avx2" => "avx2",
+        _ => "baseline",
+    }
+}
+
+/// [`advance`] on the compile target's baseline vector unit alone (SSE2 on x86-64): the
+/// body that every path compiles, everything hot in it `#[inline(always)]` so that each
+/// path's copy is compiled whole for its unit.
+#[inline(always)]
+pub fn advance_baseline(
     plant: &Plant,
     y: &mut Flat,
     inputs: &Inputs,
@@ -658,6 +728,7 @@ fn stepping_method(
 }
 
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn macro_step(
     plant: &Plant,
     y: &mut Flat,
