@@ -31,6 +31,7 @@ use super::{lane_math, LegModel};
 impl LegModel {
     /// `(∂ṗ_A/∂p_A, ∂ṗ_B/∂p_B)` (1/s) of the six legs at states `s`, piston positions
     /// `x` (m): always ≤ 0.
+    #[inline(always)]
     pub fn pressure_self_slopes(&self, s: &LegLanes, x: &Lanes) -> (Lanes, Lanes) {
         let (v, c) = (&self.valve, &self.cylinder);
         let root = &v.root;
@@ -76,6 +77,7 @@ impl LegModel {
     /// cushion's damping. Where the Stribeck decay makes the friction's slope negative it
     /// is taken as 0 (the integrator needs only an approximation, and `I + h γ M⁻¹ Jᵀ D J`
     /// then stays invertible).
+    #[inline(always)]
     pub fn leg_damping(&self, x: &Lanes, x_dot: &Lanes) -> Lanes {
         let (c, f) = (&self.cylinder, &self.friction);
         let stribeck_amplitude = f.f_s - f.f_c;

@@ -706,6 +706,7 @@ impl Budget {
 /// implicitly is what bounds explicit steps of `big_h` (see [`STIFF_MACRO_STEPS`]), else
 /// the stiff explicit pair.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn stepping_method(
     plant: &Plant,
     y: &Flat,

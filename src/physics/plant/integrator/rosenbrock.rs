@@ -76,6 +76,7 @@ pub(super) const ROS34PW2: WTableau = {
 /// `(I − h γ J)⁻¹ r`, and `f(stage, rate)` evaluates the other stages. Returns the
 /// solution and the error estimate vector. The sums are [`weighted_sum`]'s: in stage
 /// order per component, unrolled over the stages.
+#[inline(always)]
 pub(super) fn w_step<E>(
     tab: &WTableau,
     y: &Flat,
@@ -132,6 +133,7 @@ pub(super) struct StiffPart {
 }
 
 impl StiffPart {
+    #[inline(always)]
     fn at(plant: &Plant, y: &Flat, terms: Option<&MechanicsTerms>) -> Result<Self, PlantError> {
         let mut pose = [0.0; PoseState::COORDINATES];
         pose.copy_from_slice(&y[POSE]);
@@ -169,6 +171,7 @@ impl StiffPart {
     }
 
     /// `out = J v` on the rows where `J` is not zero (the others are left alone).
+    #[inline(always)]
     fn times(&self, v: &Flat, out: &mut Flat) {
         for i in LEGS {
             out[i] = self.pressure[i] * v[i];
@@ -194,11 +197,13 @@ struct Factored {
 }
 
 impl Factored {
+    #[inline(always)]
     fn new(part: &StiffPart, h_gamma: f64) -> Self {
         let inverse_diagonal = std::array::from_fn(|i| 1.0 / (1.0 - h_gamma * part.pressure[i]));
         Self { inverse_diagonal, twist: (Matrix6::identity() - part.twist * h_gamma).lu() }
     }
 
+    #[inline(always)]
     fn solve(&self, r: &mut Flat) {
         for i in LEGS {
             r[i] *= self.inverse_diagonal[i];
@@ -218,6 +223,7 @@ pub(super) struct StiffPartCache(Option<(Flat, StiffPart)>);
 impl StiffPartCache {
     /// The stiff part at `y` (with the mass matrix of `terms`, or `y`'s own), computed
     /// unless it was at this very state.
+    #[inline(always)]
     pub(super) fn at(&mut self, plant: &Plant, y: &Flat, terms: Option<&MechanicsTerms>) -> Result<&StiffPart, PlantError> {
         if !matches!(&self.0, Some((state, _)) if state == y) {
             self.0 = Some((*y, StiffPart::at(plant, y, terms)?));
@@ -230,6 +236,7 @@ impl StiffPartCache {
 /// and, into `last`, the solution (its quaternion renormalized) and the derivative there.
 /// Also `h` times [`StiffPart::stiffest_rate`], the `h |λ|` an explicit pair would face.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub(super) fn plant_step(
     tab: &WTableau,
     plant: &Plant,
