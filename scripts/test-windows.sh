@@ -6,7 +6,8 @@
 # Checks: every FMU lists linux64 and win64 (fmpy info) beside its one modelDescription;
 # each DLL is stripped, exports the whole fmi2 API and imports only system DLLs (no mingw
 # runtime to ship); under wine, for each controller, the closed loop Trajectory ->
-# controller -> StewartPlatform on the heave and roll tests (2 s at 1 ms), the FMU-state
+# controller -> StewartPlatform on the heave and roll tests and a heave into the end stops
+# (2 s at 1 ms; the pressed stops run the Rosenbrock-W step), the FMU-state
 # round trips, a wrong GUID and illegal calls; Windows results equal Linux's to 1e-9;
 # then ecos.exe, a second importer, under wine (tests/windows/ecos.sh).
 # Everything it makes stays in target/: the cross build in target/cross, the wine prefix

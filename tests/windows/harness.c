@@ -223,7 +223,11 @@ static void run(Plan *p, long first, long n, double *rows) {
             ok(p->fmus[rec->fmu].get_real(p->fmus[rec->fmu].c, &rec->vr, 1, &rows[k * p->n_records + r]),
                &p->fmus[rec->fmu], "fmi2GetReal");
         }
-        for (int i = 0; i < p->n_fmus; i++) ok(p->fmus[i].do_step(p->fmus[i].c, t, p->step, fmi2True), &p->fmus[i], "fmi2DoStep");
+        for (int i = 0; i < p->n_fmus; i++) {
+            /* A warning (a leg at its end stop) is a completed step. */
+            fmi2Status s = p->fmus[i].do_step(p->fmus[i].c, t, p->step, fmi2True);
+            ok(s == fmi2Warning ? fmi2OK : s, &p->fmus[i], "fmi2DoStep");
+        }
     }
 }
 

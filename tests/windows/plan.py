@@ -1,5 +1,6 @@
 """Writes the closed-loop plans the C harness (harness.c) runs: Trajectory -> controller
--> StewartPlatform for each controller on the heave and roll tests, 2 s at 1 ms.
+-> StewartPlatform for each controller on the heave and roll tests and a heave into the
+end stops, 2 s at 1 ms.
 
     python3 plan.py FMU_DIR OUT_DIR
 
@@ -15,8 +16,11 @@ import sys
 import xml.etree.ElementTree as ET
 
 CONTROLLERS = ["AFLC", "PDFC", "TFL"]
-# The paper's heave and roll tests (MODEL.md section 6): (DOF index 1..6, amplitude, Hz).
-TESTS = {"heave": (3, 0.010, 3.0), "roll": (4, math.radians(5.0), 1.5)}
+# The paper's heave and roll tests (MODEL.md section 6): (DOF index 1..6, amplitude, Hz);
+# and a heave beyond the stroke, which drives the legs into their end stops with the
+# valves wide open: where the plant integrates with its Rosenbrock-W step (the stops
+# warn, so there fmi2DoStep returns fmi2Warning).
+TESTS = {"heave": (3, 0.010, 3.0), "roll": (4, math.radians(5.0), 1.5), "stops": (3, 0.6, 0.25)}
 STEP, STOP, SAVE_AT = 1e-3, 2.0, 1.0
 RAMP_TIME = 0.5
 
