@@ -41,6 +41,19 @@ impl Default for LegKinematics {
 }
 
 impl LegKinematics {
+    /// The inverse kinematics from its parts over lanes ([`JointLanes::leg_vectors_into`]).
+    #[inline(always)]
+    pub fn from_lanes(rotation: Matrix3<f64>, vectors: &LegVectors, legs: &LegJacobian) -> Self {
+        let at = |v: &[[f64; 6]; 3], i: usize| Vector3::new(v[0][i], v[1][i], v[2][i]);
+        let legs_at = std::array::from_fn(|i| Leg {
+            upper_joint: at(&vectors.upper_joint, i),
+            vector: at(&vectors.vector, i),
+            length: legs.lengths[i],
+            unit: legs.jacobian.fixed_view::<1, 3>(i, 0).transpose(),
+        });
+        Self { rotation, legs: legs_at, jacobian: legs.jacobian }
+    }
+
     pub fn lengths(&self) -> [f64; 6] {
         self.legs.map(|leg| leg.length)
     }
@@ -121,11 +134,13 @@ pub struct JointLanes {
     lower: [[f64; 6]; 3],
 }
 
-/// `R a_i` and `L_i` over lanes (what [`LegKinematics`] keeps beyond `l` and `J_l`).
-#[derive(Default)]
-struct LegVectors {
-    upper_joint: [[f64; 6]; 3],
-    vector: [[f64; 6]; 3],
+/// `R a_i` and `L_i` over lanes, `[coordinate][leg]`: with `R`, what [`LegKinematics`]
+/// keeps beyond `l` and `J_l` ([`JointLanes::leg_vectors_into`] makes them,
+/// [`LegKinematics::from_lanes`] assembles the whole).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct LegVectors {
+    pub upper_joint: [[f64; 6]; 3],
+    pub vector: [[f64; 6]; 3],
 }
 
 impl JointLanes {
@@ -135,6 +150,14 @@ impl JointLanes {
     pub fn leg_jacobian_into(&self, pose: &PoseState, out: &mut LegJacobian) -> Result<()> {
         self.legs_into(pose, &mut LegVectors::default(), &mut out.lengths, &mut out.jacobian.data.0)?;
         Ok(())
+    }
+
+    /// [`Self::leg_jacobian_into`], also keeping `R a_i` and `L_i` in `vectors`, and
+    /// returning `R`: everything [`Joints::inverse_kinematics`] computes, in lanes
+    /// ([`LegKinematics::from_lanes`] makes it of them, the same numbers).
+    #[inline(always)]
+    pub fn leg_vectors_into(&self, pose: &PoseState, out: &mut LegJacobian, vectors: &mut LegVectors) -> Result<Matrix3<f64>> {
+        self.legs_into(pose, vectors, &mut out.lengths, &mut out.jacobian.data.0)
     }
 
     /// The closed-form inverse kinematics over lanes: `R a_i`, `L_i = c + R a_i − b_i`,
@@ -196,13 +219,9 @@ impl Joints {
     /// [`Self::inverse_kinematics`] into `out` (no copy of the result).
     pub fn inverse_kinematics_into(&self, pose: &PoseState, out: &mut LegKinematics) -> Result<()> {
         let mut vectors = LegVectors::default();
-        let mut lengths = [0.0; 6];
-        out.rotation = self.lanes().legs_into(pose, &mut vectors, &mut lengths, &mut out.jacobian.data.0)?;
-        for i in 0..6 {
-            let at = |v: &[[f64; 6]; 3]| Vector3::new(v[0][i], v[1][i], v[2][i]);
-            let unit = out.jacobian.fixed_view::<1, 3>(i, 0).transpose();
-            out.legs[i] = Leg { upper_joint: at(&vectors.upper_joint), vector: at(&vectors.vector), length: lengths[i], unit };
-        }
+        let mut legs = LegJacobian::default();
+        let rotation = self.lanes().leg_vectors_into(pose, &mut legs, &mut vectors)?;
+        *out = LegKinematics::from_lanes(rotation, &vectors, &legs);
         Ok(())
     }
 

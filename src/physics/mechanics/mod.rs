@@ -23,7 +23,7 @@ pub mod pose;
 
 pub use dynamics::{DynamicsTerms, MassProperties, Mechanics};
 pub use geometry::{Geometry, Joints};
-pub use kinematics::{ForwardKinematics, JointLanes, Leg, LegJacobian, LegKinematics};
+pub use kinematics::{ForwardKinematics, JointLanes, Leg, LegJacobian, LegKinematics, LegVectors};
 pub use ldl::Ldl6;
 pub use pose::{
     angular_acceleration_from_euler, angular_velocity_from_euler_rates,

@@ -665,7 +665,8 @@ pub fn advance_baseline(
         budget.macro_start = m as f64 * big_h;
         let terms = if multirate {
             stepper.stats.mechanics_terms += 1;
-            Some(plant.mechanics_terms_at(y)?)
+            // At the last stage's state, normally: its kinematics serve the 13-body pass.
+            Some(plant.mechanics_terms_reusing(y, &stepper.last)?)
         } else {
             None
         };

@@ -28,7 +28,7 @@ use std::ops::Range;
 use nalgebra::Vector6;
 
 use super::hydraulics::{HydraulicParamError, HydraulicParams, LegLanes, LegModel, LegRateLanes, LegState};
-use super::mechanics::{Geometry, JointLanes, Ldl6, LegJacobian, LegKinematics, MassProperties, Mechanics, MechanicsError, PoseState};
+use super::mechanics::{Geometry, JointLanes, Ldl6, LegJacobian, LegKinematics, LegVectors, MassProperties, Mechanics, MechanicsError, PoseState};
 
 // The flat state layout, `[c (3), q (4: w, i, j, k), ċ (3), ω (3), leg 1, …, leg 6]`,
 // each leg a `LegState::to_array()`. Every offset and size below follows from the
@@ -270,7 +270,7 @@ impl PlantState {
 /// The expensive, slowly varying part of the mechanics at one state: the `L D Lᵀ`
 /// factors of `M` and `G − C q̄̇` (N, N·m). (Solving with the factors costs ≈ 70
 /// operations; forming `M⁻¹` explicitly cost 1.4 µs, more than the 13-body pass itself.)
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct MechanicsTerms {
     pub mass_factors: Ldl6,
     pub bias: Vector6<f64>,
@@ -301,6 +301,11 @@ pub struct StateDerivative {
     /// [`Plant::observe`] would compute there ([`Plant::observe_reusing`]).
     lengths: [f64; 6],
     length_rates: [f64; 6],
+    /// `R` and the leg vectors at [`Self::state`]: with `lengths` and `jacobian`, the
+    /// whole inverse kinematics there, for the 13-body pass at the next macro step's
+    /// start ([`Plant::mechanics_terms_reusing`]).
+    rotation: nalgebra::Matrix3<f64>,
+    leg_vectors: LegVectors,
     terms: Option<MechanicsTerms>,
 }
 
@@ -314,6 +319,8 @@ impl Default for StateDerivative {
             state_forces: [0.0; 6],
             lengths: [0.0; 6],
             length_rates: [0.0; 6],
+            rotation: nalgebra::Matrix3::zeros(),
+            leg_vectors: LegVectors::default(),
             terms: None,
         }
     }
@@ -440,6 +447,19 @@ impl Plant {
         self.mechanics_terms(&legs, &twist)
     }
 
+    /// [`Self::mechanics_terms_at`], with the inverse kinematics taken from `last` where
+    /// it was evaluated at `y` (the integrator's last stage, at a macro step's start):
+    /// the same functions computed them from the same pose, so the terms are the same
+    /// bit for bit, without the checks and the kinematics again.
+    pub fn mechanics_terms_reusing(&self, y: &Flat, last: &StateDerivative) -> Result<MechanicsTerms, PlantError> {
+        if last.state != *y {
+            return self.mechanics_terms_at(y);
+        }
+        let legs = LegJacobian { lengths: last.lengths, jacobian: last.jacobian };
+        let kinematics = LegKinematics::from_lanes(last.rotation, &last.leg_vectors, &legs);
+        self.mechanics_terms(&kinematics, &Vector6::from_column_slice(&y[TWIST]))
+    }
+
     /// Leg forces (N) and leg-state rates at one state (hydraulic or force mode): the
     /// six legs in lanes ([`LegModel::evaluate_six`]). Also the length rates (m/s).
     #[inline(always)]
@@ -504,15 +524,18 @@ impl Plant {
         let (pose, twist) = checked_pose_and_twist(y)?;
         // With the 13-body terms frozen only `l` and `J_l` are needed; without, the
         // whole inverse kinematics (the same numbers) for the 13-body pass.
+        // (Where it keeps, also `R` and the leg vectors: the whole of it at this state.)
         let mut legs = LegJacobian::default();
+        let mut vectors = LegVectors::default();
+        let mut rotation = nalgebra::Matrix3::zeros();
         let mut own_terms = None;
         match terms {
-            Some(_) => self.joint_lanes.leg_jacobian_into(&pose, &mut legs)?,
+            Some(_) if keep.is_none() => self.joint_lanes.leg_jacobian_into(&pose, &mut legs)?,
+            Some(_) => rotation = self.joint_lanes.leg_vectors_into(&pose, &mut legs, &mut vectors)?,
             None => {
-                let mut full = LegKinematics::default();
-                self.mechanics.joints.inverse_kinematics_into(&pose, &mut full)?;
+                rotation = self.joint_lanes.leg_vectors_into(&pose, &mut legs, &mut vectors)?;
+                let full = LegKinematics::from_lanes(rotation, &vectors, &legs);
                 own_terms = Some(self.mechanics_terms(&full, &twist)?);
-                (legs.lengths, legs.jacobian) = (full.lengths(), full.jacobian);
             }
         }
         let (forces, length_rates) = self.leg_forces_at(y, &twist, &legs, inputs, dy);
@@ -529,6 +552,8 @@ impl Plant {
             keep.jacobian = legs.jacobian;
             keep.lengths = legs.lengths;
             keep.length_rates = length_rates;
+            keep.rotation = rotation;
+            keep.leg_vectors = vectors;
             keep.state_forces = match inputs.actuation {
                 Actuation::Hydraulic => forces,
                 // The same numbers `leg_forces_at` added the command to.

@@ -397,6 +397,38 @@ fn observing_after_a_step_reuses_the_last_stage_bit_for_bit() {
 }
 
 #[test]
+fn the_13_body_terms_from_the_last_stage_equal_a_new_evaluation_bit_for_bit() {
+    // At a macro step's start the 13-body pass takes the inverse kinematics the last
+    // stage computed there: the terms must be exactly those of a new evaluation, after
+    // explicit steps (roll-like waves), W-steps (the slam) and in force mode.
+    let plant = plant_with(|_| {});
+    let forces = plant.mechanics.static_leg_forces(&PoseState::home()).unwrap();
+    let drives: [(&str, fn(f64, &[f64; 6]) -> Inputs); 3] = [
+        ("waves", |t, _| Inputs::hydraulic(std::array::from_fn(|i| 2.0 * (std::f64::consts::TAU * (2.0 + 0.6 * i as f64) * t + i as f64).sin()))),
+        ("slam", |_, _| Inputs::hydraulic([10.0; 6])),
+        ("force", |t, f| Inputs::force(std::array::from_fn(|i| f[i] + 50.0 * (std::f64::consts::TAU * 5.0 * t).sin()))),
+    ];
+    for (name, drive) in drives {
+        let mut y = home_state(&plant);
+        let mut stepper = Stepper::default();
+        let mut rate = 0.0f64;
+        for k in 0..300 {
+            advance(&plant, &mut y, &drive(k as f64 * 1e-3, &forces), 1e-3, &Settings::default(), &mut stepper).unwrap();
+            assert_eq!(stepper.last.state, y, "{name}: the last stage is not at the state");
+            let terms = plant.mechanics_terms_at(&y).unwrap();
+            assert_eq!(plant.mechanics_terms_reusing(&y, &stepper.last).unwrap(), terms, "{name}, step {k}");
+            rate = rate.max(y[TWIST].iter().fold(0.0, |m, v| m.max(v.abs())));
+        }
+        assert!(rate > 1e-3, "{name}: the platform did not move ({rate})");
+        // Elsewhere the terms are evaluated anew.
+        let mut z = y;
+        z[2] += 1e-6;
+        assert_eq!(plant.mechanics_terms_reusing(&z, &stepper.last).unwrap(), plant.mechanics_terms_at(&z).unwrap());
+        assert_ne!(plant.mechanics_terms_at(&z).unwrap(), plant.mechanics_terms_at(&y).unwrap(), "{name}: z is not another state");
+    }
+}
+
+#[test]
 fn force_mode_into_the_end_stops_meets_1um_against_a_10000x_tighter_reference() {
     // Static holding forces plus 50 N at 5 Hz per leg (the benchmark's force scenario):
     // the phase offsets leave a net impulse, so the legs drift into their cushioned end
