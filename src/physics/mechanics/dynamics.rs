@@ -267,6 +267,7 @@ impl Mechanics {
     /// `(m_a + s) g − s (n·g) n`, `s = (m_b e_b − m_a e_a)/l`. Same terms as the
     /// body-by-body products (tested against them to 1e-12): 2.4 k instructions per call,
     /// against 4.3 k for the earlier closed form with a 6×6 outer product per leg.
+    #[inline(always)]
     pub fn dynamics_terms(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> DynamicsTerms {
         let m = &self.mass;
         let (velocity, omega) = twist_parts(twist);

@@ -28,6 +28,7 @@ pub struct Ldl6 {
 impl Ldl6 {
     /// Factors `m` from its lower triangle; `None` unless every pivot `d_j` is positive
     /// and finite (`m` positive definite).
+    #[inline(always)]
     pub fn new(m: &Matrix6<f64>) -> Option<Self> {
         // Loops over all six indices with the triangle as a condition: constant trip
         // counts, which the compiler unrolls into straight-line code.

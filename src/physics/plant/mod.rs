@@ -434,6 +434,7 @@ impl Plant {
     }
 
     /// `M⁻¹` and `G − C q̄̇` at this state (one 13-body pass and a Cholesky factorization).
+    #[inline(always)]
     pub fn mechanics_terms(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> Result<MechanicsTerms, PlantError> {
         let t = self.mechanics.dynamics_terms(legs, twist);
         let mass_factors = Ldl6::new(&t.mass_matrix).ok_or(MechanicsError::MassMatrixNotPositiveDefinite)?;
@@ -451,6 +452,7 @@ impl Plant {
     /// it was evaluated at `y` (the integrator's last stage, at a macro step's start):
     /// the same functions computed them from the same pose, so the terms are the same
     /// bit for bit, without the checks and the kinematics again.
+    #[inline(always)]
     pub fn mechanics_terms_reusing(&self, y: &Flat, last: &StateDerivative) -> Result<MechanicsTerms, PlantError> {
         if last.state != *y {
             return self.mechanics_terms_at(y);
