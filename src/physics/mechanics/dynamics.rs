@@ -10,7 +10,7 @@
 //! is each body's bias acceleration, derived analytically below.
 
 use super::geometry::{check, Geometry, Joints};
-use super::kinematics::LegKinematics;
+use super::kinematics::{LegJacobian, LegKinematics};
 #[cfg(test)]
 use super::kinematics::Leg;
 #[cfg(test)]
@@ -269,6 +269,129 @@ impl Mechanics {
     /// against 4.3 k for the earlier closed form with a 6×6 outer product per leg.
     #[inline(always)]
     pub fn dynamics_terms(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> DynamicsTerms {
+        let lanes = LegJacobian { lengths: legs.lengths(), jacobian: legs.jacobian };
+        let upper_joint = std::array::from_fn(|k| std::array::from_fn(|i| legs.legs[i].upper_joint[k]));
+        self.dynamics_terms_lanes(&legs.rotation, &lanes, &upper_joint, twist)
+    }
+
+    /// [`Self::dynamics_terms`] from the inverse kinematics in lanes (one leg per lane, as
+    /// [`JointLanes::leg_vectors_into`](super::JointLanes::leg_vectors_into) gives it):
+    /// `R`, `l_i` and `J_l` (whose columns are `n_i` and `m_i = r_i × n_i`), and
+    /// `r_i = R a_i` as `[coordinate][leg]`. The same operations in the same order as leg
+    /// by leg, so the same numbers: each leg's summands over the lanes first (where they
+    /// vectorize), then the sums over the legs in leg order.
+    #[inline(always)]
+    pub fn dynamics_terms_lanes(&self, rotation: &Matrix3<f64>, legs: &LegJacobian, upper_joint: &[[f64; 6]; 3], twist: &Vector6<f64>) -> DynamicsTerms {
+        let m = &self.mass;
+        let (velocity, omega) = twist_parts(twist);
+        let transverse = m.i_a[1] + m.i_b[1];
+        let (unbalance, rod_moment) = (m.m_b * m.e_b - m.m_a * m.e_a, m.m_a * m.e_a);
+        let [nx, ny, nz, mx, my, mz] = &legs.jacobian.data.0;
+        let [rx, ry, rz] = upper_joint;
+        let g = m.gravity;
+
+        // Each leg's summands, one leg per lane.
+        let mut a = [0.0; 6];
+        let mut a_r = [[0.0; 6]; 3];
+        let mut a_r2 = [0.0; 6];
+        let mut translational = [[0.0; 6]; 6]; // c n nᵀ, upper triangle
+        let mut coupling = [[0.0; 6]; 9]; // c n mᵀ, row-major
+        let mut rotational = [[[0.0; 6]; 6]; 2]; // a r rᵀ and c m mᵀ
+        let mut weight = [[0.0; 6]; 3];
+        let mut weight_moment = [[0.0; 6]; 3];
+        let mut force = [[0.0; 6]; 3];
+        let mut force_moment = [[0.0; 6]; 3];
+        let cross = |u: [f64; 3], v: [f64; 3]| [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+        let dot = |u: [f64; 3], v: [f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+        let upper = |u: [f64; 3], v: [f64; 3]| [u[0] * v[0], u[0] * v[1], u[0] * v[2], u[1] * v[1], u[1] * v[2], u[2] * v[2]];
+        for i in 0..6 {
+            let (n, l, r, moment) = ([nx[i], ny[i], nz[i]], legs.lengths[i], [rx[i], ry[i], rz[i]], [mx[i], my[i], mz[i]]);
+            let inv_l = 1.0 / l;
+            let (k_a, k_b) = (m.e_a * inv_l, m.e_b * inv_l);
+            let c = m.m_a * (k_a * k_a - 2.0 * k_a) + m.m_b * k_b * k_b + transverse * inv_l * inv_l;
+            a[i] = m.m_a + c;
+
+            // Eq (13).
+            let (c_n, ar) = (n.map(|v| v * c), r.map(|v| v * a[i]));
+            for k in 0..3 {
+                a_r[k][i] = ar[k];
+                for j in 0..3 {
+                    coupling[3 * k + j][i] = c_n[k] * moment[j];
+                }
+            }
+            a_r2[i] = dot(ar, r);
+            let (t, p, q) = (upper(c_n, n), upper(ar, r), upper(moment.map(|v| v * c), moment));
+            for k in 0..6 {
+                (translational[k][i], rotational[0][k][i], rotational[1][k][i]) = (t[k], p[k], q[k]);
+            }
+
+            // Eq (11) with the sum over legs.
+            let s = unbalance * inv_l;
+            let n_g = s * dot(n, [g.x, g.y, g.z]);
+            let w = [g.x * (m.m_a + s) - n[0] * n_g, g.y * (m.m_a + s) - n[1] * n_g, g.z * (m.m_a + s) - n[2] * n_g];
+            let w_moment = cross(r, w);
+
+            // Eq (14): the bias accelerations (the part of each body's acceleration not ∝ q̄̈).
+            let omega = [omega.x, omega.y, omega.z];
+            let omega_r = cross(omega, r);
+            let v_a = [velocity.x + omega_r[0], velocity.y + omega_r[1], velocity.z + omega_r[2]];
+            let bias_joint = cross(omega, omega_r);
+            let length_rate = dot(n, v_a);
+            let n_dot_squared = (dot(v_a, v_a) - length_rate * length_rate) * inv_l * inv_l;
+            let d = (c + m.m_a * k_a) * inv_l;
+            let along = rod_moment * n_dot_squared + 2.0 * length_rate * length_rate * d - c * dot(n, bias_joint);
+            let f: [f64; 3] = std::array::from_fn(|k| bias_joint[k] * a[i] - v_a[k] * (2.0 * length_rate * d) + n[k] * along);
+            let f_moment = cross(r, f);
+            for k in 0..3 {
+                (weight[k][i], weight_moment[k][i], force[k][i], force_moment[k][i]) = (w[k], w_moment[k], f[k], f_moment[k]);
+            }
+        }
+
+        // The sums over the legs, in leg order.
+        let sum = |lanes: &[f64; 6]| lanes.iter().fold(0.0, |s, v| s + v);
+        let sum3 = |lanes: &[[f64; 6]; 3]| Vector3::new(sum(&lanes[0]), sum(&lanes[1]), sum(&lanes[2]));
+        let sum_a = sum(&a);
+        let sum_a_r = sum3(&a_r);
+        let sum_a_r2 = sum(&a_r2);
+        let translational = Symmetric3(std::array::from_fn(|k| sum(&translational[k])));
+        let coupling = Matrix3::from_fn(|k, j| sum(&coupling[3 * k + j]));
+        // Both outer products of a leg before the next leg's.
+        let rotational = Symmetric3(std::array::from_fn(|k| (0..6).fold(0.0, |s, i| s + rotational[0][k][i] + rotational[1][k][i])));
+        let (weight_sum, weight_moment) = (sum3(&weight), sum3(&weight_moment));
+        let (bias_sum, bias_moment) = (sum3(&force), sum3(&force_moment));
+
+        // The platform's own share: `m_p`, `I_p = R I_p^U Rᵀ` and its gyroscopic torque.
+        let mut platform_inertia = Symmetric3::default();
+        for (column, i_k) in rotation.column_iter().zip(m.i_p) {
+            platform_inertia.add_outer(&(column * i_k), &column.into_owned());
+        }
+        let gyroscopic = omega.cross(&platform_inertia.mul(&omega));
+
+        let translational_diagonal = m.m_p + sum_a;
+        let cross = sum_a_r.cross_matrix();
+        let mut mass_matrix = Matrix6::zeros();
+        for i in 0..3 {
+            for j in 0..3 {
+                let identity = if i == j { 1.0 } else { 0.0 };
+                mass_matrix[(i, j)] = translational_diagonal * identity - translational.get(i, j);
+                let upper_right = -cross[(i, j)] - coupling[(i, j)];
+                mass_matrix[(i, j + 3)] = upper_right;
+                mass_matrix[(j + 3, i)] = upper_right;
+                mass_matrix[(i + 3, j + 3)] = platform_inertia.get(i, j) + sum_a_r2 * identity - rotational.get(i, j);
+            }
+        }
+        let stack = |f: Vector3<f64>, t: Vector3<f64>| Vector6::new(f.x, f.y, f.z, t.x, t.y, t.z);
+        DynamicsTerms {
+            mass_matrix,
+            velocity_product: stack(bias_sum, bias_moment + gyroscopic),
+            gravity: stack(weight_sum + m.gravity * m.m_p, weight_moment),
+        }
+    }
+
+    /// [`Self::dynamics_terms`] leg by leg over [`LegKinematics`] (the form it had before
+    /// the lanes): the oracle the lanes are tested against, bit for bit.
+    #[cfg(test)]
+    fn dynamics_terms_leg_by_leg(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> DynamicsTerms {
         let m = &self.mass;
         let (velocity, omega) = twist_parts(twist);
         let transverse = m.i_a[1] + m.i_b[1];
@@ -780,6 +903,24 @@ mod tests {
                 assert!(close(fast.mass_matrix.as_slice(), reference.mass_matrix.as_slice()), "{} vs {}", fast.mass_matrix, reference.mass_matrix);
                 assert!(close(fast.velocity_product.as_slice(), reference.velocity_product.as_slice()));
                 assert!(close(fast.gravity.as_slice(), reference.gravity.as_slice()));
+            }
+        }
+    }
+
+    #[test]
+    fn the_terms_over_lanes_equal_the_leg_by_leg_pass_bit_for_bit() {
+        let mut rng = Prng::new(19);
+        for mech in [default_mechanics(), variant_mechanics()] {
+            for _ in 0..200 {
+                let pose = rng.pose_near_home();
+                let twist = rng.vector6(2.0);
+                let legs = mech.leg_kinematics(&pose).unwrap();
+                let (lanes, by_leg) = (mech.dynamics_terms(&legs, &twist), mech.dynamics_terms_leg_by_leg(&legs, &twist));
+                let bits = |t: &DynamicsTerms| -> Vec<u64> {
+                    t.mass_matrix.iter().chain(t.velocity_product.iter()).chain(t.gravity.iter()).map(|v| v.to_bits()).collect()
+                };
+                assert_eq!(bits(&lanes), bits(&by_leg), "at {} with twist {twist}", pose.pose());
+                assert!(lanes.velocity_product.amax() > 0.0);
             }
         }
     }

@@ -436,7 +436,18 @@ impl Plant {
     /// `M⁻¹` and `G − C q̄̇` at this state (one 13-body pass and a Cholesky factorization).
     #[inline(always)]
     pub fn mechanics_terms(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> Result<MechanicsTerms, PlantError> {
-        let t = self.mechanics.dynamics_terms(legs, twist);
+        Self::factored(self.mechanics.dynamics_terms(legs, twist))
+    }
+
+    /// [`Self::mechanics_terms`] from the inverse kinematics in lanes
+    /// ([`Mechanics::dynamics_terms_lanes`]): `R`, `l`, `J_l` and the upper joints `R a_i`.
+    #[inline(always)]
+    fn mechanics_terms_lanes(&self, rotation: &nalgebra::Matrix3<f64>, legs: &LegJacobian, vectors: &LegVectors, twist: &Vector6<f64>) -> Result<MechanicsTerms, PlantError> {
+        Self::factored(self.mechanics.dynamics_terms_lanes(rotation, legs, &vectors.upper_joint, twist))
+    }
+
+    #[inline(always)]
+    fn factored(t: super::mechanics::DynamicsTerms) -> Result<MechanicsTerms, PlantError> {
         let mass_factors = Ldl6::new(&t.mass_matrix).ok_or(MechanicsError::MassMatrixNotPositiveDefinite)?;
         Ok(MechanicsTerms { mass_factors, bias: t.gravity - t.velocity_product })
     }
@@ -458,8 +469,7 @@ impl Plant {
             return self.mechanics_terms_at(y);
         }
         let legs = LegJacobian { lengths: last.lengths, jacobian: last.jacobian };
-        let kinematics = LegKinematics::from_lanes(last.rotation, &last.leg_vectors, &legs);
-        self.mechanics_terms(&kinematics, &Vector6::from_column_slice(&y[TWIST]))
+        self.mechanics_terms_lanes(&last.rotation, &legs, &last.leg_vectors, &Vector6::from_column_slice(&y[TWIST]))
     }
 
     /// Leg forces (N) and leg-state rates at one state (hydraulic or force mode): the
@@ -536,8 +546,7 @@ impl Plant {
             Some(_) => rotation = self.joint_lanes.leg_vectors_into(&pose, &mut legs, &mut vectors)?,
             None => {
                 rotation = self.joint_lanes.leg_vectors_into(&pose, &mut legs, &mut vectors)?;
-                let full = LegKinematics::from_lanes(rotation, &vectors, &legs);
-                own_terms = Some(self.mechanics_terms(&full, &twist)?);
+                own_terms = Some(self.mechanics_terms_lanes(&rotation, &legs, &vectors, &twist)?);
             }
         }
         let (forces, length_rates) = self.leg_forces_at(y, &twist, &legs, inputs, dy);
