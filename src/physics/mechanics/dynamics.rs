@@ -265,8 +265,10 @@ impl Mechanics {
     /// `a b − 2 l̇ d v_a + (m_a e_a |ṅ|² + 2 l̇² d − c n·b) n` (the swing's gyroscopic
     /// torque vanishes: its angular velocity is across the leg), and the weights to
     /// `(m_a + s) g − s (n·g) n`, `s = (m_b e_b − m_a e_a)/l`. Same terms as the
-    /// body-by-body products (tested against them to 1e-12): 2.4 k instructions per call,
-    /// against 4.3 k for the earlier closed form with a 6×6 outer product per leg.
+    /// body-by-body products (tested against them to 1e-12): 2.4 k instructions per call leg
+    /// by leg (SSE2), against 4.3 k for the earlier closed form with a 6×6 outer product per
+    /// leg; over lanes ([`Self::dynamics_terms_lanes`]) in the AVX2 loop about 1.2 k (force
+    /// mode, which calls it at every stage, fell by 1.3 k instructions per call).
     #[inline(always)]
     pub fn dynamics_terms(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> DynamicsTerms {
         let lanes = LegJacobian { lengths: legs.lengths(), jacobian: legs.jacobian };
