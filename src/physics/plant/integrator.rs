@@ -463,9 +463,10 @@ fn stage_sum(base: Option<&Flat>, w: &[f64; 7], k: &[&Flat; 7], stages: usize, o
     }
 }
 
-/// One step of the pair `tab` of size `h` from `y` with `k1 = f(y)`: the error estimate
-/// vector; into `last`, the solution (its quaternion renormalized) and the derivative
-/// there (FSAL, evaluated after the projection, so it is exactly the next step's `f(y)`).
+/// One step of the pair `tab` of size `h` from `y` with `k1 = f(y)`: into `err` the error
+/// estimate vector (written only on success), into `last` the solution (its quaternion
+/// renormalized) and the derivative there (FSAL, evaluated after the projection, so it is
+/// exactly the next step's `f(y)`); returns the `h |λ|` estimate where the pair has one.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn erk_step(
@@ -479,13 +480,16 @@ fn erk_step(
     stats: &mut Stats,
     last: &mut StateDerivative,
     weights: &Flat,
-) -> Result<(Flat, Option<f64>), PlantError> {
+    err: &mut Flat,
+) -> Result<Option<f64>, PlantError> {
     // Stages 2 … n−1 (the first is `k1`, the last is evaluated into `last.rate`).
     let mut k = [[0.0; N_STATE]; 5];
     let n = tab.stages;
     let mut ys = [0.0; N_STATE];
+    // The stage before the last, kept for the stiffness estimate (summed straight into it).
     let mut before_last = [0.0; N_STATE];
     for s in 1..n {
+        let keep_stage = tab.stiffness_estimate && s == n - 2;
         // y + h Σ a_sj k_j, summed in stage order per component.
         let mut a = [0.0; 7];
         for j in 0..s {
@@ -493,17 +497,14 @@ fn erk_step(
         }
         {
             let rows: [&Flat; 7] = std::array::from_fn(|j| if j == 0 { k1 } else { &k[(j - 1).min(4)] });
-            stage_sum(Some(y), &a, &rows, s, &mut ys);
+            stage_sum(Some(y), &a, &rows, s, if keep_stage { &mut before_last } else { &mut ys });
         }
         if s < n - 1 {
             stats.rhs += 1;
             if terms.is_none() {
                 stats.mechanics_terms += 1;
             }
-            plant.derivative_into(&ys, inputs, terms, &mut k[s - 1])?;
-            if tab.stiffness_estimate && s == n - 2 {
-                before_last = ys;
-            }
+            plant.derivative_into(if keep_stage { &before_last } else { &ys }, inputs, terms, &mut k[s - 1])?;
             continue;
         }
         // The last stage is evaluated at the solution (FSAL). The projection onto
@@ -521,22 +522,70 @@ fn erk_step(
             j if j == n - 1 => &last.rate,
             j => &k[(j - 1).min(4)],
         });
-        let mut err = [0.0; N_STATE];
-        stage_sum(None, &e, &rows, n, &mut err);
-        let stiffness = tab.stiffness_estimate.then(|| {
-            let (mut dk, mut dy) = (0.0, 0.0);
-            let k_before = &k[n - 3];
-            for i in 0..N_STATE {
-                let a = (last.rate[i] - k_before[i]) * weights[i];
-                let b = (ys[i] - before_last[i]) * weights[i];
-                dk += a * a;
-                dy += b * b;
-            }
-            if dy > 0.0 { h * (dk / dy).sqrt() } else { 0.0 }
-        });
-        return Ok((err, stiffness));
+        stage_sum(None, &e, &rows, n, err);
+        let stiffness =
+            if tab.stiffness_estimate { Some(stiffness_estimate(h, [&last.rate, &k[n - 3]], [&ys, &before_last], weights)) } else { None };
+        return Ok(stiffness);
     }
     unreachable!("the loop returns at its last stage")
+}
+
+/// `h ‖k_n − k_{n−1}‖ / ‖y_n − y_{n−1}‖` (weighted): `h |λ|` of the dominant mode where
+/// the last two stages are both at `c = 1`. The squares are summed in four interleaved
+/// lanes so that it vectorizes (it is only compared with [`STABILITY_LIMIT`]: its last
+/// bits do not matter, its order is fixed, the same on every path).
+#[inline(always)]
+fn stiffness_estimate(h: f64, [k_n, k_before]: [&Flat; 2], [y_n, y_before]: [&Flat; 2], weights: &Flat) -> f64 {
+    let (mut dk, mut dy) = ([0.0f64; 4], [0.0f64; 4]);
+    for c in 0..N_STATE / 4 {
+        for lane in 0..4 {
+            let i = 4 * c + lane;
+            let (a, b) = ((k_n[i] - k_before[i]) * weights[i], (y_n[i] - y_before[i]) * weights[i]);
+            dk[lane] += a * a;
+            dy[lane] += b * b;
+        }
+    }
+    for i in N_STATE / 4 * 4..N_STATE {
+        let (a, b) = ((k_n[i] - k_before[i]) * weights[i], (y_n[i] - y_before[i]) * weights[i]);
+        dk[0] += a * a;
+        dy[0] += b * b;
+    }
+    let (dk, dy) = ((dk[0] + dk[1]) + (dk[2] + dk[3]), (dy[0] + dy[1]) + (dy[2] + dy[3]));
+    if dy > 0.0 { h * (dk / dy).sqrt() } else { 0.0 }
+}
+
+/// The error norm: the largest `|err_i| / (tolerance · scale_i)`, NaN if any is NaN. A
+/// maximum in four lanes (exact in any order, so it vectorizes); which component it is
+/// only [`worst_component`] says, where it is needed (a rejection at the minimum step,
+/// the work budget's message).
+#[inline(always)]
+fn error_norm(err: &Flat, inv_tolerance: &Flat) -> f64 {
+    // The sum of the non-negative `e` is NaN exactly when one of them is.
+    let (mut worst, mut sum) = ([0.0f64; 4], [0.0f64; 4]);
+    for c in 0..N_STATE / 4 {
+        for lane in 0..4 {
+            let e = (err[4 * c + lane] * inv_tolerance[4 * c + lane]).abs();
+            worst[lane] = if e > worst[lane] { e } else { worst[lane] };
+            sum[lane] += e;
+        }
+    }
+    for i in N_STATE / 4 * 4..N_STATE {
+        let e = (err[i] * inv_tolerance[i]).abs();
+        worst[0] = if e > worst[0] { e } else { worst[0] };
+        sum[0] += e;
+    }
+    if (sum[0] + sum[1] + sum[2] + sum[3]).is_nan() {
+        return f64::NAN;
+    }
+    worst[0].max(worst[1]).max(worst[2].max(worst[3]))
+}
+
+/// The component of [`error_norm`]'s maximum (the first such; a NaN one where any is).
+fn worst_component(err: &Flat, inv_tolerance: &Flat) -> usize {
+    let e = |i: usize| (err[i] * inv_tolerance[i]).abs();
+    (0..N_STATE).find(|&i| e(i).is_nan()).unwrap_or_else(|| {
+        (0..N_STATE).fold(0, |at, i| if e(i) > e(at) { i } else { at })
+    })
 }
 
 /// `worst^(−exponent)`, the step-size factor before safety and clamps. Through the `libm`
@@ -686,7 +735,8 @@ struct Budget {
 
 impl Budget {
     /// `Err` if one more trial step (6 right-hand sides) would exceed the budget.
-    fn check(&self, stats: &Stats, t: f64, h: f64, limiter: Option<usize>) -> Result<(), PlantError> {
+    /// `limiter`: the last error estimate of this macro step, and the error weights.
+    fn check(&self, stats: &Stats, t: f64, h: f64, limiter: Option<(&Flat, &Flat)>) -> Result<(), PlantError> {
         let spent = stats.rhs - self.start;
         if spent + 6 <= self.limit {
             return Ok(());
@@ -696,7 +746,7 @@ impl Budget {
             reached: self.macro_start + t,
             duration: self.duration,
             step: h,
-            limiter: limiter.map_or_else(|| "no component yet".to_string(), component_name),
+            limiter: limiter.map_or_else(|| "no component yet".to_string(), |(err, w)| component_name(worst_component(err, w))),
         })
     }
 }
@@ -750,8 +800,10 @@ fn macro_step(
         None => rhs(plant, y, inputs, terms, &mut stepper.stats)?,
     };
     let mut h = stepper.step.min(big_h).max(settings.min_step);
-    // The component whose error estimate last set the step (for the budget's message).
-    let mut limiter = None;
+    // The last error estimate (its worst component named in the budget's message), and
+    // whether there was one in this macro step yet.
+    let mut err = [0.0; N_STATE];
+    let mut estimated = false;
     // The linearly implicit method's Jacobian, kept while the state stays (the decision
     // below and the first W-step, a retry after a rejection).
     let mut stiff_part = rosenbrock::StiffPartCache::default();
@@ -771,22 +823,19 @@ fn macro_step(
         let remaining = big_h - t;
         let last = h >= remaining * (1.0 - 1e-9);
         let h_try = if last { remaining } else { h };
-        budget.check(&stepper.stats, t, h_try, limiter)?;
+        budget.check(&stepper.stats, t, h_try, estimated.then_some((&err, inv_tolerance)))?;
         let outcome = match scheme {
-            Scheme::Explicit(tab) => erk_step(tab, plant, y, &k1, h_try, inputs, terms, &mut stepper.stats, &mut stepper.last, inv_tolerance),
-            Scheme::LinearlyImplicit(tab) => rosenbrock::plant_step(tab, plant, y, &k1, h_try, inputs, terms, &mut stiff_part, &mut stepper.stats, &mut stepper.last),
+            Scheme::Explicit(tab) => {
+                erk_step(tab, plant, y, &k1, h_try, inputs, terms, &mut stepper.stats, &mut stepper.last, inv_tolerance, &mut err)
+            }
+            Scheme::LinearlyImplicit(tab) => {
+                rosenbrock::plant_step(tab, plant, y, &k1, h_try, inputs, terms, &mut stiff_part, &mut stepper.stats, &mut stepper.last, &mut err)
+            }
         };
         let (factor, accepted) = match outcome {
-            Ok((err, stiffness)) => {
-                let (mut worst, mut at) = (0.0f64, 0);
-                for i in 0..N_STATE {
-                    let e = (err[i] * inv_tolerance[i]).abs();
-                    if !(e <= worst) {
-                        worst = e;
-                        at = i;
-                    }
-                }
-                limiter = Some(at);
+            Ok(stiffness) => {
+                estimated = true;
+                let worst = error_norm(&err, inv_tolerance);
                 if worst <= 1.0 {
                     if stiffness.is_some_and(|hl| hl > STABILITY_LIMIT) {
                         at_stability_limit += 1;
@@ -796,14 +845,15 @@ fn macro_step(
                     let f = if worst == 0.0 { 5.0 } else { (0.9 * step_factor(worst, exponent)).clamp(0.2, 5.0) };
                     let f = if stepper.hold > 0 { f.min(1.0) } else { f };
                     stepper.hold = stepper.hold.saturating_sub(1);
-                    (f, Some(at))
+                    (f, true)
                 } else {
                     if h_try <= settings.min_step {
-                        return Err(PlantError::StepTooSmall { time: t, step: h_try, worst: component_name(at) });
+                        let worst = component_name(worst_component(&err, inv_tolerance));
+                        return Err(PlantError::StepTooSmall { time: t, step: h_try, worst });
                     }
                     let f = if worst.is_finite() { (0.9 * step_factor(worst, exponent)).clamp(0.1, 0.9) } else { 0.1 };
                     stepper.hold = HOLD_AFTER_REJECTION;
-                    (f, None)
+                    (f, false)
                 }
             }
             Err(e) => {
@@ -813,29 +863,26 @@ fn macro_step(
                     return Err(e);
                 }
                 stepper.hold = HOLD_AFTER_REJECTION;
-                (0.1, None)
+                (0.1, false)
             }
         };
-        match accepted {
-            Some(_) => {
-                stepper.stats.accepted += 1;
-                t += h_try;
-                // A step clipped to hit the macro grid says nothing about the next one.
-                h = if last { h.max(h_try * factor) } else { h_try * factor };
-                if last {
-                    stepper.step = h;
-                    stepper.stiff_for = if at_stability_limit >= detections_needed {
-                        STIFF_MACRO_STEPS
-                    } else {
-                        stepper.stiff_for.saturating_sub(1)
-                    };
-                    return Ok(());
-                }
+        if accepted {
+            stepper.stats.accepted += 1;
+            t += h_try;
+            // A step clipped to hit the macro grid says nothing about the next one.
+            h = if last { h.max(h_try * factor) } else { h_try * factor };
+            if last {
+                stepper.step = h;
+                stepper.stiff_for = if at_stability_limit >= detections_needed {
+                    STIFF_MACRO_STEPS
+                } else {
+                    stepper.stiff_for.saturating_sub(1)
+                };
+                return Ok(());
             }
-            None => {
-                stepper.stats.rejected += 1;
-                h = (h_try * factor).max(settings.min_step);
-            }
+        } else {
+            stepper.stats.rejected += 1;
+            h = (h_try * factor).max(settings.min_step);
         }
     }
 }
@@ -864,7 +911,7 @@ pub fn fixed_steps(
         }
         let k1 = rhs(plant, y, inputs, terms.as_ref(), stats)?;
         let mut last = StateDerivative::default();
-        erk_step(&DP5, plant, y, &k1, h, inputs, terms.as_ref(), stats, &mut last, &[1.0; N_STATE])?;
+        erk_step(&DP5, plant, y, &k1, h, inputs, terms.as_ref(), stats, &mut last, &[1.0; N_STATE], &mut [0.0; N_STATE])?;
         *y = last.state;
         stats.accepted += 1;
     }

@@ -200,22 +200,23 @@ pub fn component_name(k: usize) -> String {
     }
 }
 
-/// The first entry of `v` that is NaN or infinite. `x · 0` is 0 for every finite `x`
-/// and NaN otherwise, so one branch-free sum (in four independent lanes, so that it
-/// vectorizes) answers for the common case, and only a non-finite entry is searched for.
+/// The first entry of `v` that is NaN or infinite. A sum of finite numbers is finite
+/// unless it overflows, so one branch-free sum (in four independent lanes, so that it
+/// vectorizes: one addition per entry) answers for the common case, and only a
+/// non-finite sum is searched (an overflow alone finds nothing).
 #[inline(always)]
 pub fn first_non_finite(v: &[f64]) -> Option<usize> {
     let mut probe = [0.0f64; 4];
     let chunks = v.chunks_exact(4);
     for (p, x) in probe.iter_mut().zip(chunks.remainder()) {
-        *p += x * 0.0;
+        *p += x;
     }
     for chunk in chunks {
         for k in 0..4 {
-            probe[k] += chunk[k] * 0.0;
+            probe[k] += chunk[k];
         }
     }
-    if probe.iter().sum::<f64>() == 0.0 {
+    if probe.iter().sum::<f64>().is_finite() {
         None
     } else {
         v.iter().position(|x| !x.is_finite())
@@ -229,9 +230,44 @@ fn checked_pose_and_twist(y: &Flat) -> Result<(PoseState, Vector6<f64>), PlantEr
     if let Some(k) = first_non_finite(y) {
         return Err(PlantError::NonFinite { quantity: component_name(k) });
     }
+    pose_and_twist(y)
+}
+
+/// The pose and twist of a flat state, its finiteness not checked (the caller does).
+#[inline(always)]
+fn pose_and_twist(y: &Flat) -> Result<(PoseState, Vector6<f64>), PlantError> {
     let mut pose = [0.0; PoseState::COORDINATES];
     pose.copy_from_slice(&y[POSE]);
     Ok((PoseState::from_coordinates(&pose)?, Vector6::from_column_slice(&y[TWIST])))
+}
+
+/// The first non-finite entry of a state `y` and then of the rate `dy` evaluated there,
+/// named as [`Plant::derivative`] names it. One branch-free sum over both (in four
+/// independent lanes, so that it vectorizes: one addition per entry) is finite unless an
+/// entry is not or the sum overflows; only then are the two searched, in that order (an
+/// overflow alone passes).
+#[inline(always)]
+fn check_state_and_rate(y: &Flat, dy: &Flat) -> Result<(), PlantError> {
+    let mut probe = [0.0f64; 4];
+    let (states, rates) = (y.chunks_exact(4), dy.chunks_exact(4));
+    for ((p, a), b) in probe.iter_mut().zip(states.remainder()).zip(rates.remainder()) {
+        *p = *p + a + b;
+    }
+    for (a, b) in states.zip(rates) {
+        for k in 0..4 {
+            probe[k] = probe[k] + a[k] + b[k];
+        }
+    }
+    if probe.iter().sum::<f64>().is_finite() {
+        return Ok(());
+    }
+    if let Some(k) = y.iter().position(|x| !x.is_finite()) {
+        return Err(PlantError::NonFinite { quantity: component_name(k) });
+    }
+    match dy.iter().position(|x| !x.is_finite()) {
+        Some(k) => Err(PlantError::NonFinite { quantity: format!("rate of {}", component_name(k)) }),
+        None => Ok(()),
+    }
 }
 
 /// The plant's state in structured form.
@@ -469,14 +505,14 @@ impl Plant {
     /// here, exactly. Kinematics (`l`, `J_l`) and hydraulics are always exact.
     pub fn derivative(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>) -> Result<Flat, PlantError> {
         let mut dy = [0.0; N_STATE];
-        self.evaluate(y, inputs, terms, None, &mut dy)?;
+        self.evaluate(y, inputs, terms, &mut dy, |_, _, _, _| {})?;
         Ok(dy)
     }
 
     /// [`Self::derivative`] into `dy` (the integrator's form: no copy of the result).
     #[inline(always)]
     pub fn derivative_into(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, dy: &mut Flat) -> Result<(), PlantError> {
-        self.evaluate(y, inputs, terms, None, dy)
+        self.evaluate(y, inputs, terms, dy, |_, _, _, _| {})
     }
 
     /// [`Self::derivative_into`], also keeping in `keep` the parts of it that the inputs
@@ -485,23 +521,65 @@ impl Plant {
     /// derivative; on an error `keep` matches no state.
     #[inline(always)]
     pub fn derivative_keeping(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, keep: &mut StateDerivative) -> Result<(), PlantError> {
-        let mut rate = std::mem::replace(&mut keep.rate, [0.0; N_STATE]);
         keep.state[0] = f64::NAN;
-        let result = self.evaluate(y, inputs, terms, Some(&mut *keep), &mut rate);
-        keep.rate = rate;
-        result
+        // The closure captures `keep`'s other fields, the rate is written in place.
+        self.evaluate(y, inputs, terms, &mut keep.rate, |legs, forces, length_rates, own_terms| {
+            keep.state = *y;
+            keep.actuation = inputs.actuation;
+            keep.jacobian = legs.jacobian;
+            keep.lengths = legs.lengths;
+            keep.length_rates = *length_rates;
+            keep.state_forces = match inputs.actuation {
+                Actuation::Hydraulic => *forces,
+                // The same numbers `leg_forces_at` added the command to.
+                Actuation::Force => std::array::from_fn(|i| {
+                    self.leg.cylinder.stop_force(legs.lengths[i] - self.retracted_length, length_rates[i])
+                }),
+            };
+            keep.terms = own_terms;
+        })
     }
 
+    /// The right-hand side into `dy`; on success, `keep` is given what [`StateDerivative`]
+    /// keeps of it (`J_l` and `l`, the leg forces, `l̇`, the 13-body terms if evaluated). A
+    /// non-finite state is reported as such (its first non-finite entry), whatever else
+    /// its evaluation ran into; then a non-finite rate. Both are checked in one pass
+    /// after the evaluation (nothing in it branches on a state value in a way that could
+    /// loop or panic on a NaN), instead of one before and one after.
     #[inline(always)]
     fn evaluate(
         &self,
         y: &Flat,
         inputs: &Inputs,
         terms: Option<&MechanicsTerms>,
-        keep: Option<&mut StateDerivative>,
         dy: &mut Flat,
+        keep: impl FnOnce(&LegJacobian, &[f64; 6], &[f64; 6], Option<MechanicsTerms>),
     ) -> Result<(), PlantError> {
-        let (pose, twist) = checked_pose_and_twist(y)?;
+        match self.evaluate_unchecked(y, inputs, terms, dy) {
+            Ok((legs, forces, length_rates, own_terms)) => {
+                check_state_and_rate(y, dy)?;
+                keep(&legs, &forces, &length_rates, own_terms);
+                Ok(())
+            }
+            Err(e) => Err(match first_non_finite(y) {
+                Some(k) => PlantError::NonFinite { quantity: component_name(k) },
+                None => e,
+            }),
+        }
+    }
+
+    /// [`Self::evaluate`] without the finiteness checks: the right-hand side into `dy`,
+    /// and `J_l`, the leg forces, `l̇`, the 13-body terms if it evaluated them.
+    #[allow(clippy::type_complexity)]
+    #[inline(always)]
+    fn evaluate_unchecked(
+        &self,
+        y: &Flat,
+        inputs: &Inputs,
+        terms: Option<&MechanicsTerms>,
+        dy: &mut Flat,
+    ) -> Result<(LegJacobian, [f64; 6], [f64; 6], Option<MechanicsTerms>), PlantError> {
+        let (pose, twist) = pose_and_twist(y)?;
         // With the 13-body terms frozen only `l` and `J_l` are needed; without, the
         // whole inverse kinematics (the same numbers) for the 13-body pass.
         let mut legs = LegJacobian::default();
@@ -520,25 +598,7 @@ impl Plant {
         let twist_rate = terms.or(own_terms.as_ref()).expect("one of the two is set").acceleration(&generalized);
         dy[POSE].copy_from_slice(&pose.rate(&twist).coordinates());
         dy[TWIST].copy_from_slice(twist_rate.as_slice());
-        if let Some(k) = first_non_finite(dy) {
-            return Err(PlantError::NonFinite { quantity: format!("rate of {}", component_name(k)) });
-        }
-        if let Some(keep) = keep {
-            keep.state = *y;
-            keep.actuation = inputs.actuation;
-            keep.jacobian = legs.jacobian;
-            keep.lengths = legs.lengths;
-            keep.length_rates = length_rates;
-            keep.state_forces = match inputs.actuation {
-                Actuation::Hydraulic => forces,
-                // The same numbers `leg_forces_at` added the command to.
-                Actuation::Force => std::array::from_fn(|i| {
-                    self.leg.cylinder.stop_force(legs.lengths[i] - self.retracted_length, length_rates[i])
-                }),
-            };
-            keep.terms = own_terms;
-        }
-        Ok(())
+        Ok((legs, forces, length_rates, own_terms))
     }
 
     /// Lengths, rates, piston positions and actuator forces at a state: the same

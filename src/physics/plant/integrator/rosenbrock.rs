@@ -232,8 +232,8 @@ impl StiffPartCache {
     }
 }
 
-/// [`w_step`] on the plant, in the form of the explicit pairs' step: the error estimate
-/// and, into `last`, the solution (its quaternion renormalized) and the derivative there.
+/// [`w_step`] on the plant, in the form of the explicit pairs' step: into `err` the error
+/// estimate (only on success) and into `last` the solution (its quaternion renormalized) and the derivative there.
 /// Also `h` times [`StiffPart::stiffest_rate`], the `h |λ|` an explicit pair would face.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
@@ -248,10 +248,11 @@ pub(super) fn plant_step(
     stiff_part: &mut StiffPartCache,
     stats: &mut Stats,
     last: &mut StateDerivative,
-) -> Result<(Flat, Option<f64>), PlantError> {
+    err: &mut Flat,
+) -> Result<Option<f64>, PlantError> {
     let part = stiff_part.at(plant, y, terms)?;
     let factored = Factored::new(part, h * tab.gamma);
-    let (mut y1, err) = w_step(tab, y, k1, h, |v, out| part.times(v, out), |r| factored.solve(r), |stage, rate| {
+    let (mut y1, estimate) = w_step(tab, y, k1, h, |v, out| part.times(v, out), |r| factored.solve(r), |stage, rate| {
         stats.rhs += 1;
         if terms.is_none() {
             stats.mechanics_terms += 1;
@@ -264,7 +265,8 @@ pub(super) fn plant_step(
         stats.mechanics_terms += 1;
     }
     plant.derivative_keeping(&y1, inputs, terms, last)?;
-    Ok((err, Some(h * part.stiffest_rate())))
+    *err = estimate;
+    Ok(Some(h * part.stiffest_rate()))
 }
 
 #[cfg(test)]

@@ -79,3 +79,70 @@ fn every_vector_unit_integrates_bit_for_bit_alike() {
     }
     writeln!(stderr, "every_vector_unit_integrates_bit_for_bit_alike: {path} and baseline agree bit for bit").ok();
 }
+
+/// The error norm is the largest weighted component (any NaN makes it NaN), and the
+/// component named for it is the first largest (the first NaN): what the step control and
+/// the messages of `StepTooSmall` / `WorkBudget` see.
+#[test]
+fn the_error_norm_is_the_largest_weighted_component_and_names_it() {
+    use super::{error_norm, worst_component, N_STATE};
+    let weights: Flat = std::array::from_fn(|i| 1.0 + i as f64);
+    let mut err: Flat = std::array::from_fn(|i| if i % 2 == 0 { 1e-3 } else { -2e-3 } / (1.0 + i as f64));
+    // Component 36 (the remainder lane) and 17 tie at the maximum: 17 is named.
+    err[17] = -0.5 / weights[17];
+    err[36] = 0.5 / weights[36];
+    assert_eq!(error_norm(&err, &weights), 0.5);
+    assert_eq!(worst_component(&err, &weights), 17);
+    err[36] = 0.7 / weights[36];
+    assert_eq!(error_norm(&err, &weights), 0.7);
+    assert_eq!(worst_component(&err, &weights), 36);
+    // A NaN anywhere (here before and after the maximum) rejects the step: the norm is NaN.
+    err[30] = f64::NAN;
+    err[3] = f64::NAN;
+    assert!(error_norm(&err, &weights).is_nan());
+    assert_eq!(worst_component(&err, &weights), 3);
+    // An infinite component is the maximum.
+    let mut err = [0.0; N_STATE];
+    assert_eq!((error_norm(&err, &weights), worst_component(&err, &weights)), (0.0, 0));
+    err[9] = f64::NEG_INFINITY;
+    assert_eq!((error_norm(&err, &weights), worst_component(&err, &weights)), (f64::INFINITY, 9));
+}
+
+/// The one pass over state and rate after an evaluation names the first non-finite state
+/// entry before any rate entry, the first non-finite rate entry otherwise, and lets an
+/// overflowing sum of finite entries pass.
+#[test]
+fn the_finiteness_check_names_a_state_before_a_rate() {
+    use super::super::{check_state_and_rate, PlantError, N_STATE};
+    let name = |r: Result<(), PlantError>| match r {
+        Err(PlantError::NonFinite { quantity }) => quantity,
+        other => panic!("{other:?}"),
+    };
+    let (mut y, mut dy) = ([1.0; N_STATE], [2.0; N_STATE]);
+    assert_eq!(check_state_and_rate(&y, &dy), Ok(()));
+    y.iter_mut().for_each(|v| *v = f64::MAX);
+    dy.iter_mut().for_each(|v| *v = f64::MAX);
+    assert_eq!(check_state_and_rate(&y, &dy), Ok(()), "an overflow of finite numbers is not an error");
+    let (mut y, mut dy) = ([1.0; N_STATE], [2.0; N_STATE]);
+    dy[36] = f64::INFINITY;
+    assert_eq!(name(check_state_and_rate(&y, &dy)), "rate of leg 6 pressure pB");
+    y[20] = f64::NAN;
+    y[34] = f64::INFINITY;
+    assert_eq!(name(check_state_and_rate(&y, &dy)), "leg 2 pressure pB");
+}
+
+/// `Plant::derivative` at a state with a NaN entry names that entry, whatever the
+/// evaluation ran into with it (here a NaN quaternion, which the pose refuses).
+#[test]
+fn a_derivative_at_a_non_finite_state_names_the_state_entry() {
+    use super::super::{component_name, PlantError, QUATERNION};
+    let plant = Plant::new(&PlantParams::default()).unwrap();
+    let y0 = plant.holding_state(&PoseState::home(), &Vector6::zeros()).unwrap().to_flat();
+    let terms = plant.mechanics_terms_at(&y0).unwrap();
+    for (k, terms) in [(QUATERNION.start + 1, Some(&terms)), (QUATERNION.start + 1, None), (30, Some(&terms)), (30, None)] {
+        let mut y = y0;
+        y[k] = f64::NAN;
+        let expected = PlantError::NonFinite { quantity: component_name(k) };
+        assert_eq!(plant.derivative(&y, &Inputs::hydraulic([0.0; 6]), terms), Err(expected));
+    }
+}
