@@ -9,7 +9,8 @@
 //! `tanh` is a per-lane libm call, `sleef` needs nightly's portable SIMD), and the job
 //! is small: the textbook reduction `e^x = 2^k e^r`, `k = round(x/ln 2)`,
 //! `|r| ≤ ln 2 / 2` (Cody–Waite split of `ln 2`, so `r` is exact to an ulp), a degree-13
-//! Taylor polynomial for `e^r − 1` (its truncation error `r^13/14!` ≈ 1e-17 of `r`),
+//! Taylor polynomial for `e^r − 1` (its truncation error `r^13/14!` ≈ 1e-17 of `r`;
+//! evaluated by Estrin's scheme for a short dependency chain),
 //! and `2^k` built from the exponent bits. Only operations of the x86-64 baseline
 //! (SSE2: packed multiply, add, 64-bit integer add and shift) and no branch, so LLVM
 //! vectorizes a loop of them; the results are the same on every target (no FMA
@@ -49,10 +50,13 @@ fn exp_parts(x: f64) -> (f64, f64) {
         1.0 / 479001600.0,
         1.0 / 6227020800.0,
     ];
-    let mut q = C[11];
-    for c in C[..11].iter().rev() {
-        q = q * r + c;
-    }
+    // q = Σ C_j r^j by Estrin's scheme: pairs `C_2i + C_2i+1 r`, combined with r², r⁴,
+    // r⁸. Its dependency chain is 4 multiply-adds deep where Horner's is 11 (the
+    // friction's exp and tanh lie on the path from the state to the acceleration, which
+    // bounds a right-hand side's latency); 3 more multiplications.
+    let (r2, pair) = (r * r, |j: usize| C[j] + C[j + 1] * r);
+    let (r4, r8) = (r2 * r2, (r2 * r2) * (r2 * r2));
+    let q = ((pair(0) + pair(2) * r2) + (pair(4) + pair(6) * r2) * r4) + (pair(8) + pair(10) * r2) * r8;
     let em1 = r * (1.0 + r * q);
     // 2^k: k + 1023 into the exponent field (k is the low bits of `shifted`).
     let k_bits = shifted.to_bits().wrapping_sub(ROUNDING.to_bits());
