@@ -249,14 +249,14 @@ fn pose_and_twist(y: &Flat) -> Result<(PoseState, Vector6<f64>), PlantError> {
 #[inline(always)]
 fn check_state_and_rate(y: &Flat, dy: &Flat) -> Result<(), PlantError> {
     let mut probe = [0.0f64; 4];
-    let (states, rates) = (y.chunks_exact(4), dy.chunks_exact(4));
-    for ((p, a), b) in probe.iter_mut().zip(states.remainder()).zip(rates.remainder()) {
-        *p = *p + a + b;
-    }
-    for (a, b) in states.zip(rates) {
+    for c in (0..N_STATE - 3).step_by(4) {
+        let (a, b) = (&y[c..c + 4], &dy[c..c + 4]);
         for k in 0..4 {
             probe[k] = probe[k] + a[k] + b[k];
         }
+    }
+    for i in N_STATE / 4 * 4..N_STATE {
+        probe[0] = probe[0] + y[i] + dy[i];
     }
     if probe.iter().sum::<f64>().is_finite() {
         return Ok(());
@@ -523,21 +523,30 @@ impl Plant {
     pub fn derivative_keeping(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, keep: &mut StateDerivative) -> Result<(), PlantError> {
         keep.state[0] = f64::NAN;
         // The closure captures `keep`'s other fields, the rate is written in place.
-        self.evaluate(y, inputs, terms, &mut keep.rate, |legs, forces, length_rates, own_terms| {
-            keep.state = *y;
-            keep.actuation = inputs.actuation;
-            keep.jacobian = legs.jacobian;
-            keep.lengths = legs.lengths;
-            keep.length_rates = *length_rates;
-            keep.state_forces = match inputs.actuation {
-                Actuation::Hydraulic => *forces,
-                // The same numbers `leg_forces_at` added the command to.
-                Actuation::Force => std::array::from_fn(|i| {
-                    self.leg.cylinder.stop_force(legs.lengths[i] - self.retracted_length, length_rates[i])
-                }),
-            };
-            keep.terms = own_terms;
-        })
+        self.evaluate(
+            y,
+            inputs,
+            terms,
+            &mut keep.rate,
+            #[inline(always)]
+            |legs, forces, length_rates, own_terms| {
+                keep.state = *y;
+                keep.actuation = inputs.actuation;
+                keep.jacobian = legs.jacobian;
+                keep.lengths = legs.lengths;
+                keep.length_rates = *length_rates;
+                match inputs.actuation {
+                    Actuation::Hydraulic => keep.state_forces = *forces,
+                    // The same numbers `leg_forces_at` added the command to.
+                    Actuation::Force => {
+                        for i in 0..N_LEGS {
+                            keep.state_forces[i] = self.leg.cylinder.stop_force(legs.lengths[i] - self.retracted_length, length_rates[i]);
+                        }
+                    }
+                }
+                keep.terms = own_terms;
+            },
+        )
     }
 
     /// The right-hand side into `dy`; on success, `keep` is given what [`StateDerivative`]

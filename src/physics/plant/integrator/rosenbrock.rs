@@ -252,13 +252,27 @@ pub(super) fn plant_step(
 ) -> Result<Option<f64>, PlantError> {
     let part = stiff_part.at(plant, y, terms)?;
     let factored = Factored::new(part, h * tab.gamma);
-    let (mut y1, estimate) = w_step(tab, y, k1, h, |v, out| part.times(v, out), |r| factored.solve(r), |stage, rate| {
-        stats.rhs += 1;
-        if terms.is_none() {
-            stats.mechanics_terms += 1;
-        }
-        plant.derivative_into(stage, inputs, terms, rate)
-    })?;
+    // The closures `#[inline(always)]` like everything else the sub-step loop calls, so
+    // that they are compiled into each vector unit's copy of it (else the right-hand side
+    // here ran as a baseline function, called three times per W-step).
+    let (mut y1, estimate) = w_step(
+        tab,
+        y,
+        k1,
+        h,
+        #[inline(always)]
+        |v, out| part.times(v, out),
+        #[inline(always)]
+        |r| factored.solve(r),
+        #[inline(always)]
+        |stage, rate| {
+            stats.rhs += 1;
+            if terms.is_none() {
+                stats.mechanics_terms += 1;
+            }
+            plant.derivative_into(stage, inputs, terms, rate)
+        },
+    )?;
     normalize_quaternion(&mut y1);
     stats.rhs += 1;
     if terms.is_none() {
