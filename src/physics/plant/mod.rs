@@ -539,6 +539,8 @@ impl Plant {
                     Actuation::Hydraulic => keep.state_forces = *forces,
                     // The same numbers `leg_forces_at` added the command to.
                     Actuation::Force => {
+                        // Indexed, not `array::from_fn`: its closure was a call per leg.
+                        #[allow(clippy::needless_range_loop)]
                         for i in 0..N_LEGS {
                             keep.state_forces[i] = self.leg.cylinder.stop_force(legs.lengths[i] - self.retracted_length, length_rates[i]);
                         }
