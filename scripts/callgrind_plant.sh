@@ -13,17 +13,26 @@ bin=$(cargo bench --bench scenarios --no-run --message-format=json 2>/dev/null \
   | sed -n 's/.*"executable":"\([^"]*scenarios[^"]*\)".*/\1/p' | tail -1)
 [ -x "$bin" ] || { echo "callgrind_plant: could not build benches/scenarios.rs"; exit 1; }
 out=$(mktemp -d)
-count() { # scenario ms -> instructions
-  valgrind --tool=callgrind --callgrind-out-file="$out/cg.$1.$2" "$bin" "$1" "$2" 2>&1 \
-    | sed -n 's/.*refs: *\([0-9,]*\).*/\1/p' | tr -d ,
+count() { # scenario ms -> instructions (empty if valgrind stopped at an instruction it cannot decode)
+  local log; log=$(valgrind --tool=callgrind --callgrind-out-file="$out/cg.$1.$2" "$bin" "$1" "$2" 2>&1)
+  grep -q 'Unrecognised instruction' <<<"$log" && return
+  sed -n 's/.*refs: *\([0-9,]*\).*/\1/p' <<<"$log" | tr -d ,
 }
-echo "| scenario | instructions per simulated ms |"
-echo "|---|---|"
+echo "| scenario | instructions per simulated ms | vector path |"
+echo "|---|---|---|"
 for s in "${@:-roll sines slam force}"; do
   for name in $s; do
     n=$([ "$name" = slam ] && echo 1500 || echo 2000)
+    # The AVX2 path where valgrind (3.19) can run it, else the baseline path, said so.
+    path=avx2
     a=$(count "$name" $((n / 2))); b=$(count "$name" "$n")
-    echo "| $name | $(( (b - a) / (n / 2) )) |"
+    if [ -z "$a" ] || [ -z "$b" ]; then
+      path="baseline (valgrind cannot decode an AVX2 instruction here)"
+      export STEWART_VECTOR_PATH=baseline
+      a=$(count "$name" $((n / 2))); b=$(count "$name" "$n")
+      unset STEWART_VECTOR_PATH
+    fi
+    echo "| $name | $(( (b - a) / (n / 2) )) | $path |"
     if [ "${PROFILE:-0}" = 1 ]; then
       python3 scripts/callgrind_split.py "$out/cg.$name.$((n / 2))" "$out/cg.$name.$n" $((n / 2)) "$name" >>"$out/split.md"
     fi

@@ -20,7 +20,9 @@ for fmu in target/fmu/*.fmu; do
     .venv/bin/python -m zipfile -e "$fmu" "$work/$name"
     guid=$(grep -o -m1 'guid="[^"]*"' "$work/$name/modelDescription.xml" | cut -d'"' -f2)
     log="$work/$name.valgrind.log"
-    if ! valgrind --leak-check=full --show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect \
+    # The plant's baseline vector path: valgrind 3.19 cannot decode every AVX encoding
+    # in its AVX2 copy (the same code otherwise, and the same results).
+    if ! STEWART_VECTOR_PATH=baseline valgrind --leak-check=full --show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect \
         --error-exitcode=3 --log-file="$log" \
         "$work/fmu_cycles" "$work/$name/binaries/linux64/$name.so" "$guid" "$cycles" >/dev/null; then
         echo "memory: $name: valgrind found errors or lost memory over $cycles cycles:" >&2

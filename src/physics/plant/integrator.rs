@@ -664,8 +664,28 @@ pub fn macro_steps(duration: f64, macro_step: f64) -> usize {
 /// operations that round alike at any width (+ − × ÷ √, compare, select) in the same
 /// order, and no `fma` target feature, so nothing can fuse a product into a sum (test
 /// `integrator::tests::every_vector_unit_integrates_bit_for_bit_alike`).
-#[multiversion(targets("x86_64+avx2"))]
+///
+/// `STEWART_VECTOR_PATH=baseline` in the environment (read at the first call) keeps
+/// to the baseline path: for tools that emulate the CPU, where valgrind 3.19 stops at
+/// an AVX encoding LLVM emits in the AVX2 copy (`tests/memory/run.sh` sets it; the
+/// results are the same).
 pub fn advance(
+    plant: &Plant,
+    y: &mut Flat,
+    inputs: &Inputs,
+    duration: f64,
+    settings: &Settings,
+    stepper: &mut Stepper,
+) -> Result<(), PlantError> {
+    if baseline_forced() {
+        advance_without_dispatch(plant, y, inputs, duration, settings, stepper)
+    } else {
+        advance_dispatched(plant, y, inputs, duration, settings, stepper)
+    }
+}
+
+#[multiversion(targets("x86_64+avx2"))]
+fn advance_dispatched(
     plant: &Plant,
     y: &mut Flat,
     inputs: &Inputs,
@@ -676,10 +696,36 @@ pub fn advance(
     advance_baseline(plant, y, inputs, duration, settings, stepper)
 }
 
-/// Which of [`advance`]'s paths this CPU takes: `"avx2"` or `"baseline"` (SSE2 on
-/// x86-64, the compile target's own elsewhere).
-#[multiversion(targets("x86_64+avx2"))]
+#[inline(never)]
+fn advance_without_dispatch(
+    plant: &Plant,
+    y: &mut Flat,
+    inputs: &Inputs,
+    duration: f64,
+    settings: &Settings,
+    stepper: &mut Stepper,
+) -> Result<(), PlantError> {
+    advance_baseline(plant, y, inputs, duration, settings, stepper)
+}
+
+/// Whether `STEWART_VECTOR_PATH=baseline` asks for the baseline path.
+fn baseline_forced() -> bool {
+    static FORCED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *FORCED.get_or_init(|| std::env::var_os("STEWART_VECTOR_PATH").is_some_and(|v| v == "baseline"))
+}
+
+/// Which of [`advance`]'s paths runs here: `"avx2"` or `"baseline"` (SSE2 on x86-64,
+/// the compile target's own elsewhere, or forced by `STEWART_VECTOR_PATH`).
 pub fn vector_path() -> &'static str {
+    if baseline_forced() {
+        "baseline"
+    } else {
+        cpu_vector_path()
+    }
+}
+
+#[multiversion(targets("x86_64+avx2"))]
+fn cpu_vector_path() -> &'static str {
     multiversion::target::match_target! {
         "x86_64+avx2" => "avx2",
         _ => "baseline",

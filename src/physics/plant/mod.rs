@@ -272,15 +272,13 @@ fn check_state_and_rate(y: &Flat, dy: &Flat) -> Result<(), PlantError> {
 
 /// What one right-hand side computed besides the rate, for [`StateDerivative`] to keep:
 /// `J_l` and `l`, the leg forces (from the state alone: hydraulic, all of them; force
-/// mode, none), `l̇`, the 13-body terms if it evaluated them, and `R` with the leg
-/// vectors where it computed them.
+/// mode, none), `l̇`, the 13-body terms if it evaluated them. (`R` and the leg vectors
+/// it writes straight into the keeper.)
 struct Evaluated {
     legs: LegJacobian,
     forces: [f64; 6],
     length_rates: [f64; 6],
     own_terms: Option<MechanicsTerms>,
-    rotation: nalgebra::Matrix3<f64>,
-    vectors: LegVectors,
 }
 
 /// The plant's state in structured form.
@@ -550,14 +548,14 @@ impl Plant {
     /// here, exactly. Kinematics (`l`, `J_l`) and hydraulics are always exact.
     pub fn derivative(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>) -> Result<Flat, PlantError> {
         let mut dy = [0.0; N_STATE];
-        self.evaluate(y, inputs, terms, &mut dy, None::<fn(Evaluated)>)?;
+        self.evaluate(y, inputs, terms, &mut dy, None, None::<fn(Evaluated)>)?;
         Ok(dy)
     }
 
     /// [`Self::derivative`] into `dy` (the integrator's form: no copy of the result).
     #[inline(always)]
     pub fn derivative_into(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, dy: &mut Flat) -> Result<(), PlantError> {
-        self.evaluate(y, inputs, terms, dy, None::<fn(Evaluated)>)
+        self.evaluate(y, inputs, terms, dy, None, None::<fn(Evaluated)>)
     }
 
     /// [`Self::derivative_into`], also keeping in `keep` the parts of it that the inputs
@@ -567,12 +565,14 @@ impl Plant {
     #[inline(always)]
     pub fn derivative_keeping(&self, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, keep: &mut StateDerivative) -> Result<(), PlantError> {
         keep.state[0] = f64::NAN;
-        // The closure captures `keep`'s other fields, the rate is written in place.
+        // The rate, `R` and the leg vectors are written in place, the closure captures
+        // `keep`'s other fields.
         self.evaluate(
             y,
             inputs,
             terms,
             &mut keep.rate,
+            Some((&mut keep.rotation, &mut keep.leg_vectors)),
             Some(
                 #[inline(always)]
                 |e: Evaluated| {
@@ -581,8 +581,6 @@ impl Plant {
                     keep.jacobian = e.legs.jacobian;
                     keep.lengths = e.legs.lengths;
                     keep.length_rates = e.length_rates;
-                    keep.rotation = e.rotation;
-                    keep.leg_vectors = e.vectors;
                     match inputs.actuation {
                         Actuation::Hydraulic => keep.state_forces = e.forces,
                         // The same numbers `leg_forces_at` added the command to.
@@ -613,9 +611,10 @@ impl Plant {
         inputs: &Inputs,
         terms: Option<&MechanicsTerms>,
         dy: &mut Flat,
+        kept: Option<(&mut nalgebra::Matrix3<f64>, &mut LegVectors)>,
         keep: Option<impl FnOnce(Evaluated)>,
     ) -> Result<(), PlantError> {
-        match self.evaluate_unchecked(y, inputs, terms, keep.is_some(), dy) {
+        match self.evaluate_unchecked(y, inputs, terms, kept, dy) {
             Ok(evaluated) => {
                 check_state_and_rate(y, dy)?;
                 if let Some(keep) = keep {
@@ -639,23 +638,23 @@ impl Plant {
         y: &Flat,
         inputs: &Inputs,
         terms: Option<&MechanicsTerms>,
-        keeping: bool,
+        kept: Option<(&mut nalgebra::Matrix3<f64>, &mut LegVectors)>,
         dy: &mut Flat,
     ) -> Result<Evaluated, PlantError> {
         let (pose, twist) = pose_and_twist(y)?;
         // With the 13-body terms frozen only `l` and `J_l` are needed; without, the
-        // whole inverse kinematics (the same numbers) for the 13-body pass.
-        // (Where it keeps, also `R` and the leg vectors: the whole of it at this state.)
+        // whole inverse kinematics (the same numbers) for the 13-body pass. Where the
+        // caller keeps, `R` and the leg vectors go straight into its `kept`.
         let mut legs = LegJacobian::default();
-        let mut vectors = LegVectors::default();
-        let mut rotation = nalgebra::Matrix3::zeros();
         let mut own_terms = None;
-        match terms {
-            Some(_) if !keeping => self.joint_lanes.leg_jacobian_into(&pose, &mut legs)?,
-            Some(_) => rotation = self.joint_lanes.leg_vectors_into(&pose, &mut legs, &mut vectors)?,
-            None => {
-                rotation = self.joint_lanes.leg_vectors_into(&pose, &mut legs, &mut vectors)?;
-                own_terms = Some(self.mechanics_terms_lanes(&rotation, &legs, &vectors, &twist)?);
+        match (terms, kept) {
+            (Some(_), None) => self.joint_lanes.leg_jacobian_into(&pose, &mut legs)?,
+            (Some(_), Some((rotation, vectors))) => *rotation = self.joint_lanes.leg_vectors_into(&pose, &mut legs, vectors)?,
+            (None, kept) => {
+                let (mut own_rotation, mut own_vectors) = (nalgebra::Matrix3::zeros(), LegVectors::default());
+                let (rotation, vectors) = kept.unwrap_or((&mut own_rotation, &mut own_vectors));
+                *rotation = self.joint_lanes.leg_vectors_into(&pose, &mut legs, vectors)?;
+                own_terms = Some(self.mechanics_terms_lanes(rotation, &legs, vectors, &twist)?);
             }
         }
         let (forces, length_rates) = self.leg_forces_at(y, &twist, &legs, inputs, dy);
@@ -663,7 +662,7 @@ impl Plant {
         let twist_rate = terms.or(own_terms.as_ref()).expect("one of the two is set").acceleration(&generalized);
         dy[POSE].copy_from_slice(&pose.rate(&twist).coordinates());
         dy[TWIST].copy_from_slice(twist_rate.as_slice());
-        Ok(Evaluated { legs, forces, length_rates, own_terms, rotation, vectors })
+        Ok(Evaluated { legs, forces, length_rates, own_terms })
     }
 
     /// Lengths, rates, piston positions and actuator forces at a state: the same
