@@ -36,11 +36,13 @@
 //! `hydraulics::jacobian`), so `I − h γ J` is twelve divisions and one 6×6 LU per step.
 //! Friction reversals in free motion stay explicit: a transient the steps must resolve
 //! anyway, and where a W-method with a lagging `J` would estimate its error poorly.
+//!
 //! # Multirate: the mechanics' expensive terms once per macro step
 //!
-//! One 13-body pass (`M`, `C q̄̇`, `G`) plus its Cholesky factorization costs ≈ 2.8 k
-//! instructions, more than half of a cheap right-hand side (inverse kinematics, six
-//! legs, two 6×6 products: ≈ 4.4 k). Those terms vary on the time scale of the motion, not of the hydraulics:
+//! One 13-body pass (`M`, `C q̄̇`, `G`) plus its L D Lᵀ factorization costs most of what
+//! a cheap right-hand side does (inverse kinematics, six legs, two 6×6 products): ≈ 1.5 k
+//! against ≈ 2 k instructions on the AVX2 path (2.8 k against 4.4 k when multirate was
+//! introduced). Those terms vary on the time scale of the motion, not of the hydraulics:
 //! `M(q)` changes by ≈ |q̄̇|·H/(1 m) ≈ 4e-4 relative over a 1 ms macro step. So per macro
 //! step H (≤ `macro_step`, 1 ms by default, aligned with the communication step) the
 //! integrator evaluates `M⁻¹` and `G − C q̄̇` once, at the macro step's start, and the
@@ -112,85 +114,71 @@
 //! Parameters whose fastest local mode exceeds [`super::MAX_STIFFEST_RATE`] (1e8 1/s,
 //! sub-steps ≤ 33 ns: no budget could integrate them) are refused by [`Plant::new`].
 //!
-//! # Cost (issue 14; `bash scripts/bench_plant.sh`, `PROFILE=1 bash scripts/callgrind_plant.sh`)
+//! # Cost (issue 14; `cargo bench --bench plant -- doStep`, `bash scripts/bench_plant.sh`, `bash scripts/callgrind_plant.sh`)
 //!
-//! Per simulated ms through the FMI instance at 1 ms steps, before (0382702, the plant as
-//! issue 14 found it) → e442469 (SSE2 only; the AVX2 dispatch below came after). Wall
-//! clock: medians, quiet machine, both binaries built and run alternately by
-//! `bench_plant.sh`; instructions: callgrind, the difference of a run and one half as
-//! long, so start-up cancels (independent of load).
+//! A 1 ms doStep through the FMI instance, per simulated ms, as issue 14 found the plant
+//! (0382702) → after the lanes and the L D Lᵀ (e442469) → now. Wall clock: criterion
+//! medians (now), `bench_plant.sh` medians (the earlier columns, quiet machine; its
+//! run-to-run spread here is ±15 %); instructions: callgrind, the difference of a run and
+//! one half as long, so start-up cancels (independent of load; the AVX2 path).
 //!
 //! | scenario | µs / ms | instructions / ms | RHS / ms | rejected / s |
 //! |---|---|---|---|---|
-//! | roll test, closed loop | 7.59 → 3.87 | 77.7 k → 38.2 k | 8.29 → 7.25 | 64 → 51 |
-//! | open-loop sines 2–5 Hz | 10.6 → 4.64 | 87.5 k → 44.6 k | 10.0 → 9.0 | 158 → 133 |
-//! | valves slammed into the end stops | 48.4 → 5.0 | 362 k → 35.2 k | 35.8 → 5.68 | 1477 → 25 |
-//! | force mode, static + 50 N at 5 Hz | 8.94 → 2.93 | 112 k → 37.3 k | 7.8 → 4.2 | 57 → 43 |
+//! | roll test, closed loop | 7.59 → 3.87 → 2.79 | 77.7 k → 38.2 k → 24.5 k | 8.29 → 7.25 → 7.25 | 64 → 51 → 51 |
+//! | open-loop sines 2–5 Hz | 10.6 → 4.64 → 3.24 | 87.5 k → 44.6 k → 28.7 k | 10.0 → 9.0 → 9.0 | 158 → 133 → 133 |
+//! | valves slammed into the end stops | 48.4 → 10.6 → 3.24 | 362 k → 134 k → 24.1 k | 35.8 → 21.8 → 5.68 | 1477 → 1137 → 25 |
+//! | force mode, static + 50 N at 5 Hz | 8.94 → 2.93 → 2.31 | 112 k → 37.3 k → 24.6 k | 7.8 → 4.2 → 4.2 | 57 → 43 → 43 |
 //!
-//! The slam went 10.9–12.7 → 5.0–5.4 µs, 134.7 k → 35.2 k instructions with ROS34PW2 in
-//! the pressed end stops (two runs of `bench_plant.sh e442469`, loaded machine: the
-//! unchanged scenarios moved by up to ±25 % between them; instructions of the roll test,
-//! sines and force mode unchanged within 0.05 %). Its millisecond (35.2 k): the six legs
-//! 4.4 k (outside their working range: the general pressure pass) and their forces 2.3 k,
-//! kinematics 3.3 k, the 13-body terms 2.4 k, the W-step's Jacobian ≈ 5 k (its own
-//! kinematics, the pressures' slopes 0.5 k, the legs' damping 0.6 k, six `M⁻¹` solves,
-//! the 6×6 LU 1.2 k and its solves 0.8 k), copies 2.6 k.
+//! Where it came from, in the order it was done:
+//! - The six legs in `[f64; 6]` lanes, branch-free, reciprocals precomputed, `exp`/`tanh`
+//!   our own and vectorizable (bit for bit the scalar leg model, the test oracle); the
+//!   kinematics in lanes; the stage sums unrolled so they vectorize: one right-hand side
+//!   4.4 k → 2.6 k instructions.
+//! - The 13-body terms in closed-form blocks (4.3 k → 2.4 k), and later over the legs'
+//!   lanes (≈ 1.2 k), from the inverse kinematics the last stage already did at the
+//!   macro step's start; `M` factored as L D Lᵀ without square roots (nalgebra's
+//!   Cholesky cost the same instructions but waited on six dependent roots and
+//!   divisions: roll 4.9 → 3.9 µs).
+//! - The step held for [`HOLD_AFTER_REJECTION`] sub-steps after a rejection.
+//! - The pressed end stops linearly implicit (ROS34PW2, see "What is stiff"): the slam
+//!   21.8 → 5.68 evaluations and 1137 → 25 rejections per ms and per s.
+//! - The whole sub-step loop compiled a second time for AVX2 and chosen at run time
+//!   ([`advance`]): 19–25 % fewer instructions than the SSE2 copy, 1.1–1.2× less time
+//!   (`cargo bench --bench vector_paths` runs both in one process). AVX-512 was no faster
+//!   than SSE2 (LLVM packs six lanes into eight with shuffles and masks), so it is not
+//!   offered.
+//! - Bookkeeping: observing a step's end state from its last stage, one finiteness pass
+//!   per evaluation, the error norm a lane maximum, fewer copies.
 //!
-//! Where a roll-test millisecond went at e442469 (38.2 k; each function's own instructions
-//! per ms; since the AVX2 dispatch the sub-step loop is one function, see below):
-//! the six legs 8.4 k ([`LegModel::evaluate_six`](crate::physics::hydraulics::LegModel::evaluate_six):
-//! two legs per SSE2 instruction, the friction's `exp` and `tanh` our own and
-//! vectorized; their forces and flows 3.8 k of it), the kinematics over lanes 4.9 k (`l`,
-//! `J_l`, `J_l q̄̇`), the stage sums and error estimate 4.4 k, the right-hand side's glue
-//! 2.7 k, the 13-body terms once 2.4 k, step control 2.3 k, copies and zeroing 3.1 k,
-//! finiteness checks 1.5 k, the L D Lᵀ solves 1.0 k, `J_lᵀ F` 0.7 k, the outputs and the
-//! FMI layer ≈ 2.5 k. Force mode (37.3 k): the 13-body terms at every stage 12.7 k, their
-//! factorization 1.9 k, kinematics 4.2 k, stage sums 2.2 k, copies 3.3 k, the rest as
-//! above. Wall clock fell further than the instructions where dependent chains went:
-//! nalgebra's Cholesky of `M` costs about the instructions of the L D Lᵀ that replaced it,
-//! but its six square roots and divisions wait on each other (roll 4.9 → 3.9 µs).
+//! Where a roll-test millisecond goes now (24.5 k, `PROFILE=1 bash
+//! scripts/callgrind_plant.sh roll`): the sub-step loop with everything inlined 17.3 k
+//! (7.25 right-hand sides, the stage sums, step control, the 13-body terms once),
+//! copies 1.5 k, the L D Lᵀ solves 1.0 k (a call: inlined into every right-hand side
+//! they cost more), the outputs and the FMI layer ≈ 2.2 k, `pow` of the step control
+//! 0.3 k.
 //!
-//! AVX2 (run-time dispatch, [`advance`]): the sub-step loop with the right-hand side and
-//! stage arithmetic inlined, compiled for SSE2 and for AVX2, bit for bit alike.
-//! Instructions per ms (`bash scripts/callgrind_plant.sh`, which valgrind runs on the AVX2
-//! path; the SSE2 path counted with a build whose dispatch offered only AVX-512, which
-//! valgrind lacks), e442469 → inlined SSE2 → AVX2: roll 38.2 k → 33.7 k → 27.3 k, sines
-//! 44.6 k → 39.1 k → 31.3 k, slam 134 k → 115 k → 85.9 k, force 37.3 k → 36.0 k → 33.4 k
-//! (its 13-body terms, 12.7 k, are outside the loop). Wall clock, taken on a loaded
-//! machine (load 1–3 on 2 cores, so the absolute figures are high): `cargo bench --bench
-//! vector_paths` (both paths alternately in one process, fastest of 15 runs; three runs)
-//! SSE2 → AVX2: roll 3.05–3.11 → 2.56–2.65 µs (1.17–1.19×), sines 3.57–3.62 →
-//! 2.96–3.00 µs (1.21×), slam 9.08 → 8.08–8.19 µs (1.11–1.12×). Through the FMI
-//! instance against e442469 (`bench_plant.sh`'s two binaries alternately, 20 rounds, i.e.
-//! `ROUNDS=20 bash scripts/bench_plant.sh e442469`), median and fastest round: roll
-//! 4.08 → 3.16 and 3.81 → 3.04 µs (1.29×, 1.25×), sines 4.63 → 3.90 and 4.49 → 3.55 µs
-//! (1.19×, 1.26×), slam 11.01 → 8.97 and 10.41 → 8.64 µs (1.23×, 1.20×), force 2.95 → 2.73
-//! and 2.84 → 2.63 µs (1.08×); runs of 3 rounds gave 1.04× to 1.49× for the roll test, as
-//! the load came and went. The AVX2 path has 19–25 % fewer instructions than the SSE2
-//! one but saves less time, presumably because each leg's chains of dependent divisions
-//! and square roots (orifice roots, `1/V` per chamber, `tanh`'s division) take as long at
-//! any width.
-//! An AVX-512 copy (LLVM packs the six lanes and the 37 states into 512-bit registers
-//! with shuffles and masks) measured no faster than SSE2 (0.94–1.06×), so the dispatch
-//! does not offer it.
-//!
-//! What bounds it. One Dormand–Prince step per communication step is 6 new evaluations
-//! (the first is kept from the last step, see above); the roll test needs 7.25 (1.16
-//! sub-steps per ms: the friction reversals and 51 rejections per second). A cheaper pair
-//! does not do better: classical RK4 with a first-same-as-last 3rd-order estimate (4 new
-//! evaluations per step) matches DP5's cost only at a tolerance where the sines' pressure
-//! error is 12× the bound, and Bogacki–Shampine 3(2) needs 11.2 evaluations per ms for
-//! the roll test's accuracy. At 2.6 k instructions per right-hand side the evaluations
-//! alone are ≈ 19 k instructions, about 2 µs at this machine's ≈ 9–10 instructions per
-//! ns, and the rest of a step (stage sums, step control, 13-body terms, outputs) is as
-//! much again: the 2 µs target needs a right-hand side and stage arithmetic another ≈ 2×
-//! cheaper; the AVX2 path above gives 1.2× of it at the physics level. The slam was
-//! bounded by stability, not accuracy (the pressed legs' pressures and damping, see
-//! "What is stiff"); with those implicit (ROS34PW2, [`STIFF_MACRO_STEPS`]) its pressed
-//! legs take ≈ 1 step of 4 new evaluations per ms. What remains there: the right-hand
-//! side outside the legs' working range (the general pressure pass, the end-stop forces)
-//! and the W-step's own Jacobian (kinematics, the pressures' slopes, the legs' damping,
-//! six `M⁻¹` solves for the twist block and its 6×6 LU: ≈ 5 k per step).
+//! What bounds it: the 2 µs target is not reached in the roll test (2.79 µs), the sines
+//! and the slam (3.24 µs); the floor of this design is ≈ 2.5 µs.
+//! - Evaluations. One Dormand–Prince step per 1 ms communication step is 6 new
+//!   evaluations; the roll test needs 7.25 and the sines 9.0, for the friction reversals
+//!   (18 and ≈ 40 per second) and the rejections around them. At a reversal the component
+//!   whose error sets the sub-step is the platform's angular velocity (1035 of the roll
+//!   test's 1085 short sub-steps and 220 of its 222 rejections): the transient is in the
+//!   rigid body that couples all legs, so sub-stepping the reversing leg alone would not
+//!   shorten it. Loosening the twist's error scale 3× saves 6 % of the evaluations but
+//!   puts the sines' pressure error at 2.7e-3, over the 0.1 % bound; a cheaper pair needs
+//!   more evaluations for the same accuracy (classical RK4 with a 3rd-order estimate
+//!   matches DP5's cost only where the sines' pressure error is 12× the bound,
+//!   Bogacki–Shampine 3(2) needs 11.2 per ms in the roll test).
+//! - Per evaluation. ≈ 2 k instructions on the AVX2 path, ≈ 0.25 µs: the six legs'
+//!   chains of dependent divisions and square roots (`1/V` per chamber, the orifice
+//!   roots, `tanh`'s division) take as long at any vector width, which is why AVX2 saved
+//!   less time than instructions and AVX-512 nothing.
+//! - So 6 evaluations are ≈ 1.5 µs, and the rest of a step (stage sums and step control,
+//!   the 13-body terms once, the outputs, the FMI layer: ≈ 7 k instructions) about 1 µs.
+//!   Below that needs a cheaper model (fewer or smoother friction reversals: a model
+//!   change, not an integration one) or steps longer than the communication step (not
+//!   possible: the inputs change at every one).
 //!
 //! Every sub-step ends exactly on the macro grid, and the macro grid depends only on
 //! the communication step's length (`ceil(Δt / macro_step)` equal parts), so a 1 s
