@@ -25,7 +25,7 @@
 //! refill) is left out: it only matters in a cavitated chamber, where `E_eff` and with
 //! it the whole entry are small; `E_eff` is taken from the pressure alone (no refill).
 
-use super::lanes::{max, min, select, Lanes, LegLanes, LANES};
+use super::lanes::{land_drops, max, min, select, Lanes, LegLanes, LANES};
 use super::{lane_math, LegModel};
 
 impl LegModel {
@@ -43,9 +43,7 @@ impl LegModel {
             let (p_a, p_b, xi) = (s.p_a[i], s.p_b[i], x[i]);
             let opening = min(max(s.x_v[i], -v.xv_max), v.xv_max);
             let k = v.flow_gain * opening.abs();
-            let extending = opening >= 0.0;
-            let drop_a = select(extending, v.p_s - p_a, p_a - v.p_t);
-            let drop_b = select(extending, p_b - v.p_t, v.p_s - p_b);
+            let (drop_a, drop_b) = land_drops(v, opening >= 0.0, p_a, p_b);
             // d/dΔp of the regularized signed root (valve::RegularizedRoot).
             let root_slope = |dp: f64| {
                 let a = dp.abs();

@@ -81,6 +81,14 @@ pub(crate) fn min(a: f64, b: f64) -> f64 {
     select(a < b, a, b)
 }
 
+/// The pressure drops across the A and B lands the spool opens
+/// ([`ServoValve::flows`](super::valve::ServoValve::flows)): supply to A and B to tank
+/// when `extending` (`x_v ≥ 0`), A to tank and supply to B otherwise.
+#[inline(always)]
+pub(crate) fn land_drops(v: &super::valve::ServoValve, extending: bool, p_a: f64, p_b: f64) -> (f64, f64) {
+    (select(extending, v.p_s - p_a, p_a - v.p_t), select(extending, p_b - v.p_t, v.p_s - p_b))
+}
+
 impl LegModel {
     /// Spool accelerations of the six legs ([`super::ServoValve::spool_acceleration`]).
     #[inline(always)]
@@ -176,9 +184,7 @@ impl LegModel {
         let mut working = true;
         for i in 0..LANES {
             let (p_a, p_b) = (s.p_a[i], s.p_b[i]);
-            let extending = s.x_v[i] >= 0.0;
-            let drop_a = select(extending, v.p_s - p_a, p_a - v.p_t);
-            let drop_b = select(extending, p_b - v.p_t, v.p_s - p_b);
+            let (drop_a, drop_b) = land_drops(v, s.x_v[i] >= 0.0, p_a, p_b);
             working &= (s.x_v[i].abs() <= v.xv_max)
                 & (drop_a.abs() >= v.root.p_tr)
                 & (drop_b.abs() >= v.root.p_tr)
@@ -200,9 +206,7 @@ impl LegModel {
         for i in 0..LANES {
             let (p_a, p_b, vi) = (s.p_a[i], s.p_b[i], x_dot[i]);
             let k = v.flow_gain * s.x_v[i];
-            let extending = s.x_v[i] >= 0.0;
-            let drop_a = select(extending, v.p_s - p_a, p_a - v.p_t);
-            let drop_b = select(extending, p_b - v.p_t, v.p_s - p_b);
+            let (drop_a, drop_b) = land_drops(v, s.x_v[i] >= 0.0, p_a, p_b);
             let q_a = k * drop_a.abs().sqrt().copysign(drop_a);
             let q_b = -k * drop_b.abs().sqrt().copysign(drop_b);
             let v_a = c.v_0a + c.a1 * x[i];
@@ -226,12 +230,10 @@ impl LegModel {
         let inv_refill = 1.0 / super::cylinder::REFILL_FLOW;
         for i in 0..LANES {
             let (p_a, p_b, xi, vi) = (s.p_a[i], s.p_b[i], x[i], x_dot[i]);
-            // Orifices (ServoValve::flows): the lands the spool's side opens.
+            // Orifices (ServoValve::flows).
             let opening = min(max(s.x_v[i], -v.xv_max), v.xv_max);
             let k = v.flow_gain * opening;
-            let extending = opening >= 0.0;
-            let drop_a = select(extending, v.p_s - p_a, p_a - v.p_t);
-            let drop_b = select(extending, p_b - v.p_t, v.p_s - p_b);
+            let (drop_a, drop_b) = land_drops(v, opening >= 0.0, p_a, p_b);
             let signed_root = |dp: f64| {
                 let a = dp.abs();
                 let r = dp * root.inv_p_tr;
