@@ -143,6 +143,22 @@ fn at_upper_joint(upper_joint: &Vector3<f64>, force: &Vector3<f64>) -> Vector6<f
     Vector6::new(force.x, force.y, force.z, torque.x, torque.y, torque.z)
 }
 
+/// What the six legs add to the 13-body terms: `Σ a`, `Σ a r`, `Σ a |r|²`, `Σ c n nᵀ`,
+/// `Σ c n mᵀ`, `Σ (a r rᵀ + c m mᵀ)`, their weights' force and moment and the velocity
+/// product's force and moment.
+struct LegSums {
+    sum_a: f64,
+    sum_a_r: Vector3<f64>,
+    sum_a_r2: f64,
+    translational: Symmetric3,
+    coupling: Matrix3<f64>,
+    rotational: Symmetric3,
+    weight_sum: Vector3<f64>,
+    weight_moment: Vector3<f64>,
+    bias_sum: Vector3<f64>,
+    bias_moment: Vector3<f64>,
+}
+
 /// A symmetric 3×3 matrix by its upper triangle (`xx, xy, xz, yy, yz, zz`): sums of
 /// outer products at six products each, exactly symmetric.
 #[derive(Debug, Clone, Copy, Default)]
@@ -276,6 +292,40 @@ impl Mechanics {
         self.dynamics_terms_lanes(&legs.rotation, &lanes, &upper_joint, twist)
     }
 
+    /// The 13-body terms from the legs' sums (both forms of the pass end here): the
+    /// platform's own share (`m_p`, `I_p = R I_p^U Rᵀ`, its gyroscopic torque) added and
+    /// `M` assembled in its blocks.
+    #[inline(always)]
+    fn with_platform(&self, rotation: &Matrix3<f64>, omega: &Vector3<f64>, legs: LegSums) -> DynamicsTerms {
+        let m = &self.mass;
+        let LegSums { sum_a, sum_a_r, sum_a_r2, translational, coupling, rotational, weight_sum, weight_moment, bias_sum, bias_moment } = legs;
+        let mut platform_inertia = Symmetric3::default();
+        for (column, i_k) in rotation.column_iter().zip(m.i_p) {
+            platform_inertia.add_outer(&(column * i_k), &column.into_owned());
+        }
+        let gyroscopic = omega.cross(&platform_inertia.mul(&omega));
+
+        let translational_diagonal = m.m_p + sum_a;
+        let cross = sum_a_r.cross_matrix();
+        let mut mass_matrix = Matrix6::zeros();
+        for i in 0..3 {
+            for j in 0..3 {
+                let identity = if i == j { 1.0 } else { 0.0 };
+                mass_matrix[(i, j)] = translational_diagonal * identity - translational.get(i, j);
+                let upper_right = -cross[(i, j)] - coupling[(i, j)];
+                mass_matrix[(i, j + 3)] = upper_right;
+                mass_matrix[(j + 3, i)] = upper_right;
+                mass_matrix[(i + 3, j + 3)] = platform_inertia.get(i, j) + sum_a_r2 * identity - rotational.get(i, j);
+            }
+        }
+        let stack = |f: Vector3<f64>, t: Vector3<f64>| Vector6::new(f.x, f.y, f.z, t.x, t.y, t.z);
+        DynamicsTerms {
+            mass_matrix,
+            velocity_product: stack(bias_sum, bias_moment + gyroscopic),
+            gravity: stack(weight_sum + m.gravity * m.m_p, weight_moment),
+        }
+    }
+
     /// [`Self::dynamics_terms`] from the inverse kinematics in lanes (one leg per lane, as
     /// [`JointLanes::leg_vectors_into`](super::JointLanes::leg_vectors_into) gives it):
     /// `R`, `l_i` and `J_l` (whose columns are `n_i` and `m_i = r_i × n_i`), and
@@ -362,32 +412,7 @@ impl Mechanics {
         let (weight_sum, weight_moment) = (sum3(&weight), sum3(&weight_moment));
         let (bias_sum, bias_moment) = (sum3(&force), sum3(&force_moment));
 
-        // The platform's own share: `m_p`, `I_p = R I_p^U Rᵀ` and its gyroscopic torque.
-        let mut platform_inertia = Symmetric3::default();
-        for (column, i_k) in rotation.column_iter().zip(m.i_p) {
-            platform_inertia.add_outer(&(column * i_k), &column.into_owned());
-        }
-        let gyroscopic = omega.cross(&platform_inertia.mul(&omega));
-
-        let translational_diagonal = m.m_p + sum_a;
-        let cross = sum_a_r.cross_matrix();
-        let mut mass_matrix = Matrix6::zeros();
-        for i in 0..3 {
-            for j in 0..3 {
-                let identity = if i == j { 1.0 } else { 0.0 };
-                mass_matrix[(i, j)] = translational_diagonal * identity - translational.get(i, j);
-                let upper_right = -cross[(i, j)] - coupling[(i, j)];
-                mass_matrix[(i, j + 3)] = upper_right;
-                mass_matrix[(j + 3, i)] = upper_right;
-                mass_matrix[(i + 3, j + 3)] = platform_inertia.get(i, j) + sum_a_r2 * identity - rotational.get(i, j);
-            }
-        }
-        let stack = |f: Vector3<f64>, t: Vector3<f64>| Vector6::new(f.x, f.y, f.z, t.x, t.y, t.z);
-        DynamicsTerms {
-            mass_matrix,
-            velocity_product: stack(bias_sum, bias_moment + gyroscopic),
-            gravity: stack(weight_sum + m.gravity * m.m_p, weight_moment),
-        }
+        self.with_platform(rotation, &omega, LegSums { sum_a, sum_a_r, sum_a_r2, translational, coupling, rotational, weight_sum, weight_moment, bias_sum, bias_moment })
     }
 
     /// [`Self::dynamics_terms`] leg by leg over [`LegKinematics`] (the form it had before
@@ -447,32 +472,7 @@ impl Mechanics {
             bias_moment += r.cross(&force);
         }
 
-        // The platform's own share: `m_p`, `I_p = R I_p^U Rᵀ` and its gyroscopic torque.
-        let mut platform_inertia = Symmetric3::default();
-        for (column, i_k) in legs.rotation.column_iter().zip(m.i_p) {
-            platform_inertia.add_outer(&(column * i_k), &column.into_owned());
-        }
-        let gyroscopic = omega.cross(&platform_inertia.mul(&omega));
-
-        let translational_diagonal = m.m_p + sum_a;
-        let cross = sum_a_r.cross_matrix();
-        let mut mass_matrix = Matrix6::zeros();
-        for i in 0..3 {
-            for j in 0..3 {
-                let identity = if i == j { 1.0 } else { 0.0 };
-                mass_matrix[(i, j)] = translational_diagonal * identity - translational.get(i, j);
-                let upper_right = -cross[(i, j)] - coupling[(i, j)];
-                mass_matrix[(i, j + 3)] = upper_right;
-                mass_matrix[(j + 3, i)] = upper_right;
-                mass_matrix[(i + 3, j + 3)] = platform_inertia.get(i, j) + sum_a_r2 * identity - rotational.get(i, j);
-            }
-        }
-        let stack = |f: Vector3<f64>, t: Vector3<f64>| Vector6::new(f.x, f.y, f.z, t.x, t.y, t.z);
-        DynamicsTerms {
-            mass_matrix,
-            velocity_product: stack(bias_sum, bias_moment + gyroscopic),
-            gravity: stack(weight_sum + m.gravity * m.m_p, weight_moment),
-        }
+        self.with_platform(&legs.rotation, &omega, LegSums { sum_a, sum_a_r, sum_a_r2, translational, coupling, rotational, weight_sum, weight_moment, bias_sum, bias_moment })
     }
 
 #[cfg(test)]
