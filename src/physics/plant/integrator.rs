@@ -666,7 +666,8 @@ pub fn advance(
     stepper: &mut Stepper,
 ) -> Result<(), PlantError> {
     if baseline_forced() {
-        advance_without_dispatch(plant, y, inputs, duration, settings, stepper)
+        // Inlined here: this function's own copy is the baseline one.
+        advance_baseline(plant, y, inputs, duration, settings, stepper)
     } else {
         advance_dispatched(plant, y, inputs, duration, settings, stepper)
     }
@@ -674,18 +675,6 @@ pub fn advance(
 
 #[multiversion(targets("x86_64+avx2"))]
 fn advance_dispatched(
-    plant: &Plant,
-    y: &mut Flat,
-    inputs: &Inputs,
-    duration: f64,
-    settings: &Settings,
-    stepper: &mut Stepper,
-) -> Result<(), PlantError> {
-    advance_baseline(plant, y, inputs, duration, settings, stepper)
-}
-
-#[inline(never)]
-fn advance_without_dispatch(
     plant: &Plant,
     y: &mut Flat,
     inputs: &Inputs,
