@@ -69,7 +69,8 @@ impl Fmu3 {
         let mut xml = String::new();
         std::io::Read::read_to_string(&mut zip.by_name("modelDescription.xml").expect("has a description"), &mut xml).unwrap();
         let token = xml.split("instantiationToken=\"").nth(1).and_then(|t| t.split('"').next()).expect("a token").to_string();
-        let dir = std::env::temp_dir().join(format!("stewart-fmi3-import-{}-{id}", std::process::id()));
+        // Under target/ (cargo's folder for integration tests' files), not the system's.
+        let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("fmi3-import-{}-{id}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let library = dir.join(format!("{id}.so"));
         let mut bytes = Vec::new();
@@ -127,6 +128,8 @@ impl Drop for Fmu3 {
             self.binding.fmi3Terminate(self.instance);
             self.binding.fmi3FreeInstance(self.instance);
         }
+        // The library stays mapped until the binding drops; its file can go now.
+        let _ = std::fs::remove_dir_all(&self._dir);
     }
 }
 

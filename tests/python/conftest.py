@@ -20,6 +20,8 @@ from __future__ import annotations
 
 import os
 import pathlib
+import shutil
+import tempfile
 
 import pytest
 
@@ -39,9 +41,18 @@ _NEEDS_ANY_FMU = {"fmu", "all_fmus"}
 _NEEDS_TRAJECTORY = {"trajectory", "simulated"}
 
 
+_SESSION_TMP: str | None = None
+
+
 def pytest_configure(config):
-    global h
+    global h, _SESSION_TMP
     os.environ.setdefault("STEWART_ROOT", str(config.rootpath))
+    # What the suite and the tools it starts put in the temporary folder (fmpy's
+    # extracted FMUs, the masters' SSP folders) goes into one folder of this session,
+    # removed at its end, so a run leaves nothing in /tmp.
+    _SESSION_TMP = tempfile.mkdtemp(prefix="stewart-pytest-")
+    os.environ["TMPDIR"] = _SESSION_TMP
+    tempfile.tempdir = _SESSION_TMP
     import fmu_harness
 
     h = fmu_harness
@@ -115,3 +126,8 @@ def slaves():
     yield make
     for slave in reversed(created):
         slave.free()
+
+
+def pytest_unconfigure(config):
+    if _SESSION_TMP is not None:
+        shutil.rmtree(_SESSION_TMP, ignore_errors=True)
