@@ -20,6 +20,9 @@ fi
 triple=$1 platform=$2
 shift 2
 cross_target "$triple"
+# The cross compilers' temporary files under target/, not in /tmp.
+export TMPDIR="$PWD/target/cross/tmp"
+mkdir -p "$TMPDIR"
 cross_install $CROSS_RUST_PACKAGES $CROSS_BUILD_PACKAGES
 
 if [ $# -gt 0 ]; then

@@ -22,8 +22,10 @@ bash scripts/release.sh
 cross_install $CROSS_RUN_PACKAGES
 
 work="$PWD/target/wine-test"
-rm -rf "$work/fmus" "$work/out"
-mkdir -p "$work/fmus" "$work/out"
+rm -rf "$work/fmus" "$work/out" "$work/tmp"
+mkdir -p "$work/fmus" "$work/out" "$work/tmp"
+# What wine and the importers unpack goes under target/, not into /tmp.
+export TMPDIR="$work/tmp"
 ids=()
 for dir in fmus/*/; do ids+=("$(basename "$dir")"); done
 
