@@ -111,6 +111,16 @@ pub struct Inputs {
 }
 
 impl Inputs {
+    /// The actuator forces (N) from the part of them the state alone gives (hydraulic:
+    /// all of it; force mode: the end-stop cushion, to which the commands add).
+    #[inline(always)]
+    pub fn leg_forces(&self, state_forces: [f64; 6]) -> [f64; 6] {
+        match self.actuation {
+            Actuation::Hydraulic => state_forces,
+            Actuation::Force => std::array::from_fn(|i| self.force_cmd[i] + state_forces[i]),
+        }
+    }
+
     pub fn hydraulic(u: [f64; 6]) -> Self {
         Self { u, force_cmd: [0.0; 6], wrench: Vector6::zeros(), actuation: Actuation::Hydraulic }
     }
@@ -271,12 +281,11 @@ fn check_state_and_rate(y: &Flat, dy: &Flat) -> Result<(), PlantError> {
 }
 
 /// What one right-hand side computed besides the rate, for [`StateDerivative`] to keep:
-/// `J_l` and `l`, the leg forces (from the state alone: hydraulic, all of them; force
-/// mode, none), `l̇`, the 13-body terms if it evaluated them. (`R` and the leg vectors
+/// `J_l` and `l`, the leg forces the state alone gives ([`Inputs::leg_forces`]), `l̇`, the 13-body terms if it evaluated them. (`R` and the leg vectors
 /// it writes straight into the keeper.)
 struct Evaluated {
     legs: LegJacobian,
-    forces: [f64; 6],
+    state_forces: [f64; 6],
     length_rates: [f64; 6],
     own_terms: Option<MechanicsTerms>,
 }
@@ -384,22 +393,14 @@ impl StateDerivative {
         }
         let terms = terms.or(self.terms.as_ref())?;
         let mut dy = self.rate;
-        let mut forces = self.state_forces;
-        match inputs.actuation {
-            Actuation::Hydraulic => {
-                // The same lanes as a new evaluation's (`LegModel::evaluate_six`).
-                let s = leg_lanes(&self.state);
-                let mut rates = leg_lanes(&dy);
-                rates.v_v = plant.leg.spool_accelerations(&inputs.u, &s.x_v, &s.v_v);
-                set_leg_lanes(&mut dy, &rates);
-            }
-            Actuation::Force => {
-                for (f, c) in forces.iter_mut().zip(&inputs.force_cmd) {
-                    *f = c + *f;
-                }
-            }
+        if inputs.actuation == Actuation::Hydraulic {
+            // The same lanes as a new evaluation's (`LegModel::evaluate_six`).
+            let s = leg_lanes(&self.state);
+            let mut rates = leg_lanes(&dy);
+            rates.v_v = plant.leg.spool_accelerations(&inputs.u, &s.x_v, &s.v_v);
+            set_leg_lanes(&mut dy, &rates);
         }
-        let generalized = self.jacobian.transpose() * Vector6::from(forces) + inputs.wrench;
+        let generalized = self.jacobian.transpose() * Vector6::from(inputs.leg_forces(self.state_forces)) + inputs.wrench;
         dy[TWIST].copy_from_slice(terms.acceleration(&generalized).as_slice());
         Some(match first_non_finite(&dy) {
             Some(k) => Err(PlantError::NonFinite { quantity: format!("rate of {}", component_name(k)) }),
@@ -519,10 +520,11 @@ impl Plant {
         self.mechanics_terms_lanes(&last.rotation, &legs, &last.leg_vectors, &Vector6::from_column_slice(&y[TWIST]))
     }
 
-    /// Leg forces (N) and leg-state rates at one state (hydraulic or force mode): the
-    /// six legs in lanes ([`LegModel::evaluate_six`]). Also the length rates (m/s).
+    /// The leg forces the state alone gives (N; see [`Inputs::leg_forces`]) and the
+    /// leg-state rates at one state (hydraulic or force mode): the six legs in lanes
+    /// ([`LegModel::evaluate_six`]). Also the length rates (m/s).
     #[inline(always)]
-    fn leg_forces_at(&self, y: &Flat, twist: &Vector6<f64>, legs: &LegJacobian, inputs: &Inputs, dy: &mut Flat) -> ([f64; 6], [f64; 6]) {
+    fn state_leg_forces_at(&self, y: &Flat, twist: &Vector6<f64>, legs: &LegJacobian, inputs: &Inputs, dy: &mut Flat) -> ([f64; 6], [f64; 6]) {
         let length_rates = legs.length_rates(twist);
         let pistons = legs.lengths.map(|l| l - self.retracted_length);
         let mut forces = [0.0; 6];
@@ -535,7 +537,7 @@ impl Plant {
             }
             Actuation::Force => {
                 for i in 0..N_LEGS {
-                    forces[i] = inputs.force_cmd[i] + self.leg.cylinder.stop_force(pistons[i], length_rates[i]);
+                    forces[i] = self.leg.cylinder.stop_force(pistons[i], length_rates[i]);
                 }
                 dy[LEGS].fill(0.0);
             }
@@ -581,17 +583,7 @@ impl Plant {
                     keep.jacobian = e.legs.jacobian;
                     keep.lengths = e.legs.lengths;
                     keep.length_rates = e.length_rates;
-                    match inputs.actuation {
-                        Actuation::Hydraulic => keep.state_forces = e.forces,
-                        // The same numbers `leg_forces_at` added the command to.
-                        Actuation::Force => {
-                            // Indexed, not `array::from_fn`: its closure was a call per leg.
-                            #[allow(clippy::needless_range_loop)]
-                            for i in 0..N_LEGS {
-                                keep.state_forces[i] = self.leg.cylinder.stop_force(e.legs.lengths[i] - self.retracted_length, e.length_rates[i]);
-                            }
-                        }
-                    }
+                    keep.state_forces = e.state_forces;
                     keep.terms = e.own_terms;
                 },
             ),
@@ -630,8 +622,8 @@ impl Plant {
     }
 
     /// [`Self::evaluate`] without the finiteness checks: the right-hand side into `dy`,
-    /// and what else it computed ([`Evaluated`]; `R` and the leg vectors only when
-    /// `keeping` or evaluating the 13-body terms).
+    /// and what else it computed ([`Evaluated`]; into `kept`, if given, `R` and the leg
+    /// vectors).
     #[inline(always)]
     fn evaluate_unchecked(
         &self,
@@ -657,12 +649,12 @@ impl Plant {
                 own_terms = Some(self.mechanics_terms_lanes(rotation, &legs, vectors, &twist)?);
             }
         }
-        let (forces, length_rates) = self.leg_forces_at(y, &twist, &legs, inputs, dy);
-        let generalized = legs.wrench_from_leg_forces(&forces) + inputs.wrench;
+        let (state_forces, length_rates) = self.state_leg_forces_at(y, &twist, &legs, inputs, dy);
+        let generalized = legs.wrench_from_leg_forces(&inputs.leg_forces(state_forces)) + inputs.wrench;
         let twist_rate = terms.or(own_terms.as_ref()).expect("one of the two is set").acceleration(&generalized);
         dy[POSE].copy_from_slice(&pose.rate(&twist).coordinates());
         dy[TWIST].copy_from_slice(twist_rate.as_slice());
-        Ok(Evaluated { legs, forces, length_rates, own_terms })
+        Ok(Evaluated { legs, state_forces, length_rates, own_terms })
     }
 
     /// Lengths, rates, piston positions and actuator forces at a state: the same
@@ -673,10 +665,11 @@ impl Plant {
         self.joint_lanes.leg_jacobian_into(&pose, &mut legs)?;
         let length_rates = legs.length_rates(&twist);
         let pistons = legs.lengths.map(|l| l - self.retracted_length);
-        let forces = match inputs.actuation {
+        let state_forces = match inputs.actuation {
             Actuation::Hydraulic => self.leg.actuator_forces_six(&leg_lanes(y), &pistons, &length_rates),
-            Actuation::Force => std::array::from_fn(|i| inputs.force_cmd[i] + self.leg.cylinder.stop_force(pistons[i], length_rates[i])),
+            Actuation::Force => std::array::from_fn(|i| self.leg.cylinder.stop_force(pistons[i], length_rates[i])),
         };
+        let forces = inputs.leg_forces(state_forces);
         Ok(Observation { lengths: legs.lengths, length_rates, pistons, forces })
     }
 
@@ -687,12 +680,8 @@ impl Plant {
         if last.state != *y || last.actuation != inputs.actuation {
             return self.observe(y, inputs);
         }
-        let forces = match inputs.actuation {
-            Actuation::Hydraulic => last.state_forces,
-            Actuation::Force => std::array::from_fn(|i| inputs.force_cmd[i] + last.state_forces[i]),
-        };
         let pistons = last.lengths.map(|l| l - self.retracted_length);
-        Ok(Observation { lengths: last.lengths, length_rates: last.length_rates, pistons, forces })
+        Ok(Observation { lengths: last.lengths, length_rates: last.length_rates, pistons, forces: inputs.leg_forces(last.state_forces) })
     }
 
     /// At rest at `pose`, valves centred, chamber pressures that statically hold the
