@@ -401,13 +401,22 @@ impl Scheme {
     }
 }
 
+impl Stats {
+    /// One right-hand side more, with the 13-body terms evaluated in it unless `terms`
+    /// held them frozen.
+    #[inline(always)]
+    fn count_rhs(&mut self, terms: Option<&MechanicsTerms>) {
+        self.rhs += 1;
+        if terms.is_none() {
+            self.mechanics_terms += 1;
+        }
+    }
+}
+
 /// One right-hand side, counting the work.
 #[inline(always)]
 fn rhs(plant: &Plant, y: &Flat, inputs: &Inputs, terms: Option<&MechanicsTerms>, stats: &mut Stats) -> Result<Flat, PlantError> {
-    stats.rhs += 1;
-    if terms.is_none() {
-        stats.mechanics_terms += 1;
-    }
+    stats.count_rhs(terms);
     plant.derivative(y, inputs, terms)
 }
 
@@ -488,10 +497,7 @@ fn erk_step(
             stage_sum(Some(y), &a, &rows, s, if keep_stage { &mut before_last } else { &mut ys });
         }
         if s < n - 1 {
-            stats.rhs += 1;
-            if terms.is_none() {
-                stats.mechanics_terms += 1;
-            }
+            stats.count_rhs(terms);
             plant.derivative_into(if keep_stage { &before_last } else { &ys }, inputs, terms, &mut k[s - 1])?;
             continue;
         }
@@ -499,10 +505,7 @@ fn erk_step(
         // unit quaternions moves it by the quaternion's drift, O(tolerance), which
         // changes the error estimate by far less than the tolerance.
         normalize_quaternion(&mut ys);
-        stats.rhs += 1;
-        if terms.is_none() {
-            stats.mechanics_terms += 1;
-        }
+        stats.count_rhs(terms);
         plant.derivative_keeping(&ys, inputs, terms, last)?;
         let e: [f64; 7] = std::array::from_fn(|j| tab.e[j] * h);
         let rows: [&Flat; 7] = std::array::from_fn(|j| match j {

@@ -23,10 +23,10 @@
 
 use nalgebra::{Matrix6, Vector6};
 
-use super::super::{leg_lanes, set_leg_state, Flat, Inputs, MechanicsTerms, Plant, PlantError, StateDerivative, LEGS, N_LEGS, N_STATE, POSE, TWIST};
+use super::super::{leg_lanes, set_leg_state, Flat, Inputs, MechanicsTerms, Plant, PlantError, StateDerivative, LEGS, N_LEGS, N_STATE, TWIST};
 use super::{normalize_quaternion, weighted_sum, Stats};
 use crate::physics::hydraulics::LegState;
-use crate::physics::mechanics::{LegJacobian, PoseState};
+use crate::physics::mechanics::LegJacobian;
 
 /// A Rosenbrock-W method of four stages, in the (α, γ) form above.
 pub(super) struct WTableau {
@@ -135,9 +135,7 @@ pub(super) struct StiffPart {
 impl StiffPart {
     #[inline(always)]
     fn at(plant: &Plant, y: &Flat, terms: Option<&MechanicsTerms>) -> Result<Self, PlantError> {
-        let mut pose = [0.0; PoseState::COORDINATES];
-        pose.copy_from_slice(&y[POSE]);
-        let pose = PoseState::from_coordinates(&pose)?;
+        let (pose, twist) = super::super::pose_and_twist(y)?;
         let mut legs = LegJacobian::default();
         plant.joint_lanes.leg_jacobian_into(&pose, &mut legs)?;
         let pistons = legs.lengths.map(|l| l - plant.retracted_length);
@@ -146,7 +144,6 @@ impl StiffPart {
         for i in 0..N_LEGS {
             set_leg_state(&mut pressure, i, &LegState { x_v: 0.0, v_v: 0.0, p_a: slope_a[i], p_b: slope_b[i] });
         }
-        let twist = Vector6::from_column_slice(&y[TWIST]);
         // Only the legs in an end stop: there the piston is held at rest, the damping
         // (friction at rest + cushion) is stiff for as long as it stays pressed, and
         // explicit steps are set by its stability. A friction reversal in free motion
@@ -266,18 +263,12 @@ pub(super) fn plant_step(
         |r| factored.solve(r),
         #[inline(always)]
         |stage, rate| {
-            stats.rhs += 1;
-            if terms.is_none() {
-                stats.mechanics_terms += 1;
-            }
+            stats.count_rhs(terms);
             plant.derivative_into(stage, inputs, terms, rate)
         },
     )?;
     normalize_quaternion(&mut y1);
-    stats.rhs += 1;
-    if terms.is_none() {
-        stats.mechanics_terms += 1;
-    }
+    stats.count_rhs(terms);
     plant.derivative_keeping(&y1, inputs, terms, last)?;
     *err = estimate;
     Ok(Some(h * part.stiffest_rate()))
