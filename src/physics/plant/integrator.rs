@@ -124,9 +124,9 @@
 //!
 //! | scenario | µs / ms | instructions / ms | RHS / ms | rejected / s |
 //! |---|---|---|---|---|
-//! | roll test, closed loop | 7.59 → 3.87 → 2.79 | 77.7 k → 38.2 k → 24.5 k | 8.29 → 7.25 → 7.25 | 64 → 51 → 51 |
-//! | open-loop sines 2–5 Hz | 10.6 → 4.64 → 3.24 | 87.5 k → 44.6 k → 28.7 k | 10.0 → 9.0 → 9.0 | 158 → 133 → 133 |
-//! | valves slammed into the end stops | 48.4 → 10.6 → 3.24 | 362 k → 134 k → 24.1 k | 35.8 → 21.8 → 5.68 | 1477 → 1137 → 25 |
+//! | roll test, closed loop | 7.59 → 3.87 → 2.79 | 77.7 k → 38.2 k → 24.1 k | 8.29 → 7.25 → 7.25 | 64 → 51 → 51 |
+//! | open-loop sines 2–5 Hz | 10.6 → 4.64 → 3.24 | 87.5 k → 44.6 k → 28.2 k | 10.0 → 9.0 → 9.0 | 158 → 133 → 133 |
+//! | valves slammed into the end stops | 48.4 → 10.6 → 3.24 | 362 k → 134 k → 23.8 k | 35.8 → 21.8 → 5.68 | 1477 → 1137 → 25 |
 //! | force mode, static + 50 N at 5 Hz | 8.94 → 2.93 → 2.31 | 112 k → 37.3 k → 24.6 k | 7.8 → 4.2 → 4.2 | 57 → 43 → 43 |
 //!
 //! Where it came from, in the order it was done:
@@ -150,12 +150,14 @@
 //! - Bookkeeping: observing a step's end state from its last stage, one finiteness pass
 //!   per evaluation, the error norm a lane maximum, fewer copies.
 //!
-//! Where a roll-test millisecond goes now (24.5 k, `PROFILE=1 bash
+//! Where a roll-test millisecond went at 24.5 k (now 24.1 k; `PROFILE=1 bash
 //! scripts/callgrind_plant.sh roll`): the sub-step loop with everything inlined 17.3 k
 //! (7.25 right-hand sides, the stage sums, step control, the 13-body terms once),
 //! copies 1.5 k, the L D Lᵀ solves 1.0 k (a call: inlined into every right-hand side
 //! they cost more), the outputs and the FMI layer ≈ 2.2 k, `pow` of the step control
-//! 0.3 k.
+//! 0.3 k. (Force mode's 24.6 k is its AVX2 copy as of 6f71a92; valgrind 3.19 cannot
+//! decode an instruction LLVM now emits there, so `callgrind_plant.sh` counts its
+//! baseline copy since, 29.5 k, and says so.)
 //!
 //! What bounds it: the 2 µs target is not reached in the roll test (2.79 µs), the sines
 //! and the slam (3.24 µs); the floor of this design is ≈ 2.5 µs.
