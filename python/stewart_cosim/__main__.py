@@ -33,6 +33,7 @@ from .demo import trajectory_demo
 from .master import Master
 from .master import cleanup as master_cleanup
 from . import controllers as C
+from . import user_controllers as U
 from .paths import OUT_DIR, ROOT
 from .ssp import build_ssp, load_system
 from .ssp import cleanup as ssp_cleanup
@@ -44,8 +45,14 @@ def _args(argv):
         description=__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("--controller", action="append", choices=C.names(), metavar="NAME",
-                   help=f"controller to run: {', '.join(C.names())} (repeatable; default: all; the FMUs of modelDescription/ with the controllers' interface)")
+    p.add_argument("--controller", action="append", metavar="NAME",
+                   help=f"controller to run: {', '.join(C.names(strict=False))} or a --controller-fmu's name "
+                        "(repeatable; default: the project's, the FMUs of modelDescription/ with the controllers' "
+                        "interface, or only the --controller-fmu given)")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                   help="a parameter of the controllers run, checked against each FMU's declared range and "
+                        "variability (repeatable)")
+    U.add_options(p)
     p.add_argument("--dof", action="append", choices=list(X.DOFS) + ["all"], metavar="DOF",
                    help="test to run: surge, sway, heave, roll, pitch, yaw, or 'all' (the six at once); "
                         "repeatable; default: the six alone and all six at once. The sweep follows the DOFs chosen.")
@@ -68,7 +75,13 @@ def _args(argv):
     p.add_argument("--study-plants", type=int, default=8,
                    help="plants of the uncertainty study at the end of the report (default 8; 0: none; "
                         "`study --help` for the full study)")
-    return p.parse_args(argv)
+    args = p.parse_args(argv)
+    args.user_controllers = U.apply_options(args)
+    known = C.run_names()
+    for c in args.controller or []:
+        if c not in known:
+            p.error(f"--controller {c}: no such controller (known: {', '.join(known)}; your own: --controller-fmu PATH)")
+    return args
 
 
 def _timing_section(ssps: dict) -> tuple[str, dict]:
@@ -82,6 +95,8 @@ def _timing_section(ssps: dict) -> tuple[str, dict]:
     info = {}
     for ctrl in ssps:
         system = X.system_for(ctrl)
+        if any(str(c.model.fmiVersion).startswith("3.") for c in system.components.values()):
+            continue  # the split below is of FMI 2.0 calls
         run = X.single(ctrl, "heave", duration=2.0)
         params = {"trajectory": run.trajectory_parameters()}
         m = Master(system, 1e-3, record=X.RECORD, parameters=params)
@@ -157,7 +172,13 @@ def main(argv=None) -> int:
     out: pathlib.Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     wall0 = time.perf_counter()
-    controllers = args.controller or list(C.names())
+    # The user's controllers are the run's; the project's join them only when named.
+    controllers = args.controller or args.user_controllers or list(C.names())
+    ctrl_params = {}
+    if args.set:
+        from .study_cli import checked_sets
+
+        ctrl_params = {c: checked_sets(args.set, c) for c in controllers}
     tests = args.dof or (list(X.DOFS) + ["all"])
     slowest = min(X.PAPER[d][1] for d in (X.DOFS if "all" in tests else tests))
     need = X.RAMP_TIME + X.SETTLE + 1.0 / slowest
@@ -172,14 +193,23 @@ def main(argv=None) -> int:
     ssps, waiting = {}, []
     for ctrl in controllers:
         try:
-            ssps[ctrl] = build_ssp(ctrl)
+            ssps[ctrl] = X.ssp_file(ctrl) if U.get(ctrl) is not None else build_ssp(ctrl)
         except FileNotFoundError as e:
-            waiting.append(f"- {ctrl}: {e}")
-    # The whole loop as one FMU per controller, for tools that import a single FMU.
+            waiting.append(f"- {ctrl}: {e} (run `bash scripts/setup.sh`)")
+    # The whole loop as one FMU per controller, for tools that import a single FMU (a
+    # user's: under OUT/fmu/, nothing written into target/).
     from .loop_fmu import build_loop_fmu
-    loops = [build_loop_fmu(ctrl) for ctrl in ssps]
+    loops = [build_loop_fmu(ctrl) for ctrl in ssps if U.get(ctrl) is None]
+    for ctrl in [c for c in ssps if U.get(c) is not None]:
+        try:
+            loops.append(U.loop_fmu(ctrl, out / "fmu"))
+        except (RuntimeError, FileNotFoundError) as e:
+            print(f"stewart-cosim: no one-FMU loop of {ctrl}: {e}", file=sys.stderr)
     if loops:
         print(f"one-FMU loops: {', '.join(os.path.relpath(p, ROOT) for p in loops)}")
+    if args.set:
+        sections += ["Controller parameters set (`--set`): " + ", ".join(f"`{k} = {v!r}`" for k, v in
+                     U.parse_sets(args.set).items()) + ".", ""]
     if waiting:
         sections += ["## Waiting", "",
                      "The closed loop needs `StewartPlatform.fmu` and each controller's FMU in `target/fmu/`; "
@@ -199,6 +229,9 @@ def main(argv=None) -> int:
                 runs.append(X.all_six(ctrl, duration=args.duration))
         sweep_dofs = [d for d in tests if d != "all"] or list(X.DOFS)
         sweep_runs = [] if args.no_sweep else X.sweep(list(ssps), sweep_dofs, args.frequencies, args.sweep_scale)
+        for r in runs + sweep_runs:
+            if ctrl_params.get(r.controller):
+                r.parameters = {"controller": dict(ctrl_params[r.controller])}
         n_runs = len(runs) + len(sweep_runs)
         all_results = X.run_many(runs + sweep_runs, csv_dir=csv_dir, processes=args.processes,
                                  progress=not args.no_progress, scheduler=args.scheduler)
@@ -255,9 +288,10 @@ def main(argv=None) -> int:
             from .study import VARIANTS
             from .study_cli import study_section
 
-            variants = [v for v, (fmu, _) in VARIANTS.items() if fmu in ssps]
+            variants = [v for v, (fmu, _) in VARIANTS.items() if fmu in ssps] + [c for c in ssps if U.get(c)]
             md, _ = study_section(out / "study", args.study_plants, variants=variants, tests=tests,
-                                  scheduler=args.scheduler, workers=args.processes, progress=not args.no_progress)
+                                  scheduler=args.scheduler, workers=args.processes, progress=not args.no_progress,
+                                  controller_params={v: p for v, p in ctrl_params.items() if v in variants})
             for a, b in (("](study_", "](study/study_"), ("`runs/", "`study/runs/"),
                          ("`study.parquet`", "`study/study.parquet`")):
                 md = md.replace(a, b)

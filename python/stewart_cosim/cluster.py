@@ -14,6 +14,8 @@ folder (`local_ssp`). So a worker needs no shared file system and no FMU of its 
 only this Python package and the pinned packages of ``requirements.txt`` (start it from
 the ``.venv`` of a checkout of the same commit, e.g. ``.venv/bin/dask worker ...``).
 The FMUs' binaries must suit the workers' platform (the FMUs are built for this one).
+A user's controller (``--controller-fmu``) travels the same way: its SSP, packed from
+its path, and the task's controller parameters; a worker looks nothing up by name.
 
 Nothing lost: `map_tasks` hands each result to a callback as soon as it completes (the
 study writes it to disk there) and forgets it; a worker that dies mid-task has its task
@@ -71,8 +73,10 @@ class Shipment:
 
     def __init__(self, client, controllers, ssp_dir):
         self.items = {}
+        from .experiments import ssp_file
+
         for c in dict.fromkeys(controllers):
-            data = (pathlib.Path(ssp_dir) / f"stewart_{c}.ssp").read_bytes()
+            data = ssp_file(c, ssp_dir).read_bytes()
             digest = hashlib.sha256(data).hexdigest()
             [future] = client.scatter([data], broadcast=True, hash=False)
             self.items[c] = (future, digest)

@@ -5,7 +5,10 @@ A controller is not listed here by name. It is every FMU among the generated
 interface of docs/INTERFACE.md: the reference and measurement inputs ``pose_ref``,
 ``pose_ref_dot``, ``pose_ref_ddot``, ``length``, ``pA``, ``pB`` and the outputs ``u`` and
 ``length_ref``, each ``[1..6]``. So a new law packaged as an FMU with that interface is
-run, wired into the SSPs and drawn in the report without an edit here.
+run, wired into the SSPs and drawn in the report without an edit here. A file that
+cannot be read, or that means to be a controller and fails the check, is skipped with
+its reasons on stderr (never a crash of ``--help``). A user's own controller FMU is not
+added here: user_controllers.py adds it to one run.
 
 Order and colours (presentation only, the same on every machine): the three of the
 paper's comparison first, as the report always listed them (the baseline PDFC red, AFLC
@@ -19,43 +22,26 @@ from __future__ import annotations
 import functools
 import itertools
 import pathlib
-import xml.etree.ElementTree as ET
+import sys
 
-from . import paths
+from . import interface_check, paths
 
-# INTERFACE.md, the contract: what a controller reads and what it commands.
-REF_SIGNALS = ("pose_ref", "pose_ref_dot", "pose_ref_ddot")
-FEEDBACK_SIGNALS = ("length", "pA", "pB")
-COMMAND_SIGNALS = ("u", "length_ref")
-DOF_COUNT = 6
+# INTERFACE.md, the contract: what a controller reads and what it commands
+# (interface_check.py checks an FMU against it, with the reasons).
+from .interface_check import COMMAND_SIGNALS, DOF_COUNT, FEEDBACK_SIGNALS, REF_SIGNALS  # noqa: E402,F401
 
 KNOWN_COLORS = {"PDFC": "tab:red", "AFLC": "tab:blue", "TFL": "tab:green"}  # and their order
 # matplotlib's tab10 less the colours above and purple (the study's AFLC_TD).
 PALETTE = ("tab:orange", "tab:brown", "tab:pink", "tab:olive", "tab:cyan", "tab:gray")
 
 
-def _vector(signal: str) -> set[str]:
-    return {f"{signal}[{i}]" for i in range(1, DOF_COUNT + 1)}
-
-
-_INPUTS = set().union(*(_vector(s) for s in REF_SIGNALS + FEEDBACK_SIGNALS))
-_OUTPUTS = set().union(*(_vector(s) for s in COMMAND_SIGNALS))
-
-
 def is_controller(model_description: pathlib.Path) -> bool:
     """Whether the modelDescription.xml at this path has the controllers' interface."""
-    root = ET.parse(model_description).getroot()
-    by_causality: dict[str, set[str]] = {}
-    for v in root.iter("ScalarVariable"):
-        by_causality.setdefault(v.get("causality", "local"), set()).add(v.get("name"))
-    return _INPUTS <= by_causality.get("input", set()) and _OUTPUTS <= by_causality.get("output", set())
+    return interface_check.check(model_description).ok
 
 
-def _model_identifier(model_description: pathlib.Path) -> str:
-    cs = ET.parse(model_description).getroot().find("CoSimulation")
-    if cs is None:
-        raise ValueError(f"{model_description}: not a co-simulation FMU")
-    return cs.get("modelIdentifier")
+def _warn(message: str):
+    print(f"stewart-cosim: warning: {message}", file=sys.stderr)
 
 
 @functools.cache
@@ -65,14 +51,36 @@ def _names(folder: pathlib.Path) -> tuple[str, ...]:
         raise paths.RepositoryNotFound(
             f"no modelDescription/*.xml in {folder}: run from the repository's top folder, "
             "or set STEWART_ROOT to it")
-    found = sorted(_model_identifier(f) for f in files if is_controller(f))
+    found = []
+    for f in files:
+        itf = interface_check.check(f)
+        if itf.ok:
+            found.append(itf.model_identifier)
+        elif itf.model is None or interface_check.looks_like_controller(itf.model):
+            # A malformed file, or one that means to be a controller and is not: say why, go on.
+            _warn(f"skipped as a controller: {itf.report()}")
+    found.sort()
     return tuple([c for c in KNOWN_COLORS if c in found] + [c for c in found if c not in KNOWN_COLORS])
 
 
-def names(folder: pathlib.Path | None = None) -> tuple[str, ...]:
-    """Every controller's FMU name (its modelIdentifier, so target/fmu/<name>.fmu), in the
-    order above."""
-    return _names(pathlib.Path(folder or paths.MODEL_DESCRIPTIONS).resolve())
+def names(folder: pathlib.Path | None = None, strict: bool = True) -> tuple[str, ...]:
+    """The project's controllers: every controller's FMU name (its modelIdentifier, so
+    target/fmu/<name>.fmu), in the order above. `strict=False`: none, instead of
+    RepositoryNotFound, where there is no checkout (a Dask worker or scheduler started
+    elsewhere)."""
+    try:
+        return _names(pathlib.Path(folder or paths.MODEL_DESCRIPTIONS).resolve())
+    except paths.RepositoryNotFound:
+        if strict:
+            raise
+        return ()
+
+
+def run_names() -> tuple[str, ...]:
+    """The project's controllers and the user's registered for this run (user_controllers.py)."""
+    from . import user_controllers
+
+    return names(strict=False) + tuple(n for n in user_controllers.registered() if n not in names(strict=False))
 
 
 def colors(controllers=None) -> dict[str, str]:

@@ -135,10 +135,21 @@ def sweep(controllers, dofs=DOFS, frequencies=SWEEP_FREQUENCIES, scale: float = 
 _SYSTEMS: dict = {}
 
 
+def ssp_file(controller: str, ssp_dir=SSP_DIR) -> pathlib.Path:
+    """The SSP of `controller`: a user's registered controller (user_controllers.py)
+    has its own, packed from its FMU's path; else ssp_dir/stewart_<controller>.ssp."""
+    from . import user_controllers
+
+    if pathlib.Path(ssp_dir) == pathlib.Path(SSP_DIR) and user_controllers.get(controller) is not None:
+        return user_controllers.ssp_path(controller)
+    return pathlib.Path(ssp_dir) / f"stewart_{controller}.ssp"
+
+
 def system_for(controller: str, ssp_dir=SSP_DIR):
-    key = (controller, str(ssp_dir))
+    path = ssp_file(controller, ssp_dir)
+    key = (controller, str(path), path.stat().st_mtime_ns if path.is_file() else 0)
     if key not in _SYSTEMS:
-        _SYSTEMS[key] = load_system(pathlib.Path(ssp_dir) / f"stewart_{controller}.ssp")
+        _SYSTEMS[key] = load_system(path)
     return _SYSTEMS[key]
 
 
@@ -187,6 +198,19 @@ def analyse(run: Run, res, u_max: float) -> list[dict]:
     return rows
 
 
+def _to_si(res, system):
+    """The recorded signals in SI units: a controller's declared in another unit of the
+    same base unit (mm) are converted, as on its connections (ssp.Connection)."""
+    from .ssp import _unit
+
+    for column, i in res.index.items():
+        comp, _, var = column.partition(".")
+        c = system.components.get(comp)
+        u = _unit(c, var) if c is not None and var in c.variables else None
+        if u is not None and u[1] is not None and (u[2], u[3]) != (1.0, 0.0):
+            res.data[:, i] = u[2] * res.data[:, i] + u[3]
+
+
 def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False, table: bool = False) -> dict:
     """Simulate and analyse `run`; `table`: also return the CSV's columns (for a client
     that writes the CSV files of runs made elsewhere)."""
@@ -196,6 +220,7 @@ def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False, table
         params.setdefault(comp, {}).update(values)
     master = Master(system, 1e-3, order=run.order, record=RECORD, parameters=params)
     res = master.run(run.duration, timing=timing)
+    _to_si(res, system)
     u_max = float(system.components["platform"].variables["u_max"].start) \
         if "u_max" in system.components["platform"].variables else 10.0
     out = {"run": asdict(run), "name": run.name, "rows": analyse(run, res, u_max),

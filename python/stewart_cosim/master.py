@@ -202,6 +202,15 @@ def _raw(dll, name, argtypes):
     return f
 
 
+def make_instance(comp, instance_name: str):
+    """The instance of one component: FMI 2.0 here, FMI 3.0 through fmi3_adapter.py."""
+    if str(comp.model.fmiVersion).startswith("3."):
+        from .fmi3_adapter import Instance3
+
+        return Instance3(comp, instance_name)
+    return Instance(comp, instance_name)
+
+
 class Instance:
     def __init__(self, comp, instance_name: str):
         self.comp = comp
@@ -322,6 +331,8 @@ class Link:
 
     column: int
     value_reference: int
+    factor: float = 1.0  # the input = factor * the output + offset (units: ssp.Connection)
+    offset: float = 0.0
 
 
 class Slot:
@@ -335,7 +346,7 @@ class Slot:
     # Slots: the loop reads these attributes several times per step.
     __slots__ = ("name", "instance", "feedthrough", "outputs", "first_column", "links", "c", "get_real",
                  "set_real", "step", "bus", "row_bytes", "n_outputs", "output_vrs", "output_base", "n_inputs",
-                 "input_vrs", "input_base", "gather", "buffer", "buffer_address")
+                 "input_vrs", "input_base", "gather", "buffer", "buffer_address", "scale", "shift")
 
     def __init__(self, name: str, instance: Instance, outputs: list[str]):
         self.name = name
@@ -360,9 +371,14 @@ class Slot:
         self.n_inputs = len(columns)
         self.input_vrs = (c_uint * self.n_inputs)(*[link.value_reference for link in self.links])
         self.gather = None
+        self.scale = self.shift = None
         self.input_base = bus.ctypes.data + (columns[0] * _DOUBLE if columns else 0)
         contiguous = not columns or columns == list(range(columns[0], columns[0] + len(columns)))
-        if not contiguous:
+        converted = any((link.factor, link.offset) != (1.0, 0.0) for link in self.links)
+        if converted:  # units converted on the way in: gathered, scaled, shifted
+            self.scale = np.array([link.factor for link in self.links])
+            self.shift = np.array([link.offset for link in self.links])
+        if not contiguous or converted:
             self.gather = np.array(columns, dtype=np.intp)
             self.buffer = np.zeros(len(columns))
             self.buffer_address = self.buffer.ctypes.data
@@ -376,6 +392,9 @@ class Slot:
         if self.gather is None:
             return self.set_real(self.c, self.input_vrs, self.n_inputs, self.input_base + k * self.row_bytes)
         np.take(self.bus[k], self.gather, out=self.buffer)
+        if self.scale is not None:
+            self.buffer *= self.scale
+            self.buffer += self.shift
         return self.set_real(self.c, self.input_vrs, self.n_inputs, self.buffer_address)
 
     def do_step(self, t: float, h: float) -> int:
@@ -426,7 +445,7 @@ class Master:
                 outs[k.start_element].append(k.start_connector)
         if record == "all_outputs":
             record = {
-                n: [v.name for v in c.model.modelVariables if v.causality == "output" and v.type == "Real"]
+                n: [v.name for v in c.variables.values() if v.causality == "output" and v.type == "Real"]
                 for n, c in comps.items()
             }
         for n, names in (record or {}).items():
@@ -506,7 +525,8 @@ class Master:
         for k in self.system.connections:
             end = slots[k.end_element]
             end.links.append(Link(column_of[(k.start_element, k.start_connector)],
-                                  end.instance.comp.variables[k.end_connector].valueReference))
+                                  end.instance.comp.variables[k.end_connector].valueReference,
+                                  getattr(k, "factor", 1.0), getattr(k, "offset", 0.0)))
         return columns
 
     # -- running ----------------------------------------------------------------------
@@ -575,7 +595,7 @@ class Master:
         slots: dict[str, Slot] = {}
         try:
             for n, comp in system.components.items():
-                slots[n] = Slot(n, Instance(comp, n), self.outputs[n])
+                slots[n] = Slot(n, make_instance(comp, n), self.outputs[n])
             sequence = self._stepping_order(slots)
             columns = self._lay_out_bus(slots, sequence)
             calls = self._exchange_calls(sequence)

@@ -18,7 +18,16 @@ from .metrics import ANGULAR, LINEAR  # noqa: E402
 
 # Every controller (controllers.py: the FMUs with the controllers' interface), in its
 # order, with its colour.
-COLORS = controllers.colors()
+COLORS = controllers.colors(controllers.names(strict=False))
+
+
+def colors_of(names) -> dict:
+    """{controller: colour} of the controllers in `names` (a run's, with a user's own
+    controllers after the project's, each with the next free colour), in that order."""
+    names = set(names)
+    known = controllers.run_names()
+    ordered = [c for c in known if c in names] + sorted(c for c in names if c not in known)
+    return controllers.colors(ordered)
 
 
 
@@ -51,6 +60,7 @@ def fig4(results: list[dict], out: pathlib.Path, test: str = "single", last: flo
 
     test="single": panel j shows the run that drives DOF j alone; "all": the all-six run."""
     fig, axes = plt.subplots(3, 2, figsize=(11, 9))
+    colors = colors_of(r["run"]["controller"] for r in results)
     for j, ax in enumerate(axes.T.flatten()):
         scale, u = unit(j)
         ref_drawn = False
@@ -65,7 +75,7 @@ def fig4(results: list[dict], out: pathlib.Path, test: str = "single", last: flo
             if not ref_drawn:
                 ax.plot(t[sel], scale * r["ref"][sel, j], "k--", lw=1.5, label="reference")
                 ref_drawn = True
-            ax.plot(t[sel], scale * r["pose"][sel, j], color=COLORS.get(run["controller"]), lw=1.1,
+            ax.plot(t[sel], scale * r["pose"][sel, j], color=colors.get(run["controller"]), lw=1.1,
                     label=run["controller"])
         a, f = PAPER[DOFS[j]]
         lim = 2.0 * a * scale
@@ -90,6 +100,7 @@ def fig4(results: list[dict], out: pathlib.Path, test: str = "single", last: flo
 
 def bode(rows: list[dict], out: pathlib.Path) -> pathlib.Path:
     fig, axes = plt.subplots(2, 6, figsize=(18, 6.5), sharex=True)
+    COLORS = colors_of(r["controller"] for r in rows)  # noqa: N806 (this figure's)
     for j, dof in enumerate(DOFS):
         for ctrl in COLORS:
             pts = sorted((r["frequency"], r["gain_db"], r["lag_deg"], r["saturation_s"], steady(r)) for r in rows
@@ -144,7 +155,7 @@ def _steady(r) -> str:
 
 def maxima(rows: list[dict]) -> dict:
     out = {}
-    for ctrl in sorted({r["controller"] for r in rows}, key=list(COLORS).index):
+    for ctrl in colors_of(r["controller"] for r in rows):
         single = [r for r in rows if r["controller"] == ctrl and r["kind"] == "paper" and r["test"] != "all"]
         lin = [r for r in single if DOFS.index(r["dof"]) in LINEAR]
         ang = [r for r in single if DOFS.index(r["dof"]) in ANGULAR]
@@ -223,7 +234,7 @@ def sweep_summary(rows: list[dict]) -> str:
     pick = [f for f in (1.0, 3.0, 5.0, 10.0) if f in freqs]
     lines = ["| controller | DOF | −3 dB at [Hz] | " + " | ".join(f"{f:g} Hz: dB / lag" for f in pick)
              + " | saturated at [Hz] |", "|---|---|---|" + "---|" * len(pick) + "---|"]
-    for ctrl in [c for c in COLORS if any(r["controller"] == c for r in rows)]:
+    for ctrl in colors_of(r["controller"] for r in rows):
         for dof in DOFS:
             rs = sorted((r for r in rows if r["controller"] == ctrl and r["dof"] == dof), key=lambda r: r["frequency"])
             if not rs:

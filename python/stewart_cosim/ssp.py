@@ -21,7 +21,8 @@ with ``SystemStructure.ssd`` and the FMUs under ``resources/``.
 ``load_system`` reads an ``.ssp`` (zip), an unpacked directory (``SystemStructure.ssd`` plus
 the ``resources/`` it names) or a bare ``.ssd`` file (sources resolved relative to its
 folder, or to ``fmu_dir`` when given). ``replace={"controller": "resources/PDFC.fmu"}``
-swaps a component's source (a path inside the SSP, or a path to an FMU file).
+swaps a component's source: a path to an FMU file (relative: to the working directory),
+or else a path inside the SSP.
 """
 
 from __future__ import annotations
@@ -195,13 +196,18 @@ def build_ssp(
     fmu_dir: pathlib.Path = FMU_DIR,
     ssd_text: str | None = None,
     filename: str | None = None,
+    controller_fmu: pathlib.Path | None = None,
     **render_kwargs,
 ) -> pathlib.Path:
     """Pack target/ssp/stewart_<controller>.ssp: SystemStructure.ssd + resources/*.fmu.
 
     The SSD is the checked-in template ``ssp/stewart.ssd`` with the controller's source
-    swapped, unless `ssd_text` or render arguments are given. Raises FileNotFoundError
-    naming the FMU when one is not packaged yet."""
+    swapped, unless `ssd_text` or render arguments are given. `controller_fmu`: the
+    controller's FMU file, wherever it is (a user's: packed from that path as
+    ``resources/<controller>.fmu``); else ``fmu_dir/<controller>.fmu``. Raises
+    FileNotFoundError naming the FMU when one is not packaged yet. An SSP already there
+    with the same SSD and the same FMU contents is left as it is; one whose FMUs
+    changed is packed again."""
     out_dir = pathlib.Path(out_dir)
     if ssd_text is None:
         if render_kwargs or not TEMPLATE.is_file():
@@ -210,20 +216,59 @@ def build_ssp(
             ssd_text = set_source(TEMPLATE.read_text(), "controller", f"resources/{controller}.fmu",
                                   name=f"stewart_{controller}")
     root = etree.fromstring(ssd_text.encode())
-    sources = [c.get("source") for c in root.iterfind(".//ssd:Component", NS)]
-    missing = [pathlib.Path(src).name for src in sources if not (pathlib.Path(fmu_dir) / pathlib.Path(src).name).is_file()]
+    sources = {}
+    for c in root.iterfind(".//ssd:Component", NS):
+        src = c.get("source")
+        if c.get("name") == "controller" and controller_fmu is not None:
+            sources[src] = pathlib.Path(controller_fmu)
+        else:
+            sources.setdefault(src, pathlib.Path(fmu_dir) / pathlib.Path(src).name)
+    missing = [str(f) if f.parent != pathlib.Path(fmu_dir) else f.name for f in sources.values() if not f.is_file()]
     if missing:
         raise FileNotFoundError(
-            f"{', '.join(missing)} not in {fmu_dir} (run `bash scripts/setup.sh` once merged)")
+            f"{', '.join(missing)} not in {fmu_dir}" if controller_fmu is None else f"{', '.join(missing)}: no such file")
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / (filename or f"stewart_{controller}.ssp")
-    tmp = path.with_suffix(".tmp")
+    if _same_content(path, ssd_text, sources):
+        return path
+    tmp = path.with_suffix(f".tmp{os.getpid()}")
     with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", ssd_text)
-        for src in sorted(set(sources)):
-            z.write(pathlib.Path(fmu_dir) / pathlib.Path(src).name, src, compress_type=zipfile.ZIP_STORED)
+        for src in sorted(sources):
+            z.write(sources[src], src, compress_type=zipfile.ZIP_STORED)
     os.replace(tmp, path)
     return path
+
+
+def _crc32(path: pathlib.Path) -> int:
+    import zlib
+
+    crc = 0
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            crc = zlib.crc32(block, crc)
+    return crc
+
+
+def _same_content(ssp: pathlib.Path, ssd_text: str, sources: dict) -> bool:
+    """Whether the SSP at `ssp` holds this SSD and these FMUs, byte for byte (CRC-32 and
+    size of each member: a rebuilt FMU, even with an old mtime, is noticed)."""
+    if not ssp.is_file():
+        return False
+    try:
+        with zipfile.ZipFile(ssp) as z:
+            members = {i.filename: i for i in z.infolist()}
+            if set(members) != {"SystemStructure.ssd", *sources}:
+                return False
+            if z.read("SystemStructure.ssd").decode() != ssd_text:
+                return False
+            for src, f in sources.items():
+                info = members[src]
+                if info.file_size != f.stat().st_size or info.CRC != _crc32(f):
+                    return False
+    except (zipfile.BadZipFile, OSError, KeyError):
+        return False
+    return True
 
 
 def build_all(out_dir: pathlib.Path = SSP_DIR, fmu_dir: pathlib.Path = FMU_DIR) -> dict[str, pathlib.Path]:
@@ -257,6 +302,10 @@ class Connection:
     start_connector: str
     end_element: str
     end_connector: str
+    # end value = factor * start value + offset: the two FMUs' units of one base unit
+    # (mm against m), from their UnitDefinitions (`validate`).
+    factor: float = 1.0
+    offset: float = 0.0
 
     def __str__(self) -> str:
         return f"{self.start_element}.{self.start_connector} -> {self.end_element}.{self.end_connector}"
@@ -357,10 +406,14 @@ def load_system(
         name = c.get("name")
         if name in components:
             raise SSPError(f"{path}: two components named {name!r}")
-        source = replace.pop(name, c.get("source"))
+        replaced = name in replace
+        source = str(replace.pop(name)) if replaced else c.get("source")
         if c.get("type", FMU_TYPE) != FMU_TYPE:
             raise SSPError(f"component {name!r}: type {c.get('type')!r} is not an FMU")
         candidates = [pathlib.Path(source)] if pathlib.Path(source).is_absolute() else []
+        if replaced and not pathlib.Path(source).is_absolute():
+            # A path the caller gives is the caller's: the working directory's, then the SSP's.
+            candidates.append(pathlib.Path.cwd() / source)
         candidates.append(base / source)
         if fmu_dir is not None:
             candidates.append(pathlib.Path(fmu_dir) / pathlib.Path(source).name)
@@ -377,9 +430,13 @@ def load_system(
         md = read_model_description(str(fmu))
         if md.coSimulation is None:
             raise SSPError(f"component {name!r}: {fmu.name} is not a co-simulation FMU")
-        components[name] = Component(
-            name, source, fmu, params, connectors, md, {v.name: v for v in md.modelVariables}
-        )
+        if str(md.fmiVersion).startswith("3."):  # arrays addressed as x[k] (fmi3_adapter.py)
+            from .fmi3_adapter import element_variables
+
+            variables = element_variables(md)
+        else:
+            variables = {v.name: v for v in md.modelVariables}
+        components[name] = Component(name, source, fmu, params, connectors, md, variables)
     if replace:
         raise SSPError(f"cannot replace {', '.join(map(repr, replace))}: no such component (components: {', '.join(components)})")
 
@@ -426,6 +483,7 @@ def validate(system: System) -> None:
                 raise SSPError(f"connection {conn}: {elem}.{var} is {v.type}, only Real connections are supported")
             if c.connectors and var not in c.connectors:
                 raise SSPError(f"connection {conn}: component {elem!r} declares no connector {var!r}")
+        conn.factor, conn.offset = _conversion(conn, comps[conn.start_element], comps[conn.end_element])
         key = (conn.end_element, conn.end_connector)
         if key in fed:
             raise SSPError(f"input {key[0]}.{key[1]} is fed twice: by {fed[key]} and by {conn}")
@@ -437,8 +495,42 @@ def validate(system: System) -> None:
             v = c.variables[pname]
             if v.causality not in ("parameter", "input", "structuralParameter") or v.variability == "constant":
                 raise SSPError(f"component {c.name!r}: {pname!r} is {v.causality}/{v.variability}, not settable")
-        for v in c.model.modelVariables:
+        for v in c.variables.values():
             if v.causality == "input" and (c.name, v.name) not in fed and v.name not in c.parameters:
                 raise SSPError(
                     f"input {c.name}.{v.name} ({c.fmu.name}) is neither connected nor bound to a value"
                 )
+
+
+_BASE_KEYS = ("kg", "m", "s", "A", "K", "mol", "cd", "rad")
+
+
+def _unit(comp: Component, var: str):
+    """(unit name, base-unit exponents or None, factor, offset) of comp.var."""
+    v = comp.variables[var]
+    name = v.unit or (v.declaredType.unit if getattr(v, "declaredType", None) is not None else None)
+    if not name:
+        return None
+    u = next((u for u in (comp.model.unitDefinitions or []) if u.name == name), None)
+    base = getattr(u, "baseUnit", None) if u is not None else None
+    if base is None:
+        return name, None, 1.0, 0.0
+    return (name, tuple(int(getattr(base, k, 0) or 0) for k in _BASE_KEYS),
+            float(getattr(base, "factor", 1.0) or 1.0), float(getattr(base, "offset", 0.0) or 0.0))
+
+
+def _conversion(conn: Connection, start: Component, end: Component) -> tuple[float, float]:
+    """(factor, offset) from the start's unit to the end's: 1, 0 when either declares no
+    unit or both the same; a unit of the same base unit is converted (mm -> m); units
+    of different base units, or a differing unit without a definition, are refused."""
+    a, b = _unit(start, conn.start_connector), _unit(end, conn.end_connector)
+    if a is None or b is None or a[0] == b[0]:
+        return 1.0, 0.0
+    if a[1] is None or b[1] is None:
+        undefined = a[0] if a[1] is None else b[0]
+        raise SSPError(f"connection {conn}: `{a[0]}` into `{b[0]}`, and `{undefined}` declares no base unit: "
+                       "declare it with its BaseUnit (and factor), or use the other side's unit")
+    if a[1] != b[1]:
+        raise SSPError(f"connection {conn}: `{a[0]}` into `{b[0]}`: not the same base unit, they cannot be connected")
+    (_, _, fa, oa), (_, _, fb, ob) = a, b
+    return fa / fb, (oa - ob) / fb

@@ -35,13 +35,66 @@ NOMINAL_SEED = -1
 # Controller variants: (FMU, parameters set on it): every controller as packaged
 # (controllers.py finds them), and after AFLC, AFLC_TD: AFLC with the time-delay
 # estimate of H (H_form = 1) instead of eq (25).
+# A user's controller (user_controllers.py) is a variant of its own for the run that
+# registers it (`variant`, `variants`), never one of these defaults. On a Dask worker or
+# scheduler started outside a checkout this is empty: tasks carry their FMU and
+# parameters (`run_case`), nothing is looked up by name there.
 VARIANTS = {}
-for _c in controllers.names():
+for _c in controllers.names(strict=False):
     VARIANTS[_c] = (_c, {})
     if _c == "AFLC":
         VARIANTS["AFLC_TD"] = ("AFLC", {"H_form": 1})
 # The colour of each variant in the study's figures: a controller's own, AFLC_TD purple.
-VARIANT_COLORS = {v: {**controllers.colors(), "AFLC_TD": "tab:purple"}[v] for v in VARIANTS}
+VARIANT_COLORS = {v: {**controllers.colors(controllers.names(strict=False)), "AFLC_TD": "tab:purple"}[v]
+                  for v in VARIANTS}
+
+
+def variants() -> dict:
+    """The project's variants and, after them, the user's controllers of this run."""
+    from . import user_controllers
+
+    return {**VARIANTS, **{n: (n, {}) for n in user_controllers.registered() if n not in VARIANTS}}
+
+
+def variant(name: str) -> tuple:
+    """(FMU name, fixed parameters) of a variant; a clear error for an unknown one."""
+    known = variants()
+    if name not in known:
+        raise SystemExit(f"no controller variant {name!r} (known: {', '.join(known)}; a controller FMU of "
+                         "your own: --controller-fmu PATH)")
+    return known[name]
+
+
+def variant_colors(names) -> dict:
+    """{variant: colour}: the project's own, then the user's from the palette."""
+    free = iter(controllers.colors([n for n in names if n not in VARIANT_COLORS]).values())
+    return {n: VARIANT_COLORS[n] if n in VARIANT_COLORS else next(free) for n in names}
+
+
+def fmu_file(fmu: str) -> pathlib.Path:
+    """The FMU file behind a controller name: a registered user's, or target/fmu/<fmu>.fmu."""
+    from . import user_controllers
+    from .ssp import FMU_DIR
+
+    user = user_controllers.get(fmu)
+    return user.path if user is not None else pathlib.Path(FMU_DIR) / f"{fmu}.fmu"
+
+
+def case_key(spec: tuple, controller_params: dict | None, duration: float) -> str:
+    """What a stored case's result depends on besides plant and test: the controller
+    FMU's SHA-256 (a rebuilt FMU never reuses old results), its fixed and set
+    parameters and the run length. 16 hex digits of their SHA-256."""
+    import hashlib
+    import json
+
+    from .user_controllers import sha256
+
+    fmu, fixed = spec
+    path = fmu_file(fmu)
+    digest = sha256(path) if path.is_file() else "missing"
+    text = json.dumps({"fmu": digest, "fixed": fixed, "set": controller_params or {}, "duration": float(duration)},
+                      sort_keys=True, default=repr)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
 TESTS = tuple(X.DOFS) + ("all",)
 
 # Sensor noise of a noisy plant (half of them): LVDT and pressure transducers.
@@ -136,9 +189,10 @@ def draw(seed: int, base: dict | None = None) -> tuple[dict, dict]:
 
 
 def case_run(seed: int, variant: str, test: str, controller_params: dict | None = None,
-             duration: float = X.PAPER_DURATION, base: dict | None = None) -> X.Run:
-    """The run of one case: plant `seed`, controller `variant` (plus `controller_params`)."""
-    fmu, fixed = VARIANTS[variant]
+             duration: float = X.PAPER_DURATION, base: dict | None = None, spec: tuple | None = None) -> X.Run:
+    """The run of one case: plant `seed`, controller `variant` (plus `controller_params`);
+    `spec` = (FMU name, fixed parameters) of the variant, looked up here when not given."""
+    fmu, fixed = spec if spec is not None else globals()["variant"](variant)
     plant, _ = draw(seed, base)
     ctrl = dict(fixed, **(controller_params or {}))
     run = X.all_six(fmu, duration=duration) if test == "all" else X.single(fmu, test, duration=duration)
@@ -149,7 +203,13 @@ def case_run(seed: int, variant: str, test: str, controller_params: dict | None 
 
 def rerun_command(seed: int, variant: str, test: str, controller_params: dict | None = None,
                   duration: float = X.PAPER_DURATION) -> str:
+    from . import user_controllers
+
     extra = "".join(f" --set {k}={v!r}" for k, v in sorted((controller_params or {}).items()))
+    user = user_controllers.get(globals()["variant"](variant)[0]) if variant not in VARIANTS else None
+    if user is not None:
+        extra += f" --controller-fmu {user.path}" + (f" --name {user.name}"
+                                                     if user.name != user.interface.model_identifier else "")
     if duration != X.PAPER_DURATION:
         extra += f" --duration {duration:g}"
     return f"bash scripts/main.sh study --rerun {seed} --variant {variant} --test {test}{extra}"
@@ -160,15 +220,16 @@ def rerun_command(seed: int, variant: str, test: str, controller_params: dict | 
 METRICS = ("gain_db", "lag_deg", "err_rms", "err_peak", "saturation_s", "growth")
 
 
-def run_case(seed, variant, test, controller_params, duration, base, ssp, digest):
+def run_case(seed, variant, test, controller_params, duration, base, ssp, digest, spec=None, key=""):
     """One case on a Dask worker (or here): its rows, one per analysed DOF. A run the
     FMUs refuse to finish (the plant ran away) gives rows marked unstable with the
-    message, not an exception."""
+    message, not an exception. The task carries everything: the SSP's bytes, `spec`
+    (FMU name, fixed parameters) and the store `key`."""
     from . import cluster
     from .master import SimulationError
     from .report import steady
 
-    run = case_run(seed, variant, test, controller_params, duration, base)
+    run = case_run(seed, variant, test, controller_params, duration, base, spec)
     folder = cluster.local_ssp(run.controller, ssp, digest) if ssp is not None else X.SSP_DIR
     cpu0, wall0 = time.process_time(), time.perf_counter()
     try:
@@ -181,7 +242,8 @@ def run_case(seed, variant, test, controller_params, duration, base, ssp, digest
     _, drawn = draw(seed, base)
     out = []
     for r in rows:
-        row = {"seed": int(seed), "variant": variant, "test": test, "dof": r["dof"], "duration": run.duration}
+        row = {"seed": int(seed), "variant": variant, "test": test, "dof": r["dof"], "duration": run.duration,
+               "key": key}
         row.update({k: float(r[k]) for k in METRICS})
         row["steady"] = bool(not error and steady(r))
         row["error"] = error
@@ -214,8 +276,8 @@ class Store:
         path.write_text(json.dumps(settings))
 
     @staticmethod
-    def name(seed, variant, test) -> str:
-        return f"{variant}__{test}__{seed}.parquet"
+    def name(seed, variant, test, key="") -> str:
+        return f"{variant}__{test}__{seed}" + (f"__{key}" if key else "") + ".parquet"
 
     def done(self) -> set:
         return {p.name for p in self.folder.glob("*.parquet")}
@@ -225,7 +287,7 @@ class Store:
         import pyarrow.parquet as pq
 
         r = rows[0]
-        path = self.folder / self.name(r["seed"], r["variant"], r["test"])
+        path = self.folder / self.name(r["seed"], r["variant"], r["test"], r.get("key", ""))
         tmp = path.with_suffix(f".tmp{os.getpid()}")
         pq.write_table(pa.Table.from_pylist(rows), tmp)
         os.replace(tmp, path)
@@ -254,17 +316,29 @@ def cases(seeds, variants, tests) -> list[tuple]:
     return [(s, v, t) for v in variants for t in tests for s in seeds]
 
 
+def keys(variant_names, duration=X.PAPER_DURATION, controller_params=None) -> dict:
+    """{variant: store key} (`case_key`) of each variant as its FMU is now, with the
+    parameters set on it ({variant: {name: value}})."""
+    params = controller_params or {}
+    return {v: case_key(variant(v), params.get(v), duration) for v in variant_names}
+
+
 def run_study(folder, seeds, variants=tuple(VARIANTS), tests=TESTS, scheduler=None, workers=None,
-              progress=True, duration=X.PAPER_DURATION, limit=None, client=None, sample_rss_every=0):
+              progress=True, duration=X.PAPER_DURATION, limit=None, client=None, sample_rss_every=0,
+              controller_params=None):
     """Run every case not yet in the store at `folder`; returns a summary dict.
-    `limit`: stop submitting after that many new cases (used to test resuming)."""
+    A case is stored under its key (`case_key`): an FMU rebuilt since, or other
+    parameters, is a case not yet stored. `limit`: stop submitting after that many new
+    cases (used to test resuming)."""
     from . import cluster
     from .ssp import SSP_DIR, build_ssp
 
     store = Store(folder)
     store.check_settings({"duration": float(duration)})
     done = store.done()
-    todo = [c for c in cases(seeds, variants, tests) if Store.name(*c) not in done]
+    params = controller_params or {}
+    key = keys(variants, duration, params)
+    todo = [c for c in cases(seeds, variants, tests) if Store.name(*c, key[c[1]]) not in done]
     if limit is not None:
         todo = todo[:limit]
     summary = {"cases": len(cases(seeds, variants, tests)), "skipped": len(cases(seeds, variants, tests)) - len(todo),
@@ -272,14 +346,17 @@ def run_study(folder, seeds, variants=tuple(VARIANTS), tests=TESTS, scheduler=No
     if not todo:
         return summary
     base = nominal()
-    fmus = sorted({VARIANTS[v][0] for v in variants})
-    for f in fmus:
-        if not (SSP_DIR / f"stewart_{f}.ssp").is_file():
+    fmus = sorted({variant(v)[0] for v in variants})
+    from . import user_controllers
+
+    for f in fmus:  # packed again when an FMU changed (a user's: from its own path)
+        if user_controllers.get(f) is None:
             build_ssp(f)
     ctx = cluster.connect(scheduler, workers) if client is None else contextlib.nullcontext(client)
     with ctx as cl:
         shipment = cluster.Shipment(cl, fmus, SSP_DIR)
-        items = [(s, v, t, None, duration, base, *shipment[VARIANTS[v][0]]) for s, v, t in todo]
+        items = [(s, v, t, params.get(v), duration, base, *shipment[variant(v)[0]], variant(v), key[v])
+                 for s, v, t in todo]
 
         def keep(i, rows):
             store.write(rows)

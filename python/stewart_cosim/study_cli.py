@@ -13,6 +13,7 @@ import time
 
 from . import experiments as X
 from . import study as S
+from . import user_controllers as U
 from .paths import OUT_DIR
 
 FIRST_SEED = 1000  # the study's plants: seeds 1000, 1001, … (tuning trains on 1, 2, …)
@@ -35,8 +36,9 @@ def _study_args(argv):
     )
     p.add_argument("--plants", type=int, default=50, help="plants drawn (default 50), besides the nominal one")
     p.add_argument("--first-seed", type=int, default=FIRST_SEED, help=f"seed of the first plant (default {FIRST_SEED})")
-    p.add_argument("--variant", action="append", choices=list(S.VARIANTS),
-                   help="controller variant (repeatable; default all: " + ", ".join(S.VARIANTS) + ")")
+    p.add_argument("--variant", action="append", metavar="VARIANT",
+                   help="controller variant (repeatable; default all: " + ", ".join(S.VARIANTS) +
+                        ", and the --controller-fmu given)")
     p.add_argument("--test", action="append", choices=list(S.TESTS),
                    help="test (repeatable; default the six DOFs alone and 'all')")
     p.add_argument("--out", type=pathlib.Path, default=OUT_DIR / "study", help="folder (default out/study)")
@@ -45,9 +47,48 @@ def _study_args(argv):
     p.add_argument("--fresh", action="store_true", help="discard the stored results first (default: resume)")
     p.add_argument("--rerun", type=int, metavar="SEED", help="rerun one case: plant SEED, --variant, --test")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                   help="with --rerun: a controller parameter (repeatable)")
+                   help="a controller parameter, checked against the FMU's declared range (repeatable; with "
+                        "--rerun, or with one --variant)")
+    U.add_options(p)
     _cluster_options(p)
-    return p.parse_args(argv)
+    args = p.parse_args(argv)
+    return _with_user_controllers(p, args)
+
+
+def _with_user_controllers(p, args):
+    """Register the user's controllers of the options; check --variant names."""
+    args.user_controllers = U.apply_options(args)
+    if args.variant:
+        known = S.variants()
+        for v in args.variant:
+            if v not in known:
+                p.error(f"--variant {v}: no such variant (known: {', '.join(known)}; your own: --controller-fmu PATH)")
+    return args
+
+
+def checked_sets(items, variant: str) -> dict:
+    """--set NAME=VALUE items of `variant`'s controller, checked against its FMU: every
+    problem at once, as a SystemExit."""
+    from . import interface_check
+
+    try:
+        values = U.parse_sets(items)
+    except U.ControllerError as e:
+        raise SystemExit(f"stewart-cosim: {e}") from None
+    if not values:
+        return {}
+    fmu, _ = S.variant(variant)
+    user = U.get(fmu)
+    path = S.fmu_file(fmu)
+    if user is None and not path.is_file():  # not packaged yet: its checked-in description
+        from .paths import MODEL_DESCRIPTIONS
+
+        path = MODEL_DESCRIPTIONS / f"{fmu}.xml"
+    itf = user.interface if user is not None else interface_check.check(path)
+    problems = U.parameter_problems(values, itf, f"{variant} ({S.fmu_file(fmu).name})")
+    if problems:
+        raise SystemExit("stewart-cosim: " + "\n".join(problems))
+    return values
 
 
 def record_case(seed: int, variant: str, test: str, csv: pathlib.Path, controller_params: dict | None = None,
@@ -84,14 +125,14 @@ def rerun(args) -> int:
     from .ssp import build_ssp
 
     variant, test = args.variant[0], args.test[0]
-    ctrl = {}
-    for item in args.set:
-        name, _, value = item.partition("=")
-        ctrl[name] = int(value) if value.lstrip("-").isdigit() else float(value)
-    build_ssp(S.VARIANTS[variant][0])
+    ctrl = checked_sets(args.set, variant)
+    fmu, _ = S.variant(variant)
+    if U.get(fmu) is None:
+        build_ssp(fmu)
     csv = record_case(args.rerun, variant, test, args.out / f"rerun_{variant}_{test}_{args.rerun}.csv", ctrl,
                       duration=args.duration)
-    rows = S.run_case(args.rerun, variant, test, ctrl or None, args.duration, S.nominal(), None, None)
+    rows = S.run_case(args.rerun, variant, test, ctrl or None, args.duration, S.nominal(), None, None,
+                      S.variant(variant))
     plant, drawn = S.draw(args.rerun)
     print(f"plant {args.rerun}: " + ", ".join(f"{k} = {v:.6g}" for k, v in plant.items()) if plant else
           "nominal plant")
@@ -105,21 +146,22 @@ def rerun(args) -> int:
 
 def study_section(out: pathlib.Path, plants: int, first_seed: int = FIRST_SEED, variants=None, tests=None,
                   scheduler=None, workers=None, progress=True, heading="##", fresh=False,
-                  duration=X.PAPER_DURATION) -> tuple[str, dict]:
+                  duration=X.PAPER_DURATION, controller_params=None) -> tuple[str, dict]:
     """Run (or resume) the study in `out` and return its markdown section."""
     from . import study_report as SR
 
     if fresh and (out / "runs").is_dir():
         shutil.rmtree(out / "runs")
     seeds = [S.NOMINAL_SEED] + list(range(first_seed, first_seed + plants))
-    variants = variants or list(S.VARIANTS)
+    variants = variants or list(S.variants())
     tests = tests or list(S.TESTS)
     t0 = time.perf_counter()
     summary = S.run_study(out, seeds, variants, tests, scheduler=scheduler, workers=workers, progress=progress,
-                          duration=duration)
+                          duration=duration, controller_params=controller_params)
     store = S.Store(out)
-    wanted = {(v, t, s) for s, v, t in S.cases(seeds, variants, tests)}
-    rows = [r for r in store.rows() if (r["variant"], r["test"], r["seed"]) in wanted]
+    key = S.keys(variants, duration, controller_params)
+    wanted = {(v, t, s, key[v]) for s, v, t in S.cases(seeds, variants, tests)}
+    rows = [r for r in store.rows() if (r["variant"], r["test"], r["seed"], r.get("key", "")) in wanted]
     import pyarrow as pa
     import pyarrow.parquet as pq
 
@@ -135,10 +177,15 @@ def main_study(argv) -> int:
     args = _study_args(argv)
     if args.rerun is not None:
         return rerun(args)
+    params = {}
+    if args.set:
+        if not args.variant or len(args.variant) != 1:
+            raise SystemExit("stewart-cosim study: --set needs exactly one --variant (the controller it sets)")
+        params = {args.variant[0]: checked_sets(args.set, args.variant[0])}
     args.out.mkdir(parents=True, exist_ok=True)
     md, summary = study_section(args.out, args.plants, args.first_seed, args.variant, args.test, args.scheduler,
                                 args.workers, not args.no_progress, heading="#", fresh=args.fresh,
-                                duration=args.duration)
+                                duration=args.duration, controller_params=params)
     cmd = " ".join(["stewart-cosim study"] + list(argv))
     (args.out / "study.md").write_text(f"Generated by `{cmd}`.\n\n" + md)
     print(f"study: {args.out / 'study.md'} ({summary['ran']} runs, {summary['skipped']} already stored)")
@@ -159,15 +206,23 @@ def _tune_args(argv):
                     "and the defaults are then checked on held-out plants (the study's seeds) and the nominal plant. "
                     "Writes OUT/tune.md and OUT/tune.json.",
     )
-    p.add_argument("--variant", action="append", choices=list(T.SPACES),
-                   help="controller variant (repeatable; default AFLC, PDFC, TFL)")
+    p.add_argument("--variant", action="append", metavar="VARIANT",
+                   help="controller variant (repeatable; default: the project's AFLC, PDFC, TFL, or the "
+                        "--controller-fmu given)")
+    p.add_argument("--gain", action="append", default=[], metavar="NAME=LO:HI[:log]",
+                   help="a gain to search and its range (repeatable; default: the FMU's tunable Real parameters "
+                        "with a finite declared min and max, log scale where the range spans a decade or more)")
     p.add_argument("--train", type=int, default=6, help="training plants besides the nominal one (default 6)")
     p.add_argument("--evaluations", type=int, default=40, help="objective evaluations per controller (default 40)")
     p.add_argument("--holdout", type=int, default=20,
                    help=f"held-out plants: seeds {FIRST_SEED}… (default 20)")
+    p.add_argument("--duration", type=float, default=X.PAPER_DURATION,
+                   help=f"simulated time of each training run in s (default {X.PAPER_DURATION:g})")
     p.add_argument("--out", type=pathlib.Path, default=OUT_DIR / "tune", help="folder (default out/tune)")
+    U.add_options(p)
     _cluster_options(p)
-    return p.parse_args(argv)
+    args = p.parse_args(argv)
+    return _with_user_controllers(p, args)
 
 
 def main_tune(argv) -> int:
@@ -177,9 +232,19 @@ def main_tune(argv) -> int:
 
     args = _tune_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
-    variants = args.variant or ["AFLC", "PDFC", "TFL"]
+    from . import controllers as C
+
+    variants = args.variant or args.user_controllers or list(C.names())
+    if args.gain and len(variants) != 1:
+        raise SystemExit("stewart-cosim tune: --gain goes with one controller (one --variant)")
     for v in variants:
-        build_ssp(S.VARIANTS[v][0])
+        try:
+            T.space_for(v, args.gain)
+        except T.SpaceError as e:
+            raise SystemExit(f"stewart-cosim tune: {e}") from None
+        fmu, _ = S.variant(v)
+        if U.get(fmu) is None:
+            build_ssp(fmu)
     held = list(range(FIRST_SEED, FIRST_SEED + args.holdout))
     results = {}
     t0 = time.perf_counter()
@@ -187,7 +252,7 @@ def main_tune(argv) -> int:
         for v in variants:
             print(f"tune {v}: {args.evaluations} evaluations on {args.train} + nominal plants", flush=True)
             r = T.tune(client, v, args.train, args.evaluations, progress=not args.no_progress,
-                       log=lambda s: print(s, flush=True))
+                       log=lambda s: print(s, flush=True), duration=args.duration)
             r["check_default"] = T.check(client, v, r["default"], held)
             r["check_best"] = T.check(client, v, r["best"], held)
             results[v] = r

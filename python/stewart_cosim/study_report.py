@@ -18,6 +18,13 @@ from .experiments import DOFS  # noqa: E402
 COLORS = S.VARIANT_COLORS
 
 
+def _colors(rows) -> dict:
+    """{variant: colour} of the variants in `rows`: the project's in their order, then a user's."""
+    present = list(dict.fromkeys(r["variant"] for r in rows))
+    ordered = [v for v in COLORS if v in present] + [v for v in present if v not in COLORS]
+    return S.variant_colors(ordered)
+
+
 def _cases(rows):
     """{(variant, test, seed): [rows]}: a case is steady when all its DOFs are."""
     out = {}
@@ -38,7 +45,8 @@ def distributions_table() -> str:
 def figure(rows, out: pathlib.Path, test_kind: str = "single") -> pathlib.Path:
     """Box plots of lag and gain per DOF (columns) and controller (boxes), plants as dots."""
     fig, axes = plt.subplots(2, 6, figsize=(18, 7))
-    variants = [v for v in COLORS if any(r["variant"] == v for r in rows)]
+    colors = _colors(rows)
+    variants = list(colors)
     for j, dof in enumerate(DOFS):
         for row, (key, label) in enumerate((("lag_deg", "phase lag [deg]"), ("gain_db", "amplitude ratio [dB]"))):
             ax = axes[row, j]
@@ -51,7 +59,7 @@ def figure(rows, out: pathlib.Path, test_kind: str = "single") -> pathlib.Path:
                     data.append(sel)
                     pos.append(k)
                     x = k + 0.12 * (np.random.default_rng(k).uniform(size=len(sel)) - 0.5)
-                    ax.plot(x, sel, ".", color=COLORS[v], ms=3, alpha=0.6)
+                    ax.plot(x, sel, ".", color=colors[v], ms=3, alpha=0.6)
                 nom = [r[key] for r in rows if r["variant"] == v and r["dof"] == dof and r["seed"] == S.NOMINAL_SEED
                        and ((r["test"] == dof) if test_kind == "single" else (r["test"] == "all"))]
                 if nom:
@@ -98,7 +106,7 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
     """Markdown of the study from its rows (Store.rows()); figures written to `out`."""
     out.mkdir(parents=True, exist_ok=True)
     drawn = sorted({r["seed"] for r in rows if r["seed"] != S.NOMINAL_SEED})
-    variants = [v for v in COLORS if any(r["variant"] == v for r in rows)]
+    variants = list(_colors(rows))
     tests = [t for t in S.TESTS if any(r["test"] == t for r in rows)]
     cases = _cases(rows)
     lines = [f"{heading} Uncertainty study", "",

@@ -56,7 +56,10 @@ class Gain:
     log: bool = True
 
 
-# The search spaces. TFL: K_p = ω_n², K_d = 2 ω_n (ζ = 1, as its defaults), with K_f.
+# The project's own controllers: the ranges searched for gains whose declared range is
+# open (the FMUs declare min = 0 and no max: a search needs both ends). TFL: K_p = ω_n²,
+# K_d = 2 ω_n (ζ = 1, as its defaults), with K_f. Any other controller's space is read
+# from its FMU (`fmu_space`), or given as --gain NAME=LO:HI[:log] (`parse_gain`).
 SPACES = {
     "AFLC": (Gain("K_p1", 5.0, 80.0, 20.0), Gain("h_filter", 5.0, 80.0, 20.0), Gain("K_pf", 2e-8, 5e-7, 1e-7),
              Gain("damping_filter", 1.0, 30.0, 5.0)),
@@ -64,6 +67,101 @@ SPACES = {
     "TFL": (Gain("omega_n", 40.0, 200.0, 120.0), Gain("K_f", 80.0, 600.0, 250.0)),
 }
 SPACES["AFLC_TD"] = SPACES["AFLC"]
+# A range spanning this ratio or more (and above 0) is searched on a log scale.
+LOG_RATIO = 10.0
+# The variant each search runs (Evaluator, tune): set by `space_for`/`tune`.
+_USER_SPACES: dict = {}
+
+
+class SpaceError(ValueError):
+    """No search space, or a --gain the FMU would refuse: the message says why."""
+
+
+def fmu_space(interface) -> tuple:
+    """The search space an FMU declares: each tunable Real parameter with a finite min
+    and max (log scale where max/min >= LOG_RATIO and min > 0), started at its start value."""
+    out = []
+    for p in interface.parameters.values():
+        if p.type != "Real" or p.variability != "tunable" or p.min is None or p.max is None:
+            continue
+        if not (math.isfinite(p.min) and math.isfinite(p.max) and p.max > p.min):
+            continue
+        start = float(p.start) if p.start is not None else p.min
+        log = p.min > 0 and p.max / p.min >= LOG_RATIO
+        out.append(Gain(p.name, p.min, p.max, min(max(start, p.min), p.max), log))
+    return tuple(out)
+
+
+def parse_gain(text: str, interface=None) -> Gain:
+    """`NAME=LO:HI[:log]` (or `:lin`); checked against the FMU's declared parameter when
+    `interface` is given (a tunable or fixed Real whose declared range holds LO..HI)."""
+    name, eq, rng = text.partition("=")
+    parts = rng.split(":")
+    if not eq or len(parts) not in (2, 3) or (len(parts) == 3 and parts[2] not in ("log", "lin")):
+        raise SpaceError(f"--gain {text!r}: write NAME=LO:HI or NAME=LO:HI:log")
+    try:
+        lo, hi = float(parts[0]), float(parts[1])
+    except ValueError:
+        raise SpaceError(f"--gain {text!r}: LO and HI must be numbers") from None
+    if not (math.isfinite(lo) and math.isfinite(hi) and hi > lo):
+        raise SpaceError(f"--gain {text!r}: needs finite LO < HI")
+    log = parts[2] == "log" if len(parts) == 3 else (lo > 0 and hi / lo >= LOG_RATIO)
+    if log and lo <= 0:
+        raise SpaceError(f"--gain {text!r}: a log scale needs LO > 0")
+    default = None
+    if interface is not None:
+        p = interface.parameters.get(name)
+        if p is None:
+            import difflib
+
+            close = difflib.get_close_matches(name, list(interface.parameters), n=3)
+            raise SpaceError(f"--gain {name}: the FMU has no parameter {name!r}"
+                             + (f" (did you mean {', '.join(close)}?)" if close else ""))
+        if p.type != "Real" or p.variability not in ("tunable", "fixed") or p.causality != "parameter":
+            raise SpaceError(f"--gain {name}: {name} is a {p.type} {p.causality}/{p.variability}, not a Real "
+                             "parameter that can be set")
+        if (p.min is not None and lo < p.min) or (p.max is not None and hi > p.max):
+            raise SpaceError(f"--gain {name}={lo:g}:{hi:g} leaves the declared range "
+                             f"[{'-inf' if p.min is None else format(p.min, 'g')}, "
+                             f"{'inf' if p.max is None else format(p.max, 'g')}]")
+        if p.start is not None:
+            default = min(max(float(p.start), lo), hi)
+    return Gain(name, lo, hi, lo if default is None else default, log)
+
+
+def space_for(variant: str, gains=None) -> tuple:
+    """The search space of `variant`: the --gain texts given, else the FMU's declared
+    space (`fmu_space`), else the project's ranges (SPACES). Remembered for `tune`."""
+    from . import user_controllers
+
+    fmu, _ = S.variant(variant)
+    user = user_controllers.get(fmu)
+    if gains:
+        itf = user.interface if user is not None else _interface(fmu)
+        space = tuple(parse_gain(g, itf) for g in gains)
+    elif user is not None:
+        space = fmu_space(user.interface)
+        if not space:
+            raise SpaceError(f"{variant} ({user.path.name}) declares no tunable Real parameter with a finite min "
+                             "and max: give the search space with --gain NAME=LO:HI[:log]")
+    elif variant in SPACES:
+        space = SPACES[variant]
+    else:
+        space = fmu_space(_interface(fmu))
+        if not space:
+            raise SpaceError(f"{variant}: no search space: give one with --gain NAME=LO:HI[:log]")
+    _USER_SPACES[variant] = space
+    return space
+
+
+def _interface(fmu: str):
+    from . import interface_check
+
+    return interface_check.check(S.fmu_file(fmu))
+
+
+def _space(variant: str) -> tuple:
+    return _USER_SPACES.get(variant) or SPACES[variant]
 
 
 def to_unit(g: Gain, v: float) -> float:
@@ -77,14 +175,14 @@ def from_unit(g: Gain, z: float) -> float:
 
 def controller_params(variant: str, values: dict) -> dict:
     """The FMU parameters of a point of the search space."""
-    if variant == "TFL":
+    if variant == "TFL" and "omega_n" in values:
         w = values["omega_n"]
         return {"K_p": w * w, "K_d": 2.0 * w, "K_f": values["K_f"]}
     return dict(values)
 
 
 def defaults(variant: str) -> dict:
-    return {g.name: g.default for g in SPACES[variant]}
+    return {g.name: g.default for g in _space(variant)}
 
 
 def score(rows: list[dict], sweep_rows=()) -> dict:
@@ -106,12 +204,13 @@ def score(rows: list[dict], sweep_rows=()) -> dict:
             "cases": len(cases)}
 
 
-def run_sweep_case(seed, variant, dof, frequency, controller_params, base, ssp, digest):
-    """One run of plant `seed`'s frequency sweep (on a Dask worker): its gain."""
+def run_sweep_case(seed, variant, dof, frequency, controller_params, base, ssp, digest, spec=None):
+    """One run of plant `seed`'s frequency sweep (on a Dask worker): its gain. The task
+    carries the SSP and `spec` (FMU name, fixed parameters): no lookup by name here."""
     from .master import SimulationError
     from .report import steady
 
-    fmu, fixed = S.VARIANTS[variant]
+    fmu, fixed = spec if spec is not None else S.variant(variant)
     run = X.sweep_run(fmu, dof, frequency)
     plant, _ = S.draw(seed, base)
     run.parameters = {"platform": plant, "controller": dict(fixed, **controller_params)}
@@ -137,14 +236,15 @@ class Evaluator:
         self.peak_seeds = [S.NOMINAL_SEED] + ([min(others, key=lambda s: S.draw(s)[1]["E"])] if others else [])
         self.duration, self.progress = duration, progress
         self.base = S.nominal()
-        self.shipment = cluster.Shipment(client, [S.VARIANTS[variant][0]], X.SSP_DIR)
+        self.spec = S.variant(variant)
+        self.shipment = cluster.Shipment(client, [self.spec[0]], X.SSP_DIR)
         self.memo: dict = {}
         self.history: list = []
 
     def rows(self, params: dict, seeds=None, tests=None) -> list[dict]:
         seeds = self.seeds if seeds is None else list(seeds)
         tests = self.tests if tests is None else list(tests)
-        items = [(s, self.variant, t, params, self.duration, self.base, *self.shipment[S.VARIANTS[self.variant][0]])
+        items = [(s, self.variant, t, params, self.duration, self.base, *self.shipment[self.spec[0]], self.spec)
                  for s in seeds for t in tests]
         out = []
         cluster.map_tasks(self.client, S.run_case, items, lambda i, rows: out.extend(rows), progress=self.progress,
@@ -153,17 +253,17 @@ class Evaluator:
 
     def sweep_rows(self, params: dict, frequencies=PEAK_FREQUENCIES, seeds=None) -> list[dict]:
         """The frequency response of plants `seeds` (default: the peak plants) at `frequencies`, every DOF."""
-        fmu = S.VARIANTS[self.variant][0]
+        fmu = self.spec[0]
         seeds = self.peak_seeds if seeds is None else list(seeds)
-        items = [(s, self.variant, d, f, params, self.base, *self.shipment[fmu]) for s in seeds for d in X.DOFS
-                 for f in frequencies]
+        items = [(s, self.variant, d, f, params, self.base, *self.shipment[fmu], self.spec) for s in seeds
+                 for d in X.DOFS for f in frequencies]
         out = []
         cluster.map_tasks(self.client, run_sweep_case, items, lambda i, row: out.append(row), progress=self.progress,
                           desc=f"{self.variant} sweep {len(items)} runs")
         return sorted(out, key=lambda r: (r["seed"], X.DOFS.index(r["dof"]), r["frequency"]))
 
     def __call__(self, values: dict) -> dict:
-        key = tuple(round(values[g.name], 12) for g in SPACES[self.variant])
+        key = tuple(round(values[g.name], 12) for g in _space(self.variant))
         if key not in self.memo:
             params = controller_params(self.variant, values)
             sc = score(self.rows(params), self.sweep_rows(params, self.peak_frequencies))
@@ -173,13 +273,14 @@ class Evaluator:
 
 
 def tune(client, variant: str, n_train: int = 6, max_evaluations: int = 40, tests=X.DOFS, progress=True,
-         log=print, peak_frequencies=PEAK_FREQUENCIES) -> dict:
+         log=print, peak_frequencies=PEAK_FREQUENCIES, duration=X.PAPER_DURATION) -> dict:
     """Search `variant`'s gains; returns {"default", "best", their scores, "history"}."""
     from scipy.optimize import minimize
 
-    space = SPACES[variant]
+    space = _space(variant)
     seeds = [S.NOMINAL_SEED] + list(range(TRAIN_SEED, TRAIN_SEED + n_train))
-    ev = Evaluator(client, variant, seeds, tests, progress=False, peak_frequencies=peak_frequencies)
+    ev = Evaluator(client, variant, seeds, tests, duration=duration, progress=False,
+                   peak_frequencies=peak_frequencies)
     values = lambda z: {g.name: from_unit(g, zi) for g, zi in zip(space, z)}  # noqa: E731
 
     def objective(z):

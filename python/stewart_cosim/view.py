@@ -276,12 +276,30 @@ def write_page(paths, out: pathlib.Path, params: dict | None = None, title: str 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="stewart-cosim view",
                                 description="Write (and optionally open) the 3D view of recorded runs.")
-    p.add_argument("runs", nargs="+", type=pathlib.Path, metavar="RUN.csv", help="recorded run(s), e.g. out/runs/AFLC_roll.csv")
+    p.add_argument("runs", nargs="*", type=pathlib.Path, metavar="RUN.csv", help="recorded run(s), e.g. out/runs/AFLC_roll.csv")
+    p.add_argument("--test", default="all", help="with --controller-fmu: the paper's test it runs and shows "
+                                                "(surge … yaw, or all: the six at once; default all)")
+    from . import user_controllers as U
+
+    U.add_options(p)
     p.add_argument("--out", type=pathlib.Path, help="the page to write (default: out/view_<first run>.html)")
     p.add_argument("--display-step", type=float, default=DISPLAY_STEP,
                    help=f"time between displayed samples in s (default {DISPLAY_STEP:g})")
     p.add_argument("--open", action="store_true", help="open the page in the default browser")
     args = p.parse_args(argv)
+    # A user's controller: one run of the paper's test recorded here, then shown.
+    for name in U.apply_options(args):
+        from . import experiments as X
+
+        if args.test != "all" and args.test not in X.DOFS:
+            p.error(f"--test {args.test}: one of {', '.join(X.DOFS)}, all")
+        run = X.all_six(name) if args.test == "all" else X.single(name, args.test)
+        csv_dir = (args.out.parent if args.out else OUT_DIR) / "runs"
+        csv_dir.mkdir(parents=True, exist_ok=True)
+        X.run_one(run, csv_dir=csv_dir)
+        args.runs.append(csv_dir / f"{run.name}.csv")
+    if not args.runs:
+        p.error("give recorded runs (RUN.csv) or a --controller-fmu to run")
     out = args.out or OUT_DIR / f"view_{args.runs[0].stem}.html"
     try:
         page = write_page(args.runs, out, display_step=args.display_step)
