@@ -25,6 +25,8 @@ feedthrough: the outputs' dependencies are declared on the inputs, pythonfmu's d
 
 import math
 
+from xml.etree.ElementTree import Element
+
 from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Real
 
 
@@ -49,6 +51,14 @@ POSE_UNITS = ("m", "m", "m", "rad", "rad", "rad")
 # The unit of the measured lengths and the factor to metres (the test suite builds an
 # "mm" copy to check that the master converts, or refuses, a unit other than the plant's).
 LENGTH_UNIT = ("m", 1.0)
+# The units used, as FMI's UnitDefinitions: SI base-unit exponents and the factor to them.
+UNITS = {
+    "m": ({"m": 1}, 1.0), "rad": ({"rad": 1}, 1.0), "m/s": ({"m": 1, "s": -1}, 1.0),
+    "rad/s": ({"rad": 1, "s": -1}, 1.0), "m/s2": ({"m": 1, "s": -2}, 1.0), "rad/s2": ({"rad": 1, "s": -2}, 1.0),
+    "Pa": ({"kg": 1, "m": -1, "s": -2}, 1.0), "V": ({"kg": 1, "m": 2, "s": -3, "A": -1}, 1.0),
+    "1/s": ({"s": -1}, 1.0), "1": ({}, 1.0), "m2": ({"m": 2}, 1.0),
+    "m3/(s.V)": ({"m": 1, "kg": -1, "s": 2, "A": 1}, 1.0), "mm": ({"m": 1}, 0.001),
+}
 
 
 class JointPD(Fmi2Slave):
@@ -94,6 +104,30 @@ class JointPD(Fmi2Slave):
                     f"{signal}[{k + 1}]", unit=unit, causality=Fmi2Causality.output,
                     variability=Fmi2Variability.continuous, initial=None,
                     getter=lambda i=index, k=k: self._outputs()[i][k]))
+
+    def to_xml(self, model_options=dict()):
+        """pythonfmu's description, with the UnitDefinitions of the units used (pythonfmu
+        writes none, and a unit used without its definition is not valid FMI 2.0)."""
+        root = super().to_xml(model_options)
+        used = sorted({v.bounds["unit"] for v in self.vars.values() if getattr(v, "bounds", {}).get("unit")})
+        units = Element("UnitDefinitions")
+        for name in used:
+            exps, factor = UNITS[name]
+            unit = Element("Unit", name=name)
+            base = Element("BaseUnit", {k: str(e) for k, e in exps.items()})
+            if factor != 1.0:
+                base.set("factor", repr(factor))
+            unit.append(base)
+            units.append(unit)
+        at = [i for i, child in enumerate(root) if child.tag == "CoSimulation"][0] + 1
+        root.insert(at, units)
+        # pythonfmu lists the outputs but not the InitialUnknowns (the outputs, calculated).
+        structure = root.find("ModelStructure")
+        initial = Element("InitialUnknowns")
+        for unknown in structure.find("Outputs"):
+            initial.append(Element("Unknown", index=unknown.get("index")))
+        structure.append(initial)
+        return root
 
     def _set(self, signal, k, value):
         self.inputs[signal][k] = value * LENGTH_UNIT[1] if signal == "length" else value

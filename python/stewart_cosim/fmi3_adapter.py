@@ -106,7 +106,8 @@ class Instance3:
                 self.log.append((int(status), (category or b"").decode("utf-8", "replace"),
                                  (message or b"").decode("utf-8", "replace")))
 
-        self.slave = FMU3Slave(guid=md.guid, unzipDirectory=unzipped(comp.fmu),
+        token = getattr(md, "instantiationToken", None) or md.guid
+        self.slave = FMU3Slave(guid=token, unzipDirectory=unzipped(comp.fmu),
                                modelIdentifier=md.coSimulation.modelIdentifier, instanceName=instance_name)
         self.slave.instantiate(loggingOn=False, logMessage=log_message)
         self.c = 0  # the master passes it back; the calls below use the slave's own handle
@@ -228,6 +229,9 @@ class Instance3:
     def call(self, what: str, st: int):
         if st > 1:
             self.fail(what, st)
+
+    def terminate(self):
+        self.slave.fmi3Terminate(self.slave.component)
 
     def free(self):
         if self.alive:

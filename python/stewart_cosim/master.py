@@ -271,6 +271,9 @@ class Instance:
         if st > 1:
             self.fail(what, st)
 
+    def terminate(self):
+        self.slave.fmi2Terminate(self.slave.component)
+
     def free(self):
         if self.alive:
             self.alive = False
@@ -631,7 +634,7 @@ class Master:
             if progress is not None and n_steps % self.PROGRESS_EVERY:
                 progress(n_steps % self.PROGRESS_EVERY)
             for s in slots.values():
-                s.instance.slave.fmi2Terminate(s.instance.slave.component)
+                s.instance.terminate()
             self.logs = {n: list(s.instance.log) for n, s in slots.items()}
         finally:
             for s in slots.values():

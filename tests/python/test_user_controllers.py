@@ -245,7 +245,7 @@ def test_set_is_checked_against_the_declared_range_and_names(joint_pd):
 # --------------------------------------------------------------------- runs
 
 
-def _heave(name, params=None, duration=1.5):
+def _heave(name, params=None, duration=2.0):
     from stewart_cosim import experiments as X
 
     run = X.single(name, "heave", duration=duration)
@@ -294,7 +294,7 @@ def test_an_fmi3_controller_runs_as_its_fmi2_twin():
     ctrl = U.register(U.load(fmu3, "PDFC3"))
     assert ctrl.interface.fmi_version.startswith("3.")
     ssp.build_ssp("PDFC")
-    a, b = _heave("PDFC3", duration=1.5), _heave("PDFC", duration=1.5)
+    a, b = _heave("PDFC3"), _heave("PDFC")
     assert np.abs(a["pose"][:, 2]).max() > 5e-3
     assert np.abs(a["pose"] - b["pose"]).max() < 1e-12
 
@@ -392,7 +392,7 @@ def test_a_task_carries_its_controller_and_needs_no_registry_or_checkout(joint_p
         "print(rows[0]['variant'], rows[0]['steady'], round(rows[0]['lag_deg'], 6), rows[0]['key'])\n")
     import pickle
 
-    args = (-1, "JointPD", "heave", {"K_p": 30.0}, 1.5, base, data, digest, ("JointPD", {}), "k123")
+    args = (-1, "JointPD", "heave", {"K_p": 30.0}, 2.0, base, data, digest, ("JointPD", {}), "k123")
     done = subprocess.run([sys.executable, "-c", code], input=pickle.dumps(args), cwd=tmp_path, capture_output=True,
                           env={k: v for k, v in os.environ.items() if k != "STEWART_ROOT"}, timeout=600)
     assert done.returncode == 0, done.stderr.decode()[-2000:]
@@ -409,7 +409,7 @@ def test_a_two_plant_study_reruns_when_the_fmu_is_rebuilt(tmp_path):
     folder = tmp_path / "ctrl"
     fmu = build(folder)
     out = tmp_path / "study"
-    common = ["study", "--controller-fmu", str(fmu), "--plants", "2", "--test", "heave", "--duration", "1.5",
+    common = ["study", "--controller-fmu", str(fmu), "--plants", "2", "--test", "heave", "--duration", "2",
               "--workers", "2", "--no-progress", "--out", str(out)]
     done = run_cli(common)
     assert done.returncode == 0, done.stderr[-3000:]
@@ -462,7 +462,7 @@ def test_a_three_evaluation_tuning_of_the_user_fmu(joint_pd):
     T.space_for("JointPD", ["K_p=10:60:log"])
     with cluster.connect(None, 2) as client:
         r = T.tune(client, "JointPD", n_train=1, max_evaluations=3, tests=("heave",), progress=False,
-                   log=lambda s: None, peak_frequencies=(), duration=1.5)
+                   log=lambda s: None, peak_frequencies=(), duration=2.0)
     assert r["evaluations"] == 3 and r["default"] == {"K_p": 20.0}
     assert r["best_score"]["J"] <= r["default_score"]["J"]
     # The heave lag falls with the gain: the search moved K_p up from 20.
@@ -479,18 +479,57 @@ def test_a_length_in_mm_is_converted_when_declared_and_refused_when_not(joint_pd
 
     source = EXAMPLE.read_text().replace('LENGTH_UNIT = ("m", 1.0)', 'LENGTH_UNIT = ("mm", 0.001)')
     source = source.replace("class JointPD(", "class JointPDmm(")
-    raw = build(tmp_path / "mm", source, "JointPDmm")
-    # pythonfmu writes no UnitDefinitions: "mm" without a base unit cannot be converted.
-    itf = IC.check(raw)
-    assert not itf.ok and any("`mm`, which declares no base unit" in e for e in itf.errors), itf.errors
-    declared = edit_description(raw, tmp_path / "declared.fmu", lambda t: t.replace(
-        "<LogCategories>", '<UnitDefinitions><Unit name="mm"><BaseUnit m="1" factor="0.001"/></Unit>'
-        "</UnitDefinitions>\n\t<LogCategories>"))
+    declared = build(tmp_path / "mm", source, "JointPDmm")  # declares mm = 0.001 m
     itf = IC.check(declared)
     assert itf.ok, itf.errors
     assert any("converts" in w for w in itf.warnings)
     assert itf.conversions["length[1]"] == (0.001, 0.0)
+    # Without the definition (pythonfmu writes none of its own) "mm" cannot be converted.
+    raw = edit_description(declared, tmp_path / "raw.fmu", lambda t: re.sub(
+        r'\s*<Unit name="mm">.*?</Unit>', "", t, flags=re.S))
+    itf = IC.check(raw)
+    assert not itf.ok and any("`mm`, which declares no base unit" in e for e in itf.errors), itf.errors
     U.register(U.load(declared, "MM"))
     U.register(U.load(joint_pd))
     a, b = _heave("MM"), _heave("JointPD")
     assert np.abs(a["pose"] - b["pose"]).max() < 1e-9  # converted on the connection: the same motion
+
+
+# ------------------------------------------------------- a C-only master
+
+
+@NEEDS
+def test_omsimulator_runs_the_python_controller_with_libpython_preloaded(joint_pd, tmp_path):
+    """pythonfmu's binary calls into the host's Python: OMSimulator (C++) needs
+    libpython preloaded (docs/CONTROLLERS.md); then it equals the project's master."""
+    import csv
+    import sysconfig
+
+    from stewart_cosim import experiments as X
+    from stewart_cosim import ssp
+    from stewart_cosim import user_controllers as U
+    from stewart_cosim.master import Master
+
+    oms = REPO.parent / "shared" / "tools" / "omsimulator" / "bin" / "OMSimulator"
+    if not oms.is_file():
+        pytest.skip(f"{oms} is absent: this check runs where ../shared/tools is beside the repository")
+    libpython = pathlib.Path(sysconfig.get_config_var("LIBDIR")) / sysconfig.get_config_var("INSTSONAME")
+    if not libpython.is_file():
+        libpython = pathlib.Path("/usr/lib/x86_64-linux-gnu") / sysconfig.get_config_var("INSTSONAME")
+    U.register(U.load(joint_pd))
+    path = X.ssp_file("JointPD")
+    env = dict(os.environ, LD_PRELOAD=str(libpython))
+    done = subprocess.run([str(oms), "--stopTime=1", "--stepSize=0.001", "--resultFile=result.csv", str(path)],
+                          capture_output=True, text=True, cwd=tmp_path, env=env, timeout=600)
+    assert done.returncode == 0, (done.stdout + done.stderr)[-3000:]
+    with open(tmp_path / "result.csv") as f:
+        rows = csv.reader(f)
+        head = [h.strip().strip('"') for h in next(rows)]
+        data = np.array([[float(x) for x in row] for row in rows])
+    col = next(i for i, h in enumerate(head) if h.endswith("platform.pose[3]"))
+    times, last = np.unique(data[::-1, 0], return_index=True)
+    heave = data[::-1, col][last]
+    ref = Master(ssp.load_system(path), 1e-3, record={"platform": ["pose[3]"]}).run(1.0)["platform.pose[3]"]
+    k = np.rint(times / 1e-3).astype(int)
+    assert np.ptp(ref) > 5e-3
+    assert np.abs(heave - ref[k]).max() < 1e-8
