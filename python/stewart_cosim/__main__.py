@@ -46,7 +46,7 @@ def _args(argv):
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("--controller", action="append", metavar="NAME",
-                   help=f"controller to run: {', '.join(C.names(strict=False))} or a --controller-fmu's name "
+                   help=f"controller to run: {', '.join(C.names())} or a --controller-fmu's name "
                         "(repeatable; default: the project's, the FMUs of modelDescription/ with the controllers' "
                         "interface, or only the --controller-fmu given)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
@@ -218,8 +218,14 @@ def main(argv=None) -> int:
     results, sweep_rows, rows = [], [], []
     n_runs = 0
     if ssps:
+        from .ssp import SSPError
+
         for ctrl in ssps:
-            load_system(ssps[ctrl])  # fail early, with the SSP's own message
+            try:
+                load_system(ssps[ctrl])  # fail early, with the SSP's own message
+            except SSPError as e:
+                print(f"stewart-cosim: {ctrl}: {e}", file=sys.stderr)
+                return 1
         csv_dir = out / "runs"
         csv_dir.mkdir(exist_ok=True)
         runs = []
@@ -233,8 +239,15 @@ def main(argv=None) -> int:
             if ctrl_params.get(r.controller):
                 r.parameters = {"controller": dict(ctrl_params[r.controller])}
         n_runs = len(runs) + len(sweep_runs)
-        all_results = X.run_many(runs + sweep_runs, csv_dir=csv_dir, processes=args.processes,
-                                 progress=not args.no_progress, scheduler=args.scheduler)
+        from .master import SimulationError
+        from .ssp import SSPError
+
+        try:
+            all_results = X.run_many(runs + sweep_runs, csv_dir=csv_dir, processes=args.processes,
+                                     progress=not args.no_progress, scheduler=args.scheduler)
+        except (SimulationError, SSPError) as e:  # a controller FMU that will not run: its message
+            print(f"stewart-cosim: {e}", file=sys.stderr)
+            return 1
         results = all_results[: len(runs)]
         for r in results:
             rows += r["rows"]

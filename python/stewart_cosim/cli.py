@@ -12,7 +12,8 @@ from .paths import RepositoryNotFound
 def main(argv=None) -> int:
     try:
         from .__main__ import main as run
+
+        return run(argv)
     except RepositoryNotFound as e:
         print(f"stewart-cosim: {e}", file=sys.stderr)
         return 2
-    return run(argv)

@@ -156,6 +156,8 @@ def check(path, model=None) -> Interface:
             return itf
     itf.model = model
     itf.fmi_version = model.fmiVersion
+    if path.suffix.lower() != ".xml":
+        itf.errors += _file_problems(path)
     if model.fmiVersion not in ("2.0",) and not str(model.fmiVersion).startswith("3."):
         itf.errors.append(f"FMI version {model.fmiVersion}: FMI 2.0 and 3.0 are supported")
         return itf
@@ -284,6 +286,28 @@ def check(path, model=None) -> Interface:
             itf.parameters[v.name] = Parameter(v.name, typ, v.causality, v.variability, v.start, _float(v.min),
                                                _float(v.max), _unit_of(v), v.description or "")
     return itf
+
+
+def _file_problems(path: pathlib.Path) -> list[str]:
+    """What fmpy, which loads the FMU for the master, would refuse: a description it
+    finds invalid, or no binary for this platform."""
+    import fmpy
+    from fmpy import read_model_description
+
+    problems = []
+    try:
+        read_model_description(str(path), validate=True)
+    except Exception as e:  # fmpy's ValidationError lists every problem
+        text = " ".join(str(e).split())
+        problems.append(f"fmpy, which loads it, finds its modelDescription.xml invalid: {text[:1500]}")
+    try:
+        platforms = fmpy.supported_platforms(str(path))
+    except Exception:
+        platforms = []
+    if fmpy.platform not in platforms:
+        problems.append(f"has no binary for this platform ({fmpy.platform}; it has: {', '.join(platforms) or 'none'})"
+                        ": the master loads the FMU's shared library")
+    return problems
 
 
 def looks_like_controller(model) -> bool:

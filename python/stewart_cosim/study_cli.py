@@ -183,7 +183,9 @@ def main_study(argv) -> int:
             raise SystemExit("stewart-cosim study: --set needs exactly one --variant (the controller it sets)")
         params = {args.variant[0]: checked_sets(args.set, args.variant[0])}
     args.out.mkdir(parents=True, exist_ok=True)
-    md, summary = study_section(args.out, args.plants, args.first_seed, args.variant, args.test, args.scheduler,
+    # Given controller FMUs, the study runs them (the project's too when named with --variant).
+    variants = args.variant or args.user_controllers or None
+    md, summary = study_section(args.out, args.plants, args.first_seed, variants, args.test, args.scheduler,
                                 args.workers, not args.no_progress, heading="#", fresh=args.fresh,
                                 duration=args.duration, controller_params=params)
     cmd = " ".join(["stewart-cosim study"] + list(argv))

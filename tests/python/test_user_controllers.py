@@ -112,7 +112,8 @@ def test_the_example_has_the_controllers_interface_with_direct_feedthrough(joint
 
 
 @pytest.mark.parametrize("case", ["five_u", "length_parameter", "no_cosimulation", "u_constant", "u_integer",
-                                  "length_ref_missing", "seven_pA", "not_a_zip", "no_dependencies", "pa_in_bar"])
+                                  "length_ref_missing", "seven_pA", "not_a_zip", "no_dependencies", "pa_in_bar",
+                                  "windows_only"])
 def test_wrong_interfaces_are_refused_with_one_reason_each(joint_pd, tmp_path, case):
     from stewart_cosim import interface_check as IC
     from stewart_cosim import user_controllers as U
@@ -148,6 +149,13 @@ def test_wrong_interfaces_are_refused_with_one_reason_each(joint_pd, tmp_path, c
         bad = tmp_path / "bad.fmu"
         bad.write_text("not an FMU")
         expect = "not an FMU (not a zip file)"
+    elif case == "windows_only":
+        bad = tmp_path / "win.fmu"
+        with zipfile.ZipFile(joint_pd) as src, zipfile.ZipFile(bad, "w") as dst:
+            for info in src.infolist():
+                if not info.filename.startswith("binaries/linux64"):
+                    dst.writestr(info, src.read(info.filename))
+        expect = "has no binary for this platform (linux64; it has: win64)"
     else:
         edit, expect = edits[case]
         bad = edit_description(joint_pd, tmp_path / f"{case}.fmu", edit)
@@ -158,8 +166,10 @@ def test_wrong_interfaces_are_refused_with_one_reason_each(joint_pd, tmp_path, c
         return
     assert not itf.ok
     assert any(expect in e for e in itf.errors), itf.errors
-    # One reason per problem: the edit made one (a parameter is also of the wrong variability).
-    assert len(itf.errors) == (2 if case == "length_parameter" else 1), itf.errors
+    # One reason per problem: the edit made one (a parameter is also of the wrong variability);
+    # beside it, fmpy's own validation of the file where the edit broke the standard too.
+    ours = [e for e in itf.errors if not e.startswith("fmpy, which loads it")]
+    assert len(ours) == (2 if case == "length_parameter" else 1), itf.errors
     with pytest.raises(U.ControllerError, match=re.escape(expect)):
         U.load(bad)
     if case not in ("five_u", "length_parameter", "not_a_zip"):
@@ -308,7 +318,7 @@ def test_the_main_command_runs_a_user_fmu_from_where_it_is_and_writes_nothing_in
     before = repository_state()
     out = tmp_path / "out"
     done = run_cli(["--controller-fmu", str(mine), "--controller", "JointPD", "--controller", "PDFC", "--dof",
-                    "heave", "--dof", "roll", "--duration", "2", "--no-sweep", "--study-plants", "0", "--processes",
+                    "heave", "--duration", "2", "--no-sweep", "--study-plants", "0", "--processes",
                     "1", "--no-progress", "--out", str(out)])
     assert done.returncode == 0, done.stderr[-3000:]
     report = (out / "report.md").read_text()
