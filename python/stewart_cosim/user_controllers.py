@@ -274,6 +274,9 @@ def loop_fmu(name: str, out_dir) -> pathlib.Path:
     from .paths import FMU_DIR
 
     ctrl = _REGISTERED[name]
+    if not str(ctrl.interface.fmi_version).startswith("2."):
+        raise RuntimeError("the one-FMU loop (fmucontainer) embeds FMI 2.0 FMUs only; the SSP and the runs are "
+                           "FMI 3.0 as given")
     with tempfile.TemporaryDirectory(prefix="stewart_user_loop_") as tmp:
         tmp = pathlib.Path(tmp)
         for src, dst in ((ctrl.path, f"{name}.fmu"), (pathlib.Path(FMU_DIR) / "StewartPlatform.fmu", None),
