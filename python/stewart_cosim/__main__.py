@@ -195,6 +195,8 @@ def main(argv=None) -> int:
         try:
             ssps[ctrl] = X.ssp_file(ctrl) if U.get(ctrl) is not None else build_ssp(ctrl)
         except FileNotFoundError as e:
+            if U.get(ctrl) is not None:  # the user asked for this one: no report without it
+                raise SystemExit(f"stewart-cosim: {ctrl} cannot run: {e} (run `bash scripts/setup.sh`)") from None
             waiting.append(f"- {ctrl}: {e} (run `bash scripts/setup.sh`)")
     # The whole loop as one FMU per controller, for tools that import a single FMU (a
     # user's: under OUT/fmu/, nothing written into target/).
