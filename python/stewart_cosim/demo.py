@@ -64,7 +64,9 @@ def trajectory_demo(out: pathlib.Path, stop_time: float = 4.0) -> str:
         "paper's six reference sinusoids (MODEL.md section 6).\n\n"
         "| DOF | amplitude | frequency | peak after fade-in |\n|---|---|---|---|\n"
         + "\n".join(rows)
-        + "\n\n![reference](trajectory.png)\n\nData: `trajectory.csv`.\n"
+        + "\n\n![The Trajectory FMU's six reference sinusoids](trajectory.png)\n\n"
+        "*The Trajectory FMU's six reference sinusoids with their fade-in, as fmpy recorded them.*\n\n"
+        "Data: `trajectory.csv`.\n"
     )
 
 

@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from . import controllers  # noqa: E402
+from . import report_figures as F  # noqa: E402
 from .experiments import DOFS, PAPER, PAPER_MAXIMA  # noqa: E402
 from .metrics import ANGULAR, LINEAR  # noqa: E402
 
@@ -108,6 +109,9 @@ def bode(rows: list[dict], out: pathlib.Path) -> pathlib.Path:
                     y = g if row == 0 else -lag
                     axes[row, j].plot(f[bad], y[bad], "o", mfc="white", mec=COLORS[ctrl], ms=7)
         axes[0, j].set_title(dof)
+        F.minus_3db(axes[0, j])
+        for row in (0, 1):
+            F.log_axis(axes[row, j])
         axes[0, j].grid(True, which="both", alpha=0.4)
         axes[1, j].grid(True, which="both", alpha=0.4)
         axes[1, j].set_xlabel("frequency [Hz]")
@@ -115,7 +119,7 @@ def bode(rows: list[dict], out: pathlib.Path) -> pathlib.Path:
     axes[1, 0].set_ylabel("phase [deg]")
     _legend(axes, fontsize=8)
     fig.suptitle("Frequency response of each DOF (pose / reference), driven alone; "
-                 "x = a valve saturated, open circle = no steady state")
+                 "x = a valve saturated, open circle = no steady state; dashed: −3 dB")
     fig.tight_layout()
     path = out / "bode.png"
     fig.savefig(path, dpi=80)
@@ -195,15 +199,19 @@ def protocol_tables(rows: list[dict]) -> str:
         lines.append("")
     if both:
         lines += ["### All six DOFs at once", "",
-                  "| controller | DOF | ratio [dB] | lag [deg] | RMS error | peak error | saturated [s] | steady? |",
-                  "|---|---|---|---|---|---|---|---|"]
+                  "| controller | DOF | ratio [dB] | lag [deg] | RMS error | peak error | steady? |",
+                  "|---|---|---|---|---|---|---|"]
         for r in both:
             j = DOFS.index(r["dof"])
             s, u = unit(j)
             lines.append(f"| {r['controller']} | {r['dof']} | {r['gain_db']:+.2f} | {r['lag_deg']:.1f} | "
-                         f"{s * r['err_rms']:.3f} {u} | {s * r['err_peak']:.3f} {u} | {r['saturation_s']:.3f} |"
-                         f"{_steady(r)} |")
-        lines.append("")
+                         f"{s * r['err_rms']:.3f} {u} | {s * r['err_peak']:.3f} {u} |{_steady(r)} |")
+        # One run per controller, so one saturation time each (any valve, the whole run).
+        sat = {}
+        for r in both:
+            sat.setdefault(r["controller"], (r["saturation_s"], r["duration"]))
+        lines += ["", "Time with a valve saturated in the all-six run: " + ", ".join(
+            f"{c} {v:.3f} s of {d:g} s" for c, (v, d) in sat.items()) + ".", ""]
     return "\n".join(lines)
 
 

@@ -64,7 +64,7 @@ def worst_case_csvs(study_dir: pathlib.Path) -> list[pathlib.Path]:
     """Per controller variant, the steady case of the drawn plants with the largest lag
     in `study_dir`/study.parquet, recorded again into `study_dir`/worst/ (a case the
     study found unsteady has no lag to rank it, and its run may not finish). The file
-    names read as the view's labels: `AFLC-TD_worst-heave-seed1003` → "AFLC-TD · worst-…"."""
+    names read as the view's labels: `AFLC_TD_worst-heave-seed1003` → "AFLC_TD · worst-…"."""
     import pyarrow.parquet as pq
 
     rows = [r for r in pq.read_table(study_dir / "study.parquet").to_pylist()
@@ -73,7 +73,7 @@ def worst_case_csvs(study_dir: pathlib.Path) -> list[pathlib.Path]:
     for r in rows:
         if r["variant"] not in worst or r["lag_deg"] > worst[r["variant"]]["lag_deg"]:
             worst[r["variant"]] = r
-    return [record_case(r["seed"], v, r["test"], study_dir / "worst" / f"{v.replace('_', '-')}_worst-{r['test']}-seed{r['seed']}.csv")
+    return [record_case(r["seed"], v, r["test"], study_dir / "worst" / f"{v}_worst-{r['test']}-seed{r['seed']}.csv")
             for v, r in sorted(worst.items())]
 
 

@@ -65,8 +65,8 @@ def figure(rows, out: pathlib.Path, test_kind: str = "single") -> pathlib.Path:
             if j == 0:
                 ax.set_ylabel(label)
     what = "each DOF driven alone" if test_kind == "single" else "all six DOFs at once"
-    fig.suptitle(f"Uncertainty study, {what}: steady runs over the drawn plants (box: quartiles, whiskers 1.5 IQR; "
-                 "black bar: nominal plant)")
+    fig.suptitle(f"Uncertainty study, {what}: steady runs over the drawn plants (box: quartiles, orange line: median, "
+                 "whiskers: the furthest plant within 1.5 IQR of the box; black bar: nominal plant)")
     fig.tight_layout()
     path = out / f"study_{test_kind}.png"
     fig.savefig(path, dpi=80)
@@ -140,7 +140,12 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
     figs = [figure(rows, out, "single")]
     if "all" in tests:
         figs.append(figure(rows, out, "all"))
-    lines += [f"![{f.stem}]({f.name})" for f in figs] + [""]
+    for f, what in zip(figs, ("each DOF driven alone", "all six DOFs at once")):
+        lines += [f"![Uncertainty study, {what}]({f.name})", "",
+                  f"*Uncertainty study, {what}: phase lag (top) and amplitude ratio (bottom) of each controller over "
+                  "the drawn plants (steady runs). Dots: one plant each; box: the middle half of the plants (quartiles), "
+                  "orange line: their median; whiskers: the furthest plant within 1.5 box heights; black bar: the "
+                  "nominal plant.*", ""]
     lines += [f"{heading}# Worst cases", "",
               "Per controller: the case of the largest lag, of the largest |amplitude ratio| (steady cases) and every "
               "case that was not steady (at most 5 listed); the drawn factors, and the command that reruns exactly "

@@ -159,14 +159,66 @@ def _bits(flags: np.ndarray) -> str:
     return base64.b64encode(packed.tobytes()).decode("ascii")
 
 
-def _label(name: str) -> str:
-    parts = name.split("_", 1)
-    return f"{parts[0]} · {parts[1]}" if len(parts) == 2 else name
+def known_controllers() -> dict[str, str]:
+    """{controller or study variant: its colour as the report draws it (hex)}: the
+    registry's controllers, the study's variants (AFLC_TD) and the plant alone."""
+    from matplotlib.colors import to_hex
+
+    from . import controllers
+
+    colors = dict(controllers.colors())
+    try:
+        from .study import VARIANT_COLORS
+
+        colors.update(VARIANT_COLORS)
+    except Exception:  # the study's registry needs fmpy; the view does not
+        colors.setdefault("AFLC_TD", "tab:purple")
+    return {name: to_hex(c) for name, c in colors.items()} | {"plant": "#2fa84f"}
 
 
-def encode_run(path: pathlib.Path, params: dict, display_step: float = DISPLAY_STEP, name: str | None = None) -> dict:
+def split_name(name: str, known) -> tuple[str, str]:
+    """(controller, test) of a run's file name `<controller>_<test>`: the longest known
+    controller name that prefixes it, so `AFLC_TD_roll` is AFLC_TD's roll. The study's
+    older file names spelled the variant `AFLC-TD`; they read as AFLC_TD too."""
+    for c in sorted(known, key=len, reverse=True):
+        for spelling in (c, c.replace("_", "-")):
+            if name.startswith(spelling + "_"):
+                return c, name[len(spelling) + 1:]
+    head, _, rest = name.partition("_")
+    return head, rest or name
+
+
+def _label(controller: str, test: str) -> str:
+    return f"{controller} · {test}"
+
+
+def describe_reference(t: np.ndarray, ref: np.ndarray | None) -> dict | None:
+    """The reference of a run as its legend states it: for each driven DOF (one that
+    moves) its amplitude (the largest |value|) and frequency (from its zero crossings)."""
+    if ref is None:
+        return None
+    driven, amplitude, frequency, parts = [], [], [], []
+    for j in range(6):
+        r = ref[:, j]
+        a = float(np.abs(r).max())
+        if a < 1e-9:
+            continue
+        s = np.signbit(r - r.mean())
+        cross = np.flatnonzero(s[1:] != s[:-1])
+        f = (len(cross) - 1) / (2 * (t[cross[-1]] - t[cross[0]])) if len(cross) > 2 else float("nan")
+        driven.append(j)
+        amplitude.append(a)
+        frequency.append(float(f))
+        scale, unit = (1e3, "mm") if j < 3 else (180 / math.pi, "°")
+        parts.append(f"{DOF_LABELS[j]} {a * scale:.3g} {unit} at {f:.3g} Hz")
+    return {"driven": driven, "amplitude": amplitude, "frequency": frequency, "text": ", ".join(parts)}
+
+
+def encode_run(path: pathlib.Path, params: dict, display_step: float = DISPLAY_STEP, name: str | None = None,
+               colors: dict | None = None) -> dict:
     """One run as the page reads it: decimated int16 channels and per-leg flag bytes."""
     path = pathlib.Path(path)
+    colors = colors if colors is not None else known_controllers()
     t, cols = read_csv(path)
     pose = _block(cols, "pose", ("platform",), path)
     length = _block(cols, "length", ("platform",), path)
@@ -202,15 +254,20 @@ def encode_run(path: pathlib.Path, params: dict, display_step: float = DISPLAY_S
 
     channels = {}
     for signal, block in (("pose", pose), ("length", length), ("pA", pA), ("pB", pB), ("spool", spool),
-                          ("pose_ref", ref)):
+                          ("u", u), ("pose_ref", ref)):
         if block is not None:
             channels[signal] = [_quantize(block[keep, i]) for i in range(6)]
     n_ratio = params["A2"] / params["A1"]
     load = pA - n_ratio * pB
     name = name or path.stem
+    controller, test = split_name(name, colors)
     return {
         "name": name,
-        "label": _label(name),
+        "controller": controller,
+        "test": test,
+        "color": colors.get(controller, "#7f7f7f"),
+        "label": _label(controller, test),
+        "reference": describe_reference(t, ref),
         "source": path.name,
         "t0": float(t[0]),
         "dt": h * stride,
@@ -233,7 +290,8 @@ def encode_run(path: pathlib.Path, params: dict, display_step: float = DISPLAY_S
 
 def page_data(paths, params: dict, display_step: float = DISPLAY_STEP) -> dict:
     a, b, H = joints(params)
-    runs = [encode_run(p, params, display_step) for p in paths]
+    colors = known_controllers()
+    runs = [encode_run(p, params, display_step, colors=colors) for p in paths]
     if not runs:
         raise ViewError("no run to show")
     names = [r["name"] for r in runs]

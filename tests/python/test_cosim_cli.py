@@ -52,6 +52,12 @@ def test_a_short_run_writes_the_report(tmp_path):
     text = (tmp_path / "report.md").read_text()
     assert (tmp_path / "trajectory.png").is_file()
     assert "| AFLC | heave |" in text
+    # the header says how the report was made; every figure has a caption; one total time
+    assert "Command: `stewart-cosim --controller AFLC --dof heave" in text and "Commit: " in text
+    assert "Date: " in text and "Machine: " in text
+    figures = text.count("![")
+    assert figures >= 4 and all(f"*Figure {n}. " in text for n in range(1, figures - 1))
+    assert "so far" not in text and "TOTAL" not in text and "the whole command (with figures" in text
     assert (tmp_path / "fig4_single.png").is_file() and (tmp_path / "bode.png").is_file()
     assert (tmp_path / "runs" / "AFLC_heave.csv").is_file() and (tmp_path / "protocol.csv").is_file()
     assert "AFLC_heave.csv" in (tmp_path / "view.html").read_text() and "## 3D view" in text
@@ -59,5 +65,5 @@ def test_a_short_run_writes_the_report(tmp_path):
     assert (tmp_path / "study" / "study_single.png").is_file()
     # the study's worst case of each controller variant is recorded and in the 3D view
     worst = sorted((tmp_path / "study" / "worst").glob("*_worst-*.csv"))
-    assert sorted(p.name.split("_worst-")[0] for p in worst) == ["AFLC", "AFLC-TD"]
+    assert sorted(p.name.split("_worst-")[0] for p in worst) == ["AFLC", "AFLC_TD"]
     assert all(p.name in (tmp_path / "view.html").read_text() for p in worst)

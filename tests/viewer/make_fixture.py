@@ -1,6 +1,6 @@
 """Runs for the browser test of the 3D view, recorded with the packaged FMUs through the
-master as the main job records them: two short closed-loop runs (PDFC heave, AFLC
-yaw) and the slam run, then the page of all three.
+master as the main job records them: three short closed-loop runs (PDFC and AFLC on the
+heave test, to compare; AFLC yaw) and the slam run, then the page of all four.
 
     .venv/bin/python tests/viewer/make_fixture.py OUT_DIR   ->  OUT_DIR/runs/*.csv, OUT_DIR/view.html
 
@@ -19,7 +19,7 @@ out = pathlib.Path(sys.argv[1])
 runs = out / "runs"
 runs.mkdir(parents=True, exist_ok=True)
 csvs = []
-for controller, dof in (("PDFC", "heave"), ("AFLC", "yaw")):
+for controller, dof in (("PDFC", "heave"), ("AFLC", "heave"), ("AFLC", "yaw")):
     build_ssp(controller)
     run = X.single(controller, dof, duration=2.0)
     X.run_one(run, csv_dir=runs)
