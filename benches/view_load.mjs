@@ -21,7 +21,7 @@ try {
     if (v.log.errors.length) throw new Error(`console errors: ${v.log.errors.join('; ')}`);
     inPage.push(await v.page.evaluate(() => window.__view.firstFrameMs));
     driver.push(v.ms);
-    runs = await v.page.evaluate(() => document.getElementById('run').options.length);
+    runs = await v.page.evaluate(() => window.__view.nRuns ?? document.getElementById('run').options.length);
     await v.page.close();
   }
 } finally {

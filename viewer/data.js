@@ -102,6 +102,8 @@ export function tickLabels(splits, incr) {
   const d = Math.min(10, tickDecimals(incr));
   return splits.map((v) => {
     if (v == null) return '';
+    if (Math.abs(v) < 1e-9 * incr) return '0';
+    if (d > 4) return Number(v.toPrecision(3)).toExponential().replace('-', '−'); // 2.5e−7, not 0.00000025
     const s = v.toFixed(d);
     return /^-0(\.0*)?$/.test(s) ? s.slice(1) : s.replace('-', '−');
   });

@@ -30,6 +30,7 @@ const COLOUR_SCALES = [['ps', `±p_s (${(G.p_s / BAR).toFixed(0)} bar), all runs
   ['20', '±20 bar'], ['10', '±10 bar'], ['run', 'per run (its largest |p_L|)']];
 const TESTS = [...new Set(RUNS.map((r) => r.test))];
 const runsOf = (test) => RUNS.filter((r) => r.test === test);
+const fixed = (v, d) => { const s = v.toFixed(d); return Number(s) === 0 ? (0).toFixed(d) : s; }; // no "−0.00"
 const esc = (s) => String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
 
 // ------------------------------------------------------------------------ layout
@@ -230,6 +231,7 @@ const state = {
   playing: false, renders: 0,
 };
 state.camera = camera.position;
+state.nRuns = RUNS.length;
 window.__view = state; // read by the headless-browser tests
 const tmp = { q: new THREE.Quaternion(), n: new THREE.Vector3(), a: new THREE.Vector3(), top: new THREE.Vector3() };
 const shown = () => state.runs.map((i) => RUNS[i]);
@@ -301,9 +303,9 @@ function showFrame() {
     leg.sat.visible = sat;
     leg.sat.position.copy(B[i]).addScaledVector(n, 0.3).addScaledVector(tmp.a.set(B[i].x, B[i].y, 0).normalize(), 0.12);
     const row = rows[i];
-    row.querySelector('.pl').textContent = (pl / BAR).toFixed(1);
-    row.querySelector('.u').textContent = P.ch.u ? (P.ch.u[i][k] / G.u_max).toFixed(2) : '–';
-    row.querySelector('.spool').textContent = P.ch.spool ? P.ch.spool[i][k].toFixed(2) : '–';
+    row.querySelector('.pl').textContent = fixed(pl / BAR, 1);
+    row.querySelector('.u').textContent = P.ch.u ? fixed(P.ch.u[i][k] / G.u_max, 2) : '–';
+    row.querySelector('.spool').textContent = P.ch.spool ? fixed(P.ch.spool[i][k], 2) : '–';
     row.querySelector('.x').textContent = ((P.ch.length[i][k] - L_MIN) * 1e3).toFixed(1);
     row.classList.toggle('stop', low || high);
     row.classList.toggle('sat', sat);
@@ -330,7 +332,7 @@ function requestRender() {
 // ------------------------------------------------------------------------ camera
 // Presets look at the platform's middle from a distance that fits it in the canvas.
 const VIEWS = {
-  iso: [4.4, -5.2, 2.25], front: [0, -1, 0.12], side: [1, 0, 0.12], top: [0, -0.0001, 1],
+  iso: [4.4, -5.2, 2.25], front: [0, -1, 0.3], side: [1, 0, 0.3], top: [0, -0.0001, 1],
 };
 function setView(name) {
   const dir = new THREE.Vector3(...VIEWS[name === 'reset' ? 'iso' : name]).normalize();
@@ -561,9 +563,10 @@ function setRuns(indices, { keepTime = true } = {}) {
   state.run = picked[0];
   const P = primary();
   if (!keepTime || state.t > P.t0 + P.duration) state.t = P.t0;
-  if (before.test !== P.test || !keepTime) {
+  if (state.dof < 0 || before.test !== P.test || !keepTime) {
     const driven = P.reference?.driven;
     if (driven?.length && !driven.includes(state.dof)) state.dof = driven[0];
+    if (state.dof < 0) state.dof = 0;
   }
   $('test').value = P.test;
   $('dof').value = String(state.dof);
@@ -621,7 +624,7 @@ function readHash() {
   const k = num('k', (v) => MAGNIFY.includes(v));
   if (k !== null) { state.magnify = k; $('magnify').value = String(k); }
   if (h.get('colour') && COLOUR_SCALES.some(([v]) => v === h.get('colour'))) { state.colour = h.get('colour'); $('colour-scale').value = state.colour; }
-  if (DOFS.includes(h.get('dof'))) state.dof = DOFS.indexOf(h.get('dof'));
+  state.dof = DOFS.includes(h.get('dof')) ? DOFS.indexOf(h.get('dof')) : -1; // -1: the test's driven DOF
   const view = VIEWS[h.get('view')] || h.get('view') === 'reset' ? h.get('view') : 'iso';
   return { runs: idx.length ? idx : null, t: num('t', (v) => v >= 0), view };
 }

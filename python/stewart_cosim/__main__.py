@@ -235,7 +235,7 @@ def main(argv=None) -> int:
         maxima = R.maxima(rows)
         if maxima:
             fig = F.paper_vs_measured(maxima, R.COLORS, out)
-            checks = F.valve_checks(rows, maxima)
+            checks = F.gap_checks(rows, maxima)
             sections += [figure(fig, "The paper's maxima beside the measured ones: for each controller the largest "
                                 "phase lag and fading over the single-DOF tests, linear (surge, sway, heave) and "
                                 "angular (roll, pitch, yaw); solid: measured here, hatched: the paper's."),

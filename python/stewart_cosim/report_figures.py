@@ -107,27 +107,78 @@ def paper_vs_measured(maxima: dict, colors: dict, out: pathlib.Path) -> pathlib.
     return path
 
 
-# Why each kind of gap likely arises; a sentence per (metric family, sign of the gap).
+# Why each kind of gap likely arises, and the run that tests it: (metric family, sign of
+# the gap) -> (cause, check). A check is a change to the worst test's run.
 _CAUSES = {
-    ("fade", +1): "more fading than the paper: the modelled servo valve's second-order spool (ω_v = 2π·80 rad/s, "
-                  "ζ_v = 0.7) adds amplitude loss the paper's linear valve law (eq 21, no spool dynamics) has not",
-    ("fade", -1): "less fading than the paper: the simulated loop has no measurement filter or transport delay, and "
-                  "the controller's model of the plant matches the plant it drives",
-    ("lag", +1): "more lag than the paper: the spool's lag at the drive frequency adds to the loop's, and the "
-                 "friction of the model's cylinders (Stribeck, 150–250 N) is met without compensation",
-    ("lag", -1): "less lag than the paper: no sensor delay or noise filter in the loop, a 1 ms Gauss–Seidel step with "
-                 "no extra delay, and a plant identical to the controller's model (the paper ran a test rig)",
+    ("fade", +1): "more fading than the paper; candidates: the modelled servo valve's second-order spool "
+                  "(ω_v = 2π·80 rad/s, ζ_v = 0.7; the paper's valve law, eq 21, has no spool dynamics), or the "
+                  "proportional loop's bandwidth (the valve–cylinder is a velocity source, so a P loop's bandwidth "
+                  "is about K_p·k_q/A1, and the drive frequency nears it)",
+    ("lag", +1): "more lag than the paper; candidates: the spool's own lag, or the P loop's bandwidth as for the "
+                 "fading (a first-order loop lags atan(f/f_bw))",
+    ("fade", -1): "less fading than the paper: the simulated loop has no sensor filter or transport delay, and the "
+                  "controller's model of the plant is the plant it drives (the paper ran a test rig)",
+    ("lag", -1): "less lag than the paper: no sensor filter or transport delay in the loop (a 1 ms Gauss–Seidel "
+                 "step), and the controller's model of the plant is the plant it drives (the paper ran a test rig)",
 }
+VALVE_FACTOR = 5.0  # the valve check's ω_v multiplier
+
+
+def _family(key: str) -> str:
+    return "fade" if key.startswith("fade") else "lag"
+
+
+def _value(row: dict, key: str) -> float:
+    return -row["gain_db"] if key.startswith("fade") else row["lag_deg"]
 
 
 def _worst(rows: list[dict], ctrl: str, key: str) -> dict | None:
     lin = key.endswith("lin")
     single = [r for r in rows if r["controller"] == ctrl and r["kind"] == "paper" and r["test"] != "all"
               and (DOFS.index(r["dof"]) in LINEAR) == lin]
-    if not single:
-        return None
-    metric = (lambda r: -r["gain_db"]) if key.startswith("fade") else (lambda r: r["lag_deg"])
-    return max(single, key=metric)
+    return max(single, key=lambda r: _value(r, key)) if single else None
+
+
+def gap_checks(rows: list[dict], maxima: dict) -> dict:
+    """The runs that test the causes above, on the test that sets each maximum: where the
+    model lags or fades more than the paper, the same run with a valve VALVE_FACTOR×
+    faster (nearly eq 21's ideal valve); where it does less, the same run through a
+    Jacobi master (one more step, 1 ms, of delay on the controller's path).
+    {(controller, metric): the check's row}."""
+    from . import experiments as X
+    from .ssp import build_ssp
+
+    done, out = {}, {}
+    for ctrl, m in maxima.items():
+        p = PAPER_MAXIMA.get(ctrl)
+        if not p:
+            continue
+        for key, _, _ in METRICS:
+            r = _worst(rows, ctrl, key)
+            if r is None or abs(m[key] - p[key]) <= 0.15 * abs(p[key]):
+                continue
+            kind = "valve" if m[key] > p[key] else "delay"
+            if (ctrl, r["dof"], kind) not in done:
+                build_ssp(ctrl)
+                extra = ({"parameters": {"platform": {"omega_v": 2 * math.pi * 80 * VALVE_FACTOR}}} if kind == "valve"
+                         else {"order": "jacobi"})
+                run = X.single(ctrl, r["dof"], duration=r["duration"], keep=False, **extra)
+                done[(ctrl, r["dof"], kind)] = X.run_one(run)["rows"][0]
+            out[(ctrl, key)] = (kind, done[(ctrl, r["dof"], kind)])
+    return out
+
+
+def _check_sentence(key: str, kind: str, before: float, after: float, paper: float, unit: str) -> str:
+    what = (f"with a {VALVE_FACTOR:g}× faster valve (ω_v = 2π·{80 * VALVE_FACTOR:g} rad/s)" if kind == "valve"
+            else "with 1 ms more delay (Jacobi master)")
+    moved = after - before
+    if (paper - before) * moved > 0 and abs(moved) > 0.1 * abs(paper - before):
+        verdict = "it moves toward the paper's, so this cause is in play"
+    elif kind == "valve":
+        verdict = "the valve is ruled out; the P loop's bandwidth (its gains) remains the likely cause"
+    else:
+        verdict = "it barely changes, so loop delay alone does not explain the gap"
+    return f"Check, {what}: {after:.3g} {unit} (was {before:.3g}): {verdict}."
 
 
 def gap_discussion(rows: list[dict], maxima: dict, checks: dict | None = None) -> str:
@@ -142,45 +193,15 @@ def gap_discussion(rows: list[dict], maxima: dict, checks: dict | None = None) -
             d = m[key] - p[key]
             r = _worst(rows, ctrl, key)
             where = f" (set by {r['dof']})" if r else ""
-            close = abs(d) <= 0.15 * max(abs(p[key]), 1e-9)
-            cause = "within 15 % of the paper" if close else _CAUSES[(key[:4] if key.startswith("fade") else "lag",
-                                                                       1 if d > 0 else -1)]
+            close = abs(d) <= 0.15 * abs(p[key])
+            cause = "within 15 % of the paper" if close else _CAUSES[(_family(key), 1 if d > 0 else -1)]
             line = (f"- **{ctrl}, {title}**: {m[key]:.3g} {unit}{where} against the paper's {p[key]:g} {unit} "
                     f"({d:+.3g} {unit}): {cause}.")
-            check = (checks or {}).get((ctrl, key))
-            if check:
-                line += " " + check
+            if (ctrl, key) in (checks or {}):
+                kind, row = checks[(ctrl, key)]
+                line += " " + _check_sentence(key, kind, m[key], _value(row, key), p[key], unit)
             lines.append(line)
     return "\n".join(lines)
-
-
-def valve_checks(rows: list[dict], maxima: dict, factor: float = 5.0) -> dict:
-    """The check of the valve-bandwidth explanation: each paper controller's worst
-    fading test run again with ω_v × `factor` (a spool nearly as fast as eq 21's ideal
-    valve). {(controller, metric): sentence}."""
-    from . import experiments as X
-    from .ssp import build_ssp
-
-    out = {}
-    for ctrl in maxima:
-        if ctrl not in PAPER_MAXIMA:
-            continue
-        for key in ("fade_lin", "fade_ang"):
-            r = _worst(rows, ctrl, key)
-            if r is None:
-                continue
-            build_ssp(ctrl)
-            omega = 2 * math.pi * 80 * factor
-            run = X.single(ctrl, r["dof"], duration=r["duration"], keep=False,
-                           parameters={"platform": {"omega_v": omega}})
-            fast = X.run_one(run)["rows"][0]
-            out[(ctrl, key)] = (f"Check: {r['dof']} again with a {factor:g}× faster valve (ω_v = 2π·{80 * factor:g} "
-                                f"rad/s): fading {-fast['gain_db']:.2f} dB (was {-r['gain_db']:.2f}), lag "
-                                f"{fast['lag_deg']:.1f}° (was {r['lag_deg']:.1f}°).")
-            lag_key = "lag_lin" if key == "fade_lin" else "lag_ang"
-            if _worst(rows, ctrl, lag_key) is not None and _worst(rows, ctrl, lag_key)["dof"] == r["dof"]:
-                out[(ctrl, lag_key)] = f"Check: the same run with the faster valve lags {fast['lag_deg']:.1f}°."
-    return out
 
 
 # ---------------------------------------------------------------------- Bode axes

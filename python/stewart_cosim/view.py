@@ -203,9 +203,12 @@ def describe_reference(t: np.ndarray, ref: np.ndarray | None) -> dict | None:
         a = float(np.abs(r).max())
         if a < 1e-9:
             continue
-        s = np.signbit(r - r.mean())
-        cross = np.flatnonzero(s[1:] != s[:-1])
-        f = (len(cross) - 1) / (2 * (t[cross[-1]] - t[cross[0]])) if len(cross) > 2 else float("nan")
+        # Zero crossings, interpolated between samples, after the fade-in (the first third).
+        late = t >= t[0] + (t[-1] - t[0]) / 3
+        tl, rl = t[late], r[late] - r[late].mean()
+        i = np.flatnonzero(np.signbit(rl[1:]) != np.signbit(rl[:-1]))
+        cross = tl[i] - rl[i] * (tl[i + 1] - tl[i]) / (rl[i + 1] - rl[i])
+        f = (len(cross) - 1) / (2 * (cross[-1] - cross[0])) if len(cross) > 2 else float("nan")
         driven.append(j)
         amplitude.append(a)
         frequency.append(float(f))

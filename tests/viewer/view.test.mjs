@@ -40,23 +40,27 @@ async function canvasPng(page) {
   return PNG.sync.read(await page.locator('#view3d').screenshot());
 }
 
-// Pixels that match `pred(r, g, b)`: count and centroid.
+// Pixels that match `pred(r, g, b)`: count, centroid and bounding box.
 function mask(png, pred) {
-  let n = 0, sx = 0, sy = 0;
+  let n = 0, sx = 0, sy = 0, x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
   const set = new Uint8Array(png.width * png.height);
   for (let y = 0; y < png.height; y++) {
     for (let x = 0; x < png.width; x++) {
       const i = (y * png.width + x) * 4;
-      if (pred(png.data[i], png.data[i + 1], png.data[i + 2])) { n++; sx += x; sy += y; set[y * png.width + x] = 1; }
+      if (pred(png.data[i], png.data[i + 1], png.data[i + 2])) {
+        n++; sx += x; sy += y; set[y * png.width + x] = 1;
+        x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+      }
     }
   }
-  return { n, cx: sx / n, cy: sy / n, set };
+  return { n, cx: sx / n, cy: sy / n, set, box: [x0, y0, x1, y1] };
 }
+const inside = (a, b, margin) => a[0] >= b[0] - margin && a[1] >= b[1] - margin && a[2] <= b[2] + margin && a[3] <= b[3] + margin;
 // A run's deck is drawn flat in its controller's colour: pixels within a few levels of it.
 const hexRgb = (hex) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
 const isColour = (hex, tol = 6) => { const c = hexRgb(hex); return (r, g, b) => Math.abs(r - c[0]) <= tol && Math.abs(g - c[1]) <= tol && Math.abs(b - c[2]) <= tol; };
 const isStopMarker = (r, g, b) => r > 200 && b > 200 && g < 90; // magenta ring
-const isOutline = (r, g, b) => Math.max(r, g, b) < 30; // the reference's black outline
+const isOutline = (r, g, b) => Math.max(r, g, b) < 12; // the reference's black outline
 const run = (name) => data.runs.find((r) => r.name === name);
 const deck = (name) => isColour(run(name).color);
 
@@ -233,9 +237,9 @@ test('magnification moves the deck by k times the error; the reference outline s
     `the outline moved from (${ghost1.cx.toFixed(1)}, ${ghost1.cy.toFixed(1)}) to (${ghost50.cx.toFixed(1)}, ${ghost50.cy.toFixed(1)})`);
   // At 1× the deck sits on its reference (an error of e m is a pixel or two); at 50× it
   // is 50·e away, up the screen for a positive heave error (front view: z is up).
-  const px = (ghost1.cy - deck1.cy);
   const dy = deck1.cy - deck50.cy;
-  assert.ok(Math.abs(deck1.cx - ghost1.cx) < 10 && Math.abs(px) < 12, `deck at 1× ${deck1.cx.toFixed(1)}, ${deck1.cy.toFixed(1)}; outline ${ghost1.cx.toFixed(1)}, ${ghost1.cy.toFixed(1)}`);
+  assert.ok(inside(deck1.box, ghost1.box, 4), `deck at 1× in ${deck1.box}, outline in ${ghost1.box}`);
+  assert.ok(!inside(deck50.box, ghost50.box, 4), `deck at 50× in ${deck50.box}, still inside the outline's ${ghost50.box}`);
   assert.ok(sign * dy > 10, `a heave error of ${(e * 1e3).toFixed(2)} mm moved the deck ${dy.toFixed(1)} px at 50×`);
   assert.ok(Math.abs(deck50.cx - deck1.cx) < 5, `the deck moved sideways ${(deck50.cx - deck1.cx).toFixed(1)} px`);
   // The drawn deck is the reference plus 50× the error: its offset over the true error is
@@ -338,7 +342,7 @@ test('the plot cursor follows the time slider', async () => {
   const r = run('PDFC_heave');
   const cursorX = async () => {
     const png = PNG.sync.read(await page.locator('#plots .uplot').first().locator('canvas').screenshot());
-    const m = mask(png, (R, g, b) => R > 180 && g < 40 && b < 60);
+    const m = mask(png, (R, g, b) => R > 180 && g < 12 && b > 12 && b < 45); // #d0021b, not PDFC's #d62728
     return m.n ? m.cx / png.width : null;
   };
   await page.mouse.move(0, 0);
@@ -354,7 +358,8 @@ test('play advances the time slider; pause stops it; Space and the arrows do the
   const { page } = view;
   await show(page, 'PDFC_heave');
   await slide(page, 0);
-  await page.selectOption('#speed', '1');
+  // Slow enough that the run (2 s) does not end before a click lands on a loaded machine.
+  await page.selectOption('#speed', '0.25');
   await page.click('#play');
   await page.waitForFunction(() => window.__view.k > 10, null, { timeout: 5000 });
   await page.click('#play');
@@ -374,7 +379,6 @@ test('play advances the time slider; pause stops it; Space and the arrows do the
   await page.keyboard.press('Shift+ArrowRight');
   await settled(page);
   assert.equal(await page.evaluate(() => window.__view.k), k2 + 9);
-  await page.selectOption('#speed', '0.25');
 });
 
 test('the URL hash holds runs, time, leg, magnification and camera: a link reopens the same view', async () => {
