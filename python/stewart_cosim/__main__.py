@@ -238,7 +238,7 @@ def main(argv=None) -> int:
             checks = F.gap_checks(rows, maxima)
             sections += [figure(fig, "The paper's maxima beside the measured ones: for each controller the largest "
                                 "phase lag and fading over the single-DOF tests, linear (surge, sway, heave) and "
-                                "angular (roll, pitch, yaw); solid: measured here, hatched: the paper's."),
+                                "angular (roll, pitch, yaw); solid: measured here, hatched: the paper's (which has no TFL)."),
                          "Each gap to the paper, its likely cause and, where a run can test the cause, that run:", "",
                          F.gap_discussion(rows, maxima, checks), ""]
         for f in figs:

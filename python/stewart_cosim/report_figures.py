@@ -99,7 +99,7 @@ def paper_vs_measured(maxima: dict, colors: dict, out: pathlib.Path) -> pathlib.
         ax.set_ylabel(f"largest over the tests [{unit}]")
         ax.grid(True, axis="y", alpha=0.4)
         ax.margins(y=0.15)
-    axes[0].legend(fontsize=8, loc="upper left")
+    axes[-1].legend(fontsize=8, loc="upper right")
     fig.tight_layout()
     path = out / "paper_vs_measured.png"
     fig.savefig(path, dpi=90)

@@ -36,8 +36,9 @@ function readCsv(name) {
   return cols;
 }
 
+// The 3D canvas alone: the buttons and the note laid over it are hidden for the shot.
 async function canvasPng(page) {
-  return PNG.sync.read(await page.locator('#view3d').screenshot());
+  return PNG.sync.read(await page.locator('#view3d').screenshot({ style: '#camera-views, #stage-note { visibility: hidden; }' }));
 }
 
 // Pixels that match `pred(r, g, b)`: count, centroid and bounding box.
@@ -241,7 +242,7 @@ test('magnification moves the deck by k times the error; the reference outline s
   assert.ok(inside(deck1.box, ghost1.box, 4), `deck at 1× in ${deck1.box}, outline in ${ghost1.box}`);
   assert.ok(!inside(deck50.box, ghost50.box, 4), `deck at 50× in ${deck50.box}, still inside the outline's ${ghost50.box}`);
   assert.ok(sign * dy > 10, `a heave error of ${(e * 1e3).toFixed(2)} mm moved the deck ${dy.toFixed(1)} px at 50×`);
-  assert.ok(Math.abs(deck50.cx - deck1.cx) < 5, `the deck moved sideways ${(deck50.cx - deck1.cx).toFixed(1)} px`);
+  assert.ok(Math.abs(deck50.cx - deck1.cx) < 0.3 * Math.abs(dy), `the deck moved sideways ${(deck50.cx - deck1.cx).toFixed(1)} px, up ${dy.toFixed(1)} px`);
   // The drawn deck is the reference plus 50× the error: its offset over the true error is
   // the pixel scale (m per px) at the deck, the same at 2× the magnification within a pixel.
   await magnify(page, 100);
@@ -261,7 +262,7 @@ test('the reference outline is visible at 1× and absent from a run without a re
   assert.ok(withRef.n > 300, `only ${withRef.n} outline pixels at 1×`);
   await show(page, 'plant_slam');
   const without = mask(await canvasPng(page), isOutline);
-  assert.ok(without.n < 0.1 * withRef.n, `${without.n} outline-coloured pixels in the slam run`);
+  assert.ok(without.n < 0.05 * withRef.n, `${without.n} outline-coloured pixels in the slam run, ${withRef.n} with the reference`);
 });
 
 test('two runs of one test overlaid: two decks in their colours, both runs in the plots', async () => {
