@@ -208,9 +208,9 @@ def gap_discussion(rows: list[dict], maxima: dict, checks: dict | None = None) -
 
 
 def log_axis(ax):
-    """Frequency ticks at 1, 2, 5 × 10^k, each labelled (not only the decades)."""
-    ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
-    ax.xaxis.set_minor_locator(LogLocator(base=10, subs=(3.0, 4.0, 6.0, 7.0, 8.0, 9.0)))
+    """Frequency ticks labelled at 1, 2, 3, 5 × 10^k (not only the decades), unlabelled between."""
+    ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 3.0, 5.0)))
+    ax.xaxis.set_minor_locator(LogLocator(base=10, subs=(4.0, 6.0, 7.0, 8.0, 9.0)))
     ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
     ax.xaxis.set_minor_formatter(FuncFormatter(lambda v, _: ""))
 

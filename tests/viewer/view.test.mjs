@@ -427,6 +427,10 @@ test('at 390 × 844 every control is on screen (scrolled to), nothing wider than
     await page.waitForFunction(() => window.__view && window.__view.ready && window.__view.renders > 0);
     await settled(page);
     assert.ok(await page.evaluate(() => document.documentElement.scrollWidth) <= 390, 'the page scrolls sideways');
+    // Stacked: the 3D view takes the phone's width, the plots theirs below it.
+    const stage = await page.locator('#view3d').boundingBox(), plot = await page.locator('#plot-pose .uplot').boundingBox();
+    assert.ok(stage.width >= 380 && stage.height >= 250, `3D view ${stage.width} × ${stage.height} px`);
+    assert.ok(plot.width >= 340 && plot.y > stage.y + stage.height, `plot ${JSON.stringify(plot)}`);
     const controls = await page.locator('button, select, input, #legs tbody tr, .uplot').all();
     assert.ok(controls.length > 15, `${controls.length} controls`);
     for (const c of controls) {
