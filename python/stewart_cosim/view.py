@@ -3,8 +3,9 @@
 The page replays runs recorded as CSV by the master (``runs/*.csv``: time, then one
 column per signal, ``platform.length[1]`` ...): base, platform and the six legs drawn
 from the plant's own geometry parameters (the StewartPlatform FMU's start values),
-moving with the recorded pose; the reference pose as a ghost; legs coloured by their
-load pressure, with markers where a valve saturates or a piston is in an end stop.
+moving with the recorded pose; the reference pose as an outline; legs coloured by their
+load pressure, with markers where a valve saturates or a piston is in an end stop. Runs
+of one test by up to three controllers are overlaid, each in its controller's colour.
 
 What is computed here, once, on the full-rate data, so that the page only draws:
 - the joints ``a_i`` (platform, frame U) and ``b_i`` (base, frame L) and the base depth
@@ -13,6 +14,9 @@ What is computed here, once, on the full-rate data, so that the page only draws:
   counts it) and piston in an end stop (``x = l − (l0 − S/2)`` outside ``[0, S]``,
   where the plant's cushion acts); they are OR-ed over each display interval, so a
   contact shorter than the display step is not lost;
+- each run's controller and test from its name (one spelling: the registry's), its
+  colour (the report's), and its reference as the legend states it (amplitude and
+  frequency of each driven DOF, from the recorded reference);
 - the signals decimated to the display step and quantized to int16 per channel
   (``value = offset + scale·q``), base64 in one JSON block.
 

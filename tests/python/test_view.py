@@ -158,3 +158,29 @@ def test_view_command_writes_a_self_contained_page(slam_csv, tmp_path):
                         "--out", str(tmp_path / "none.html")], cwd=REPO, capture_output=True, text=True, env=env)
     assert r.returncode == 2 and "absent.csv: no such file" in r.stderr
     assert not (tmp_path / "none.html").exists()
+
+
+def test_a_runs_name_gives_one_spelling_of_its_controller():
+    """`<controller>_<test>`: the longest known controller that prefixes the name, so the
+    study's variant AFLC_TD is not read as AFLC; its older spelling AFLC-TD reads the same."""
+    known = {"AFLC": "#1f77b4", "AFLC_TD": "#9467bd", "PDFC": "#d62728"}
+    assert V.split_name("AFLC_TD_worst-heave-seed1003", known) == ("AFLC_TD", "worst-heave-seed1003")
+    assert V.split_name("AFLC-TD_worst-heave-seed1003", known) == ("AFLC_TD", "worst-heave-seed1003")
+    assert V.split_name("AFLC_heave", known) == ("AFLC", "heave")
+    assert V.split_name("plant_slam", known) == ("plant", "slam")
+
+
+def test_the_reference_is_stated_from_the_recorded_signal():
+    """Amplitude and frequency of each driven DOF, from the signal itself (a 0.5 s fade-in
+    as the Trajectory's), to the precision the legend prints."""
+    t = np.arange(0, 3.0005, 1e-3)
+    ref = np.zeros((len(t), 6))
+    fade = np.clip(t / 0.5, 0, 1)
+    ref[:, 2] = 0.010 * fade * np.sin(2 * np.pi * 3.0 * t)
+    ref[:, 3] = np.radians(5) * fade * np.sin(2 * np.pi * 1.5 * t)
+    d = V.describe_reference(t, ref)
+    assert d["driven"] == [2, 3]
+    assert d["amplitude"] == pytest.approx([0.010, np.radians(5)], rel=1e-3)
+    assert d["frequency"] == pytest.approx([3.0, 1.5], rel=2e-3)
+    assert d["text"] == "z 10 mm at 3 Hz, roll 5 ° at 1.5 Hz"
+    assert V.describe_reference(t, None) is None
