@@ -336,3 +336,67 @@ fn the_readme_results_table_is_this_experiment() {
         }
     }
 }
+
+/// Records one closed-loop run's chamber pressures and commands for an outside analysis
+/// (the health verdict of `python/stewart_cosim/health.py`, applied to the Rust loop):
+/// `CONTROLLER=TFL SET="K_f=150" STEP=0.5e-3 PROBE=/tmp/probe cargo test --release --test
+/// closed_loop -- --ignored --nocapture probe` writes `PROBE_<case>.csv` (time, reference and
+/// pose of the driven DOF, pA[1..6], pB[1..6], u[1..6]) for each of the six tests.
+#[test]
+#[ignore]
+fn probe() {
+    let var = |k: &str, default: &str| std::env::var(k).unwrap_or(default.into());
+    let controller: &'static str = var("CONTROLLER", "TFL").leak();
+    let step: f64 = var("STEP", "1e-3").parse().unwrap();
+    let prefix = var("PROBE", "/tmp/probe");
+    let set: Vec<(&'static str, Setting)> = var("SET", "")
+        .split_whitespace()
+        .map(|kv| {
+            let (k, v) = kv.split_once('=').expect("SET is name=value ...");
+            (&*k.to_string().leak(), To(v.parse().unwrap()))
+        })
+        .collect();
+    let variant = Variant { label: controller, controller, set: set.leak() };
+    std::thread::scope(|s| {
+        for case in 0..CASES.len() {
+            let prefix = prefix.clone();
+            s.spawn(move || {
+                let (_, dof, amplitude, frequency) = CASES[case];
+                let plant = Plant::new(&PlantParams::default()).unwrap();
+                let mut y = plant.holding_state(&PoseState::home(), &Vector6::zeros()).unwrap().to_flat();
+                let mut law = variant.law();
+                let signal = FadedSinusoid { amplitude, frequency, phase: 0.0, offset: 0.0, ramp_time: RAMP };
+                let settings = Settings::default();
+                let mut stepper = Stepper::default();
+                let n = ((WINDOW_START + WINDOW) / step).round() as usize;
+                let mut out = String::from("time,ref,pose");
+                for s in ["pA", "pB", "u"] {
+                    for i in 1..=6 {
+                        out += &format!(",{s}[{i}]");
+                    }
+                }
+                out += "\n";
+                for k in 0..n {
+                    let t = k as f64 * step;
+                    let sm = signal.sample(t);
+                    let mut r = Reference::home();
+                    r.pose[dof] = sm.value;
+                    r.pose_dot[dof] = sm.rate;
+                    r.pose_ddot[dof] = sm.acceleration;
+                    let m = measure(&plant, &y);
+                    let u = law.sample(t, &r, &m).unwrap().u;
+                    let pose = PlantState::from_flat(&y).unwrap().pose.pose();
+                    out += &format!("{t},{},{}", sm.value, pose[dof]);
+                    for v in m.p_a.iter().chain(&m.p_b).chain(&u) {
+                        out += &format!(",{v}");
+                    }
+                    out += "\n";
+                    if advance(&plant, &mut y, &Inputs::hydraulic(u), step, &settings, &mut stepper).is_err() {
+                        break;
+                    }
+                }
+                std::fs::write(format!("{prefix}_{case}.csv"), out).unwrap();
+            });
+        }
+    });
+}
