@@ -123,14 +123,14 @@ def _timing_section(ssps: dict) -> tuple[str, dict]:
     return "\n".join(lines), info
 
 
-def _view_section(out: pathlib.Path, run_csvs: list, worst_csvs: list = ()) -> str:
+def _view_section(out: pathlib.Path, run_csvs: list, worst_csvs: list = (), verdicts: dict | None = None) -> str:
     """Record the slam run and write view.html with it, every protocol run and the
     uncertainty study's worst cases."""
     from .slam import SLAM_COMMAND, SLAM_DURATION, slam
     from .view import write_page
 
     slam_csv = slam(out / "runs" / "plant_slam.csv")
-    page = write_page(run_csvs + [slam_csv] + list(worst_csvs), out / "view.html")
+    page = write_page(run_csvs + [slam_csv] + list(worst_csvs), out / "view.html", verdicts=verdicts)
     worst = (f" and the uncertainty study's worst case of each controller ({', '.join(f'`study/worst/{p.name}`' for p in worst_csvs)}; "
              "drawn from the nominal geometry, which the study does not vary)" if worst_csvs else "")
     return "\n".join([
@@ -237,7 +237,10 @@ def main(argv=None) -> int:
                          f"paper's amplitude of that DOF × {args.sweep_scale:g} up to the paper's frequency, then "
                          "falling as 1/f (the peak velocity stays at most that of the paper's test). "
                          "Saturated points are marked in the plot and listed below.", "",
-                         R.sweep_summary(sweep_rows), "", "![bode](bode.png)", ""]
+                         R.sweep_summary(sweep_rows), "", "![bode](bode.png)", "",
+                         "### Motion-platform figures (from the healthy sweep points)", "",
+                         R.motion_table(sweep_rows), ""]
+            R.write_rows(out / "motion_figures.csv", R.motion_figures(sweep_rows))
         timing_md, timing = _timing_section(ssps)
         total_steps = sum(r["steps"] for r in all_results)
         total = time.perf_counter() - wall0
@@ -267,7 +270,10 @@ def main(argv=None) -> int:
             worst = worst_case_csvs(out / "study")
         else:
             worst = []
-        sections += [_view_section(out, [csv_dir / f"{r['name']}.csv" for r in results], worst), ""]
+        from .health import run_verdict
+
+        verdicts = {r["name"]: run_verdict(r["rows"]) for r in results}
+        sections += [_view_section(out, [csv_dir / f"{r['name']}.csv" for r in results], worst, verdicts), ""]
     sections.append(trajectory_demo(out, 4.0))
     report = out / "report.md"
     report.write_text("\n".join(sections) + "\n")

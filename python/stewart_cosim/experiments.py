@@ -16,6 +16,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from . import health
 from . import metrics as M
 from .master import Master
 from .ssp import SSP_DIR, load_system
@@ -147,8 +148,9 @@ def forget_systems():
     _SYSTEMS.clear()
 
 
-def analyse(run: Run, res, u_max: float) -> list[dict]:
-    """One row per analysed DOF (the driven one, or all six for the all-six run)."""
+def analyse(run: Run, res, u_max: float, l0: float | None = None, stroke: float | None = None) -> list[dict]:
+    """One row per analysed DOF (the driven one, or all six for the all-six run), with the
+    health figures and verdict of `health` (over the analysis window of the slowest drive)."""
     t = res.time
     ref = res.block("trajectory", "pose_ref")
     pose = res.block("platform", "pose")
@@ -160,6 +162,14 @@ def analyse(run: Run, res, u_max: float) -> list[dict]:
     sat_total, sat_legs = M.saturation_time(spool, u, h, u_max)
     rows = []
     t_start = run.ramp_time + run.settle
+    slowest = min(run.frequency[j] for j in run.driven)
+    w_all = M.whole_period_window(t, slowest, t_start)
+    p_a = res.block("platform", "pA") if "platform.pA[1]" in res.index else None
+    p_b = res.block("platform", "pB") if "platform.pB[1]" in res.index else None
+    fig = health.figures(
+        h=h, drive=max(run.frequency[j] for j in run.driven),
+        p_a=None if p_a is None else p_a[w_all], p_b=None if p_b is None else p_b[w_all],
+        u=u[w_all], spool=spool[w_all], u_max=u_max, length=length[w_all], l0=l0, stroke=stroke)
     for j in run.driven:
         f = run.frequency[j]
         w = M.whole_period_window(t, f, t_start)
@@ -172,7 +182,7 @@ def analyse(run: Run, res, u_max: float) -> list[dict]:
             controller=run.controller, test=run.test, kind=run.kind, dof=DOFS[j], frequency=f,
             amplitude=run.amplitude[j], gain_db=db, lag_deg=lag, err_rms=rms, err_peak=peak,
             leg_err_rms=leg_rms, saturation_s=sat_total, saturation_frac=sat_total / (t[-1] - t[0]),
-            window_s=(w.stop - w.start) * h, duration=run.duration, growth=grow,
+            window_s=(w.stop - w.start) * h, duration=run.duration, growth=grow, **fig,
         )
         if len(run.driven) == 1:
             c = M.coupling(pose, j, run.amplitude[j], w)
@@ -183,8 +193,26 @@ def analyse(run: Run, res, u_max: float) -> list[dict]:
                 row[f"rms_{DOFS[i]}"] = float(rms_all[i])
         else:
             row.update(coupling_max=math.nan, coupling_dof="")
+        v = health.verdict(row)
+        row.update(healthy=v["healthy"], failures="; ".join(v["failures"]))
         rows.append(row)
     return rows
+
+
+def plant_limits(system, run: Run) -> tuple:
+    """(u_max, l0, stroke) of the run's plant: the SSP's start values, or the run's own."""
+    platform = system.components["platform"]
+    variables = platform.variables
+    own = (run.parameters or {}).get("platform", {})
+
+    def value(name, default=None):
+        if name in own:
+            return float(own[name])
+        if name in platform.parameters:
+            return float(platform.parameters[name][1])
+        return float(variables[name].start) if name in variables and variables[name].start is not None else default
+
+    return value("u_max", 10.0), value("l0"), value("stroke")
 
 
 def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False, table: bool = False) -> dict:
@@ -196,9 +224,7 @@ def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False, table
         params.setdefault(comp, {}).update(values)
     master = Master(system, 1e-3, order=run.order, record=RECORD, parameters=params)
     res = master.run(run.duration, timing=timing)
-    u_max = float(system.components["platform"].variables["u_max"].start) \
-        if "u_max" in system.components["platform"].variables else 10.0
-    out = {"run": asdict(run), "name": run.name, "rows": analyse(run, res, u_max),
+    out = {"run": asdict(run), "name": run.name, "rows": analyse(run, res, *plant_limits(system, run)),
            "wall_time": res.wall_time, "steps": run.steps, "timing": getattr(res, "timing", None)}
     if run.kind == "paper" and (csv_dir is not None or table):
         # The CSV's columns: every recorded signal but the reference's derivatives.

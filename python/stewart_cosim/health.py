@@ -200,6 +200,21 @@ def verdict(r: dict) -> dict:
     return {"healthy": not f, "failures": f}
 
 
+def run_verdict(rows: list[dict]) -> dict:
+    """The verdict of a run from its rows (one per analysed DOF; the all-six run has six):
+    healthy when every row is; the failures of all rows, each once, in order."""
+    out: list[str] = []
+    for r in rows:
+        for f in failures(r):
+            tagged = f if len(rows) == 1 else f"{r.get('dof', '')}: {f}"
+            # A run-wide figure (oscillation, saturation, end stop) fails on every row: once.
+            if any(f.startswith(w) for w in ("oscillation", "valve command", "saturated", "end stop")):
+                tagged = f
+            if tagged not in out:
+                out.append(tagged)
+    return {"healthy": not out, "failures": out}
+
+
 def healthy(r: dict) -> bool:
     """A row's verdict; rows without the figures (older files) fall back to growth alone."""
     if "healthy" in r and isinstance(r["healthy"], (bool, np.bool_)):

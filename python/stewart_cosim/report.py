@@ -12,7 +12,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from . import controllers  # noqa: E402
+from . import controllers, health  # noqa: E402
 from .experiments import DOFS, PAPER, PAPER_MAXIMA  # noqa: E402
 from .metrics import ANGULAR, LINEAR  # noqa: E402
 
@@ -115,7 +115,7 @@ def bode(rows: list[dict], out: pathlib.Path) -> pathlib.Path:
     axes[1, 0].set_ylabel("phase [deg]")
     _legend(axes, fontsize=8)
     fig.suptitle("Frequency response of each DOF (pose / reference), driven alone; "
-                 "x = a valve saturated, open circle = no steady state")
+                 "x = a valve saturated, open circle = not healthy (the report's verdict)")
     fig.tight_layout()
     path = out / "bode.png"
     fig.savefig(path, dpi=80)
@@ -130,16 +130,20 @@ def _fmt(v, spec=".2f"):
 
 
 def steady(r) -> bool:
-    g = r.get("growth", math.nan)
-    return bool(g < 1.5 and r["err_rms"] <= abs(r["amplitude"])) if not math.isnan(g) else True
+    """The run's health verdict (health.py): growth, oscillation, saturation, end stop, peak error."""
+    return health.healthy(r)
 
 
 def _steady(r) -> str:
-    g = r.get("growth", math.nan)
-    if isinstance(g, float) and math.isnan(g):
-        return " –"
-    lost = r["err_rms"] > abs(r["amplitude"])  # the error exceeds the motion: tracking is lost
-    return f" {'yes' if g < 1.5 and not lost else '**no**'} ({g:.2f}{', error > amplitude' if lost else ''})"
+    return " " + health.cell(r)
+
+
+def _osc(r) -> str:
+    """Narrow oscillation of the pressures (bar RMS at Hz) and of the command (V RMS)."""
+    b, v = r.get("osc_bar", math.nan), r.get("osc_V", math.nan)
+    if isinstance(b, float) and math.isnan(b):
+        return "– | –"
+    return f"{b:.2f} @ {r['osc_hz']:.0f} Hz | {v:.2f}"
 
 
 def maxima(rows: list[dict]) -> dict:
@@ -174,35 +178,37 @@ def protocol_tables(rows: list[dict]) -> str:
         lines.append("")
     if single:
         lines += ["### Each DOF driven alone (MODEL.md section 6)", "",
-                  "Amplitude ratio and phase lag of the driven DOF at the drive frequency; steady? = whether the "
-                  "joint-space error's RMS over the last period of the window stays below 1.5 × that over its first "
-                  "period (in brackets: the ratio; **no** = the oscillation still grows, the loop is unstable "
-                  "or limit-cycling, and its gain and lag are not meaningful); coupling = the "
+                  "Amplitude ratio and phase lag of the driven DOF at the drive frequency; healthy? = the verdict "
+                  "below (**no**: which figure failed and by how much; its gain and lag are then not the figures "
+                  "of a healthy loop); oscillation = the narrow RMS of the chamber pressures above max(15 Hz, 5 × "
+                  "drive), worst leg and chamber, at its frequency, and of the valve command (V RMS); coupling = the "
                   "largest RMS motion of another DOF over the driven reference amplitude (angles × R_u = "
                   "0.56 m); tracking error of the driven DOF over the analysis window; time with a valve "
                   "saturated (|spool| ≥ 0.99 or |u| ≥ u_max) over the whole run.", "",
+                  health.bounds_text(), "",
                   "| controller | DOF | ratio [dB] | lag [deg] | coupling [%] (into) | RMS error | peak error | "
-                  "leg error RMS [mm] | saturated [s] | steady? |",
-                  "|---|---|---|---|---|---|---|---|---|---|"]
+                  "leg error RMS [mm] | oscillation [bar] | command osc. [V] | saturated [s] | healthy? |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in single:
             j = DOFS.index(r["dof"])
             s, u = unit(j)
             lines.append(
                 f"| {r['controller']} | {r['dof']} | {r['gain_db']:+.2f} | {r['lag_deg']:.1f} | "
                 f"{_fmt(100 * r['coupling_max'], '.2f')} ({r['coupling_dof']}) | {s * r['err_rms']:.3f} {u} | "
-                f"{s * r['err_peak']:.3f} {u} | {1e3 * r['leg_err_rms']:.3f} | {r['saturation_s']:.3f} |"
+                f"{s * r['err_peak']:.3f} {u} | {1e3 * r['leg_err_rms']:.3f} | {_osc(r)} | {r['saturation_s']:.3f} |"
                 f"{_steady(r)} |")
         lines.append("")
     if both:
         lines += ["### All six DOFs at once", "",
-                  "| controller | DOF | ratio [dB] | lag [deg] | RMS error | peak error | saturated [s] | steady? |",
-                  "|---|---|---|---|---|---|---|---|"]
+                  "| controller | DOF | ratio [dB] | lag [deg] | RMS error | peak error | oscillation [bar] | "
+                  "command osc. [V] | saturated [s] | healthy? |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
         for r in both:
             j = DOFS.index(r["dof"])
             s, u = unit(j)
             lines.append(f"| {r['controller']} | {r['dof']} | {r['gain_db']:+.2f} | {r['lag_deg']:.1f} | "
-                         f"{s * r['err_rms']:.3f} {u} | {s * r['err_peak']:.3f} {u} | {r['saturation_s']:.3f} |"
-                         f"{_steady(r)} |")
+                         f"{s * r['err_rms']:.3f} {u} | {s * r['err_peak']:.3f} {u} | {_osc(r)} | "
+                         f"{r['saturation_s']:.3f} |{_steady(r)} |")
         lines.append("")
     return "\n".join(lines)
 
@@ -221,8 +227,9 @@ def sweep_summary(rows: list[dict]) -> str:
         return ""
     freqs = sorted({r["frequency"] for r in rows})
     pick = [f for f in (1.0, 3.0, 5.0, 10.0) if f in freqs]
-    lines = ["| controller | DOF | −3 dB at [Hz] | " + " | ".join(f"{f:g} Hz: dB / lag" for f in pick)
-             + " | saturated at [Hz] |", "|---|---|---|" + "---|" * len(pick) + "---|"]
+    lines = ["| controller | DOF | −3 dB at [Hz] | peak [dB] at [Hz] | " + " | ".join(f"{f:g} Hz: dB / lag" for f in pick)
+             + " | saturated at [Hz] |", "|---|---|---|---|" + "---|" * len(pick) + "---|"]
+    unhealthy = []
     for ctrl in [c for c in COLORS if any(r["controller"] == c for r in rows)]:
         for dof in DOFS:
             rs = sorted((r for r in rows if r["controller"] == ctrl and r["dof"] == dof), key=lambda r: r["frequency"])
@@ -234,6 +241,68 @@ def sweep_summary(rows: list[dict]) -> str:
                 r = next(r for r in rs if r["frequency"] == f)
                 cells.append(f"{r['gain_db']:+.2f} / {r['lag_deg']:.0f}°")
             sat = [f"{r['frequency']:g}" for r in rs if r["saturation_s"] > 0]
+            pk = max(rs, key=lambda r: r["gain_db"])
             lines.append(f"| {ctrl} | {dof} | {'> %g' % freqs[-1] if bw is None else '%.2g' % bw} | "
+                         f"{pk['gain_db']:+.2f} at {pk['frequency']:g} | "
                          + " | ".join(cells) + f" | {', '.join(sat) or 'none'} |")
+            unhealthy += [r for r in rs if not steady(r)]
+    lines += ["", f"Unhealthy sweep points ({len(unhealthy)} of {len(rows)}; the verdict of the protocol's tables):", ""]
+    if unhealthy:
+        lines += ["| controller | DOF | frequency [Hz] | dB / lag | what failed |", "|---|---|---|---|---|"]
+        for r in unhealthy:
+            lines.append(f"| {r['controller']} | {r['dof']} | {r['frequency']:g} | {r['gain_db']:+.2f} / "
+                         f"{r['lag_deg']:.0f}° | {'; '.join(health.failures(r))} |")
+    else:
+        lines.append("none.")
+    return "\n".join(lines)
+
+
+def motion_figures(rows: list[dict]) -> list[dict]:
+    """The figures a motion-platform engineer reads off a DOF's frequency response (as in
+    ICAO 9625's objective motion cueing test, FAA Part 60's motion frequency response), from
+    the healthy sweep points of each controller and DOF: the −3 dB bandwidth (the first
+    frequency where the amplitude ratio falls to −3 dB, pose over reference), the
+    frequency where the phase lag reaches 90°, the equivalent transport delay (least-squares
+    slope of lag = 360° f τ over the points below the first resonance: below the peak's
+    frequency when the gain peaks above the lowest point, else below the −3 dB bandwidth or
+    all points), the peak gain and its frequency. Crossings are interpolated in log f; None
+    = beyond the swept range."""
+    out = []
+    for ctrl in [c for c in COLORS if any(r["controller"] == c for r in rows)]:
+        for dof in DOFS:
+            rs = sorted((r for r in rows if r["controller"] == ctrl and r["dof"] == dof and steady(r)),
+                        key=lambda r: r["frequency"])
+            if len(rs) < 2:
+                continue
+            f = [r["frequency"] for r in rs]
+            g = [r["gain_db"] for r in rs]
+            lag = [r["lag_deg"] for r in rs]
+            bw = _crossing(f, g, -3.0)
+            f90 = _crossing(f, [-x for x in lag], -90.0)
+            k = int(np.argmax(g))
+            if k > 0 and g[k] > g[0] + 0.1:
+                below = [i for i in range(len(f)) if f[i] < f[k]]
+            else:
+                below = [i for i in range(len(f)) if bw is None or f[i] <= bw]
+            below = below if len(below) >= 2 else list(range(min(2, len(f))))
+            fs = np.array([f[i] for i in below])
+            ls = np.array([lag[i] for i in below])
+            tau = float(np.sum(ls * fs) / (360.0 * np.sum(fs**2)))
+            out.append(dict(controller=ctrl, dof=dof, bandwidth_hz=bw, f90_hz=f90, delay_ms=1e3 * tau,
+                            peak_db=g[k], peak_hz=f[k], f_max=f[-1], points=len(rs),
+                            unhealthy=sum(1 for r in rows if r["controller"] == ctrl and r["dof"] == dof) - len(rs)))
+    return out
+
+
+def motion_table(rows: list[dict]) -> str:
+    figs = motion_figures(rows)
+    if not figs:
+        return ""
+    lines = ["| controller | DOF | −3 dB bandwidth [Hz] | 90° lag at [Hz] | equivalent delay [ms] | peak gain [dB] at [Hz] "
+             "| unhealthy points left out |", "|---|---|---|---|---|---|---|"]
+    for m in figs:
+        beyond = f"> {m['f_max']:g}"
+        lines.append(f"| {m['controller']} | {m['dof']} | {beyond if m['bandwidth_hz'] is None else '%.2f' % m['bandwidth_hz']} | "
+                     f"{beyond if m['f90_hz'] is None else '%.2f' % m['f90_hz']} | {m['delay_ms']:.1f} | "
+                     f"{m['peak_db']:+.2f} at {m['peak_hz']:g} | {m['unhealthy']} |")
     return "\n".join(lines)

@@ -157,7 +157,8 @@ def rerun_command(seed: int, variant: str, test: str, controller_params: dict | 
 
 # --------------------------------------------------------------------- one case
 
-METRICS = ("gain_db", "lag_deg", "err_rms", "err_peak", "saturation_s", "growth")
+METRICS = ("gain_db", "lag_deg", "err_rms", "err_peak", "saturation_s", "growth",
+           "osc_bar", "osc_hz", "osc_V", "sat_frac_window", "stop_frac_window")
 
 
 def run_case(seed, variant, test, controller_params, duration, base, ssp, digest):
@@ -182,8 +183,10 @@ def run_case(seed, variant, test, controller_params, duration, base, ssp, digest
     out = []
     for r in rows:
         row = {"seed": int(seed), "variant": variant, "test": test, "dof": r["dof"], "duration": run.duration}
-        row.update({k: float(r[k]) for k in METRICS})
+        row.update({k: float(r.get(k, math.nan)) for k in METRICS})
+        # Steady = healthy (health.py: growth, oscillation, saturation, end stop, peak error).
         row["steady"] = bool(not error and steady(r))
+        row["failures"] = f"failed: {error[:120]}" if error else r.get("failures", "")
         row["error"] = error
         row.update({f"x_{k}": float(v) for k, v in drawn.items()})
         row.update(cpu_s=cpu, wall_s=wall, pid=os.getpid())

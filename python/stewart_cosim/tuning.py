@@ -119,10 +119,10 @@ def run_sweep_case(seed, variant, dof, frequency, controller_params, base, ssp, 
     try:
         [row] = X.run_one(run, folder)["rows"]
         return {"seed": seed, "dof": dof, "frequency": frequency, "gain_db": float(row["gain_db"]), "lag_deg": float(row["lag_deg"]),
-                "steady": steady(row)}
+                "steady": steady(row), "failures": row.get("failures", "")}
     except SimulationError:
         return {"seed": seed, "dof": dof, "frequency": frequency, "gain_db": math.nan, "lag_deg": math.nan,
-                "steady": False}
+                "steady": False, "failures": "failed"}
 
 
 class Evaluator:

@@ -164,8 +164,10 @@ def _label(name: str) -> str:
     return f"{parts[0]} · {parts[1]}" if len(parts) == 2 else name
 
 
-def encode_run(path: pathlib.Path, params: dict, display_step: float = DISPLAY_STEP, name: str | None = None) -> dict:
-    """One run as the page reads it: decimated int16 channels and per-leg flag bytes."""
+def encode_run(path: pathlib.Path, params: dict, display_step: float = DISPLAY_STEP, name: str | None = None,
+               verdict: dict | None = None) -> dict:
+    """One run as the page reads it: decimated int16 channels and per-leg flag bytes; with
+    `verdict` ({"healthy": bool, "failures": [str]}, health.run_verdict) when it is known."""
     path = pathlib.Path(path)
     t, cols = read_csv(path)
     pose = _block(cols, "pose", ("platform",), path)
@@ -208,7 +210,9 @@ def encode_run(path: pathlib.Path, params: dict, display_step: float = DISPLAY_S
     n_ratio = params["A2"] / params["A1"]
     load = pA - n_ratio * pB
     name = name or path.stem
+    extra = {"verdict": {"healthy": bool(verdict["healthy"]), "failures": list(verdict["failures"])}} if verdict else {}
     return {
+        **extra,
         "name": name,
         "label": _label(name),
         "source": path.name,
@@ -231,9 +235,11 @@ def encode_run(path: pathlib.Path, params: dict, display_step: float = DISPLAY_S
 # --------------------------------------------------------------------------- page
 
 
-def page_data(paths, params: dict, display_step: float = DISPLAY_STEP) -> dict:
+def page_data(paths, params: dict, display_step: float = DISPLAY_STEP, verdicts: dict | None = None) -> dict:
+    """`verdicts`: {run name (the CSV's stem): verdict} of the runs whose health is known."""
     a, b, H = joints(params)
-    runs = [encode_run(p, params, display_step) for p in paths]
+    verdicts = verdicts or {}
+    runs = [encode_run(p, params, display_step, verdict=verdicts.get(pathlib.Path(p).stem)) for p in paths]
     if not runs:
         raise ViewError("no run to show")
     names = [r["name"] for r in runs]
@@ -247,13 +253,14 @@ def page_data(paths, params: dict, display_step: float = DISPLAY_STEP) -> dict:
 
 
 def write_page(paths, out: pathlib.Path, params: dict | None = None, title: str = "Stewart platform: recorded runs",
-               display_step: float = DISPLAY_STEP, bundle: pathlib.Path = BUNDLE) -> pathlib.Path:
-    """Write the self-contained page replaying the runs recorded in `paths` (CSV)."""
+               display_step: float = DISPLAY_STEP, bundle: pathlib.Path = BUNDLE, verdicts: dict | None = None) -> pathlib.Path:
+    """Write the self-contained page replaying the runs recorded in `paths` (CSV);
+    `verdicts` as in `page_data`."""
     bundle = pathlib.Path(bundle)
     if not bundle.is_file():
         raise ViewError(f"{bundle} is missing: bash scripts/setup.sh bundles viewer/ with three.js")
     css = bundle.with_suffix(".css")
-    data = page_data(paths, params or plant_parameters(), display_step)
+    data = page_data(paths, params or plant_parameters(), display_step, verdicts)
     # No "<" inside the data's script element ("</script", "<!--"): JSON spells it \u003c.
     blob = json.dumps(data, separators=(",", ":")).replace("<", "\\u003c")
     script = bundle.read_text().replace("</script", "<\\/script")
