@@ -265,7 +265,10 @@ def run_study(folder, seeds, variants=tuple(VARIANTS), tests=TESTS, scheduler=No
     from .ssp import SSP_DIR, build_ssp
 
     store = Store(folder)
-    store.check_settings({"duration": float(duration)})
+    # The verdict's bounds are a setting: results judged by other bounds are not resumed.
+    from .health import BOUNDS
+
+    store.check_settings({"duration": float(duration), "verdict": BOUNDS})
     done = store.done()
     todo = [c for c in cases(seeds, variants, tests) if Store.name(*c) not in done]
     if limit is not None:

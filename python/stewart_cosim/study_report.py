@@ -18,6 +18,18 @@ from .experiments import DOFS  # noqa: E402
 COLORS = S.VARIANT_COLORS
 
 
+def _why(bad: list[dict]) -> str:
+    """The failures of the rows not steady, by kind (the figure's name), most common first."""
+    counts: dict = {}
+    for r in bad:
+        for f in (r.get("failures") or ("failed" if r.get("error") else "")).split("; "):
+            if f:
+                kind = f.split(" ")[0] if not f.startswith("valve command") else "valve command"
+                kind = {"end": "end stop", "peak": "peak error", "RMS": "RMS error"}.get(kind, kind)
+                counts[kind] = counts.get(kind, 0) + 1
+    return ", ".join(f"{k} {n}" for k, n in sorted(counts.items(), key=lambda kv: -kv[1])) or "–"
+
+
 def _cases(rows):
     """{(variant, test, seed): [rows]}: a case is steady when all its DOFs are."""
     out = {}
@@ -106,9 +118,9 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
              "controllers keep their nominal parameters. Plant `seed` is `numpy.random.default_rng(seed)`, one "
              "uniform draw per row below in its order. Each case is one closed-loop run of the paper's test "
              f"({rows[0]['duration']:g} s, the analysis window from 1 s on); "
-             "*steady* is the report's test (the joint-space error's RMS "
-             "over the window's last period < 1.5 × that over its first, and the error below the amplitude), and a "
-             "run the FMUs could not finish counts as not steady. AFLC_TD is AFLC with the time-delay estimate of H "
+             "*steady* is the report's health verdict (`health.py`: error growth, narrow pressure and valve-command "
+             "oscillation, valve saturation over 5 % of the window, an end stop, peak error; the report states the "
+             "bounds), and a run the FMUs could not finish counts as not steady. AFLC_TD is AFLC with the time-delay estimate of H "
              "(`H_form = 1`).", "", distributions_table(), "" if drawn else ""]
     if not drawn:
         return "\n".join(lines + ["No drawn plant in the results.", ""])
@@ -117,7 +129,7 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
               "lag, worst |amplitude ratio|, worst RMS and peak error of the driven DOF(s) (m or rad → mm or deg), "
               "longest time with a valve saturated, over the steady cases.", "",
               "| controller | test | steady | worst lag [deg] | worst \\|gain\\| [dB] | worst RMS error | "
-              "worst peak error | saturated [s] |", "|---|---|---|---|---|---|---|---|"]
+              "worst peak error | saturated [s] | not steady: what failed (most common) |", "|---|---|---|---|---|---|---|---|---|"]
     for v in variants:
         for t in tests:
             cs = [c for (vv, tt, s), c in cases.items() if vv == v and tt == t and s != S.NOMINAL_SEED]
@@ -125,6 +137,7 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
                 continue
             steady = sum(all(r["steady"] for r in c) for c in cs)
             rs = [r for c in cs for r in c if r["steady"]]
+            why = _why([r for c in cs for r in c if not r["steady"]])
             if rs:
                 lin = [r for r in rs if DOFS.index(r["dof"]) < 3]
                 ang = [r for r in rs if DOFS.index(r["dof"]) >= 3]
@@ -133,9 +146,9 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
                     f"{math.degrees(max(r[key] for r in ang)):.2f}°" if ang else "") if s)
                 lines.append(f"| {v} | {t} | {steady}/{len(cs)} | {max(r['lag_deg'] for r in rs):.1f} | "
                              f"{max(abs(r['gain_db']) for r in rs):.2f} | {err('err_rms')} | {err('err_peak')} | "
-                             f"{max(r['saturation_s'] for r in rs):.3f} |")
+                             f"{max(r['saturation_s'] for r in rs):.3f} | {why} |")
             else:
-                lines.append(f"| {v} | {t} | 0/{len(cs)} | – | – | – | – | – |")
+                lines.append(f"| {v} | {t} | 0/{len(cs)} | – | – | – | – | – | {why} |")
     lines.append("")
     figs = [figure(rows, out, "single")]
     if "all" in tests:
@@ -159,7 +172,7 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
             if r is None:
                 continue
             lines.append(f"| {v} | {what} | {r['test']} | {r['dof']} | {r['seed']} | {r['lag_deg']:.1f} | "
-                         f"{r['gain_db']:+.2f} | {'yes' if r['steady'] else '**no**' + (' (failed)' if r['error'] else '')} "
+                         f"{r['gain_db']:+.2f} | {'yes' if r['steady'] else '**no**: ' + (r.get('failures') or ('failed' if r['error'] else ''))} "
                          f"| {_factors(r)} | `{S.rerun_command(r['seed'], v, r['test'], duration=r['duration'])}` |")
     lines.append("")
     cpu = [r["cpu_s"] for r in rows]
