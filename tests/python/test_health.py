@@ -122,3 +122,40 @@ def test_a_peak_error_beyond_the_amplitude_is_caught_unless_the_lag_explains_it(
     # 90° of lag at 0 dB: the first harmonic's error alone is √2 × the amplitude.
     assert H.failures(row(err_peak=1.5 * AMP, lag_deg=90.0, gain_db=0.0)) == []
     assert H.failures(row(err_peak=2.0 * AMP, lag_deg=90.0, gain_db=0.0))
+
+
+def _sweep_rows():
+    """A first-order-like response with a delay of 10 ms and a resonance at 7 Hz, surge."""
+    rows = []
+    for f in (0.5, 1.0, 2.0, 3.0, 5.0, 7.0, 8.0, 10.0):
+        gain = 2.0 if f == 7.0 else (1.0 if f == 8.0 else (-4.0 if f == 10.0 else -0.01 * f))
+        rows.append(dict(controller="AFLC", dof="surge", frequency=f, amplitude=AMP, gain_db=gain, lag_deg=360 * f * 0.010,
+                         err_rms=0.1 * AMP, err_peak=0.2 * AMP, growth=1.0, saturation_s=0.0, osc_bar=0.1, osc_hz=30.0,
+                         osc_V=0.01, osc_V_hz=30.0, sat_frac_window=0.0, stop_frac_window=0.0))
+    rows[3].update(osc_bar=11.3, osc_hz=43.0)  # 3 Hz: a limit cycle
+    return rows
+
+
+def test_the_tables_mark_an_unhealthy_row_with_what_failed():
+    from stewart_cosim import report as R
+
+    rows = _sweep_rows()
+    text = R.sweep_summary(rows)
+    assert "Unhealthy sweep points (1 of 8" in text
+    assert "| AFLC | surge | 3 | " in text and "oscillation 11.3 bar RMS at 43 Hz > 1 bar" in text
+    assert "+2.00 at 7" in text  # the peak gain and its frequency
+    paper = [dict(rows[3], kind="paper", test="surge", leg_err_rms=0.0, coupling_max=0.01, coupling_dof="sway")]
+    table = R.protocol_tables(paper)
+    assert "**no**: oscillation 11.3 bar RMS at 43 Hz > 1 bar" in table
+    assert "11.30 @ 43 Hz" in table
+
+
+def test_motion_figures_leave_out_unhealthy_points_and_read_the_delay_below_the_resonance():
+    from stewart_cosim import report as R
+
+    [m] = R.motion_figures(_sweep_rows())
+    assert m["unhealthy"] == 1 and m["points"] == 7
+    assert m["delay_ms"] == pytest.approx(10.0, rel=1e-6)  # lag = 360° f τ below 7 Hz
+    assert m["peak_db"] == 2.0 and m["peak_hz"] == 7.0
+    assert 8.0 < m["bandwidth_hz"] < 10.0  # between +1 dB at 8 Hz and −4 dB at 10 Hz
+    assert m["f90_hz"] is None  # 36° at 10 Hz: never 90° in the range
