@@ -341,7 +341,9 @@ fn the_readme_results_table_is_this_experiment() {
 /// (the health verdict of `python/stewart_cosim/health.py`, applied to the Rust loop):
 /// `CONTROLLER=TFL SET="K_f=150" STEP=0.5e-3 PROBE=/tmp/probe cargo test --release --test
 /// closed_loop -- --ignored --nocapture probe` writes `PROBE_<case>.csv` (time, reference and
-/// pose of the driven DOF, pA[1..6], pB[1..6], u[1..6]) for each of the six tests.
+/// pose of the driven DOF, pA[1..6], pB[1..6], u[1..6]) for each of the six tests;
+/// `FREQ=4` drives each at that frequency instead, with the sweep's amplitude (the paper's
+/// up to its frequency, then falling as 1/f).
 #[test]
 #[ignore]
 fn probe() {
@@ -361,7 +363,14 @@ fn probe() {
         for case in 0..CASES.len() {
             let prefix = prefix.clone();
             s.spawn(move || {
-                let (_, dof, amplitude, frequency) = CASES[case];
+                let (_, dof, a0, f0) = CASES[case];
+                let (amplitude, frequency) = match std::env::var("FREQ") {
+                    Ok(f) => {
+                        let f: f64 = f.parse().unwrap();
+                        (a0 * (f0 / f).min(1.0), f)
+                    }
+                    Err(_) => (a0, f0),
+                };
                 let plant = Plant::new(&PlantParams::default()).unwrap();
                 let mut y = plant.holding_state(&PoseState::home(), &Vector6::zeros()).unwrap().to_flat();
                 let mut law = variant.law();

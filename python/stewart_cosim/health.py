@@ -93,7 +93,9 @@ def spectrum(x: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
 def narrow_line(x: np.ndarray, h: float, floor: float, half_band: float = HALF_BAND_HZ) -> tuple[float, float, float]:
     """(narrow RMS, its peak's frequency, broad RMS) of x above `floor` Hz."""
     f, p = spectrum(x, h)
-    above = f >= floor
+    # Strictly above the floor: beyond the Hann window's main lobe (±2 bins) around it, so a
+    # drive harmonic at the floor itself (the 5th) does not count.
+    above = f > floor + 2.0 / (len(x) * h)
     if not above.any() or len(x) < 8:
         return 0.0, math.nan, 0.0
     broad = math.sqrt(float(p[above].sum()))

@@ -17,6 +17,20 @@
 //! linearization error. A mis-tuned nominal `k_q` scales that law (see `k_q_scale`).
 //! `G` here is the generalized gravity force (`[m_p g; 0] + …`, g pointing down), so
 //! `−G` is the support the legs must supply, as in eq (12).
+//!
+//! Why `K_f` = 200 /s and `K_d` = 180 /s (ζ = 0.75), not 250 /s and 240 /s (ζ = 1): with
+//! those, surge, sway and pitch held a limit cycle at 43–44 Hz, 15–18 bar RMS in the
+//! chambers and 2.1–2.5 V on the valves (the worst leg's narrow RMS above 15 Hz, the
+//! closed loop at 1 ms). It is the velocity loop `M K_d ė` closed through the pressure
+//! loop: `ė` comes from the filtered difference of the sampled lengths, the force from a
+//! pressure loop whose crossover (`K_f` ≈ 40 Hz) sits under the valve (80 Hz) and the 1 ms
+//! hold, so at 43 Hz the loop has no phase left. Measured (surge, worst leg): `K_d` = 240,
+//! `K_f` = 250: 17.5 bar at 43 Hz; `K_f` = 400: 27 bar at 49 Hz; `K_f` = 150: 0.6 bar (no
+//! line); the sample time halved (0.5 ms): 1.7 bar at 46 Hz; `K_d` = 300 at `K_f` = 150: 23
+//! bar again; `K_d` = 140 at `K_f` = 250: 0.4 bar on surge but a second line at 97 Hz (1.8
+//! bar on a 3 Hz pitch sweep), the pressure loop against the valve. `K_f` = 200, `K_d` = 180
+//! keeps both under 0.7 bar on the six tests and costs little tracking: the worst
+//! first-harmonic error `|1 − G e^{−jφ}|` goes from 0.048 to 0.066 (heave; AFLC 0.118).
 
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
@@ -45,11 +59,11 @@ pub struct TflParams {
     pub fk_max_iterations: usize,
 }
 
-/// Defaults from the closed-loop scan (see the TFL FMU's documentation): ω_n = 120 rad/s,
-/// ζ = 1, pressure loop 250 /s.
+/// Defaults from the closed-loop scan (see the TFL FMU's documentation and the module's
+/// doc): ω_n = 120 rad/s, ζ = 0.75, pressure loop 200 /s.
 pub const DEFAULT_K_P: f64 = 14400.0;
-pub const DEFAULT_K_D: f64 = 240.0;
-pub const DEFAULT_K_F: f64 = 250.0;
+pub const DEFAULT_K_D: f64 = 180.0;
+pub const DEFAULT_K_F: f64 = 200.0;
 
 impl TflParams {
     pub fn new(mechanics: Mechanics, nominal: NominalHydraulics, friction: Friction) -> Self {
@@ -207,7 +221,7 @@ mod tests {
             assert!((out.force_ref[i] - statics[i]).abs() < 1e-6 * statics[i].abs(), "{}", out.force_ref[i]);
             let p_l = 3.0e6 - nh.n * 4.0e6;
             let c_v = nh.c_v(0.37);
-            let dp = 250.0 * (statics[i] / 0.0031 - p_l);
+            let dp = DEFAULT_K_F * (statics[i] / 0.0031 - p_l);
             let q = nh.c_lc * p_l + nh.c_lic(dp >= 0.0) * 7.3e6 + c_v * dp;
             let n: f64 = nh.n;
             let drop = if q >= 0.0 { 7.3e6 - p_l } else { n * 7.3e6 + p_l };

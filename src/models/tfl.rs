@@ -41,12 +41,12 @@ parameters; G is the generalized gravity force. k_q(p_L) = (k_q / k_q,0) k_0 C_d
 of q_Ld's sign (&Delta; = p_s &minus; p_L extending, n p_s + p_L retracting): the nominal law is linear in u at fixed p_L,
 so this is eq (22)'s (k_c + c_lc)p_L form without its linearization error; k_q,0 is the default k_q, so a mis-tuned
 k_q scales it. If forward kinematics fails the step is discarded.</p>
-<p>Defaults, tuned on the closed loop with the plant at 1 ms (the paper's six tests, the project's
-closed-loop scan): K_f = 250 /s, K_p = 14400 /s&sup2;, K_d = 240 /s (&omega;_n = 120 rad/s, &zeta; = 1). Scanned: &omega;_n = 20&ndash;160 rad/s (160 goes unstable on heave, roll and yaw) at
-&zeta; = 1 and K_f = 100&ndash;1000 /s. A slow outer loop (&omega;_n = 30, the textbook "a decade below the force loop") lags up to
-31&deg; on heave and pitch: the pressure loop does not realize F_Ld exactly (its A1 l&#775; compensation uses the filtered,
-sampled rate, and the load couples into the chambers), and only a stiff outer loop corrects the force error.
-K_f above &asymp;300 /s meets the valve (80 Hz) and the sample rate and worsens the errors (1000 /s: tens of mm).</p>
+<p>Defaults, tuned on the closed loop with the plant at 1 ms (the paper's six tests and a 1&ndash;5 Hz sweep, the project's
+closed-loop scan and probe): K_f = 200 /s, K_p = 14400 /s&sup2;, K_d = 180 /s (&omega;_n = 120 rad/s, &zeta; = 0.75). K_f = 250 /s with
+K_d = 240 /s (&zeta; = 1) held a 43&ndash;44 Hz limit cycle of 15&ndash;18 bar RMS in the chambers on surge, sway and pitch: the velocity
+loop M K_d e&#775; closed through the pressure loop, whose crossover (&asymp;K_f) sits under the valve (80 Hz) and the 1 ms hold;
+K_f &ge; 225 /s with a lower K_d moves it to a 97 Hz line of the pressure loop against the valve. A slow outer loop (&omega;_n = 30) lags up
+to 31&deg; on heave and pitch: the pressure loop does not realize F_Ld exactly, and only a stiff outer loop corrects the force error.</p>
 "#,
             crate::controller_timing_html!()
         ),
