@@ -56,12 +56,12 @@ class Gain:
     log: bool = True
 
 
-# The search spaces. TFL: K_p = ω_n², K_d = 2 ω_n (ζ = 1, as its defaults), with K_f.
+# The search spaces. TFL: K_p = ω_n², K_d = 1.5 ω_n (ζ = 0.75, as its defaults), with K_f.
 SPACES = {
     "AFLC": (Gain("K_p1", 5.0, 80.0, 20.0), Gain("h_filter", 5.0, 80.0, 20.0), Gain("K_pf", 2e-8, 5e-7, 1e-7),
              Gain("damping_filter", 1.0, 30.0, 5.0)),
     "PDFC": (Gain("K_p", 5.0, 40.0, 20.0), Gain("K_d", 0.0, 0.2, 0.0, log=False)),
-    "TFL": (Gain("omega_n", 40.0, 200.0, 120.0), Gain("K_f", 80.0, 600.0, 250.0)),
+    "TFL": (Gain("omega_n", 40.0, 200.0, 120.0), Gain("K_f", 80.0, 600.0, 200.0)),
 }
 SPACES["AFLC_TD"] = SPACES["AFLC"]
 
@@ -79,7 +79,7 @@ def controller_params(variant: str, values: dict) -> dict:
     """The FMU parameters of a point of the search space."""
     if variant == "TFL":
         w = values["omega_n"]
-        return {"K_p": w * w, "K_d": 2.0 * w, "K_f": values["K_f"]}
+        return {"K_p": w * w, "K_d": 1.5 * w, "K_f": values["K_f"]}
     return dict(values)
 
 
