@@ -536,7 +536,7 @@ fn tfl_force_through_the_forward_dynamics_gives_the_computed_acceleration() {
     let twist_rate_d = (along(h) - along(-h)) / (2.0 * h);
     let rot_err = (rotation(&ref_pose) * rotation(&pose).transpose()).scaled_axis();
     let e_q = Vector6::new(ref_pose[0] - pose[0], ref_pose[1] - pose[1], ref_pose[2] - pose[2], rot_err.x, rot_err.y, rot_err.z);
-    let (k_p, k_d) = (14400.0, 240.0);
+    let (k_p, k_d) = (stewart::control::tfl::DEFAULT_K_P, stewart::control::tfl::DEFAULT_K_D);
     let wanted = twist_rate_d + (twist_d - true_twist) * k_d + e_q * k_p;
 
     // What the plant does with that force: its actuator force is F_Ld minus the friction
@@ -562,7 +562,7 @@ fn tfl_force_through_the_forward_dynamics_gives_the_computed_acceleration() {
     // c_lic p_s + C_v ṗ_L,cmd, u = q_L / k_q(p_L) on the branch of q_L's sign.
     for i in 0..6 {
         let p_l = P_A[i] - n() * P_B[i];
-        let p_dot = 250.0 * (out.force_ref[i] / A1 - p_l);
+        let p_dot = stewart::control::tfl::DEFAULT_K_F * (out.force_ref[i] / A1 - p_l);
         let extending = A1 * l_rate[i] + c_v(l[i]) * p_dot >= 0.0;
         let q_l = A1 * l_rate[i] + c_lc() * p_l + c_lic(extending) * P_S + c_v(l[i]) * p_dot;
         let u = q_l / k_q(q_l.signum(), p_l);
@@ -723,7 +723,7 @@ fn tfl_branch_uses_c_v_at_the_measured_position() {
     let mut m = probe;
     for i in 0..6 {
         let p_dot = -0.8 * A1 * l_rate[i] / c_v(l[i]);
-        let p_l = force[i] / A1 - p_dot / 250.0;
+        let p_l = force[i] / A1 - p_dot / stewart::control::tfl::DEFAULT_K_F;
         m.p_b[i] = 0.5 * P_S;
         m.p_a[i] = p_l + n() * m.p_b[i];
         assert!(m.p_a[i] > 0.0 && m.p_a[i] < P_S, "leg {i}: p_A {}", m.p_a[i]);
@@ -731,7 +731,7 @@ fn tfl_branch_uses_c_v_at_the_measured_position() {
     let (out, _) = c.compute(&mem, T_PREV + DT, &r, &m).unwrap();
     for i in 0..6 {
         let p_l = m.p_a[i] - n() * m.p_b[i];
-        let p_dot = 250.0 * (out.force_ref[i] / A1 - p_l);
+        let p_dot = stewart::control::tfl::DEFAULT_K_F * (out.force_ref[i] / A1 - p_l);
         let extending = A1 * l_rate[i] + c_v(l[i]) * p_dot >= 0.0;
         assert_eq!(extending, l_rate[i] >= 0.0, "leg {i}");
         let q_l = A1 * l_rate[i] + c_lc() * p_l + c_lic(extending) * P_S + c_v(l[i]) * p_dot;
