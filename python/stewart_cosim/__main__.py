@@ -142,14 +142,14 @@ def _timing_section(ssps: dict) -> tuple[str, dict]:
     return "\n".join(lines), info
 
 
-def _view_section(out: pathlib.Path, run_csvs: list, worst_csvs: list = ()) -> str:
+def _view_section(out: pathlib.Path, run_csvs: list, worst_csvs: list = (), verdicts: dict | None = None) -> str:
     """Record the slam run and write view.html with it, every protocol run and the
     uncertainty study's worst cases."""
     from .slam import SLAM_COMMAND, SLAM_DURATION, slam
     from .view import write_page
 
     slam_csv = slam(out / "runs" / "plant_slam.csv")
-    page = write_page(run_csvs + [slam_csv] + list(worst_csvs), out / "view.html")
+    page = write_page(run_csvs + [slam_csv] + list(worst_csvs), out / "view.html", verdicts=verdicts)
     worst = (f" Third, the uncertainty study's worst case of each controller ({', '.join(f'`study/worst/{p.name}`' for p in worst_csvs)}; "
              "drawn with the nominal geometry, which the study does not vary)." if worst_csvs else "")
     return "\n".join([
@@ -304,7 +304,10 @@ def main(argv=None) -> int:
                          R.sweep_summary(sweep_rows), "",
                          figure(out / "bode.png", "Amplitude ratio (top) and phase (bottom) of pose over reference of "
                                 "each DOF driven alone, per controller. Dashed line: −3 dB; x: a valve saturated in "
-                                "that run; open circle: no steady state (gain and phase not meaningful)."), ""]
+                                "that run; open circle: no steady state (gain and phase not meaningful)."), "",
+                         "### Motion-platform figures (from the healthy sweep points)", "",
+                         R.motion_table(sweep_rows), ""]
+            R.write_rows(out / "motion_figures.csv", R.motion_figures(sweep_rows))
         timing_md, timing = _timing_section(ssps)
         total_steps = sum(r["steps"] for r in all_results)
         where = f"Dask cluster at {args.scheduler}" if args.scheduler else f"{args.processes} worker processes"
@@ -334,7 +337,10 @@ def main(argv=None) -> int:
             worst = worst_case_csvs(out / "study")
         else:
             worst = []
-        sections += [_view_section(out, [csv_dir / f"{r['name']}.csv" for r in results], worst), ""]
+        from .health import run_verdict
+
+        verdicts = {r["name"]: run_verdict(r["rows"]) for r in results}
+        sections += [_view_section(out, [csv_dir / f"{r['name']}.csv" for r in results], worst, verdicts), ""]
     sections.append(trajectory_demo(out, 4.0))
     report = out / "report.md"
     total = time.perf_counter() - wall0

@@ -217,7 +217,8 @@ def rerun_command(seed: int, variant: str, test: str, controller_params: dict | 
 
 # --------------------------------------------------------------------- one case
 
-METRICS = ("gain_db", "lag_deg", "err_rms", "err_peak", "saturation_s", "growth")
+METRICS = ("gain_db", "lag_deg", "err_rms", "err_peak", "saturation_s", "growth",
+           "osc_bar", "osc_hz", "osc_V", "sat_frac_window", "stop_frac_window")
 
 
 def run_case(seed, variant, test, controller_params, duration, base, ssp, digest, spec=None, key=""):
@@ -244,8 +245,10 @@ def run_case(seed, variant, test, controller_params, duration, base, ssp, digest
     for r in rows:
         row = {"seed": int(seed), "variant": variant, "test": test, "dof": r["dof"], "duration": run.duration,
                "key": key}
-        row.update({k: float(r[k]) for k in METRICS})
+        row.update({k: float(r.get(k, math.nan)) for k in METRICS})
+        # Steady = healthy (health.py: growth, oscillation, saturation, end stop, peak error).
         row["steady"] = bool(not error and steady(r))
+        row["failures"] = f"failed: {error[:120]}" if error else r.get("failures", "")
         row["error"] = error
         row.update({f"x_{k}": float(v) for k, v in drawn.items()})
         row.update(cpu_s=cpu, wall_s=wall, pid=os.getpid())
@@ -334,7 +337,10 @@ def run_study(folder, seeds, variants=tuple(VARIANTS), tests=TESTS, scheduler=No
     from .ssp import SSP_DIR, build_ssp
 
     store = Store(folder)
-    store.check_settings({"duration": float(duration)})
+    # The verdict's bounds are a setting: results judged by other bounds are not resumed.
+    from .health import BOUNDS
+
+    store.check_settings({"duration": float(duration), "verdict": BOUNDS})
     done = store.done()
     params = controller_params or {}
     key = keys(variants, duration, params)

@@ -58,13 +58,13 @@ class Gain:
 
 # The project's own controllers: the ranges searched for gains whose declared range is
 # open (the FMUs declare min = 0 and no max: a search needs both ends). TFL: K_p = ω_n²,
-# K_d = 2 ω_n (ζ = 1, as its defaults), with K_f. Any other controller's space is read
+# K_d = 1.5 ω_n (ζ = 0.75, as its defaults), with K_f. Any other controller's space is read
 # from its FMU (`fmu_space`), or given as --gain NAME=LO:HI[:log] (`parse_gain`).
 SPACES = {
     "AFLC": (Gain("K_p1", 5.0, 80.0, 20.0), Gain("h_filter", 5.0, 80.0, 20.0), Gain("K_pf", 2e-8, 5e-7, 1e-7),
              Gain("damping_filter", 1.0, 30.0, 5.0)),
     "PDFC": (Gain("K_p", 5.0, 40.0, 20.0), Gain("K_d", 0.0, 0.2, 0.0, log=False)),
-    "TFL": (Gain("omega_n", 40.0, 200.0, 120.0), Gain("K_f", 80.0, 600.0, 250.0)),
+    "TFL": (Gain("omega_n", 40.0, 200.0, 120.0), Gain("K_f", 80.0, 600.0, 200.0)),
 }
 SPACES["AFLC_TD"] = SPACES["AFLC"]
 # A range spanning this ratio or more (and above 0) is searched on a log scale.
@@ -177,7 +177,7 @@ def controller_params(variant: str, values: dict) -> dict:
     """The FMU parameters of a point of the search space."""
     if variant == "TFL" and "omega_n" in values:
         w = values["omega_n"]
-        return {"K_p": w * w, "K_d": 2.0 * w, "K_f": values["K_f"]}
+        return {"K_p": w * w, "K_d": 1.5 * w, "K_f": values["K_f"]}
     return dict(values)
 
 
@@ -218,10 +218,10 @@ def run_sweep_case(seed, variant, dof, frequency, controller_params, base, ssp, 
     try:
         [row] = X.run_one(run, folder)["rows"]
         return {"seed": seed, "dof": dof, "frequency": frequency, "gain_db": float(row["gain_db"]), "lag_deg": float(row["lag_deg"]),
-                "steady": steady(row)}
+                "steady": steady(row), "failures": row.get("failures", "")}
     except SimulationError:
         return {"seed": seed, "dof": dof, "frequency": frequency, "gain_db": math.nan, "lag_deg": math.nan,
-                "steady": False}
+                "steady": False, "failures": "failed"}
 
 
 class Evaluator:
