@@ -360,6 +360,28 @@ impl Declarations {
         BooleanVar { slot, value_reference }
     }
 
+    /// `variable` of another table again, here under `name`: a composite model exposing a
+    /// component's variable as its own. Same type, causality, variability, unit, range,
+    /// start and description; a new value reference and slot; no dependencies (what an
+    /// output depends on is the composite's to say). Returns (slot, value reference).
+    pub fn like(&mut self, name: &str, variable: &Variable) -> (usize, u32) {
+        let spec = Spec {
+            causality: variable.causality,
+            variability: variable.variability,
+            initial: variable.initial,
+            start: None,
+            min: variable.min,
+            max: variable.max,
+            unit: variable.unit,
+            description: variable.description.clone(),
+            depends_on: Vec::new(),
+            initial_depends_on: Vec::new(),
+            nominal: variable.nominal,
+            derivative_of: None,
+        };
+        self.push(name.to_string(), variable.var_type, variable.start.clone(), spec)
+    }
+
     pub fn finish(self) -> Vec<Variable> {
         self.variables
     }

@@ -5,12 +5,14 @@ pub mod aflc;
 pub mod controller;
 pub mod parameters;
 pub mod pdfc;
+pub mod stewart_loop;
 pub mod stewart_platform;
 pub mod tfl;
 pub mod trajectory;
 
 pub use aflc::Aflc;
 pub use pdfc::Pdfc;
+pub use stewart_loop::{LoopAflc, LoopPdfc, LoopTfl};
 pub use stewart_platform::StewartPlatform;
 pub use tfl::Tfl;
 pub use trajectory::Trajectory;
@@ -142,10 +144,12 @@ fn law<L: ControllerModel>(set: &[(&str, f64)]) -> Result<Box<dyn Sampled>, Mode
     Ok(Box::new(Loop::new(law)))
 }
 
-/// Every FMU of the project, in the order the packager builds them.
+/// Every FMU of the project, in the order the packager builds them: the models, then the
+/// closed loop of each controller as one FMU (`StewartLoop_<CTRL>`).
 pub fn all() -> Vec<FmuDescription> {
     let mut all = vec![describe::<Trajectory>(), describe::<StewartPlatform>()];
     all.extend(CONTROLLERS.iter().map(|c| (c.describe)()));
+    all.extend([describe::<LoopAflc>(), describe::<LoopPdfc>(), describe::<LoopTfl>()]);
     all
 }
 
@@ -153,6 +157,7 @@ pub fn all() -> Vec<FmuDescription> {
 pub fn all_fmi3() -> Vec<FmuDescription> {
     let mut all = vec![describe_fmi3::<Trajectory>(), describe_fmi3::<StewartPlatform>()];
     all.extend(CONTROLLERS.iter().map(|c| (c.describe_fmi3)()));
+    all.extend([describe_fmi3::<LoopAflc>(), describe_fmi3::<LoopPdfc>(), describe_fmi3::<LoopTfl>()]);
     all
 }
 

@@ -1,0 +1,271 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="StewartLoop_AFLC" instantiationToken="{f3ed694c-10bc-56f6-bafb-8cda4ce97925}" description="The closed loop Trajectory -&gt; AFLC (approximate feedback linearization) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="StewartLoop_AFLC" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+      <DisplayUnit name="cm2" factor="10000"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+      <DisplayUnit name="L" factor="1000"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m/V">
+      <BaseUnit kg="-1" m="-1" s="3" A="1"/>
+    </Unit>
+    <Unit name="m3/(s.Pa)">
+      <BaseUnit kg="-1" m="4" s="1"/>
+    </Unit>
+    <Unit name="m3/(s.V)">
+      <BaseUnit kg="-1" m="1" s="2" A="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000"/>
+    </Unit>
+    <Unit name="m/(s.Pa)">
+      <BaseUnit kg="-1" m="2" s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: illegal calls, rejected values, failed steps (always logged)"/>
+    <Category name="logStatusWarning" description="Warnings from the model, e.g. a leg reaching an end stop (always logged)"/>
+    <Category name="logEvents" description="Model events: initialization summary and similar notices"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="3" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="158" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="pose[1]" valueReference="0" description="True platform pose, x" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="pose[2]" valueReference="1" description="True platform pose, y" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="pose[3]" valueReference="2" description="True platform pose, z" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="pose[4]" valueReference="3" description="True platform pose, roll" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="pose[5]" valueReference="4" description="True platform pose, pitch" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="pose[6]" valueReference="5" description="True platform pose, yaw" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="length" valueReference="6" description="Joint-to-joint leg length (LVDT sensor value)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="pA" valueReference="12" description="Cap-side chamber pressure (sensor value)" causality="output" variability="continuous" initial="calculated" unit="Pa" displayUnit="bar">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="pB" valueReference="18" description="Rod-side chamber pressure (sensor value)" causality="output" variability="continuous" initial="calculated" unit="Pa" displayUnit="bar">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="u" valueReference="24" description="Valve command of leg 1" causality="output" variability="discrete" initial="calculated" unit="V" min="-100" max="100">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="pose_ref[1]" valueReference="30" description="Reference pose, surge x" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="pose_ref[2]" valueReference="31" description="Reference pose, sway y" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="pose_ref[3]" valueReference="32" description="Reference pose, heave z" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
+    <Float64 name="pose_ref[4]" valueReference="33" description="Reference pose, roll" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="pose_ref[5]" valueReference="34" description="Reference pose, pitch" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="pose_ref[6]" valueReference="35" description="Reference pose, yaw" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="h_inner" valueReference="36" description="Inner step: the controller's sample time and the plant's step; communication steps are whole multiples of it" causality="parameter" variability="fixed" initial="exact" start="0.001" unit="s" displayUnit="ms" min="1e-6" max="1"/>
+    <Float64 name="trajectory.amplitude[1]" valueReference="37" description="Sinusoid amplitude, surge x" causality="parameter" variability="fixed" initial="exact" start="0" unit="m" displayUnit="mm" min="0"/>
+    <Float64 name="trajectory.amplitude[2]" valueReference="38" description="Sinusoid amplitude, sway y" causality="parameter" variability="fixed" initial="exact" start="0" unit="m" displayUnit="mm" min="0"/>
+    <Float64 name="trajectory.amplitude[3]" valueReference="39" description="Sinusoid amplitude, heave z" causality="parameter" variability="fixed" initial="exact" start="0.01" unit="m" displayUnit="mm" min="0"/>
+    <Float64 name="trajectory.amplitude[4]" valueReference="40" description="Sinusoid amplitude, roll" causality="parameter" variability="fixed" initial="exact" start="0" unit="rad" displayUnit="deg" min="0"/>
+    <Float64 name="trajectory.amplitude[5]" valueReference="41" description="Sinusoid amplitude, pitch" causality="parameter" variability="fixed" initial="exact" start="0" unit="rad" displayUnit="deg" min="0"/>
+    <Float64 name="trajectory.amplitude[6]" valueReference="42" description="Sinusoid amplitude, yaw" causality="parameter" variability="fixed" initial="exact" start="0" unit="rad" displayUnit="deg" min="0"/>
+    <Float64 name="trajectory.frequency" valueReference="43" description="Sinusoid frequency" causality="parameter" variability="fixed" initial="exact" start="2.5 1 3 1.5 1 2" unit="Hz" min="0" max="1000">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="trajectory.phase" valueReference="49" description="Sinusoid phase at t = 0" causality="parameter" variability="fixed" initial="exact" start="0 0 0 0 0 0" unit="rad" displayUnit="deg">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="trajectory.offset[1]" valueReference="55" description="Constant offset, surge x" causality="parameter" variability="fixed" initial="exact" start="0" unit="m" displayUnit="mm"/>
+    <Float64 name="trajectory.offset[2]" valueReference="56" description="Constant offset, sway y" causality="parameter" variability="fixed" initial="exact" start="0" unit="m" displayUnit="mm"/>
+    <Float64 name="trajectory.offset[3]" valueReference="57" description="Constant offset, heave z" causality="parameter" variability="fixed" initial="exact" start="0" unit="m" displayUnit="mm"/>
+    <Float64 name="trajectory.offset[4]" valueReference="58" description="Constant offset, roll" causality="parameter" variability="fixed" initial="exact" start="0" unit="rad" displayUnit="deg"/>
+    <Float64 name="trajectory.offset[5]" valueReference="59" description="Constant offset, pitch" causality="parameter" variability="fixed" initial="exact" start="0" unit="rad" displayUnit="deg"/>
+    <Float64 name="trajectory.offset[6]" valueReference="60" description="Constant offset, yaw" causality="parameter" variability="fixed" initial="exact" start="0" unit="rad" displayUnit="deg"/>
+    <Float64 name="trajectory.ramp_time" valueReference="61" description="Duration of the smooth fade-in of the amplitude" causality="parameter" variability="fixed" initial="exact" start="0.5" unit="s" displayUnit="ms" min="0" max="1000"/>
+    <Float64 name="aflc.R_u" valueReference="62" description="Upper joint radius" causality="parameter" variability="fixed" initial="exact" start="0.56" unit="m" displayUnit="mm" min="0.001" max="100"/>
+    <Float64 name="aflc.R_d" valueReference="63" description="Lower joint radius" causality="parameter" variability="fixed" initial="exact" start="1.2" unit="m" displayUnit="mm" min="0.001" max="100"/>
+    <Float64 name="aflc.alpha_u" valueReference="64" description="Upper joint pair half-spacing" causality="parameter" variability="fixed" initial="exact" start="0.17453292519943295" unit="rad" displayUnit="deg" min="0" max="1.0471975511965979"/>
+    <Float64 name="aflc.alpha_d" valueReference="65" description="Lower joint pair half-spacing" causality="parameter" variability="fixed" initial="exact" start="0.17453292519943295" unit="rad" displayUnit="deg" min="0" max="1.0471975511965979"/>
+    <Float64 name="aflc.z_a" valueReference="66" description="Upper joint plane above the platform COM" causality="parameter" variability="fixed" initial="exact" start="0" unit="m" displayUnit="mm" min="-10" max="10"/>
+    <Float64 name="aflc.l0" valueReference="67" description="Joint-to-joint leg length at home (mid-stroke)" causality="parameter" variability="fixed" initial="exact" start="1.83" unit="m" displayUnit="mm" min="0.001" max="100"/>
+    <Float64 name="aflc.stroke" valueReference="68" description="Full piston stroke (legs range over l0 ± stroke/2)" causality="parameter" variability="fixed" initial="exact" start="0.74" unit="m" displayUnit="mm" min="0.001" max="100"/>
+    <Float64 name="aflc.A1" valueReference="69" description="Controller's nominal value: Cap-side piston area" causality="parameter" variability="fixed" initial="exact" start="0.0031" unit="m2" displayUnit="cm2" min="1e-6" max="1"/>
+    <Float64 name="aflc.A2" valueReference="70" description="Controller's nominal value: Rod-side annulus area (&lt;= A1)" causality="parameter" variability="fixed" initial="exact" start="0.0015" unit="m2" displayUnit="cm2" min="1e-6" max="1"/>
+    <Float64 name="aflc.p_s" valueReference="71" description="Controller's nominal value: Supply pressure (gauge)" causality="parameter" variability="fixed" initial="exact" start="7300000" unit="Pa" displayUnit="bar" min="100000" max="100000000"/>
+    <Float64 name="aflc.E" valueReference="72" description="Controller's nominal value: Effective bulk modulus of the oil" causality="parameter" variability="fixed" initial="exact" start="700000000" unit="Pa" displayUnit="bar" min="10000000" max="10000000000"/>
+    <Float64 name="aflc.rho" valueReference="73" description="Controller's nominal value: Oil density" causality="parameter" variability="fixed" initial="exact" start="870" unit="kg/m3" min="500" max="1500"/>
+    <Float64 name="aflc.V_0A" valueReference="74" description="Controller's nominal value: Dead volume of chamber A incl. line" causality="parameter" variability="fixed" initial="exact" start="0.0001" unit="m3" displayUnit="L" min="1e-7" max="1"/>
+    <Float64 name="aflc.V_0B" valueReference="75" description="Controller's nominal value: Dead volume of chamber B incl. line" causality="parameter" variability="fixed" initial="exact" start="0.0001" unit="m3" displayUnit="L" min="1e-7" max="1"/>
+    <Float64 name="aflc.C_d" valueReference="76" description="Controller's nominal value: Orifice discharge coefficient" causality="parameter" variability="fixed" initial="exact" start="0.61" unit="1" min="0.1" max="1"/>
+    <Float64 name="aflc.w" valueReference="77" description="Controller's nominal value: Area gradient of each valve land" causality="parameter" variability="fixed" initial="exact" start="0.0305" unit="m" displayUnit="mm" min="0.0001" max="1"/>
+    <Float64 name="aflc.k_0" valueReference="78" description="Controller's nominal value: Static spool gain" causality="parameter" variability="fixed" initial="exact" start="0.0001" unit="m/V" min="1e-7" max="0.1"/>
+    <Float64 name="aflc.u_max" valueReference="79" description="Controller's nominal value: Valve command saturation" causality="parameter" variability="fixed" initial="exact" start="10" unit="V" min="0.1" max="100"/>
+    <Float64 name="aflc.C_ip" valueReference="80" description="Controller's nominal value: Internal (cross-piston) leakage coefficient" causality="parameter" variability="fixed" initial="exact" start="2e-13" unit="m3/(s.Pa)" min="0" max="1e-6"/>
+    <Float64 name="aflc.C_ep" valueReference="81" description="Controller's nominal value: External leakage coefficient per chamber" causality="parameter" variability="fixed" initial="exact" start="0" unit="m3/(s.Pa)" min="0" max="1e-6"/>
+    <Float64 name="aflc.k_q" valueReference="82" description="Nominal valve flow gain of eqs (21)-(23); default: the nominal valve's extending gain at p_L = 0, k_0 C_d w sqrt(2 p_s/(rho (1+n^3))); change it with C_d, w, k_0, p_s, or on purpose to mis-tune" causality="parameter" variability="tunable" initial="exact" start="0.00022842438719948284" unit="m3/(s.V)" min="0"/>
+    <Float64 name="aflc.rate_filter_corner" valueReference="83" description="Corner of the first-order low-pass on the differences of measured lengths and pressures" causality="parameter" variability="tunable" initial="exact" start="100" unit="Hz" min="0"/>
+    <Float64 name="aflc.K_p1" valueReference="84" description="Leg error gain K_p1" causality="parameter" variability="tunable" initial="exact" start="20" unit="1/s" min="0"/>
+    <Float64 name="aflc.e_max" valueReference="85" description="Error scale of the continuous switch (29)" causality="parameter" variability="tunable" initial="exact" start="0.02" unit="m" displayUnit="mm" min="0"/>
+    <Float64 name="aflc.e_dot_max" valueReference="86" description="Error-rate scale of the continuous switch (29)" causality="parameter" variability="tunable" initial="exact" start="0.2" unit="m/s" displayUnit="mm/s" min="0"/>
+    <Float64 name="aflc.eps" valueReference="87" description="Error threshold of the hard switch (28)" causality="parameter" variability="tunable" initial="exact" start="0.005" unit="m" displayUnit="mm" min="0"/>
+    <Float64 name="aflc.eps_dot" valueReference="88" description="Error-rate threshold of the hard switch (28)" causality="parameter" variability="tunable" initial="exact" start="0.05" unit="m/s" displayUnit="mm/s" min="0"/>
+    <Float64 name="aflc.h_filter" valueReference="89" description="Corner of the low-pass on the estimate H(t - dt); 0 = none (the paper's exact form)" causality="parameter" variability="tunable" initial="exact" start="20" unit="Hz" min="0"/>
+    <Float64 name="aflc.K_pf" valueReference="90" description="Active damping: -K_pf (p_L - lowpass(p_L)) in the bracket of eq (23); 0 = off (the paper's law)" causality="parameter" variability="tunable" initial="exact" start="1e-7" unit="m/(s.Pa)" min="0"/>
+    <Float64 name="aflc.damping_filter" valueReference="91" description="Corner of the low-pass whose output the damping term subtracts from p_L" causality="parameter" variability="tunable" initial="exact" start="5" unit="Hz" min="0"/>
+    <Int32 name="aflc.switch" valueReference="92" description="0: continuous switch (29), 1: hard switch (28)" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="1"/>
+    <Int32 name="aflc.H_form" valueReference="93" description="0: H from pressures, eq (25); 1: time-delay estimation from the last command and rate" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="1"/>
+    <Int32 name="stewartplatform.actuation" valueReference="94" description="0: hydraulic (valves drive the legs); 1: force_cmd drives the mechanics directly, bypassing hydraulics and friction" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="1"/>
+    <Float64 name="stewartplatform.R_u" valueReference="95" description="Upper joint radius" causality="parameter" variability="fixed" initial="exact" start="0.56" unit="m" displayUnit="mm" min="0.001" max="100"/>
+    <Float64 name="stewartplatform.R_d" valueReference="96" description="Lower joint radius" causality="parameter" variability="fixed" initial="exact" start="1.2" unit="m" displayUnit="mm" min="0.001" max="100"/>
+    <Float64 name="stewartplatform.alpha_u" valueReference="97" description="Upper joint pair half-spacing" causality="parameter" variability="fixed" initial="exact" start="0.17453292519943295" unit="rad" displayUnit="deg" min="0" max="1.0471975511965979"/>
+    <Float64 name="stewartplatform.alpha_d" valueReference="98" description="Lower joint pair half-spacing" causality="parameter" variability="fixed" initial="exact" start="0.17453292519943295" unit="rad" displayUnit="deg" min="0" max="1.0471975511965979"/>
+    <Float64 name="stewartplatform.z_a" valueReference="99" description="Upper joint plane above the platform COM" causality="parameter" variability="fixed" initial="exact" start="0" unit="m" displayUnit="mm" min="-10" max="10"/>
+    <Float64 name="stewartplatform.l0" valueReference="100" description="Joint-to-joint leg length at home (mid-stroke)" causality="parameter" variability="fixed" initial="exact" start="1.83" unit="m" displayUnit="mm" min="0.001" max="100"/>
+    <Float64 name="stewartplatform.stroke" valueReference="101" description="Full piston stroke (legs range over l0 ± stroke/2)" causality="parameter" variability="fixed" initial="exact" start="0.74" unit="m" displayUnit="mm" min="0.001" max="100"/>
+    <Float64 name="stewartplatform.m_p" valueReference="102" description="Platform mass with payload" causality="parameter" variability="fixed" initial="exact" start="137" unit="kg" min="0.001" max="1000000"/>
+    <Float64 name="stewartplatform.I_p" valueReference="103" description="Platform principal inertia about U x" causality="parameter" variability="fixed" initial="exact" start="12 12 21" unit="kg.m2" min="1e-6" max="1000000">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="stewartplatform.m_a" valueReference="106" description="Rod + piston mass" causality="parameter" variability="fixed" initial="exact" start="15" unit="kg" min="0" max="100000"/>
+    <Float64 name="stewartplatform.e_a" valueReference="107" description="Rod COM distance from the upper joint" causality="parameter" variability="fixed" initial="exact" start="0.5" unit="m" displayUnit="mm" min="0" max="100"/>
+    <Float64 name="stewartplatform.I_a" valueReference="108" description="Rod inertia" causality="parameter" variability="fixed" initial="exact" start="0.004 1.3" unit="kg.m2" min="0" max="100000">
+      <Dimension start="2"/>
+    </Float64>
+    <Float64 name="stewartplatform.m_b" valueReference="110" description="Cylinder (barrel + valve) mass" causality="parameter" variability="fixed" initial="exact" start="30" unit="kg" min="0" max="100000"/>
+    <Float64 name="stewartplatform.e_b" valueReference="111" description="Cylinder COM distance from the lower joint" causality="parameter" variability="fixed" initial="exact" start="0.5" unit="m" displayUnit="mm" min="0" max="100"/>
+    <Float64 name="stewartplatform.I_b" valueReference="112" description="Cylinder inertia" causality="parameter" variability="fixed" initial="exact" start="0.05 2.5" unit="kg.m2" min="0" max="100000">
+      <Dimension start="2"/>
+    </Float64>
+    <Float64 name="stewartplatform.g" valueReference="114" description="Gravitational acceleration, acting along −z of L" causality="parameter" variability="fixed" initial="exact" start="9.81" unit="m/s2" min="0" max="100"/>
+    <Float64 name="stewartplatform.A1" valueReference="115" description="Cap-side piston area" causality="parameter" variability="fixed" initial="exact" start="0.0031" unit="m2" displayUnit="cm2" min="1e-6" max="1"/>
+    <Float64 name="stewartplatform.A2" valueReference="116" description="Rod-side annulus area (&lt;= A1)" causality="parameter" variability="fixed" initial="exact" start="0.0015" unit="m2" displayUnit="cm2" min="1e-6" max="1"/>
+    <Float64 name="stewartplatform.p_s" valueReference="117" description="Supply pressure (gauge)" causality="parameter" variability="fixed" initial="exact" start="7300000" unit="Pa" displayUnit="bar" min="100000" max="100000000"/>
+    <Float64 name="stewartplatform.p_t" valueReference="118" description="Tank pressure (gauge)" causality="parameter" variability="fixed" initial="exact" start="0" unit="Pa" displayUnit="bar" min="-100000" max="10000000"/>
+    <Float64 name="stewartplatform.E" valueReference="119" description="Effective bulk modulus of the oil" causality="parameter" variability="fixed" initial="exact" start="700000000" unit="Pa" displayUnit="bar" min="10000000" max="10000000000"/>
+    <Float64 name="stewartplatform.rho" valueReference="120" description="Oil density" causality="parameter" variability="fixed" initial="exact" start="870" unit="kg/m3" min="500" max="1500"/>
+    <Float64 name="stewartplatform.V_0A" valueReference="121" description="Dead volume of chamber A incl. line" causality="parameter" variability="fixed" initial="exact" start="0.0001" unit="m3" displayUnit="L" min="1e-7" max="1"/>
+    <Float64 name="stewartplatform.V_0B" valueReference="122" description="Dead volume of chamber B incl. line" causality="parameter" variability="fixed" initial="exact" start="0.0001" unit="m3" displayUnit="L" min="1e-7" max="1"/>
+    <Float64 name="stewartplatform.C_d" valueReference="123" description="Orifice discharge coefficient" causality="parameter" variability="fixed" initial="exact" start="0.61" unit="1" min="0.1" max="1"/>
+    <Float64 name="stewartplatform.w" valueReference="124" description="Area gradient of each valve land" causality="parameter" variability="fixed" initial="exact" start="0.0305" unit="m" displayUnit="mm" min="0.0001" max="1"/>
+    <Float64 name="stewartplatform.xv_max" valueReference="125" description="Spool travel to its limit" causality="parameter" variability="fixed" initial="exact" start="0.001" unit="m" displayUnit="mm" min="1e-5" max="0.1"/>
+    <Float64 name="stewartplatform.k_0" valueReference="126" description="Static spool gain" causality="parameter" variability="fixed" initial="exact" start="0.0001" unit="m/V" min="1e-7" max="0.1"/>
+    <Float64 name="stewartplatform.u_max" valueReference="127" description="Valve command saturation" causality="parameter" variability="fixed" initial="exact" start="10" unit="V" min="0.1" max="100"/>
+    <Float64 name="stewartplatform.omega_v" valueReference="128" description="Spool natural frequency" causality="parameter" variability="fixed" initial="exact" start="502.6548245743669" unit="rad/s" displayUnit="deg/s" min="1" max="100000"/>
+    <Float64 name="stewartplatform.zeta_v" valueReference="129" description="Spool damping ratio" causality="parameter" variability="fixed" initial="exact" start="0.7" unit="1" min="0.01" max="10"/>
+    <Float64 name="stewartplatform.C_ip" valueReference="130" description="Internal (cross-piston) leakage coefficient" causality="parameter" variability="fixed" initial="exact" start="2e-13" unit="m3/(s.Pa)" min="0" max="1e-6"/>
+    <Float64 name="stewartplatform.C_ep" valueReference="131" description="External leakage coefficient per chamber" causality="parameter" variability="fixed" initial="exact" start="0" unit="m3/(s.Pa)" min="0" max="1e-6"/>
+    <Float64 name="stewartplatform.F_c" valueReference="132" description="Coulomb friction" causality="parameter" variability="fixed" initial="exact" start="150" unit="N" displayUnit="kN" min="0" max="100000"/>
+    <Float64 name="stewartplatform.F_s" valueReference="133" description="Static (breakaway) friction" causality="parameter" variability="fixed" initial="exact" start="250" unit="N" displayUnit="kN" min="0" max="100000"/>
+    <Float64 name="stewartplatform.v_s" valueReference="134" description="Stribeck velocity" causality="parameter" variability="fixed" initial="exact" start="0.01" unit="m/s" displayUnit="mm/s" min="1e-5" max="10"/>
+    <Float64 name="stewartplatform.v_eps" valueReference="135" description="Velocity scale of the tanh smoothing the Coulomb sign" causality="parameter" variability="fixed" initial="exact" start="0.001" unit="m/s" displayUnit="mm/s" min="1e-6" max="1"/>
+    <Float64 name="stewartplatform.b" valueReference="136" description="Viscous friction" causality="parameter" variability="fixed" initial="exact" start="800" unit="N.s/m" min="0" max="1000000"/>
+    <Float64 name="stewartplatform.p_transition" valueReference="137" description="Laminar-transition pressure drop of a valve land (orifice root regularized below it; proposed)" causality="parameter" variability="fixed" initial="exact" start="100000" unit="Pa" displayUnit="bar" min="100" max="1000000"/>
+    <Float64 name="stewartplatform.p_cav" valueReference="138" description="Cavitation pressure (gauge): the bulk modulus vanishes there (proposed)" causality="parameter" variability="fixed" initial="exact" start="-100000" unit="Pa" displayUnit="bar" min="-101325" max="0"/>
+    <Float64 name="stewartplatform.cavitation_band" valueReference="139" description="Band above p_cav in which the bulk modulus falls from E to 0 (proposed)" causality="parameter" variability="fixed" initial="exact" start="200000" unit="Pa" displayUnit="bar" min="1000" max="1000000"/>
+    <Float64 name="stewartplatform.relief_margin" valueReference="140" description="Port relief valves crack at p_s + relief_margin (proposed)" causality="parameter" variability="fixed" initial="exact" start="500000" unit="Pa" displayUnit="bar" min="0" max="10000000"/>
+    <Float64 name="stewartplatform.relief_gain" valueReference="141" description="Relief flow per pressure above cracking; 0 disables (proposed)" causality="parameter" variability="fixed" initial="exact" start="1.67e-9" unit="m3/(s.Pa)" min="0" max="1e-6"/>
+    <Float64 name="stewartplatform.k_stop" valueReference="142" description="End-stop cushion stiffness outside [0, stroke] (proposed)" causality="parameter" variability="fixed" initial="exact" start="100000000" unit="N/m" min="100000" max="10000000000"/>
+    <Float64 name="stewartplatform.c_stop" valueReference="143" description="End-stop cushion damping (proposed)" causality="parameter" variability="fixed" initial="exact" start="200000" unit="N.s/m" min="0" max="100000000"/>
+    <Float64 name="stewartplatform.stop_damping_depth" valueReference="144" description="Penetration over which the cushion damping fades in (proposed)" causality="parameter" variability="fixed" initial="exact" start="0.0001" unit="m" displayUnit="mm" min="1e-6" max="0.01"/>
+    <Float64 name="stewartplatform.omega_spool_stop" valueReference="145" description="Natural frequency of the spool's limit spring beyond xv_max (proposed)" causality="parameter" variability="fixed" initial="exact" start="5026.548245743669" unit="rad/s" displayUnit="deg/s" min="1" max="1000000"/>
+    <Float64 name="stewartplatform.pose_start[1]" valueReference="146" description="Initial pose (at rest, statically held), x" causality="parameter" variability="fixed" initial="exact" start="0" unit="m" displayUnit="mm" min="-10" max="10"/>
+    <Float64 name="stewartplatform.pose_start[2]" valueReference="147" description="Initial pose (at rest, statically held), y" causality="parameter" variability="fixed" initial="exact" start="0" unit="m" displayUnit="mm" min="-10" max="10"/>
+    <Float64 name="stewartplatform.pose_start[3]" valueReference="148" description="Initial pose (at rest, statically held), z" causality="parameter" variability="fixed" initial="exact" start="0" unit="m" displayUnit="mm" min="-10" max="10"/>
+    <Float64 name="stewartplatform.pose_start[4]" valueReference="149" description="Initial pose (at rest, statically held), roll" causality="parameter" variability="fixed" initial="exact" start="0" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793"/>
+    <Float64 name="stewartplatform.pose_start[5]" valueReference="150" description="Initial pose (at rest, statically held), pitch" causality="parameter" variability="fixed" initial="exact" start="0" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793"/>
+    <Float64 name="stewartplatform.pose_start[6]" valueReference="151" description="Initial pose (at rest, statically held), yaw" causality="parameter" variability="fixed" initial="exact" start="0" unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793"/>
+    <Float64 name="stewartplatform.sigma_length" valueReference="152" description="Standard deviation of the length sensor noise (0: ideal)" causality="parameter" variability="fixed" initial="exact" start="0" unit="m" displayUnit="mm" min="0" max="0.01"/>
+    <Float64 name="stewartplatform.sigma_pressure" valueReference="153" description="Standard deviation of the pressure sensor noise (0: ideal)" causality="parameter" variability="fixed" initial="exact" start="0" unit="Pa" displayUnit="bar" min="0" max="1000000"/>
+    <Int32 name="stewartplatform.noise_seed" valueReference="154" description="Seed of the sensor noise: same seed, same noise" causality="parameter" variability="fixed" initial="exact" start="1" min="0" max="2147483647"/>
+    <Float64 name="stewartplatform.tolerance" valueReference="155" description="Integrator local error tolerance, relative to 1 m, 1 m/s, xv_max, p_s (1e-6 meets 1 µm / 0.1 % on the roll test with ≈ 30× margin)" causality="parameter" variability="fixed" initial="exact" start="1e-6" unit="1" min="1e-12" max="0.01"/>
+    <Float64 name="stewartplatform.macro_step" valueReference="156" description="Longest interval over which the 13-body mass matrix, Coriolis and gravity terms are held (hydraulic mode)" causality="parameter" variability="fixed" initial="exact" start="0.001" unit="s" displayUnit="ms" min="1e-5" max="0.01"/>
+    <Int32 name="stewartplatform.max_rhs_per_ms" valueReference="157" description="Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it" causality="parameter" variability="fixed" initial="exact" start="10000" min="100" max="2147483647"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="0" dependencies=""/>
+    <Output valueReference="1" dependencies=""/>
+    <Output valueReference="2" dependencies=""/>
+    <Output valueReference="3" dependencies=""/>
+    <Output valueReference="4" dependencies=""/>
+    <Output valueReference="5" dependencies=""/>
+    <Output valueReference="6" dependencies=""/>
+    <Output valueReference="12" dependencies=""/>
+    <Output valueReference="18" dependencies=""/>
+    <Output valueReference="24" dependencies=""/>
+    <Output valueReference="30" dependencies=""/>
+    <Output valueReference="31" dependencies=""/>
+    <Output valueReference="32" dependencies=""/>
+    <Output valueReference="33" dependencies=""/>
+    <Output valueReference="34" dependencies=""/>
+    <Output valueReference="35" dependencies=""/>
+    <InitialUnknown valueReference="0" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="1" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="2" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="3" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="4" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="5" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="6" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="12" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="18" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="24" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="30" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="31" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="32" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="33" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="34" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+    <InitialUnknown valueReference="35" dependencies="36 37 38 39 40 41 42 43 49 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 106 107 108 110 111 112 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157"/>
+  </ModelStructure>
+</fmiModelDescription>

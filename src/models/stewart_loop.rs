@@ -1,0 +1,391 @@
+//! `StewartLoop_<CTRL>`: the closed loop Trajectory → controller → StewartPlatform as one
+//! FMU, composed here from the same three models the separate FMUs export.
+//!
+//! Why a model and not an FMU of FMUs: the three models are in this crate, so the loop
+//! steps them by plain calls, with no FMU unpacked, loaded or called through FMI inside;
+//! its variables are declared like any model's (one table: get/set, checks, XML,
+//! documentation), so it reads start values in every window the FMI layer allows, for
+//! FMI 2.0 and 3.0 and every platform the project builds.
+//!
+//! Inside each communication step, at every `h_inner` (the sample time of the
+//! controller) from t_k to t_k + h_inner, the order of the Gauss–Seidel master
+//! (`stewart_cosim.master`): the controller samples the reference and the measurements
+//! at t_k and commits its command, the plant steps with that command held, the
+//! Trajectory steps. The inner time grid is kept as the master keeps its own: t_k =
+//! (t_0 + k·h_inner) in integer nanoseconds / 1e9, each step t_{k+1} − t_k, so the loop
+//! is bit for bit the master's run of the three FMUs. Every value passed from one model
+//! to another is checked against the range the receiving FMU declares, as an FMU's set
+//! would check it.
+//!
+//! Variables, as the public contract of INTERFACE.md names them: the outputs `pose`,
+//! `length`, `pA`, `pB` (the plant's), `u` (the controller's), `pose_ref` (the
+//! reference), and every parameter of the three models as `<model>.<name>` with the
+//! model's lower-cased name (`trajectory.amplitude[3]`, `stewartplatform.m_p`,
+//! `aflc.K_p1`); the trajectory's defaults are the paper's heave test, as in the SSP
+//! files.
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::{Aflc as AflcLaw, Pdfc as PdfcLaw, Tfl as TflLaw};
+use crate::fmi::units::S;
+use crate::fmi::variables::{Causality, Start, VarType, Variable};
+use crate::fmi::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+
+use super::controller::{Controller, ControllerModel};
+use super::{StewartPlatform, Trajectory};
+
+/// The start values of the loop's trajectory: the paper's heave test, the SSP files'
+/// default experiment (`stewart_cosim.ssp.DEFAULT_TRAJECTORY`).
+const TRAJECTORY_START: [(&str, f64); 3] = [("amplitude[3]", 0.010), ("frequency[3]", 3.0), ("ramp_time", 0.5)];
+
+/// A controller the loop can hold: its law and the loop FMU's name.
+pub trait LoopController: ControllerModel {
+    const LOOP_INFO: ModelInfo;
+    /// The prefix of its parameters in the loop (its modelIdentifier, lower-cased).
+    const PREFIX: &'static str;
+}
+
+macro_rules! loop_of {
+    ($law:ty, $id:literal, $prefix:literal, $what:literal) => {
+        impl LoopController for $law {
+            const PREFIX: &'static str = $prefix;
+            const LOOP_INFO: ModelInfo = ModelInfo {
+                model_identifier: concat!("StewartLoop_", $id),
+                description: concat!(
+                    "The closed loop Trajectory -> ",
+                    $id,
+                    " (",
+                    $what,
+                    ") -> StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner"
+                ),
+                default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 3.0, step_size: 1e-3 },
+                equations_html: LOOP_HTML,
+            };
+        }
+    };
+}
+
+loop_of!(AflcLaw, "AFLC", "aflc", "approximate feedback linearization");
+loop_of!(PdfcLaw, "PDFC", "pdfc", "PD with friction compensation");
+loop_of!(TflLaw, "TFL", "tfl", "traditional feedback linearization");
+
+const LOOP_HTML: &str = r#"<p>Three models in one FMU, the same code as the separate FMUs
+<code>Trajectory</code>, the controller and <code>StewartPlatform</code> (see their documentation for the
+equations), connected as in the project's SSP files:</p>
+<pre>Trajectory.pose_ref, pose_ref_dot, pose_ref_ddot → controller.pose_ref, pose_ref_dot, pose_ref_ddot
+StewartPlatform.length, pA, pB                 → controller.length, pA, pB
+controller.u                                   → StewartPlatform.u</pre>
+<p>Inside each communication step (a whole multiple of <code>h_inner</code>, default 1 ms), at every
+t<sub>k</sub> = t<sub>0</sub> + k·h_inner: the controller samples the reference and the measurements at
+t<sub>k</sub> and holds its command u(t<sub>k</sub>) over the step; the plant steps from t<sub>k</sub> to
+t<sub>k+1</sub> with it; the trajectory steps (Gauss&ndash;Seidel, no delay beyond the zero-order hold).
+Time is kept in integer nanoseconds (t<sub>k</sub> = (t<sub>0</sub> + k·h_inner) ns / 10<sup>9</sup>), as the
+project's Python master keeps it, so the loop equals that master's run of the three FMUs bit for bit. In
+Initialization Mode the controller sees the loop's values; its memory is taken at rest at the first
+sample. Every parameter of the three models is a parameter here, named <code>&lt;model&gt;.&lt;name&gt;</code>
+with the model's lower-cased name (<code>trajectory.amplitude[3]</code>, <code>stewartplatform.m_p</code>,
+<code>aflc.K_p1</code>); tunable ones may change between steps. The trajectory's defaults are the paper's heave
+test (amplitude[3] = 10 mm at 3 Hz, 0.5 s fade-in).</p>"#;
+
+/// A parameter of a component exposed by the loop: its type, slot in the loop's values
+/// and slot in the component's.
+#[derive(Clone, Copy)]
+struct Link {
+    var_type: VarType,
+    outer: usize,
+    inner: usize,
+}
+
+/// One model inside the loop: its variable table and start values, and which loop
+/// variables are its parameters.
+pub struct Part<M: Model> {
+    io: M::Io,
+    variables: Vec<Variable>,
+    start: Values,
+    parameters: Vec<Link>,
+}
+
+impl<M: Model> Part<M> {
+    /// The model's own table; none of its parameters exposed yet.
+    fn new() -> Self {
+        let mut inner = Declarations::new();
+        let io = M::declare(&mut inner);
+        let variables = inner.finish();
+        let start = Values::from_start(&variables);
+        Part { io, variables, start, parameters: Vec::new() }
+    }
+
+    /// Declares every parameter of `M` in `d` as `<prefix>.<name>` (with the start
+    /// values `starts` instead of the model's own).
+    fn expose(mut self, d: &mut Declarations, prefix: &str, starts: &[(&str, f64)]) -> Self {
+        for v in self.variables.iter().filter(|v| v.causality == Causality::Parameter) {
+            let mut v = v.clone();
+            if let Some(&(_, x)) = starts.iter().find(|(name, _)| *name == v.name) {
+                v.start = Some(Start::Real(x));
+                self.start.real[v.slot] = x;
+            }
+            let (outer, _) = d.like(&format!("{prefix}.{}", v.name), &v);
+            self.parameters.push(Link { var_type: v.var_type, outer, inner: v.slot });
+        }
+        self
+    }
+
+    /// The array `name[1..len]` of this model's table.
+    fn array(&self, name: &str, len: usize) -> RealArray {
+        let element = |k: usize| {
+            let name = format!("{name}[{k}]");
+            self.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{}: no {name}", M::INFO.model_identifier))
+        };
+        let first = element(1);
+        for k in 2..=len {
+            assert_eq!(element(k).slot, first.slot + k - 1, "{name} is not one block");
+        }
+        RealArray { first_slot: first.slot, first_value_reference: first.value_reference, len }
+    }
+
+    /// The declared ranges of the elements of `array`, for the checks on what it receives.
+    fn ranges(&self, array: RealArray) -> Vec<(f64, f64)> {
+        (0..array.len)
+            .map(|k| {
+                let v = self.variables.iter().find(|v| v.var_type == VarType::Real && v.slot == array.first_slot + k).expect("in the table");
+                (v.min.unwrap_or(f64::NEG_INFINITY), v.max.unwrap_or(f64::INFINITY))
+            })
+            .collect()
+    }
+
+    /// The component's values: its start values with the loop's parameters.
+    fn values(&self, outer: &Values) -> Values {
+        let mut values = self.start.clone();
+        self.copy_parameters(outer, &mut values);
+        values
+    }
+
+    fn copy_parameters(&self, outer: &Values, values: &mut Values) {
+        for p in &self.parameters {
+            match p.var_type {
+                VarType::Real => values.real[p.inner] = outer.real[p.outer],
+                VarType::Integer => values.integer[p.inner] = outer.integer[p.outer],
+                VarType::Boolean => values.boolean[p.inner] = outer.boolean[p.outer],
+                VarType::String => values.string[p.inner].clone_from(&outer.string[p.outer]),
+            }
+        }
+    }
+}
+
+/// One connection: an array of one model's outputs into another's inputs, checked
+/// against the receiver's declared ranges.
+struct Wire {
+    from: RealArray,
+    to: RealArray,
+    /// The receiving variable's name (for the message) and range, per element.
+    to_name: &'static str,
+    range: Vec<(f64, f64)>,
+}
+
+impl Wire {
+    fn new<A: Model, B: Model>(from: &Part<A>, to: &Part<B>, name: &'static str) -> Self {
+        let to_array = to.array(name, 6);
+        Wire { from: from.array(name, 6), to: to_array, to_name: name, range: to.ranges(to_array) }
+    }
+
+    #[inline]
+    fn pass(&self, from: &Values, to: &mut Values, receiver: &str, time: f64) -> Result<(), ModelError> {
+        let source = from.slice(self.from);
+        for (k, (&x, &(min, max))) in source.iter().zip(&self.range).enumerate() {
+            // NaN fails both comparisons: refused too.
+            if !(x >= min && x <= max) {
+                return Err(ModelError::discard(format!(
+                    "at t = {time} s the loop passed {receiver}.{}[{}] = {x}, outside its range {min} .. {max}",
+                    self.to_name,
+                    k + 1
+                )));
+            }
+        }
+        to.set_array(self.to, source);
+        Ok(())
+    }
+}
+
+/// Where the loop's variables live.
+pub struct LoopIo<L: LoopController> {
+    trajectory: Part<Trajectory>,
+    controller: Part<Controller<L>>,
+    plant: Part<StewartPlatform>,
+    /// Into the controller: the reference (from the trajectory), the measurements (plant).
+    reference: [Wire; 3],
+    measurement: [Wire; 3],
+    /// Into the plant: the command.
+    command: Wire,
+    /// The loop's outputs, each a copy of one model's output: (loop array, model's array).
+    plant_outputs: Vec<(RealArray, RealArray)>,
+    u: (RealArray, RealArray),
+    pose_ref: (RealArray, RealArray),
+    h_inner: RealVar,
+}
+
+/// The loop's state: the three models with their values, and the inner time grid.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct StewartLoop<L: LoopController> {
+    trajectory: Trajectory,
+    controller: Controller<L>,
+    plant: StewartPlatform,
+    trajectory_values: Values,
+    controller_values: Values,
+    plant_values: Values,
+    /// t_0 and h_inner in integer nanoseconds.
+    start_ns: i64,
+    h_ns: i64,
+}
+
+/// The loop output `name[1..6]`, declared like the component's own.
+fn output_like<M: Model>(d: &mut Declarations, part: &Part<M>, name: &str) -> (RealArray, RealArray) {
+    let inner = part.array(name, 6);
+    let mut first = None;
+    for k in 0..6 {
+        let v = part.variables.iter().find(|v| v.name == format!("{name}[{}]", k + 1)).expect("declared");
+        let declared = d.like(&v.name, v);
+        first.get_or_insert(declared);
+    }
+    let (first_slot, first_value_reference) = first.expect("six elements");
+    (RealArray { first_slot, first_value_reference, len: 6 }, inner)
+}
+
+fn in_part(part: &str) -> impl Fn(ModelError) -> ModelError + '_ {
+    move |e| ModelError { status: e.status, message: format!("{part}: {}", e.message) }
+}
+
+impl<L: LoopController> StewartLoop<L> {
+    /// t_k of the inner grid, as the master computes it.
+    #[inline]
+    fn time(&self, k: i64) -> f64 {
+        (self.start_ns + k * self.h_ns) as f64 / 1e9
+    }
+
+    fn write_outputs(&self, io: &LoopIo<L>, values: &mut Values) {
+        for &(outer, inner) in &io.plant_outputs {
+            values.set_array(outer, self.plant_values.slice(inner));
+        }
+        values.set_array(io.u.0, self.controller_values.slice(io.u.1));
+        values.set_array(io.pose_ref.0, self.trajectory_values.slice(io.pose_ref.1));
+    }
+
+    /// The controller's inputs from the trajectory's and the plant's outputs.
+    #[inline]
+    fn feed_controller(io: &LoopIo<L>, trajectory: &Values, plant: &Values, controller: &mut Values, time: f64) -> Result<(), ModelError> {
+        for wire in &io.reference {
+            wire.pass(trajectory, controller, L::PREFIX, time)?;
+        }
+        for wire in &io.measurement {
+            wire.pass(plant, controller, L::PREFIX, time)?;
+        }
+        Ok(())
+    }
+
+    /// One inner step from t_k: sample, then the plant and the trajectory.
+    #[inline]
+    fn inner_step(&mut self, io: &LoopIo<L>, k: i64, log: &Logger) -> Result<(), ModelError> {
+        let (t, t_next) = (self.time(k), self.time(k + 1));
+        let h = t_next - t;
+        Self::feed_controller(io, &self.trajectory_values, &self.plant_values, &mut self.controller_values, t)?;
+        self.controller.do_step(&io.controller.io, &mut self.controller_values, t, h, log)?;
+        io.command.pass(&self.controller_values, &mut self.plant_values, "stewartplatform", t)?;
+        self.plant.do_step(&io.plant.io, &mut self.plant_values, t, h, log).map_err(in_part("stewartplatform"))?;
+        self.trajectory.do_step(&io.trajectory.io, &mut self.trajectory_values, t, h, log).map_err(in_part("trajectory"))
+    }
+}
+
+impl<L: LoopController> Model for StewartLoop<L> {
+    type Io = LoopIo<L>;
+    const INFO: ModelInfo = L::LOOP_INFO;
+
+    fn declare(d: &mut Declarations) -> LoopIo<L> {
+        let trajectory = Part::<Trajectory>::new();
+        let controller = Part::<Controller<L>>::new();
+        let plant = Part::<StewartPlatform>::new();
+        // The outputs first, then h_inner, then the parameters of each model.
+        let plant_outputs = ["pose", "length", "pA", "pB"].iter().map(|n| output_like(d, &plant, n)).collect();
+        let u = output_like(d, &controller, "u");
+        let pose_ref = output_like(d, &trajectory, "pose_ref");
+        let h_inner = d.real(
+            "h_inner",
+            Spec::parameter(1e-3)
+                .unit(S)
+                .range(1e-6, 1.0)
+                .describe("Inner step: the controller's sample time and the plant's step; communication steps are whole multiples of it"),
+        );
+        let trajectory = trajectory.expose(d, "trajectory", &TRAJECTORY_START);
+        let controller = controller.expose(d, L::PREFIX, &[]);
+        let plant = plant.expose(d, "stewartplatform", &[]);
+        let reference = ["pose_ref", "pose_ref_dot", "pose_ref_ddot"].map(|n| Wire::new(&trajectory, &controller, n));
+        let measurement = ["length", "pA", "pB"].map(|n| Wire::new(&plant, &controller, n));
+        let command = Wire::new(&controller, &plant, "u");
+        LoopIo { trajectory, controller, plant, reference, measurement, command, plant_outputs, u, pose_ref, h_inner }
+    }
+
+    fn initialize(io: &LoopIo<L>, values: &mut Values, start_time: f64, log: &Logger) -> Result<Self, ModelError> {
+        let h_ns = (values.get(io.h_inner) * 1e9).round() as i64;
+        if h_ns < 1 {
+            return Err(ModelError::error(format!("h_inner = {} s: it must be at least 1 ns", values.get(io.h_inner))));
+        }
+        let mut trajectory_values = io.trajectory.values(values);
+        let mut plant_values = io.plant.values(values);
+        let mut controller_values = io.controller.values(values);
+        let trajectory = Trajectory::initialize(&io.trajectory.io, &mut trajectory_values, start_time, log)
+            .map_err(in_part("trajectory"))?;
+        let plant = StewartPlatform::initialize(&io.plant.io, &mut plant_values, start_time, log)
+            .map_err(in_part("stewartplatform"))?;
+        // In Initialization Mode the controller sees the loop's values (its memory comes
+        // from the first sample anyway).
+        Self::feed_controller(io, &trajectory_values, &plant_values, &mut controller_values, start_time)?;
+        let controller = Controller::<L>::initialize(&io.controller.io, &mut controller_values, start_time, log)?;
+        let model = StewartLoop {
+            trajectory,
+            controller,
+            plant,
+            trajectory_values,
+            controller_values,
+            plant_values,
+            start_ns: (start_time * 1e9).round() as i64,
+            h_ns,
+        };
+        model.write_outputs(io, values);
+        Ok(model)
+    }
+
+    fn do_step(&mut self, io: &LoopIo<L>, values: &mut Values, time: f64, step: f64, log: &Logger) -> Result<(), ModelError> {
+        // Where on the inner grid the step starts and how many inner steps it holds; a
+        // master's own clock may be an ulp off the grid, not a sizeable part of a step.
+        let h = self.h_ns as f64;
+        let from = (time * 1e9 - self.start_ns as f64) / h;
+        let n = step * 1e9 / h;
+        let (k, n_inner) = (from.round(), n.round());
+        if (from - k).abs() > 1e-6 || (n - n_inner).abs() > 1e-6 || n_inner < 1.0 {
+            return Err(ModelError::error(format!(
+                "fmi doStep at t = {time} s by {step} s: the loop steps on a grid of h_inner = {} s from t0 = {} s, \
+                 so a communication step must start on it and be a whole multiple of it",
+                h / 1e9,
+                self.start_ns as f64 / 1e9
+            )));
+        }
+        let k = k as i64;
+        for j in 0..n_inner as i64 {
+            self.inner_step(io, k + j, log)?;
+        }
+        self.write_outputs(io, values);
+        Ok(())
+    }
+
+    fn parameters_changed(&mut self, io: &LoopIo<L>, values: &mut Values, log: &Logger) -> Result<(), ModelError> {
+        io.trajectory.copy_parameters(values, &mut self.trajectory_values);
+        io.controller.copy_parameters(values, &mut self.controller_values);
+        io.plant.copy_parameters(values, &mut self.plant_values);
+        self.trajectory.parameters_changed(&io.trajectory.io, &mut self.trajectory_values, log).map_err(in_part("trajectory"))?;
+        self.controller.parameters_changed(&io.controller.io, &mut self.controller_values, log)?;
+        self.plant.parameters_changed(&io.plant.io, &mut self.plant_values, log).map_err(in_part("stewartplatform"))
+    }
+}
+
+pub type LoopAflc = StewartLoop<AflcLaw>;
+pub type LoopPdfc = StewartLoop<PdfcLaw>;
+pub type LoopTfl = StewartLoop<TflLaw>;
