@@ -60,6 +60,10 @@ class Run:
     order: str = "gauss-seidel"
     # {component: {name: value}} set after the SSP's bindings (e.g. a drawn plant).
     parameters: dict | None = None
+    # "master": the three FMUs of the SSP through stewart_cosim.master; "loop": the
+    # controller's one-FMU loop StewartLoop_<CTRL>.fmu through the same master (one
+    # doStep and one read per 1 ms; Gauss-Seidel inside, bit for bit the same run).
+    engine: str = "master"
 
     @property
     def driven(self) -> list[int]:
@@ -190,14 +194,27 @@ def analyse(run: Run, res, u_max: float) -> list[dict]:
 def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False, table: bool = False) -> dict:
     """Simulate and analyse `run`; `table`: also return the CSV's columns (for a client
     that writes the CSV files of runs made elsewhere)."""
-    system = system_for(run.controller, ssp_dir)
     params = {"trajectory": run.trajectory_parameters()}
     for comp, values in (run.parameters or {}).items():
         params.setdefault(comp, {}).update(values)
-    master = Master(system, 1e-3, order=run.order, record=RECORD, parameters=params)
-    res = master.run(run.duration, timing=timing)
-    u_max = float(system.components["platform"].variables["u_max"].start) \
-        if "u_max" in system.components["platform"].variables else 10.0
+    if run.engine == "loop":
+        from . import loop_fmu as L
+
+        if run.order != "gauss-seidel":
+            raise ValueError(f"the loop FMU steps Gauss-Seidel inside, not {run.order!r}")
+        system = L.loop_system(run.controller)
+        record = {"loop": [f"{s}[{i}]" for s in L.LOOP_SIGNALS for i in range(1, 7)]}
+        master = Master(system, 1e-3, record=record, parameters={"loop": L.loop_parameters(run.controller, params)})
+        res = L.loop_result(master.run(run.duration))
+        plant_vars, u_max_name = system.components["loop"].variables, "stewartplatform.u_max"
+    elif run.engine == "master":
+        system = system_for(run.controller, ssp_dir)
+        master = Master(system, 1e-3, order=run.order, record=RECORD, parameters=params)
+        res = master.run(run.duration, timing=timing)
+        plant_vars, u_max_name = system.components["platform"].variables, "u_max"
+    else:
+        raise ValueError(f"engine must be 'master' or 'loop', not {run.engine!r}")
+    u_max = float(plant_vars[u_max_name].start) if u_max_name in plant_vars else 10.0
     out = {"run": asdict(run), "name": run.name, "rows": analyse(run, res, u_max),
            "wall_time": res.wall_time, "steps": run.steps, "timing": getattr(res, "timing", None)}
     if run.kind == "paper" and (csv_dir is not None or table):

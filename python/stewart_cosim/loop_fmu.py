@@ -1,23 +1,29 @@
 """The whole closed loop as one FMU, for tools that import a single FMU.
 
-``build_loop_fmu("AFLC")`` writes ``target/fmu/StewartLoop_AFLC.fmu``: Trajectory →
-controller → StewartPlatform packed by fmu-manipulation-toolbox's ``fmucontainer`` (an
-FMI 2.0 Co-Simulation FMU that embeds the three FMUs and steps them itself) from a
-container description written here, not from the SSP: fmucontainer's SSD reader drops
-ParameterBindings and exposes nothing without system-level connectors (which the SSP
-readers here refuse).
+The project's own loops, ``target/fmu/StewartLoop_<CTRL>.fmu`` (FMI 2.0) and
+``target/fmu3/StewartLoop_<CTRL>.fmu`` (FMI 3.0), are built by the Rust crate like every
+other FMU (``src/models/stewart_loop.rs``: the three models composed natively, Gauss–Seidel
+at ``h_inner``, bit for bit the master's run): `loop_fmu(controller)` finds them, and
+`simulate_loop` runs one through fmpy with the parameters of a `Run` (the study's and the
+tuning's ``--engine loop``).
 
-The container:
-- steps at 1 ms inside (a master calls ``fmi2DoStep`` with multiples of it) in
-  *sequential* order controller → platform → trajectory, each FMU taking its inputs
-  from the container's buffer, stepping, and writing its outputs: the controller
-  samples the reference and the measurements at t_k, the plant then steps with
-  ``u(t_k)``: the Gauss–Seidel order of ``stewart_cosim.master`` (its default);
+For a controller that exists only as an FMU (a user's own, not in this crate),
+`build_container_fmu` packs Trajectory → that FMU → StewartPlatform with
+fmu-manipulation-toolbox's ``fmucontainer`` (an FMI 2.0 Co-Simulation FMU that embeds the
+three FMUs and steps them itself) from a container description written here, not from
+the SSP: fmucontainer's SSD reader drops ParameterBindings and exposes nothing without
+system-level connectors (which the SSP readers here refuse). Its known defects (start
+values set before ``fmi2SetupExperiment`` lost, an Error-level message at every
+instantiation, no ``documentation/index.html``, ≈ 3× the models' cost) are described in
+docs/INTEROP.md. The container:
+- steps at 1 ms inside in *sequential* order controller → platform → trajectory: the
+  Gauss–Seidel order of ``stewart_cosim.master``;
 - outputs ``pose[1..6]``, ``length[1..6]``, ``pA[1..6]``, ``pB[1..6]`` (the plant's),
   ``u[1..6]`` (the controller's), ``pose_ref[1..6]`` (the reference);
 - exposes every parameter of the three FMUs as its own, named ``<fmu>.<name>`` with the
   FMU file's lower-cased stem: ``trajectory.amplitude[3]``, ``stewartplatform.V_0A``,
-  ``aflc.K_p1``; the trajectory's defaults are the SSP's (the paper's heave test).
+  ``aflc.K_p1`` (the native loops use the same names); the trajectory's defaults are the
+  SSP's (the paper's heave test).
 """
 
 from __future__ import annotations
@@ -31,9 +37,63 @@ import sys
 import tempfile
 
 from .controllers import names as controller_names
+from .paths import ROOT
 from .ssp import DEFAULT_TRAJECTORY, FMU_DIR, _arr, loop_connections
 
 STEP_SIZE = 1e-3
+FMU3_DIR = ROOT / "target" / "fmu3"
+CONTAINER_DIR = ROOT / "target" / "containers"
+# The loop's own variables beside `<model>.<name>` parameters; where the master's run
+# of the three FMUs has each of them.
+LOOP_SIGNALS = {"pose": "platform", "length": "platform", "pA": "platform", "pB": "platform", "spool": "platform",
+                "force": "platform", "u": "controller", "length_ref": "controller", "pose_ref": "trajectory"}
+
+
+def loop_fmu(controller: str, fmi3: bool = False) -> pathlib.Path:
+    """The packaged native loop FMU of `controller` (built by ``bash scripts/setup.sh``)."""
+    path = (FMU3_DIR if fmi3 else FMU_DIR) / f"StewartLoop_{controller}.fmu"
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} is not packaged (run `bash scripts/setup.sh`)")
+    return path
+
+
+def loop_parameters(controller: str, parameters: dict) -> dict:
+    """A master's {component: {name: value}} (trajectory, platform, controller) as the
+    loop FMU's names (trajectory.x, stewartplatform.x, <controller lower-cased>.x)."""
+    prefix = {"trajectory": "trajectory", "platform": "stewartplatform", "controller": controller.lower()}
+    out = {}
+    for comp, values in (parameters or {}).items():
+        if comp not in prefix:
+            raise KeyError(f"the loop FMU has no component {comp!r} (it has {', '.join(prefix)})")
+        out.update({f"{prefix[comp]}.{k}": v for k, v in values.items()})
+    return out
+
+
+def loop_system(controller: str):
+    """The loop FMU as a one-component system ("loop") for `stewart_cosim.master.Master`."""
+    from fmpy import read_model_description
+
+    from .ssp import Component, System
+
+    fmu = loop_fmu(controller)
+    md = read_model_description(str(fmu))
+    comp = Component("loop", str(fmu), fmu, {}, {}, md, {v.name: v for v in md.modelVariables})
+    return System(f"StewartLoop_{controller}", fmu, {"loop": comp}, [], 0.0, None)
+
+
+def loop_result(res):
+    """The master's Result of the loop FMU with the columns named as in the run of the
+    three FMUs (``loop.pose[3]`` -> ``platform.pose[3]``), so the analysis reads it alike."""
+    from .master import Result
+
+    def rename(c):
+        name = c.split(".", 1)[1]
+        return f"{LOOP_SIGNALS[name.split('[')[0]]}.{name}"
+
+    out = Result(res.time, res.data, [rename(c) for c in res.columns], res.wall_time, res.order)
+    out.loop_time = getattr(res, "loop_time", None)
+    out.timing = None
+    return out
 OUTPUTS = {"platform": ("pose", "length", "pA", "pB"), "controller": ("u",), "trajectory": ("pose_ref",)}
 
 
@@ -72,9 +132,15 @@ def _fmucontainer() -> str:
     return found
 
 
-def build_loop_fmu(controller: str, out_dir: pathlib.Path = FMU_DIR, fmu_dir: pathlib.Path = FMU_DIR,
-                   trajectory: dict | None = None) -> pathlib.Path:
-    """Pack ``StewartLoop_<controller>.fmu`` into `out_dir`; returns its path.
+def build_loop_fmu(controller: str) -> pathlib.Path:
+    """The loop FMU of `controller`: the native one (kept for callers of the container era)."""
+    return loop_fmu(controller)
+
+
+def build_container_fmu(controller: str, out_dir: pathlib.Path = CONTAINER_DIR, fmu_dir: pathlib.Path = FMU_DIR,
+                        trajectory: dict | None = None) -> pathlib.Path:
+    """Pack ``StewartLoop_<controller>.fmu`` with fmucontainer into `out_dir` (not beside
+    the native loops) from ``<fmu_dir>/<controller>.fmu``; returns its path.
 
     Raises FileNotFoundError naming a missing FMU, RuntimeError with fmucontainer's
     messages when it fails."""
@@ -111,7 +177,6 @@ def build_loop_fmu(controller: str, out_dir: pathlib.Path = FMU_DIR, fmu_dir: pa
     return target
 
 
-def build_all(out_dir: pathlib.Path = FMU_DIR, fmu_dir: pathlib.Path = FMU_DIR,
-              controllers=None) -> dict[str, pathlib.Path]:
-    """The loop FMU of each of `controllers` (default: every controller, controllers.py)."""
-    return {c: build_loop_fmu(c, out_dir, fmu_dir) for c in (controllers or controller_names())}
+def build_all(controllers=None) -> dict[str, pathlib.Path]:
+    """The native loop FMU of each of `controllers` (default: every controller, controllers.py)."""
+    return {c: loop_fmu(c) for c in (controllers or controller_names())}

@@ -136,13 +136,15 @@ def draw(seed: int, base: dict | None = None) -> tuple[dict, dict]:
 
 
 def case_run(seed: int, variant: str, test: str, controller_params: dict | None = None,
-             duration: float = X.PAPER_DURATION, base: dict | None = None) -> X.Run:
-    """The run of one case: plant `seed`, controller `variant` (plus `controller_params`)."""
+             duration: float = X.PAPER_DURATION, base: dict | None = None, engine: str = "master") -> X.Run:
+    """The run of one case: plant `seed`, controller `variant` (plus `controller_params`);
+    `engine`: "master" (the SSP's three FMUs) or "loop" (StewartLoop_<CTRL>.fmu)."""
     fmu, fixed = VARIANTS[variant]
     plant, _ = draw(seed, base)
     ctrl = dict(fixed, **(controller_params or {}))
     run = X.all_six(fmu, duration=duration) if test == "all" else X.single(fmu, test, duration=duration)
     run.keep = False
+    run.engine = engine
     run.parameters = {"platform": plant, "controller": ctrl}
     return run
 
@@ -160,7 +162,7 @@ def rerun_command(seed: int, variant: str, test: str, controller_params: dict | 
 METRICS = ("gain_db", "lag_deg", "err_rms", "err_peak", "saturation_s", "growth")
 
 
-def run_case(seed, variant, test, controller_params, duration, base, ssp, digest):
+def run_case(seed, variant, test, controller_params, duration, base, ssp, digest, engine="master"):
     """One case on a Dask worker (or here): its rows, one per analysed DOF. A run the
     FMUs refuse to finish (the plant ran away) gives rows marked unstable with the
     message, not an exception."""
@@ -168,7 +170,7 @@ def run_case(seed, variant, test, controller_params, duration, base, ssp, digest
     from .master import SimulationError
     from .report import steady
 
-    run = case_run(seed, variant, test, controller_params, duration, base)
+    run = case_run(seed, variant, test, controller_params, duration, base, engine)
     folder = cluster.local_ssp(run.controller, ssp, digest) if ssp is not None else X.SSP_DIR
     cpu0, wall0 = time.process_time(), time.perf_counter()
     try:
@@ -255,9 +257,12 @@ def cases(seeds, variants, tests) -> list[tuple]:
 
 
 def run_study(folder, seeds, variants=tuple(VARIANTS), tests=TESTS, scheduler=None, workers=None,
-              progress=True, duration=X.PAPER_DURATION, limit=None, client=None, sample_rss_every=0):
+              progress=True, duration=X.PAPER_DURATION, limit=None, client=None, sample_rss_every=0,
+              engine="master"):
     """Run every case not yet in the store at `folder`; returns a summary dict.
-    `limit`: stop submitting after that many new cases (used to test resuming)."""
+    `limit`: stop submitting after that many new cases (used to test resuming).
+    `engine`: "master" (the SSP's three FMUs) or "loop" (each controller's
+    StewartLoop_<CTRL>.fmu, read from target/fmu/ on the workers: a local cluster)."""
     from . import cluster
     from .ssp import SSP_DIR, build_ssp
 
@@ -279,7 +284,7 @@ def run_study(folder, seeds, variants=tuple(VARIANTS), tests=TESTS, scheduler=No
     ctx = cluster.connect(scheduler, workers) if client is None else contextlib.nullcontext(client)
     with ctx as cl:
         shipment = cluster.Shipment(cl, fmus, SSP_DIR)
-        items = [(s, v, t, None, duration, base, *shipment[VARIANTS[v][0]]) for s, v, t in todo]
+        items = [(s, v, t, None, duration, base, *shipment[VARIANTS[v][0]], engine) for s, v, t in todo]
 
         def keep(i, rows):
             store.write(rows)

@@ -19,7 +19,8 @@
 //!
 //! Variables, as the public contract of INTERFACE.md names them: the outputs `pose`,
 //! `length`, `pA`, `pB` (the plant's), `u` (the controller's), `pose_ref` (the
-//! reference), and every parameter of the three models as `<model>.<name>` with the
+//! reference), then `spool`, `force` (the plant's) and `length_ref` (the controller's),
+//! what the study's analysis reads, and every parameter of the three models as `<model>.<name>` with the
 //! model's lower-cased name (`trajectory.amplitude[3]`, `stewartplatform.m_p`,
 //! `aflc.K_p1`); the trajectory's defaults are the paper's heave test, as in the SSP
 //! files.
@@ -218,7 +219,7 @@ pub struct LoopIo<L: LoopController> {
     command: Wire,
     /// The loop's outputs, each a copy of one model's output: (loop array, model's array).
     plant_outputs: Vec<(RealArray, RealArray)>,
-    u: (RealArray, RealArray),
+    controller_outputs: Vec<(RealArray, RealArray)>,
     pose_ref: (RealArray, RealArray),
     h_inner: RealVar,
 }
@@ -262,12 +263,21 @@ impl<L: LoopController> StewartLoop<L> {
         (self.start_ns + k * self.h_ns) as f64 / 1e9
     }
 
-    fn write_outputs(&self, io: &LoopIo<L>, values: &mut Values) {
+    /// The loop's outputs at t_k (the end of a step, or the start): the controller's are
+    /// its sample at t_k from the inputs there, not yet committed (the next step's first
+    /// sample commits the same), so `u` is the command held over [t_k, t_k + h_inner], as
+    /// a master that reads the controller after setting its inputs records it.
+    fn write_outputs(&mut self, io: &LoopIo<L>, values: &mut Values, time: f64, log: &Logger) -> Result<(), ModelError> {
+        Self::feed_controller(io, &self.trajectory_values, &self.plant_values, &mut self.controller_values, time)?;
+        self.controller.update_outputs(&io.controller.io, &mut self.controller_values, time, log)?;
         for &(outer, inner) in &io.plant_outputs {
             values.set_array(outer, self.plant_values.slice(inner));
         }
-        values.set_array(io.u.0, self.controller_values.slice(io.u.1));
+        for &(outer, inner) in &io.controller_outputs {
+            values.set_array(outer, self.controller_values.slice(inner));
+        }
         values.set_array(io.pose_ref.0, self.trajectory_values.slice(io.pose_ref.1));
+        Ok(())
     }
 
     /// The controller's inputs from the trajectory's and the plant's outputs.
@@ -304,9 +314,14 @@ impl<L: LoopController> Model for StewartLoop<L> {
         let controller = Part::<Controller<L>>::new();
         let plant = Part::<StewartPlatform>::new();
         // The outputs first, then h_inner, then the parameters of each model.
-        let plant_outputs = ["pose", "length", "pA", "pB"].iter().map(|n| output_like(d, &plant, n)).collect();
-        let u = output_like(d, &controller, "u");
+        let plant_outputs = ["pose", "length", "pA", "pB"].iter().map(|n| output_like(d, &plant, n)).collect::<Vec<_>>();
+        let mut controller_outputs = vec![output_like(d, &controller, "u")];
         let pose_ref = output_like(d, &trajectory, "pose_ref");
+        // Beyond the signals of the loop: what the study's analysis reads (valve
+        // saturation, leg errors), after them so their value references stay.
+        let mut plant_outputs = plant_outputs;
+        plant_outputs.extend(["spool", "force"].iter().map(|n| output_like(d, &plant, n)));
+        controller_outputs.push(output_like(d, &controller, "length_ref"));
         let h_inner = d.real(
             "h_inner",
             Spec::parameter(1e-3)
@@ -320,7 +335,7 @@ impl<L: LoopController> Model for StewartLoop<L> {
         let reference = ["pose_ref", "pose_ref_dot", "pose_ref_ddot"].map(|n| Wire::new(&trajectory, &controller, n));
         let measurement = ["length", "pA", "pB"].map(|n| Wire::new(&plant, &controller, n));
         let command = Wire::new(&controller, &plant, "u");
-        LoopIo { trajectory, controller, plant, reference, measurement, command, plant_outputs, u, pose_ref, h_inner }
+        LoopIo { trajectory, controller, plant, reference, measurement, command, plant_outputs, controller_outputs, pose_ref, h_inner }
     }
 
     fn initialize(io: &LoopIo<L>, values: &mut Values, start_time: f64, log: &Logger) -> Result<Self, ModelError> {
@@ -339,7 +354,7 @@ impl<L: LoopController> Model for StewartLoop<L> {
         // from the first sample anyway).
         Self::feed_controller(io, &trajectory_values, &plant_values, &mut controller_values, start_time)?;
         let controller = Controller::<L>::initialize(&io.controller.io, &mut controller_values, start_time, log)?;
-        let model = StewartLoop {
+        let mut model = StewartLoop {
             trajectory,
             controller,
             plant,
@@ -349,7 +364,8 @@ impl<L: LoopController> Model for StewartLoop<L> {
             start_ns: (start_time * 1e9).round() as i64,
             h_ns,
         };
-        model.write_outputs(io, values);
+        let t0 = model.time(0);
+        model.write_outputs(io, values, t0, log)?;
         Ok(model)
     }
 
@@ -372,8 +388,8 @@ impl<L: LoopController> Model for StewartLoop<L> {
         for j in 0..n_inner as i64 {
             self.inner_step(io, k + j, log)?;
         }
-        self.write_outputs(io, values);
-        Ok(())
+        let end = self.time(k + n_inner as i64);
+        self.write_outputs(io, values, end, log)
     }
 
     fn parameters_changed(&mut self, io: &LoopIo<L>, values: &mut Values, log: &Logger) -> Result<(), ModelError> {
