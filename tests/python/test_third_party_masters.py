@@ -6,7 +6,7 @@
   every FMU, then passes values in dependency order);
 - ecos (``ecos simulate`` and its Python API) on every SSP file: parameters applied,
   equal to the project's master in Jacobi order (ecos is a Jacobi master);
-- the one-FMU loops ``StewartLoop_<CTRL>.fmu`` (fmucontainer) through fmpy, equal to the
+- the one-FMU loops ``StewartLoop_<CTRL>.fmu`` (native, FMI 2.0 and 3.0) through fmpy, equal to the
   project's master in its Gauss–Seidel order, parameters settable;
 - the project's Jacobi order against a plain FMU2Slave Jacobi loop.
 
@@ -249,21 +249,16 @@ def test_ecos_api_equals_jacobi_stepping_to_full_precision(ctrl, ssps, masters, 
 # ------------------------------------------------------------- one FMU for the loop
 
 
-# The container gives its controllers zeros in Initialization Mode (it does not propagate
-# the loop there); the controllers take their memory from the first sample in Step Mode
-# (issue 8, item 4), so the loop FMU must agree with the master from the first step.
+# The loop FMUs are the project's own (src/models/stewart_loop.rs): the three models stepped
+# Gauss–Seidel inside on the master's time grid, so they equal the master bit for bit.
 SETTLED = 1.5
 
 
 @pytest.fixture(scope="module")
 def loop_fmus():
-    """target/fmu/StewartLoop_<CTRL>.fmu, packed now unless the main job's are current."""
+    """target/fmu/StewartLoop_<CTRL>.fmu, packaged by scripts/setup.sh."""
     need(*LOOP_FMUS, *CONTROLLERS)
-    return {c: loop_fmu.build_loop_fmu(c) for c in CONTROLLERS}
-
-
-# What the container's own runtime logs with a Warning/Error status at every start.
-CONTAINER_BANNER = ("FMUContainer 'V2.0'", "Solver configure....", "Container use SEQUENTIAL mode.")
+    return {c: loop_fmu.loop_fmu(c) for c in CONTROLLERS}
 
 
 @pytest.mark.parametrize("ctrl", CONTROLLERS)
@@ -275,19 +270,19 @@ def test_compliance_checker_runs_the_loop_fmu(ctrl, loop_fmus, tmp_path):
     assert done.returncode == 0, log[-3000:]
     assert re.search(r"Checker reported:\s+0 Warning\(s\)\s+0 Error\(s\)", log), log[-3000:]
     reported = [ln for ln in log.splitlines() if "[FMU]" in ln and re.search(r"status:(Warning|Error|Fatal)", ln)]
-    assert all(any(b in ln for b in CONTAINER_BANNER) for ln in reported), reported
+    assert not reported, reported
 
 
 _RUNS: dict = {}  # the same run is asked for by several tests: made once
 
 
-def run_loop(path, start_values=None, stop=2.0):
+def run_loop(path, start_values=None, stop=2.0, output=("pose[3]", "length[1]", "pA[1]", "pB[1]", "u[1]")):
     from fmpy import simulate_fmu
 
-    key = ("loop", str(path), tuple(sorted((start_values or {}).items())), stop)
+    key = ("loop", str(path), tuple(sorted((start_values or {}).items())), stop, output)
     if key not in _RUNS:
         _RUNS[key] = simulate_fmu(str(path), stop_time=stop, output_interval=1e-3, start_values=start_values or {},
-                                  output=["pose[3]", "length[1]", "pA[1]", "pB[1]", "u[1]"])
+                                  output=list(output))
     return _RUNS[key]
 
 
@@ -308,8 +303,10 @@ def test_loop_fmu_equals_the_gauss_seidel_master_from_the_start(ctrl, loop_fmus)
     ref = gauss_seidel(ctrl)
     assert len(r) == len(ref)
     assert np.ptp(ref) > 5e-3
-    # The container's time grid is an ulp off the master's too.
-    assert np.abs(r["pose[3]"] - ref).max() <= ULP_GRID_AGREEMENT
+    assert np.abs(r["pose[3]"] - ref).max() <= 1e-9
+    # FMI 3.0: the same loop from target/fmu3.
+    r3 = run_loop(loop_fmu.loop_fmu(ctrl, fmi3=True), output=("pose[3]",))
+    assert np.abs(r3["pose[3]"] - ref).max() <= 1e-9
     # lengths and pressures come out as the plant's
     assert 1.0 < r["length[1]"].min() < r["length[1]"].max() < 3.0
     assert r["pA[1]"].min() > 0 and r["pB[1]"].min() > 0
