@@ -1,7 +1,7 @@
 """Throughput of the uncertainty study on Dask: 3 s closed-loop runs per second, the CPU
 cost of one run, and the resident memory of every worker over the study.
 
-    .venv/bin/python -m stewart_cosim.bench_study [--runs 1000] [--workers 2]
+    .venv/bin/python -m stewart_cosim.bench_study [--runs 1000] [--workers 2] [--engine master|loop|both]
 
 Runs a fresh study (plants drawn from seed 5000 on, every controller variant, the paper's
 seven tests; each result written to Parquet as it completes, as the real study does) on a
@@ -10,6 +10,9 @@ LocalCluster (or --scheduler), and prints: runs, wall time, runs/s; CPU seconds 
 included); each worker's RSS at the start, after the first tenth of the runs, at its
 largest and at the end, and its growth per 100 runs over the last half (a leak shows as a
 steady climb); the machine's load average (wall figures scale with it, CPU ones do not).
+`--engine both` runs the same study twice on the same cluster, through the SSP's three
+FMUs (the master) and through the one-FMU loops (StewartLoop_<CTRL>.fmu), and ends with
+the two side by side.
 """
 
 from __future__ import annotations
@@ -42,12 +45,24 @@ def main(argv=None) -> int:
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="an existing Dask scheduler instead")
     p.add_argument("--duration", type=float, default=3.0, help="simulated seconds per run (default 3)")
     p.add_argument("--keep", metavar="DIR", help="keep the results in DIR (default: a temporary folder)")
+    p.add_argument("--engine", choices=("master", "loop", "both"), default="master",
+                   help="the master on the SSP's three FMUs, the one-FMU loops, or both in turn (default master)")
     args = p.parse_args(argv)
+    engines = ("master", "loop") if args.engine == "both" else (args.engine,)
+    figures = {e: bench(args, e) for e in engines}
+    if len(figures) > 1:
+        print("side by side (same cluster, one after the other):")
+        for e, (n, wall, cpu_run) in figures.items():
+            print(f"  {e:>6}: {n} runs in {wall:.1f} s = {n / wall:.2f} runs/s, CPU {1e3 * cpu_run:.1f} ms per run")
+    return 0
 
+
+def bench(args, engine):
+    print(f"engine: {engine}")
     per_plant = len(S.VARIANTS) * len(S.TESTS)
     plants = math.ceil(args.runs / per_plant)
     seeds = list(range(5000, 5000 + plants))
-    folder = args.keep or tempfile.mkdtemp(prefix="stewart_bench_")
+    folder = os.path.join(args.keep, engine) if args.keep else tempfile.mkdtemp(prefix="stewart_bench_")
     load0 = os.getloadavg()
     try:
         with cluster.connect(args.scheduler, args.workers) as client:
@@ -55,7 +70,7 @@ def main(argv=None) -> int:
             t0 = time.perf_counter()
             every = max(1, (plants * per_plant) // 20)
             summary = S.run_study(folder, seeds, client=client, progress=True, duration=args.duration,
-                                  sample_rss_every=every)
+                                  sample_rss_every=every, engine=engine)
             wall = time.perf_counter() - t0
             cpu1 = client.run(_cpu)
         rows = S.Store(folder).rows()
@@ -89,7 +104,7 @@ def main(argv=None) -> int:
         mib = 1 / 2**20
         print(f"  {w}: {series[0][1] * mib:.0f}, {tenth * mib:.0f}, {max(m for _, m in series) * mib:.0f}, "
               f"{series[-1][1] * mib:.0f}, {slope * mib:+.2f}")
-    return 0
+    return n, wall, float(task_cpu.mean())
 
 
 if __name__ == "__main__":

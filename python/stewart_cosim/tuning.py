@@ -129,7 +129,10 @@ class Evaluator:
     """Runs a controller's gains over plants × tests on the cluster, memoized."""
 
     def __init__(self, client, variant, seeds, tests, duration=X.PAPER_DURATION, progress=False,
-                 peak_frequencies=PEAK_FREQUENCIES):
+                 peak_frequencies=PEAK_FREQUENCIES, engine="master"):
+        # engine "loop": the time-domain cases on StewartLoop_<CTRL>.fmu (the same rows, bit
+        # for bit; the frequency sweeps stay on the master).
+        self.engine = engine
         self.client, self.variant, self.seeds, self.tests = client, variant, list(seeds), list(tests)
         self.peak_frequencies = tuple(peak_frequencies)
         # The plants whose resonance is bounded: the nominal one and the softest of the others.
@@ -144,8 +147,8 @@ class Evaluator:
     def rows(self, params: dict, seeds=None, tests=None) -> list[dict]:
         seeds = self.seeds if seeds is None else list(seeds)
         tests = self.tests if tests is None else list(tests)
-        items = [(s, self.variant, t, params, self.duration, self.base, *self.shipment[S.VARIANTS[self.variant][0]])
-                 for s in seeds for t in tests]
+        items = [(s, self.variant, t, params, self.duration, self.base, *self.shipment[S.VARIANTS[self.variant][0]],
+                  self.engine) for s in seeds for t in tests]
         out = []
         cluster.map_tasks(self.client, S.run_case, items, lambda i, rows: out.extend(rows), progress=self.progress,
                           desc=f"{self.variant} {len(items)} runs")
@@ -173,13 +176,14 @@ class Evaluator:
 
 
 def tune(client, variant: str, n_train: int = 6, max_evaluations: int = 40, tests=X.DOFS, progress=True,
-         log=print, peak_frequencies=PEAK_FREQUENCIES) -> dict:
-    """Search `variant`'s gains; returns {"default", "best", their scores, "history"}."""
+         log=print, peak_frequencies=PEAK_FREQUENCIES, engine="master") -> dict:
+    """Search `variant`'s gains; returns {"default", "best", their scores, "history"}.
+    `engine`: "master" or "loop" (the time-domain cases on the loop FMU, see Evaluator)."""
     from scipy.optimize import minimize
 
     space = SPACES[variant]
     seeds = [S.NOMINAL_SEED] + list(range(TRAIN_SEED, TRAIN_SEED + n_train))
-    ev = Evaluator(client, variant, seeds, tests, progress=False, peak_frequencies=peak_frequencies)
+    ev = Evaluator(client, variant, seeds, tests, progress=False, peak_frequencies=peak_frequencies, engine=engine)
     values = lambda z: {g.name: from_unit(g, zi) for g, zi in zip(space, z)}  # noqa: E731
 
     def objective(z):
@@ -201,9 +205,9 @@ def tune(client, variant: str, n_train: int = 6, max_evaluations: int = 40, test
             "evaluations": len(ev.history), "scipy_message": str(res.message), "history": ev.history}
 
 
-def check(client, variant: str, values: dict, seeds, tests=S.TESTS) -> dict:
+def check(client, variant: str, values: dict, seeds, tests=S.TESTS, engine="master") -> dict:
     """Score of gains `values` on plants `seeds` (e.g. held out) and on the nominal plant."""
-    ev = Evaluator(client, variant, seeds, tests)
+    ev = Evaluator(client, variant, seeds, tests, engine=engine)
     rows = ev.rows(controller_params(variant, values))
     nominal = ev.rows(controller_params(variant, values), seeds=[S.NOMINAL_SEED])
     single = lambda rs: [r for r in rs if r["test"] != "all"]  # noqa: E731
