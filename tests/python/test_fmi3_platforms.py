@@ -34,12 +34,12 @@ WINE = pathlib.Path("/usr/lib/wine/wine64")
 WINE_PREFIX = h.REPO / "target" / "wine-test" / "prefix"  # scripts/test-windows.sh makes it
 
 
-def extract(tmp: pathlib.Path, platform: str) -> dict[str, tuple[str, str, dict]]:
+def extract(tmp: pathlib.Path, platform: str, names=LOOP) -> dict[str, tuple[str, str, dict]]:
     """{id: (token, library path, variables by name)} for the loop's FMUs on `platform`."""
     from fmpy import read_model_description
 
     out = {}
-    for name in LOOP:
+    for name in names:
         path = FMU3_DIR / f"{name}.fmu"
         md = read_model_description(str(path))
         member = f"binaries/{platform}/{name}.{'dll' if 'windows' in platform else 'so'}"
@@ -81,6 +81,30 @@ def plan(fmus: dict, path: pathlib.Path) -> pathlib.Path:
     for k in range(1, 7):
         lines.append(f"record {index['StewartPlatform']} {var('StewartPlatform', f'pose[{k}]').valueReference} 1")
     lines.append(f"record {index['PDFC']} {u_out.valueReference} 6")
+    lines.append("steps 1000 0.001")
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+ONE_FMU = "StewartLoop_PDFC"
+
+
+def plan_one_fmu(fmus: dict, path: pathlib.Path) -> pathlib.Path:
+    """The same run on the one-FMU loop: its trajectory's parameters, the same records."""
+    var = lambda name: fmus[ONE_FMU][2][name]  # noqa: E731
+    lines = [f"fmu {ONE_FMU} {fmus[ONE_FMU][0]} {fmus[ONE_FMU][1]}"]
+    lines.append(f"set 0 {var('trajectory.amplitude[4]').valueReference} 1 {float(np.radians(5.0))!r}")
+    frequency = var("trajectory.frequency")
+    values = [float(x) for x in str(frequency.start).split()]
+    values[3] = 1.5
+    lines.append(f"set 0 {frequency.valueReference} {len(values)} " + " ".join(repr(x) for x in values))
+    # The loop's own defaults are the heave test: no heave here, as in the three-FMU run.
+    lines.append(f"set 0 {var('trajectory.amplitude[3]').valueReference} 1 0.0")
+    for base in ("length", "pA", "pB"):
+        lines.append(f"record 0 {var(base).valueReference} 6")
+    for k in range(1, 7):
+        lines.append(f"record 0 {var(f'pose[{k}]').valueReference} 1")
+    lines.append(f"record 0 {var('u').valueReference} 6")
     lines.append("steps 1000 0.001")
     path.write_text("\n".join(lines) + "\n")
     return path
@@ -163,3 +187,47 @@ def test_the_x86_64_windows_dlls_under_wine_equal_linux_to_1e_9(native, tmp_path
     worst = float((np.abs(rows - native) / scale).max())
     print(f"\nx86_64-windows under wine vs x86_64-linux: worst difference {worst:.1e} of each quantity's size")
     assert worst <= 1e-9
+
+
+def one_fmu_rows(tmp_path, platform, command, env=None):
+    fmus = extract(tmp_path, platform, [ONE_FMU])
+    return run(command, plan_one_fmu(fmus, tmp_path / "one.plan"), tmp_path / "one.csv", env=env)
+
+
+def relative(rows, reference):
+    scale = np.maximum(np.abs(reference).max(axis=0), 1e-300)
+    return float((np.abs(rows - reference) / scale).max())
+
+
+def test_the_one_fmu_loop_is_the_three_fmus_run(native, tmp_path):
+    """StewartLoop_PDFC (FMI 3.0, with the harness's FMU-state round trip) against the three
+    FMUs, natively. Not bit for bit: the harness keeps time as k·h in double, the loop on
+    the master's nanosecond grid (an ulp apart from t = 0.009 s on): 1e-12 of each
+    quantity's size."""
+    rows = one_fmu_rows(tmp_path, "x86_64-linux", [str(compile_harness("gcc", tmp_path / "harness3"))])
+    assert rows.shape == native.shape
+    assert relative(rows, native) <= 1e-12
+
+
+def test_the_one_fmu_loop_under_qemu_and_wine_equals_its_linux_run(tmp_path):
+    """The loop's aarch64-linux library under qemu: bit for bit its x86_64-linux run; its
+    x86_64-windows DLL under wine: to 1e-9 of each quantity's size."""
+    h.require_fmus()
+    reference = one_fmu_rows(tmp_path / "n", "x86_64-linux", [str(compile_harness("gcc", tmp_path / "harness3"))])
+    cc, qemu = shutil.which("aarch64-linux-gnu-gcc"), shutil.which("qemu-aarch64")
+    ran = []
+    if cc is not None and qemu is not None and SYSROOT.is_dir():
+        harness = compile_harness(cc, tmp_path / "harness3-aarch64")
+        rows = one_fmu_rows(tmp_path / "a", "aarch64-linux", [qemu, "-L", str(SYSROOT), str(harness)])
+        assert int(np.count_nonzero(rows != reference)) == 0
+        ran.append("qemu")
+    mingw = shutil.which("x86_64-w64-mingw32-gcc")
+    if mingw is not None and WINE.is_file() and (WINE_PREFIX / "system.reg").is_file():
+        harness = compile_harness(mingw, tmp_path / "harness3.exe")
+        env = dict(os.environ, WINEPREFIX=str(WINE_PREFIX), WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=")
+        rows = one_fmu_rows(tmp_path / "w", "x86_64-windows", [str(WINE), str(harness)], env=env)
+        assert relative(rows, reference) <= 1e-9
+        ran.append("wine")
+    if not ran:
+        pytest.skip("neither qemu-aarch64 with its toolchain nor wine with mingw-w64 and the test's prefix: "
+                    "scripts/test-fmi3-platforms.sh and scripts/test-windows.sh install them")
