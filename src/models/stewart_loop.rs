@@ -405,3 +405,87 @@ impl<L: LoopController> Model for StewartLoop<L> {
 pub type LoopAflc = StewartLoop<AflcLaw>;
 pub type LoopPdfc = StewartLoop<PdfcLaw>;
 pub type LoopTfl = StewartLoop<TflLaw>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::logging::NoSink;
+    use crate::fmi2::Definition;
+
+    fn log() -> Logger {
+        Logger::new(Box::new(NoSink), false)
+    }
+
+    fn slot(def: &Definition<LoopAflc>, name: &str) -> usize {
+        def.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no {name}")).slot
+    }
+
+    /// The names are a public contract (INTERFACE.md): every parameter of the three models
+    /// under its model's prefix, with its unit and range, and the loop's outputs.
+    #[test]
+    fn the_loop_exposes_every_parameter_of_its_models_and_the_loop_signals() {
+        let def = Definition::<LoopAflc>::new();
+        let names: Vec<&str> = def.variables.iter().map(|v| v.name.as_str()).collect();
+        let parts: [(&str, Vec<Variable>); 3] = [
+            ("trajectory", Definition::<Trajectory>::new().variables),
+            ("aflc", Definition::<crate::models::Aflc>::new().variables),
+            ("stewartplatform", Definition::<StewartPlatform>::new().variables),
+        ];
+        let mut expected = 0;
+        for (prefix, variables) in &parts {
+            for v in variables.iter().filter(|v| v.causality == Causality::Parameter) {
+                let name = format!("{prefix}.{}", v.name);
+                let mine = def.variables.iter().find(|w| w.name == name).unwrap_or_else(|| panic!("{name} missing"));
+                assert_eq!((mine.variability, mine.unit.map(|u| u.name), mine.min, mine.max), (v.variability, v.unit.map(|u| u.name), v.min, v.max), "{name}");
+                expected += 1;
+            }
+        }
+        for signal in ["pose", "length", "pA", "pB", "u", "pose_ref", "spool", "force", "length_ref"] {
+            for k in 1..=6 {
+                let name = format!("{signal}[{k}]");
+                let v = def.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{name} missing"));
+                assert_eq!(v.causality, Causality::Output);
+                assert!(v.depends_on.is_empty(), "{name}: the loop has no inputs");
+                expected += 1;
+            }
+        }
+        assert!(names.contains(&"h_inner"));
+        assert_eq!(def.variables.len(), expected + 1, "nothing beyond the parameters, the signals and h_inner");
+        let values = Values::from_start(&def.variables);
+        assert_eq!(values.real[slot(&def, "trajectory.amplitude[3]")], 0.010);
+        assert_eq!(values.real[slot(&def, "trajectory.frequency[3]")], 3.0);
+    }
+
+    #[test]
+    fn a_communication_step_off_the_inner_grid_is_refused_and_a_tunable_acts_from_the_next_step() {
+        let def = Definition::<LoopAflc>::new();
+        let log = log();
+        let mut values = Values::from_start(&def.variables);
+        let mut model = LoopAflc::initialize(&def.io, &mut values, 0.0, &log).unwrap();
+        let e = model.clone().do_step(&def.io, &mut values.clone(), 0.0, 1.5e-3, &log).unwrap_err();
+        assert_eq!(e.status, crate::fmi::Status::Error);
+        assert!(e.message.contains("whole multiple"), "{}", e.message);
+        model.do_step(&def.io, &mut values, 0.0, 0.2, &log).unwrap();
+        let (mut a, mut va) = (model.clone(), values.clone());
+        let (mut b, mut vb) = (model, values);
+        vb.real[slot(&def, "aflc.K_p1")] = 40.0;
+        b.parameters_changed(&def.io, &mut vb, &log).unwrap();
+        a.do_step(&def.io, &mut va, 0.2, 0.1, &log).unwrap();
+        b.do_step(&def.io, &mut vb, 0.2, 0.1, &log).unwrap();
+        let z = slot(&def, "pose[3]");
+        assert!(va.real[z].abs() > 1e-4, "the heave test moves the platform");
+        assert_ne!(va.real[z], vb.real[z], "K_p1 changed nothing");
+    }
+
+    #[test]
+    fn a_value_outside_the_receivers_range_is_refused_with_its_name() {
+        let def = Definition::<LoopAflc>::new();
+        let log = log();
+        let mut values = Values::from_start(&def.variables);
+        let mut model = LoopAflc::initialize(&def.io, &mut values, 0.0, &log).unwrap();
+        let length = def.io.measurement[0].from;
+        model.plant_values.real[length.first_slot + 1] = f64::NAN;
+        let e = model.do_step(&def.io, &mut values, 0.0, 1e-3, &log).unwrap_err();
+        assert!(e.message.contains("aflc.length[2]"), "{}", e.message);
+    }
+}

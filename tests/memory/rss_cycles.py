@@ -83,7 +83,7 @@ def main() -> int:
                         help="where the FMUs are when none is named (default: target/fmu)")
     parser.add_argument("fmus", nargs="*", type=pathlib.Path)
     args = parser.parse_args()
-    # The project's own FMUs, not the StewartLoop_* containers packed from them.
+    # The model FMUs; the StewartLoop_* loops compose the same models (CI time).
     fmus = args.fmus or sorted(p for p in args.fmu_dir.glob("*.fmu") if not p.name.startswith("StewartLoop_"))
     if not fmus:
         print(f"rss_cycles: no FMU in {args.fmu_dir}: run `bash scripts/setup.sh`", file=sys.stderr)

@@ -15,7 +15,7 @@ cc -std=c99 -D_POSIX_C_SOURCE=200809L -Wall -Werror -O1 -g -o "$work/fmu_cycles"
 cycles=3
 for fmu in target/fmu/*.fmu; do
     name=$(basename "$fmu" .fmu)
-    case "$name" in StewartLoop_*) continue ;; esac  # the loop containers are the toolbox's code
+    case "$name" in StewartLoop_*) continue ;; esac  # the loops compose these same models (CI time)
     rm -rf "${work:?}/$name" && mkdir -p "$work/$name"
     .venv/bin/python -m zipfile -e "$fmu" "$work/$name"
     guid=$(grep -o -m1 'guid="[^"]*"' "$work/$name/modelDescription.xml" | cut -d'"' -f2)

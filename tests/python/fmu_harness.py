@@ -68,7 +68,7 @@ fmi2Terminated = 3
 
 
 def fmu_paths() -> list[pathlib.Path]:
-    """The project's own FMUs (not the StewartLoop_* containers packed from them)."""
+    """The project's model FMUs (the StewartLoop_* loops of them have their own tests: test_fmusim.py, test_third_party_masters.py)."""
     return sorted(p for p in FMU_DIR.glob("*.fmu") if not p.name.startswith("StewartLoop_"))
 
 
