@@ -61,6 +61,10 @@ class Run:
     order: str = "gauss-seidel"
     # {component: {name: value}} set after the SSP's bindings (e.g. a drawn plant).
     parameters: dict | None = None
+    # "master": the three FMUs of the SSP through stewart_cosim.master; "loop": the
+    # controller's one-FMU loop StewartLoop_<CTRL>.fmu through the same master (one
+    # doStep and one read per 1 ms; Gauss-Seidel inside, bit for bit the same run).
+    engine: str = "master"
 
     @property
     def driven(self) -> list[int]:
@@ -223,15 +227,18 @@ def _to_si(res, system):
             res.data[:, i] = u[2] * res.data[:, i] + u[3]
 
 
-def plant_limits(system, run: Run) -> tuple:
-    """(u_max, l0, stroke) of the run's plant: the SSP's start values, or the run's own."""
-    platform = system.components["platform"]
+def plant_limits(system, run: Run, component: str = "platform", prefix: str = "") -> tuple:
+    """(u_max, l0, stroke) of the run's plant: the SSP's start values, or the run's own.
+    The plant is `component`, its variables named `prefix` + name (the loop FMU's
+    "stewartplatform.")."""
+    platform = system.components[component]
     variables = platform.variables
     own = (run.parameters or {}).get("platform", {})
 
     def value(name, default=None):
         if name in own:
             return float(own[name])
+        name = prefix + name
         if name in platform.parameters:
             return float(platform.parameters[name][1])
         return float(variables[name].start) if name in variables and variables[name].start is not None else default
@@ -242,14 +249,28 @@ def plant_limits(system, run: Run) -> tuple:
 def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False, table: bool = False) -> dict:
     """Simulate and analyse `run`; `table`: also return the CSV's columns (for a client
     that writes the CSV files of runs made elsewhere)."""
-    system = system_for(run.controller, ssp_dir)
     params = {"trajectory": run.trajectory_parameters()}
     for comp, values in (run.parameters or {}).items():
         params.setdefault(comp, {}).update(values)
-    master = Master(system, 1e-3, order=run.order, record=RECORD, parameters=params)
-    res = master.run(run.duration, timing=timing)
-    _to_si(res, system)
-    out = {"run": asdict(run), "name": run.name, "rows": analyse(run, res, *plant_limits(system, run)),
+    if run.engine == "loop":
+        from . import loop_fmu as L
+
+        if run.order != "gauss-seidel":
+            raise ValueError(f"the loop FMU steps Gauss-Seidel inside, not {run.order!r}")
+        system = L.loop_system(run.controller)
+        record = {"loop": [f"{s}[{i}]" for s in L.LOOP_SIGNALS for i in range(1, 7)]}
+        master = Master(system, 1e-3, record=record, parameters={"loop": L.loop_parameters(run.controller, params)})
+        res = L.loop_result(master.run(run.duration))
+        limits = plant_limits(system, run, "loop", "stewartplatform.")
+    elif run.engine == "master":
+        system = system_for(run.controller, ssp_dir)
+        master = Master(system, 1e-3, order=run.order, record=RECORD, parameters=params)
+        res = master.run(run.duration, timing=timing)
+        _to_si(res, system)
+        limits = plant_limits(system, run)
+    else:
+        raise ValueError(f"engine must be 'master' or 'loop', not {run.engine!r}")
+    out = {"run": asdict(run), "name": run.name, "rows": analyse(run, res, *limits),
            "wall_time": res.wall_time, "steps": run.steps, "timing": getattr(res, "timing", None)}
     if run.kind == "paper" and (csv_dir is not None or table):
         # The CSV's columns: every recorded signal but the reference's derivatives.

@@ -189,14 +189,17 @@ def draw(seed: int, base: dict | None = None) -> tuple[dict, dict]:
 
 
 def case_run(seed: int, variant: str, test: str, controller_params: dict | None = None,
-             duration: float = X.PAPER_DURATION, base: dict | None = None, spec: tuple | None = None) -> X.Run:
+             duration: float = X.PAPER_DURATION, base: dict | None = None, spec: tuple | None = None,
+             engine: str = "master") -> X.Run:
     """The run of one case: plant `seed`, controller `variant` (plus `controller_params`);
-    `spec` = (FMU name, fixed parameters) of the variant, looked up here when not given."""
+    `spec` = (FMU name, fixed parameters) of the variant, looked up here when not given;
+    `engine`: "master" (the SSP's three FMUs) or "loop" (StewartLoop_<CTRL>.fmu)."""
     fmu, fixed = spec if spec is not None else globals()["variant"](variant)
     plant, _ = draw(seed, base)
     ctrl = dict(fixed, **(controller_params or {}))
     run = X.all_six(fmu, duration=duration) if test == "all" else X.single(fmu, test, duration=duration)
     run.keep = False
+    run.engine = engine
     run.parameters = {"platform": plant, "controller": ctrl}
     return run
 
@@ -221,7 +224,8 @@ METRICS = ("gain_db", "lag_deg", "err_rms", "err_peak", "saturation_s", "growth"
            "osc_bar", "osc_hz", "osc_V", "sat_frac_window", "stop_frac_window")
 
 
-def run_case(seed, variant, test, controller_params, duration, base, ssp, digest, spec=None, key=""):
+def run_case(seed, variant, test, controller_params, duration, base, ssp, digest, spec=None, key="",
+             engine="master"):
     """One case on a Dask worker (or here): its rows, one per analysed DOF. A run the
     FMUs refuse to finish (the plant ran away) gives rows marked unstable with the
     message, not an exception. The task carries everything: the SSP's bytes, `spec`
@@ -230,7 +234,7 @@ def run_case(seed, variant, test, controller_params, duration, base, ssp, digest
     from .master import SimulationError
     from .report import steady
 
-    run = case_run(seed, variant, test, controller_params, duration, base, spec)
+    run = case_run(seed, variant, test, controller_params, duration, base, spec, engine)
     folder = cluster.local_ssp(run.controller, ssp, digest) if ssp is not None else X.SSP_DIR
     cpu0, wall0 = time.process_time(), time.perf_counter()
     try:
@@ -328,11 +332,13 @@ def keys(variant_names, duration=X.PAPER_DURATION, controller_params=None) -> di
 
 def run_study(folder, seeds, variants=tuple(VARIANTS), tests=TESTS, scheduler=None, workers=None,
               progress=True, duration=X.PAPER_DURATION, limit=None, client=None, sample_rss_every=0,
-              controller_params=None):
+              controller_params=None, engine="master"):
     """Run every case not yet in the store at `folder`; returns a summary dict.
     A case is stored under its key (`case_key`): an FMU rebuilt since, or other
     parameters, is a case not yet stored. `limit`: stop submitting after that many new
-    cases (used to test resuming)."""
+    cases (used to test resuming). `engine`: "master" (the SSP's three FMUs) or "loop"
+    (each controller's StewartLoop_<CTRL>.fmu, read from target/fmu/ on the workers: a
+    local cluster)."""
     from . import cluster
     from .ssp import SSP_DIR, build_ssp
 
@@ -361,7 +367,7 @@ def run_study(folder, seeds, variants=tuple(VARIANTS), tests=TESTS, scheduler=No
     ctx = cluster.connect(scheduler, workers) if client is None else contextlib.nullcontext(client)
     with ctx as cl:
         shipment = cluster.Shipment(cl, fmus, SSP_DIR)
-        items = [(s, v, t, params.get(v), duration, base, *shipment[variant(v)[0]], variant(v), key[v])
+        items = [(s, v, t, params.get(v), duration, base, *shipment[variant(v)[0]], variant(v), key[v], engine)
                  for s, v, t in todo]
 
         def keep(i, rows):
