@@ -1,12 +1,14 @@
 //! Hydraulic 6-DOF Stewart platform and its controllers, exported as FMI 2.0
 //! Co-Simulation FMUs.
 //!
-//! - [`fmi`]: the version-independent FMI core every FMU shares: the variable
-//!   table, the `Model` trait, units, logging, the FMU-state format, the instance core.
-//! - [`fmi2`]: FMI 2.0 Co-Simulation and Model Exchange on that core: state machines,
-//!   XML, the C boundary (`unsafe` code lives only in its `boundary` module and FMI 3.0's).
-//! - [`fmi3`]: FMI 3.0 Co-Simulation from the same tables (arrays, phase table, XML, the
-//!   `fmi3*` functions in the same library).
+//! - [`fmi`]: the version-neutral FMI engine every FMU shares: the variable table, the
+//!   `Model` trait, units, logging, the FMU-state format, the instance and its phases,
+//!   and the C-boundary plumbing (handle, panic guard, pointers, FMU-state registry).
+//! - [`fmi2`]: FMI 2.0 Co-Simulation and Model Exchange on that engine: its state
+//!   tables and names, XML, C types and `fmi2*` functions.
+//! - [`fmi3`]: FMI 3.0 Co-Simulation and Model Exchange on the same engine: arrays, its
+//!   state tables and names, XML, C types and `fmi3*` functions in the same library.
+//!   `unsafe` code lives only in the three `boundary` modules.
 //! - [`models`]: one module per FMU, declaring its variables and wiring them to
 //!   the physics.
 //! - [`physics`], [`signals`]: the equations, plain Rust, no FMI.
@@ -25,3 +27,22 @@ pub mod signals;
 
 /// Re-exported for [`export_fmu!`]'s expansion in the FMU crates.
 pub use fmi_sys;
+
+/// Export one model as an FMU of both versions: the `fmi2*` functions
+/// ([`fmi2::boundary`]) and the `fmi3*` functions ([`fmi3::boundary`]) from one cdylib
+/// (their names differ; which a host calls, the FMU's modelDescription.xml says). Use
+/// once, in the model's cdylib crate: `stewart::export_fmu!(stewart::models::Trajectory);`
+///
+/// Each version's functions are one table, a row each: name and C signature, the
+/// `fmi-sys` type that checks that signature, and the call into its boundary. They are
+/// `macro_rules!` tables rather than a proc-macro or a build script because the rows are
+/// all there is to generate: a proc-macro would need a crate of its own and a build
+/// script generated code nobody reads, while these tables are the lists of the
+/// standards' functions, checked by the compiler against their headers.
+#[macro_export]
+macro_rules! export_fmu {
+    ($model:ty) => {
+        $crate::__fmi2_exports!($model);
+        $crate::__fmi3_exports!($model);
+    };
+}

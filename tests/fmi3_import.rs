@@ -10,7 +10,8 @@
 //! (fmi-schema 0.8 knows no `unit` attribute on `<Float64>` and spells BaseUnit's `A`
 //! and `K` as `a`, `k`), and ecos 0.x, the other FMI 3.0 master at hand, reads no
 //! array variables.
-//! Needs `target/fmu/` and `target/fmu3/` (`bash scripts/setup.sh`).
+//! Needs `target/fmu/` and `target/fmu3/` (`cargo run --release --bin fmu-package`, or
+//! `bash scripts/setup.sh`); skips, saying so, without them.
 
 #[path = "common/packaged.rs"]
 mod packaged;
@@ -22,14 +23,22 @@ use fmi::fmi2::instance::{CoSimulation as _, Common as _};
 use fmi::fmi3::binding::{
     fmi3Instance, fmi3InstanceEnvironment, fmi3Status, fmi3Status_fmi3Error, fmi3Status_fmi3OK, fmi3String, Fmi3Binding,
 };
-use packaged::{packaged, value_reference};
-use stewart::fmi3::{Definition3, Layout};
+use packaged::{packaged, packaged_in, value_reference};
+use stewart::fmi3::Layout;
 use stewart::models::{Aflc, StewartPlatform, Trajectory};
 
 fn packaged3(id: &str) -> PathBuf {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu3").join(format!("{id}.fmu"));
-    assert!(path.exists(), "{} is missing: run `bash scripts/setup.sh` first", path.display());
-    path
+    packaged_in("fmu3", id).expect("checked by `all_packaged`")
+}
+
+/// Are the FMUs these tests load packaged (else they skip, saying what to run)?
+fn all_packaged() -> bool {
+    ["Trajectory", "AFLC", "StewartPlatform"].iter().all(|id| packaged_in("fmu3", id).is_some() && packaged(id).is_some())
+}
+
+/// The FMI 3.0 layout of `M`'s table.
+fn layout_of<M: stewart::fmi::Model>() -> Layout {
+    stewart::fmi3::definition_now::<M>().1
 }
 
 const H: f64 = 1e-3;
@@ -135,9 +144,9 @@ impl Drop for Fmu3 {
 
 fn loop_fmi3() -> Vec<[f64; RECORDED]> {
     let (t, c, p) = (
-        Definition3::<Trajectory>::new().layout,
-        Definition3::<Aflc>::new().layout,
-        Definition3::<StewartPlatform>::new().layout,
+        layout_of::<Trajectory>(),
+        layout_of::<Aflc>(),
+        layout_of::<StewartPlatform>(),
     );
     let trajectory = Fmu3::load("Trajectory");
     let aflc = Fmu3::load("AFLC");
@@ -185,7 +194,7 @@ fn loop_fmi3() -> Vec<[f64; RECORDED]> {
 
 fn loop_fmi2() -> Vec<[f64; RECORDED]> {
     let imports: Vec<Fmi2Import> =
-        ["Trajectory", "AFLC", "StewartPlatform"].iter().map(|id| fmi::import::from_path(packaged(id)).expect("loads")).collect();
+        ["Trajectory", "AFLC", "StewartPlatform"].iter().map(|id| fmi::import::from_path(packaged(id).expect("checked by `all_packaged`")).expect("loads")).collect();
     let vrs = |import: &Fmi2Import, names: &[String]| names.iter().map(|n| value_reference(import, n)).collect::<Vec<_>>();
     let names = |bases: &[&str]| bases.iter().flat_map(|b| (1..=6).map(move |k| format!("{b}[{k}]"))).collect::<Vec<_>>();
     let mut trajectory = imports[0].instantiate_cs("trajectory", false, true).expect("instantiates");
@@ -228,6 +237,9 @@ fn loop_fmi2() -> Vec<[f64; RECORDED]> {
 
 #[test]
 fn the_fmi3_closed_loop_in_the_fmi_crate_equals_the_fmi2_one() {
+    if !all_packaged() {
+        return;
+    }
     let three = loop_fmi3();
     let two = loop_fmi2();
     let mut worst: f64 = 0.0;
@@ -247,14 +259,26 @@ fn the_fmi3_closed_loop_in_the_fmi_crate_equals_the_fmi2_one() {
 
 #[test]
 fn the_fmi3_plant_refuses_bad_array_sizes_and_setting_time() {
-    let layout = Definition3::<StewartPlatform>::new().layout;
+    if !all_packaged() {
+        return;
+    }
+    let layout = layout_of::<StewartPlatform>();
     let plant = Fmu3::load("StewartPlatform");
     plant.initialize();
     let (u, n) = vr3(&layout, "u");
     assert_eq!(n, 6);
-    // Five values for an array of six: refused, nothing stored.
+    let mut state: *mut std::ffi::c_void = std::ptr::null_mut();
+    // SAFETY: a live instance and a writable state handle.
+    ok(unsafe { plant.binding.fmi3GetFMUState(plant.instance, &mut state) }, "get state");
+    // Five values for an array of six: refused, nothing stored; after the fmi3Error only
+    // a state restore (or a reset) lets the instance go on (FMI 3.0, section 2.2.3).
     assert_eq!(plant.set(&[u], &[1.0; 5]), fmi3Status_fmi3Error);
     let mut read = [1.0; 6];
+    // SAFETY: as in `get`.
+    let after_error = unsafe { plant.binding.fmi3GetFloat64(plant.instance, [u].as_ptr(), 1, read.as_mut_ptr(), 6) };
+    assert_eq!(after_error, fmi3Status_fmi3Error, "a get after an fmi3Error");
+    // SAFETY: the state this instance handed out.
+    ok(unsafe { plant.binding.fmi3SetFMUState(plant.instance, state) }, "restore");
     plant.get(&[u], &mut read);
     assert_eq!(read, [0.0; 6]);
     // The independent variable reads the time and cannot be set.

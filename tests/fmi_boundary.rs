@@ -11,9 +11,9 @@ use std::sync::{LazyLock, Mutex};
 use fmi_sys::fmi2::*;
 use serde::{Deserialize, Serialize};
 use stewart::fmi2::boundary as b;
-use stewart::fmi2::instance::Call;
+use stewart::fmi::instance::Op as Call;
 use stewart::fmi::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealVar, Spec, Values};
-use stewart::fmi2::Definition;
+use stewart::fmi::{Definition, TokenCache};
 
 /// `y = x` after each step; a step with `x = 13` panics, one with `x = 7` is discarded.
 #[derive(Clone, Serialize, Deserialize)]
@@ -54,7 +54,9 @@ impl Model for Probe {
     }
 }
 
-static DEFINITION: LazyLock<Definition<Probe>> = LazyLock::new(Definition::new);
+static DEFINITION: LazyLock<Definition<Probe>> = LazyLock::new(stewart::fmi2::definition);
+/// The GUID cache a cdylib keeps in a static (`export_fmu!`).
+static GUID: TokenCache = TokenCache::new();
 
 /// Messages that reached the host's logger (through fmi-sys's C logger and `log`).
 static MESSAGES: Mutex<Vec<String>> = Mutex::new(Vec::new());
@@ -90,7 +92,7 @@ fn callbacks() -> fmi2CallbackFunctions {
 fn instantiate(name: &str) -> fmi2Component {
     let functions = callbacks();
     let name = CString::new(name).unwrap();
-    let guid = CString::new(DEFINITION.guid.as_str()).unwrap();
+    let guid = CString::new(DEFINITION.token.as_str()).unwrap();
     // SAFETY: valid strings and callbacks, as a host passes them.
     unsafe {
         b::instantiate::<Probe>(
@@ -101,6 +103,7 @@ fn instantiate(name: &str) -> fmi2Component {
             &functions,
             0,
             1,
+            &GUID,
         )
     }
 }
@@ -200,12 +203,12 @@ fn null_pointers_and_foreign_handles_are_refused() {
 fn instantiate_refuses_a_wrong_guid_model_exchange_or_no_name() {
     let functions = callbacks();
     let name = CString::new("x").unwrap();
-    let good = CString::new(DEFINITION.guid.as_str()).unwrap();
+    let good = CString::new(DEFINITION.token.as_str()).unwrap();
     let bad = CString::new("{not-the-guid}").unwrap();
     let empty = CString::new("").unwrap();
     let make = |name: &CString, kind, guid: &CString| {
         // SAFETY: valid strings and callbacks.
-        unsafe { b::instantiate::<Probe>(name.as_ptr(), kind, guid.as_ptr(), std::ptr::null(), &functions, 0, 0) }
+        unsafe { b::instantiate::<Probe>(name.as_ptr(), kind, guid.as_ptr(), std::ptr::null(), &functions, 0, 0, &GUID) }
     };
     assert!(make(&name, fmi2Type_fmi2CoSimulation, &bad).is_null());
     assert!(logged("does not match"));

@@ -5,13 +5,15 @@ use std::cell::RefCell;
 use std::rc::Rc;
 use std::sync::{Arc, LazyLock};
 
-use stewart::fmi2::instance::{Call, Instance, InterfaceType, Phase};
+use stewart::fmi::instance::{Instance, InterfaceType, Op, Phase};
+use stewart::fmi::variables::VarType;
+
 use stewart::fmi::logging::{Category, LogSink, Logger};
 use stewart::fmi::Status;
-use stewart::fmi2::Definition;
+use stewart::fmi::Definition;
 use stewart::models::Trajectory;
 
-static DEFINITION: LazyLock<Arc<Definition<Trajectory>>> = LazyLock::new(|| Arc::new(Definition::new()));
+static DEFINITION: LazyLock<Arc<Definition<Trajectory>>> = LazyLock::new(|| Arc::new(stewart::fmi2::definition()));
 
 #[derive(Clone, Default)]
 struct Recorder(Rc<RefCell<Vec<(Status, Category, String)>>>);
@@ -36,7 +38,7 @@ impl Recorder {
 
 fn instance() -> (Instance<Trajectory>, Recorder) {
     let recorder = Recorder::default();
-    (Instance::new(&DEFINITION, Logger::new(Box::new(recorder.clone()), true)), recorder)
+    (Instance::new(&DEFINITION, &stewart::fmi2::RULES, Logger::new(Box::new(recorder.clone()), true)), recorder)
 }
 
 fn vr(name: &str) -> u32 {
@@ -57,22 +59,22 @@ fn state_table_matches_the_standard_for_every_phase() {
     use Phase::*;
     // FMI 2.0 section 4.2.4: which calls each state allows (a synchronous slave).
     let expect = [
-        (Call::DoStep, vec![StepComplete]),
-        (Call::SetupExperiment, vec![Instantiated]),
-        (Call::EnterInitializationMode, vec![Instantiated]),
-        (Call::ExitInitializationMode, vec![InitializationMode]),
-        (Call::Terminate, vec![StepComplete, StepFailed]),
-        (Call::Get, vec![InitializationMode, StepComplete, StepFailed, Terminated, Error]),
-        (Call::Set, vec![Instantiated, InitializationMode, StepComplete]),
+        (Op::DoStep, vec![Step]),
+        (Op::SetupExperiment, vec![Instantiated]),
+        (Op::EnterInitializationMode, vec![Instantiated]),
+        (Op::ExitInitializationMode, vec![Initialization]),
+        (Op::Terminate, vec![Step, StepDiscarded]),
+        (Op::Get(VarType::Real), vec![Initialization, Step, StepDiscarded, Terminated, Error]),
+        (Op::Set(VarType::Real), vec![Instantiated, Initialization, Step]),
     ];
-    let all = [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error, Fatal];
+    let all = [Instantiated, Initialization, Step, StepDiscarded, Terminated, Error, Fatal];
     for (call, allowed) in expect {
         for phase in all {
-            assert_eq!(call.allowed_in(InterfaceType::CoSimulation, phase), allowed.contains(&phase), "{call:?} in {phase:?}");
+            assert_eq!(stewart::fmi2::rules::allowed(call, InterfaceType::CoSimulation, phase), allowed.contains(&phase), "{call:?} in {phase:?}");
         }
     }
     for phase in all {
-        assert_eq!(Call::Reset.allowed_in(InterfaceType::CoSimulation, phase), phase != Fatal);
+        assert_eq!(stewart::fmi2::rules::allowed(Op::Reset, InterfaceType::CoSimulation, phase), phase != Fatal);
     }
 }
 

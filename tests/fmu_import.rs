@@ -13,7 +13,8 @@ use stewart::signals::FadedSinusoid;
 
 #[test]
 fn a_rust_master_steps_the_packaged_trajectory() {
-    let import: Fmi2Import = fmi::import::from_path(packaged("Trajectory")).expect("the FMU loads");
+    let Some(path) = packaged("Trajectory") else { return };
+    let import: Fmi2Import = fmi::import::from_path(path).expect("the FMU loads");
     let guid = import.model_description().guid.clone();
     assert_eq!(guid, stewart::models::describe::<stewart::models::Trajectory>().guid);
 

@@ -2,7 +2,7 @@
 //! and identical to the checked-in `modelDescription/*.xml`.
 
 use stewart::fmi::variables::{Causality, Initial};
-use stewart::fmi2::Definition;
+use stewart::fmi::Definition;
 use stewart::models::{self, Trajectory};
 
 #[test]
@@ -30,8 +30,8 @@ fn the_guid_is_deterministic_and_follows_the_description() {
 
 #[test]
 fn model_structure_lists_every_output_with_its_one_based_index() {
-    let definition = Definition::<Trajectory>::new();
-    let xml = &definition.model_description_xml;
+    let definition = Definition::<Trajectory>::table();
+    let xml = &models::describe::<Trajectory>().model_description_xml;
     let outputs: Vec<usize> = definition
         .variables
         .iter()

@@ -10,11 +10,12 @@ use std::sync::{Arc, LazyLock};
 
 use stewart::fmi::logging::{Category, LogSink, Logger};
 use stewart::fmi::{Model, Status};
-use stewart::fmi2::instance::{Call, Instance, InterfaceType, Phase};
-use stewart::fmi2::Definition;
+use stewart::fmi::instance::{Instance, InterfaceType, Op, Phase};
+use stewart::fmi::variables::VarType;
+use stewart::fmi::Definition;
 use stewart::models::StewartPlatform;
 
-static DEFINITION: LazyLock<Arc<Definition<StewartPlatform>>> = LazyLock::new(|| Arc::new(Definition::new()));
+static DEFINITION: LazyLock<Arc<Definition<StewartPlatform>>> = LazyLock::new(|| Arc::new(stewart::fmi2::definition()));
 const NX: usize = 37;
 
 #[derive(Clone, Default)]
@@ -38,7 +39,7 @@ fn vr(name: &str) -> u32 {
 
 fn instance(kind: InterfaceType) -> (Instance<StewartPlatform>, Recorder) {
     let recorder = Recorder::default();
-    (Instance::of_type(&DEFINITION, Logger::new(Box::new(recorder.clone()), true), kind), recorder)
+    (Instance::of_type(&DEFINITION, &stewart::fmi2::RULES, Logger::new(Box::new(recorder.clone()), true), kind), recorder)
 }
 
 /// An ME instance in Continuous-Time Mode, as a host's solver gets it.
@@ -50,7 +51,7 @@ fn continuous_time(reals: &[(&str, f64)]) -> (Instance<StewartPlatform>, Recorde
     }
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     assert!(i.exit_initialization_mode() <= Status::Warning, "{:?}", r.0.borrow());
-    assert_eq!(i.phase(), Phase::EventMode);
+    assert_eq!(i.phase(), Phase::Event);
     assert_eq!(i.new_discrete_states(), Status::Ok);
     assert_eq!(i.enter_continuous_time_mode(), Status::Ok);
     (i, r)
@@ -74,29 +75,29 @@ fn the_model_exchange_state_table_matches_the_standard() {
     let me = InterfaceType::ModelExchange;
     // FMI 2.0 section 3.2.3: the ME calls and the phases that allow them.
     let expect = [
-        (Call::SetTime, vec![EventMode, ContinuousTimeMode]),
-        (Call::SetContinuousStates, vec![ContinuousTimeMode]),
-        (Call::CompletedIntegratorStep, vec![ContinuousTimeMode]),
-        (Call::EnterEventMode, vec![EventMode, ContinuousTimeMode]),
-        (Call::NewDiscreteStates, vec![EventMode]),
-        (Call::EnterContinuousTimeMode, vec![EventMode]),
-        (Call::GetDerivatives, vec![InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error]),
-        (Call::GetContinuousStates, vec![InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error]),
-        (Call::GetNominalsOfContinuousStates, vec![Instantiated, EventMode, ContinuousTimeMode, Terminated, Error]),
-        (Call::Terminate, vec![EventMode, ContinuousTimeMode]),
-        (Call::Set, vec![Instantiated, InitializationMode, EventMode, ContinuousTimeMode]),
-        (Call::DoStep, vec![]),
-        (Call::GetStatus, vec![]),
+        (Op::SetTime, vec![Event, ContinuousTime]),
+        (Op::SetContinuousStates, vec![ContinuousTime]),
+        (Op::CompletedIntegratorStep, vec![ContinuousTime]),
+        (Op::EnterEventMode, vec![Event, ContinuousTime]),
+        (Op::UpdateDiscreteStates, vec![Event]),
+        (Op::EnterContinuousTimeMode, vec![Event]),
+        (Op::GetDerivatives, vec![Initialization, Event, ContinuousTime, Terminated, Error]),
+        (Op::GetContinuousStates, vec![Initialization, Event, ContinuousTime, Terminated, Error]),
+        (Op::GetNominalsOfContinuousStates, vec![Instantiated, Event, ContinuousTime, Terminated, Error]),
+        (Op::Terminate, vec![Event, ContinuousTime]),
+        (Op::Set(VarType::Real), vec![Instantiated, Initialization, Event, ContinuousTime]),
+        (Op::DoStep, vec![]),
+        (Op::GetStatus, vec![]),
     ];
-    let all = [Instantiated, InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error, Fatal];
+    let all = [Instantiated, Initialization, Event, ContinuousTime, Terminated, Error, Fatal];
     for (call, allowed) in expect {
         for phase in all {
-            assert_eq!(call.allowed_in(me, phase), allowed.contains(&phase), "{call:?} in {phase:?}");
+            assert_eq!(stewart::fmi2::rules::allowed(call, me, phase), allowed.contains(&phase), "{call:?} in {phase:?}");
         }
     }
     // And no ME call in a Co-Simulation instance.
-    for call in [Call::SetTime, Call::SetContinuousStates, Call::GetDerivatives, Call::EnterEventMode] {
-        assert!(!call.exists_in(InterfaceType::CoSimulation), "{call:?}");
+    for call in [Op::SetTime, Op::SetContinuousStates, Op::GetDerivatives, Op::EnterEventMode] {
+        assert!(!stewart::fmi2::RULES.exists_in(call, InterfaceType::CoSimulation), "{call:?}");
     }
 }
 
@@ -107,7 +108,7 @@ fn a_call_of_the_other_interface_is_an_error_that_says_so() {
     assert_eq!(i.do_step(0.0, 1e-3), Status::Error);
     assert!(r.last(Status::Error).contains("not a function of Model Exchange"), "{}", r.last(Status::Error));
     assert_eq!(states(&mut i), before);
-    assert_eq!(i.phase(), Phase::ContinuousTimeMode);
+    assert_eq!(i.phase(), Phase::ContinuousTime);
 
     let (mut cs, r) = instance(InterfaceType::CoSimulation);
     cs.setup_experiment(None, 0.0, None);
@@ -115,7 +116,7 @@ fn a_call_of_the_other_interface_is_an_error_that_says_so() {
     assert_eq!(cs.exit_initialization_mode(), Status::Ok);
     assert_eq!(cs.set_time(0.5), Status::Error);
     assert!(r.last(Status::Error).contains("fmi2SetTime: not a function of Co-Simulation"), "{}", r.last(Status::Error));
-    assert_eq!(cs.phase(), Phase::StepComplete);
+    assert_eq!(cs.phase(), Phase::Step);
 }
 
 #[test]
@@ -123,12 +124,12 @@ fn illegal_calls_in_the_wrong_mode_change_nothing() {
     let (mut i, r) = continuous_time(&[]);
     // New discrete states only in Event Mode.
     assert_eq!(i.new_discrete_states(), Status::Error);
-    assert!(r.last(Status::Error).contains("illegal call in state ContinuousTimeMode"));
+    assert!(r.last(Status::Error).contains("illegal call in state ContinuousTime"));
     assert_eq!(i.enter_event_mode(), Status::Ok);
     let x = states(&mut i);
     assert_eq!(i.set_continuous_states(&x), Status::Error, "states are set in Continuous-Time Mode only");
     assert_eq!(i.completed_integrator_step(), Status::Error);
-    assert_eq!(i.phase(), Phase::EventMode);
+    assert_eq!(i.phase(), Phase::Event);
 }
 
 #[test]
@@ -241,8 +242,8 @@ fn sensor_noise_is_off_in_model_exchange_and_the_master_is_told() {
 fn only_the_plant_offers_model_exchange() {
     use stewart::models::{Aflc, Trajectory};
     assert!(StewartPlatform::continuous_states(&DEFINITION.io).is_some());
-    assert!(Trajectory::continuous_states(&Definition::<Trajectory>::new().io).is_none());
-    assert!(Aflc::continuous_states(&Definition::<Aflc>::new().io).is_none());
-    assert!(DEFINITION.model_description_xml.contains("<ModelExchange "));
-    assert!(!Definition::<Trajectory>::new().model_description_xml.contains("<ModelExchange"));
+    assert!(Trajectory::continuous_states(&Definition::<Trajectory>::table().io).is_none());
+    assert!(Aflc::continuous_states(&Definition::<Aflc>::table().io).is_none());
+    assert!(stewart::models::describe::<StewartPlatform>().model_description_xml.contains("<ModelExchange "));
+    assert!(!stewart::models::describe::<Trajectory>().model_description_xml.contains("<ModelExchange"));
 }

@@ -11,13 +11,13 @@ mod common;
 use std::sync::LazyLock;
 
 use common::{assert_same, constant, direct, sinusoidal, Sample, OUTPUTS};
-use stewart::fmi2::instance::Instance;
+use stewart::fmi::instance::Instance;
 use stewart::fmi::logging::LogSink;
 use stewart::fmi::{Category, Logger, Status};
-use stewart::fmi2::Definition;
+use stewart::fmi::Definition;
 use stewart::models::StewartPlatform;
 
-static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(Default::default);
+static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(|| std::sync::Arc::new(stewart::fmi2::definition()));
 
 struct Quiet;
 
@@ -43,7 +43,7 @@ fn in_process(command: &dyn Fn(f64) -> [f64; 6], steps: usize, h: f64) -> Vec<Sa
 
 /// [`in_process`] with Real parameters set before initialization.
 fn in_process_with(params: &[(&str, f64)], command: &dyn Fn(f64) -> [f64; 6], steps: usize, h: f64) -> Vec<Sample> {
-    let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(Quiet), false));
+    let mut inst = Instance::new(&DEFINITION, &stewart::fmi2::RULES, Logger::new(Box::new(Quiet), false));
     assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
     for (name, value) in params {
         let vr = DEFINITION.variables.iter().find(|v| v.name == *name).unwrap().value_reference;
@@ -149,7 +149,7 @@ impl LogSink for Record {
 #[test]
 fn stewart_platform_model_names_the_retracted_end_stop() {
     let log = std::rc::Rc::new(std::cell::RefCell::new(vec![]));
-    let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(Record(log.clone())), true));
+    let mut inst = Instance::new(&DEFINITION, &stewart::fmi2::RULES, Logger::new(Box::new(Record(log.clone())), true));
     assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
     assert_eq!(inst.enter_initialization_mode(), Status::Ok);
     assert_eq!(inst.exit_initialization_mode(), Status::Ok);

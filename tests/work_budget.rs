@@ -6,13 +6,13 @@ use std::cell::RefCell;
 use std::rc::Rc;
 use std::sync::LazyLock;
 
-use stewart::fmi2::instance::Instance;
+use stewart::fmi::instance::Instance;
 use stewart::fmi::logging::{Category, LogSink};
 use stewart::fmi::{Logger, Status};
-use stewart::fmi2::Definition;
+use stewart::fmi::Definition;
 use stewart::models::StewartPlatform;
 
-static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(Default::default);
+static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(|| std::sync::Arc::new(stewart::fmi2::definition()));
 
 type Log = Rc<RefCell<Vec<(Status, String)>>>;
 
@@ -35,7 +35,7 @@ fn refs(base: &str) -> Vec<u32> {
 /// An instance with these parameters, in Initialization Mode; the caller exits it.
 fn instance(reals: &[(&str, f64)], integers: &[(&str, i32)]) -> (Instance<StewartPlatform>, Log) {
     let log: Log = Rc::new(RefCell::new(vec![]));
-    let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(Capture(log.clone())), true));
+    let mut inst = Instance::new(&DEFINITION, &stewart::fmi2::RULES, Logger::new(Box::new(Capture(log.clone())), true));
     assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
     for (name, value) in reals {
         assert_eq!(inst.set_real(&[vr(name)], &[*value]), Status::Ok, "{name}");

@@ -19,10 +19,18 @@
 //! - [`instance_core`]: the steps of an instance that hold in every FMI version: the trial
 //!   step that keeps the last good state on failure, parameters tried on copies so a
 //!   rejected set stores nothing, and the recomputation of direct-feedthrough outputs.
+//! - [`instance`]: the instance engine: phases in neutral terms, every argument check,
+//!   all-or-nothing sets, snapshots, Model Exchange evaluation on copies; checked
+//!   against one version's [`instance::Rules`].
+//! - [`boundary`]: the C-boundary plumbing every version needs (component handle,
+//!   panic guard, pointer and string helpers, the FMU-state registry); the only
+//!   `unsafe` code of this module, each version's boundary adds its C types.
 //!
 //! A model implements [`Model`]; it knows its equations and nothing of FMI's
-//! calling conventions. Nothing here is `unsafe`.
+//! calling conventions.
 
+pub mod boundary;
+pub mod instance;
 pub mod instance_core;
 pub mod fmu_state;
 pub mod logging;
@@ -93,6 +101,11 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
     type Io: Send + Sync + 'static;
 
     const INFO: ModelInfo;
+
+    /// The version of the model's own serialized state (`Self` in an FMU state): bump
+    /// it when a field of `Self` (or of what it holds) changes, so a state saved by an
+    /// earlier build is refused with its version named instead of misread.
+    const STATE_VERSION: u16 = 1;
 
     /// Declare every variable once; value references follow declaration order.
     fn declare(declarations: &mut Declarations) -> Self::Io;
@@ -172,4 +185,58 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
 pub struct ContinuousStates {
     pub states: RealArray,
     pub derivatives: RealArray,
+}
+
+/// A model's variable table and its version's identity (the FMI 2.0 GUID or the FMI 3.0
+/// instantiation token), built per instance and shared by nothing static.
+pub struct Definition<M: Model> {
+    pub io: M::Io,
+    pub variables: Vec<Variable>,
+    /// The GUID or instantiation token this instance's FMU states carry.
+    pub token: String,
+}
+
+impl<M: Model> Definition<M> {
+    /// The table, with the token `token` derives from it.
+    pub fn new(token: impl FnOnce(&[Variable]) -> String) -> Self {
+        let mut declarations = Declarations::new();
+        let io = M::declare(&mut declarations);
+        let variables = declarations.finish();
+        let token = token(&variables);
+        Definition { io, variables, token }
+    }
+
+    /// The table alone, for tools and tests that need no identity.
+    pub fn table() -> Self {
+        Self::new(|_| String::new())
+    }
+
+    pub fn variable(&self, value_reference: u32) -> Option<&Variable> {
+        // Value references are positions in the table (see `Declarations`).
+        self.variables.get(value_reference as usize)
+    }
+}
+
+/// A UUID computed once per library load and kept without heap memory: a `static` of
+/// this type in the FMU's library holds 16 bytes inside the library image, so unloading
+/// the library leaves nothing behind (a `String` there would be lost at every unload).
+/// The GUID and the instantiation token are UUIDs of the model description, which
+/// depends on nothing but the model's code: rendering it once per load is enough.
+pub struct TokenCache(std::sync::OnceLock<uuid::Uuid>);
+
+impl TokenCache {
+    pub const fn new() -> Self {
+        TokenCache(std::sync::OnceLock::new())
+    }
+
+    /// The cached UUID, computing it with `compute` on first use, in braces.
+    pub fn get(&self, compute: impl FnOnce() -> uuid::Uuid) -> String {
+        format!("{{{}}}", self.0.get_or_init(compute))
+    }
+}
+
+impl Default for TokenCache {
+    fn default() -> Self {
+        Self::new()
+    }
 }

@@ -1,29 +1,29 @@
-//! The thin C boundary: the only `unsafe` code of the project.
+//! The thin FMI 2.0 C boundary: the `fmi2*` functions of one model.
 //!
 //! Each function here turns the host's raw pointers into safe slices, calls the
-//! [`Instance`] state machine, and turns its [`Status`] back into `fmi2Status`.
-//! Every entry runs under `catch_unwind` ([`guarded`]): a panic never crosses into
-//! the host; it becomes `fmi2Fatal` with a logged message. [`export_fmu!`](crate::export_fmu)
-//! generates the `#[no_mangle]` symbols of one model from one table, each checked at
-//! compile time against the `fmi-sys` function-pointer type of its name.
-//!
-//! `unsafe` is kept to the raw-pointer work: each block turns one pointer (the
-//! component handle, an array, a string, an FMU state) into a reference, under the
-//! `// SAFETY:` comment that says which part of the caller's contract makes it
-//! sound; everything after that is safe Rust. An FMI 3.0 boundary would be a
-//! sibling of this file with its own C types, reusing the same instance core.
+//! version-neutral [`Instance`] (checked against FMI 2.0's [`RULES`]), and turns its
+//! [`Status`] back into `fmi2Status`. The component handle, the panic guard, the
+//! pointer helpers and the FMU-state registry are [`crate::fmi::boundary`]'s; what is
+//! here is FMI 2.0's C types, its logger callback and its export table
+//! ([`__fmi2_exports!`](crate::__fmi2_exports), expanded by
+//! [`export_fmu!`](crate::export_fmu)).
 #![allow(unsafe_code)]
 
-use std::ffi::{c_char, CStr, CString};
+use std::ffi::{c_char, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::Arc;
 
 use fmi_sys::fmi2::*;
 
-use super::instance::{Call, Instance, InterfaceType, Snapshot};
-use super::Definition;
+use super::rules::RULES;
+use crate::fmi::boundary::{self as core, c_text, slice, slice_mut, text};
+use crate::fmi::instance::{Instance, InterfaceType, Op};
 use crate::fmi::logging::{Category, LogSink, Logger, NoSink};
-use crate::fmi::{Model, Status};
+use crate::fmi::variables::VarType;
+use crate::fmi::{Definition, Model, Status, TokenCache};
+
+/// What `fmi2Component` points to.
+pub type Component<M> = core::Component<M, ()>;
 
 pub fn status_to_c(status: Status) -> fmi2Status {
     match status {
@@ -42,10 +42,6 @@ struct HostSink {
     callback: fmi2CallbackLogger,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
-}
-
-pub(crate) fn c_text(text: &str) -> CString {
-    CString::new(text.replace('\0', " ")).expect("NULs were replaced")
 }
 
 impl LogSink for HostSink {
@@ -68,149 +64,30 @@ impl LogSink for HostSink {
     }
 }
 
-/// What `fmi2Component` points to (and `fmi3Instance`: the FMI 3.0 boundary keeps the
-/// same instance, FMU-state list and string buffer, plus its array layout).
-pub struct Component<M: Model> {
-    pub instance: Instance<M>,
-    /// The FMI 3.0 view of the table, for an instance made by `fmi3Instantiate…`.
-    pub layout3: Option<Arc<crate::fmi3::Layout>>,
-    /// Keeps the strings `fmi2GetString` returned alive until the next call.
-    strings: Vec<CString>,
-    /// Every FMU state this instance handed out and the master has not freed. A state
-    /// pointer is only ever dereferenced after it is found here, so a foreign, stale or
-    /// already freed one is refused without being read; `fmi2FreeInstance` frees what is
-    /// left (FMI 2.0: freeing the instance frees everything the FMU allocated for it).
-    states: Vec<*mut StateBox<M>>,
-}
-
-impl<M: Model> Component<M> {
-    pub fn new(instance: Instance<M>, layout3: Option<Arc<crate::fmi3::Layout>>) -> Self {
-        Component { instance, layout3, strings: Vec::new(), states: Vec::new() }
-    }
-
-    /// Keep `texts` alive as C strings until the next call, and return pointers to them.
-    pub fn keep_strings(&mut self, texts: &[&str]) -> Vec<*const c_char> {
-        self.strings = texts.iter().map(|t| c_text(t)).collect();
-        self.strings.iter().map(|s| s.as_ptr()).collect()
-    }
-}
-
-impl<M: Model> Drop for Component<M> {
-    fn drop(&mut self) {
-        for state in self.states.drain(..) {
-            // SAFETY: every pointer in `states` came from `Box::into_raw` in
-            // `store_state` and was removed from the list when freed.
-            drop(unsafe { Box::from_raw(state) });
-        }
-    }
-}
-
-/// What `fmi2FMUstate` points to.
-struct StateBox<M: Model> {
-    snapshot: Snapshot<M>,
-    /// The serialized bytes, cached between `fmi2SerializedFMUstateSize` and
-    /// `fmi2SerializeFMUstate`.
-    serialized: Option<Vec<u8>>,
-}
-
-fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "unknown panic".to_string()
-    }
-}
 
 /// The component behind the handle `c`, or `None` for a null handle.
 ///
 /// # Safety
-/// `c` is null or a pointer returned by `instantiate::<M>` and not yet freed, and no
-/// other reference to it is live: the host calls one instance from one thread at a
-/// time (FMI 2.0, section 2.1.5).
-pub(crate) unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Component<M>> {
-    // SAFETY: the function's contract; `instantiate` made `c` from a `Box<Component<M>>`.
-    unsafe { (c as *mut Component<M>).as_mut() }
+/// `c` is null or a handle `instantiate::<M>` returned and not yet freed (see
+/// [`core::component`]).
+unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Component<M>> {
+    // SAFETY: the function's contract.
+    unsafe { core::component::<M, ()>(c) }
 }
 
-/// Run `body` on the component (an `fmi2Error` for a null handle), with no panic
-/// escaping: a panic marks the instance fatal, is logged, and returns `fmi2Fatal`.
-pub(crate) fn guarded<M: Model>(
-    component: Option<&mut Component<M>>,
-    function: &str,
-    body: impl FnOnce(&mut Component<M>) -> Status,
-) -> fmi2Status {
-    let Some(component) = component else {
-        return fmi2Status_fmi2Error;
-    };
-    match catch_unwind(AssertUnwindSafe(|| body(&mut *component))) {
-        Ok(status) => status_to_c(status),
-        Err(payload) => {
-            let message = format!("{function}: internal error, the instance cannot go on: {}", panic_message(&*payload));
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                component.instance.mark_fatal();
-                component.instance.logger.fatal(&message);
-            }));
-            fmi2Status_fmi2Fatal
-        }
-    }
+/// [`core::guarded`], its status as `fmi2Status`.
+fn guarded<M: Model>(component: Option<&mut Component<M>>, function: &str, body: impl FnOnce(&mut Component<M>) -> Status) -> fmi2Status {
+    status_to_c(core::guarded(component, function, body))
 }
 
-/// Run `body` on the instance behind `c`, with no panic escaping.
-///
-/// # Safety
-/// `c` is null or a pointer returned by `instantiate::<M>` and not yet freed.
-pub unsafe fn with_component<M: Model>(
-    c: fmi2Component,
-    function: &str,
-    body: impl FnOnce(&mut Component<M>) -> Status,
-) -> fmi2Status {
-    // SAFETY: the function's contract is `component`'s.
-    guarded(unsafe { component::<M>(c) }, function, body)
+fn null_argument<M: Model>(instance: &Instance<M>, op: Op, what: &str) -> Status {
+    core::null_argument(instance, op, what)
 }
 
-/// A slice from a C array, or `None` if the pointer is null while `n > 0`.
-///
-/// # Safety
-/// A non-null `ptr` points to `n` valid elements.
-pub(crate) unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if ptr.is_null() {
-        None
-    } else {
-        // SAFETY: the caller's contract.
-        Some(unsafe { std::slice::from_raw_parts(ptr, n) })
-    }
-}
-
-/// # Safety
-/// A non-null `ptr` points to `n` valid, writable elements.
-pub(crate) unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if ptr.is_null() {
-        None
-    } else {
-        // SAFETY: the caller's contract.
-        Some(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
-    }
-}
-
-/// # Safety
-/// A non-null `s` is a NUL-terminated string.
-pub(crate) unsafe fn text(s: fmi2String) -> Option<String> {
-    if s.is_null() {
-        None
-    } else {
-        // SAFETY: the caller's contract.
-        Some(unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
-    }
-}
-
-pub(crate) fn null_argument<M: Model>(instance: &Instance<M>, call: Call, what: &str) -> Status {
-    instance.reject(call, format!("{what} is a null pointer"))
+/// The model's table with the GUID: a UUID v5 of its FMI 2.0 description, rendered
+/// once per library load (`guid`, a static of the FMU's library).
+pub fn definition<M: Model>(guid: &TokenCache) -> Definition<M> {
+    Definition::new(|variables| guid.get(|| super::description::guid_uuid::<M>(variables)))
 }
 
 pub fn get_types_platform() -> *const c_char {
@@ -233,6 +110,7 @@ pub unsafe fn instantiate<M: Model>(
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
+    guid_cache: &TokenCache,
 ) -> fmi2Component {
     let created = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: `instanceName` is null or NUL-terminated (the contract).
@@ -255,10 +133,10 @@ pub unsafe fn instantiate<M: Model>(
         if callbacks.is_none() {
             return std::ptr::null_mut();
         }
-        // Built per instance and owned by it, never kept in a static: a static in a
-        // library that the host unloads (fmpy does, at fmi2FreeInstance) is never
-        // dropped, so its heap would be lost at every unload.
-        let definition = Arc::new(Definition::<M>::new());
+        // Built per instance and owned by it: a static in a library that the host
+        // unloads (fmpy does, at fmi2FreeInstance) is never dropped, so its heap would be
+        // lost at every unload. Only the GUID's 16 bytes are kept, in `guid_cache`.
+        let definition = Arc::new(definition::<M>(guid_cache));
         let kind = if fmu_type == fmi2Type_fmi2CoSimulation {
             InterfaceType::CoSimulation
         } else if fmu_type == fmi2Type_fmi2ModelExchange && M::continuous_states(&definition.io).is_some() {
@@ -272,15 +150,15 @@ pub unsafe fn instantiate<M: Model>(
         };
         // SAFETY: `fmuGUID` is null or NUL-terminated (the contract).
         let guid = unsafe { text(fmu_guid) }.unwrap_or_default();
-        if guid != definition.guid {
+        if guid != definition.token {
             logger.error(&format!(
                 "fmi2Instantiate: GUID {guid:?} does not match this FMU's {}; the modelDescription.xml is from another build",
-                definition.guid
+                definition.token
             ));
             return std::ptr::null_mut();
         }
-        let component = Box::new(Component::new(Instance::of_type(&definition, logger, kind), None));
-        Box::into_raw(component) as fmi2Component
+        let component = Component::<M>::new(Instance::of_type(&definition, &RULES, logger, kind), ());
+        component.into_handle() as fmi2Component
     }));
     created.unwrap_or(std::ptr::null_mut())
 }
@@ -310,38 +188,9 @@ pub unsafe fn set_debug_logging<M: Model>(
     // SAFETY: `c`'s contract.
     let component = unsafe { component::<M>(c) };
     guarded(component, "fmi2SetDebugLogging", |comp| {
-        let instance = &mut comp.instance;
-        if let Err(status) = instance.check_phase(Call::SetDebugLogging) {
-            return status;
-        }
-        let on = logging_on != 0;
-        if n_categories == 0 {
-            instance.logger.enable_all(on);
-            return Status::Ok;
-        }
         // SAFETY: `categories` points to `n_categories` strings (the contract).
-        let Some(names) = (unsafe { slice(categories, n_categories) }) else {
-            return null_argument(instance, Call::SetDebugLogging, "categories");
-        };
-        let mut chosen = Vec::with_capacity(names.len());
-        for &name in names {
-            // SAFETY: each category name is null or NUL-terminated (the contract).
-            let name = unsafe { text(name) }.unwrap_or_default();
-            match Category::from_name(&name) {
-                Some(category) => chosen.push(category),
-                None => {
-                    let known: Vec<_> = Category::ALL.iter().map(|c| c.name()).collect();
-                    return instance.reject(
-                        Call::SetDebugLogging,
-                        format!("unknown log category {name:?}; known: {}", known.join(", ")),
-                    );
-                }
-            }
-        }
-        for category in chosen {
-            instance.logger.set(category, on);
-        }
-        Status::Ok
+        let names = unsafe { core::category_names(categories, n_categories) };
+        core::set_debug_logging(&mut comp.instance, logging_on != 0, names)
     })
 }
 
@@ -371,25 +220,25 @@ pub unsafe fn setup_experiment<M: Model>(
 
 /// # Safety
 /// `c` is null or a live component of model `M`.
-pub unsafe fn simple_call<M: Model>(c: fmi2Component, call: Call) -> fmi2Status {
+pub unsafe fn simple_call<M: Model>(c: fmi2Component, call: Op) -> fmi2Status {
     // SAFETY: `c`'s contract.
     let component = unsafe { component::<M>(c) };
-    guarded(component, call.name(), |comp| {
-        comp.instance.logger.call(|| call.name().to_string());
+    guarded(component, super::rules::name(call), |comp| {
+        comp.instance.logger.call(|| super::rules::name(call).to_string());
         match call {
-            Call::EnterInitializationMode => comp.instance.enter_initialization_mode(),
-            Call::ExitInitializationMode => comp.instance.exit_initialization_mode(),
-            Call::Terminate => comp.instance.terminate(),
-            Call::Reset => comp.instance.reset(),
-            Call::EnterEventMode => comp.instance.enter_event_mode(),
-            Call::EnterContinuousTimeMode => comp.instance.enter_continuous_time_mode(),
+            Op::EnterInitializationMode => comp.instance.enter_initialization_mode(),
+            Op::ExitInitializationMode => comp.instance.exit_initialization_mode(),
+            Op::Terminate => comp.instance.terminate(),
+            Op::Reset => comp.instance.reset(),
+            Op::EnterEventMode => comp.instance.enter_event_mode(),
+            Op::EnterContinuousTimeMode => comp.instance.enter_continuous_time_mode(),
             other => comp.instance.reject(other, "not a simple call"),
         }
     })
 }
 
 macro_rules! getter {
-    ($name:ident, $c_type:ty, $rust:ty, $method:ident, $to_c:expr) => {
+    ($name:ident, $c_type:ty, $rust:ty, $var_type:expr, $method:ident, $to_c:expr) => {
         /// # Safety
         /// `c` is null or a live component of `M`; `vr` and `value` are null or
         /// point to `nvr` elements, `value`'s writable.
@@ -405,7 +254,7 @@ macro_rules! getter {
                 let instance = &mut comp.instance;
                 // SAFETY: `vr` and `value` point to `nvr` elements (the contract).
                 let (Some(vr), Some(value)) = (unsafe { (slice(vr, nvr), slice_mut(value, nvr)) }) else {
-                    return null_argument(instance, Call::Get, "vr or value");
+                    return null_argument(instance, Op::Get($var_type), "vr or value");
                 };
                 let mut buffer: Vec<$rust> = vec![Default::default(); nvr];
                 let status = instance.$method(vr, &mut buffer);
@@ -420,9 +269,9 @@ macro_rules! getter {
     };
 }
 
-getter!(get_real, fmi2Real, f64, get_real, |x| x);
-getter!(get_integer, fmi2Integer, i32, get_integer, |x| x);
-getter!(get_boolean, fmi2Boolean, bool, get_boolean, |x: bool| x as fmi2Boolean);
+getter!(get_real, fmi2Real, f64, VarType::Real, get_real, |x| x);
+getter!(get_integer, fmi2Integer, i32, VarType::Integer, get_integer, |x| x);
+getter!(get_boolean, fmi2Boolean, bool, VarType::Boolean, get_boolean, |x: bool| x as fmi2Boolean);
 
 /// # Safety
 /// As for the other getters; the strings returned stay valid until the next call
@@ -438,13 +287,14 @@ pub unsafe fn get_string<M: Model>(
     guarded(component, "fmi2GetString", |comp| {
         // SAFETY: `vr` and `value` point to `nvr` elements (the contract).
         let (Some(vr), Some(value)) = (unsafe { (slice(vr, nvr), slice_mut(value, nvr)) }) else {
-            return null_argument(&comp.instance, Call::Get, "vr or value");
+            return null_argument(&comp.instance, Op::Get(VarType::String), "vr or value");
         };
         match comp.instance.get_string(vr) {
             Ok((texts, status)) => {
-                comp.strings = texts.iter().map(|t| c_text(t)).collect();
-                for (out, s) in value.iter_mut().zip(&comp.strings) {
-                    *out = s.as_ptr();
+                let texts: Vec<String> = texts.iter().map(|t| t.to_string()).collect();
+                let refs: Vec<&str> = texts.iter().map(String::as_str).collect();
+                for (out, p) in value.iter_mut().zip(comp.keep_strings(&refs)) {
+                    *out = p;
                 }
                 status
             }
@@ -454,7 +304,7 @@ pub unsafe fn get_string<M: Model>(
 }
 
 macro_rules! setter {
-    ($name:ident, $c_type:ty, $method:ident, $from_c:expr) => {
+    ($name:ident, $c_type:ty, $var_type:expr, $method:ident, $from_c:expr) => {
         /// # Safety
         /// `c` is null or a live component of `M`; `vr` and `value` are null or
         /// point to `nvr` elements (for strings: each null or NUL-terminated).
@@ -470,7 +320,7 @@ macro_rules! setter {
                 let instance = &mut comp.instance;
                 // SAFETY: `vr` and `value` point to `nvr` elements (the contract).
                 let (Some(vr), Some(value)) = (unsafe { (slice(vr, nvr), slice(value, nvr)) }) else {
-                    return null_argument(instance, Call::Set, "vr or value");
+                    return null_argument(instance, Op::Set($var_type), "vr or value");
                 };
                 instance.logger.call(|| format!("{}(vr {vr:?})", stringify!($name)));
                 let converted: Vec<_> = value.iter().map(|&x| $from_c(x)).collect();
@@ -480,11 +330,11 @@ macro_rules! setter {
     };
 }
 
-setter!(set_real, fmi2Real, set_real, |x| x);
-setter!(set_integer, fmi2Integer, set_integer, |x| x);
-setter!(set_boolean, fmi2Boolean, set_boolean, |x: fmi2Boolean| x != 0);
+setter!(set_real, fmi2Real, VarType::Real, set_real, |x| x);
+setter!(set_integer, fmi2Integer, VarType::Integer, set_integer, |x| x);
+setter!(set_boolean, fmi2Boolean, VarType::Boolean, set_boolean, |x: fmi2Boolean| x != 0);
 // SAFETY: each string is null or NUL-terminated (`fmi2SetString`'s contract).
-setter!(set_string, fmi2String, set_string, |x: fmi2String| unsafe { text(x) }.unwrap_or_default());
+setter!(set_string, fmi2String, VarType::String, set_string, |x: fmi2String| unsafe { text(x) }.unwrap_or_default());
 
 /// # Safety
 /// `c` is null or a live component of `M`.
@@ -510,53 +360,8 @@ pub unsafe fn do_step<M: Model>(
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     // SAFETY: `c`'s contract.
     let component = unsafe { component::<M>(c) };
-    guarded(component, "fmi2GetFMUstate", |comp| {
-        // SAFETY: `state` is null or writable (the contract).
-        let Some(state) = (unsafe { state.as_mut() }) else {
-            return null_argument(&comp.instance, Call::GetFmuState, "FMUstate");
-        };
-        let snapshot = match comp.instance.snapshot() {
-            Ok(s) => s,
-            Err(status) => return status,
-        };
-        store_state(comp, state, snapshot)
-    })
-}
-
-/// Put `snapshot` into `*state`: a new box if it is null, else overwrite the one
-/// there (FMI 2.0: the FMU reuses a state it allocated before).
-fn store_state<M: Model>(comp: &mut Component<M>, state: &mut fmi2FMUstate, snapshot: Snapshot<M>) -> Status {
-    if state.is_null() {
-        let fresh = Box::into_raw(Box::new(StateBox { snapshot, serialized: None }));
-        comp.states.push(fresh);
-        *state = fresh as fmi2FMUstate;
-        return Status::Ok;
-    }
-    match state_box::<M>(comp, *state, Call::GetFmuState) {
-        Ok(existing) => {
-            existing.snapshot = snapshot;
-            existing.serialized = None;
-            Status::Ok
-        }
-        Err(status) => status,
-    }
-}
-
-/// The state behind `state`, if this instance made it and it is not freed.
-fn state_box<'a, M: Model>(comp: &Component<M>, state: fmi2FMUstate, call: Call) -> Result<&'a mut StateBox<M>, Status> {
-    if state.is_null() {
-        return Err(null_argument(&comp.instance, call, "FMUstate"));
-    }
-    let state = state as *mut StateBox<M>;
-    if !comp.states.contains(&state) {
-        return Err(comp.instance.reject(
-            call,
-            "the FMU state was not made by this instance (it belongs to another model or instance, or was freed)",
-        ));
-    }
-    // SAFETY: found among the live states this instance allocated (`Box::into_raw`
-    // in `store_state`, not yet freed), so it points to a valid `StateBox<M>`.
-    Ok(unsafe { &mut *state })
+    // SAFETY: `state`'s contract is `core::get_fmu_state`'s.
+    guarded(component, "fmi2GetFMUstate", |comp| unsafe { core::get_fmu_state(comp, state) })
 }
 
 /// # Safety
@@ -564,13 +369,7 @@ fn state_box<'a, M: Model>(comp: &Component<M>, state: fmi2FMUstate, call: Call)
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     // SAFETY: `c`'s contract.
     let component = unsafe { component::<M>(c) };
-    guarded(component, "fmi2SetFMUstate", |comp| match state_box::<M>(comp, state, Call::SetFmuState) {
-        Ok(b) => {
-            let snapshot = b.snapshot.clone();
-            comp.instance.restore(&snapshot)
-        }
-        Err(status) => status,
-    })
+    guarded(component, "fmi2SetFMUstate", |comp| core::set_fmu_state(comp, state))
 }
 
 /// # Safety
@@ -579,31 +378,8 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     // SAFETY: `c`'s contract.
     let component = unsafe { component::<M>(c) };
-    guarded(component, "fmi2FreeFMUstate", |comp| {
-        if let Err(status) = comp.instance.check_phase(Call::FreeFmuState) {
-            return status;
-        }
-        // SAFETY: `state` is null or writable (the contract).
-        let Some(state) = (unsafe { state.as_mut() }) else {
-            return Status::Ok; // freeing nothing is a no-op, like free(NULL)
-        };
-        if state.is_null() {
-            return Status::Ok;
-        }
-        match state_box::<M>(comp, *state, Call::FreeFmuState) {
-            Ok(b) => {
-                let b = b as *mut StateBox<M>;
-                comp.states.retain(|&s| s != b);
-                // SAFETY: `b` came from `Box::into_raw` in `store_state` and was
-                // live (checked by `state_box`); it has just left the list, so it is
-                // freed exactly once.
-                drop(unsafe { Box::from_raw(b) });
-                *state = std::ptr::null_mut();
-                Status::Ok
-            }
-            Err(status) => status,
-        }
-    })
+    // SAFETY: `state`'s contract is `core::free_fmu_state`'s.
+    guarded(component, "fmi2FreeFMUstate", |comp| unsafe { core::free_fmu_state(comp, state) })
 }
 
 /// # Safety
@@ -611,24 +387,8 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
 pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
     // SAFETY: `c`'s contract.
     let component = unsafe { component::<M>(c) };
-    guarded(component, "fmi2SerializedFMUstateSize", |comp| {
-        // SAFETY: `size` is null or writable (the contract).
-        let Some(size) = (unsafe { size.as_mut() }) else {
-            return null_argument(&comp.instance, Call::SerializeFmuState, "size");
-        };
-        let b = match state_box::<M>(comp, state, Call::SerializeFmuState) {
-            Ok(b) => b,
-            Err(status) => return status,
-        };
-        if b.serialized.is_none() {
-            match comp.instance.serialize_snapshot(&b.snapshot) {
-                Ok(bytes) => b.serialized = Some(bytes),
-                Err(status) => return status,
-            }
-        }
-        *size = b.serialized.as_ref().map_or(0, Vec::len);
-        Status::Ok
-    })
+    // SAFETY: `size`'s contract is `core::serialized_fmu_state_size`'s.
+    guarded(component, "fmi2SerializedFMUstateSize", |comp| unsafe { core::serialized_fmu_state_size(comp, state, size) })
 }
 
 /// # Safety
@@ -642,32 +402,9 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     // SAFETY: `c`'s contract.
     let component = unsafe { component::<M>(c) };
-    guarded(component, "fmi2SerializeFMUstate", |comp| {
-        let b = match state_box::<M>(comp, state, Call::SerializeFmuState) {
-            Ok(b) => b,
-            Err(status) => return status,
-        };
-        let bytes = match b.serialized.take() {
-            Some(bytes) => bytes,
-            None => match comp.instance.serialize_snapshot(&b.snapshot) {
-                Ok(bytes) => bytes,
-                Err(status) => return status,
-            },
-        };
-        // SAFETY: `serialized_state` points to `size` writable bytes (the contract).
-        let result = match unsafe { slice_mut(serialized_state as *mut u8, size) } {
-            None => null_argument(&comp.instance, Call::SerializeFmuState, "serializedState"),
-            Some(_) if size < bytes.len() => comp.instance.reject(
-                Call::SerializeFmuState,
-                format!("buffer of {size} bytes is smaller than the state's {} bytes", bytes.len()),
-            ),
-            Some(out) => {
-                out[..bytes.len()].copy_from_slice(&bytes);
-                Status::Ok
-            }
-        };
-        b.serialized = Some(bytes);
-        result
+    // SAFETY: the buffer's contract is `core::serialize_fmu_state`'s (fmi2Byte is one byte).
+    guarded(component, "fmi2SerializeFMUstate", |comp| unsafe {
+        core::serialize_fmu_state(comp, state, serialized_state as *mut u8, size)
     })
 }
 
@@ -682,16 +419,9 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     // SAFETY: `c`'s contract.
     let component = unsafe { component::<M>(c) };
-    guarded(component, "fmi2DeSerializeFMUstate", |comp| {
-        // SAFETY: `serialized_state` points to `size` bytes and `state` is null or
-        // writable (the contract).
-        let (Some(bytes), Some(state)) = (unsafe { (slice(serialized_state as *const u8, size), state.as_mut()) }) else {
-            return null_argument(&comp.instance, Call::DeserializeFmuState, "serializedState or FMUstate");
-        };
-        match comp.instance.deserialize_snapshot(bytes) {
-            Ok(snapshot) => store_state(comp, state, snapshot),
-            Err(status) => status,
-        }
+    // SAFETY: the pointers' contract is `core::deserialize_fmu_state`'s (fmi2Byte is one byte).
+    guarded(component, "fmi2DeSerializeFMUstate", |comp| unsafe {
+        core::deserialize_fmu_state(comp, serialized_state as *const u8, size, state)
     })
 }
 
@@ -721,7 +451,7 @@ pub unsafe fn get_status<M: Model, T>(
     guarded(component, function, |comp| {
         // SAFETY: `value` is null or writable (the contract).
         let Some(value) = (unsafe { value.as_mut() }) else {
-            return null_argument(&comp.instance, Call::GetStatus, "value");
+            return null_argument(&comp.instance, Op::GetStatus, "value");
         };
         match read(&comp.instance, kind) {
             Ok(x) => {
@@ -754,7 +484,7 @@ pub fn boolean_status<M: Model>(instance: &Instance<M>, kind: fmi2StatusKind) ->
 /// A status the slave cannot give is `fmi2Discard` (FMI 2.0, section 4.2.3):
 /// a synchronous slave never has a pending step to report on.
 pub fn no_status<M: Model, T>(instance: &Instance<M>, kind: fmi2StatusKind) -> Result<T, Status> {
-    instance.check_phase(Call::GetStatus)?;
+    instance.check_phase(Op::GetStatus)?;
     instance.logger.failure(Status::Discard, &format!(
         "fmi2GetXXXStatus: status kind {kind} is not available: this slave runs synchronously (no fmi2Pending)"
     ));
@@ -771,7 +501,7 @@ pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, event_info: *mut f
     guarded(component, "fmi2NewDiscreteStates", |comp| {
         // SAFETY: `event_info` is null or writable (the contract).
         let Some(info) = (unsafe { event_info.as_mut() }) else {
-            return null_argument(&comp.instance, Call::NewDiscreteStates, "eventInfo");
+            return null_argument(&comp.instance, Op::UpdateDiscreteStates, "eventInfo");
         };
         let status = comp.instance.new_discrete_states();
         if status <= Status::Warning {
@@ -794,7 +524,7 @@ pub unsafe fn completed_integrator_step<M: Model>(
     guarded(component, "fmi2CompletedIntegratorStep", |comp| {
         // SAFETY: both are null or writable (the contract).
         let (Some(event), Some(terminate)) = (unsafe { (enter_event_mode.as_mut(), terminate_simulation.as_mut()) }) else {
-            return null_argument(&comp.instance, Call::CompletedIntegratorStep, "enterEventMode or terminateSimulation");
+            return null_argument(&comp.instance, Op::CompletedIntegratorStep, "enterEventMode or terminateSimulation");
         };
         let status = comp.instance.completed_integrator_step();
         if status <= Status::Warning {
@@ -820,7 +550,7 @@ pub unsafe fn set_continuous_states<M: Model>(c: fmi2Component, x: *const fmi2Re
     guarded(component, "fmi2SetContinuousStates", |comp| {
         // SAFETY: `x` points to `nx` values (the contract).
         let Some(x) = (unsafe { slice(x, nx) }) else {
-            return null_argument(&comp.instance, Call::SetContinuousStates, "x");
+            return null_argument(&comp.instance, Op::SetContinuousStates, "x");
         };
         comp.instance.set_continuous_states(x)
     })
@@ -839,14 +569,14 @@ pub enum StateArray {
 /// `c` is null or a live component of `M`; `out` is null or points to `n` writable values.
 pub unsafe fn get_state_array<M: Model>(c: fmi2Component, which: StateArray, out: *mut fmi2Real, n: usize) -> fmi2Status {
     let call = match which {
-        StateArray::Derivatives => Call::GetDerivatives,
-        StateArray::EventIndicators => Call::GetEventIndicators,
-        StateArray::States => Call::GetContinuousStates,
-        StateArray::Nominals => Call::GetNominalsOfContinuousStates,
+        StateArray::Derivatives => Op::GetDerivatives,
+        StateArray::EventIndicators => Op::GetEventIndicators,
+        StateArray::States => Op::GetContinuousStates,
+        StateArray::Nominals => Op::GetNominalsOfContinuousStates,
     };
     // SAFETY: `c`'s contract.
     let component = unsafe { component::<M>(c) };
-    guarded(component, call.name(), |comp| {
+    guarded(component, super::rules::name(call), |comp| {
         // SAFETY: `out` points to `n` writable values (the contract).
         let Some(out) = (unsafe { slice_mut(out, n) }) else {
             return null_argument(&comp.instance, call, "the output array");
@@ -860,67 +590,31 @@ pub unsafe fn get_state_array<M: Model>(c: fmi2Component, which: StateArray, out
     })
 }
 
-/// One exported function of the table in [`export_fmu!`](crate::export_fmu): the
-/// `#[no_mangle]` symbol, and a constant that fails to compile unless the symbol has
-/// exactly the type of the standard's header (`fmi-sys`'s `fmi2XTYPE`).
-///
-/// `safe` rows take no pointers; `unsafe` rows are `unsafe extern "C"` and forward
-/// the host's contract to the [`boundary`](crate::fmi2::boundary) function named in
-/// the row, whose `# Safety` section states it.
-#[doc(hidden)]
-#[macro_export]
-macro_rules! __fmi2_export {
-    ($(
-        $safety:ident fn $name:ident($($arg:ident: $ty:ty),* $(,)?) -> $ret:ty, checked by $check:ident => $body:expr;
-    )*) => {
-        $( $crate::__fmi2_export!(@one $safety $name ($($arg: $ty),*) $ret, $check, $body); )*
-    };
-    (@one safe $name:ident ($($arg:ident: $ty:ty),*) $ret:ty, $check:ident, $body:expr) => {
-        #[no_mangle]
-        pub extern "C" fn $name($($arg: $ty),*) -> $ret {
-            $body
-        }
-        const _: $check = Some($name);
-    };
-    (@one unsafe $name:ident ($($arg:ident: $ty:ty),*) $ret:ty, $check:ident, $body:expr) => {
-        #[no_mangle]
-        pub unsafe extern "C" fn $name($($arg: $ty),*) -> $ret {
-            // SAFETY: the host calls this symbol under the FMI contract of its name
-            // (2.0 or 3.0), which is the `# Safety` contract of the function it forwards to.
-            unsafe { $body }
-        }
-        const _: $check = Some($name);
-    };
-}
-
 /// Export the FMI 2.0 functions for one model: the 34 of Co-Simulation (every FMU)
 /// and the 10 of Model Exchange (which refuse, with a message, on a CS instance; an
-/// ME instance exists only for a model with continuous states). Use once, in the
-/// model's cdylib crate: `stewart::export_fmu!(stewart::models::Trajectory);`
+/// ME instance exists only for a model with continuous states). Expanded by
+/// [`export_fmu!`](crate::export_fmu).
 ///
 /// The functions are one table, a row each: name and C signature, the `fmi-sys`
-/// type that checks that signature, and the call into this module. It is a
-/// `macro_rules!` table rather than a proc-macro or a build script because the
-/// rows are all there is to generate: a proc-macro would need a crate of its own
-/// and a build script generated code nobody reads, while this table is the list of
-/// the standard's functions, checked by the compiler against its header.
+/// type that checks that signature, and the call into this module
+/// ([`__export_rows!`](crate::__export_rows)).
+#[doc(hidden)]
 #[macro_export]
-macro_rules! export_fmu {
+macro_rules! __fmi2_exports {
     ($model:ty) => {
-        // FMI 3.0: the fmi3* functions, beside these (crate::fmi3::boundary).
-        $crate::__fmi3_exports!($model);
-
         mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
+            use $crate::fmi::instance::Op;
             use $crate::fmi2::boundary as b;
-            use $crate::fmi2::instance::Call;
             use $crate::fmi_sys::fmi2::*;
             type M = $model;
+            /// The GUID, computed at the first instantiation after each load.
+            static GUID: $crate::fmi::TokenCache = $crate::fmi::TokenCache::new();
             type Text = *const ::std::ffi::c_char;
             type VRs = *const fmi2ValueReference;
             type Kind = fmi2StatusKind;
 
-            $crate::__fmi2_export! {
+            $crate::__export_rows! {
                 safe fn fmi2GetTypesPlatform() -> Text, checked by fmi2GetTypesPlatformTYPE => b::get_types_platform();
                 safe fn fmi2GetVersion() -> Text, checked by fmi2GetVersionTYPE => b::get_version();
                 unsafe fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status,
@@ -930,7 +624,7 @@ macro_rules! export_fmu {
                     name: fmi2String, fmu_type: fmi2Type, guid: fmi2String, resources: fmi2String,
                     functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging_on: fmi2Boolean,
                 ) -> fmi2Component,
-                    checked by fmi2InstantiateTYPE => b::instantiate::<M>(name, fmu_type, guid, resources, functions, visible, logging_on);
+                    checked by fmi2InstantiateTYPE => b::instantiate::<M>(name, fmu_type, guid, resources, functions, visible, logging_on, &GUID);
                 unsafe fn fmi2FreeInstance(c: fmi2Component) -> (), checked by fmi2FreeInstanceTYPE => b::free_instance::<M>(c);
 
                 unsafe fn fmi2SetupExperiment(
@@ -940,12 +634,12 @@ macro_rules! export_fmu {
                     checked by fmi2SetupExperimentTYPE
                     => b::setup_experiment::<M>(c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time);
                 unsafe fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status,
-                    checked by fmi2EnterInitializationModeTYPE => b::simple_call::<M>(c, Call::EnterInitializationMode);
+                    checked by fmi2EnterInitializationModeTYPE => b::simple_call::<M>(c, Op::EnterInitializationMode);
                 unsafe fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status,
-                    checked by fmi2ExitInitializationModeTYPE => b::simple_call::<M>(c, Call::ExitInitializationMode);
+                    checked by fmi2ExitInitializationModeTYPE => b::simple_call::<M>(c, Op::ExitInitializationMode);
                 unsafe fn fmi2Terminate(c: fmi2Component) -> fmi2Status,
-                    checked by fmi2TerminateTYPE => b::simple_call::<M>(c, Call::Terminate);
-                unsafe fn fmi2Reset(c: fmi2Component) -> fmi2Status, checked by fmi2ResetTYPE => b::simple_call::<M>(c, Call::Reset);
+                    checked by fmi2TerminateTYPE => b::simple_call::<M>(c, Op::Terminate);
+                unsafe fn fmi2Reset(c: fmi2Component) -> fmi2Status, checked by fmi2ResetTYPE => b::simple_call::<M>(c, Op::Reset);
 
                 unsafe fn fmi2GetReal(c: fmi2Component, vr: VRs, n: usize, value: *mut fmi2Real) -> fmi2Status,
                     checked by fmi2GetRealTYPE => b::get_real::<M>(c, vr, n, value);
@@ -1013,11 +707,11 @@ macro_rules! export_fmu {
                     => b::get_status::<M, fmi2String>(c, "fmi2GetStringStatus", s, value, b::no_status);
 
                 unsafe fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status,
-                    checked by fmi2EnterEventModeTYPE => b::simple_call::<M>(c, Call::EnterEventMode);
+                    checked by fmi2EnterEventModeTYPE => b::simple_call::<M>(c, Op::EnterEventMode);
                 unsafe fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status,
                     checked by fmi2NewDiscreteStatesTYPE => b::new_discrete_states::<M>(c, info);
                 unsafe fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status,
-                    checked by fmi2EnterContinuousTimeModeTYPE => b::simple_call::<M>(c, Call::EnterContinuousTimeMode);
+                    checked by fmi2EnterContinuousTimeModeTYPE => b::simple_call::<M>(c, Op::EnterContinuousTimeMode);
                 unsafe fn fmi2CompletedIntegratorStep(
                     c: fmi2Component, no_set_prior: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean,
                 ) -> fmi2Status,

@@ -1,50 +1,27 @@
-//! FMI 2.0 Co-Simulation on top of the version-independent core in [`crate::fmi`].
+//! FMI 2.0 Co-Simulation and Model Exchange on the version-neutral engine in
+//! [`crate::fmi`].
 //!
-//! What is here is what FMI 2.0 defines and FMI 3.0 or Model Exchange replace: the
-//! CS state machine (which call is legal in which phase, and in which phase a
-//! variable may be set), the `modelDescription.xml` schema and its GUID, and the
-//! C API with its types. A sibling layer for another version or interface type
-//! reuses the variable table, [`Model`], units, logging, the FMU-state format and
-//! the instance core of [`crate::fmi`], and writes its own of these:
+//! What is here is what FMI 2.0 alone defines: its state machines and names
+//! ([`rules`]), the `modelDescription.xml` schema and its GUID ([`description`]), and
+//! the C API with its types ([`boundary`]). The instance, the variable table, units,
+//! logging, the FMU-state format and the C-boundary plumbing are [`crate::fmi`]'s.
 //!
-//! - [`instance`]: the FMI 2.0 CS state machine and every check on a call, in safe Rust.
+//! - [`rules`]: the FMI 2.0 CS and ME state tables, the one table a call is checked against.
 //! - [`description`]: `modelDescription.xml` and the HTML documentation, generated
 //!   from the table.
-//! - [`boundary`]: the thin `extern "C"` layer (the only `unsafe` code) and the
-//!   [`export_fmu!`](crate::export_fmu) macro that gives a cdylib its `fmi2*` symbols,
-//!   generated from one table of the 34 functions.
+//! - [`boundary`]: the thin `extern "C"` layer and the table of the `fmi2*` functions
+//!   that [`export_fmu!`](crate::export_fmu) expands.
 
 pub mod boundary;
 pub mod description;
-pub mod instance;
+pub mod rules;
 
-use crate::fmi::{Declarations, Model, Variable};
+pub use rules::RULES;
 
-/// A model's variable table and generated description, built once per process.
-pub struct Definition<M: Model> {
-    pub io: M::Io,
-    pub variables: Vec<Variable>,
-    pub guid: String,
-    pub model_description_xml: String,
-}
+use crate::fmi::{Definition, Model};
 
-impl<M: Model> Definition<M> {
-    pub fn new() -> Self {
-        let mut declarations = Declarations::new();
-        let io = M::declare(&mut declarations);
-        let variables = declarations.finish();
-        let (guid, model_description_xml) = description::model_description::<M>(&variables);
-        Definition { io, variables, guid, model_description_xml }
-    }
-
-    pub fn variable(&self, value_reference: u32) -> Option<&Variable> {
-        // Value references are positions in the table (see `Declarations`).
-        self.variables.get(value_reference as usize)
-    }
-}
-
-impl<M: Model> Default for Definition<M> {
-    fn default() -> Self {
-        Self::new()
-    }
+/// The model's table with its FMI 2.0 GUID, computed now (tools and tests; the FMU's
+/// library computes the GUID once per load, [`boundary::definition`]).
+pub fn definition<M: Model>() -> Definition<M> {
+    boundary::definition::<M>(&crate::fmi::TokenCache::new())
 }

@@ -1,42 +1,39 @@
-//! The thin FMI 3.0 C boundary: the `fmi3*` functions of one model, beside the
-//! `fmi2*` ones in the same library (the names differ, so one cdylib serves both
-//! versions; each FMU's modelDescription.xml tells the host which to call).
+//! The thin FMI 3.0 C boundary: the `fmi3*` functions of one model, beside the other
+//! version's functions in the same library (the names differ, so one cdylib serves
+//! both versions; each FMU's modelDescription.xml tells the host which to call).
 //!
-//! An `fmi3Instance` is the same [`Component`] as an `fmi2Component`, with the FMI 3.0
-//! [`Layout`](super::Layout): so the FMU-state functions, the panic containment
-//! ([`guarded`]) and the pointer checks are the FMI 2.0 boundary's, and `unsafe` is
-//! again only where a raw pointer becomes a slice, string or reference. Statuses share
-//! their numbers (`fmi3OK` = `fmi2OK` = 0 … `fmi3Fatal` = `fmi2Fatal` = 4).
+//! An `fmi3Instance` is the version-neutral [`Component`](core::Component) with this
+//! version's array [`Layout`](super::Layout); the panic guard, the pointer helpers and
+//! the FMU-state registry are [`crate::fmi::boundary`]'s, so `unsafe` is again only
+//! where a raw pointer becomes a slice, string or reference.
 #![allow(unsafe_code)]
 
 use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::Arc;
 
 use fmi_sys::fmi3::*;
 
-use super::instance::{self as i3, Call3};
-use super::Definition3;
+use super::instance as i3;
+use super::{Layout, RULES};
+use crate::fmi::boundary::{self as core, c_text, slice, slice_mut, text};
+use crate::fmi::instance::{Instance, InterfaceType, Op};
 use crate::fmi::logging::{Category, LogSink, Logger, NoSink};
-use crate::fmi::{Model, Status};
-use crate::fmi2::boundary::{self as b2, c_text, component, guarded, slice, slice_mut, text, Component};
-use crate::fmi2::instance::{Call, Instance, InterfaceType};
+use crate::fmi::variables::VarType;
+use crate::fmi::{Model, Status, TokenCache};
 
-fn to_c(status: fmi_sys::fmi2::fmi2Status) -> fmi3Status {
-    status as fmi3Status
-}
+/// What `fmi3Instance` points to.
+pub type Component<M> = core::Component<M, Arc<Layout>>;
 
 fn status_to_c(status: Status) -> fmi3Status {
-    to_c(b2::status_to_c(status))
-}
-
-/// The engine names the FMI 2.0 function in its messages; the host called the FMI 3.0 one.
-fn fmi3_names(message: &str) -> String {
-    message
-        .replace("fmi2SetupExperiment", "fmi3EnterInitializationMode")
-        .replace("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives")
-        .replace("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates")
-        .replace("FMUstate", "FMUState")
-        .replace("fmi2", "fmi3")
+    match status {
+        Status::Ok => fmi3Status_fmi3OK,
+        Status::Warning => fmi3Status_fmi3Warning,
+        Status::Discard => fmi3Status_fmi3Discard,
+        Status::Error => fmi3Status_fmi3Error,
+        // FMI 3.0 has no pending steps; nothing here returns one.
+        Status::Fatal | Status::Pending => fmi3Status_fmi3Fatal,
+    }
 }
 
 /// The host's `logMessage` callback (FMI 3.0 passes the message itself, no format).
@@ -49,15 +46,25 @@ impl LogSink for HostSink {
     fn log(&self, status: Status, category: Category, message: &str) {
         let Some(callback) = self.callback else { return };
         let category = c_text(category.name());
-        let message = c_text(&fmi3_names(message));
+        let message = c_text(message);
         // SAFETY: the host gave this callback and environment at instantiation and they
         // stay valid until fmi3FreeInstance; both strings are NUL-terminated.
         unsafe { callback(self.environment, status_to_c(status), category.as_ptr(), message.as_ptr()) };
     }
 }
 
+/// The component behind `c`.
+///
+/// # Safety
+/// `c` is null or a live instance of `M` made by this module.
+unsafe fn component<'a, M: Model>(c: fmi3Instance) -> Option<&'a mut Component<M>> {
+    // SAFETY: the function's contract.
+    unsafe { core::component::<M, Arc<Layout>>(c) }
+}
+
+/// [`core::guarded`], its status as `fmi3Status`.
 fn with<M: Model>(component: Option<&mut Component<M>>, function: &str, body: impl FnOnce(&mut Component<M>) -> Status) -> fmi3Status {
-    to_c(guarded(component, function, body))
+    status_to_c(core::guarded(component, function, body))
 }
 
 pub fn get_version() -> *const c_char {
@@ -66,27 +73,38 @@ pub fn get_version() -> *const c_char {
 
 /// An instance of `kind` after the checks every instantiation makes (name, token), or
 /// null with the reason logged.
-fn instantiate<M: Model>(function: &str, name: &str, token: &str, kind: InterfaceType, logger: Logger) -> fmi3Instance {
+fn instantiate<M: Model>(
+    function: &str,
+    name: &str,
+    token: &str,
+    kind: InterfaceType,
+    logger: Logger,
+    cache: &TokenCache,
+) -> fmi3Instance {
     let refuse = |why: String| {
         logger.error(&format!("{function}: {why}"));
         std::ptr::null_mut()
     };
-    if name.is_empty() {
-        return refuse("instanceName is missing or empty".into());
-    }
-    // Built per instance and owned by it, never in a static (see the FMI 2.0 boundary).
-    let definition = Definition3::<M>::new();
-    if kind == InterfaceType::ModelExchange && M::continuous_states(&definition.engine.io).is_none() {
-        return refuse(format!("{} provides Co-Simulation only", M::INFO.model_identifier));
-    }
-    if token != definition.instantiation_token() {
+    if !core::valid_instance_name(name) {
         return refuse(format!(
-            "instantiationToken {token:?} does not match this FMU's {}; the modelDescription.xml is from another build",
-            definition.instantiation_token()
+            "instanceName {name:?} is missing or white space only: it needs a character that is not white space"
         ));
     }
-    let instance = Instance::of_type(&definition.engine, logger, kind);
-    Box::into_raw(Box::new(Component::new(instance, Some(definition.layout)))) as fmi3Instance
+    // Built per instance and owned by it: a static in a library the host unloads is
+    // never dropped, so its heap would be lost at every unload. Only the token's 16
+    // bytes are kept, in `cache`.
+    let (definition, layout) = super::definition::<M>(cache);
+    if kind == InterfaceType::ModelExchange && M::continuous_states(&definition.io).is_none() {
+        return refuse(format!("{} provides Co-Simulation only", M::INFO.model_identifier));
+    }
+    if token != definition.token {
+        return refuse(format!(
+            "instantiationToken {token:?} does not match this FMU's {}; the modelDescription.xml is from another build",
+            definition.token
+        ));
+    }
+    let instance = Instance::of_type(&Arc::new(definition), &RULES, logger, kind);
+    Component::<M>::new(instance, Arc::new(layout)).into_handle() as fmi3Instance
 }
 
 /// # Safety
@@ -98,6 +116,7 @@ pub unsafe fn instantiate_model_exchange<M: Model>(
     logging_on: fmi3Boolean,
     environment: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
+    cache: &TokenCache,
 ) -> fmi3Instance {
     let created = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: both are null or NUL-terminated (the contract).
@@ -113,13 +132,14 @@ pub unsafe fn instantiate_model_exchange<M: Model>(
             &token.unwrap_or_default(),
             InterfaceType::ModelExchange,
             logger,
+            cache,
         )
     }));
     created.unwrap_or(std::ptr::null_mut())
 }
 
-/// The Model Exchange calls: the engine's FMI 2.0 ME state machine does them (the
-/// two versions' ME state tables agree for an FMU without clocks or events).
+/// The Model Exchange calls without pointers.
+#[derive(Clone, Copy)]
 pub enum MeCall {
     EnterContinuousTimeMode,
     EnterEventMode,
@@ -131,7 +151,12 @@ pub enum MeCall {
 pub unsafe fn me_call<M: Model>(c: fmi3Instance, call: MeCall) -> fmi3Status {
     // SAFETY: `c`'s contract.
     let component = unsafe { component::<M>(c) };
-    with(component, "fmi3 Model Exchange call", |comp| match call {
+    let op = match call {
+        MeCall::EnterContinuousTimeMode => Op::EnterContinuousTimeMode,
+        MeCall::EnterEventMode => Op::EnterEventMode,
+        MeCall::SetTime(_) => Op::SetTime,
+    };
+    with(component, super::rules::name(op), |comp| match call {
         MeCall::EnterContinuousTimeMode => comp.instance.enter_continuous_time_mode(),
         MeCall::EnterEventMode => comp.instance.enter_event_mode(),
         MeCall::SetTime(t) => comp.instance.set_time(t),
@@ -158,7 +183,7 @@ pub unsafe fn update_discrete_states<M: Model>(
             (need_update.as_mut(), terminate.as_mut(), nominals_changed.as_mut(), values_changed.as_mut(), next_time_defined.as_mut(), next_time.as_mut())
         };
         let (Some(a), Some(b), Some(c), Some(d), Some(e), Some(f)) = outs else {
-            return comp.instance.reject(Call::NewDiscreteStates, "an output argument is a null pointer");
+            return comp.instance.reject(Op::UpdateDiscreteStates, "an output argument is a null pointer");
         };
         let status = comp.instance.new_discrete_states();
         if status <= Status::Warning {
@@ -177,7 +202,7 @@ pub unsafe fn completed_integrator_step<M: Model>(c: fmi3Instance, enter_event_m
     with(component, "fmi3CompletedIntegratorStep", |comp| {
         // SAFETY: both are null or writable (the contract).
         let (Some(event), Some(stop)) = (unsafe { (enter_event_mode.as_mut(), terminate.as_mut()) }) else {
-            return comp.instance.reject(Call::CompletedIntegratorStep, "enterEventMode or terminateSimulation is a null pointer");
+            return comp.instance.reject(Op::CompletedIntegratorStep, "enterEventMode or terminateSimulation is a null pointer");
         };
         let status = comp.instance.completed_integrator_step();
         if status <= Status::Warning {
@@ -198,12 +223,18 @@ pub enum StateArray {
 /// # Safety
 /// `c` is null or a live instance of `M`; `out` points to `n` writable values.
 pub unsafe fn get_state_array<M: Model>(c: fmi3Instance, which: StateArray, out: *mut fmi3Float64, n: usize) -> fmi3Status {
+    let op = match which {
+        StateArray::Derivatives => Op::GetDerivatives,
+        StateArray::EventIndicators => Op::GetEventIndicators,
+        StateArray::States => Op::GetContinuousStates,
+        StateArray::Nominals => Op::GetNominalsOfContinuousStates,
+    };
     // SAFETY: `c`'s contract.
     let component = unsafe { component::<M>(c) };
-    with(component, "fmi3 Model Exchange getter", |comp| {
+    with(component, super::rules::name(op), |comp| {
         // SAFETY: `out` points to `n` writable values (the contract).
         let Some(out) = (unsafe { slice_mut(out, n) }) else {
-            return comp.instance.reject(Call::GetDerivatives, "the output array is a null pointer");
+            return comp.instance.reject(op, "the output array is a null pointer");
         };
         match which {
             StateArray::Derivatives => comp.instance.get_derivatives(out),
@@ -222,23 +253,28 @@ pub unsafe fn set_continuous_states<M: Model>(c: fmi3Instance, x: *const fmi3Flo
     with(component, "fmi3SetContinuousStates", |comp| {
         // SAFETY: `x` points to `n` values (the contract).
         let Some(x) = (unsafe { slice(x, n) }) else {
-            return comp.instance.reject(Call::SetContinuousStates, "x is a null pointer");
+            return comp.instance.reject(Op::SetContinuousStates, "x is a null pointer");
         };
         comp.instance.set_continuous_states(x)
     })
 }
 
-/// `fmi3GetNumberOfContinuousStates` / `…EventIndicators`: from the table.
+/// `fmi3GetNumberOfContinuousStates` / `…EventIndicators` (Model Exchange only): from
+/// the table.
 ///
 /// # Safety
 /// `c` is null or a live instance of `M`; `n` is null or writable.
 pub unsafe fn get_count<M: Model>(c: fmi3Instance, states: bool, n: *mut usize) -> fmi3Status {
+    let op = if states { Op::GetNumberOfContinuousStates } else { Op::GetNumberOfEventIndicators };
     // SAFETY: `c`'s contract.
     let component = unsafe { component::<M>(c) };
-    with(component, "fmi3GetNumberOf…", |comp| {
+    with(component, super::rules::name(op), |comp| {
+        if let Err(status) = comp.instance.check_phase(op) {
+            return status;
+        }
         // SAFETY: `n` is null or writable (the contract).
         let Some(n) = (unsafe { n.as_mut() }) else {
-            return comp.instance.reject(Call::GetContinuousStates, "the count is a null pointer");
+            return comp.instance.reject(op, "the count is a null pointer");
         };
         let io = &comp.instance.definition().io;
         *n = if states { M::continuous_states(io).map_or(0, |c| c.states.len) } else { 0 };
@@ -263,6 +299,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     environment: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
     _intermediate_update: fmi3IntermediateUpdateCallback,
+    cache: &TokenCache,
 ) -> fmi3Instance {
     let created = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: `instanceName` is null or NUL-terminated (the contract).
@@ -284,7 +321,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
         }
         // SAFETY: `instantiationToken` is null or NUL-terminated (the contract).
         let given = unsafe { text(token) }.unwrap_or_default();
-        instantiate::<M>("fmi3InstantiateCoSimulation", &name, &given, InterfaceType::CoSimulation, logger)
+        instantiate::<M>("fmi3InstantiateCoSimulation", &name, &given, InterfaceType::CoSimulation, logger, cache)
     }));
     created.unwrap_or(std::ptr::null_mut())
 }
@@ -335,30 +372,49 @@ pub unsafe fn enter_initialization_mode<M: Model>(
 
 /// # Safety
 /// `c` is null or a live instance of `M` made by this module.
-pub unsafe fn simple_call<M: Model>(c: fmi3Instance, call: Call3) -> fmi3Status {
+pub unsafe fn simple_call<M: Model>(c: fmi3Instance, call: Op) -> fmi3Status {
     // SAFETY: `c`'s contract.
     let component = unsafe { component::<M>(c) };
-    with(component, call.name(), |comp| {
-        comp.instance.logger.call(|| call.name().to_string());
-        if let Err(status) = i3::check(&comp.instance, call) {
-            return status;
-        }
+    with(component, super::rules::name(call), |comp| {
+        comp.instance.logger.call(|| super::rules::name(call).to_string());
         match call {
-            Call3::ExitInitializationMode => comp.instance.exit_initialization_mode(),
-            Call3::Terminate => comp.instance.terminate(),
-            Call3::Reset => comp.instance.reset(),
-            other => comp.instance.reject(Call::Get, format!("{} is not a simple call", other.name())),
+            Op::ExitInitializationMode => comp.instance.exit_initialization_mode(),
+            Op::Terminate => comp.instance.terminate(),
+            Op::Reset => comp.instance.reset(),
+            other => comp.instance.reject(other, "not a simple call"),
         }
     })
 }
 
-/// The array layout of an instance made by `fmi3InstantiateCoSimulation`.
-fn layout<M: Model>(comp: &Component<M>) -> std::sync::Arc<super::Layout> {
-    comp.layout3.clone().expect("an fmi3Instance is made with its layout")
+/// `fmi3EnterStepMode`: this FMU has no event mode, so a Co-Simulation instance is in
+/// Step Mode after initialization already; a Model Exchange instance has no Step Mode.
+///
+/// # Safety
+/// `c` is null or a live instance of `M`.
+pub unsafe fn enter_step_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, "fmi3EnterStepMode", |comp| {
+        let why = match comp.instance.interface_type() {
+            InterfaceType::CoSimulation => {
+                "the FMU has no event mode (hasEventMode=\"false\"): a Co-Simulation instance is in Step Mode after fmi3ExitInitializationMode"
+            }
+            InterfaceType::ModelExchange => {
+                "not a function of Model Exchange, and this instance was instantiated as Model Exchange"
+            }
+        };
+        comp.instance.logger.error(&format!("fmi3EnterStepMode: {why}"));
+        Status::Error
+    })
+}
+
+/// The array layout of the instance.
+fn layout<M: Model>(comp: &Component<M>) -> Arc<Layout> {
+    Arc::clone(&comp.view)
 }
 
 macro_rules! accessor {
-    (get $name:ident, $c:ty, $rust:ty, $engine:path, $to_c:expr) => {
+    (get $name:ident, $c:ty, $rust:ty, $var_type:expr, $engine:path, $to_c:expr) => {
         /// # Safety
         /// `c` is null or a live instance of `M`; `vr` points to `nvr` value references,
         /// `values` to `n_values` writable values.
@@ -368,7 +424,7 @@ macro_rules! accessor {
             with(component, stringify!($name), |comp| {
                 // SAFETY: the arrays' lengths are the contract's.
                 let (Some(vr), Some(values)) = (unsafe { (slice(vr, nvr), slice_mut(values, n_values)) }) else {
-                    return comp.instance.reject(Call::Get, "valueReferences or values is a null pointer");
+                    return comp.instance.reject(Op::Get($var_type), "valueReferences or values is a null pointer");
                 };
                 let layout = layout(comp);
                 let mut buffer: Vec<$rust> = vec![Default::default(); n_values];
@@ -382,7 +438,7 @@ macro_rules! accessor {
             })
         }
     };
-    (set $name:ident, $c:ty, $engine:path, $from_c:expr) => {
+    (set $name:ident, $c:ty, $var_type:expr, $engine:path, $from_c:expr) => {
         /// # Safety
         /// `c` is null or a live instance of `M`; `vr` points to `nvr` value references,
         /// `values` to `n_values` values.
@@ -392,7 +448,7 @@ macro_rules! accessor {
             with(component, stringify!($name), |comp| {
                 // SAFETY: the arrays' lengths are the contract's.
                 let (Some(vr), Some(values)) = (unsafe { (slice(vr, nvr), slice(values, n_values)) }) else {
-                    return comp.instance.reject(Call::Set, "valueReferences or values is a null pointer");
+                    return comp.instance.reject(Op::Set($var_type), "valueReferences or values is a null pointer");
                 };
                 comp.instance.logger.call(|| format!("{}(vr {vr:?})", stringify!($name)));
                 let layout = layout(comp);
@@ -403,12 +459,12 @@ macro_rules! accessor {
     };
 }
 
-accessor!(get get_float64, fmi3Float64, f64, i3::get_float64, |x| x);
-accessor!(set set_float64, fmi3Float64, i3::set_float64, |x| x);
-accessor!(get get_int32, fmi3Int32, i32, i3::get_int32, |x| x);
-accessor!(set set_int32, fmi3Int32, i3::set_int32, |x| x);
-accessor!(get get_boolean, fmi3Boolean, bool, i3::get_boolean, |x| x);
-accessor!(set set_boolean, fmi3Boolean, i3::set_boolean, |x| x);
+accessor!(get get_float64, fmi3Float64, f64, VarType::Real, i3::get_float64, |x| x);
+accessor!(set set_float64, fmi3Float64, VarType::Real, i3::set_float64, |x| x);
+accessor!(get get_int32, fmi3Int32, i32, VarType::Integer, i3::get_int32, |x| x);
+accessor!(set set_int32, fmi3Int32, VarType::Integer, i3::set_int32, |x| x);
+accessor!(get get_boolean, fmi3Boolean, bool, VarType::Boolean, i3::get_boolean, |x| x);
+accessor!(set set_boolean, fmi3Boolean, VarType::Boolean, i3::set_boolean, |x| x);
 
 /// # Safety
 /// As for the other getters; the strings stay valid until the next call on the instance.
@@ -418,13 +474,10 @@ pub unsafe fn get_string<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReferenc
     with(component, "fmi3GetString", |comp| {
         // SAFETY: the arrays' lengths are the contract's.
         let (Some(vr), Some(values)) = (unsafe { (slice(vr, nvr), slice_mut(values, n_values)) }) else {
-            return comp.instance.reject(Call::Get, "valueReferences or values is a null pointer");
+            return comp.instance.reject(Op::Get(VarType::String), "valueReferences or values is a null pointer");
         };
-        if let Err(status) = i3::check(&comp.instance, Call3::Get) {
-            return status;
-        }
         if vr.len() != n_values {
-            return comp.instance.reject(Call::Get, format!("nValues = {n_values} for {} scalar strings", vr.len()));
+            return comp.instance.reject(Op::Get(VarType::String), format!("nValues = {n_values} for {} scalar strings", vr.len()));
         }
         let texts: Vec<String> = match comp.instance.get_string(vr) {
             Ok((texts, _)) => texts.iter().map(|t| t.to_string()).collect(),
@@ -447,13 +500,10 @@ pub unsafe fn set_string<M: Model>(c: fmi3Instance, vr: *const fmi3ValueReferenc
     with(component, "fmi3SetString", |comp| {
         // SAFETY: the arrays' lengths are the contract's.
         let (Some(vr), Some(values)) = (unsafe { (slice(vr, nvr), slice(values, n_values)) }) else {
-            return comp.instance.reject(Call::Set, "valueReferences or values is a null pointer");
+            return comp.instance.reject(Op::Set(VarType::String), "valueReferences or values is a null pointer");
         };
-        if let Err(status) = i3::check(&comp.instance, Call3::Set) {
-            return status;
-        }
         if vr.len() != n_values {
-            return comp.instance.reject(Call::Set, format!("nValues = {n_values} for {} scalar strings", vr.len()));
+            return comp.instance.reject(Op::Set(VarType::String), format!("nValues = {n_values} for {} scalar strings", vr.len()));
         }
         // SAFETY: each string is null or NUL-terminated (the contract).
         let owned: Vec<String> = values.iter().map(|&s| unsafe { text(s) }.unwrap_or_default()).collect();
@@ -500,7 +550,7 @@ pub unsafe fn do_step<M: Model>(
         let (Some(event), Some(terminate), Some(early), Some(last)) = (unsafe {
             (event_handling_needed.as_mut(), terminate_simulation.as_mut(), early_return.as_mut(), last_successful_time.as_mut())
         }) else {
-            return comp.instance.reject(Call::DoStep, "an output argument of fmi3DoStep is a null pointer");
+            return comp.instance.reject(Op::DoStep, "an output argument is a null pointer");
         };
         comp.instance.logger.call(|| format!("fmi3DoStep(t = {current_communication_point}, h = {communication_step_size})"));
         let (status, outcome) = i3::do_step(&mut comp.instance, current_communication_point, communication_step_size);
@@ -515,36 +565,53 @@ pub unsafe fn do_step<M: Model>(
 /// # Safety
 /// `c` is null or a live instance of `M`.
 pub unsafe fn unsupported<M: Model>(c: fmi3Instance, function: &str, why: &str) -> fmi3Status {
-    // SAFETY: `c`'s contract is the FMI 2.0 boundary's.
-    to_c(unsafe { b2::unsupported::<M>(c, function, why) })
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, function, |comp| {
+        comp.instance.logger.error(&format!("{function}: {why}"));
+        Status::Error
+    })
 }
 
-/// `fmi3SetDebugLogging`: the FMI 2.0 function's work (the same categories).
-///
 /// # Safety
-/// `c` is null or a live instance of `M`; `categories` points to `n` strings.
+/// `c` is null or a live instance of `M`; `categories` points to `n` strings, each
+/// null or NUL-terminated.
 pub unsafe fn set_debug_logging<M: Model>(c: fmi3Instance, on: fmi3Boolean, n: usize, categories: *const fmi3String) -> fmi3Status {
-    // SAFETY: the same contract as fmi2SetDebugLogging's (fmi3String is fmi2String).
-    to_c(unsafe { b2::set_debug_logging::<M>(c, on as i32, n, categories) })
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, "fmi3SetDebugLogging", |comp| {
+        // SAFETY: `categories` points to `n` strings (the contract).
+        let names = unsafe { core::category_names(categories, n) };
+        core::set_debug_logging(&mut comp.instance, on, names)
+    })
 }
 
-/// The FMU-state functions are the FMI 2.0 ones: the same instance, list of states,
-/// byte format (with the instantiation token in place of the GUID).
+/// The FMU-state functions: the neutral registry, under this version's names.
 ///
 /// # Safety
 /// As `fmi3GetFMUState` and its siblings: `c` a live instance of `M`, the state
-/// pointers null or valid.
+/// pointers null or valid, byte arrays of the sizes given.
 pub unsafe fn fmu_state<M: Model>(c: fmi3Instance, op: StateOp) -> fmi3Status {
-    // SAFETY: each forwards the caller's contract unchanged; the pointer types are the
-    // same C types (void*, size_t; fmi3Byte and fmi2Byte are both one byte).
-    to_c(unsafe {
+    let name = match op {
+        StateOp::Get(_) => "fmi3GetFMUState",
+        StateOp::Set(_) => "fmi3SetFMUState",
+        StateOp::Free(_) => "fmi3FreeFMUState",
+        StateOp::Size(..) => "fmi3SerializedFMUStateSize",
+        StateOp::Serialize(..) => "fmi3SerializeFMUState",
+        StateOp::Deserialize(..) => "fmi3DeserializeFMUState",
+    };
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    // SAFETY: each forwards the caller's contract on its pointers unchanged (fmi3Byte
+    // is a byte, fmi3FMUState a void pointer).
+    with(component, name, |comp| unsafe {
         match op {
-            StateOp::Get(state) => b2::get_fmu_state::<M>(c, state),
-            StateOp::Set(state) => b2::set_fmu_state::<M>(c, state),
-            StateOp::Free(state) => b2::free_fmu_state::<M>(c, state),
-            StateOp::Size(state, size) => b2::serialized_fmu_state_size::<M>(c, state, size),
-            StateOp::Serialize(state, bytes, size) => b2::serialize_fmu_state::<M>(c, state, bytes as *mut _, size),
-            StateOp::Deserialize(bytes, size, state) => b2::deserialize_fmu_state::<M>(c, bytes as *const _, size, state),
+            StateOp::Get(state) => core::get_fmu_state(comp, state),
+            StateOp::Set(state) => core::set_fmu_state(comp, state),
+            StateOp::Free(state) => core::free_fmu_state(comp, state),
+            StateOp::Size(state, size) => core::serialized_fmu_state_size(comp, state, size),
+            StateOp::Serialize(state, bytes, size) => core::serialize_fmu_state(comp, state, bytes, size),
+            StateOp::Deserialize(bytes, size, state) => core::deserialize_fmu_state(comp, bytes, size, state),
         }
     })
 }
@@ -562,22 +629,22 @@ pub enum StateOp {
 /// # Safety
 /// `c` is null or a live instance of `M`; it is invalid afterwards.
 pub unsafe fn free_instance<M: Model>(c: fmi3Instance) {
-    // SAFETY: the contract is fmi2FreeInstance's.
-    unsafe { b2::free_instance::<M>(c) }
+    // SAFETY: the contract.
+    unsafe { core::free::<M, Arc<Layout>>(c) }
 }
 
 /// Export the FMI 3.0 functions of one model (all of the standard's, those of
 /// interface types or features the FMU does not have answering with an error and a
-/// message). Expanded by [`export_fmu!`](crate::export_fmu) beside the FMI 2.0 table.
+/// message). Expanded by [`export_fmu!`](crate::export_fmu) beside the other version's table.
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi3_exports {
     ($model:ty) => {
         mod fmi3_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
+            use $crate::fmi::instance::Op;
             use $crate::fmi3::boundary as b;
             use $crate::fmi3::boundary::{MeCall, StateArray, StateOp};
-            use $crate::fmi3::instance::Call3;
             use $crate::fmi_sys::fmi3::*;
             type M = $model;
             type I = fmi3Instance;
@@ -589,8 +656,10 @@ macro_rules! __fmi3_exports {
             type Env = fmi3InstanceEnvironment;
             type Log = fmi3LogMessageCallback;
             const CLOCKS: &str = "the FMU has no clocks";
+            /// The instantiation token, computed at the first instantiation after each load.
+            static TOKEN: $crate::fmi::TokenCache = $crate::fmi::TokenCache::new();
 
-            $crate::__fmi2_export! {
+            $crate::__export_rows! {
                 safe fn fmi3GetVersion() -> Text, checked by fmi3GetVersionTYPE => b::get_version();
                 unsafe fn fmi3SetDebugLogging(c: I, on: Bool, n: usize, categories: *const fmi3String) -> fmi3Status,
                     checked by fmi3SetDebugLoggingTYPE => b::set_debug_logging::<M>(c, on, n, categories);
@@ -599,7 +668,7 @@ macro_rules! __fmi3_exports {
                     name: fmi3String, token: fmi3String, _resources: fmi3String, _visible: Bool, logging_on: Bool,
                     env: Env, log: Log,
                 ) -> fmi3Instance,
-                    checked by fmi3InstantiateModelExchangeTYPE => b::instantiate_model_exchange::<M>(name, token, logging_on, env, log);
+                    checked by fmi3InstantiateModelExchangeTYPE => b::instantiate_model_exchange::<M>(name, token, logging_on, env, log, &TOKEN);
                 unsafe fn fmi3InstantiateCoSimulation(
                     name: fmi3String, token: fmi3String, resources: fmi3String, visible: Bool, logging_on: Bool,
                     event_mode_used: Bool, early_return_allowed: Bool, required: VRs, n_required: usize,
@@ -607,7 +676,7 @@ macro_rules! __fmi3_exports {
                 ) -> fmi3Instance,
                     checked by fmi3InstantiateCoSimulationTYPE
                     => b::instantiate_co_simulation::<M>(name, token, resources, visible, logging_on, event_mode_used,
-                        early_return_allowed, required, n_required, env, log, intermediate);
+                        early_return_allowed, required, n_required, env, log, intermediate, &TOKEN);
                 unsafe fn fmi3InstantiateScheduledExecution(
                     _name: fmi3String, _token: fmi3String, _resources: fmi3String, _visible: Bool, _logging_on: Bool,
                     env: Env, log: Log, _clock_update: fmi3ClockUpdateCallback,
@@ -619,11 +688,11 @@ macro_rules! __fmi3_exports {
                 unsafe fn fmi3EnterInitializationMode(c: I, tol_defined: Bool, tol: F64, start: F64, stop_defined: Bool, stop: F64) -> fmi3Status,
                     checked by fmi3EnterInitializationModeTYPE => b::enter_initialization_mode::<M>(c, tol_defined, tol, start, stop_defined, stop);
                 unsafe fn fmi3ExitInitializationMode(c: I) -> fmi3Status,
-                    checked by fmi3ExitInitializationModeTYPE => b::simple_call::<M>(c, Call3::ExitInitializationMode);
+                    checked by fmi3ExitInitializationModeTYPE => b::simple_call::<M>(c, Op::ExitInitializationMode);
                 unsafe fn fmi3EnterEventMode(c: I) -> fmi3Status,
                     checked by fmi3EnterEventModeTYPE => b::me_call::<M>(c, MeCall::EnterEventMode);
-                unsafe fn fmi3Terminate(c: I) -> fmi3Status, checked by fmi3TerminateTYPE => b::simple_call::<M>(c, Call3::Terminate);
-                unsafe fn fmi3Reset(c: I) -> fmi3Status, checked by fmi3ResetTYPE => b::simple_call::<M>(c, Call3::Reset);
+                unsafe fn fmi3Terminate(c: I) -> fmi3Status, checked by fmi3TerminateTYPE => b::simple_call::<M>(c, Op::Terminate);
+                unsafe fn fmi3Reset(c: I) -> fmi3Status, checked by fmi3ResetTYPE => b::simple_call::<M>(c, Op::Reset);
 
                 unsafe fn fmi3GetFloat32(c: I, _vr: VRs, n: usize, _v: *mut fmi3Float32, _nv: usize) -> fmi3Status,
                     checked by fmi3GetFloat32TYPE => b::no_variables_of_type::<M>(c, "fmi3GetFloat32", n);
@@ -766,7 +835,7 @@ macro_rules! __fmi3_exports {
                     checked by fmi3GetNumberOfContinuousStatesTYPE => b::get_count::<M>(c, true, n);
 
                 unsafe fn fmi3EnterStepMode(c: I) -> fmi3Status,
-                    checked by fmi3EnterStepModeTYPE => b::unsupported::<M>(c, "fmi3EnterStepMode", "the FMU has no event mode; it is in Step Mode after fmi3ExitInitializationMode");
+                    checked by fmi3EnterStepModeTYPE => b::enter_step_mode::<M>(c);
                 unsafe fn fmi3GetOutputDerivatives(c: I, _vr: VRs, _n: usize, _orders: *const fmi3Int32, _v: *mut F64, _nv: usize) -> fmi3Status,
                     checked by fmi3GetOutputDerivativesTYPE => b::unsupported::<M>(c, "fmi3GetOutputDerivatives", "not provided (maxOutputDerivativeOrder=\"0\")");
                 unsafe fn fmi3DoStep(

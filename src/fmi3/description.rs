@@ -218,7 +218,7 @@ fn variable_xml(elements: &[&Variable], name: &str, value_reference: u32, dimens
     let common = Common {
         name: name.to_string(),
         value_reference,
-        description: if dimension.is_some() { array_description(elements) } else { v.description.clone() },
+        description: crate::fmi::xml::with_prefix(&if dimension.is_some() { array_description(elements) } else { v.description.clone() }, "fmi3"),
         causality: causality_name(v.causality),
         variability: variability_name(v.variability),
         initial: v.initial.map(initial_name),
@@ -245,7 +245,7 @@ fn variable_xml(elements: &[&Variable], name: &str, value_reference: u32, dimens
     }
 }
 
-/// Outputs and initial unknowns, as for FMI 2.0 (`crate::fmi2::description`), but
+/// Outputs and initial unknowns, as for FMI 2.0, but
 /// by value reference of the FMI 3.0 variables, an array once.
 fn model_structure(variables: &[Variable], layout: &Layout) -> ModelStructure {
     let knowns = |vrs: &mut dyn Iterator<Item = u32>| {
@@ -301,6 +301,23 @@ fn render(description: &FmiModelDescription) -> String {
 ///
 /// Co-Simulation for every model; Model Exchange too for one with continuous states.
 pub fn model_description<M: Model>(variables: &[Variable], layout: &Layout) -> (String, String) {
+    let mut description = description_without_token::<M>(variables, layout);
+    description.instantiation_token = format!("{{{}}}", uuid_of(&description));
+    let token = description.instantiation_token.clone();
+    (token, render(&description))
+}
+
+/// The instantiation token of `M` as a UUID: v5 of its description rendered with an
+/// empty token.
+pub fn token_uuid<M: Model>(variables: &[Variable], layout: &Layout) -> uuid::Uuid {
+    uuid_of(&description_without_token::<M>(variables, layout))
+}
+
+fn uuid_of(without_token: &FmiModelDescription) -> uuid::Uuid {
+    uuid::Uuid::new_v5(&TOKEN_NAMESPACE, render(without_token).as_bytes())
+}
+
+fn description_without_token<M: Model>(variables: &[Variable], layout: &Layout) -> FmiModelDescription {
     let info = &M::INFO;
     let mut model_variables: Vec<VariableXml> = vec![VariableXml::Float64(Float64Xml {
         common: Common {
@@ -328,7 +345,7 @@ pub fn model_description<M: Model>(variables: &[Variable], layout: &Layout) -> (
     if !units.iter().any(|u| u.name == "s") {
         units.push(crate::fmi::units::S);
     }
-    let mut description = FmiModelDescription {
+    FmiModelDescription {
         fmi_version: "3.0",
         model_name: info.model_identifier,
         instantiation_token: String::new(),
@@ -361,9 +378,41 @@ pub fn model_description<M: Model>(variables: &[Variable], layout: &Layout) -> (
         default_experiment: DefaultExperimentXml::of(&info.default_experiment),
         model_variables: ModelVariables { variables: model_variables },
         model_structure: model_structure(variables, layout),
+    }
+}
+
+/// What the FMU documentation says of FMI 3.0's calling rules.
+const RULES_HTML: &str = r#"<h2>FMI 3.0 calling rules</h2>
+<p>Variables can be read from <code>fmi3InstantiateCoSimulation</code> / <code>fmi3InstantiateModelExchange</code>
+on (in Instantiated, the start values or the values set). After any call returned <code>fmi3Error</code>
+(an illegal call for the state, a refused argument or parameter, a failed step) the simulation cannot be
+continued (FMI 3.0, section 2.2.3): the instance answers <code>fmi3Error</code> to every call but
+<code>fmi3SetFMUState</code> (restoring a state taken before), <code>fmi3Reset</code> and
+<code>fmi3FreeInstance</code> (and <code>fmi3FreeFMUState</code>, <code>fmi3DeserializeFMUState</code>, which only hand
+back memory or prepare the restore). A discarded <code>fmi3DoStep</code> (<code>fmi3Discard</code>,
+terminateSimulation = true) is not an error: the instance keeps its last good state, and an FMU state restored
+then lets the importer retry with a shorter step. In Model Exchange, <code>fmi3SetTime</code> refuses a time past
+the stop time (when one was given) and a time before the last event (initialization counts as one).</p>
+"#;
+
+/// `documentation/index.html` of the FMI 3.0 FMU: the variables with their units, the
+/// equations, and FMI 3.0's calling rules.
+pub fn documentation_html<M: Model>(variables: &[Variable], token: &str) -> String {
+    let interfaces = if variables.iter().any(|v| v.derivative_of.is_some()) {
+        "Co-Simulation and Model Exchange"
+    } else {
+        "Co-Simulation"
     };
-    let without_token = render(&description);
-    description.instantiation_token = format!("{{{}}}", uuid::Uuid::new_v5(&TOKEN_NAMESPACE, without_token.as_bytes()));
-    let token = description.instantiation_token.clone();
-    (token, render(&description))
+    crate::fmi::xml::documentation_html::<M>(
+        variables,
+        &crate::fmi::xml::DocPage {
+            prefix: "fmi3",
+            interface_line: format!(
+                "FMI 3.0 {interfaces} (groups x[1..n] of one unit and range are arrays x), instantiation token <code>{token}</code>"
+            ),
+            platforms: "<code>binaries/x86_64-linux</code> (Linux x86_64) and, where present, <code>binaries/x86_64-windows</code>",
+            rules: RULES_HTML,
+            tool: GENERATION_TOOL,
+        },
+    )
 }

@@ -1,36 +1,39 @@
 //! FMI 3.0 Co-Simulation (and Model Exchange, for a model with continuous states) on
-//! the version-independent core in [`crate::fmi`], a sibling of [`crate::fmi2`].
+//! the version-neutral engine in [`crate::fmi`], beside the FMI 2.0 layer.
 //!
-//! The same variable table as FMI 2.0, seen through FMI 3.0's eyes ([`Layout`]): a
-//! group `x[1..n]` whose elements agree in everything but their start value and
-//! description becomes one array variable `x` with a `<Dimension>`, named and valued
-//! as FMI 3.0 wants; a group whose elements differ in unit or range (the pose: m and
-//! rad) stays `n` scalars with the FMI 2.0 names, because an FMI 3.0 array has one unit
-//! and one range. Every variable keeps the value reference of its (first) element, so
-//! a value reference means the same variable in both versions. FMI 3.0 adds the
-//! independent variable `time`, after the table's. Continuous states stay scalars, so
-//! that each derivative names its state by value reference.
+//! The same variable table, seen through FMI 3.0's eyes ([`Layout`]): a group
+//! `x[1..n]` whose elements agree in everything but their start value and description
+//! becomes one array variable `x` with a `<Dimension>`, named and valued as FMI 3.0
+//! wants; a group whose elements differ in unit or range (the pose: m and rad) stays
+//! `n` scalars with the table's names, because an FMI 3.0 array has one unit and one
+//! range. Every variable keeps the value reference of its (first) element, so a value
+//! reference means the same variable in both versions. FMI 3.0 adds the independent
+//! variable `time`, after the table's. Continuous states stay scalars, so that each
+//! derivative names its state by value reference.
 //!
-//! What an instance does is the FMI 2.0 layer's instance engine ([`crate::fmi2::instance`]:
-//! the trial step, all-or-nothing sets, FMU states), reached through this version's own
-//! phase table ([`instance`]) and C boundary ([`boundary`]), and with the FMI 3.0
-//! instantiation token in place of the GUID in every serialized FMU state.
+//! What an instance does is the engine's ([`crate::fmi::instance`]: the trial step,
+//! all-or-nothing sets, FMU states), checked against this version's own state machine
+//! ([`rules`]) and reached through its C boundary ([`boundary`]), with the FMI 3.0
+//! instantiation token in every serialized FMU state.
 //!
-//! - [`description`]: `modelDescription.xml` in the FMI 3.0 schema, generated from the layout.
-//! - [`instance`]: the FMI 3.0 CS phase table and the array-aware get/set.
-//! - [`boundary`]: the `fmi3*` functions, exported by [`export_fmu!`](crate::export_fmu)
-//!   from the same cdylib as the `fmi2*` ones (their names differ, so one library
-//!   serves both versions; which one a host uses, the FMU's modelDescription says).
+//! - [`rules`]: the FMI 3.0 CS and ME state tables and names, the one table a call is checked against.
+//! - [`description`]: `modelDescription.xml` in the FMI 3.0 schema and the documentation page.
+//! - [`instance`]: the array-aware get/set over the engine.
+//! - [`boundary`]: the `fmi3*` functions and their export table (their names differ
+//!   from the other version's, so one library serves both; which one a host uses, the
+//!   FMU's modelDescription says).
 
 pub mod boundary;
 pub mod description;
 pub mod instance;
+pub mod rules;
 
-use std::sync::Arc;
+pub use rules::RULES;
 
 use crate::fmi::variables::{Start, VarType, Variable};
-use crate::fmi::{Declarations, Model};
-use crate::fmi2::Definition;
+use crate::fmi::{Definition, Model, TokenCache};
+#[cfg(test)]
+use crate::fmi::Declarations;
 
 /// One FMI 3.0 variable: a scalar of the table or an array of consecutive ones.
 #[derive(Clone, Debug)]
@@ -137,37 +140,22 @@ impl Layout {
     }
 }
 
-/// A model's table, its FMI 3.0 layout and description: the engine's [`Definition`]
-/// with the instantiation token in place of the FMI 2.0 GUID.
-pub struct Definition3<M: Model> {
-    pub engine: Arc<Definition<M>>,
-    pub layout: Arc<Layout>,
+/// The model's table with its instantiation token and its FMI 3.0 layout; the token
+/// is rendered once per library load into `cache` (a static of the FMU's library).
+pub fn definition<M: Model>(cache: &TokenCache) -> (Definition<M>, Layout) {
+    let mut layout = None;
+    let definition = Definition::new(|variables| {
+        let l = Layout::of(variables);
+        let token = cache.get(|| description::token_uuid::<M>(variables, &l));
+        layout = Some(l);
+        token
+    });
+    (definition, layout.expect("the token closure ran"))
 }
 
-impl<M: Model> Definition3<M> {
-    pub fn new() -> Self {
-        let mut declarations = Declarations::new();
-        let io = M::declare(&mut declarations);
-        let variables = declarations.finish();
-        let layout = Layout::of(&variables);
-        let (token, xml) = description::model_description::<M>(&variables, &layout);
-        let engine = Definition { io, variables, guid: token, model_description_xml: xml };
-        Definition3 { engine: Arc::new(engine), layout: Arc::new(layout) }
-    }
-
-    pub fn instantiation_token(&self) -> &str {
-        &self.engine.guid
-    }
-
-    pub fn model_description_xml(&self) -> &str {
-        &self.engine.model_description_xml
-    }
-}
-
-impl<M: Model> Default for Definition3<M> {
-    fn default() -> Self {
-        Self::new()
-    }
+/// The model's table with its token, computed now (tools and tests).
+pub fn definition_now<M: Model>() -> (Definition<M>, Layout) {
+    definition::<M>(&TokenCache::new())
 }
 
 #[cfg(test)]

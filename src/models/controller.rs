@@ -401,7 +401,7 @@ macro_rules! controller_timing_html {
 in <code>ModelStructure</code>). Between steps, after the master sets inputs, reading an output gives
 the command for those inputs at the current time, computed from the controller's memory (previous
 sample's lengths, pressures, filter states and command) <em>without</em> changing that memory.
-<code>fmi2DoStep(t, &Delta;t)</code> computes the same command from the inputs held at t, commits the
+<code>{fmi}DoStep(t, &Delta;t)</code> computes the same command from the inputs held at t, commits the
 memory (so the next sample has H(t&minus;&Delta;t), the last command, &hellip;) and writes the outputs.
 A Gauss&ndash;Seidel master (set inputs &rarr; get u &rarr; step) sees no extra delay; a Jacobi master
 (exchange, then step all) sees one step of delay.</p>
@@ -415,8 +415,8 @@ of &asymp;1.7&deg; + half a sample at 3 Hz. Before the first sample the controll
 Inputs start at the plant's home: lengths l0, chamber pressures that hold the platform with the valve centred.</p>
 <h3>Start-up</h3>
 <p>The memory is taken at rest from the inputs of the first sample after
-<code>fmi2ExitInitializationMode</code> (the first read of an output after an input was set, or the first
-<code>fmi2DoStep</code>), not from the inputs seen in Initialization Mode. Until that sample the command is
+<code>{fmi}ExitInitializationMode</code> (the first read of an output after an input was set, or the first
+<code>{fmi}DoStep</code>), not from the inputs seen in Initialization Mode. Until that sample the command is
 <code>u</code> = 0, the zero-order hold's initial value and the command that holds the plant (it starts at rest
 with its valves centred); <code>length_ref</code>, <code>e</code> and the diagnostics follow the inputs held. So
 the trajectory is the same whether a master propagates the loop during initialization, leaves the start values
@@ -433,7 +433,7 @@ without forward kinematics), the step is discarded with a message.</p>"#
 pub(crate) mod tests {
     use super::*;
     use crate::fmi::logging::NoSink;
-    use crate::fmi2::Definition;
+    use crate::fmi::Definition;
     use crate::models::CONTROLLERS;
 
     /// The timing contract on the model of law `L`: `update_outputs` gives the command for
@@ -442,7 +442,7 @@ pub(crate) mod tests {
     /// it. Run for every entry of the registry (`ControllerEntry::check_timing`).
     pub(crate) fn timing_contract<L: ControllerModel>() {
         type M<L> = Controller<L>;
-        let def = Definition::<M<L>>::new();
+        let def = Definition::<M<L>>::table();
         let io = &def.io;
         let log = Logger::new(Box::new(NoSink), false);
         let mut values = Values::from_start(&def.variables);

@@ -222,7 +222,7 @@ impl HydraulicIo {
 mod tests {
     use crate::fmi::variables::Causality;
     use crate::fmi::Variable;
-    use crate::fmi2::Definition;
+    use crate::fmi::Definition;
     use crate::models::{StewartPlatform, CONTROLLERS};
 
     fn parameters(variables: Vec<Variable>) -> Vec<Variable> {
@@ -233,7 +233,7 @@ mod tests {
     /// friction, mass) is one declaration: same unit, range and start in every FMU.
     #[test]
     fn parameters_shared_with_the_plant_are_declared_alike() {
-        let plant = parameters(Definition::<StewartPlatform>::new().variables);
+        let plant = parameters(Definition::<StewartPlatform>::table().variables);
         for c in CONTROLLERS {
             let mut shared = 0;
             for v in parameters((c.variables)()) {

@@ -347,6 +347,12 @@ impl Model for StewartPlatform {
 
     const ATOMIC_DO_STEP: bool = true;
 
+    /// The plant's own FMU-state layout (the integrator's settings and what it holds
+    /// between steps). 1: sub-steps held after a rejection, macro steps kept with the stiff
+    /// pair, the linearly implicit method (ROS34PW2) it may switch to. Bump it when a
+    /// serialized field of the plant changes.
+    const STATE_VERSION: u16 = 1;
+
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "StewartPlatform",
         description: "Hydraulic 6-DOF Stewart platform: 13-body mechanics and six valve-controlled unsymmetrical cylinders",
@@ -447,7 +453,7 @@ noise if its standard deviation is set).</p>"#,
             ),
             max_rhs_per_ms: d.integer(
                 "max_rhs_per_ms",
-                Spec::parameter(integrator::DEFAULT_MAX_RHS_PER_MS as f64).range(100.0, i32::MAX as f64).describe("Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it"),
+                Spec::parameter(integrator::DEFAULT_MAX_RHS_PER_MS as f64).range(100.0, i32::MAX as f64).describe("Work budget of {fmi}DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it"),
             ),
             // Last, so that every variable before keeps its value reference.
             continuous: declare_continuous_states(d, &at_init, &[u, force_cmd, wrench_ext]),
@@ -603,15 +609,16 @@ noise if its standard deviation is set).</p>"#,
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::instance::Instance;
+    use crate::fmi::instance::Instance;
     use crate::fmi::logging::{Category, LogSink};
     use crate::fmi::Status;
-    use crate::fmi2::Definition;
+    use crate::fmi::Definition;
     use std::cell::RefCell;
     use std::rc::Rc;
     use std::sync::LazyLock;
 
-    static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(Default::default);
+    static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> =
+        LazyLock::new(|| std::sync::Arc::new(crate::fmi2::definition()));
 
     struct Capture(Rc<RefCell<Vec<(Status, String)>>>);
 
@@ -627,7 +634,7 @@ mod tests {
 
     fn instance(reals: &[(&str, f64)]) -> (Instance<StewartPlatform>, Rc<RefCell<Vec<(Status, String)>>>) {
         let log = Rc::new(RefCell::new(vec![]));
-        let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(Capture(log.clone())), true));
+        let mut inst = Instance::new(&DEFINITION, &crate::fmi2::RULES, Logger::new(Box::new(Capture(log.clone())), true));
         assert_eq!(inst.setup_experiment(None, 0.0, None), Status::Ok);
         for (name, value) in reals {
             assert_eq!(inst.set_real(&[vr(name)], &[*value]), Status::Ok, "{name}");
@@ -792,7 +799,7 @@ mod tests {
         let forces = plant.mechanics.static_leg_forces(&PoseState::home()).unwrap();
         // actuation is an Integer, which `instance` does not set: build this one by hand.
         let log = Rc::new(RefCell::new(vec![]));
-        let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(Capture(log.clone())), true));
+        let mut inst = Instance::new(&DEFINITION, &crate::fmi2::RULES, Logger::new(Box::new(Capture(log.clone())), true));
         inst.setup_experiment(None, 0.0, None);
         assert_eq!(inst.set_integer(&[vr("actuation")], &[1]), Status::Ok);
         inst.enter_initialization_mode();
@@ -810,7 +817,7 @@ mod tests {
     #[test]
     fn bad_parameters_are_named_and_noise_is_reproducible() {
         let log = Rc::new(RefCell::new(vec![]));
-        let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(Capture(log.clone())), true));
+        let mut inst = Instance::new(&DEFINITION, &crate::fmi2::RULES, Logger::new(Box::new(Capture(log.clone())), true));
         inst.setup_experiment(None, 0.0, None);
         inst.set_real(&[vr("A2")], &[0.005]);
         inst.enter_initialization_mode();
@@ -818,7 +825,7 @@ mod tests {
         assert!(log.borrow().iter().any(|(_, m)| m.contains("A2")), "{:?}", log.borrow());
 
         let log = Rc::new(RefCell::new(vec![]));
-        let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(Capture(log.clone())), true));
+        let mut inst = Instance::new(&DEFINITION, &crate::fmi2::RULES, Logger::new(Box::new(Capture(log.clone())), true));
         inst.setup_experiment(None, 0.0, None);
         inst.set_real(&[vr("pose_start[3]")], &[0.5]);
         inst.enter_initialization_mode();

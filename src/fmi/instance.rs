@@ -1,37 +1,49 @@
-//! One FMU instance: the FMI 2.0 state machines of Co-Simulation and Model Exchange
-//! and every check on the calls a master makes, in safe Rust. The C boundary only
-//! translates pointers to slices and statuses to `fmi2Status`.
+//! One FMU instance, whichever FMI version a host loads it through: the phases in
+//! neutral terms, every check on a call's arguments, and what the instance does once
+//! a call is legal, in safe Rust. The C boundaries only translate pointers to slices
+//! and statuses to their version's C type.
 //!
-//! The phase table ([`Call::allowed_in`]) and the rules for when a variable may be
-//! set ([`settable_in`]) are FMI 2.0's; what the instance does once a call is legal
-//! (trial step, parameters on copies, direct-feedthrough outputs) is the
-//! version-independent [`crate::fmi::instance_core`]. Which interface type an
-//! instance is, `fmi2Instantiate` decides ([`InterfaceType`]); the same variables,
-//! getters, setters and FMU states serve both.
+//! Which call is legal in which phase, and how a call, a phase or a type is named in
+//! messages, is a version's [`Rules`] (FMI 2.0's in `crate::fmi2::rules`, FMI 3.0's in
+//! `crate::fmi3::rules`): each instance is made with one table and checks every call
+//! once, against it. The work is shared ([`crate::fmi::instance_core`]: the trial
+//! step, parameters tried on copies, direct-feedthrough outputs; here: all-or-nothing
+//! sets, the snapshot of an FMU state, Model Exchange evaluation on copies). Which
+//! interface type an instance is, instantiation decides ([`InterfaceType`]); the same
+//! variables, getters, setters and FMU states serve both.
 //!
 //! Rules kept here: an illegal call for the current phase returns `Error` and logs
-//! why, leaving the instance as it was; a rejected `set` stores nothing; a step
-//! that fails leaves the instance at its last good time with its last good outputs.
+//! why, leaving the instance as it was (and, where the version says an error ends the
+//! simulation, in [`Phase::Error`]); a rejected `set` stores nothing; a step that
+//! fails leaves the instance at its last good time with its last good outputs.
 
 use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use super::Definition;
-use crate::fmi::instance_core;
-use crate::fmi::fmu_state::{self, StateError};
-use crate::fmi::logging::{Logger, NoSink};
-use crate::fmi::variables::{Causality, Initial, VarType, Variability, Variable};
-use crate::fmi::{Model, Status, Values};
+use super::instance_core;
+use super::fmu_state::{self, StateError};
+use super::logging::{Logger, NoSink};
+use super::variables::{Causality, Initial, VarType, Variability, Variable};
+use super::{Definition, Model, Status, Values};
 
-/// Which of FMI 2.0's two interfaces an instance was made for.
+/// Which interface an instance was made for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum InterfaceType {
     CoSimulation,
     ModelExchange,
 }
 
-/// The phases in which the FMI 2.0 state machines allow `fmi2SetXXX`.
+impl InterfaceType {
+    pub fn name(self) -> &'static str {
+        match self {
+            InterfaceType::CoSimulation => "Co-Simulation",
+            InterfaceType::ModelExchange => "Model Exchange",
+        }
+    }
+}
+
+/// The phases in which a variable may be set, for [`settable_in`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SetPhase {
     Instantiated,
@@ -42,7 +54,8 @@ pub enum SetPhase {
     ContinuousTime,
 }
 
-/// May `variable` be set in `phase` (FMI 2.0, sections 3.2.3 and 4.2.4)?
+/// May `variable` be set in `phase`? (The same in FMI 2.0, sections 3.2.3 and 4.2.4,
+/// and FMI 3.0, sections 2.3 and 3.2, for variables without clocks.)
 pub fn settable_in(variable: &Variable, phase: SetPhase) -> bool {
     if variable.variability == Variability::Constant {
         return false;
@@ -58,43 +71,64 @@ pub fn settable_in(variable: &Variable, phase: SetPhase) -> bool {
     }
 }
 
-/// The states of the FMI 2.0 state machines an instance can be in: CS's (a
-/// synchronous slave is never `stepInProgress` or `stepCanceled`) and ME's
-/// (`EventMode`, `ContinuousTimeMode`).
+/// The phases of an instance, in neutral terms (a version names them its own way in
+/// [`Rules::phase_name`]). Co-Simulation: `Step` between steps, `StepDiscarded` after a
+/// discarded step (a synchronous FMU is never pending). Model Exchange: `Event` and
+/// `ContinuousTime`. The order is the serialized FMU states' (postcard numbers the
+/// variants), so a variant is only ever added at the end.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Phase {
     Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    EventMode,
-    ContinuousTimeMode,
+    Initialization,
+    Step,
+    StepDiscarded,
+    Event,
+    ContinuousTime,
     Terminated,
     Error,
     Fatal,
 }
 
-/// The FMI calls, for the state-machine table and the messages.
+impl Phase {
+    /// Every phase, for the tables' tests and [`Rules::exists_in`].
+    pub const ALL: [Phase; 9] = [
+        Phase::Instantiated,
+        Phase::Initialization,
+        Phase::Step,
+        Phase::StepDiscarded,
+        Phase::Event,
+        Phase::ContinuousTime,
+        Phase::Terminated,
+        Phase::Error,
+        Phase::Fatal,
+    ];
+}
+
+/// What a host asks of an instance, whichever version's function it calls. A version
+/// names each ([`Rules::name`]) and says where it is legal ([`Rules::allowed`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Call {
+pub enum Op {
     SetDebugLogging,
+    /// FMI 2.0's `fmi2SetupExperiment`; in FMI 3.0 part of entering initialization.
     SetupExperiment,
     EnterInitializationMode,
     ExitInitializationMode,
     Terminate,
     Reset,
-    Get,
-    Set,
+    /// A getter of variables of one type.
+    Get(VarType),
+    Set(VarType),
     GetFmuState,
     SetFmuState,
     FreeFmuState,
+    SerializedFmuStateSize,
     SerializeFmuState,
     DeserializeFmuState,
     DoStep,
     GetStatus,
     // Model Exchange only.
     EnterEventMode,
-    NewDiscreteStates,
+    UpdateDiscreteStates,
     EnterContinuousTimeMode,
     CompletedIntegratorStep,
     SetTime,
@@ -103,82 +137,39 @@ pub enum Call {
     GetEventIndicators,
     GetContinuousStates,
     GetNominalsOfContinuousStates,
+    GetNumberOfContinuousStates,
+    GetNumberOfEventIndicators,
 }
 
-impl Call {
-    /// May this call be made in `phase` of an instance of `kind`? (FMI 2.0, the state
-    /// tables of sections 3.2.3 (ME) and 4.2.4 (CS).)
-    pub fn allowed_in(self, kind: InterfaceType, phase: Phase) -> bool {
-        use Phase::*;
-        let cs = kind == InterfaceType::CoSimulation;
-        let me = !cs;
-        // Where the model's equations can be evaluated (ME's getters).
-        let evaluable = matches!(phase, InitializationMode | EventMode | ContinuousTimeMode | Terminated | Error);
-        match self {
-            Call::SetDebugLogging | Call::Reset | Call::FreeFmuState => phase != Fatal,
-            Call::SetupExperiment | Call::EnterInitializationMode => phase == Instantiated,
-            Call::ExitInitializationMode => phase == InitializationMode,
-            Call::Terminate => matches!(phase, StepComplete | StepFailed | EventMode | ContinuousTimeMode),
-            Call::Get => {
-                matches!(phase, InitializationMode | StepComplete | StepFailed | EventMode | ContinuousTimeMode | Terminated | Error)
-            }
-            Call::Set => matches!(phase, Instantiated | InitializationMode | StepComplete | EventMode | ContinuousTimeMode),
-            Call::GetFmuState | Call::SetFmuState | Call::SerializeFmuState | Call::DeserializeFmuState => {
-                phase != Fatal
-            }
-            Call::DoStep => cs && phase == StepComplete,
-            Call::GetStatus => cs && matches!(phase, StepComplete | StepFailed | Terminated),
-            Call::EnterEventMode => me && matches!(phase, EventMode | ContinuousTimeMode),
-            Call::NewDiscreteStates | Call::EnterContinuousTimeMode => me && phase == EventMode,
-            Call::CompletedIntegratorStep | Call::SetContinuousStates => me && phase == ContinuousTimeMode,
-            Call::SetTime => me && matches!(phase, EventMode | ContinuousTimeMode),
-            Call::GetDerivatives | Call::GetEventIndicators | Call::GetContinuousStates => me && evaluable,
-            Call::GetNominalsOfContinuousStates => {
-                me && matches!(phase, Instantiated | EventMode | ContinuousTimeMode | Terminated | Error)
-            }
-        }
-    }
+/// One FMI version's state machine and vocabulary: the only table a call is checked
+/// against, and the names its messages use.
+pub struct Rules {
+    /// May `op` be called on an instance of this interface type in this phase?
+    pub allowed: fn(Op, InterfaceType, Phase) -> bool,
+    /// The version's function for `op` (`fmi2DoStep`, `fmi3GetFloat64`).
+    pub name: fn(Op) -> &'static str,
+    /// The version's name of a phase (`StepComplete`, `Step Mode`).
+    pub phase_name: fn(Phase) -> &'static str,
+    /// The version's name of a variable type (`Real`, `Float64`).
+    pub type_name: fn(VarType) -> &'static str,
+    /// An `Error` ends the simulation: the instance moves to [`Phase::Error`], where
+    /// only what [`Rules::allowed`] permits there may follow (FMI 3.0, section 2.2.3).
+    pub error_is_final: bool,
+    /// Time may not be set back past the last event (FMI 3.0, `fmi3SetTime`).
+    pub time_not_before_event: bool,
+    /// What the message of a call refused in [`Phase::Error`] adds.
+    pub after_error: &'static str,
+}
 
-    /// Is this call legal in some phase of an instance of `kind`?
-    pub fn exists_in(self, kind: InterfaceType) -> bool {
-        use Phase::*;
-        [Instantiated, InitializationMode, StepComplete, StepFailed, EventMode, ContinuousTimeMode, Terminated, Error]
-            .into_iter()
-            .any(|phase| self.allowed_in(kind, phase))
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Call::SetDebugLogging => "fmi2SetDebugLogging",
-            Call::SetupExperiment => "fmi2SetupExperiment",
-            Call::EnterInitializationMode => "fmi2EnterInitializationMode",
-            Call::ExitInitializationMode => "fmi2ExitInitializationMode",
-            Call::Terminate => "fmi2Terminate",
-            Call::Reset => "fmi2Reset",
-            Call::Get => "fmi2GetXXX",
-            Call::Set => "fmi2SetXXX",
-            Call::GetFmuState => "fmi2GetFMUstate",
-            Call::SetFmuState => "fmi2SetFMUstate",
-            Call::FreeFmuState => "fmi2FreeFMUstate",
-            Call::SerializeFmuState => "fmi2SerializeFMUstate",
-            Call::DeserializeFmuState => "fmi2DeSerializeFMUstate",
-            Call::DoStep => "fmi2DoStep",
-            Call::GetStatus => "fmi2GetXXXStatus",
-            Call::EnterEventMode => "fmi2EnterEventMode",
-            Call::NewDiscreteStates => "fmi2NewDiscreteStates",
-            Call::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
-            Call::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
-            Call::SetTime => "fmi2SetTime",
-            Call::SetContinuousStates => "fmi2SetContinuousStates",
-            Call::GetDerivatives => "fmi2GetDerivatives",
-            Call::GetEventIndicators => "fmi2GetEventIndicators",
-            Call::GetContinuousStates => "fmi2GetContinuousStates",
-            Call::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
-        }
+impl Rules {
+    /// Is `op` legal in some phase of an instance of `kind`?
+    pub fn exists_in(&self, op: Op, kind: InterfaceType) -> bool {
+        Phase::ALL.into_iter().any(|phase| (self.allowed)(op, kind, phase))
     }
 }
 
-/// Everything an FMU state holds: the instance less its logger and definition.
+/// Everything an FMU state holds: the instance less its logger, rules and definition.
+/// Its layout is the FMU-state format's ([`fmu_state::FORMAT_VERSION`]).
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Snapshot<M> {
     kind: InterfaceType,
@@ -189,14 +180,18 @@ pub struct Snapshot<M> {
     values: Values,
     model: Option<M>,
     outputs_current: bool,
+    /// Co-Simulation: the last successful communication point. Model Exchange: the
+    /// time of the last event (initialization counts as one), before which a version
+    /// with [`Rules::time_not_before_event`] refuses to set time back.
     last_successful_time: f64,
 }
 
 /// An instance of model `M`, behind the FMI handle.
 pub struct Instance<M: Model> {
-    /// The variable table and GUID, shared by the instance and nothing static: the
+    /// The variable table and token, shared by the instance and nothing static: the
     /// last instance freed frees it, so unloading the library leaves nothing behind.
     definition: Arc<Definition<M>>,
+    rules: &'static Rules,
     pub logger: Logger,
     state: Snapshot<M>,
     /// Reused buffers for the trial step, so a failed step loses nothing and a
@@ -211,17 +206,18 @@ fn time_tolerance(time: f64) -> f64 {
 }
 
 impl<M: Model> Instance<M> {
-    /// A Co-Simulation instance.
-    pub fn new(definition: &Arc<Definition<M>>, logger: Logger) -> Self {
-        Self::of_type(definition, logger, InterfaceType::CoSimulation)
+    /// A Co-Simulation instance under `rules`.
+    pub fn new(definition: &Arc<Definition<M>>, rules: &'static Rules, logger: Logger) -> Self {
+        Self::of_type(definition, rules, logger, InterfaceType::CoSimulation)
     }
 
     /// An instance of either interface type (Model Exchange only for a model with
-    /// continuous states, which `fmi2Instantiate` checks).
-    pub fn of_type(definition: &Arc<Definition<M>>, logger: Logger, kind: InterfaceType) -> Self {
+    /// continuous states, which instantiation checks).
+    pub fn of_type(definition: &Arc<Definition<M>>, rules: &'static Rules, logger: Logger, kind: InterfaceType) -> Self {
         let values = Values::from_start(&definition.variables);
         Instance {
             definition: Arc::clone(definition),
+            rules,
             logger,
             trial_values: values.clone(),
             state: Snapshot {
@@ -254,49 +250,67 @@ impl<M: Model> Instance<M> {
         &self.definition
     }
 
+    pub fn rules(&self) -> &'static Rules {
+        self.rules
+    }
+
     pub fn values(&self) -> &Values {
         &self.state.values
     }
 
+    /// The version's name of `op`, for messages.
+    pub fn name(&self, op: Op) -> &'static str {
+        (self.rules.name)(op)
+    }
+
     /// Log and return `Error`: the one way a rejected call ends.
-    pub fn reject(&self, call: Call, why: impl AsRef<str>) -> Status {
-        self.logger.error(&format!("{}: {}", call.name(), why.as_ref()));
+    pub fn reject(&self, op: Op, why: impl AsRef<str>) -> Status {
+        self.logger.error(&format!("{}: {}", self.name(op), why.as_ref()));
         Status::Error
     }
 
-    /// `Ok(())` if `call` is legal now, else the logged `Error`.
-    pub fn check_phase(&self, call: Call) -> Result<(), Status> {
-        if call.allowed_in(self.state.kind, self.state.phase) {
+    /// A call returned `status`: under rules where an error ends the simulation, an
+    /// `Error` moves the instance to [`Phase::Error`] (the boundary calls this once per
+    /// call, after it).
+    pub fn settle(&mut self, status: Status) {
+        if status == Status::Error && self.rules.error_is_final && self.state.phase != Phase::Fatal {
+            self.state.phase = Phase::Error;
+        }
+    }
+
+    /// `Ok(())` if `op` is legal now, else the logged `Error`.
+    pub fn check_phase(&self, op: Op) -> Result<(), Status> {
+        let (kind, phase) = (self.state.kind, self.state.phase);
+        if (self.rules.allowed)(op, kind, phase) {
             Ok(())
-        } else if !call.exists_in(self.state.kind) {
-            let kind = match self.state.kind {
-                InterfaceType::CoSimulation => "Co-Simulation",
-                InterfaceType::ModelExchange => "Model Exchange",
-            };
-            Err(self.reject(call, format!("not a function of {kind}, and this instance was instantiated as {kind}")))
+        } else if !self.rules.exists_in(op, kind) {
+            let kind = kind.name();
+            Err(self.reject(op, format!("not a function of {kind}, and this instance was instantiated as {kind}")))
+        } else if phase == Phase::Error && self.rules.error_is_final {
+            Err(self.reject(op, self.rules.after_error))
         } else {
-            Err(self.reject(call, format!("illegal call in state {:?}", self.state.phase)))
+            Err(self.reject(op, format!("illegal call in state {}", (self.rules.phase_name)(phase))))
         }
     }
 
     pub fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>) -> Status {
-        if let Err(status) = self.check_phase(Call::SetupExperiment) {
+        if let Err(status) = self.check_phase(Op::SetupExperiment) {
             return status;
         }
         if !start_time.is_finite() {
-            return self.reject(Call::SetupExperiment, format!("start time {start_time} is not finite"));
+            return self.reject(Op::SetupExperiment, format!("start time {start_time} is not finite"));
         }
         if let Some(stop) = stop_time {
             if !(stop >= start_time) {
                 return self.reject(
-                    Call::SetupExperiment,
+                    Op::SetupExperiment,
                     format!("stop time {stop} is not at or after start time {start_time}"),
                 );
             }
         }
         if let Some(tol) = tolerance {
             if !(tol > 0.0 && tol.is_finite()) {
-                return self.reject(Call::SetupExperiment, format!("tolerance {tol} is not positive"));
+                return self.reject(Op::SetupExperiment, format!("tolerance {tol} is not positive"));
             }
         }
         self.state.start_time = start_time;
@@ -307,10 +321,10 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Status {
-        if let Err(status) = self.check_phase(Call::EnterInitializationMode) {
+        if let Err(status) = self.check_phase(Op::EnterInitializationMode) {
             return status;
         }
-        self.state.phase = Phase::InitializationMode;
+        self.state.phase = Phase::Initialization;
         self.state.outputs_current = false;
         Status::Ok
     }
@@ -323,23 +337,24 @@ impl<M: Model> Instance<M> {
     /// Build the model from the current parameters and write the initial outputs.
     /// On failure nothing changes and the master may correct a parameter and retry.
     ///
-    /// Parameters are refused in one place for every FMU: `fmi2ExitInitializationMode`.
+    /// Parameters are refused in one place for every FMU: leaving initialization.
     /// A get in Initialization Mode (`call` = `Get`) that finds them invalid leaves the
-    /// outputs at their present values and answers `fmi2Warning`, saying that the exit
+    /// outputs at their present values and answers `Warning`, saying that the exit
     /// will refuse them: whether a master reads outputs before exiting does not move the
     /// error to another call.
-    fn initialize_model(&mut self, call: Call) -> Result<(), Status> {
+    fn initialize_model(&mut self, call: Op) -> Result<(), Status> {
         match instance_core::initialize::<M>(&self.definition.io, &mut self.state.values, self.state.start_time, &self.logger) {
             Ok(model) => {
                 self.state.model = Some(model);
                 self.state.outputs_current = true;
                 Ok(())
             }
-            Err(e) if call == Call::Get => {
+            Err(e) if matches!(call, Op::Get(_)) => {
                 self.logger.warning(&format!(
-                    "{}: outputs not computed: {}; fmi2ExitInitializationMode will refuse them",
-                    call.name(),
-                    Self::invalid_parameters(&e.message)
+                    "{}: outputs not computed: {}; {} will refuse them",
+                    self.name(call),
+                    Self::invalid_parameters(&e.message),
+                    self.name(Op::ExitInitializationMode)
                 ));
                 Ok(())
             }
@@ -348,40 +363,42 @@ impl<M: Model> Instance<M> {
                 format!(
                     "{}; nothing changed: correct them and call {} again",
                     Self::invalid_parameters(&e.message),
-                    call.name()
+                    self.name(call)
                 ),
             )),
         }
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
-        if let Err(status) = self.check_phase(Call::ExitInitializationMode) {
+        if let Err(status) = self.check_phase(Op::ExitInitializationMode) {
             return status;
         }
         if !self.state.outputs_current {
-            if let Err(status) = self.initialize_model(Call::ExitInitializationMode) {
+            if let Err(status) = self.initialize_model(Op::ExitInitializationMode) {
                 return status;
             }
         }
         match self.state.kind {
-            InterfaceType::CoSimulation => self.state.phase = Phase::StepComplete,
+            InterfaceType::CoSimulation => self.state.phase = Phase::Step,
             InterfaceType::ModelExchange => {
                 let (definition, logger) = (&self.definition, &self.logger);
                 if let Some(model) = self.state.model.as_mut() {
                     if let Err(e) = model.start_model_exchange(&definition.io, &mut self.state.values, logger) {
-                        return self.reject(Call::ExitInitializationMode, e.message);
+                        return self.reject(Op::ExitInitializationMode, e.message);
                     }
                 }
                 // The outputs are the model's at the solver's states from now on.
                 self.state.outputs_current = false;
-                self.state.phase = Phase::EventMode;
+                self.state.phase = Phase::Event;
+                // Initialization is the first event: time may not go back before it.
+                self.state.last_successful_time = self.state.time;
             }
         }
         self.warned_status()
     }
 
     pub fn terminate(&mut self) -> Status {
-        if let Err(status) = self.check_phase(Call::Terminate) {
+        if let Err(status) = self.check_phase(Op::Terminate) {
             return status;
         }
         self.state.phase = Phase::Terminated;
@@ -390,19 +407,19 @@ impl<M: Model> Instance<M> {
 
     /// Back to the freshly instantiated state; the logger settings stay.
     pub fn reset(&mut self) -> Status {
-        if let Err(status) = self.check_phase(Call::Reset) {
+        if let Err(status) = self.check_phase(Op::Reset) {
             return status;
         }
         let mut logger = std::mem::replace(&mut self.logger, Logger::new(Box::new(NoSink), false));
         logger.reset();
-        *self = Instance::of_type(&self.definition, logger, self.state.kind);
+        *self = Instance::of_type(&self.definition, self.rules, logger, self.state.kind);
         Status::Ok
     }
 
     /// Look up a value reference of the expected type. (Inline: it runs for every value
     /// a master gets or sets; the refusals are out of line.)
     #[inline]
-    fn variable(&self, call: Call, value_reference: u32, var_type: VarType) -> Result<&Variable, Status> {
+    fn variable(&self, call: Op, value_reference: u32, var_type: VarType) -> Result<&Variable, Status> {
         match self.definition.variable(value_reference) {
             Some(v) if v.var_type == var_type => Ok(v),
             _ => Err(self.refuse_variable(call, value_reference, var_type)),
@@ -411,11 +428,16 @@ impl<M: Model> Instance<M> {
 
     #[cold]
     #[inline(never)]
-    fn refuse_variable(&self, call: Call, value_reference: u32, var_type: VarType) -> Status {
+    fn refuse_variable(&self, call: Op, value_reference: u32, var_type: VarType) -> Status {
         match self.definition.variable(value_reference) {
             Some(v) => self.reject(
                 call,
-                format!("value reference {value_reference} ({}) is a {:?}, not a {var_type:?}", v.name, v.var_type),
+                format!(
+                    "value reference {value_reference} ({}) is a {}, not a {}",
+                    v.name,
+                    (self.rules.type_name)(v.var_type),
+                    (self.rules.type_name)(var_type)
+                ),
             ),
             None => self.reject(call, format!("unknown value reference {value_reference}")),
         }
@@ -426,15 +448,15 @@ impl<M: Model> Instance<M> {
     /// direct feedthrough follow the inputs just set (FMI 2.0 CS allows a master
     /// to set inputs, read outputs, then step).
     /// `Ok(Warning)` when computing the outputs logged a warning.
-    fn prepare_get(&mut self) -> Result<Status, Status> {
-        self.check_phase(Call::Get)?;
+    fn prepare_get(&mut self, op: Op) -> Result<Status, Status> {
+        self.check_phase(op)?;
         if self.state.outputs_current {
             return Ok(Status::Ok);
         }
         match self.state.phase {
-            Phase::InitializationMode => self.initialize_model(Call::Get)?,
-            Phase::EventMode | Phase::ContinuousTimeMode => self.evaluate_continuous(Call::Get)?,
-            Phase::StepComplete => {
+            Phase::Initialization => self.initialize_model(op)?,
+            Phase::Event | Phase::ContinuousTime => self.evaluate_continuous(op)?,
+            Phase::Step => {
                 if let Some(model) = self.state.model.as_ref() {
                     let refreshed = instance_core::refresh_outputs(
                         &self.definition.io,
@@ -445,7 +467,7 @@ impl<M: Model> Instance<M> {
                         &self.logger,
                     );
                     if let Err(e) = refreshed {
-                        return Err(self.reject(Call::Get, e.message));
+                        return Err(self.reject(op, e.message));
                     }
                 }
                 self.state.outputs_current = true;
@@ -462,12 +484,12 @@ impl<M: Model> Instance<M> {
         var_type: VarType,
         storage: fn(&Values) -> &[T],
     ) -> Status {
-        let status = match self.prepare_get() {
+        let status = match self.prepare_get(Op::Get(var_type)) {
             Ok(status) => status,
             Err(status) => return status,
         };
         for (k, &vr) in value_references.iter().enumerate() {
-            match self.variable(Call::Get, vr, var_type) {
+            match self.variable(Op::Get(var_type), vr, var_type) {
                 Ok(v) => out[k] = storage(&self.state.values)[v.slot],
                 Err(status) => return status,
             }
@@ -489,21 +511,21 @@ impl<M: Model> Instance<M> {
 
     /// The strings, and `Warning` or `Ok` as for the other getters.
     pub fn get_string(&mut self, value_references: &[u32]) -> Result<(Vec<&str>, Status), Status> {
-        let status = self.prepare_get()?;
+        let status = self.prepare_get(Op::Get(VarType::String))?;
         let mut out = Vec::with_capacity(value_references.len());
         for &vr in value_references {
-            let v = self.variable(Call::Get, vr, VarType::String)?;
+            let v = self.variable(Op::Get(VarType::String), vr, VarType::String)?;
             out.push(self.state.values.string[v.slot].as_str());
         }
         Ok((out, status))
     }
 
-    fn set_phase(&self) -> Result<SetPhase, Status> {
-        self.check_phase(Call::Set)?;
+    fn set_phase(&self, op: Op) -> Result<SetPhase, Status> {
+        self.check_phase(op)?;
         Ok(match self.state.phase {
             Phase::Instantiated => SetPhase::Instantiated,
-            Phase::InitializationMode => SetPhase::Initialization,
-            Phase::ContinuousTimeMode => SetPhase::ContinuousTime,
+            Phase::Initialization => SetPhase::Initialization,
+            Phase::ContinuousTime => SetPhase::ContinuousTime,
             _ => SetPhase::Stepping,
         })
     }
@@ -517,28 +539,31 @@ impl<M: Model> Instance<M> {
         check: fn(&Variable, T) -> Result<(), String>,
         storage: fn(&mut Values) -> &mut [T],
     ) -> Status {
-        let phase = match self.set_phase() {
+        let phase = match self.set_phase(Op::Set(var_type)) {
             Ok(phase) => phase,
             Err(status) => return status,
         };
         let mut tunable_changed = false;
         let mut input_changed = false;
         for (&vr, &value) in value_references.iter().zip(values_in) {
-            let v = match self.variable(Call::Set, vr, var_type) {
+            let v = match self.variable(Op::Set(var_type), vr, var_type) {
                 Ok(v) => v,
                 Err(status) => return status,
             };
             if !settable_in(v, phase) {
                 return self.reject(
-                    Call::Set,
+                    Op::Set(var_type),
                     format!(
-                        "{} ({:?}, {:?}) cannot be set in state {:?}",
-                        v.name, v.causality, v.variability, self.state.phase
+                        "{} ({:?}, {:?}) cannot be set in state {}",
+                        v.name,
+                        v.causality,
+                        v.variability,
+                        (self.rules.phase_name)(self.state.phase)
                     ),
                 );
             }
             if let Err(why) = check(v, value) {
-                return self.reject(Call::Set, format!("{why}; nothing was set"));
+                return self.reject(Op::Set(var_type), format!("{why}; nothing was set"));
             }
             tunable_changed |= v.causality == Causality::Parameter;
             input_changed |= v.causality == Causality::Input;
@@ -555,7 +580,7 @@ impl<M: Model> Instance<M> {
                 let changed =
                     instance_core::change_parameters(&self.definition.io, model, &mut self.state.values, store, &self.logger);
                 if let Err(e) = changed {
-                    return self.reject(Call::Set, format!("{}; nothing was set", Self::invalid_parameters(&e.message)));
+                    return self.reject(Op::Set(var_type), format!("{}; nothing was set", Self::invalid_parameters(&e.message)));
                 }
             }
         } else {
@@ -588,14 +613,14 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_string(&mut self, value_references: &[u32], values: &[String]) -> Status {
-        let phase = match self.set_phase() {
+        let phase = match self.set_phase(Op::Set(VarType::String)) {
             Ok(phase) => phase,
             Err(status) => return status,
         };
         for &vr in value_references {
-            match self.variable(Call::Set, vr, VarType::String) {
+            match self.variable(Op::Set(VarType::String), vr, VarType::String) {
                 Ok(v) if !settable_in(v, phase) => {
-                    return self.reject(Call::Set, format!("{} cannot be set in state {:?}", v.name, self.state.phase))
+                    return self.reject(Op::Set(VarType::String), format!("{} cannot be set in state {}", v.name, (self.rules.phase_name)(self.state.phase)))
                 }
                 Ok(_) => {}
                 Err(status) => return status,
@@ -612,29 +637,29 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn do_step(&mut self, communication_point: f64, step: f64) -> Status {
-        if let Err(status) = self.check_phase(Call::DoStep) {
+        if let Err(status) = self.check_phase(Op::DoStep) {
             return status;
         }
         let time = self.state.time;
         if !(step > 0.0 && step.is_finite()) {
-            return self.reject(Call::DoStep, format!("communication step size {step} must be positive and finite"));
+            return self.reject(Op::DoStep, format!("communication step size {step} must be positive and finite"));
         }
         if !communication_point.is_finite() || (communication_point - time).abs() > time_tolerance(time) {
             return self.reject(
-                Call::DoStep,
+                Op::DoStep,
                 format!("communication point {communication_point} does not match the FMU's time {time}"),
             );
         }
         if let Some(stop) = self.state.stop_time {
             if communication_point + step > stop + time_tolerance(stop) {
                 return self.reject(
-                    Call::DoStep,
+                    Op::DoStep,
                     format!("step to {} goes beyond the stop time {stop}", communication_point + step),
                 );
             }
         }
         let Some(model) = self.state.model.as_mut() else {
-            return self.reject(Call::DoStep, "the model was not initialized");
+            return self.reject(Op::DoStep, "the model was not initialized");
         };
         let outcome = instance_core::trial_step(
             &self.definition.io,
@@ -656,8 +681,8 @@ impl<M: Model> Instance<M> {
             Err(e) => {
                 let at = format!("step from t = {communication_point} s by {step} s");
                 let status = e.status.max(Status::Discard);
-                self.logger.failure(status, &format!("fmi2DoStep: {at}: {}", e.message));
-                self.state.phase = if status == Status::Discard { Phase::StepFailed } else { Phase::Error };
+                self.logger.failure(status, &format!("{}: {at}: {}", self.name(Op::DoStep), e.message));
+                self.state.phase = if status == Status::Discard { Phase::StepDiscarded } else { Phase::Error };
                 status
             }
         }
@@ -667,17 +692,17 @@ impl<M: Model> Instance<M> {
         if self.logger.take_warned() { Status::Warning } else { Status::Ok }
     }
 
-    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
+    /// The last successful communication point (FMI 2.0's `fmi2LastSuccessfulTime` status).
     pub fn last_successful_time(&self) -> Result<f64, Status> {
-        self.check_phase(Call::GetStatus)?;
+        self.check_phase(Op::GetStatus)?;
         Ok(self.state.last_successful_time)
     }
 
-    /// `fmi2GetBooleanStatus(fmi2Terminated)`: after a discarded step, the slave
+    /// FMI 2.0's `fmi2Terminated` status: after a discarded step, the slave
     /// cannot go on from where it stopped.
     pub fn terminated(&self) -> Result<bool, Status> {
-        self.check_phase(Call::GetStatus)?;
-        Ok(self.state.phase == Phase::StepFailed)
+        self.check_phase(Op::GetStatus)?;
+        Ok(self.state.phase == Phase::StepDiscarded)
     }
 
     pub fn mark_fatal(&mut self) {
@@ -685,12 +710,12 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn snapshot(&self) -> Result<Snapshot<M>, Status> {
-        self.check_phase(Call::GetFmuState)?;
+        self.check_phase(Op::GetFmuState)?;
         Ok(self.state.clone())
     }
 
     pub fn restore(&mut self, snapshot: &Snapshot<M>) -> Status {
-        if let Err(status) = self.check_phase(Call::SetFmuState) {
+        if let Err(status) = self.check_phase(Op::SetFmuState) {
             return status;
         }
         self.state = snapshot.clone();
@@ -698,19 +723,19 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn serialize_snapshot(&self, snapshot: &Snapshot<M>) -> Result<Vec<u8>, Status> {
-        self.check_phase(Call::SerializeFmuState)?;
-        fmu_state::serialize(&self.definition.guid, snapshot)
-            .map_err(|e| self.reject(Call::SerializeFmuState, e.to_string()))
+        self.check_phase(Op::SerializeFmuState)?;
+        fmu_state::serialize(&self.definition.token, M::STATE_VERSION, snapshot)
+            .map_err(|e| self.reject(Op::SerializeFmuState, e.to_string()))
     }
 
     pub fn deserialize_snapshot(&self, bytes: &[u8]) -> Result<Snapshot<M>, Status> {
-        self.check_phase(Call::DeserializeFmuState)?;
-        let snapshot: Snapshot<M> = fmu_state::deserialize(&self.definition.guid, bytes)
-            .map_err(|e: StateError| self.reject(Call::DeserializeFmuState, e.to_string()))?;
+        self.check_phase(Op::DeserializeFmuState)?;
+        let snapshot: Snapshot<M> = fmu_state::deserialize(&self.definition.token, M::STATE_VERSION, bytes)
+            .map_err(|e: StateError| self.reject(Op::DeserializeFmuState, e.to_string()))?;
         if snapshot.kind != self.state.kind {
             return Err(self.reject(
-                Call::DeserializeFmuState,
-                format!("the state is of a {:?} instance, this one is {:?}", snapshot.kind, self.state.kind),
+                Op::DeserializeFmuState,
+                format!("the state is of a {} instance, this one is {}", snapshot.kind.name(), self.state.kind.name()),
             ));
         }
         if snapshot.values.real.len() != self.state.values.real.len()
@@ -718,7 +743,7 @@ impl<M: Model> Instance<M> {
             || snapshot.values.boolean.len() != self.state.values.boolean.len()
             || snapshot.values.string.len() != self.state.values.string.len()
         {
-            return Err(self.reject(Call::DeserializeFmuState, "the state does not fit this model's variables"));
+            return Err(self.reject(Op::DeserializeFmuState, "the state does not fit this model's variables"));
         }
         Ok(snapshot)
     }
@@ -727,14 +752,14 @@ impl<M: Model> Instance<M> {
     // the instance evaluates the model at what it was given, on a copy of the values
     // so a failed evaluation changes nothing.
 
-    fn continuous(&self, call: Call) -> Result<crate::fmi::ContinuousStates, Status> {
+    fn continuous(&self, call: Op) -> Result<crate::fmi::ContinuousStates, Status> {
         M::continuous_states(&self.definition.io)
             .ok_or_else(|| self.reject(call, "this model has no continuous states"))
     }
 
     /// Derivatives and outputs at the current time, states and inputs (cached until
     /// one of them changes).
-    fn evaluate_continuous(&mut self, call: Call) -> Result<(), Status> {
+    fn evaluate_continuous(&mut self, call: Op) -> Result<(), Status> {
         if self.state.outputs_current {
             return Ok(());
         }
@@ -754,10 +779,10 @@ impl<M: Model> Instance<M> {
 
     /// Ensure the model exists: in Initialization Mode it is built from the
     /// parameters as a get would.
-    fn initialized_for(&mut self, call: Call) -> Result<(), Status> {
+    fn initialized_for(&mut self, call: Op) -> Result<(), Status> {
         self.check_phase(call)?;
-        if self.state.phase == Phase::InitializationMode && !self.state.outputs_current {
-            self.initialize_model(Call::Get)?;
+        if self.state.phase == Phase::Initialization && !self.state.outputs_current {
+            self.initialize_model(Op::Get(VarType::Real))?;
         }
         if self.state.model.is_none() {
             return Err(self.reject(call, "the model was not initialized (its parameters were refused)"));
@@ -766,11 +791,23 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_time(&mut self, time: f64) -> Status {
-        if let Err(status) = self.check_phase(Call::SetTime) {
+        if let Err(status) = self.check_phase(Op::SetTime) {
             return status;
         }
         if !time.is_finite() {
-            return self.reject(Call::SetTime, format!("time {time} is not finite"));
+            return self.reject(Op::SetTime, format!("time {time} is not finite"));
+        }
+        if let Some(stop) = self.state.stop_time {
+            if time > stop + time_tolerance(stop) {
+                return self.reject(Op::SetTime, format!("time {time} is past the stop time {stop}; nothing was set"));
+            }
+        }
+        let event = self.state.last_successful_time;
+        if self.rules.time_not_before_event && time < event {
+            return self.reject(
+                Op::SetTime,
+                format!("time {time} is before the last event at {event}: time may not go back past an event; nothing was set"),
+            );
         }
         if time != self.state.time {
             self.state.time = time;
@@ -780,7 +817,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
-        let call = Call::SetContinuousStates;
+        let call = Op::SetContinuousStates;
         if let Err(status) = self.check_phase(call) {
             return status;
         }
@@ -808,7 +845,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Status {
-        let call = Call::GetContinuousStates;
+        let call = Op::GetContinuousStates;
         if let Err(status) = self.initialized_for(call) {
             return status;
         }
@@ -826,7 +863,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_derivatives(&mut self, out: &mut [f64]) -> Status {
-        let call = Call::GetDerivatives;
+        let call = Op::GetDerivatives;
         if let Err(status) = self.initialized_for(call) {
             return status;
         }
@@ -837,7 +874,7 @@ impl<M: Model> Instance<M> {
         if out.len() != derivatives.len {
             return self.reject(call, format!("room for {} derivatives, the model has {}", out.len(), derivatives.len));
         }
-        if self.state.phase != Phase::InitializationMode {
+        if self.state.phase != Phase::Initialization {
             if let Err(status) = self.evaluate_continuous(call) {
                 return status;
             }
@@ -856,18 +893,18 @@ impl<M: Model> Instance<M> {
 
     /// The model has no event indicators: only `ni = 0` is a valid request.
     pub fn get_event_indicators(&mut self, ni: usize) -> Status {
-        if let Err(status) = self.check_phase(Call::GetEventIndicators) {
+        if let Err(status) = self.check_phase(Op::GetEventIndicators) {
             return status;
         }
         if ni != 0 {
-            return self.reject(Call::GetEventIndicators, format!("{ni} event indicators asked for; the model has none"));
+            return self.reject(Op::GetEventIndicators, format!("{ni} event indicators asked for; the model has none"));
         }
         Status::Ok
     }
 
     /// The nominal value of each state, from the table.
     pub fn get_nominals(&self, out: &mut [f64]) -> Status {
-        let call = Call::GetNominalsOfContinuousStates;
+        let call = Op::GetNominalsOfContinuousStates;
         if let Err(status) = self.check_phase(call) {
             return status;
         }
@@ -885,33 +922,34 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn enter_event_mode(&mut self) -> Status {
-        if let Err(status) = self.check_phase(Call::EnterEventMode) {
+        if let Err(status) = self.check_phase(Op::EnterEventMode) {
             return status;
         }
-        self.state.phase = Phase::EventMode;
+        self.state.phase = Phase::Event;
+        self.state.last_successful_time = self.state.time;
         Status::Ok
     }
 
     /// The model has no discrete states and no time events: nothing to update, no
-    /// next event (every field of `fmi2EventInfo` false).
+    /// next event (every flag of the event information false).
     pub fn new_discrete_states(&mut self) -> Status {
-        if let Err(status) = self.check_phase(Call::NewDiscreteStates) {
+        if let Err(status) = self.check_phase(Op::UpdateDiscreteStates) {
             return status;
         }
         Status::Ok
     }
 
     pub fn enter_continuous_time_mode(&mut self) -> Status {
-        if let Err(status) = self.check_phase(Call::EnterContinuousTimeMode) {
+        if let Err(status) = self.check_phase(Op::EnterContinuousTimeMode) {
             return status;
         }
-        self.state.phase = Phase::ContinuousTimeMode;
+        self.state.phase = Phase::ContinuousTime;
         Status::Ok
     }
 
     /// The solver accepted a step; the model never asks for an event.
     pub fn completed_integrator_step(&mut self) -> Status {
-        let call = Call::CompletedIntegratorStep;
+        let call = Op::CompletedIntegratorStep;
         if let Err(status) = self.check_phase(call) {
             return status;
         }
@@ -921,8 +959,6 @@ impl<M: Model> Instance<M> {
         if let Err(e) = model.completed_integrator_step(&self.definition.io, &self.state.values, self.state.time, &self.logger) {
             return self.reject(call, e.message);
         }
-        self.state.last_successful_time = self.state.time;
         self.warned_status()
     }
-
 }
