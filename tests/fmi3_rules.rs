@@ -239,7 +239,10 @@ fn the_model_exchange_counts_are_refused_on_every_co_simulation_instance() {
         assert!(m.starts_with("fmi3GetNumberOfEventIndicators: not a function of Co-Simulation"), "{id}: {m}");
     });
     let me = Fmu::<StewartPlatform>::new(true);
-    assert_eq!(me.count(true), (OK, 12));
+    let states = stewart::fmi::Definition::<StewartPlatform>::table();
+    let n = StewartPlatform::continuous_states(&states.io).expect("the plant has states").states.len;
+    assert!(n > 0);
+    assert_eq!(me.count(true), (OK, n));
     assert_eq!(me.count(false), (OK, 0));
 }
 
