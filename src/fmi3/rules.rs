@@ -33,16 +33,18 @@ pub fn allowed(op: Op, kind: InterfaceType, phase: Phase) -> bool {
     // terminate, or to restore a state and retry).
     let step_mode = matches!(phase, Step | StepDiscarded);
     let usable = !matches!(phase, Error | Fatal);
+    // Model Exchange after initialization.
+    let me_mode = matches!(phase, Event | ContinuousTime);
     match op {
         Op::SetDebugLogging => usable,
         Op::Reset | Op::SetFmuState | Op::FreeFmuState | Op::DeserializeFmuState => phase != Fatal,
         Op::GetFmuState | Op::SerializedFmuStateSize | Op::SerializeFmuState => usable,
         Op::SetupExperiment | Op::EnterInitializationMode => phase == Instantiated,
         Op::ExitInitializationMode => phase == Initialization,
-        Op::Terminate => step_mode || matches!(phase, Event | ContinuousTime),
+        Op::Terminate => (cs && step_mode) || (me && me_mode),
         // Section 2.3.2: in Instantiated the start values (or the values set) are read.
-        Op::Get(_) => matches!(phase, Instantiated | Initialization | Event | ContinuousTime | Terminated) || step_mode,
-        Op::Set(_) => matches!(phase, Instantiated | Initialization | Step | Event | ContinuousTime),
+        Op::Get(_) => matches!(phase, Instantiated | Initialization | Terminated) || (cs && step_mode) || (me && me_mode),
+        Op::Set(_) => matches!(phase, Instantiated | Initialization) || (cs && phase == Step) || (me && me_mode),
         Op::DoStep => cs && phase == Step,
         // FMI 3.0 reports a step's outcome through fmi3DoStep's arguments.
         Op::GetStatus => false,
