@@ -398,11 +398,11 @@ fn an_fmu_state_of_another_format_version_is_refused_naming_the_version() {
     assert_eq!(fmu.state(StateOp::Size(state, &mut size)), OK);
     let mut bytes = vec![0u8; size];
     assert_eq!(fmu.state(StateOp::Serialize(state, bytes.as_mut_ptr(), size)), OK);
-    // An earlier build's state: format version 4 (the header's bytes 8..10).
-    bytes[8] = 4;
+    // A state of a format this build does not know (the header's bytes 8..10).
+    bytes[8] = 3;
     let mut restored: fmi3FMUState = std::ptr::null_mut();
     assert_eq!(fmu.state(StateOp::Deserialize(bytes.as_ptr(), size, &mut restored)), ERROR);
-    assert!(fmu.last().contains("format version 4"), "{}", fmu.last());
+    assert!(fmu.last().contains("format version 3"), "{}", fmu.last());
 }
 
 #[test]

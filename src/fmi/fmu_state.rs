@@ -18,7 +18,8 @@ const MAGIC: &[u8; 8] = b"STEWFMU\0";
 /// Bump when the header or the instance's snapshot changes; older states are then refused.
 /// 2: the snapshot records its interface type (Co-Simulation or Model Exchange) first.
 /// 3, 4: changes of the plant's fields, numbered here before models had their own version.
-/// 5: the model's own state version follows this one.
+/// 5: the model's own state version follows this one. States of format 4 still load, as
+/// model state version 1 (the layouts of every model then).
 pub const FORMAT_VERSION: u16 = 5;
 
 #[derive(Debug, Clone, PartialEq)]
@@ -94,10 +95,12 @@ pub fn deserialize<T: DeserializeOwned>(guid: &str, model_version: u16, bytes: &
         return Err(StateError::NotAnFmuState);
     }
     let version = r.u16()?;
-    if version != FORMAT_VERSION {
-        return Err(StateError::Version(version));
-    }
-    let found_model_version = r.u16()?;
+    let found_model_version = match version {
+        FORMAT_VERSION => r.u16()?,
+        // Format 4 had no model version; its layouts are every model's version 1.
+        4 => 1,
+        other => return Err(StateError::Version(other)),
+    };
     let guid_len = r.u16()? as usize;
     let state_guid = String::from_utf8_lossy(r.take(guid_len)?).into_owned();
     let payload_len = r.u32()? as usize;
@@ -165,5 +168,17 @@ mod tests {
         let newer_model = serialize(GUID, 8, &1.0f64).unwrap();
         assert_eq!(deserialize::<f64>(GUID, 7, &newer_model), Err(StateError::ModelVersion(8, 7)));
         assert!(StateError::ModelVersion(8, 7).to_string().contains("model state version 8"));
+        // A state of format 4 (no model version field) reads as model version 1.
+        let mut old = MAGIC.to_vec();
+        old.extend_from_slice(&4u16.to_le_bytes());
+        old.extend_from_slice(&(GUID.len() as u16).to_le_bytes());
+        old.extend_from_slice(GUID.as_bytes());
+        let payload = postcard::to_allocvec(&2.5f64).unwrap();
+        old.extend_from_slice(&(payload.len() as u32).to_le_bytes());
+        old.extend_from_slice(&payload);
+        let crc = crc32fast::hash(&old);
+        old.extend_from_slice(&crc.to_le_bytes());
+        assert_eq!(deserialize::<f64>(GUID, 1, &old), Ok(2.5));
+        assert_eq!(deserialize::<f64>(GUID, 2, &old), Err(StateError::ModelVersion(1, 2)));
     }
 }
