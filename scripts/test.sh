@@ -7,7 +7,8 @@ source scripts/setup.sh
 source scripts/install_valgrind.sh
 
 echo "test: cargo test (release: the physics tests integrate seconds of motion)"
-cargo test --release --workspace
+# The packaged-FMU tests skip on a fresh clone; here (FMUs packaged by setup.sh) they must run.
+STEWART_REQUIRE_FMUS=1 cargo test --release --workspace
 
 echo "test: modelDescription/ is current"
 cargo run --release --quiet --bin fmu-package -- --check
