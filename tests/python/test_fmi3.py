@@ -225,6 +225,11 @@ def test_fmi3_fmu_states_repeat_bit_for_bit_and_a_corrupted_one_is_refused():
     corrupted[len(corrupted) // 2] ^= 0xFF
     with pytest.raises(Exception):
         plant.fmu.deserializeFMUState(bytes(corrupted))
+    # After the fmi3Error only a restore, a reset or freeing goes on (FMI 3.0, 2.2.3).
+    with pytest.raises(Exception):
+        plant.step(200 * DT)
+    plant.fmu.setFMUState(restored)
+    plant.step(100 * DT)
     plant.free()
 
 
