@@ -262,12 +262,15 @@ def test_fmi3_model_exchange_of_the_plant_equals_its_fmi2_model_exchange_and_co_
     assert md.numberOfContinuousStates == 37 and md.numberOfEventIndicators == 0
     commands = [1.0, -0.5, 0.3, 0.8, -1.0, 0.2]
     common = dict(stop_time=1.0, output_interval=DT)
-    me3 = simulate_fmu(str(FMU3_DIR / "StewartPlatform.fmu"), fmi_type="ModelExchange", solver="CVode",
+    # fmpy's CVode integrates past the last output point and interpolates back; with a
+    # stop time defined the FMU refuses a time past it (FMI 3.0, fmi3SetTime), so the
+    # ME runs define none.
+    me3 = simulate_fmu(str(FMU3_DIR / "StewartPlatform.fmu"), fmi_type="ModelExchange", solver="CVode", set_stop_time=False,
                        relative_tolerance=1e-9, start_values={"u": np.array(commands)}, output=["length", "pA", "pB"], **common)
     cs3 = simulate_fmu(str(FMU3_DIR / "StewartPlatform.fmu"), step_size=DT, start_values={"u": np.array(commands)},
                        output=["length", "pA", "pB"], **common)
     names2 = [f"{b}[{k}]" for b in ("length", "pA", "pB") for k in range(1, 7)]
-    me2 = simulate_fmu(str(h.FMU_DIR / "StewartPlatform.fmu"), fmi_type="ModelExchange", solver="CVode",
+    me2 = simulate_fmu(str(h.FMU_DIR / "StewartPlatform.fmu"), fmi_type="ModelExchange", solver="CVode", set_stop_time=False,
                        relative_tolerance=1e-9, start_values={f"u[{k}]": x for k, x in enumerate(commands, 1)},
                        output=names2, **common)
     three = np.hstack([me3[b] for b in ("length", "pA", "pB")])
