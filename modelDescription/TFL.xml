@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{f2786d95-7af7-54bf-9e95-740840a1160b}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{b78e26da-ee6f-5b1b-a8b7-5ebfa1efe4ae}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -407,12 +407,27 @@
     </ScalarVariable>
     <ScalarVariable name="K_p" valueReference="106" description="Pose error gain of eq (19)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s2" min="0" start="14400"/>
+      <Annotations>
+        <Tool name="org.stewart-cosim.tuning">
+          <SearchRange min="40" max="200" log="true" coordinate="omega_n" factor="1" exponent="2"/>
+        </Tool>
+      </Annotations>
     </ScalarVariable>
     <ScalarVariable name="K_d" valueReference="107" description="Pose error-rate gain of eq (19)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" start="240"/>
+      <Annotations>
+        <Tool name="org.stewart-cosim.tuning">
+          <SearchRange min="40" max="200" log="true" coordinate="omega_n" factor="2" exponent="1"/>
+        </Tool>
+      </Annotations>
     </ScalarVariable>
     <ScalarVariable name="K_f" valueReference="108" description="Pressure-loop gain" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" start="250"/>
+      <Annotations>
+        <Tool name="org.stewart-cosim.tuning">
+          <SearchRange min="80" max="600" log="true"/>
+        </Tool>
+      </Annotations>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

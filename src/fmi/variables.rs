@@ -79,6 +79,23 @@ pub struct Variable {
     pub nominal: Option<f64>,
     /// For the derivative of a continuous state: the state's value reference.
     pub derivative_of: Option<u32>,
+    /// Where a tuning tool should search this tunable parameter (an annotation in the XML).
+    pub search: Option<SearchRange>,
+}
+
+/// The range a tuning search explores for a tunable parameter. Not a validity range:
+/// the FMU still accepts any value within `min`/`max`, so the model description
+/// carries it as a tool annotation on the variable, not as its min/max.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SearchRange {
+    pub min: f64,
+    pub max: f64,
+    /// Searched on a log scale.
+    pub log: bool,
+    /// Searched as a named coordinate x with this parameter = factor * x^exponent, so that
+    /// parameters sharing the coordinate move together (a loop's K_p = w^2, K_d = 2 w).
+    /// `min`/`max` are then x's range.
+    pub coordinate: Option<(&'static str, f64, i32)>,
 }
 
 impl Variable {
@@ -130,6 +147,7 @@ pub struct Spec {
     initial_depends_on: Vec<u32>,
     nominal: Option<f64>,
     derivative_of: Option<u32>,
+    search: Option<SearchRange>,
 }
 
 impl Spec {
@@ -147,6 +165,7 @@ impl Spec {
             initial_depends_on: Vec::new(),
             nominal: None,
             derivative_of: None,
+            search: None,
         }
     }
 
@@ -215,6 +234,18 @@ impl Spec {
 
     pub fn range(self, min: f64, max: f64) -> Self {
         self.min(min).max(max)
+    }
+
+    /// The range a tuning search explores (see [`SearchRange`]): `min..max`, on a log scale if `log`.
+    pub fn search(mut self, min: f64, max: f64, log: bool) -> Self {
+        self.search = Some(SearchRange { min, max, log, coordinate: None });
+        self
+    }
+
+    /// Searched through the coordinate `name` in `min..max`: this parameter = factor * name^exponent.
+    pub fn search_as(mut self, name: &'static str, factor: f64, exponent: i32, min: f64, max: f64, log: bool) -> Self {
+        self.search = Some(SearchRange { min, max, log, coordinate: Some((name, factor, exponent)) });
+        self
     }
 
     pub fn describe(mut self, description: impl Into<String>) -> Self {
@@ -316,6 +347,7 @@ impl Declarations {
             initial_depends_on: spec.initial_depends_on,
             nominal: spec.nominal,
             derivative_of: spec.derivative_of,
+            search: spec.search,
         });
         (slot, value_reference)
     }

@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use crate::fmi::variables::{Causality, Initial, Start, VarType, Variable};
 use crate::fmi::xml::{
-    causality_name, initial_name, real, units_used, variability_name, DefaultExperimentXml, LogCategories,
+    annotations, causality_name, initial_name, real, units_used, variability_name, AnnotationsXml, DefaultExperimentXml, LogCategories,
     UnitDefinitions,
 };
 use crate::fmi::Model;
@@ -126,6 +126,8 @@ struct ScalarVariable {
     initial: Option<&'static str>,
     #[serde(rename = "$value")]
     type_element: TypeElement,
+    #[serde(rename = "Annotations", skip_serializing_if = "Option::is_none")]
+    annotations: Option<AnnotationsXml>,
 }
 
 #[derive(Serialize)]
@@ -359,6 +361,7 @@ pub fn model_description<M: Model>(variables: &[Variable]) -> (String, String) {
                     variability: variability_name(v.variability),
                     initial: v.initial.map(initial_name),
                     type_element: type_element(v),
+                    annotations: annotations(v, false),
                 })
                 .collect(),
         },
