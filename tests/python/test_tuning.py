@@ -62,7 +62,7 @@ def test_each_built_in_space_is_the_one_its_fmu_declares(variant, fmi):
     assert T.space_for(variant) == space
 
 
-def test_tuning_holds_no_per_controller_list():
+def test_tuning_py_holds_no_per_controller_space_list():
     import ast
 
     tree = ast.parse(pathlib.Path(T.__file__).read_text())
@@ -72,7 +72,7 @@ def test_tuning_holds_no_per_controller_list():
     assert not hasattr(T, "SPACES")
 
 
-def test_a_search_range_annotation_is_read_from_the_description_and_wins_over_a_validity_range(tmp_path):
+def test_a_search_space_annotation_is_read_from_the_description_and_wins_over_a_validity_range(tmp_path):
     from stewart_cosim import interface_check
 
     text = (REPO / "modelDescription" / "PDFC.xml").read_text()
@@ -92,7 +92,7 @@ def test_a_search_range_annotation_is_read_from_the_description_and_wins_over_a_
     assert (ff.name, ff.low, ff.high, ff.log) == ("velocity_feedforward", 0.0, 1.0, False)
 
 
-def test_a_coordinate_sets_each_of_its_parameters():
+def test_a_space_coordinate_sets_each_of_its_parameters():
     T.space_for("TFL")
     assert T.controller_params("TFL", {"omega_n": 100.0, "K_f": 300.0}) == {"K_p": 10000.0, "K_d": 200.0,
                                                                              "K_f": 300.0}
