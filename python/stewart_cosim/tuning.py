@@ -107,7 +107,10 @@ def fmu_space(interface) -> tuple:
                 continue
             name = r.get("coordinate")
             if name:
-                factor, exponent = _float(r.get("factor")) or 1.0, int(r.get("exponent", "1"))
+                factor, exponent = _float(r.get("factor", "1")), _float(r.get("exponent", "1"))
+                if not factor or factor <= 0 or exponent not in (1, 2, 3, 4):  # not a monomial we invert
+                    continue
+                exponent = int(exponent)
                 if name in coordinates:  # a further parameter moved by the same coordinate
                     k = coordinates[name]
                     out[k] = Gain(out[k].name, out[k].low, out[k].high, out[k].default, out[k].log,
