@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="StewartLoop_TFL" guid="{2ef63605-53a3-555e-b8b9-1c2c86a58e95}" description="The closed loop Trajectory -&gt; TFL (traditional feedback linearization) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="StewartLoop_TFL" guid="{beaaf84f-9bca-5d7a-b50a-84e9cb48d2f6}" description="The closed loop Trajectory -&gt; TFL (traditional feedback linearization) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="StewartLoop_TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -454,10 +454,10 @@
       <Real unit="1/s2" min="0" start="14400"/>
     </ScalarVariable>
     <ScalarVariable name="tfl.K_d" valueReference="121" description="Pose error-rate gain of eq (19)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0" start="240"/>
+      <Real unit="1/s" min="0" start="180"/>
     </ScalarVariable>
     <ScalarVariable name="tfl.K_f" valueReference="122" description="Pressure-loop gain" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0" start="250"/>
+      <Real unit="1/s" min="0" start="200"/>
     </ScalarVariable>
     <ScalarVariable name="stewartplatform.actuation" valueReference="123" description="0: hydraulic (valves drive the legs); 1: force_cmd drives the mechanics directly, bypassing hydraulics and friction" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>

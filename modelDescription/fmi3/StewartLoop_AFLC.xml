@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="StewartLoop_AFLC" instantiationToken="{918b8aa1-18d0-5331-925d-73bc1700e95d}" description="The closed loop Trajectory -&gt; AFLC (approximate feedback linearization) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="StewartLoop_AFLC" instantiationToken="{933e5896-ce31-58a4-b2f9-6509c7c9423c}" description="The closed loop Trajectory -&gt; AFLC (approximate feedback linearization) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="StewartLoop_AFLC" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -241,7 +241,7 @@
     <Int32 name="stewartplatform.noise_seed" valueReference="172" description="Seed of the sensor noise: same seed, same noise" causality="parameter" variability="fixed" initial="exact" start="1" min="0" max="2147483647"/>
     <Float64 name="stewartplatform.tolerance" valueReference="173" description="Integrator local error tolerance, relative to 1 m, 1 m/s, xv_max, p_s (1e-6 meets 1 µm / 0.1 % on the roll test with ≈ 30× margin)" causality="parameter" variability="fixed" initial="exact" start="1e-6" unit="1" min="1e-12" max="0.01"/>
     <Float64 name="stewartplatform.macro_step" valueReference="174" description="Longest interval over which the 13-body mass matrix, Coriolis and gravity terms are held (hydraulic mode)" causality="parameter" variability="fixed" initial="exact" start="0.001" unit="s" displayUnit="ms" min="1e-5" max="0.01"/>
-    <Int32 name="stewartplatform.max_rhs_per_ms" valueReference="175" description="Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it" causality="parameter" variability="fixed" initial="exact" start="10000" min="100" max="2147483647"/>
+    <Int32 name="stewartplatform.max_rhs_per_ms" valueReference="175" description="Work budget of fmi3DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it" causality="parameter" variability="fixed" initial="exact" start="10000" min="100" max="2147483647"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="0" dependencies=""/>

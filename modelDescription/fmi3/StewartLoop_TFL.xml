@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="StewartLoop_TFL" instantiationToken="{eafc9070-c038-5d6e-985b-200bc61d8991}" description="The closed loop Trajectory -&gt; TFL (traditional feedback linearization) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="StewartLoop_TFL" instantiationToken="{aac37de1-752c-57b2-87d5-80dc7ba83db8}" description="The closed loop Trajectory -&gt; TFL (traditional feedback linearization) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="StewartLoop_TFL" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -187,8 +187,8 @@
     </Float64>
     <Float64 name="tfl.g" valueReference="119" description="Gravitational acceleration, acting along −z of L" causality="parameter" variability="fixed" initial="exact" start="9.81" unit="m/s2" min="0" max="100"/>
     <Float64 name="tfl.K_p" valueReference="120" description="Pose error gain of eq (19)" causality="parameter" variability="tunable" initial="exact" start="14400" unit="1/s2" min="0"/>
-    <Float64 name="tfl.K_d" valueReference="121" description="Pose error-rate gain of eq (19)" causality="parameter" variability="tunable" initial="exact" start="240" unit="1/s" min="0"/>
-    <Float64 name="tfl.K_f" valueReference="122" description="Pressure-loop gain" causality="parameter" variability="tunable" initial="exact" start="250" unit="1/s" min="0"/>
+    <Float64 name="tfl.K_d" valueReference="121" description="Pose error-rate gain of eq (19)" causality="parameter" variability="tunable" initial="exact" start="180" unit="1/s" min="0"/>
+    <Float64 name="tfl.K_f" valueReference="122" description="Pressure-loop gain" causality="parameter" variability="tunable" initial="exact" start="200" unit="1/s" min="0"/>
     <Int32 name="stewartplatform.actuation" valueReference="123" description="0: hydraulic (valves drive the legs); 1: force_cmd drives the mechanics directly, bypassing hydraulics and friction" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="1"/>
     <Float64 name="stewartplatform.R_u" valueReference="124" description="Upper joint radius" causality="parameter" variability="fixed" initial="exact" start="0.56" unit="m" displayUnit="mm" min="0.001" max="100"/>
     <Float64 name="stewartplatform.R_d" valueReference="125" description="Lower joint radius" causality="parameter" variability="fixed" initial="exact" start="1.2" unit="m" displayUnit="mm" min="0.001" max="100"/>
@@ -254,7 +254,7 @@
     <Int32 name="stewartplatform.noise_seed" valueReference="183" description="Seed of the sensor noise: same seed, same noise" causality="parameter" variability="fixed" initial="exact" start="1" min="0" max="2147483647"/>
     <Float64 name="stewartplatform.tolerance" valueReference="184" description="Integrator local error tolerance, relative to 1 m, 1 m/s, xv_max, p_s (1e-6 meets 1 µm / 0.1 % on the roll test with ≈ 30× margin)" causality="parameter" variability="fixed" initial="exact" start="1e-6" unit="1" min="1e-12" max="0.01"/>
     <Float64 name="stewartplatform.macro_step" valueReference="185" description="Longest interval over which the 13-body mass matrix, Coriolis and gravity terms are held (hydraulic mode)" causality="parameter" variability="fixed" initial="exact" start="0.001" unit="s" displayUnit="ms" min="1e-5" max="0.01"/>
-    <Int32 name="stewartplatform.max_rhs_per_ms" valueReference="186" description="Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it" causality="parameter" variability="fixed" initial="exact" start="10000" min="100" max="2147483647"/>
+    <Int32 name="stewartplatform.max_rhs_per_ms" valueReference="186" description="Work budget of fmi3DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it" causality="parameter" variability="fixed" initial="exact" start="10000" min="100" max="2147483647"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="0" dependencies=""/>
