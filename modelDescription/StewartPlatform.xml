@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="StewartPlatform" guid="{25379af8-2796-5699-8ab9-06da8db37f08}" description="Hydraulic 6-DOF Stewart platform: 13-body mechanics and six valve-controlled unsymmetrical cylinders" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="StewartPlatform" guid="{023835bf-8ccf-5032-8fc4-3b643af797c0}" description="Hydraulic 6-DOF Stewart platform: 13-body mechanics and six valve-controlled unsymmetrical cylinders" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="StewartPlatform" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="StewartPlatform" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -482,283 +482,287 @@
     <ScalarVariable name="max_rhs_per_ms" valueReference="129" description="Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it" causality="parameter" variability="fixed" initial="exact">
       <Integer min="100" max="2147483647" start="10000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.position[1]" valueReference="130" description="Continuous state: platform position x (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="integrator" valueReference="130" description="0: adaptive (error-controlled, fastest on average, cost varies with the motion); 1: fixed, the real-time mode (ROS34PW2 at fixed steps h_fixed, no rejection: 4 right-hand sides per step whatever the motion; tolerance and max_rhs_per_ms then do not apply; accuracy in docs/PERFORMANCE.md)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_fixed" valueReference="131" description="Step of the real-time mode (integrator = 1), default 0.5 ms (8 right-hand sides per ms); each macro_step is split into ceil(macro_step / h_fixed) equal steps, so steps longer than macro_step or the communication step are shortened to them" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="ms" min="1e-5" max="0.01" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="state.position[1]" valueReference="132" description="Continuous state: platform position x (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm" nominal="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.position[2]" valueReference="131" description="Continuous state: platform position y (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.position[2]" valueReference="133" description="Continuous state: platform position y (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm" nominal="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.position[3]" valueReference="132" description="Continuous state: platform position z (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.position[3]" valueReference="134" description="Continuous state: platform position z (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm" nominal="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.quaternion[1]" valueReference="133" description="Continuous state: platform quaternion w (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.quaternion[1]" valueReference="135" description="Continuous state: platform quaternion w (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="1" nominal="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.quaternion[2]" valueReference="134" description="Continuous state: platform quaternion i (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.quaternion[2]" valueReference="136" description="Continuous state: platform quaternion i (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="1" nominal="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.quaternion[3]" valueReference="135" description="Continuous state: platform quaternion j (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.quaternion[3]" valueReference="137" description="Continuous state: platform quaternion j (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="1" nominal="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.quaternion[4]" valueReference="136" description="Continuous state: platform quaternion k (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.quaternion[4]" valueReference="138" description="Continuous state: platform quaternion k (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="1" nominal="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.velocity[1]" valueReference="137" description="Continuous state: platform velocity x (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.velocity[1]" valueReference="139" description="Continuous state: platform velocity x (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s" nominal="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.velocity[2]" valueReference="138" description="Continuous state: platform velocity y (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.velocity[2]" valueReference="140" description="Continuous state: platform velocity y (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s" nominal="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.velocity[3]" valueReference="139" description="Continuous state: platform velocity z (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.velocity[3]" valueReference="141" description="Continuous state: platform velocity z (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s" nominal="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.omega[1]" valueReference="140" description="Continuous state: platform angular velocity x (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.omega[1]" valueReference="142" description="Continuous state: platform angular velocity x (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s" nominal="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.omega[2]" valueReference="141" description="Continuous state: platform angular velocity y (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.omega[2]" valueReference="143" description="Continuous state: platform angular velocity y (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s" nominal="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.omega[3]" valueReference="142" description="Continuous state: platform angular velocity z (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.omega[3]" valueReference="144" description="Continuous state: platform angular velocity z (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s" nominal="1"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[1].x_v" valueReference="143" description="Continuous state: leg 1 spool position x_v (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[1].x_v" valueReference="145" description="Continuous state: leg 1 spool position x_v (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[1].v_v" valueReference="144" description="Continuous state: leg 1 spool velocity (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[1].v_v" valueReference="146" description="Continuous state: leg 1 spool velocity (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s" nominal="0.5026548245743669"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[1].pA" valueReference="145" description="Continuous state: leg 1 pressure pA (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[1].pA" valueReference="147" description="Continuous state: leg 1 pressure pA (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar" nominal="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[1].pB" valueReference="146" description="Continuous state: leg 1 pressure pB (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[1].pB" valueReference="148" description="Continuous state: leg 1 pressure pB (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar" nominal="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[2].x_v" valueReference="147" description="Continuous state: leg 2 spool position x_v (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[2].x_v" valueReference="149" description="Continuous state: leg 2 spool position x_v (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[2].v_v" valueReference="148" description="Continuous state: leg 2 spool velocity (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[2].v_v" valueReference="150" description="Continuous state: leg 2 spool velocity (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s" nominal="0.5026548245743669"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[2].pA" valueReference="149" description="Continuous state: leg 2 pressure pA (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[2].pA" valueReference="151" description="Continuous state: leg 2 pressure pA (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar" nominal="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[2].pB" valueReference="150" description="Continuous state: leg 2 pressure pB (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[2].pB" valueReference="152" description="Continuous state: leg 2 pressure pB (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar" nominal="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[3].x_v" valueReference="151" description="Continuous state: leg 3 spool position x_v (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[3].x_v" valueReference="153" description="Continuous state: leg 3 spool position x_v (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[3].v_v" valueReference="152" description="Continuous state: leg 3 spool velocity (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[3].v_v" valueReference="154" description="Continuous state: leg 3 spool velocity (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s" nominal="0.5026548245743669"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[3].pA" valueReference="153" description="Continuous state: leg 3 pressure pA (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[3].pA" valueReference="155" description="Continuous state: leg 3 pressure pA (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar" nominal="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[3].pB" valueReference="154" description="Continuous state: leg 3 pressure pB (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[3].pB" valueReference="156" description="Continuous state: leg 3 pressure pB (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar" nominal="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[4].x_v" valueReference="155" description="Continuous state: leg 4 spool position x_v (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[4].x_v" valueReference="157" description="Continuous state: leg 4 spool position x_v (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[4].v_v" valueReference="156" description="Continuous state: leg 4 spool velocity (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[4].v_v" valueReference="158" description="Continuous state: leg 4 spool velocity (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s" nominal="0.5026548245743669"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[4].pA" valueReference="157" description="Continuous state: leg 4 pressure pA (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[4].pA" valueReference="159" description="Continuous state: leg 4 pressure pA (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar" nominal="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[4].pB" valueReference="158" description="Continuous state: leg 4 pressure pB (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[4].pB" valueReference="160" description="Continuous state: leg 4 pressure pB (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar" nominal="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[5].x_v" valueReference="159" description="Continuous state: leg 5 spool position x_v (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[5].x_v" valueReference="161" description="Continuous state: leg 5 spool position x_v (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[5].v_v" valueReference="160" description="Continuous state: leg 5 spool velocity (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[5].v_v" valueReference="162" description="Continuous state: leg 5 spool velocity (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s" nominal="0.5026548245743669"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[5].pA" valueReference="161" description="Continuous state: leg 5 pressure pA (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[5].pA" valueReference="163" description="Continuous state: leg 5 pressure pA (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar" nominal="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[5].pB" valueReference="162" description="Continuous state: leg 5 pressure pB (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[5].pB" valueReference="164" description="Continuous state: leg 5 pressure pB (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar" nominal="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[6].x_v" valueReference="163" description="Continuous state: leg 6 spool position x_v (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[6].x_v" valueReference="165" description="Continuous state: leg 6 spool position x_v (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm" nominal="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[6].v_v" valueReference="164" description="Continuous state: leg 6 spool velocity (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[6].v_v" valueReference="166" description="Continuous state: leg 6 spool velocity (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s" nominal="0.5026548245743669"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[6].pA" valueReference="165" description="Continuous state: leg 6 pressure pA (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[6].pA" valueReference="167" description="Continuous state: leg 6 pressure pA (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar" nominal="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="state.leg[6].pB" valueReference="166" description="Continuous state: leg 6 pressure pB (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="state.leg[6].pB" valueReference="168" description="Continuous state: leg 6 pressure pB (Model Exchange; in CS the state after the last step)" causality="local" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="bar" nominal="7300000"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.position[1])" valueReference="167" description="Time derivative of platform position x (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="131"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.position[2])" valueReference="168" description="Time derivative of platform position y (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="132"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.position[3])" valueReference="169" description="Time derivative of platform position z (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.position[1])" valueReference="169" description="Time derivative of platform position x (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="mm/s" derivative="133"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.quaternion[1])" valueReference="170" description="Time derivative of platform quaternion w (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1/s" derivative="134"/>
+    <ScalarVariable name="der(state.position[2])" valueReference="170" description="Time derivative of platform position y (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="134"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.quaternion[2])" valueReference="171" description="Time derivative of platform quaternion i (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="1/s" derivative="135"/>
+    <ScalarVariable name="der(state.position[3])" valueReference="171" description="Time derivative of platform position z (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="135"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.quaternion[3])" valueReference="172" description="Time derivative of platform quaternion j (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.quaternion[1])" valueReference="172" description="Time derivative of platform quaternion w (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
       <Real unit="1/s" derivative="136"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.quaternion[4])" valueReference="173" description="Time derivative of platform quaternion k (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.quaternion[2])" valueReference="173" description="Time derivative of platform quaternion i (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
       <Real unit="1/s" derivative="137"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.velocity[1])" valueReference="174" description="Time derivative of platform velocity x (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="138"/>
+    <ScalarVariable name="der(state.quaternion[3])" valueReference="174" description="Time derivative of platform quaternion j (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="138"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.velocity[2])" valueReference="175" description="Time derivative of platform velocity y (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="139"/>
+    <ScalarVariable name="der(state.quaternion[4])" valueReference="175" description="Time derivative of platform quaternion k (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="139"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.velocity[3])" valueReference="176" description="Time derivative of platform velocity z (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.velocity[1])" valueReference="176" description="Time derivative of platform velocity x (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="140"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.omega[1])" valueReference="177" description="Time derivative of platform angular velocity x (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" displayUnit="deg/s2" derivative="141"/>
+    <ScalarVariable name="der(state.velocity[2])" valueReference="177" description="Time derivative of platform velocity y (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="141"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.omega[2])" valueReference="178" description="Time derivative of platform angular velocity y (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" displayUnit="deg/s2" derivative="142"/>
+    <ScalarVariable name="der(state.velocity[3])" valueReference="178" description="Time derivative of platform velocity z (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="142"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.omega[3])" valueReference="179" description="Time derivative of platform angular velocity z (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.omega[1])" valueReference="179" description="Time derivative of platform angular velocity x (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/s2" derivative="143"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[1].x_v)" valueReference="180" description="Time derivative of leg 1 spool position x_v (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="144"/>
+    <ScalarVariable name="der(state.omega[2])" valueReference="180" description="Time derivative of platform angular velocity y (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="144"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[1].v_v)" valueReference="181" description="Time derivative of leg 1 spool velocity (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="145"/>
+    <ScalarVariable name="der(state.omega[3])" valueReference="181" description="Time derivative of platform angular velocity z (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2" derivative="145"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[1].pA)" valueReference="182" description="Time derivative of leg 1 pressure pA (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" derivative="146"/>
+    <ScalarVariable name="der(state.leg[1].x_v)" valueReference="182" description="Time derivative of leg 1 spool position x_v (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="146"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[1].pB)" valueReference="183" description="Time derivative of leg 1 pressure pB (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" derivative="147"/>
+    <ScalarVariable name="der(state.leg[1].v_v)" valueReference="183" description="Time derivative of leg 1 spool velocity (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="147"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[2].x_v)" valueReference="184" description="Time derivative of leg 2 spool position x_v (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="148"/>
+    <ScalarVariable name="der(state.leg[1].pA)" valueReference="184" description="Time derivative of leg 1 pressure pA (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="148"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[2].v_v)" valueReference="185" description="Time derivative of leg 2 spool velocity (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="149"/>
+    <ScalarVariable name="der(state.leg[1].pB)" valueReference="185" description="Time derivative of leg 1 pressure pB (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="149"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[2].pA)" valueReference="186" description="Time derivative of leg 2 pressure pA (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" derivative="150"/>
+    <ScalarVariable name="der(state.leg[2].x_v)" valueReference="186" description="Time derivative of leg 2 spool position x_v (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="150"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[2].pB)" valueReference="187" description="Time derivative of leg 2 pressure pB (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" derivative="151"/>
+    <ScalarVariable name="der(state.leg[2].v_v)" valueReference="187" description="Time derivative of leg 2 spool velocity (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="151"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[3].x_v)" valueReference="188" description="Time derivative of leg 3 spool position x_v (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="152"/>
+    <ScalarVariable name="der(state.leg[2].pA)" valueReference="188" description="Time derivative of leg 2 pressure pA (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="152"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[3].v_v)" valueReference="189" description="Time derivative of leg 3 spool velocity (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="153"/>
+    <ScalarVariable name="der(state.leg[2].pB)" valueReference="189" description="Time derivative of leg 2 pressure pB (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="153"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[3].pA)" valueReference="190" description="Time derivative of leg 3 pressure pA (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" derivative="154"/>
+    <ScalarVariable name="der(state.leg[3].x_v)" valueReference="190" description="Time derivative of leg 3 spool position x_v (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="154"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[3].pB)" valueReference="191" description="Time derivative of leg 3 pressure pB (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" derivative="155"/>
+    <ScalarVariable name="der(state.leg[3].v_v)" valueReference="191" description="Time derivative of leg 3 spool velocity (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="155"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[4].x_v)" valueReference="192" description="Time derivative of leg 4 spool position x_v (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="156"/>
+    <ScalarVariable name="der(state.leg[3].pA)" valueReference="192" description="Time derivative of leg 3 pressure pA (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="156"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[4].v_v)" valueReference="193" description="Time derivative of leg 4 spool velocity (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="157"/>
+    <ScalarVariable name="der(state.leg[3].pB)" valueReference="193" description="Time derivative of leg 3 pressure pB (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="157"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[4].pA)" valueReference="194" description="Time derivative of leg 4 pressure pA (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" derivative="158"/>
+    <ScalarVariable name="der(state.leg[4].x_v)" valueReference="194" description="Time derivative of leg 4 spool position x_v (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="158"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[4].pB)" valueReference="195" description="Time derivative of leg 4 pressure pB (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" derivative="159"/>
+    <ScalarVariable name="der(state.leg[4].v_v)" valueReference="195" description="Time derivative of leg 4 spool velocity (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="159"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[5].x_v)" valueReference="196" description="Time derivative of leg 5 spool position x_v (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="160"/>
+    <ScalarVariable name="der(state.leg[4].pA)" valueReference="196" description="Time derivative of leg 4 pressure pA (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="160"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[5].v_v)" valueReference="197" description="Time derivative of leg 5 spool velocity (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="161"/>
+    <ScalarVariable name="der(state.leg[4].pB)" valueReference="197" description="Time derivative of leg 4 pressure pB (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="161"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[5].pA)" valueReference="198" description="Time derivative of leg 5 pressure pA (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" derivative="162"/>
+    <ScalarVariable name="der(state.leg[5].x_v)" valueReference="198" description="Time derivative of leg 5 spool position x_v (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="162"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[5].pB)" valueReference="199" description="Time derivative of leg 5 pressure pB (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" derivative="163"/>
+    <ScalarVariable name="der(state.leg[5].v_v)" valueReference="199" description="Time derivative of leg 5 spool velocity (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="163"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[6].x_v)" valueReference="200" description="Time derivative of leg 6 spool position x_v (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="mm/s" derivative="164"/>
+    <ScalarVariable name="der(state.leg[5].pA)" valueReference="200" description="Time derivative of leg 5 pressure pA (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="164"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[6].v_v)" valueReference="201" description="Time derivative of leg 6 spool velocity (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="165"/>
+    <ScalarVariable name="der(state.leg[5].pB)" valueReference="201" description="Time derivative of leg 5 pressure pB (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="165"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[6].pA)" valueReference="202" description="Time derivative of leg 6 pressure pA (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" derivative="166"/>
+    <ScalarVariable name="der(state.leg[6].x_v)" valueReference="202" description="Time derivative of leg 6 spool position x_v (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="mm/s" derivative="166"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.leg[6].pB)" valueReference="203" description="Time derivative of leg 6 pressure pB (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
-      <Real unit="Pa/s" derivative="167"/>
+    <ScalarVariable name="der(state.leg[6].v_v)" valueReference="203" description="Time derivative of leg 6 spool velocity (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="167"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.leg[6].pA)" valueReference="204" description="Time derivative of leg 6 pressure pA (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="168"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.leg[6].pB)" valueReference="205" description="Time derivative of leg 6 pressure pB (in CS: the integrator's last stage)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="169"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="19" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="20" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="21" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="22" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="23" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="24" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="25" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="26" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="27" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="28" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="29" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="30" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="31" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="32" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="33" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="34" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="35" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="36" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="37" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="38" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="39" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="40" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="41" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="42" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="43" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="44" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="45" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="46" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="47" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="48" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="49" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="50" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="51" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="52" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="53" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="54" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="55" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="56" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="57" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="58" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="59" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="60" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="61" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="62" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="63" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="64" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="65" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
-      <Unknown index="66" dependencies="131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167"/>
+      <Unknown index="19" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="20" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="21" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="22" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="23" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="24" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="25" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="26" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="27" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="28" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="29" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="30" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="31" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="32" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="33" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="34" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="35" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="36" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="37" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="38" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="39" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="40" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="41" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="42" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="43" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="44" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="45" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="46" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="47" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="48" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="49" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="50" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="51" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="52" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="53" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="54" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="55" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="56" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="57" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="58" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="59" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="60" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="61" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="62" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="63" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="64" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="65" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
+      <Unknown index="66" dependencies="133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="168"/>
-      <Unknown index="169"/>
       <Unknown index="170"/>
       <Unknown index="171"/>
       <Unknown index="172"/>
@@ -794,130 +798,132 @@
       <Unknown index="202"/>
       <Unknown index="203"/>
       <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="19" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="20" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="21" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="22" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="23" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="24" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="25" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="26" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="27" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="28" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="29" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="30" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="31" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="32" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="33" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="34" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="35" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="36" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="37" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="38" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="39" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="40" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="41" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="42" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="43" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="44" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="45" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="46" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="47" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="48" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="49" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="50" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="51" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="52" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="53" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="54" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="55" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="56" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="57" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="58" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="59" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="60" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="61" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="62" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="63" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="64" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="65" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="66" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="131" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="132" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="133" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="134" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="135" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="136" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="137" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="138" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="139" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="140" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="141" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="142" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="143" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="144" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="145" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="146" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="147" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="148" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="149" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="150" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="151" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="152" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="153" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="154" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="155" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="156" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="157" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="158" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="159" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="160" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="161" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="162" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="163" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="164" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="165" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="166" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="167" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="169" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="171" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="175" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="177" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="179" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="181" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="183" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="185" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="187" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="188" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="189" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="190" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="191" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="192" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="193" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="195" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="196" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="197" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="198" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="199" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="200" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="201" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="202" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="203" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
-      <Unknown index="204" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="19" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="20" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="21" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="22" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="23" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="24" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="25" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="26" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="27" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="28" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="29" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="30" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="31" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="32" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="33" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="34" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="35" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="36" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="37" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="38" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="39" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="40" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="41" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="42" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="43" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="44" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="45" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="46" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="47" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="48" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="49" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="50" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="51" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="52" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="53" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="54" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="55" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="56" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="57" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="58" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="59" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="60" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="61" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="62" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="63" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="64" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="65" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="66" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="133" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="134" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="135" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="136" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="137" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="138" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="139" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="140" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="141" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="142" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="143" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="144" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="145" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="146" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="147" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="148" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="149" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="150" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="151" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="152" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="153" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="154" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="155" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="156" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="157" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="158" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="159" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="160" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="161" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="162" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="163" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="164" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="165" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="166" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="167" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="168" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="169" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="171" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="175" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="177" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="179" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="181" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="183" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="185" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="187" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="188" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="189" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="190" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="191" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="192" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="193" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="195" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="196" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="197" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="198" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="199" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="200" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="201" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="202" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="203" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="204" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="205" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
+      <Unknown index="206" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

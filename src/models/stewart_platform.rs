@@ -41,6 +41,8 @@ pub struct Io {
     tolerance: RealVar,
     macro_step: RealVar,
     max_rhs_per_ms: IntegerVar,
+    integrator: IntegerVar,
+    h_fixed: RealVar,
     /// The 37 states and their derivatives (Model Exchange; read-only in CS).
     continuous: ContinuousStates,
 }
@@ -364,7 +366,10 @@ F = force_cmd + F_stop(x, ẋ)                           (actuation = 1)</pre>
 Stribeck friction, cushioned end stops, cavitation barrier (the bulk modulus falls to 0 at p_cav) and port relief
 valves (above p_s + relief_margin). Integrated inside each communication step by an error-controlled
 Dormand–Prince 5(4) with the 13-body terms refreshed every <code>macro_step</code>
-(any communication step works). Starts at rest at <code>pose_start</code> with chamber
+(any communication step works). Real-time mode: <code>integrator = 1</code> integrates with
+the L-stable Rosenbrock-W method ROS34PW2 at fixed steps <code>h_fixed</code> (default 0.5 ms),
+a constant cost per step (4 right-hand sides) and no rejection, for hardware-in-the-loop
+rigs; it costs accuracy at friction reversals (docs/PERFORMANCE.md). Starts at rest at <code>pose_start</code> with chamber
 pressures that hold it there. Outputs length, pA, pB are sensor values (seeded Gaussian
 noise if its standard deviation is set).</p>"#,
     };
@@ -449,6 +454,14 @@ noise if its standard deviation is set).</p>"#,
                 "max_rhs_per_ms",
                 Spec::parameter(integrator::DEFAULT_MAX_RHS_PER_MS as f64).range(100.0, i32::MAX as f64).describe("Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it"),
             ),
+            integrator: d.integer(
+                "integrator",
+                Spec::parameter(0.0).range(0.0, 1.0).describe("0: adaptive (error-controlled, fastest on average, cost varies with the motion); 1: fixed, the real-time mode (ROS34PW2 at fixed steps h_fixed, no rejection: 4 right-hand sides per step whatever the motion; tolerance and max_rhs_per_ms then do not apply; accuracy in docs/PERFORMANCE.md)"),
+            ),
+            h_fixed: d.real(
+                "h_fixed",
+                p(integrator::DEFAULT_FIXED_STEP, S, 1e-5, 1e-2, "Step of the real-time mode (integrator = 1), default 0.5 ms (8 right-hand sides per ms); each macro_step is split into ceil(macro_step / h_fixed) equal steps, so steps longer than macro_step or the communication step are shortened to them"),
+            ),
             // Last, so that every variable before keeps its value reference.
             continuous: declare_continuous_states(d, &at_init, &[u, force_cmd, wrench_ext]),
         }
@@ -477,10 +490,16 @@ noise if its standard deviation is set).</p>"#,
             .holding_state(&start, &wrench)
             .map_err(|e| ModelError::error(format!("pose_start cannot be held: {e}")))?;
         let seed = values.integer(io.noise_seed) as u64;
+        let fixed_step = match values.integer(io.integrator) {
+            0 => None,
+            1 => Some(v(io.h_fixed)),
+            other => return Err(parameter_error("integrator", other.into(), "it must be 0 (adaptive) or 1 (fixed, real-time)")),
+        };
         let settings = Settings {
             tolerance: v(io.tolerance),
             macro_step: v(io.macro_step),
             max_rhs_per_ms: values.integer(io.max_rhs_per_ms) as u64,
+            fixed_step,
             ..Settings::default()
         };
         let mut model = StewartPlatform {

@@ -89,17 +89,54 @@ impl LegModel {
             let sign = lane_math::tanh(vi * f.inv_v_eps);
             let level = f.f_c + stribeck_amplitude * decay;
             let friction = level * (1.0 - sign * sign) * f.inv_v_eps - 2.0 * stribeck_amplitude * decay * r * f.inv_v_s * sign + f.b;
-            // d/dẋ of −Cylinder::stop_force, where the cushion pushes.
-            let below = xi < 0.0;
-            let depth = select(below, -xi, xi - c.stroke);
-            let rate = select(below, -vi, vi);
-            let fade = min(depth * inv_depth, 1.0);
-            let pushing = (depth > 0.0) & (c.k_stop * depth + c.c_stop * rate * fade > 0.0);
-            let cushion = select(pushing, c.c_stop * fade, 0.0);
-            damping[i] = max(friction, 0.0) + cushion;
+            damping[i] = max(friction, 0.0) + cushion_slopes(c, inv_depth, xi, vi).1;
         }
         damping
     }
+
+    /// The end-stop cushions' `(k_i, d_i) = (−∂F_stop/∂x, −∂F_stop/∂ẋ)` (N/m, N·s/m) at
+    /// piston positions `x` and velocities `x_dot` (zero outside contact; the slope of the
+    /// damping's fade-in left out).
+    #[inline(always)]
+    pub fn stop_slopes(&self, x: &Lanes, x_dot: &Lanes) -> (Lanes, Lanes) {
+        let c = &self.cylinder;
+        let inv_depth = 1.0 / c.stop_damping_depth;
+        let (mut stiffness, mut damping) = ([0.0; LANES], [0.0; LANES]);
+        for i in 0..LANES {
+            (stiffness[i], damping[i]) = cushion_slopes(c, inv_depth, x[i], x_dot[i]);
+        }
+        (stiffness, damping)
+    }
+
+    /// `E_eff/V` of each chamber (Pa/m³): the pressure rise per unit of volume pressed
+    /// into it, `∂ṗ_A/∂ẋ = −A1 E_eff/V_A`, `∂ṗ_B/∂ẋ = A2 E_eff/V_B` (the couplings of the
+    /// oil columns to the mechanics; the same floors and cavitation fade as the model).
+    #[inline(always)]
+    pub fn chamber_stiffness(&self, s: &LegLanes, x: &Lanes) -> (Lanes, Lanes) {
+        let c = &self.cylinder;
+        let inv_band = 1.0 / c.cavitation_band;
+        let modulus = |p: f64| {
+            let xi = (p - c.p_cav) * inv_band;
+            select(xi >= 1.0, c.bulk_modulus, select(xi > 0.0, c.bulk_modulus * xi * (2.0 - xi), 0.0))
+        };
+        let (mut a, mut b) = ([0.0; LANES], [0.0; LANES]);
+        for i in 0..LANES {
+            a[i] = modulus(s.p_a[i]) / max(c.v_0a + c.a1 * x[i], 0.1 * c.v_0a);
+            b[i] = modulus(s.p_b[i]) / max(c.v_0b + c.a2 * (c.stroke - x[i]), 0.1 * c.v_0b);
+        }
+        (a, b)
+    }
+}
+
+/// `(−∂F_stop/∂x, −∂F_stop/∂ẋ)` of one leg's cushion, where it pushes.
+#[inline(always)]
+fn cushion_slopes(c: &super::Cylinder, inv_depth: f64, xi: f64, vi: f64) -> (f64, f64) {
+    let below = xi < 0.0;
+    let depth = select(below, -xi, xi - c.stroke);
+    let rate = select(below, -vi, vi);
+    let fade = min(depth * inv_depth, 1.0);
+    let pushing = (depth > 0.0) & (c.k_stop * depth + c.c_stop * rate * fade > 0.0);
+    (select(pushing, c.k_stop, 0.0), select(pushing, c.c_stop * fade, 0.0))
 }
 
 #[cfg(test)]

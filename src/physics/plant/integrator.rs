@@ -193,7 +193,10 @@ use multiversion::multiversion;
 #[cfg(test)]
 mod tests;
 
+mod fixed;
 mod rosenbrock;
+
+pub use fixed::DEFAULT_FIXED_STEP;
 
 /// Integrator settings.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -230,6 +233,11 @@ pub struct Settings {
     /// pressed into its end stop; see [`STIFF_MACRO_STEPS`]): ROS34PW2, whose steps there
     /// are set by accuracy. `None`: the stiff explicit pair takes those stretches too.
     pub implicit_method: Option<Method>,
+    /// The real-time mode: `Some(h)` integrates with ROS34PW2 at fixed sub-steps of at
+    /// most `h` (s) and no error control, a cost independent of the motion (submodule
+    /// `fixed`); `tolerance`, `min_step`, `max_rhs_per_ms` and the methods above then do
+    /// not apply. `None`: the error-controlled methods above.
+    pub fixed_step: Option<f64>,
 }
 
 impl Settings {
@@ -253,6 +261,7 @@ impl Default for Settings {
             stiff_method: Some(Method::Bs3),
             implicit_method: Some(Method::Ros34pw2),
             force_method: Method::Bs3,
+            fixed_step: None,
         }
     }
 }
@@ -726,6 +735,9 @@ pub fn advance_baseline(
     settings: &Settings,
     stepper: &mut Stepper,
 ) -> Result<(), PlantError> {
+    if let Some(h_fixed) = settings.fixed_step {
+        return fixed::advance(plant, y, inputs, duration, settings, h_fixed, stepper);
+    }
     let n = macro_steps(duration, settings.macro_step);
     let big_h = duration / n as f64;
     // The error norm multiplies by 1/(tolerance · scale) (a division per component

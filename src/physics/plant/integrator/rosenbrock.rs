@@ -31,7 +31,7 @@ use crate::physics::mechanics::LegJacobian;
 /// A Rosenbrock-W method of four stages, in the (α, γ) form above.
 pub(super) struct WTableau {
     /// The diagonal `γ_ii` (all equal).
-    gamma: f64,
+    pub(super) gamma: f64,
     /// `α_ij`, `j < i` (row 0 empty).
     alpha: [[f64; 3]; 4],
     /// `γ_ij`, `j < i`.
