@@ -19,6 +19,7 @@ done
 [ ${#scenarios[@]} -gt 0 ] || scenarios=(k100 k100slam k400 k400slam drift forces sines slam force)
 work=target/latency
 mkdir -p "$work"
+cargo build --release --quiet --workspace
 cargo run --release --quiet --bin fmu-package >/dev/null
 rm -rf "$work/StewartPlatform" && mkdir -p "$work/StewartPlatform"
 python3 -m zipfile -e target/fmu/StewartPlatform.fmu "$work/StewartPlatform"

@@ -8,7 +8,7 @@
  *                      l_ref = l_home + 6 mm sin(2 pi f_i t + i), f_i = 0.7 + 0.32 i Hz
  *                      (0.7 ... 2.3 Hz), plus +-4 mm square steps every 2.5 s;
  *   k100slam, k400slam the same, and the valves at +10 V (legs 1, 3, 5) / -10 V (2, 4, 6)
- *                      for 1 s in every 20 s (from t = 10 s);
+ *                      for 1 s in every 20 s (from t = 2 s);
  *   drift              open loop, u_i = 0.3 V sin(2 pi (2 + 0.6 i) t + i): the legs drift
  *                      into their extended stops;
  *   forces             force mode, holding forces + 300 N sin(2 pi (2 + 0.6 i) t + i);
@@ -208,7 +208,7 @@ int main(int argc, char **argv) {
                     double ref = home[i] + 6e-3 * sin(2 * M_PI * (0.7 + 0.32 * i) * t + i) + square;
                     double u = gain * (ref - l[i]);
                     cmd[i] = u > 10 ? 10 : u < -10 ? -10 : u;
-                    if (slams && fmod(t, 20.0) >= 10.0 && fmod(t, 20.0) < 11.0) cmd[i] = i % 2 == 0 ? 10.0 : -10.0;
+                    if (slams && fmod(t, 20.0) >= 2.0 && fmod(t, 20.0) < 3.0) cmd[i] = i % 2 == 0 ? 10.0 : -10.0;
                 } else if (!strcmp(scenario, "drift")) {
                     cmd[i] = 0.3 * sin(w);
                 } else if (!strcmp(scenario, "forces")) {
