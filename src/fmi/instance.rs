@@ -799,7 +799,7 @@ impl<M: Model> Instance<M> {
         }
         if let Some(stop) = self.state.stop_time {
             if time > stop + time_tolerance(stop) {
-                return self.reject(Op::SetTime, format!("time {time} is past the stop time {stop}; nothing was set"));
+                return self.reject(Op::SetTime, format!("time {time} is past the stop time {stop}; nothing was set (a solver that steps past the end and interpolates back needs the stop time left undefined)"));
             }
         }
         let event = self.state.last_successful_time;

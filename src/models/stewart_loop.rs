@@ -410,7 +410,7 @@ pub type LoopTfl = StewartLoop<TflLaw>;
 mod tests {
     use super::*;
     use crate::fmi::logging::NoSink;
-    use crate::fmi2::Definition;
+    use crate::fmi::Definition;
 
     fn log() -> Logger {
         Logger::new(Box::new(NoSink), false)
@@ -424,12 +424,12 @@ mod tests {
     /// under its model's prefix, with its unit and range, and the loop's outputs.
     #[test]
     fn the_loop_exposes_every_parameter_of_its_models_and_the_loop_signals() {
-        let def = Definition::<LoopAflc>::new();
+        let def = Definition::<LoopAflc>::table();
         let names: Vec<&str> = def.variables.iter().map(|v| v.name.as_str()).collect();
         let parts: [(&str, Vec<Variable>); 3] = [
-            ("trajectory", Definition::<Trajectory>::new().variables),
-            ("aflc", Definition::<crate::models::Aflc>::new().variables),
-            ("stewartplatform", Definition::<StewartPlatform>::new().variables),
+            ("trajectory", Definition::<Trajectory>::table().variables),
+            ("aflc", Definition::<crate::models::Aflc>::table().variables),
+            ("stewartplatform", Definition::<StewartPlatform>::table().variables),
         ];
         let mut expected = 0;
         for (prefix, variables) in &parts {
@@ -458,7 +458,7 @@ mod tests {
 
     #[test]
     fn a_communication_step_off_the_inner_grid_is_refused_and_a_tunable_acts_from_the_next_step() {
-        let def = Definition::<LoopAflc>::new();
+        let def = Definition::<LoopAflc>::table();
         let log = log();
         let mut values = Values::from_start(&def.variables);
         let mut model = LoopAflc::initialize(&def.io, &mut values, 0.0, &log).unwrap();
@@ -479,7 +479,7 @@ mod tests {
 
     #[test]
     fn a_value_outside_the_receivers_range_is_refused_with_its_name() {
-        let def = Definition::<LoopAflc>::new();
+        let def = Definition::<LoopAflc>::table();
         let log = log();
         let mut values = Values::from_start(&def.variables);
         let mut model = LoopAflc::initialize(&def.io, &mut values, 0.0, &log).unwrap();
