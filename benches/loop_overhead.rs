@@ -16,7 +16,7 @@ use std::hint::black_box;
 use criterion::Criterion;
 use stewart::fmi::logging::NoSink;
 use stewart::fmi::{Logger, Model, RealArray, Values, Variable};
-use stewart::fmi2::Definition;
+use stewart::fmi::Definition;
 use stewart::models::{Aflc, LoopAflc, LoopPdfc, LoopTfl, Pdfc, StewartPlatform, Tfl, Trajectory};
 
 const STOP: f64 = 3.0;
@@ -39,7 +39,7 @@ fn log() -> Logger {
 
 /// The loop model, initialized at t = 0 with its defaults (the paper's heave test).
 fn loop_model<M: Model>() -> (Definition<M>, M, Values) {
-    let def = Definition::<M>::new();
+    let def = Definition::<M>::table();
     let mut values = Values::from_start(&def.variables);
     let model = M::initialize(&def.io, &mut values, 0.0, &log()).unwrap();
     (def, model, values)
@@ -59,7 +59,7 @@ struct ByHand<C: Model> {
 }
 
 fn initialized<M: Model>(set: &[(&str, f64)]) -> (Definition<M>, M, Values) {
-    let def = Definition::<M>::new();
+    let def = Definition::<M>::table();
     let mut values = Values::from_start(&def.variables);
     for &(name, x) in set {
         real(&def.variables, &mut values, name, x);

@@ -34,14 +34,15 @@ use std::sync::LazyLock;
 use nalgebra::Vector6;
 use stewart::fmi::logging::NoSink;
 use stewart::fmi::{Logger, Status};
-use stewart::fmi2::instance::Instance;
-use stewart::fmi2::Definition;
+use stewart::fmi::instance::Instance;
+use stewart::fmi::Definition;
 use stewart::models::StewartPlatform;
 use stewart::physics::mechanics::PoseState;
 use stewart::physics::plant::Plant;
 use stewart::signals::FadedSinusoid;
 
-pub static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> = LazyLock::new(Default::default);
+pub static DEFINITION: LazyLock<std::sync::Arc<Definition<StewartPlatform>>> =
+    LazyLock::new(|| std::sync::Arc::new(stewart::fmi2::definition()));
 
 /// Communication step (s).
 pub const DT: f64 = 1e-3;
@@ -204,7 +205,7 @@ impl<'a> FmuRun<'a> {
     /// A fresh instance at home, initialized (no step taken).
     pub fn new(driver: &'a Driver) -> Self {
         let force = driver.scenario.force_mode();
-        let mut inst = Instance::new(&DEFINITION, Logger::new(Box::new(NoSink), false));
+        let mut inst = Instance::new(&DEFINITION, &stewart::fmi2::RULES, Logger::new(Box::new(NoSink), false));
         inst.setup_experiment(None, 0.0, None);
         inst.set_integer(&[vr("actuation")], &[force as i32]);
         inst.set_integer(&[vr("integrator")], &[fixed_mode() as i32]);

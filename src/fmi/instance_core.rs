@@ -3,9 +3,8 @@
 //!
 //! Each function works on copies and commits them only on success, so that a
 //! failure leaves the instance exactly as it was: a step that fails keeps the last
-//! good time and outputs, a rejected parameter change stores nothing. The FMI 2.0
-//! layer ([`crate::fmi2::instance`]) calls these after its phase checks; an FMI 3.0
-//! or Model Exchange layer calls the same ones after its own.
+//! good time and outputs, a rejected parameter change stores nothing. The instance
+//! ([`crate::fmi::instance`]) calls these after its version's phase checks.
 
 use super::logging::Logger;
 use super::{Model, ModelError, Values};
