@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AFLC" guid="{7f1cb0f8-9e8f-5004-b890-a8e53b75d867}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AFLC" guid="{49fb7c26-4e05-51fb-9350-e41a964ba487}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AFLC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -340,11 +340,6 @@
     </ScalarVariable>
     <ScalarVariable name="K_p1" valueReference="88" description="Leg error gain K_p1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" start="20"/>
-      <Annotations>
-        <Tool name="org.stewart-cosim.tuning">
-          <SearchRange min="5" max="80" log="true"/>
-        </Tool>
-      </Annotations>
     </ScalarVariable>
     <ScalarVariable name="e_max" valueReference="89" description="Error scale of the continuous switch (29)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" start="0.02"/>
@@ -360,27 +355,12 @@
     </ScalarVariable>
     <ScalarVariable name="h_filter" valueReference="93" description="Corner of the low-pass on the estimate H(t - dt); 0 = none (the paper's exact form)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Hz" min="0" start="20"/>
-      <Annotations>
-        <Tool name="org.stewart-cosim.tuning">
-          <SearchRange min="5" max="80" log="true"/>
-        </Tool>
-      </Annotations>
     </ScalarVariable>
     <ScalarVariable name="K_pf" valueReference="94" description="Active damping: -K_pf (p_L - lowpass(p_L)) in the bracket of eq (23); 0 = off (the paper's law)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/(s.Pa)" min="0" start="1e-7"/>
-      <Annotations>
-        <Tool name="org.stewart-cosim.tuning">
-          <SearchRange min="2e-8" max="5e-7" log="true"/>
-        </Tool>
-      </Annotations>
     </ScalarVariable>
     <ScalarVariable name="damping_filter" valueReference="95" description="Corner of the low-pass whose output the damping term subtracts from p_L" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Hz" min="0" start="5"/>
-      <Annotations>
-        <Tool name="org.stewart-cosim.tuning">
-          <SearchRange min="1" max="30" log="true"/>
-        </Tool>
-      </Annotations>
     </ScalarVariable>
     <ScalarVariable name="switch" valueReference="96" description="0: continuous switch (29), 1: hard switch (28)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>

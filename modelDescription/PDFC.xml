@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PDFC" guid="{3fc09d5b-d0fa-5982-82a6-19a0d8caee9e}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PDFC" guid="{3dd6dbc9-4fca-5f51-a9d3-a0dd1cba3d5b}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PDFC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -323,19 +323,9 @@
     </ScalarVariable>
     <ScalarVariable name="K_p" valueReference="81" description="Proportional gain on the leg error" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" start="20"/>
-      <Annotations>
-        <Tool name="org.stewart-cosim.tuning">
-          <SearchRange min="5" max="40" log="true"/>
-        </Tool>
-      </Annotations>
     </ScalarVariable>
     <ScalarVariable name="K_d" valueReference="82" description="Derivative gain on the leg error rate" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" start="0"/>
-      <Annotations>
-        <Tool name="org.stewart-cosim.tuning">
-          <SearchRange min="0" max="0.2" log="false"/>
-        </Tool>
-      </Annotations>
     </ScalarVariable>
     <ScalarVariable name="velocity_feedforward" valueReference="83" description="Weight of the desired leg rate fed forward (0: none)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" max="1" start="0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{b3b353ba-09b1-59ab-ae9b-1d731ef9a35b}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{8cddc2fb-7c0b-5832-a233-8650f8c43544}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -407,27 +407,12 @@
     </ScalarVariable>
     <ScalarVariable name="K_p" valueReference="106" description="Pose error gain of eq (19)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s2" min="0" start="14400"/>
-      <Annotations>
-        <Tool name="org.stewart-cosim.tuning">
-          <SearchRange min="40" max="200" log="true" coordinate="omega_n" factor="1" exponent="2"/>
-        </Tool>
-      </Annotations>
     </ScalarVariable>
     <ScalarVariable name="K_d" valueReference="107" description="Pose error-rate gain of eq (19)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" start="180"/>
-      <Annotations>
-        <Tool name="org.stewart-cosim.tuning">
-          <SearchRange min="40" max="200" log="true" coordinate="omega_n" factor="1.5" exponent="1"/>
-        </Tool>
-      </Annotations>
     </ScalarVariable>
     <ScalarVariable name="K_f" valueReference="108" description="Pressure-loop gain" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" start="200"/>
-      <Annotations>
-        <Tool name="org.stewart-cosim.tuning">
-          <SearchRange min="80" max="600" log="true"/>
-        </Tool>
-      </Annotations>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="AFLC" instantiationToken="{29fe7523-794d-5926-a18c-c5fd70e1408e}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="AFLC" instantiationToken="{9b6f886d-0d2b-5b6d-9200-403cf6e432e8}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="AFLC" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -143,38 +143,14 @@
     <Float64 name="k" valueReference="82" description="Switch factor k of leg 1" causality="output" variability="discrete" initial="calculated" unit="1">
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="K_p1" valueReference="88" description="Leg error gain K_p1" causality="parameter" variability="tunable" initial="exact" start="20" unit="1/s" min="0">
-      <Annotations>
-        <Annotation type="org.stewart-cosim.tuning">
-          <SearchRange min="5" max="80" log="true"/>
-        </Annotation>
-      </Annotations>
-    </Float64>
+    <Float64 name="K_p1" valueReference="88" description="Leg error gain K_p1" causality="parameter" variability="tunable" initial="exact" start="20" unit="1/s" min="0"/>
     <Float64 name="e_max" valueReference="89" description="Error scale of the continuous switch (29)" causality="parameter" variability="tunable" initial="exact" start="0.02" unit="m" displayUnit="mm" min="0"/>
     <Float64 name="e_dot_max" valueReference="90" description="Error-rate scale of the continuous switch (29)" causality="parameter" variability="tunable" initial="exact" start="0.2" unit="m/s" displayUnit="mm/s" min="0"/>
     <Float64 name="eps" valueReference="91" description="Error threshold of the hard switch (28)" causality="parameter" variability="tunable" initial="exact" start="0.005" unit="m" displayUnit="mm" min="0"/>
     <Float64 name="eps_dot" valueReference="92" description="Error-rate threshold of the hard switch (28)" causality="parameter" variability="tunable" initial="exact" start="0.05" unit="m/s" displayUnit="mm/s" min="0"/>
-    <Float64 name="h_filter" valueReference="93" description="Corner of the low-pass on the estimate H(t - dt); 0 = none (the paper's exact form)" causality="parameter" variability="tunable" initial="exact" start="20" unit="Hz" min="0">
-      <Annotations>
-        <Annotation type="org.stewart-cosim.tuning">
-          <SearchRange min="5" max="80" log="true"/>
-        </Annotation>
-      </Annotations>
-    </Float64>
-    <Float64 name="K_pf" valueReference="94" description="Active damping: -K_pf (p_L - lowpass(p_L)) in the bracket of eq (23); 0 = off (the paper's law)" causality="parameter" variability="tunable" initial="exact" start="1e-7" unit="m/(s.Pa)" min="0">
-      <Annotations>
-        <Annotation type="org.stewart-cosim.tuning">
-          <SearchRange min="2e-8" max="5e-7" log="true"/>
-        </Annotation>
-      </Annotations>
-    </Float64>
-    <Float64 name="damping_filter" valueReference="95" description="Corner of the low-pass whose output the damping term subtracts from p_L" causality="parameter" variability="tunable" initial="exact" start="5" unit="Hz" min="0">
-      <Annotations>
-        <Annotation type="org.stewart-cosim.tuning">
-          <SearchRange min="1" max="30" log="true"/>
-        </Annotation>
-      </Annotations>
-    </Float64>
+    <Float64 name="h_filter" valueReference="93" description="Corner of the low-pass on the estimate H(t - dt); 0 = none (the paper's exact form)" causality="parameter" variability="tunable" initial="exact" start="20" unit="Hz" min="0"/>
+    <Float64 name="K_pf" valueReference="94" description="Active damping: -K_pf (p_L - lowpass(p_L)) in the bracket of eq (23); 0 = off (the paper's law)" causality="parameter" variability="tunable" initial="exact" start="1e-7" unit="m/(s.Pa)" min="0"/>
+    <Float64 name="damping_filter" valueReference="95" description="Corner of the low-pass whose output the damping term subtracts from p_L" causality="parameter" variability="tunable" initial="exact" start="5" unit="Hz" min="0"/>
     <Int32 name="switch" valueReference="96" description="0: continuous switch (29), 1: hard switch (28)" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="1"/>
     <Int32 name="H_form" valueReference="97" description="0: H from pressures, eq (25); 1: time-delay estimation from the last command and rate" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="1"/>
   </ModelVariables>

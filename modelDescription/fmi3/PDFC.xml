@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PDFC" instantiationToken="{2be1b6f4-c875-5838-a246-640634b9320e}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PDFC" instantiationToken="{738f5880-bddc-59ec-8085-c462362aa02d}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PDFC" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -146,20 +146,8 @@
     <Float64 name="v_s" valueReference="78" description="Nominal Stribeck velocity" causality="parameter" variability="fixed" initial="exact" start="0.01" unit="m/s" displayUnit="mm/s" min="1e-5" max="10"/>
     <Float64 name="v_eps" valueReference="79" description="Velocity scale of the tanh smoothing the Coulomb sign" causality="parameter" variability="fixed" initial="exact" start="0.001" unit="m/s" displayUnit="mm/s" min="1e-6" max="1"/>
     <Float64 name="b" valueReference="80" description="Nominal viscous friction" causality="parameter" variability="fixed" initial="exact" start="800" unit="N.s/m" min="0" max="1000000"/>
-    <Float64 name="K_p" valueReference="81" description="Proportional gain on the leg error" causality="parameter" variability="tunable" initial="exact" start="20" unit="1/s" min="0">
-      <Annotations>
-        <Annotation type="org.stewart-cosim.tuning">
-          <SearchRange min="5" max="40" log="true"/>
-        </Annotation>
-      </Annotations>
-    </Float64>
-    <Float64 name="K_d" valueReference="82" description="Derivative gain on the leg error rate" causality="parameter" variability="tunable" initial="exact" start="0" unit="1" min="0">
-      <Annotations>
-        <Annotation type="org.stewart-cosim.tuning">
-          <SearchRange min="0" max="0.2" log="false"/>
-        </Annotation>
-      </Annotations>
-    </Float64>
+    <Float64 name="K_p" valueReference="81" description="Proportional gain on the leg error" causality="parameter" variability="tunable" initial="exact" start="20" unit="1/s" min="0"/>
+    <Float64 name="K_d" valueReference="82" description="Derivative gain on the leg error rate" causality="parameter" variability="tunable" initial="exact" start="0" unit="1" min="0"/>
     <Float64 name="velocity_feedforward" valueReference="83" description="Weight of the desired leg rate fed forward (0: none)" causality="parameter" variability="tunable" initial="exact" start="0" unit="1" min="0" max="1"/>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TFL" instantiationToken="{2f63d83c-fbd8-5291-9131-433fa0afad6a}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TFL" instantiationToken="{c0a8b420-ec74-5cb2-b395-67a0b2891630}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TFL" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -179,27 +179,9 @@
       <Dimension start="2"/>
     </Float64>
     <Float64 name="g" valueReference="105" description="Gravitational acceleration, acting along −z of L" causality="parameter" variability="fixed" initial="exact" start="9.81" unit="m/s2" min="0" max="100"/>
-    <Float64 name="K_p" valueReference="106" description="Pose error gain of eq (19)" causality="parameter" variability="tunable" initial="exact" start="14400" unit="1/s2" min="0">
-      <Annotations>
-        <Annotation type="org.stewart-cosim.tuning">
-          <SearchRange min="40" max="200" log="true" coordinate="omega_n" factor="1" exponent="2"/>
-        </Annotation>
-      </Annotations>
-    </Float64>
-    <Float64 name="K_d" valueReference="107" description="Pose error-rate gain of eq (19)" causality="parameter" variability="tunable" initial="exact" start="180" unit="1/s" min="0">
-      <Annotations>
-        <Annotation type="org.stewart-cosim.tuning">
-          <SearchRange min="40" max="200" log="true" coordinate="omega_n" factor="1.5" exponent="1"/>
-        </Annotation>
-      </Annotations>
-    </Float64>
-    <Float64 name="K_f" valueReference="108" description="Pressure-loop gain" causality="parameter" variability="tunable" initial="exact" start="200" unit="1/s" min="0">
-      <Annotations>
-        <Annotation type="org.stewart-cosim.tuning">
-          <SearchRange min="80" max="600" log="true"/>
-        </Annotation>
-      </Annotations>
-    </Float64>
+    <Float64 name="K_p" valueReference="106" description="Pose error gain of eq (19)" causality="parameter" variability="tunable" initial="exact" start="14400" unit="1/s2" min="0"/>
+    <Float64 name="K_d" valueReference="107" description="Pose error-rate gain of eq (19)" causality="parameter" variability="tunable" initial="exact" start="180" unit="1/s" min="0"/>
+    <Float64 name="K_f" valueReference="108" description="Pressure-loop gain" causality="parameter" variability="tunable" initial="exact" start="200" unit="1/s" min="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="36" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 24 30"/>

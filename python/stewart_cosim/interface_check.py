@@ -82,8 +82,6 @@ class Parameter:
     max: float | None
     unit: str | None
     description: str = ""
-    # The search range the FMU declares for tuning (a SearchRange annotation), as its attributes.
-    search: dict | None = None
 
 
 @dataclass
@@ -282,42 +280,12 @@ def check(path, model=None) -> Interface:
                 "one communication step (1 ms), as under a Jacobi master; declare the dependencies if u is "
                 "computed from the inputs of the same step")
     # Parameters: what --set and the tuning can change.
-    search = _search_ranges(path, fmi3)
     for v in model.modelVariables:
         if v.causality in ("parameter", "structuralParameter") and not getattr(v, "dimensions", None):
             typ = "Real" if _real(v) else ("Integer" if v.type.startswith(("Int", "UInt")) else v.type)
             itf.parameters[v.name] = Parameter(v.name, typ, v.causality, v.variability, v.start, _float(v.min),
-                                               _float(v.max), _unit_of(v), v.description or "",
-                                               search.get(v.name))
+                                               _float(v.max), _unit_of(v), v.description or "")
     return itf
-
-
-TUNING_TOOL = "org.stewart-cosim.tuning"
-
-
-def _search_ranges(path: pathlib.Path, fmi3: bool) -> dict:
-    """{variable: attributes of its SearchRange} from the variables' annotations (fmpy does
-    not keep annotations): FMI 2.0 `<Annotations><Tool name=TUNING_TOOL>`, FMI 3.0
-    `<Annotations><Annotation type=TUNING_TOOL>`. An unreadable file gives {}."""
-    import xml.etree.ElementTree as ET
-
-    try:
-        if path.suffix.lower() == ".xml":
-            root = ET.parse(path).getroot()
-        else:
-            with zipfile.ZipFile(path) as z:
-                root = ET.fromstring(z.read("modelDescription.xml"))
-    except Exception:
-        return {}
-    entry, key = ("Annotation", "type") if fmi3 else ("Tool", "name")
-    out = {}
-    variables = root.find("ModelVariables")
-    for v in variables if variables is not None else ():
-        for a in v.findall(f"Annotations/{entry}"):
-            r = a.find("SearchRange")
-            if a.get(key) == TUNING_TOOL and r is not None and v.get("name"):
-                out[v.get("name")] = dict(r.attrib)
-    return out
 
 
 def _file_problems(path: pathlib.Path) -> list[str]:

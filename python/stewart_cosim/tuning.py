@@ -49,18 +49,25 @@ PEAK_FREQUENCIES = (4.0, 6.0, 8.0, 10.0)  # Hz; `check` then looks at the whole 
 
 @dataclass(frozen=True)
 class Gain:
-    name: str  # a controller parameter, or a coordinate several move with (TFL's omega_n)
+    name: str  # a controller parameter, or a derived one (TFL's omega_n)
     low: float
     high: float
     default: float
     log: bool = True
-    # The parameters this gain sets, each as (name, factor, exponent): name = factor * gain^exponent.
-    # Empty: the gain is the parameter `name` itself.
-    sets: tuple = ()
 
 
-# A range spanning this ratio or more (and above 0) is searched on a log scale, unless
-# the FMU's SearchRange says otherwise.
+# The project's own controllers: the ranges searched for gains whose declared range is
+# open (the FMUs declare min = 0 and no max: a search needs both ends). TFL: K_p = ω_n²,
+# K_d = 1.5 ω_n (ζ = 0.75, as its defaults), with K_f. Any other controller's space is read
+# from its FMU (`fmu_space`), or given as --gain NAME=LO:HI[:log] (`parse_gain`).
+SPACES = {
+    "AFLC": (Gain("K_p1", 5.0, 80.0, 20.0), Gain("h_filter", 5.0, 80.0, 20.0), Gain("K_pf", 2e-8, 5e-7, 1e-7),
+             Gain("damping_filter", 1.0, 30.0, 5.0)),
+    "PDFC": (Gain("K_p", 5.0, 40.0, 20.0), Gain("K_d", 0.0, 0.2, 0.0, log=False)),
+    "TFL": (Gain("omega_n", 40.0, 200.0, 120.0), Gain("K_f", 80.0, 600.0, 200.0)),
+}
+SPACES["AFLC_TD"] = SPACES["AFLC"]
+# A range spanning this ratio or more (and above 0) is searched on a log scale.
 LOG_RATIO = 10.0
 # The variant each search runs (Evaluator, tune): set by `space_for`/`tune`.
 _USER_SPACES: dict = {}
@@ -70,70 +77,19 @@ class SpaceError(ValueError):
     """No search space, or a --gain the FMU would refuse: the message says why."""
 
 
-def _power(x: float, n: int) -> float:
-    """x^n by multiplication for a small whole n (exactly x * x for 2, as a hand-written law)."""
-    if isinstance(n, int) and 1 <= n <= 4:
-        out = x
-        for _ in range(n - 1):
-            out = out * x
-        return out
-    return x ** n
-
-
-def _root(y: float, n: int) -> float:
-    return y if n == 1 else (math.sqrt(y) if n == 2 else y ** (1.0 / n))
-
-
 def fmu_space(interface) -> tuple:
-    """The search space an FMU declares, in its variables' order: its tunable Real
-    parameters with a SearchRange annotation (docs/CONTROLLERS.md, "Tuning") if it has
-    any, else those with a finite declared min and max; log scale as the annotation says,
-    else where max/min >= LOG_RATIO and min > 0; started at its start value. Parameters
-    whose annotations name one coordinate are one gain, setting each as factor *
-    coordinate^exponent. (An FMU that annotates has said what to search: a parameter's
-    validity range, such as a weight's 0..1, is then not searched.)"""
-    out, coordinates, declared = [], {}, []
+    """The search space an FMU declares: each tunable Real parameter with a finite min
+    and max (log scale where max/min >= LOG_RATIO and min > 0), started at its start value."""
+    out = []
     for p in interface.parameters.values():
-        if p.type != "Real" or p.variability != "tunable":
+        if p.type != "Real" or p.variability != "tunable" or p.min is None or p.max is None:
             continue
-        start = _float(p.start)
-        if p.search is not None:
-            r = p.search
-            lo, hi = _float(r.get("min")), _float(r.get("max"))
-            if lo is None or hi is None or not (math.isfinite(lo) and math.isfinite(hi) and hi > lo):
-                continue
-            log = r["log"] in ("true", "1") if "log" in r else (lo > 0 and hi / lo >= LOG_RATIO)
-            if log and lo <= 0:
-                continue
-            name = r.get("coordinate")
-            if name:
-                factor, exponent = _float(r.get("factor", "1")), _float(r.get("exponent", "1"))
-                if not factor or factor <= 0 or exponent not in (1, 2, 3, 4):  # not a monomial we invert
-                    continue
-                exponent = int(exponent)
-                if name in coordinates:  # a further parameter moved by the same coordinate
-                    k = coordinates[name]
-                    out[k] = Gain(out[k].name, out[k].low, out[k].high, out[k].default, out[k].log,
-                                  out[k].sets + ((p.name, factor, exponent),))
-                    continue
-                x0 = _root(start / factor, exponent) if start is not None and start / factor >= 0 else lo
-                coordinates[name] = len(out)
-                out.append(Gain(name, lo, hi, min(max(x0, lo), hi), log, ((p.name, factor, exponent),)))
-                continue
-            out.append(Gain(p.name, lo, hi, min(max(start if start is not None else lo, lo), hi), log))
-        elif p.min is not None and p.max is not None and math.isfinite(p.min) and math.isfinite(p.max) \
-                and p.max > p.min:
-            log = p.min > 0 and p.max / p.min >= LOG_RATIO
-            declared.append(Gain(p.name, p.min, p.max, min(max(start if start is not None else p.min, p.min), p.max),
-                                 log))
-    return tuple(out or declared)
-
-
-def _float(x):
-    try:
-        return None if x is None else float(x)
-    except (TypeError, ValueError):
-        return None
+        if not (math.isfinite(p.min) and math.isfinite(p.max) and p.max > p.min):
+            continue
+        start = float(p.start) if p.start is not None else p.min
+        log = p.min > 0 and p.max / p.min >= LOG_RATIO
+        out.append(Gain(p.name, p.min, p.max, min(max(start, p.min), p.max), log))
+    return tuple(out)
 
 
 def parse_gain(text: str, interface=None) -> Gain:
@@ -174,9 +130,8 @@ def parse_gain(text: str, interface=None) -> Gain:
 
 
 def space_for(variant: str, gains=None) -> tuple:
-    """The search space of `variant`: the --gain texts given, else the one its FMU
-    declares (`fmu_space`), for the project's own controllers as for a user's.
-    Remembered for `tune`."""
+    """The search space of `variant`: the --gain texts given, else the FMU's declared
+    space (`fmu_space`), else the project's ranges (SPACES). Remembered for `tune`."""
     from . import user_controllers
 
     fmu, _ = S.variant(variant)
@@ -189,6 +144,8 @@ def space_for(variant: str, gains=None) -> tuple:
         if not space:
             raise SpaceError(f"{variant} ({user.path.name}) declares no tunable Real parameter with a finite min "
                              "and max: give the search space with --gain NAME=LO:HI[:log]")
+    elif variant in SPACES:
+        space = SPACES[variant]
     else:
         space = fmu_space(_interface(fmu))
         if not space:
@@ -204,7 +161,7 @@ def _interface(fmu: str):
 
 
 def _space(variant: str) -> tuple:
-    return _USER_SPACES.get(variant) or space_for(variant)
+    return _USER_SPACES.get(variant) or SPACES[variant]
 
 
 def to_unit(g: Gain, v: float) -> float:
@@ -217,17 +174,11 @@ def from_unit(g: Gain, z: float) -> float:
 
 
 def controller_params(variant: str, values: dict) -> dict:
-    """The FMU parameters of a point of `variant`'s search space (a coordinate gain sets
-    each of its parameters; a value not in the space passes as it is)."""
-    out = {}
-    for name, x in values.items():
-        g = next((g for g in _space(variant) if g.name == name), None)
-        if g is None or not g.sets:
-            out[name] = x
-        for param, factor, exponent in (g.sets if g is not None else ()):
-            p = _power(x, exponent)
-            out[param] = p if factor == 1.0 else factor * p
-    return out
+    """The FMU parameters of a point of the search space."""
+    if variant == "TFL" and "omega_n" in values:
+        w = values["omega_n"]
+        return {"K_p": w * w, "K_d": 1.5 * w, "K_f": values["K_f"]}
+    return dict(values)
 
 
 def defaults(variant: str) -> dict:

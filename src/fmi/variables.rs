@@ -79,23 +79,6 @@ pub struct Variable {
     pub nominal: Option<f64>,
     /// For the derivative of a continuous state: the state's value reference.
     pub derivative_of: Option<u32>,
-    /// Where a tuning tool should search this tunable parameter (an annotation in the XML).
-    pub search: Option<SearchRange>,
-}
-
-/// The range a tuning search explores for a tunable parameter. Not a validity range:
-/// the FMU still accepts any value within `min`/`max`, so the model description
-/// carries it as a tool annotation on the variable, not as its min/max.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SearchRange {
-    pub min: f64,
-    pub max: f64,
-    /// Searched on a log scale.
-    pub log: bool,
-    /// Searched as a named coordinate x with this parameter = factor * x^exponent, so that
-    /// parameters sharing the coordinate move together (a loop's K_p = w^2, K_d = 2 w).
-    /// `min`/`max` are then x's range.
-    pub coordinate: Option<(&'static str, f64, i32)>,
 }
 
 impl Variable {
@@ -147,7 +130,6 @@ pub struct Spec {
     initial_depends_on: Vec<u32>,
     nominal: Option<f64>,
     derivative_of: Option<u32>,
-    search: Option<SearchRange>,
 }
 
 impl Spec {
@@ -165,7 +147,6 @@ impl Spec {
             initial_depends_on: Vec::new(),
             nominal: None,
             derivative_of: None,
-            search: None,
         }
     }
 
@@ -234,18 +215,6 @@ impl Spec {
 
     pub fn range(self, min: f64, max: f64) -> Self {
         self.min(min).max(max)
-    }
-
-    /// The range a tuning search explores (see [`SearchRange`]): `min..max`, on a log scale if `log`.
-    pub fn search(mut self, min: f64, max: f64, log: bool) -> Self {
-        self.search = Some(SearchRange { min, max, log, coordinate: None });
-        self
-    }
-
-    /// Searched through the coordinate `name` in `min..max`: this parameter = factor * name^exponent.
-    pub fn search_as(mut self, name: &'static str, factor: f64, exponent: i32, min: f64, max: f64, log: bool) -> Self {
-        self.search = Some(SearchRange { min, max, log, coordinate: Some((name, factor, exponent)) });
-        self
     }
 
     pub fn describe(mut self, description: impl Into<String>) -> Self {
@@ -347,7 +316,6 @@ impl Declarations {
             initial_depends_on: spec.initial_depends_on,
             nominal: spec.nominal,
             derivative_of: spec.derivative_of,
-            search: spec.search,
         });
         (slot, value_reference)
     }
@@ -395,8 +363,7 @@ impl Declarations {
     /// `variable` of another table again, here under `name`: a composite model exposing a
     /// component's variable as its own. Same type, causality, variability, unit, range,
     /// start and description; a new value reference and slot; no dependencies (what an
-    /// output depends on is the composite's to say; no search range: a composite is tuned
-    /// through its controller's). Returns (slot, value reference).
+    /// output depends on is the composite's to say). Returns (slot, value reference).
     pub fn like(&mut self, name: &str, variable: &Variable) -> (usize, u32) {
         let spec = Spec {
             causality: variable.causality,
@@ -411,7 +378,6 @@ impl Declarations {
             initial_depends_on: Vec::new(),
             nominal: variable.nominal,
             derivative_of: None,
-            search: None,
         };
         self.push(name.to_string(), variable.var_type, variable.start.clone(), spec)
     }

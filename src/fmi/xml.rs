@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use super::logging::Category;
 use super::units::Unit;
-use super::variables::{Causality, Initial, SearchRange, Start, Variability, Variable};
+use super::variables::{Causality, Initial, Start, Variability, Variable};
 use super::{DefaultExperiment, Model};
 
 /// Numbers as the XML shows them: shortest round-trip form, exponent for the
@@ -248,68 +248,4 @@ Units are SI throughout; angles in radians (display unit deg).</p>
         tool = page.tool,
         equations = with_prefix(info.equations_html, page.prefix),
     )
-}
-
-/// The tool name of the search-range annotation (docs/CONTROLLERS.md, "Tuning").
-const TUNING_TOOL: &str = "org.stewart-cosim.tuning";
-
-/// `<SearchRange min=".." max=".." log=".."/>`, with `coordinate`, `factor`, `exponent`
-/// when the parameter is searched through a shared coordinate.
-#[derive(Serialize)]
-pub(crate) struct SearchRangeXml {
-    #[serde(rename = "@min")]
-    min: String,
-    #[serde(rename = "@max")]
-    max: String,
-    #[serde(rename = "@log")]
-    log: bool,
-    #[serde(rename = "@coordinate", skip_serializing_if = "Option::is_none")]
-    coordinate: Option<&'static str>,
-    #[serde(rename = "@factor", skip_serializing_if = "Option::is_none")]
-    factor: Option<String>,
-    #[serde(rename = "@exponent", skip_serializing_if = "Option::is_none")]
-    exponent: Option<i32>,
-}
-
-/// A variable's `<Annotations>`: FMI 2.0 names the tool in `<Tool name>`, FMI 3.0 in
-/// `<Annotation type>`; both hold the same `<SearchRange>`.
-#[derive(Serialize)]
-pub(crate) struct AnnotationsXml {
-    #[serde(rename = "$value")]
-    entry: AnnotationXml,
-}
-
-#[derive(Serialize)]
-enum AnnotationXml {
-    Tool {
-        #[serde(rename = "@name")]
-        name: &'static str,
-        #[serde(rename = "SearchRange")]
-        search: SearchRangeXml,
-    },
-    Annotation {
-        #[serde(rename = "@type")]
-        kind: &'static str,
-        #[serde(rename = "SearchRange")]
-        search: SearchRangeXml,
-    },
-}
-
-/// The search-range annotation of `v`, if it declares one, as FMI 2.0 (`fmi3 = false`) or 3.0 spells it.
-pub(crate) fn annotations(v: &Variable, fmi3: bool) -> Option<AnnotationsXml> {
-    let SearchRange { min, max, log, coordinate } = v.search?;
-    let search = SearchRangeXml {
-        min: real(min),
-        max: real(max),
-        log,
-        coordinate: coordinate.map(|c| c.0),
-        factor: coordinate.map(|c| real(c.1)),
-        exponent: coordinate.map(|c| c.2),
-    };
-    let entry = if fmi3 {
-        AnnotationXml::Annotation { kind: TUNING_TOOL, search }
-    } else {
-        AnnotationXml::Tool { name: TUNING_TOOL, search }
-    };
-    Some(AnnotationsXml { entry })
 }

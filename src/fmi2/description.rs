@@ -9,8 +9,7 @@ use serde::Serialize;
 
 use crate::fmi::variables::{Causality, Initial, Start, VarType, Variable};
 use crate::fmi::xml::{
-    self, annotations, causality_name, initial_name, real, units_used, variability_name, AnnotationsXml,
-    DefaultExperimentXml, LogCategories,
+    self, causality_name, initial_name, real, units_used, variability_name, DefaultExperimentXml, LogCategories,
     UnitDefinitions,
 };
 use crate::fmi::Model;
@@ -127,8 +126,6 @@ struct ScalarVariable {
     initial: Option<&'static str>,
     #[serde(rename = "$value")]
     type_element: TypeElement,
-    #[serde(rename = "Annotations", skip_serializing_if = "Option::is_none")]
-    annotations: Option<AnnotationsXml>,
 }
 
 #[derive(Serialize)]
@@ -378,7 +375,6 @@ fn description_without_guid<M: Model>(variables: &[Variable]) -> FmiModelDescrip
                     variability: variability_name(v.variability),
                     initial: v.initial.map(initial_name),
                     type_element: type_element(v),
-                    annotations: annotations(v, false),
                 })
                 .collect(),
         },

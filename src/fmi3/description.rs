@@ -9,8 +9,7 @@ use serde::Serialize;
 use super::Layout;
 use crate::fmi::variables::{Causality, Initial, Start, VarType, Variable};
 use crate::fmi::xml::{
-    annotations, causality_name, initial_name, real, units_used, variability_name, AnnotationsXml, DefaultExperimentXml,
-    LogCategories,
+    causality_name, initial_name, real, units_used, variability_name, DefaultExperimentXml, LogCategories,
     UnitDefinitions,
 };
 use crate::fmi::Model;
@@ -147,8 +146,6 @@ struct Float64Xml {
     /// Value reference of the state this is the derivative of.
     #[serde(rename = "@derivative", skip_serializing_if = "Option::is_none")]
     derivative: Option<u32>,
-    #[serde(rename = "Annotations", skip_serializing_if = "Option::is_none")]
-    annotations: Option<AnnotationsXml>,
     #[serde(rename = "Dimension", skip_serializing_if = "Option::is_none")]
     dimension: Option<DimensionXml>,
 }
@@ -236,7 +233,6 @@ fn variable_xml(elements: &[&Variable], name: &str, value_reference: u32, dimens
             max: v.max.map(real),
             nominal: v.nominal.map(real),
             derivative: v.derivative_of,
-            annotations: annotations(v, true),
             dimension: dimension.map(|n| DimensionXml { start: n }),
         }),
         VarType::Integer => VariableXml::Int32(Int32Xml {
@@ -339,7 +335,6 @@ fn description_without_token<M: Model>(variables: &[Variable], layout: &Layout) 
         max: None,
         nominal: None,
         derivative: None,
-        annotations: None,
         dimension: None,
     })];
     for v3 in &layout.variables {

@@ -82,7 +82,7 @@ tracking and h fades out in large transients.</p>
             Spec::discrete_output().unit(ONE).depends_on(&inputs).describe(format!("Switch factor k of leg {}", k + 1))
         });
         AflcIo {
-            k_p1: d.real("K_p1", Spec::tunable(aflc::DEFAULT_K_P1).unit(PER_S).min(0.0).search(5.0, 80.0, true).describe("Leg error gain K_p1")),
+            k_p1: d.real("K_p1", Spec::tunable(aflc::DEFAULT_K_P1).unit(PER_S).min(0.0).describe("Leg error gain K_p1")),
             e_max: d.real(
                 "e_max",
                 Spec::tunable(aflc::DEFAULT_E_MAX).unit(M).min(0.0).describe("Error scale of the continuous switch (29)"),
@@ -104,7 +104,6 @@ tracking and h fades out in large transients.</p>
                 Spec::tunable(aflc::DEFAULT_H_FILTER_CORNER)
                     .unit(HZ)
                     .min(0.0)
-                    .search(5.0, 80.0, true)
                     .describe("Corner of the low-pass on the estimate H(t - dt); 0 = none (the paper's exact form)"),
             ),
             pressure_damping: d.real(
@@ -112,7 +111,6 @@ tracking and h fades out in large transients.</p>
                 Spec::tunable(aflc::DEFAULT_PRESSURE_DAMPING)
                     .unit(M_PER_S_PA)
                     .min(0.0)
-                    .search(2e-8, 5e-7, true)
                     .describe("Active damping: -K_pf (p_L - lowpass(p_L)) in the bracket of eq (23); 0 = off (the paper's law)"),
             ),
             damping_filter: d.real(
@@ -120,7 +118,6 @@ tracking and h fades out in large transients.</p>
                 Spec::tunable(aflc::DEFAULT_DAMPING_FILTER_CORNER)
                     .unit(HZ)
                     .min(0.0)
-                    .search(1.0, 30.0, true)
                     .describe("Corner of the low-pass whose output the damping term subtracts from p_L"),
             ),
             switch: d.integer(

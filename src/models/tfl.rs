@@ -66,24 +66,9 @@ to 31&deg; on heave and pitch: the pressure loop does not realize F_Ld exactly, 
         TflIo {
             friction: FrictionIo::declare(d),
             mass: MassIo::declare(d),
-            // Tuned through omega_n at zeta = 0.75, as the defaults: K_p = omega_n^2, K_d = 1.5 omega_n.
-            k_p: d.real(
-                "K_p",
-                Spec::tunable(tfl::DEFAULT_K_P)
-                    .unit(PER_S2)
-                    .min(0.0)
-                    .search_as("omega_n", 1.0, 2, 40.0, 200.0, true)
-                    .describe("Pose error gain of eq (19)"),
-            ),
-            k_d: d.real(
-                "K_d",
-                Spec::tunable(tfl::DEFAULT_K_D)
-                    .unit(PER_S)
-                    .min(0.0)
-                    .search_as("omega_n", 1.5, 1, 40.0, 200.0, true)
-                    .describe("Pose error-rate gain of eq (19)"),
-            ),
-            k_f: d.real("K_f", Spec::tunable(tfl::DEFAULT_K_F).unit(PER_S).min(0.0).search(80.0, 600.0, true).describe("Pressure-loop gain")),
+            k_p: d.real("K_p", Spec::tunable(tfl::DEFAULT_K_P).unit(PER_S2).min(0.0).describe("Pose error gain of eq (19)")),
+            k_d: d.real("K_d", Spec::tunable(tfl::DEFAULT_K_D).unit(PER_S).min(0.0).describe("Pose error-rate gain of eq (19)")),
+            k_f: d.real("K_f", Spec::tunable(tfl::DEFAULT_K_F).unit(PER_S).min(0.0).describe("Pressure-loop gain")),
             force_ref,
             pose_est,
         }

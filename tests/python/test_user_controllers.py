@@ -14,7 +14,7 @@ One test per row of the table of the issue that asked for the option:
 | its XML in modelDescription/: the registry's test fails, every default run includes it | test_a_user_controller_joins_one_run_never_the_project_registry |
 | FMU file named other than its modelIdentifier: "Waiting", exit 0 | test_the_main_command_runs_a_user_fmu_from_where_it_is_and_writes_nothing_into_the_repository (MyCtrl.fmu) |
 | gains only by rebuilding; --set beyond max accepted; unknown name: traceback | test_set_is_checked_against_the_declared_range_and_names, test_set_reaches_the_user_fmu_and_a_larger_gain_lags_less |
-| `tune --variant MyPD`: invalid choice, spaces hard-coded | test_the_search_space_is_read_from_the_fmu_or_given_with_gain, test_a_three_evaluation_tuning_of_the_user_fmu; test_tuning.py: test_each_built_in_space_is_the_one_its_fmu_declares, test_tuning_py_holds_no_per_controller_space_list |
+| `tune --variant MyPD`: invalid choice, spaces hard-coded | test_the_search_space_is_read_from_the_fmu_or_given_with_gain, test_a_three_evaluation_tuning_of_the_user_fmu |
 | study after replacing the FMU keeps the old one | test_a_two_plant_study_reruns_when_the_fmu_is_rebuilt, test_an_ssp_is_packed_again_when_an_fmu_changed |
 | workers without the XML: KeyError; scheduler outside the repository: RepositoryNotFound | test_a_task_carries_its_controller_and_needs_no_registry_or_checkout |
 | `replace=` with a relative path looked up inside the SSP | test_replace_resolves_a_relative_path_against_the_working_directory |
