@@ -138,6 +138,8 @@ fn initial_unknowns_name_their_knowns_so_the_loop_has_no_initialization_cycle() 
                     name(*index)
                 ),
                 "Trajectory" => assert!(inputs.is_empty()),
+                // The loop as one FMU has no inputs: its outputs start from parameters only.
+                _ if id.starts_with("StewartLoop_") => assert!(inputs.is_empty()),
                 // The controllers' command follows every input of INTERFACE.md.
                 _ if name(*index).starts_with("u[") => {
                     for s in ["pose_ref[1]", "pose_ref_dot[3]", "pose_ref_ddot[6]", "length[2]", "pA[4]", "pB[5]"] {
