@@ -4,8 +4,8 @@
 //! once broke is a test here:
 //!
 //! - a get in Instantiated reads start values (FMI 3.0, section 2.3.2);
-//! - `fmi3SetTime` past the stop time or before the last event, and `fmi2SetTime` past
-//!   the stop time, are refused;
+//! - `fmi3SetTime` before the last event is refused; a time past the stop time is
+//!   accepted in both versions, as integrators that overshoot and interpolate need;
 //! - the Model Exchange counts are refused on a Co-Simulation instance;
 //! - an instance name of white space only is refused;
 //! - after an `fmi3Error` only a state restore, `fmi3Reset` or `fmi3FreeInstance` goes on;
@@ -297,15 +297,15 @@ fn after_an_fmi3_error_only_a_reset_or_a_state_restore_goes_on() {
 }
 
 #[test]
-fn fmi3_set_time_refuses_times_past_the_stop_time_and_before_the_last_event() {
+fn fmi3_set_time_refuses_times_before_the_last_event_and_accepts_an_overshoot_of_the_stop_time() {
     let fmu = Fmu::<StewartPlatform>::new(true);
     assert_eq!(fmu.enter_init(Some(1.0)), OK);
     assert_eq!(fmu.exit_init(), OK);
     assert_eq!(fmu.me(MeCall::EnterContinuousTimeMode), OK);
     assert_eq!(fmu.me(MeCall::SetTime(0.5)), OK);
     assert_eq!(fmu.me(MeCall::SetTime(0.25)), OK, "back within the interval since the last event");
-    assert_eq!(fmu.me(MeCall::SetTime(1.5)), ERROR, "past the stop time");
-    assert!(fmu.last().starts_with("fmi3SetTime: time 1.5 is past the stop time 1"), "{}", fmu.last());
+    // Integrators (CVode in fmusim and fmpy) evaluate past the stop time and interpolate back.
+    assert_eq!(fmu.me(MeCall::SetTime(1.5)), OK, "past the stop time");
     assert_eq!(fmu.reset(), OK);
 
     assert_eq!(fmu.enter_init(None), OK);
@@ -325,7 +325,7 @@ fn fmi3_set_time_refuses_times_past_the_stop_time_and_before_the_last_event() {
 }
 
 #[test]
-fn fmi2_set_time_refuses_a_time_past_the_stop_time() {
+fn fmi2_set_time_accepts_an_overshoot_of_the_stop_time() {
     use fmi_sys::fmi2::*;
     use stewart::fmi2::boundary as b2;
     let functions = fmi2CallbackFunctions {
@@ -348,8 +348,8 @@ fn fmi2_set_time_refuses_a_time_past_the_stop_time() {
         assert_eq!(b2::simple_call::<StewartPlatform>(c, stewart::fmi::instance::Op::EnterInitializationMode), fmi2Status_fmi2OK);
         assert_eq!(b2::simple_call::<StewartPlatform>(c, stewart::fmi::instance::Op::ExitInitializationMode), fmi2Status_fmi2OK);
         assert_eq!(b2::set_time::<StewartPlatform>(c, 0.5), fmi2Status_fmi2OK);
-        assert_eq!(b2::set_time::<StewartPlatform>(c, 1.5), fmi2Status_fmi2Error, "past the stop time");
-        // FMI 2.0 keeps the instance usable after a refused call.
+        // Integrators (CVode in fmusim and fmpy) evaluate past the stop time and interpolate back.
+        assert_eq!(b2::set_time::<StewartPlatform>(c, 1.5), fmi2Status_fmi2OK, "past the stop time");
         assert_eq!(b2::set_time::<StewartPlatform>(c, 0.75), fmi2Status_fmi2OK);
         b2::free_instance::<StewartPlatform>(c);
     }

@@ -797,11 +797,9 @@ impl<M: Model> Instance<M> {
         if !time.is_finite() {
             return self.reject(Op::SetTime, format!("time {time} is not finite"));
         }
-        if let Some(stop) = self.state.stop_time {
-            if time > stop + time_tolerance(stop) {
-                return self.reject(Op::SetTime, format!("time {time} is past the stop time {stop}; nothing was set (a solver that steps past the end and interpolates back needs the stop time left undefined)"));
-            }
-        }
+        // A time past the stop time is accepted: the integrators of fmusim and fmpy (CVode)
+        // evaluate past the end and interpolate back, and refusing it fails their runs.
+        // What advances past it, a doStep, is refused.
         let event = self.state.last_successful_time;
         if self.rules.time_not_before_event && time < event {
             return self.reject(
