@@ -270,7 +270,7 @@ def ssp_path(name: str) -> pathlib.Path:
 def loop_fmu(name: str, out_dir) -> pathlib.Path:
     """The one-FMU loop (loop_fmu.py) of the registered controller `name`, written into
     `out_dir` (the report's folder), from links to the FMUs where they are."""
-    from .loop_fmu import build_loop_fmu
+    from .loop_fmu import build_container_fmu
     from .paths import FMU_DIR
 
     ctrl = _REGISTERED[name]
@@ -284,4 +284,4 @@ def loop_fmu(name: str, out_dir) -> pathlib.Path:
             if not src.is_file():
                 raise FileNotFoundError(f"{src} is missing")
             (tmp / (dst or src.name)).symlink_to(src.resolve())
-        return build_loop_fmu(name, out_dir, fmu_dir=tmp)
+        return build_container_fmu(name, out_dir, fmu_dir=tmp)
