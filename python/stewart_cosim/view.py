@@ -39,7 +39,7 @@ import sys
 
 import numpy as np
 
-from .paths import FMU_DIR, OUT_DIR, VIEWER_BUNDLE
+from .system.paths import FMU_DIR, OUT_DIR, VIEWER_BUNDLE
 
 BUNDLE = VIEWER_BUNDLE
 PLANT_FMU = FMU_DIR / "StewartPlatform.fmu"
@@ -168,11 +168,11 @@ def known_controllers() -> dict[str, str]:
     registry's controllers, the study's variants (AFLC_TD) and the plant alone."""
     from matplotlib.colors import to_hex
 
-    from . import controllers
+    from .system import controllers
 
     colors = dict(controllers.colors())
     try:
-        from .study import VARIANT_COLORS
+        from .study.uncertainty import VARIANT_COLORS
 
         colors.update(VARIANT_COLORS)
     except Exception:  # the study's registry needs fmpy; the view does not
@@ -351,24 +351,24 @@ def main(argv=None) -> int:
     p.add_argument("runs", nargs="*", type=pathlib.Path, metavar="RUN.csv", help="recorded run(s), e.g. out/runs/AFLC_roll.csv")
     p.add_argument("--test", default="all", help="with --controller-fmu: the paper's test it runs and shows "
                                                 "(surge … yaw, or all: the six at once; default all)")
-    from . import user_controllers as U
+    from .system import user_controllers
 
-    U.add_options(p)
+    user_controllers.add_options(p)
     p.add_argument("--out", type=pathlib.Path, help="the page to write (default: out/view_<first run>.html)")
     p.add_argument("--display-step", type=float, default=DISPLAY_STEP,
                    help=f"time between displayed samples in s (default {DISPLAY_STEP:g})")
     p.add_argument("--open", action="store_true", help="open the page in the default browser")
     args = p.parse_args(argv)
     # A user's controller: one run of the paper's test recorded here, then shown.
-    for name in U.apply_options(args):
-        from . import experiments as X
+    for name in user_controllers.apply_options(args):
+        from .experiments import protocol
 
-        if args.test != "all" and args.test not in X.DOFS:
-            p.error(f"--test {args.test}: one of {', '.join(X.DOFS)}, all")
-        run = X.all_six(name) if args.test == "all" else X.single(name, args.test)
+        if args.test != "all" and args.test not in protocol.DOFS:
+            p.error(f"--test {args.test}: one of {', '.join(protocol.DOFS)}, all")
+        run = protocol.all_six(name) if args.test == "all" else protocol.single(name, args.test)
         csv_dir = (args.out.parent if args.out else OUT_DIR) / "runs"
         csv_dir.mkdir(parents=True, exist_ok=True)
-        X.run_one(run, csv_dir=csv_dir)
+        protocol.run_one(run, csv_dir=csv_dir)
         args.runs.append(csv_dir / f"{run.name}.csv")
     if not args.runs:
         p.error("give recorded runs (RUN.csv) or a --controller-fmu to run")

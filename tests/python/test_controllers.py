@@ -5,7 +5,9 @@ import shutil
 
 import pytest
 
-from stewart_cosim import controllers, report, ssp, study
+from stewart_cosim.report import tables
+from stewart_cosim.study import uncertainty
+from stewart_cosim.system import controllers, ssp_writer
 
 
 def test_the_controllers_are_the_model_descriptions_with_the_controller_interface(repo):
@@ -33,16 +35,16 @@ def test_a_new_fmu_with_the_interface_is_a_controller_with_a_colour_of_its_own(r
 
 def test_the_figures_keep_their_colours_and_everything_reads_the_one_list():
     assert controllers.colors() == {"PDFC": "tab:red", "AFLC": "tab:blue", "TFL": "tab:green"}
-    assert list(report.COLORS) == list(controllers.names())
+    assert list(tables.COLORS) == list(controllers.names())
     # The study's variants: every controller as packaged, and AFLC_TD (AFLC with H_form = 1).
-    assert list(study.VARIANTS.items()) == [("PDFC", ("PDFC", {})), ("AFLC", ("AFLC", {})),
+    assert list(uncertainty.VARIANTS.items()) == [("PDFC", ("PDFC", {})), ("AFLC", ("AFLC", {})),
                                             ("AFLC_TD", ("AFLC", {"H_form": 1})), ("TFL", ("TFL", {}))]
-    assert study.VARIANT_COLORS["AFLC_TD"] == "tab:purple"
+    assert uncertainty.VARIANT_COLORS["AFLC_TD"] == "tab:purple"
 
 
 @pytest.mark.needs_fmus("Trajectory", "StewartPlatform", "AFLC", "PDFC", "TFL")
 def test_an_ssp_is_built_for_each_controller(tmp_path):
-    assert list(ssp.build_all(out_dir=tmp_path)) == list(controllers.names())
+    assert list(ssp_writer.build_all(out_dir=tmp_path)) == list(controllers.names())
 
 
 def test_no_model_descriptions_is_a_clear_error(tmp_path):

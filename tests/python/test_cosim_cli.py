@@ -5,11 +5,11 @@ import subprocess
 import sys
 
 import fmu_harness as h
-from stewart_cosim import controllers, ssp
-from stewart_cosim.__main__ import main
-from stewart_cosim.paths import ROOT as REPO  # the repository (conftest.py: pytest's rootdir)
+from stewart_cosim.system import controllers, ssp_writer
+from stewart_cosim.cli import run as main
+from stewart_cosim.system.paths import ROOT as REPO  # the repository (conftest.py: pytest's rootdir)
 
-FMU_DIR = ssp.FMU_DIR
+FMU_DIR = ssp_writer.FMU_DIR
 # The console script that scripts/setup.sh installs with the package (pyproject.toml).
 STEWART_COSIM = pathlib.Path(sys.executable).parent / "stewart-cosim"
 BARE_ENV = {"PATH": "/usr/bin:/bin"}  # nothing of ours: the installed package is found by itself

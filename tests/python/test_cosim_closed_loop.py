@@ -21,11 +21,12 @@ import numpy as np
 import pytest
 
 
-from stewart_cosim import experiments as X  # noqa: E402
-from stewart_cosim import controllers, ssp  # noqa: E402
-from stewart_cosim.master import Master  # noqa: E402
+from stewart_cosim.experiments import protocol  # noqa: E402
+from stewart_cosim.cosim import ssp  # noqa: E402
+from stewart_cosim.system import controllers, ssp_writer  # noqa: E402
+from stewart_cosim.cosim.master import Master  # noqa: E402
 
-FMU_DIR = ssp.FMU_DIR
+FMU_DIR = ssp_writer.FMU_DIR
 NEEDED = ["Trajectory", "StewartPlatform", "AFLC", "PDFC", "TFL"]
 pytestmark = pytest.mark.needs_fmus(*NEEDED)  # fails with the setup hint without them (conftest.py)
 
@@ -38,15 +39,15 @@ def ssp_dir(tmp_path_factory):
         return None  # each test fails with the setup hint (needs_fmus)
     d = tmp_path_factory.mktemp("ssp")
     for c in controllers.names():
-        ssp.build_ssp(c, out_dir=d)
+        ssp_writer.build_ssp(c, out_dir=d)
     return d
 
 
 def heave(system, order="gauss-seidel"):
-    run = X.single(system.components["controller"].model.coSimulation.modelIdentifier, "heave", duration=DURATION)
-    res = Master(system, 1e-3, order=order, record=X.RECORD,
+    run = protocol.single(system.components["controller"].model.coSimulation.modelIdentifier, "heave", duration=DURATION)
+    res = Master(system, 1e-3, order=order, record=protocol.RECORD,
                  parameters={"trajectory": run.trajectory_parameters()}).run(run.duration)
-    (row,) = X.analyse(run, res, 10.0)
+    (row,) = protocol.analyse(run, res, 10.0)
     return res, row
 
 
@@ -122,8 +123,8 @@ def _libcosim_lengths(path, n_steps):
 
 @pytest.mark.parametrize("controller", ["PDFC", "AFLC", "TFL"])
 def test_libcosimpy_runs_the_same_ssp_and_agrees_with_fmpy(tmp_path, controller):
-    run = X.single(controller, "heave", duration=DURATION)
-    path = ssp.build_ssp(controller, out_dir=tmp_path, trajectory=run.trajectory_parameters())
+    run = protocol.single(controller, "heave", duration=DURATION)
+    path = ssp_writer.build_ssp(controller, out_dir=tmp_path, trajectory=run.trajectory_parameters())
     n = run.steps
     lc = _libcosim_lengths(path, n)  # row k-1: lengths at t_k
     system = ssp.load_system(path)  # the SSP's bindings already hold the heave test

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from stewart_cosim import metrics as M  # noqa: E402
+from stewart_cosim.experiments import metrics  # noqa: E402
 
 H = 1e-3
 
@@ -23,7 +23,7 @@ def faded(t, ramp):
 @pytest.mark.parametrize("f", [2.5, 1.0, 3.0, 1.5, 2.0, 7.0, 0.5])
 def test_window_is_whole_periods_and_samples(f):
     t = _t(3.0)
-    w = M.whole_period_window(t, f, 1.0)
+    w = metrics.whole_period_window(t, f, 1.0)
     n = w.stop - w.start
     assert w.stop == len(t)
     periods = n * H * f
@@ -39,8 +39,8 @@ def test_gain_and_lag_of_a_known_sinusoid(f, gain, lag_deg):
     # Response: gain, lag, an offset, a harmonic and a start transient that dies out.
     y = (gain * a * faded(t, 0.5) * np.sin(2 * math.pi * f * t - math.radians(lag_deg))
          + 0.003 + 0.1 * a * np.sin(2 * math.pi * 3 * f * t) + 0.005 * np.exp(-t / 0.05))
-    w = M.whole_period_window(t, f, 1.0)
-    db, lag = M.gain_phase(ref, y, t, f, w)
+    w = metrics.whole_period_window(t, f, 1.0)
+    db, lag = metrics.gain_phase(ref, y, t, f, w)
     assert db == pytest.approx(20 * math.log10(gain), abs=1e-6)
     assert lag == pytest.approx(lag_deg, abs=1e-6)
 
@@ -56,16 +56,16 @@ def test_the_window_is_the_last_whole_periods_as_in_rust():
     ref = 0.01 * np.sin(w * t)
     bump = np.where(t - t0 < 0.25, 0.002 * (1 - np.cos(2 * math.pi * (t - t0) / 0.25)), 0.0)
     y = 0.008 * np.sin(w * t - math.radians(27.0)) + 0.003 + bump
-    window = M.whole_period_window(t, f, t0)
+    window = metrics.whole_period_window(t, f, t0)
     assert (window.start, window.stop) == (300, 2300)
-    db, lag = M.gain_phase(ref, y, t, f, window)
+    db, lag = metrics.gain_phase(ref, y, t, f, window)
     assert lag == pytest.approx(27.0, abs=1e-9)
     assert db == pytest.approx(20 * math.log10(0.8), abs=1e-9)
     # The first 4 periods would not have given it: the bump is in them.
-    db_first, lag_first = M.gain_phase(ref, y, t, f, slice(0, 2000))
+    db_first, lag_first = metrics.gain_phase(ref, y, t, f, slice(0, 2000))
     assert abs(lag_first - 27.0) > 0.1 or abs(db_first - 20 * math.log10(0.8)) > 0.01
     # 1.5 Hz is 666.7 samples a period: 3 periods (2000 samples) out of 2300.
-    assert M.whole_period_window(t, 1.5, t0) == slice(300, 2300)
+    assert metrics.whole_period_window(t, 1.5, t0) == slice(300, 2300)
 
 
 def test_lag_wraps_to_plus_minus_180():
@@ -73,7 +73,7 @@ def test_lag_wraps_to_plus_minus_180():
     f = 2.0
     ref = np.sin(2 * math.pi * f * t)
     y = np.sin(2 * math.pi * f * t - math.radians(200.0))  # 200° behind = 160° ahead
-    db, lag = M.gain_phase(ref, y, t, f, M.whole_period_window(t, f, 0.5))
+    db, lag = metrics.gain_phase(ref, y, t, f, metrics.whole_period_window(t, f, 0.5))
     assert lag == pytest.approx(-160.0, abs=1e-6)
 
 
@@ -85,14 +85,14 @@ def test_coupling_of_known_leaks():
     pose[:, 2] = amp * np.sin(2 * math.pi * f * t)  # heave, driven
     pose[:, 1] = 0.0005 * np.sin(2 * math.pi * f * t)  # sway leak: RMS 0.5 mm/√2
     pose[:, 3] = 0.001 * np.sin(2 * math.pi * f * t + 1.0)  # roll leak: 1 mrad peak
-    w = M.whole_period_window(t, f, 1.0)
-    c = M.coupling(pose, 2, amp, w, length_scale=0.56)
+    w = metrics.whole_period_window(t, f, 1.0)
+    c = metrics.coupling(pose, 2, amp, w, length_scale=0.56)
     assert math.isnan(c[2])
     assert c[1] == pytest.approx(0.0005 / math.sqrt(2) / amp, rel=1e-9)
     assert c[3] == pytest.approx(0.001 / math.sqrt(2) * 0.56 / amp, rel=1e-9)
     assert c[0] == c[4] == c[5] == 0.0
     # Driven angular DOF: a translation leak is divided by the length scale.
-    c = M.coupling(pose, 3, 0.002, w, length_scale=0.5)
+    c = metrics.coupling(pose, 3, 0.002, w, length_scale=0.5)
     assert c[1] == pytest.approx(0.0005 / math.sqrt(2) / 0.5 / 0.002, rel=1e-9)
 
 
@@ -101,8 +101,8 @@ def test_tracking_error_of_a_delayed_copy():
     f, a, d = 2.0, 0.01, 0.004  # 4 ms delay
     ref = a * np.sin(2 * math.pi * f * t)
     y = a * np.sin(2 * math.pi * f * (t - d))
-    w = M.whole_period_window(t, f, 1.0)
-    rms, peak = M.tracking_error(ref, y, w)
+    w = metrics.whole_period_window(t, f, 1.0)
+    rms, peak = metrics.tracking_error(ref, y, w)
     e_amp = 2 * a * math.sin(math.pi * f * d)  # |sin(x) − sin(x − δ)| peaks at 2 sin(δ/2)
     assert rms == pytest.approx(e_amp / math.sqrt(2), rel=1e-4)
     assert peak == pytest.approx(e_amp, rel=1e-4)
@@ -117,6 +117,6 @@ def test_saturation_time():
     u[500:530, 5] = -10.0  # 30 ms at -u_max
     u[600:700, 4] = 9.9  # below u_max: not saturated
     spool[800:900, 3] = 0.98  # below 0.99: not saturated
-    total, legs = M.saturation_time(spool, u, H, u_max=10.0)
+    total, legs = metrics.saturation_time(spool, u, H, u_max=10.0)
     assert total == pytest.approx(0.050 + 0.010 + 0.030)
     assert legs == pytest.approx([0.050, 0.020, 0, 0, 0, 0.030])

@@ -11,12 +11,13 @@ import pytest
 from lxml import etree
 
 
-from stewart_cosim import controllers, ssp  # noqa: E402
-from stewart_cosim.master import Master  # noqa: E402
+from stewart_cosim.cosim import ssp  # noqa: E402
+from stewart_cosim.system import controllers, ssp_writer  # noqa: E402
+from stewart_cosim.cosim.master import Master  # noqa: E402
 
 import fmu_harness as h  # noqa: E402
 
-FMU_DIR = ssp.FMU_DIR
+FMU_DIR = ssp_writer.FMU_DIR
 LOOP_FMUS = ["Trajectory", "StewartPlatform", "AFLC", "PDFC", "TFL"]
 
 
@@ -56,14 +57,14 @@ def add_connection(ssd_text, a, va, b, vb):
 
 
 def pack(tmp_path, ssd_text, name="system.ssp"):
-    return ssp.build_ssp("X", out_dir=tmp_path, ssd_text=ssd_text, filename=name)
+    return ssp_writer.build_ssp("X", out_dir=tmp_path, ssd_text=ssd_text, filename=name)
 
 
 # ---------------------------------------------------------------------- no FMU needed
 
 
 def test_rendered_ssd_follows_the_ssp_1_0_schema_and_the_common_form():
-    text = ssp.render_ssd("PDFC")
+    text = ssp_writer.render_ssd("PDFC")
     root = etree.fromstring(text.encode())
     ssp._schema_check(root)
     assert root.get("version") == "1.0"
@@ -90,24 +91,24 @@ def test_rendered_ssd_follows_the_ssp_1_0_schema_and_the_common_form():
 
 
 def test_checked_in_template_is_current():
-    assert ssp.TEMPLATE.read_text() == ssp.render_ssd(), (
+    assert ssp_writer.TEMPLATE.read_text() == ssp_writer.render_ssd(), (
         "ssp/stewart.ssd is stale: regenerate it with "
-        "`.venv/bin/python -c 'from stewart_cosim import ssp; "
-        "open(\"ssp/stewart.ssd\",\"w\").write(ssp.render_ssd())'`")
+        "`.venv/bin/python -c 'from stewart_cosim.system import ssp_writer; "
+        "open(\"ssp/stewart.ssd\",\"w\").write(ssp_writer.render_ssd())'`")
 
 
 def test_controller_swap_changes_only_the_source():
-    a = ssp.TEMPLATE.read_text()
-    b = ssp.set_source(a, "controller", "resources/TFL.fmu")
+    a = ssp_writer.TEMPLATE.read_text()
+    b = ssp_writer.set_source(a, "controller", "resources/TFL.fmu")
     assert b.replace("resources/TFL.fmu", "resources/AFLC.fmu") == etree.tostring(
         etree.fromstring(a.encode()), xml_declaration=True, encoding="UTF-8", pretty_print=True).decode()
     with pytest.raises(ssp.SSPError, match="no component 'plant'"):
-        ssp.set_source(a, "plant", "x.fmu")
+        ssp_writer.set_source(a, "plant", "x.fmu")
 
 
 def test_build_names_every_missing_fmu(tmp_path):
     with pytest.raises(FileNotFoundError, match="AFLC.fmu"):
-        ssp.build_ssp("AFLC", out_dir=tmp_path, fmu_dir=tmp_path)
+        ssp_writer.build_ssp("AFLC", out_dir=tmp_path, fmu_dir=tmp_path)
 
 
 # ------------------------------------------------------------ Trajectory alone (now)
@@ -117,7 +118,7 @@ def test_build_names_every_missing_fmu(tmp_path):
 def traj_ssd():
     if not (FMU_DIR / "Trajectory.fmu").is_file():
         return None  # the test fails with the setup hint (needs_fmus)
-    return trajectory_only(ssp.render_ssd("AFLC", trajectory={"amplitude[3]": 0.01, "frequency[3]": 3.0,
+    return trajectory_only(ssp_writer.render_ssd("AFLC", trajectory={"amplitude[3]": 0.01, "frequency[3]": 3.0,
                                                                 "amplitude[4]": 0.05, "frequency[4]": 1.5,
                                                                 "ramp_time": 0.5}))
 
@@ -184,7 +185,7 @@ def test_wrong_causality_and_unknown_binding_are_named(tmp_path, traj_ssd):
 @pytest.mark.needs_fmus("Trajectory")
 def test_a_missing_fmu_is_named(tmp_path, traj_ssd):
     bare = tmp_path / "bare.ssd"
-    bare.write_text(ssp.set_source(traj_ssd, "trajectory", "resources/Nope.fmu"))
+    bare.write_text(ssp_writer.set_source(traj_ssd, "trajectory", "resources/Nope.fmu"))
     with pytest.raises(ssp.SSPError, match="component 'trajectory': its FMU 'resources/Nope.fmu' is not found"):
         ssp.load_system(bare)
 
@@ -195,7 +196,7 @@ def test_a_missing_fmu_is_named(tmp_path, traj_ssd):
 @pytest.mark.parametrize("controller", controllers.names())
 def test_each_controller_ssp_loads_and_wires_every_input(tmp_path, controller):
     need("Trajectory", "StewartPlatform", controller)
-    path = ssp.build_ssp(controller, out_dir=tmp_path)
+    path = ssp_writer.build_ssp(controller, out_dir=tmp_path)
     system = ssp.load_system(path)
     assert [c.fmu.name for c in system.components.values()] == ["Trajectory.fmu", f"{controller}.fmu",
                                                                 "StewartPlatform.fmu"]
@@ -218,7 +219,7 @@ def test_an_unwired_input_is_named(tmp_path):
             if k.get("endElement") == "controller" and k.get("endConnector") == "pA[3]":
                 k.getparent().remove(k)
 
-    path = ssp.build_ssp("AFLC", out_dir=tmp_path, ssd_text=_edit(ssp.render_ssd("AFLC"), drop))
+    path = ssp_writer.build_ssp("AFLC", out_dir=tmp_path, ssd_text=_edit(ssp_writer.render_ssd("AFLC"), drop))
     with pytest.raises(ssp.SSPError, match=r"input controller.pA\[3\] \(AFLC.fmu\) is neither connected nor bound"):
         ssp.load_system(path)
 
@@ -234,6 +235,6 @@ def test_a_misspelt_controller_variable_is_named(tmp_path):
             if k.get("name") == "length[2]" and k.get("kind") == "input":
                 k.set("name", "lenght[2]")
 
-    path = ssp.build_ssp("AFLC", out_dir=tmp_path, ssd_text=_edit(ssp.render_ssd("AFLC"), misspell))
+    path = ssp_writer.build_ssp("AFLC", out_dir=tmp_path, ssd_text=_edit(ssp_writer.render_ssd("AFLC"), misspell))
     with pytest.raises(ssp.SSPError, match=r"component 'controller' \(AFLC.fmu\) has no variable 'lenght\[2\]'"):
         ssp.load_system(path)

@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from stewart_cosim import health as H
+from stewart_cosim.experiments import health
 
 DT = 1e-3
 T = np.arange(0.0, 2.0, DT)
@@ -40,7 +40,7 @@ def row(**kw):
     spool = kw.pop("spool", u / 10.0)
     length = kw.pop("length", np.full((len(T), 6), 1.83))
     r = dict(amplitude=AMP, err_rms=0.1 * AMP, err_peak=0.15 * AMP, growth=1.0, gain_db=-0.1, lag_deg=5.0)
-    r.update(H.figures(h=DT, drive=F_DRIVE, p_a=p_a, p_b=p_b, u=u, spool=spool, u_max=10.0, length=length,
+    r.update(health.figures(h=DT, drive=F_DRIVE, p_a=p_a, p_b=p_b, u=u, spool=spool, u_max=10.0, length=length,
                        l0=1.83, stroke=0.74))
     r.update(kw)
     return r
@@ -48,8 +48,8 @@ def row(**kw):
 
 def test_a_clean_run_is_healthy():
     r = row()
-    assert H.failures(r) == []
-    assert H.verdict(r) == {"healthy": True, "failures": []}
+    assert health.failures(r) == []
+    assert health.verdict(r) == {"healthy": True, "failures": []}
     assert r["osc_bar"] < 0.05
 
 
@@ -59,8 +59,8 @@ def test_friction_reversal_transients_pass_although_their_broad_rms_is_large():
     p_a = p_a + burst[:, None]
     r = row(pressures=(p_a, p_b))
     assert r["osc_broad_bar"] > 0.5, r  # broad: a bound on it would fail every law
-    assert r["osc_bar"] < H.BOUNDS["oscillation_bar"], r
-    assert H.verdict(r)["healthy"], H.failures(r)
+    assert r["osc_bar"] < health.BOUNDS["oscillation_bar"], r
+    assert health.verdict(r)["healthy"], health.failures(r)
 
 
 def test_a_43_hz_ripple_of_2_bar_is_caught_with_its_size_and_frequency():
@@ -71,7 +71,7 @@ def test_a_43_hz_ripple_of_2_bar_is_caught_with_its_size_and_frequency():
     assert r["osc_hz"] == pytest.approx(43.0, abs=0.6)
     assert r["osc_bar"] == pytest.approx(2.0 / math.sqrt(2), rel=0.05)
     assert r["osc_channel"] == "pA[4]"
-    f = H.failures(r)
+    f = health.failures(r)
     assert len(f) == 1 and f[0].startswith("oscillation 1.4 bar RMS at 43 Hz"), f
 
 
@@ -79,14 +79,14 @@ def test_a_ripple_below_the_floor_is_the_drive_not_an_oscillation():
     # At 10 Hz drive the floor is 50 Hz: a 40 Hz component is the drive's distortion.
     p_a, p_b = clean_pressures(10.0)
     p_a = p_a + 2e5 * np.sin(2 * math.pi * 40.0 * T)[:, None]
-    r = H.figures(h=DT, drive=10.0, p_a=p_a, p_b=p_b)
+    r = health.figures(h=DT, drive=10.0, p_a=p_a, p_b=p_b)
     assert r["osc_floor_hz"] == 50.0 and r["osc_bar"] < 0.1
 
 
 def test_a_buzzing_valve_command_is_caught():
     u = np.column_stack([2.0 * np.cos(2 * math.pi * F_DRIVE * T) + (1.0 if k == 0 else 0.0) * np.sin(2 * math.pi * 43 * T)
                          for k in range(6)])
-    f = H.failures(row(u=u))
+    f = health.failures(row(u=u))
     assert any(s.startswith("valve command 0.71 V RMS at 43 Hz") for s in f), f
 
 
@@ -96,32 +96,32 @@ def test_a_saturated_valve_is_caught():
     spool[: len(T) // 5, 2] = 1.0  # 20 % of the window
     r = row(u=u, spool=spool)
     assert r["sat_frac_window"] == pytest.approx(0.2)
-    f = H.failures(r)
+    f = health.failures(r)
     assert f == ["saturated 20 % of the window > 5 %"], f
 
 
 def test_a_piston_in_its_end_stop_is_caught():
     length = np.full((len(T), 6), 1.83)
     length[100:150, 5] = 1.83 + 0.38  # beyond the stroke's upper end (x > S)
-    f = H.failures(row(length=length))
+    f = health.failures(row(length=length))
     assert f == ["end stop 2.5 % of the window > 0"], f
 
 
 def test_a_growing_envelope_is_caught():
-    from stewart_cosim import metrics as M
+    from stewart_cosim.experiments import metrics
 
     e = (0.001 * np.exp(T / 0.5) * np.sin(2 * math.pi * 7 * T))[:, None]
-    g = M.growth(e, T, F_DRIVE, slice(0, len(T)))
-    assert g > H.BOUNDS["growth"]
-    f = H.failures(row(growth=g))
+    g = metrics.growth(e, T, F_DRIVE, slice(0, len(T)))
+    assert g > health.BOUNDS["growth"]
+    f = health.failures(row(growth=g))
     assert len(f) == 1 and f[0].startswith("growth"), f
 
 
 def test_a_peak_error_beyond_the_amplitude_is_caught_unless_the_lag_explains_it():
-    assert H.failures(row(err_peak=1.04 * AMP)) == ["peak error 1.04 × amplitude > 1.00"]
+    assert health.failures(row(err_peak=1.04 * AMP)) == ["peak error 1.04 × amplitude > 1.00"]
     # 90° of lag at 0 dB: the first harmonic's error alone is √2 × the amplitude.
-    assert H.failures(row(err_peak=1.5 * AMP, lag_deg=90.0, gain_db=0.0)) == []
-    assert H.failures(row(err_peak=2.0 * AMP, lag_deg=90.0, gain_db=0.0))
+    assert health.failures(row(err_peak=1.5 * AMP, lag_deg=90.0, gain_db=0.0)) == []
+    assert health.failures(row(err_peak=2.0 * AMP, lag_deg=90.0, gain_db=0.0))
 
 
 def _sweep_rows():
@@ -137,23 +137,23 @@ def _sweep_rows():
 
 
 def test_the_tables_mark_an_unhealthy_row_with_what_failed():
-    from stewart_cosim import report as R
+    from stewart_cosim.report import tables
 
     rows = _sweep_rows()
-    text = R.sweep_summary(rows)
+    text = tables.sweep_summary(rows)
     assert "Unhealthy sweep points (1 of 8" in text
     assert "| AFLC | surge | 3 | " in text and "oscillation 11.3 bar RMS at 43 Hz > 1 bar" in text
     assert "+2.00 at 7" in text  # the peak gain and its frequency
     paper = [dict(rows[3], kind="paper", test="surge", leg_err_rms=0.0, coupling_max=0.01, coupling_dof="sway")]
-    table = R.protocol_tables(paper)
+    table = tables.protocol_tables(paper)
     assert "**no**: oscillation 11.3 bar RMS at 43 Hz > 1 bar" in table
     assert "11.30 @ 43 Hz" in table
 
 
 def test_motion_figures_leave_out_unhealthy_points_and_read_the_delay_below_the_resonance():
-    from stewart_cosim import report as R
+    from stewart_cosim.report import tables
 
-    [m] = R.motion_figures(_sweep_rows())
+    [m] = tables.motion_figures(_sweep_rows())
     assert m["unhealthy"] == 1 and m["points"] == 7
     assert m["delay_ms"] == pytest.approx(10.0, rel=1e-6)  # lag = 360° f τ below 7 Hz
     assert m["peak_db"] == 2.0 and m["peak_hz"] == 7.0

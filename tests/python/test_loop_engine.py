@@ -9,19 +9,19 @@ import math
 
 import pytest
 
-from stewart_cosim import experiments as X
-from stewart_cosim import study as S
+from stewart_cosim.experiments import protocol
+from stewart_cosim.study import uncertainty
 
 pytestmark = pytest.mark.needs_fmus("Trajectory", "StewartPlatform", "AFLC", "StewartLoop_AFLC")
 
 
 def test_a_study_case_on_the_loop_fmu_is_the_masters_bit_for_bit():
-    seed = next(s for s in range(1000, 1010) if S.draw(s)[1]["noise"])
+    seed = next(s for s in range(1000, 1010) if uncertainty.draw(s)[1]["noise"])
     rows = {}
     for engine in ("master", "loop"):
-        run = S.case_run(seed, "AFLC_TD", "all", engine=engine)
+        run = uncertainty.case_run(seed, "AFLC_TD", "all", engine=engine)
         run.keep = True
-        rows[engine] = X.run_one(run)
+        rows[engine] = protocol.run_one(run)
     a, b = rows["master"], rows["loop"]
     assert (a["pose"] == b["pose"]).all() and (a["u"] == b["u"]).all()
     assert a["pose"][:, 2].max() - a["pose"][:, 2].min() > 1e-3
@@ -32,7 +32,7 @@ def test_a_study_case_on_the_loop_fmu_is_the_masters_bit_for_bit():
 
 
 def test_the_loop_engine_refuses_jacobi():
-    run = S.case_run(1000, "AFLC", "heave", engine="loop")
+    run = uncertainty.case_run(1000, "AFLC", "heave", engine="loop")
     run.order = "jacobi"
     with pytest.raises(ValueError, match="Gauss-Seidel"):
-        X.run_one(run)
+        protocol.run_one(run)

@@ -3,15 +3,17 @@ component, its FMU, the FMI call and the FMU's own message."""
 
 import pytest
 
-from stewart_cosim import ssp
-from stewart_cosim.master import Master, SimulationError
+from stewart_cosim.cosim import ssp
+
+from stewart_cosim.system import ssp_writer
+from stewart_cosim.cosim.master import Master, SimulationError
 
 pytestmark = pytest.mark.needs_fmus("Trajectory", "StewartPlatform", "PDFC")
 
 
 @pytest.fixture(scope="module")
 def system():
-    return ssp.load_system(ssp.build_ssp("PDFC"))
+    return ssp.load_system(ssp_writer.build_ssp("PDFC"))
 
 
 def test_parameters_refused_at_initialization_name_the_component_and_the_rule(system):

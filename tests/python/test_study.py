@@ -18,24 +18,25 @@ import time
 import numpy as np
 import pytest
 
-from stewart_cosim.paths import ROOT as REPO  # the repository (conftest.py: pytest's rootdir)
+from stewart_cosim.system.paths import ROOT as REPO  # the repository (conftest.py: pytest's rootdir)
 
-from stewart_cosim import ssp  # noqa: E402
-from stewart_cosim import study as S  # noqa: E402
-from stewart_cosim.__main__ import main  # noqa: E402
+
+from stewart_cosim.system import ssp_writer  # noqa: E402
+from stewart_cosim.study import uncertainty  # noqa: E402
+from stewart_cosim.cli import run as main  # noqa: E402
 
 DASK = pathlib.Path(sys.executable).parent / "dask"
-SEEDS = [S.NOMINAL_SEED, 1000, 1001, 1002]
+SEEDS = [uncertainty.NOMINAL_SEED, 1000, 1001, 1002]
 VARIANTS = ["AFLC", "PDFC"]
 TESTS = ["heave"]
 DURATION = 2.0
 # What must be bitwise equal (the timing columns cpu_s, wall_s, pid are not).
-COMPARED = ["seed", "variant", "test", "dof", "duration", *S.METRICS, "steady", "error"] + \
-    [f"x_{u.key}" for u in S.UNCERTAIN]
+COMPARED = ["seed", "variant", "test", "dof", "duration", *uncertainty.METRICS, "steady", "error"] + \
+    [f"x_{u.key}" for u in uncertainty.UNCERTAIN]
 
 
 def _need_fmus():
-    missing = [n for n in ("Trajectory", "StewartPlatform", "AFLC", "PDFC") if not (ssp.FMU_DIR / f"{n}.fmu").is_file()]
+    missing = [n for n in ("Trajectory", "StewartPlatform", "AFLC", "PDFC") if not (ssp_writer.FMU_DIR / f"{n}.fmu").is_file()]
     if missing:
         pytest.fail(f"{', '.join(missing)} not packaged: run `bash scripts/setup.sh`")
 
@@ -64,7 +65,7 @@ def reference(tmp_path_factory):
     _need_fmus()
     folder = tmp_path_factory.mktemp("local")
     assert main(_cli(folder, "--workers", "2")) == 0
-    table = S.Store(folder).table()
+    table = uncertainty.Store(folder).table()
     assert table.num_rows == len(SEEDS) * len(VARIANTS) * len(TESTS)
     return folder, table
 
@@ -113,16 +114,16 @@ def dask_cluster(tmp_path_factory):
 
 
 def test_plants_are_drawn_reproducibly_within_the_documented_ranges():
-    nominal = S.nominal()
-    a, da = S.draw(1234, nominal)
-    b, db = S.draw(1234, nominal)
+    nominal = uncertainty.nominal()
+    a, da = uncertainty.draw(1234, nominal)
+    b, db = uncertainty.draw(1234, nominal)
     assert a == b and da == db
-    assert S.draw(1235, nominal)[0] != a
-    assert S.draw(S.NOMINAL_SEED, nominal) == ({}, {})
+    assert uncertainty.draw(1235, nominal)[0] != a
+    assert uncertainty.draw(uncertainty.NOMINAL_SEED, nominal) == ({}, {})
     noisy = 0
     for seed in range(200):
-        params, drawn = S.draw(seed, nominal)
-        for u in S.UNCERTAIN:
+        params, drawn = uncertainty.draw(seed, nominal)
+        for u in uncertainty.UNCERTAIN:
             x = drawn[u.key]
             if u.law == "bernoulli":
                 noisy += x == 1.0
@@ -138,21 +139,21 @@ def test_plants_are_drawn_reproducibly_within_the_documented_ranges():
 def test_drawn_plants_differ_from_nominal_in_the_simulation(reference):
     """The drawn parameters reach the plant: seeds give different responses, and the
     nominal plant's case is the protocol's own run of that test, to the bit."""
-    from stewart_cosim import experiments as X
+    from stewart_cosim.experiments import protocol
 
     _, table = reference
     rows = [r for r in table.to_pylist() if r["variant"] == "AFLC"]
     lags = {r["seed"]: r["lag_deg"] for r in rows}
     assert len(set(lags.values())) == len(SEEDS), lags
-    [protocol] = X.run_one(X.single("AFLC", "heave", duration=DURATION, keep=False))["rows"]
-    assert lags[S.NOMINAL_SEED] == protocol["lag_deg"] and 0.0 < protocol["lag_deg"] < 15.0
+    [protocol] = protocol.run_one(protocol.single("AFLC", "heave", duration=DURATION, keep=False))["rows"]
+    assert lags[uncertainty.NOMINAL_SEED] == protocol["lag_deg"] and 0.0 < protocol["lag_deg"] < 15.0
     assert all(r["steady"] and not r["error"] for r in rows)
 
 
 def test_a_study_through_a_dask_scheduler_equals_the_local_cluster_run(reference, dask_cluster, tmp_path):
     address, _ = dask_cluster
     assert main(_cli(tmp_path, "--scheduler", address)) == 0
-    remote = S.Store(tmp_path).table()
+    remote = uncertainty.Store(tmp_path).table()
     assert _bits(remote) == _bits(reference[1])
     assert (tmp_path / "study.md").is_file() and "Worst cases" in (tmp_path / "study.md").read_text()
 
@@ -160,7 +161,7 @@ def test_a_study_through_a_dask_scheduler_equals_the_local_cluster_run(reference
 def test_a_worker_killed_mid_study_loses_no_result(reference, dask_cluster, tmp_path):
     address, workers = dask_cluster
     total = len(SEEDS) * len(VARIANTS) * len(TESTS)
-    store = S.Store(tmp_path)
+    store = uncertainty.Store(tmp_path)
     done_at_kill = []
 
     def kill_when_first_lands():
@@ -173,7 +174,7 @@ def test_a_worker_killed_mid_study_loses_no_result(reference, dask_cluster, tmp_
 
     killer = threading.Thread(target=kill_when_first_lands)
     killer.start()
-    summary = S.run_study(tmp_path, SEEDS, VARIANTS, TESTS, scheduler=address, progress=False, duration=DURATION)
+    summary = uncertainty.run_study(tmp_path, SEEDS, VARIANTS, TESTS, scheduler=address, progress=False, duration=DURATION)
     killer.join()
     assert done_at_kill and done_at_kill[0] < total, "the worker was not killed while the study ran"
     assert workers[0].wait(timeout=10) == -signal.SIGKILL
@@ -189,7 +190,7 @@ def test_an_interrupted_study_resumes_where_it_stopped(reference, tmp_path):
     env = dict(os.environ, TMPDIR=str(tmp_path / "tmp"))
     proc = subprocess.Popen([sys.executable, "-m", "stewart_cosim", *_cli(tmp_path, "--workers", "1")], cwd=REPO,
                             env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-    store = S.Store(tmp_path)
+    store = uncertainty.Store(tmp_path)
     try:
         for _ in range(2400):
             if len(store.done()) >= 2 or proc.poll() is not None:
@@ -200,7 +201,7 @@ def test_an_interrupted_study_resumes_where_it_stopped(reference, tmp_path):
         proc.wait()
     stored = len(store.done())
     assert 2 <= stored < total, f"{stored} of {total} stored when the study was stopped"
-    summary = S.run_study(tmp_path, SEEDS, VARIANTS, TESTS, workers=2, progress=False, duration=DURATION)
+    summary = uncertainty.run_study(tmp_path, SEEDS, VARIANTS, TESTS, workers=2, progress=False, duration=DURATION)
     assert summary["skipped"] == stored and summary["ran"] == total - stored
     assert _bits(store.table()) == _bits(reference[1])
 

@@ -33,10 +33,11 @@ import sys
 import numpy as np
 import pytest
 
-from stewart_cosim.paths import ROOT as REPO  # the repository (conftest.py: pytest's rootdir)
+from stewart_cosim.system.paths import ROOT as REPO  # the repository (conftest.py: pytest's rootdir)
 
-from stewart_cosim import controllers, loop_fmu, ssp  # noqa: E402
-from stewart_cosim.master import Master  # noqa: E402
+from stewart_cosim.cosim import ssp  # noqa: E402
+from stewart_cosim.system import controllers, loop_fmu, ssp_writer  # noqa: E402
+from stewart_cosim.cosim.master import Master  # noqa: E402
 
 TOOLS = REPO.parent / "shared" / "tools"
 FMUCHECK = TOOLS / "fmucheck" / "fmuCheck.linux64"
@@ -66,7 +67,7 @@ def need(*names):
 @pytest.fixture(scope="module")
 def ssps():
     need(*LOOP_FMUS, *CONTROLLERS)
-    return ssp.build_all()
+    return ssp_writer.build_all()
 
 
 @pytest.fixture(scope="module")
@@ -111,14 +112,14 @@ def test_each_ssp_is_named_after_its_controller_and_has_one_parameter_set_name(s
         assert path.name == f"stewart_{ctrl}.ssp"
         assert root.find(".//ssd:Component[@name='controller']", ssp.NS).get("source") == f"resources/{ctrl}.fmu"
         names = {ps.get("name") for ps in root.iterfind(".//ssv:ParameterSet", ssp.NS)}
-        assert names == {ssp.PARAMETER_SET}
+        assert names == {ssp_writer.PARAMETER_SET}
 
 
 # ------------------------------------------------------------ FMU Compliance Checker
 
 
 def project_fmus():
-    return [ssp.FMU_DIR / f"{n}.fmu" for n in (*LOOP_FMUS, *CONTROLLERS)]
+    return [ssp_writer.FMU_DIR / f"{n}.fmu" for n in (*LOOP_FMUS, *CONTROLLERS)]
 
 
 def fmucheck_clean(fmu, tmp_path, *options, stop):
@@ -145,7 +146,7 @@ def test_compliance_checker_reports_nothing(fmu, tmp_path):
 
 def test_compliance_checker_runs_the_plant_as_model_exchange_clean(tmp_path):
     need("StewartPlatform")
-    fmucheck_clean(ssp.FMU_DIR / "StewartPlatform.fmu", tmp_path, "-k", "me", "-h", "1e-4", stop=1.0)
+    fmucheck_clean(ssp_writer.FMU_DIR / "StewartPlatform.fmu", tmp_path, "-k", "me", "-h", "1e-4", stop=1.0)
 
 
 # ---------------------------------------------------------------------- OMSimulator
@@ -196,7 +197,7 @@ def ecos_env() -> dict:
 def test_ecos_command_line_applies_the_parameters_and_equals_jacobi_stepping(ctrl, ssps, masters, tmp_path):
     env = ecos_env()
     done = subprocess.run([str(ECOS_DIR / "ecos"), "simulate", "--path", str(ssps[ctrl]), "--stopTime", str(STOP),
-                           "--stepSize", "0.001", "--parameterSet", ssp.PARAMETER_SET],
+                           "--stepSize", "0.001", "--parameterSet", ssp_writer.PARAMETER_SET],
                           capture_output=True, text=True, cwd=tmp_path, env=env, timeout=300)
     log = done.stdout + done.stderr
     assert done.returncode == 0, log[-3000:]
@@ -231,7 +232,7 @@ def ecospy():
 def test_ecos_api_equals_jacobi_stepping_to_full_precision(ctrl, ssps, masters, ecospy):
     sim = ecospy(step_size=1e-3, ssp_path=str(ssps[ctrl]))
     try:
-        sim.init(parameter_set=ssp.PARAMETER_SET)
+        sim.init(parameter_set=ssp_writer.PARAMETER_SET)
         heave = [sim.get_real("platform::pose[3]")]
         for _ in range(int(round(STOP / 1e-3))):
             sim.step()
@@ -289,7 +290,7 @@ def run_loop(path, start_values=None, stop=2.0, output=("pose[3]", "length[1]", 
 def gauss_seidel(ctrl, parameters=None, stop=2.0):
     key = ("master", ctrl, repr(parameters), stop)
     if key not in _RUNS:
-        system = ssp.load_system(ssp.build_ssp(ctrl))
+        system = ssp.load_system(ssp_writer.build_ssp(ctrl))
         _RUNS[key] = Master(system, step=1e-3, record={"platform": ["pose[3]"]},
                             parameters=parameters).run(stop)["platform.pose[3]"]
     return _RUNS[key]

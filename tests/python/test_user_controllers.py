@@ -72,11 +72,11 @@ def joint_pd(tmp_path_factory) -> pathlib.Path:
 
 @pytest.fixture(autouse=True)
 def _fresh_registry():
-    from stewart_cosim import user_controllers as U
+    from stewart_cosim.system import user_controllers
 
-    U.unregister_all()
+    user_controllers.unregister_all()
     yield
-    U.unregister_all()
+    user_controllers.unregister_all()
 
 
 def run_cli(args, cwd=REPO, env=None):
@@ -101,9 +101,9 @@ def repository_state():
 
 
 def test_the_example_has_the_controllers_interface_with_direct_feedthrough(joint_pd):
-    from stewart_cosim import interface_check as IC
+    from stewart_cosim.system import interface_check
 
-    itf = IC.check(joint_pd)
+    itf = interface_check.check(joint_pd)
     assert itf.ok, itf.report()
     assert itf.fmi_version == "2.0" and itf.model_identifier == "JointPD"
     assert itf.warnings == []  # pythonfmu declares no dependencies: u depends on every input
@@ -115,8 +115,8 @@ def test_the_example_has_the_controllers_interface_with_direct_feedthrough(joint
                                   "length_ref_missing", "seven_pA", "not_a_zip", "no_dependencies", "pa_in_bar",
                                   "windows_only"])
 def test_wrong_interfaces_are_refused_with_one_reason_each(joint_pd, tmp_path, case):
-    from stewart_cosim import interface_check as IC
-    from stewart_cosim import user_controllers as U
+    from stewart_cosim.system import interface_check
+    from stewart_cosim.system import user_controllers
 
     def drop(name):  # renamed, so that the ModelStructure's indices stay right
         return lambda t: t.replace(f'name="{name}"', 'name="spare"')
@@ -159,7 +159,7 @@ def test_wrong_interfaces_are_refused_with_one_reason_each(joint_pd, tmp_path, c
     else:
         edit, expect = edits[case]
         bad = edit_description(joint_pd, tmp_path / f"{case}.fmu", edit)
-    itf = IC.check(bad)
+    itf = interface_check.check(bad)
     if case == "no_dependencies":  # runs, with the warning: a one-step delay
         assert itf.ok and not itf.feedthrough
         assert any("one communication step" in w and "Jacobi" in w for w in itf.warnings), itf.warnings
@@ -170,8 +170,8 @@ def test_wrong_interfaces_are_refused_with_one_reason_each(joint_pd, tmp_path, c
     # beside it, fmpy's own validation of the file where the edit broke the standard too.
     ours = [e for e in itf.errors if not e.startswith("fmpy, which loads it")]
     assert len(ours) == (2 if case == "length_parameter" else 1), itf.errors
-    with pytest.raises(U.ControllerError, match=re.escape(expect)):
-        U.load(bad)
+    with pytest.raises(user_controllers.ControllerError, match=re.escape(expect)):
+        user_controllers.load(bad)
     if case not in ("five_u", "length_parameter", "not_a_zip"):
         return
     # Before any run, from the command line: the reason, no traceback.
@@ -181,7 +181,7 @@ def test_wrong_interfaces_are_refused_with_one_reason_each(joint_pd, tmp_path, c
 
 
 def test_bad_files_in_model_description_are_skipped_with_a_warning_and_help_works(tmp_path, capsys):
-    from stewart_cosim import controllers
+    from stewart_cosim.system import controllers
 
     for name in ("Trajectory", "StewartPlatform", "AFLC", "PDFC", "TFL"):
         shutil.copy(REPO / "modelDescription" / f"{name}.xml", tmp_path)
@@ -206,36 +206,37 @@ def test_bad_files_in_model_description_are_skipped_with_a_warning_and_help_work
 
 
 def test_a_user_controller_joins_one_run_never_the_project_registry(joint_pd, tmp_path):
-    from stewart_cosim import controllers, study
-    from stewart_cosim import user_controllers as U
+    from stewart_cosim.study import uncertainty
+    from stewart_cosim.system import controllers
+    from stewart_cosim.system import user_controllers
 
-    U.register(U.load(joint_pd))
+    user_controllers.register(user_controllers.load(joint_pd))
     assert controllers.names() == ("PDFC", "AFLC", "TFL")  # the project's, pinned
-    assert list(study.VARIANTS) == ["PDFC", "AFLC", "AFLC_TD", "TFL"]
-    assert controllers.run_names() == ("PDFC", "AFLC", "TFL", "JointPD")
-    assert list(study.variants())[-1] == "JointPD"
+    assert list(uncertainty.VARIANTS) == ["PDFC", "AFLC", "AFLC_TD", "TFL"]
+    assert user_controllers.run_names() == ("PDFC", "AFLC", "TFL", "JointPD")
+    assert list(uncertainty.variants())[-1] == "JointPD"
     # A name of the project's is not taken over.
-    with pytest.raises(U.ControllerError, match="one of the project's controllers"):
-        U.register(U.load(joint_pd, "PDFC"))
+    with pytest.raises(user_controllers.ControllerError, match="one of the project's controllers"):
+        user_controllers.register(user_controllers.load(joint_pd, "PDFC"))
     # A team's folder: its good FMUs, the others skipped with the reasons.
     team = tmp_path / "team"
     team.mkdir()
     shutil.copy(joint_pd, team / "Mine.fmu")
     (team / "junk.fmu").write_text("no")
-    U.unregister_all()
+    user_controllers.unregister_all()
     import argparse
 
     p = argparse.ArgumentParser()
-    U.add_options(p)
+    user_controllers.add_options(p)
     args = p.parse_args([])
-    os.environ[U.ENV_FOLDER] = str(team)
+    os.environ[user_controllers.ENV_FOLDER] = str(team)
     try:
-        assert U.apply_options(args) == ["JointPD"]
+        assert user_controllers.apply_options(args) == ["JointPD"]
     finally:
-        del os.environ[U.ENV_FOLDER]
+        del os.environ[user_controllers.ENV_FOLDER]
     args = p.parse_args(["--controller-fmu", str(joint_pd), "--name", "Other"])
-    U.unregister_all()
-    assert U.apply_options(args) == ["Other"]
+    user_controllers.unregister_all()
+    assert user_controllers.apply_options(args) == ["Other"]
 
 
 def test_set_is_checked_against_the_declared_range_and_names(joint_pd):
@@ -256,23 +257,23 @@ def test_set_is_checked_against_the_declared_range_and_names(joint_pd):
 
 
 def _heave(name, params=None, duration=2.0):
-    from stewart_cosim import experiments as X
+    from stewart_cosim.experiments import protocol
 
-    run = X.single(name, "heave", duration=duration)
+    run = protocol.single(name, "heave", duration=duration)
     if params:
         run.parameters = {"controller": params}
-    return X.run_one(run)
+    return protocol.run_one(run)
 
 
 @NEEDS
 def test_the_user_pd_moves_the_platform_as_the_builtin_pd_without_friction_compensation(joint_pd):
     """JointPD (pythonfmu, Python) and PDFC (Rust) with F_c = F_s = b = 0: the same law,
     u = (A1/k_q) K_p (l_d - l), so the same motion to rounding."""
-    from stewart_cosim import ssp
-    from stewart_cosim import user_controllers as U
+    from stewart_cosim.system import ssp_writer
+    from stewart_cosim.system import user_controllers
 
-    U.register(U.load(joint_pd))
-    ssp.build_ssp("PDFC")
+    user_controllers.register(user_controllers.load(joint_pd))
+    ssp_writer.build_ssp("PDFC")
     mine = _heave("JointPD")
     pdfc = _heave("PDFC", {"F_c": 0.0, "F_s": 0.0, "b": 0.0})
     assert np.abs(mine["pose"][:, 2]).max() > 5e-3  # it moved (10 mm heave)
@@ -284,9 +285,9 @@ def test_the_user_pd_moves_the_platform_as_the_builtin_pd_without_friction_compe
 
 @NEEDS
 def test_set_reaches_the_user_fmu_and_a_larger_gain_lags_less(joint_pd):
-    from stewart_cosim import user_controllers as U
+    from stewart_cosim.system import user_controllers
 
-    U.register(U.load(joint_pd))
+    user_controllers.register(user_controllers.load(joint_pd))
     lag = {k: _heave("JointPD", {"K_p": k})["rows"][0]["lag_deg"] for k in (10.0, 40.0)}
     assert lag[40.0] < lag[10.0] - 5.0, lag
 
@@ -295,15 +296,15 @@ def test_set_reaches_the_user_fmu_and_a_larger_gain_lags_less(joint_pd):
 def test_an_fmi3_controller_runs_as_its_fmi2_twin():
     """The project's FMI 3.0 PDFC given as a user's FMU (arrays u, length, …) moves the
     platform as the FMI 2.0 PDFC does."""
-    from stewart_cosim import ssp
-    from stewart_cosim import user_controllers as U
+    from stewart_cosim.system import ssp_writer
+    from stewart_cosim.system import user_controllers
 
     fmu3 = REPO / "target" / "fmu3" / "PDFC.fmu"
     if not fmu3.is_file():
         pytest.fail(f"{fmu3} missing: run bash scripts/setup.sh")
-    ctrl = U.register(U.load(fmu3, "PDFC3"))
+    ctrl = user_controllers.register(user_controllers.load(fmu3, "PDFC3"))
     assert ctrl.interface.fmi_version.startswith("3.")
-    ssp.build_ssp("PDFC")
+    ssp_writer.build_ssp("PDFC")
     a, b = _heave("PDFC3"), _heave("PDFC")
     assert np.abs(a["pose"][:, 2]).max() > 5e-3
     assert np.abs(a["pose"] - b["pose"]).max() < 1e-12
@@ -347,29 +348,30 @@ def test_the_view_runs_and_shows_a_user_fmu(joint_pd, tmp_path):
 
 @NEEDS
 def test_an_ssp_is_packed_again_when_an_fmu_changed(tmp_path):
-    from stewart_cosim import ssp
+    from stewart_cosim.system import ssp_writer
 
     fmus = tmp_path / "fmu"
     fmus.mkdir()
     for n in ("Trajectory", "StewartPlatform", "PDFC", "AFLC"):
         shutil.copy2(REPO / "target" / "fmu" / f"{n}.fmu", fmus / f"{n}.fmu")
-    first = ssp.build_ssp("PDFC", out_dir=tmp_path, fmu_dir=fmus)
+    first = ssp_writer.build_ssp("PDFC", out_dir=tmp_path, fmu_dir=fmus)
     stamp = first.stat().st_mtime_ns
-    assert ssp.build_ssp("PDFC", out_dir=tmp_path, fmu_dir=fmus).stat().st_mtime_ns == stamp  # unchanged: kept
+    assert ssp_writer.build_ssp("PDFC", out_dir=tmp_path, fmu_dir=fmus).stat().st_mtime_ns == stamp  # unchanged: kept
     # Another FMU under the same name, with the old file's mtime (cp -p): noticed by content.
     old = (fmus / "PDFC.fmu").stat()
     shutil.copy(fmus / "AFLC.fmu", fmus / "PDFC.fmu")
     os.utime(fmus / "PDFC.fmu", ns=(old.st_atime_ns, old.st_mtime_ns))
-    again = ssp.build_ssp("PDFC", out_dir=tmp_path, fmu_dir=fmus)
+    again = ssp_writer.build_ssp("PDFC", out_dir=tmp_path, fmu_dir=fmus)
     with zipfile.ZipFile(again) as z:
         assert z.read("resources/PDFC.fmu") == (fmus / "AFLC.fmu").read_bytes()
 
 
 def test_replace_resolves_a_relative_path_against_the_working_directory(joint_pd, tmp_path, monkeypatch):
-    from stewart_cosim import ssp
+    from stewart_cosim.cosim import ssp
+    from stewart_cosim.system import ssp_writer
 
     if not (REPO / "target" / "ssp" / "stewart_PDFC.ssp").is_file():
-        ssp.build_ssp("PDFC")
+        ssp_writer.build_ssp("PDFC")
     here = tmp_path / "work"
     here.mkdir()
     shutil.copy(joint_pd, here / "x.fmu")
@@ -385,20 +387,20 @@ def test_a_task_carries_its_controller_and_needs_no_registry_or_checkout(joint_p
     user's case from the task alone: the SSP's bytes and (FMU name, parameters)."""
     import hashlib
 
-    from stewart_cosim import experiments as X
-    from stewart_cosim import study as S
-    from stewart_cosim import user_controllers as U
+    from stewart_cosim.experiments import protocol
+    from stewart_cosim.study import uncertainty
+    from stewart_cosim.system import user_controllers
 
-    U.register(U.load(joint_pd))
-    data = X.ssp_file("JointPD").read_bytes()
+    user_controllers.register(user_controllers.load(joint_pd))
+    data = protocol.ssp_file("JointPD").read_bytes()
     digest = hashlib.sha256(data).hexdigest()
-    base = S.nominal()
+    base = uncertainty.nominal()
     code = (
         "import pickle, sys\n"
-        "from stewart_cosim import study as S, controllers as C, user_controllers as U\n"
-        "assert C.names(strict=False) == () and U.registered() == {}\n"
+        "from stewart_cosim.study import uncertainty; from stewart_cosim.system import controllers, user_controllers\n"
+        "assert controllers.names(strict=False) == () and user_controllers.registered() == {}\n"
         "args = pickle.loads(sys.stdin.buffer.read())\n"
-        "rows = S.run_case(*args)\n"
+        "rows = uncertainty.run_case(*args)\n"
         "print(rows[0]['variant'], rows[0]['steady'], round(rows[0]['lag_deg'], 6), rows[0]['key'])\n")
     import pickle
 
@@ -408,7 +410,7 @@ def test_a_task_carries_its_controller_and_needs_no_registry_or_checkout(joint_p
     assert done.returncode == 0, done.stderr.decode()[-2000:]
     variant, steady, lag, key = done.stdout.decode().split()
     assert (variant, steady, key) == ("JointPD", "True", "k123")
-    here = S.run_case(*args)
+    here = uncertainty.run_case(*args)
     assert float(lag) == pytest.approx(round(here[0]["lag_deg"], 6), abs=1e-6)
 
 
@@ -442,36 +444,36 @@ def test_a_two_plant_study_reruns_when_the_fmu_is_rebuilt(tmp_path):
 
 
 def test_the_search_space_is_read_from_the_fmu_or_given_with_gain(joint_pd):
-    from stewart_cosim import tuning as T
-    from stewart_cosim import user_controllers as U
+    from stewart_cosim.study import tuning
+    from stewart_cosim.system import user_controllers
 
-    ctrl = U.register(U.load(joint_pd))
-    space = T.fmu_space(ctrl.interface)
+    ctrl = user_controllers.register(user_controllers.load(joint_pd))
+    space = tuning.fmu_space(ctrl.interface)
     assert [(g.name, g.low, g.high, g.default, g.log) for g in space] == [("K_p", 5.0, 80.0, 20.0, True),
                                                                           ("K_d", 0.0, 0.2, 0.0, False)]
-    assert T.space_for("JointPD") == space
-    [g] = T.space_for("JointPD", ["K_p=10:60:log"])
+    assert tuning.space_for("JointPD") == space
+    [g] = tuning.space_for("JointPD", ["K_p=10:60:log"])
     assert (g.low, g.high, g.default, g.log) == (10.0, 60.0, 20.0, True)
     for bad, why in (("K_p=1:60", "leaves the declared range"), ("K_q=1:2", "no parameter 'K_q'"),
                      ("K_p=60:10", "finite LO < HI"), ("K_d=0:0.1:log", "log scale needs LO > 0")):
-        with pytest.raises(T.SpaceError, match=re.escape(why)):
-            T.space_for("JointPD", [bad])
+        with pytest.raises(tuning.SpaceError, match=re.escape(why)):
+            tuning.space_for("JointPD", [bad])
     # The project's own controllers keep their searched ranges.
-    assert [g.name for g in T.space_for("AFLC")] == ["K_p1", "h_filter", "K_pf", "damping_filter"]
+    assert [g.name for g in tuning.space_for("AFLC")] == ["K_p1", "h_filter", "K_pf", "damping_filter"]
     done = run_cli(["tune", "--controller-fmu", str(joint_pd), "--gain", "K_q=1:2"])
     assert done.returncode != 0 and "no parameter 'K_q'" in done.stderr and "Traceback" not in done.stderr
 
 
 @NEEDS
 def test_a_three_evaluation_tuning_of_the_user_fmu(joint_pd):
-    from stewart_cosim import cluster
-    from stewart_cosim import tuning as T
-    from stewart_cosim import user_controllers as U
+    from stewart_cosim.study import cluster
+    from stewart_cosim.study import tuning
+    from stewart_cosim.system import user_controllers
 
-    U.register(U.load(joint_pd))
-    T.space_for("JointPD", ["K_p=10:60:log"])
+    user_controllers.register(user_controllers.load(joint_pd))
+    tuning.space_for("JointPD", ["K_p=10:60:log"])
     with cluster.connect(None, 2) as client:
-        r = T.tune(client, "JointPD", n_train=1, max_evaluations=3, tests=("heave",), progress=False,
+        r = tuning.tune(client, "JointPD", n_train=1, max_evaluations=3, tests=("heave",), progress=False,
                    log=lambda s: None, peak_frequencies=(), duration=2.0)
     assert r["evaluations"] == 3 and r["default"] == {"K_p": 20.0}
     assert r["best_score"]["J"] <= r["default_score"]["J"]
@@ -484,23 +486,23 @@ def test_a_three_evaluation_tuning_of_the_user_fmu(joint_pd):
 
 @NEEDS
 def test_a_length_in_mm_is_converted_when_declared_and_refused_when_not(joint_pd, tmp_path):
-    from stewart_cosim import interface_check as IC
-    from stewart_cosim import user_controllers as U
+    from stewart_cosim.system import interface_check
+    from stewart_cosim.system import user_controllers
 
     source = EXAMPLE.read_text().replace('LENGTH_UNIT = ("m", 1.0)', 'LENGTH_UNIT = ("mm", 0.001)')
     source = source.replace("class JointPD(", "class JointPDmm(")
     declared = build(tmp_path / "mm", source, "JointPDmm")  # declares mm = 0.001 m
-    itf = IC.check(declared)
+    itf = interface_check.check(declared)
     assert itf.ok, itf.errors
     assert any("converts" in w for w in itf.warnings)
     assert itf.conversions["length[1]"] == (0.001, 0.0)
     # Without the definition (pythonfmu writes none of its own) "mm" cannot be converted.
     raw = edit_description(declared, tmp_path / "raw.fmu", lambda t: re.sub(
         r'\s*<Unit name="mm">.*?</Unit>', "", t, flags=re.S))
-    itf = IC.check(raw)
+    itf = interface_check.check(raw)
     assert not itf.ok and any("`mm`, which declares no base unit" in e for e in itf.errors), itf.errors
-    U.register(U.load(declared, "MM"))
-    U.register(U.load(joint_pd))
+    user_controllers.register(user_controllers.load(declared, "MM"))
+    user_controllers.register(user_controllers.load(joint_pd))
     a, b = _heave("MM"), _heave("JointPD")
     assert np.abs(a["pose"] - b["pose"]).max() < 1e-9  # converted on the connection: the same motion
 
@@ -515,10 +517,10 @@ def test_omsimulator_runs_the_python_controller_with_libpython_preloaded(joint_p
     import csv
     import sysconfig
 
-    from stewart_cosim import experiments as X
-    from stewart_cosim import ssp
-    from stewart_cosim import user_controllers as U
-    from stewart_cosim.master import Master
+    from stewart_cosim.experiments import protocol
+    from stewart_cosim.cosim import ssp
+    from stewart_cosim.system import user_controllers
+    from stewart_cosim.cosim.master import Master
 
     oms = REPO.parent / "shared" / "tools" / "omsimulator" / "bin" / "OMSimulator"
     if not oms.is_file():
@@ -526,8 +528,8 @@ def test_omsimulator_runs_the_python_controller_with_libpython_preloaded(joint_p
     libpython = pathlib.Path(sysconfig.get_config_var("LIBDIR")) / sysconfig.get_config_var("INSTSONAME")
     if not libpython.is_file():
         libpython = pathlib.Path("/usr/lib/x86_64-linux-gnu") / sysconfig.get_config_var("INSTSONAME")
-    U.register(U.load(joint_pd))
-    path = X.ssp_file("JointPD")
+    user_controllers.register(user_controllers.load(joint_pd))
+    path = protocol.ssp_file("JointPD")
     env = dict(os.environ, LD_PRELOAD=str(libpython))
     done = subprocess.run([str(oms), "--stopTime=1", "--stepSize=0.001", "--resultFile=result.csv", str(path)],
                           capture_output=True, text=True, cwd=tmp_path, env=env, timeout=600)

@@ -10,9 +10,9 @@ Run from the repository's top folder (or with STEWART_ROOT set): the package fin
 import pathlib
 import sys
 
-from stewart_cosim import experiments as X
-from stewart_cosim.slam import slam
-from stewart_cosim.ssp import build_ssp
+from stewart_cosim.experiments import protocol
+from stewart_cosim.experiments.slam import slam
+from stewart_cosim.system.ssp_writer import build_ssp
 from stewart_cosim.view import write_page
 
 out = pathlib.Path(sys.argv[1])
@@ -21,8 +21,8 @@ runs.mkdir(parents=True, exist_ok=True)
 csvs = []
 for controller, dof in (("PDFC", "heave"), ("AFLC", "heave"), ("AFLC", "yaw")):
     build_ssp(controller)
-    run = X.single(controller, dof, duration=2.0)
-    X.run_one(run, csv_dir=runs)
+    run = protocol.single(controller, dof, duration=2.0)
+    protocol.run_one(run, csv_dir=runs)
     csvs.append(runs / f"{run.name}.csv")
 csvs.append(slam(runs / "plant_slam.csv"))
 print(write_page(csvs, out / "view.html"))

@@ -11,18 +11,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from . import study as S  # noqa: E402
-from .experiments import DOFS  # noqa: E402
+from ..experiments.protocol import DOFS  # noqa: E402
+from . import uncertainty  # noqa: E402
 
 # Every variant of the study, in its order, with its colour.
-COLORS = S.VARIANT_COLORS
+COLORS = uncertainty.VARIANT_COLORS
 
 
 def _colors(rows) -> dict:
     """{variant: colour} of the variants in `rows`: the project's in their order, then a user's."""
     present = list(dict.fromkeys(r["variant"] for r in rows))
     ordered = [v for v in COLORS if v in present] + [v for v in present if v not in COLORS]
-    return S.variant_colors(ordered)
+    return uncertainty.variant_colors(ordered)
 
 
 def _why(bad: list[dict]) -> str:
@@ -47,7 +47,7 @@ def _cases(rows):
 
 def distributions_table() -> str:
     lines = ["| quantity | FMI parameters | law | range | why |", "|---|---|---|---|---|"]
-    for u in S.UNCERTAIN:
+    for u in uncertainty.UNCERTAIN:
         rng = (f"{u.low:g} … {u.high:g} (value)" if u.law == "absolute" else
                "on with probability ½" if u.law == "bernoulli" else f"× {u.low:g} … {u.high:g}")
         lines.append(f"| {u.name} | {', '.join(f'`{t}`' for t in u.targets)} | {u.law} | {rng} | {u.text} |")
@@ -64,7 +64,7 @@ def figure(rows, out: pathlib.Path, test_kind: str = "single") -> pathlib.Path:
             ax = axes[row, j]
             data, pos = [], []
             for k, v in enumerate(variants):
-                sel = [r[key] for r in rows if r["variant"] == v and r["dof"] == dof and r["seed"] != S.NOMINAL_SEED
+                sel = [r[key] for r in rows if r["variant"] == v and r["dof"] == dof and r["seed"] != uncertainty.NOMINAL_SEED
                        and ((r["test"] == dof) if test_kind == "single" else (r["test"] == "all"))
                        and r["steady"] and math.isfinite(r[key])]
                 if sel:
@@ -72,7 +72,7 @@ def figure(rows, out: pathlib.Path, test_kind: str = "single") -> pathlib.Path:
                     pos.append(k)
                     x = k + 0.12 * (np.random.default_rng(k).uniform(size=len(sel)) - 0.5)
                     ax.plot(x, sel, ".", color=colors[v], ms=3, alpha=0.6)
-                nom = [r[key] for r in rows if r["variant"] == v and r["dof"] == dof and r["seed"] == S.NOMINAL_SEED
+                nom = [r[key] for r in rows if r["variant"] == v and r["dof"] == dof and r["seed"] == uncertainty.NOMINAL_SEED
                        and ((r["test"] == dof) if test_kind == "single" else (r["test"] == "all"))]
                 if nom:
                     ax.plot([k], nom, "k_", ms=14, mew=2)
@@ -101,7 +101,7 @@ def _worst(rows, key, sign=1.0):
 
 def _factors(r) -> str:
     parts = []
-    for u in S.UNCERTAIN:
+    for u in uncertainty.UNCERTAIN:
         x = r.get(f"x_{u.key}")
         if x is None or (isinstance(x, float) and math.isnan(x)):
             continue
@@ -117,9 +117,9 @@ def _factors(r) -> str:
 def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
     """Markdown of the study from its rows (Store.rows()); figures written to `out`."""
     out.mkdir(parents=True, exist_ok=True)
-    drawn = sorted({r["seed"] for r in rows if r["seed"] != S.NOMINAL_SEED})
+    drawn = sorted({r["seed"] for r in rows if r["seed"] != uncertainty.NOMINAL_SEED})
     variants = list(_colors(rows))
-    tests = [t for t in S.TESTS if any(r["test"] == t for r in rows)]
+    tests = [t for t in uncertainty.TESTS if any(r["test"] == t for r in rows)]
     cases = _cases(rows)
     lines = [f"{heading} Uncertainty study", "",
              f"{len(drawn)} plants drawn" + (f" (seeds {drawn[0]}…{drawn[-1]})" if drawn else "") + " and the nominal plant (seed −1); the "
@@ -140,7 +140,7 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
               "worst peak error | saturated [s] | not steady: what failed (most common) |", "|---|---|---|---|---|---|---|---|---|"]
     for v in variants:
         for t in tests:
-            cs = [c for (vv, tt, s), c in cases.items() if vv == v and tt == t and s != S.NOMINAL_SEED]
+            cs = [c for (vv, tt, s), c in cases.items() if vv == v and tt == t and s != uncertainty.NOMINAL_SEED]
             if not cs:
                 continue
             steady = sum(all(r["steady"] for r in c) for c in cs)
@@ -174,7 +174,7 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
               "| controller | worst | test | DOF | seed | lag [deg] | gain [dB] | steady | drawn plant | rerun |",
               "|---|---|---|---|---|---|---|---|---|---|"]
     for v in variants:
-        rs = [r for r in rows if r["variant"] == v and r["seed"] != S.NOMINAL_SEED]
+        rs = [r for r in rows if r["variant"] == v and r["seed"] != uncertainty.NOMINAL_SEED]
         picks = [("lag", _worst(rs, "lag_deg")), ("\\|gain\\|", _worst([dict(r, abs_gain=abs(r["gain_db"]))
                                                                    for r in rs], "abs_gain"))]
         bad = sorted({(r["test"], r["seed"]) for r in rs if not r["steady"]})[:5]
@@ -186,7 +186,7 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
                 continue
             lines.append(f"| {v} | {what} | {r['test']} | {r['dof']} | {r['seed']} | {r['lag_deg']:.1f} | "
                          f"{r['gain_db']:+.2f} | {'yes' if r['steady'] else '**no**: ' + (r.get('failures') or ('failed' if r['error'] else ''))} "
-                         f"| {_factors(r)} | `{S.rerun_command(r['seed'], v, r['test'], duration=r['duration'])}` |")
+                         f"| {_factors(r)} | `{uncertainty.rerun_command(r['seed'], v, r['test'], duration=r['duration'])}` |")
     lines.append("")
     cpu = [r["cpu_s"] for r in rows]
     n_cases = len(cases)

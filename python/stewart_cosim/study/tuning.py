@@ -31,9 +31,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import cluster
-from . import experiments as X
-from . import study as S
+from ..experiments import health, protocol
+from . import cluster, uncertainty
 
 TRAIN_SEED = 1  # training plants are seeds 1, 2, …; the study's (held-out) plants start at 1000
 GAIN_LIMIT = 0.5  # dB
@@ -132,9 +131,9 @@ def parse_gain(text: str, interface=None) -> Gain:
 def space_for(variant: str, gains=None) -> tuple:
     """The search space of `variant`: the --gain texts given, else the FMU's declared
     space (`fmu_space`), else the project's ranges (SPACES). Remembered for `tune`."""
-    from . import user_controllers
+    from ..system import user_controllers
 
-    fmu, _ = S.variant(variant)
+    fmu, _ = uncertainty.variant(variant)
     user = user_controllers.get(fmu)
     if gains:
         itf = user.interface if user is not None else _interface(fmu)
@@ -155,9 +154,9 @@ def space_for(variant: str, gains=None) -> tuple:
 
 
 def _interface(fmu: str):
-    from . import interface_check
+    from ..system import interface_check
 
-    return interface_check.check(S.fmu_file(fmu))
+    return interface_check.check(uncertainty.fmu_file(fmu))
 
 
 def _space(variant: str) -> tuple:
@@ -207,18 +206,17 @@ def score(rows: list[dict], sweep_rows=()) -> dict:
 def run_sweep_case(seed, variant, dof, frequency, controller_params, base, ssp, digest, spec=None):
     """One run of plant `seed`'s frequency sweep (on a Dask worker): its gain. The task
     carries the SSP and `spec` (FMU name, fixed parameters): no lookup by name here."""
-    from .master import SimulationError
-    from .report import steady
+    from ..cosim.errors import SimulationError
 
-    fmu, fixed = spec if spec is not None else S.variant(variant)
-    run = X.sweep_run(fmu, dof, frequency)
-    plant, _ = S.draw(seed, base)
+    fmu, fixed = spec if spec is not None else uncertainty.variant(variant)
+    run = protocol.sweep_run(fmu, dof, frequency)
+    plant, _ = uncertainty.draw(seed, base)
     run.parameters = {"platform": plant, "controller": dict(fixed, **controller_params)}
     folder = cluster.local_ssp(run.controller, ssp, digest)
     try:
-        [row] = X.run_one(run, folder)["rows"]
+        [row] = protocol.run_one(run, folder)["rows"]
         return {"seed": seed, "dof": dof, "frequency": frequency, "gain_db": float(row["gain_db"]), "lag_deg": float(row["lag_deg"]),
-                "steady": steady(row), "failures": row.get("failures", "")}
+                "steady": health.healthy(row), "failures": row.get("failures", "")}
     except SimulationError:
         return {"seed": seed, "dof": dof, "frequency": frequency, "gain_db": math.nan, "lag_deg": math.nan,
                 "steady": False, "failures": "failed"}
@@ -227,7 +225,7 @@ def run_sweep_case(seed, variant, dof, frequency, controller_params, base, ssp, 
 class Evaluator:
     """Runs a controller's gains over plants × tests on the cluster, memoized."""
 
-    def __init__(self, client, variant, seeds, tests, duration=X.PAPER_DURATION, progress=False,
+    def __init__(self, client, variant, seeds, tests, duration=protocol.PAPER_DURATION, progress=False,
                  peak_frequencies=PEAK_FREQUENCIES, engine="master"):
         # engine "loop": the time-domain cases on StewartLoop_<CTRL>.fmu (the same rows, bit
         # for bit; the frequency sweeps stay on the master).
@@ -235,12 +233,12 @@ class Evaluator:
         self.client, self.variant, self.seeds, self.tests = client, variant, list(seeds), list(tests)
         self.peak_frequencies = tuple(peak_frequencies)
         # The plants whose resonance is bounded: the nominal one and the softest of the others.
-        others = [s for s in self.seeds if s != S.NOMINAL_SEED]
-        self.peak_seeds = [S.NOMINAL_SEED] + ([min(others, key=lambda s: S.draw(s)[1]["E"])] if others else [])
+        others = [s for s in self.seeds if s != uncertainty.NOMINAL_SEED]
+        self.peak_seeds = [uncertainty.NOMINAL_SEED] + ([min(others, key=lambda s: uncertainty.draw(s)[1]["E"])] if others else [])
         self.duration, self.progress = duration, progress
-        self.base = S.nominal()
-        self.spec = S.variant(variant)
-        self.shipment = cluster.Shipment(client, [self.spec[0]], X.SSP_DIR)
+        self.base = uncertainty.nominal()
+        self.spec = uncertainty.variant(variant)
+        self.shipment = cluster.Shipment(client, [self.spec[0]], protocol.SSP_DIR)
         self.memo: dict = {}
         self.history: list = []
 
@@ -250,7 +248,7 @@ class Evaluator:
         items = [(s, self.variant, t, params, self.duration, self.base, *self.shipment[self.spec[0]], self.spec, "",
                   self.engine) for s in seeds for t in tests]
         out = []
-        cluster.map_tasks(self.client, S.run_case, items, lambda i, rows: out.extend(rows), progress=self.progress,
+        cluster.map_tasks(self.client, uncertainty.run_case, items, lambda i, rows: out.extend(rows), progress=self.progress,
                           desc=f"{self.variant} {len(items)} runs")
         return sorted(out, key=lambda r: (r["test"], r["seed"], r["dof"]))
 
@@ -259,11 +257,11 @@ class Evaluator:
         fmu = self.spec[0]
         seeds = self.peak_seeds if seeds is None else list(seeds)
         items = [(s, self.variant, d, f, params, self.base, *self.shipment[fmu], self.spec) for s in seeds
-                 for d in X.DOFS for f in frequencies]
+                 for d in protocol.DOFS for f in frequencies]
         out = []
         cluster.map_tasks(self.client, run_sweep_case, items, lambda i, row: out.append(row), progress=self.progress,
                           desc=f"{self.variant} sweep {len(items)} runs")
-        return sorted(out, key=lambda r: (r["seed"], X.DOFS.index(r["dof"]), r["frequency"]))
+        return sorted(out, key=lambda r: (r["seed"], protocol.DOFS.index(r["dof"]), r["frequency"]))
 
     def __call__(self, values: dict) -> dict:
         key = tuple(round(values[g.name], 12) for g in _space(self.variant))
@@ -275,14 +273,14 @@ class Evaluator:
         return self.memo[key]
 
 
-def tune(client, variant: str, n_train: int = 6, max_evaluations: int = 40, tests=X.DOFS, progress=True,
-         log=print, peak_frequencies=PEAK_FREQUENCIES, duration=X.PAPER_DURATION, engine="master") -> dict:
+def tune(client, variant: str, n_train: int = 6, max_evaluations: int = 40, tests=protocol.DOFS, progress=True,
+         log=print, peak_frequencies=PEAK_FREQUENCIES, duration=protocol.PAPER_DURATION, engine="master") -> dict:
     """Search `variant`'s gains; returns {"default", "best", their scores, "history"}.
     `engine`: "master" or "loop" (the time-domain cases on the loop FMU, see Evaluator)."""
     from scipy.optimize import minimize
 
     space = _space(variant)
-    seeds = [S.NOMINAL_SEED] + list(range(TRAIN_SEED, TRAIN_SEED + n_train))
+    seeds = [uncertainty.NOMINAL_SEED] + list(range(TRAIN_SEED, TRAIN_SEED + n_train))
     ev = Evaluator(client, variant, seeds, tests, duration=duration, progress=False,
                    peak_frequencies=peak_frequencies, engine=engine)
     values = lambda z: {g.name: from_unit(g, zi) for g, zi in zip(space, z)}  # noqa: E731
@@ -306,15 +304,15 @@ def tune(client, variant: str, n_train: int = 6, max_evaluations: int = 40, test
             "evaluations": len(ev.history), "scipy_message": str(res.message), "history": ev.history}
 
 
-def check(client, variant: str, values: dict, seeds, tests=S.TESTS, engine="master") -> dict:
+def check(client, variant: str, values: dict, seeds, tests=uncertainty.TESTS, engine="master") -> dict:
     """Score of gains `values` on plants `seeds` (e.g. held out) and on the nominal plant."""
     ev = Evaluator(client, variant, seeds, tests, engine=engine)
     rows = ev.rows(controller_params(variant, values))
-    nominal = ev.rows(controller_params(variant, values), seeds=[S.NOMINAL_SEED])
+    nominal = ev.rows(controller_params(variant, values), seeds=[uncertainty.NOMINAL_SEED])
     single = lambda rs: [r for r in rs if r["test"] != "all"]  # noqa: E731
     both = lambda rs: [r for r in rs if r["test"] == "all"]  # noqa: E731
     keep = ("seed", "test", "dof", "lag_deg", "gain_db", "steady")
-    sweep = ev.sweep_rows(controller_params(variant, values), X.SWEEP_FREQUENCIES, seeds=[S.NOMINAL_SEED])
+    sweep = ev.sweep_rows(controller_params(variant, values), protocol.SWEEP_FREQUENCIES, seeds=[uncertainty.NOMINAL_SEED])
     finite = [r for r in sweep if math.isfinite(r["gain_db"])]
     top = max(finite, key=lambda r: r["gain_db"], default=None)
     return {"sweep_peak": None if top is None else {k: top[k] for k in ("dof", "frequency", "gain_db")},

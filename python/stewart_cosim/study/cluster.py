@@ -73,7 +73,7 @@ class Shipment:
 
     def __init__(self, client, controllers, ssp_dir):
         self.items = {}
-        from .experiments import ssp_file
+        from ..experiments.protocol import ssp_file
 
         for c in dict.fromkeys(controllers):
             data = ssp_file(c, ssp_dir).read_bytes()
@@ -107,10 +107,9 @@ def local_ssp(controller: str, data: bytes, digest: str) -> pathlib.Path:
 
 
 def _cleanup_worker():
-    from . import ssp
-    from .master import cleanup
+    from ..cosim import master, ssp
 
-    cleanup()
+    master.cleanup()
     ssp.cleanup()
     for d in _LOCAL_ROOT:
         shutil.rmtree(d, ignore_errors=True)
@@ -169,14 +168,14 @@ def map_tasks(client, func, items, on_result, progress=True, total=None, unit="r
 
 def run_paper_task(run, ssp, digest, want_table: bool):
     """One `experiments.Run` on a worker; the CSV table comes back to the client."""
-    from . import experiments as X
+    from ..experiments import protocol
 
     folder = local_ssp(run.controller, ssp, digest)
-    return X.run_one(run, folder, csv_dir=None, table=want_table)
+    return protocol.run_one(run, folder, csv_dir=None, table=want_table)
 
 
 def run_runs(client, runs, ssp_dir, csv_dir=None, progress=True):
-    """`experiments.run_many` on Dask: results in run order, CSV files written here."""
+    """`run_many` on Dask: results in run order, CSV files written here."""
     shipment = Shipment(client, [r.controller for r in runs], ssp_dir)
     results = [None] * len(runs)
     # Longest first: the workers stay busy to the end.
@@ -188,11 +187,35 @@ def run_runs(client, runs, ssp_dir, csv_dir=None, progress=True):
         i = order[k]
         table = res.pop("table", None)
         if table is not None:
-            from . import experiments as X
+            from ..experiments import protocol
 
-            X.write_table(table, pathlib.Path(csv_dir) / f"{res['name']}.csv")
+            protocol.write_table(table, pathlib.Path(csv_dir) / f"{res['name']}.csv")
         results[i] = res
 
     map_tasks(client, run_paper_task, items, keep, progress=progress, total=sum(r.steps for r in runs),
               unit="step", weight=lambda k: runs[order[k]].steps, desc=f"{len(runs)} runs")
     return results
+
+
+def run_many(runs, ssp_dir=None, csv_dir=None, processes=None, progress=True, scheduler=None):
+    """Run every `experiments.protocol.Run`; returns the results in run order. On Dask: a
+    LocalCluster of `processes` workers (default: the cores), or the cluster at
+    `scheduler` (tcp://HOST:PORT); `processes=1` without a scheduler runs here, in this
+    process (default `ssp_dir`: the packaged SSPs, paths.SSP_DIR)."""
+    from tqdm import tqdm
+
+    from ..experiments import protocol
+    from ..system.paths import SSP_DIR
+
+    ssp_dir = SSP_DIR if ssp_dir is None else ssp_dir
+    if scheduler is None and (processes or os.cpu_count() or 1) <= 1:
+        bar = tqdm(total=sum(r.steps for r in runs), unit="step", unit_scale=True, desc=f"{len(runs)} runs",
+                   disable=not progress, mininterval=5.0)
+        results = []
+        for r in runs:
+            results.append(protocol.run_one(r, ssp_dir, csv_dir))
+            bar.update(r.steps)
+        bar.close()
+        return results
+    with connect(scheduler, min(processes or os.cpu_count() or 1, len(runs))) as client:
+        return run_runs(client, runs, ssp_dir, csv_dir, progress)

@@ -27,8 +27,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import controllers
-from . import experiments as X
+from ..experiments import health, protocol
+from ..system import controllers
 
 NOMINAL_SEED = -1
 
@@ -51,7 +51,7 @@ VARIANT_COLORS = {v: {**controllers.colors(controllers.names(strict=False)), "AF
 
 def variants() -> dict:
     """The project's variants and, after them, the user's controllers of this run."""
-    from . import user_controllers
+    from ..system import user_controllers
 
     return {**VARIANTS, **{n: (n, {}) for n in user_controllers.registered() if n not in VARIANTS}}
 
@@ -73,8 +73,8 @@ def variant_colors(names) -> dict:
 
 def fmu_file(fmu: str) -> pathlib.Path:
     """The FMU file behind a controller name: a registered user's, or target/fmu/<fmu>.fmu."""
-    from . import user_controllers
-    from .ssp import FMU_DIR
+    from ..system import user_controllers
+    from ..system.paths import FMU_DIR
 
     user = user_controllers.get(fmu)
     return user.path if user is not None else pathlib.Path(FMU_DIR) / f"{fmu}.fmu"
@@ -87,7 +87,7 @@ def case_key(spec: tuple, controller_params: dict | None, duration: float) -> st
     import hashlib
     import json
 
-    from .user_controllers import sha256
+    from ..system.user_controllers import sha256
 
     fmu, fixed = spec
     path = fmu_file(fmu)
@@ -95,7 +95,7 @@ def case_key(spec: tuple, controller_params: dict | None, duration: float) -> st
     text = json.dumps({"fmu": digest, "fixed": fixed, "set": controller_params or {}, "duration": float(duration)},
                       sort_keys=True, default=repr)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
-TESTS = tuple(X.DOFS) + ("all",)
+TESTS = tuple(protocol.DOFS) + ("all",)
 
 # Sensor noise of a noisy plant (half of them): LVDT and pressure transducers.
 SIGMA_LENGTH = 5e-6  # m
@@ -144,7 +144,7 @@ def nominal(fmu_dir=None) -> dict:
     """The plant's nominal values of every drawn parameter (the FMU's start values)."""
     from fmpy import read_model_description
 
-    from .ssp import FMU_DIR
+    from ..system.paths import FMU_DIR
 
     path = pathlib.Path(fmu_dir or FMU_DIR) / "StewartPlatform.fmu"
     key = (str(path), path.stat().st_mtime_ns)
@@ -189,15 +189,15 @@ def draw(seed: int, base: dict | None = None) -> tuple[dict, dict]:
 
 
 def case_run(seed: int, variant: str, test: str, controller_params: dict | None = None,
-             duration: float = X.PAPER_DURATION, base: dict | None = None, spec: tuple | None = None,
-             engine: str = "master") -> X.Run:
+             duration: float = protocol.PAPER_DURATION, base: dict | None = None, spec: tuple | None = None,
+             engine: str = "master") -> protocol.Run:
     """The run of one case: plant `seed`, controller `variant` (plus `controller_params`);
     `spec` = (FMU name, fixed parameters) of the variant, looked up here when not given;
     `engine`: "master" (the SSP's three FMUs) or "loop" (StewartLoop_<CTRL>.fmu)."""
     fmu, fixed = spec if spec is not None else globals()["variant"](variant)
     plant, _ = draw(seed, base)
     ctrl = dict(fixed, **(controller_params or {}))
-    run = X.all_six(fmu, duration=duration) if test == "all" else X.single(fmu, test, duration=duration)
+    run = protocol.all_six(fmu, duration=duration) if test == "all" else protocol.single(fmu, test, duration=duration)
     run.keep = False
     run.engine = engine
     run.parameters = {"platform": plant, "controller": ctrl}
@@ -205,15 +205,15 @@ def case_run(seed: int, variant: str, test: str, controller_params: dict | None 
 
 
 def rerun_command(seed: int, variant: str, test: str, controller_params: dict | None = None,
-                  duration: float = X.PAPER_DURATION) -> str:
-    from . import user_controllers
+                  duration: float = protocol.PAPER_DURATION) -> str:
+    from ..system import user_controllers
 
     extra = "".join(f" --set {k}={v!r}" for k, v in sorted((controller_params or {}).items()))
     user = user_controllers.get(globals()["variant"](variant)[0]) if variant not in VARIANTS else None
     if user is not None:
         extra += f" --controller-fmu {user.path}" + (f" --name {user.name}"
                                                      if user.name != user.interface.model_identifier else "")
-    if duration != X.PAPER_DURATION:
+    if duration != protocol.PAPER_DURATION:
         extra += f" --duration {duration:g}"
     return f"bash scripts/main.sh study --rerun {seed} --variant {variant} --test {test}{extra}"
 
@@ -231,17 +231,16 @@ def run_case(seed, variant, test, controller_params, duration, base, ssp, digest
     message, not an exception. The task carries everything: the SSP's bytes, `spec`
     (FMU name, fixed parameters) and the store `key`."""
     from . import cluster
-    from .master import SimulationError
-    from .report import steady
+    from ..cosim.errors import SimulationError
 
     run = case_run(seed, variant, test, controller_params, duration, base, spec, engine)
-    folder = cluster.local_ssp(run.controller, ssp, digest) if ssp is not None else X.SSP_DIR
+    folder = cluster.local_ssp(run.controller, ssp, digest) if ssp is not None else protocol.SSP_DIR
     cpu0, wall0 = time.process_time(), time.perf_counter()
     try:
-        rows = X.run_one(run, folder)["rows"]
+        rows = protocol.run_one(run, folder)["rows"]
         error = ""
     except SimulationError as e:
-        rows = [dict(dof=X.DOFS[j], **{k: math.nan for k in METRICS}) for j in run.driven]
+        rows = [dict(dof=protocol.DOFS[j], **{k: math.nan for k in METRICS}) for j in run.driven]
         error = str(e)[:500]
     cpu, wall = time.process_time() - cpu0, time.perf_counter() - wall0
     _, drawn = draw(seed, base)
@@ -251,7 +250,7 @@ def run_case(seed, variant, test, controller_params, duration, base, ssp, digest
                "key": key}
         row.update({k: float(r.get(k, math.nan)) for k in METRICS})
         # Steady = healthy (health.py: growth, oscillation, saturation, end stop, peak error).
-        row["steady"] = bool(not error and steady(r))
+        row["steady"] = bool(not error and health.healthy(r))
         row["failures"] = f"failed: {error[:120]}" if error else r.get("failures", "")
         row["error"] = error
         row.update({f"x_{k}": float(v) for k, v in drawn.items()})
@@ -323,7 +322,7 @@ def cases(seeds, variants, tests) -> list[tuple]:
     return [(s, v, t) for v in variants for t in tests for s in seeds]
 
 
-def keys(variant_names, duration=X.PAPER_DURATION, controller_params=None) -> dict:
+def keys(variant_names, duration=protocol.PAPER_DURATION, controller_params=None) -> dict:
     """{variant: store key} (`case_key`) of each variant as its FMU is now, with the
     parameters set on it ({variant: {name: value}})."""
     params = controller_params or {}
@@ -331,7 +330,7 @@ def keys(variant_names, duration=X.PAPER_DURATION, controller_params=None) -> di
 
 
 def run_study(folder, seeds, variants=tuple(VARIANTS), tests=TESTS, scheduler=None, workers=None,
-              progress=True, duration=X.PAPER_DURATION, limit=None, client=None, sample_rss_every=0,
+              progress=True, duration=protocol.PAPER_DURATION, limit=None, client=None, sample_rss_every=0,
               controller_params=None, engine="master"):
     """Run every case not yet in the store at `folder`; returns a summary dict.
     A case is stored under its key (`case_key`): an FMU rebuilt since, or other
@@ -340,11 +339,12 @@ def run_study(folder, seeds, variants=tuple(VARIANTS), tests=TESTS, scheduler=No
     (each controller's StewartLoop_<CTRL>.fmu, read from target/fmu/ on the workers: a
     local cluster)."""
     from . import cluster
-    from .ssp import SSP_DIR, build_ssp
+    from ..system.paths import SSP_DIR
+    from ..system.ssp_writer import build_ssp
 
     store = Store(folder)
     # The verdict's bounds are a setting: results judged by other bounds are not resumed.
-    from .health import BOUNDS
+    BOUNDS = health.BOUNDS
 
     store.check_settings({"duration": float(duration), "verdict": BOUNDS})
     done = store.done()
@@ -359,7 +359,7 @@ def run_study(folder, seeds, variants=tuple(VARIANTS), tests=TESTS, scheduler=No
         return summary
     base = nominal()
     fmus = sorted({variant(v)[0] for v in variants})
-    from . import user_controllers
+    from ..system import user_controllers
 
     for f in fmus:  # packed again when an FMU changed (a user's: from its own path)
         if user_controllers.get(f) is None:

@@ -14,7 +14,7 @@ Order and colours (presentation only, the same on every machine): the three of t
 paper's comparison first, as the report always listed them (the baseline PDFC red, AFLC
 blue, the model-based TFL green), then any other controller by name, each with the next
 colour of a fixed palette. Variants of a controller (the study's AFLC_TD) are
-the study's business: ``study.VARIANTS`` and its colours.
+the study's business: ``study.uncertainty.VARIANTS`` and its colours.
 """
 
 from __future__ import annotations
@@ -74,13 +74,6 @@ def names(folder: pathlib.Path | None = None, strict: bool = True) -> tuple[str,
         if strict:
             raise
         return ()
-
-
-def run_names() -> tuple[str, ...]:
-    """The project's controllers and the user's registered for this run (user_controllers.py)."""
-    from . import user_controllers
-
-    return names(strict=False) + tuple(n for n in user_controllers.registered() if n not in names(strict=False))
 
 
 def colors(controllers=None) -> dict[str, str]:

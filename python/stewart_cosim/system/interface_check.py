@@ -17,7 +17,7 @@ without it the Gauss-Seidel master reads ``u`` before this step's measurements a
 a one-step delay like a Jacobi master's).
 
 Nothing here imports the rest of the package: the registry (controllers.py), the
-user-controller option (user_controllers.py) and the SSP reader all call it.
+user-controller option (user_controllers.py) and the SSP writer all call it.
 """
 
 from __future__ import annotations

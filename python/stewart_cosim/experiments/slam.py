@@ -12,8 +12,9 @@ import pathlib
 
 from fmpy import read_model_description
 
-from .master import Master
-from .ssp import FMU_DIR, Component, System
+from ..cosim.master import Master
+from ..cosim.ssp import Component, System
+from ..system.paths import FMU_DIR
 
 # Legs 1 and 2 (one pair) extend at the full command, legs 4 and 5 retract: the
 # platform tilts and heaves until those legs reach their stops; legs 3 and 6 are

@@ -34,7 +34,7 @@ import sys
 import tempfile
 from dataclasses import dataclass
 
-from . import interface_check as IC
+from . import interface_check
 
 ENV_FOLDER = "STEWART_CONTROLLERS"
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_-]*$")
@@ -49,7 +49,7 @@ class ControllerFMU:
     name: str
     path: pathlib.Path
     sha256: str
-    interface: IC.Interface
+    interface: interface_check.Interface
 
     @property
     def parameters(self) -> dict:
@@ -85,7 +85,7 @@ def load(path, name: str | None = None) -> ControllerFMU:
     path = path if path.is_absolute() else pathlib.Path.cwd() / path
     if not path.is_file():
         raise ControllerError(f"{path}: no such file")
-    itf = IC.check(path)
+    itf = interface_check.check(path)
     if not itf.ok:
         raise ControllerError(itf.report())
     for w in itf.warnings:
@@ -121,6 +121,14 @@ def registered() -> dict[str, ControllerFMU]:
 
 def get(name: str) -> ControllerFMU | None:
     return _REGISTERED.get(name)
+
+
+def run_names() -> tuple[str, ...]:
+    """The project's controllers (controllers.py) and, after them, the user's registered for this run."""
+    from . import controllers
+
+    own = controllers.names(strict=False)
+    return own + tuple(n for n in _REGISTERED if n not in own)
 
 
 def folder_controllers(folder) -> list[ControllerFMU]:
@@ -212,7 +220,7 @@ def parse_sets(items) -> dict:
     return out
 
 
-def parameter_problems(values: dict, interface: IC.Interface, what: str) -> list[str]:
+def parameter_problems(values: dict, interface: interface_check.Interface, what: str) -> list[str]:
     """Every reason the FMU of `interface` would refuse `values` (one message each)."""
     problems = []
     params = interface.parameters
@@ -260,7 +268,7 @@ def _ssp_root() -> pathlib.Path:
 def ssp_path(name: str) -> pathlib.Path:
     """The SSP of the registered controller `name`, packed (again if its FMU changed)
     from its path into this process's temporary folder."""
-    from .ssp import build_ssp
+    from .ssp_writer import build_ssp
 
     ctrl = _REGISTERED[name]
     ctrl.sha256 = sha256(ctrl.path)

@@ -10,7 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from fmpy import simulate_fmu  # noqa: E402
 
-from .paths import FMU_DIR  # noqa: E402
+from ..system.paths import FMU_DIR  # noqa: E402
 
 # MODEL.md section 6: the paper's single-DOF tests (amplitude in m or rad, Hz).
 PAPER_TESTS = {

@@ -12,10 +12,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from . import controllers, health  # noqa: E402
-from . import report_figures as F  # noqa: E402
-from .experiments import DOFS, PAPER, PAPER_MAXIMA  # noqa: E402
-from .metrics import ANGULAR, LINEAR  # noqa: E402
+from ..experiments import health  # noqa: E402
+from ..experiments.metrics import ANGULAR, LINEAR  # noqa: E402
+from ..experiments.protocol import DOFS, PAPER, PAPER_MAXIMA  # noqa: E402
+from ..system import controllers, user_controllers  # noqa: E402
+from . import figures  # noqa: E402
 
 # Every controller (controllers.py: the FMUs with the controllers' interface), in its
 # order, with its colour.
@@ -26,7 +27,7 @@ def colors_of(names) -> dict:
     """{controller: colour} of the controllers in `names` (a run's, with a user's own
     controllers after the project's, each with the next free colour), in that order."""
     names = set(names)
-    known = controllers.run_names()
+    known = user_controllers.run_names()
     ordered = [c for c in known if c in names] + sorted(c for c in names if c not in known)
     return controllers.colors(ordered)
 
@@ -120,9 +121,9 @@ def bode(rows: list[dict], out: pathlib.Path) -> pathlib.Path:
                     y = g if row == 0 else -lag
                     axes[row, j].plot(f[bad], y[bad], "o", mfc="white", mec=COLORS[ctrl], ms=7)
         axes[0, j].set_title(dof)
-        F.minus_3db(axes[0, j])
+        figures.minus_3db(axes[0, j])
         for row in (0, 1):
-            F.log_axis(axes[row, j])
+            figures.log_axis(axes[row, j])
         axes[0, j].grid(True, which="both", alpha=0.4)
         axes[1, j].grid(True, which="both", alpha=0.4)
         axes[1, j].set_xlabel("frequency [Hz]")

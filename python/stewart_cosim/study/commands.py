@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import pathlib
@@ -11,10 +10,10 @@ import shutil
 import sys
 import time
 
-from . import experiments as X
-from . import study as S
-from . import user_controllers as U
-from .paths import OUT_DIR
+from ..experiments import protocol
+from ..system import user_controllers
+from ..system.paths import OUT_DIR
+from . import uncertainty
 
 FIRST_SEED = 1000  # the study's plants: seeds 1000, 1001, … (tuning trains on 1, 2, …)
 
@@ -41,19 +40,19 @@ def _study_args(argv):
     p.add_argument("--plants", type=int, default=50, help="plants drawn (default 50), besides the nominal one")
     p.add_argument("--first-seed", type=int, default=FIRST_SEED, help=f"seed of the first plant (default {FIRST_SEED})")
     p.add_argument("--variant", action="append", metavar="VARIANT",
-                   help="controller variant (repeatable; default all: " + ", ".join(S.VARIANTS) +
+                   help="controller variant (repeatable; default all: " + ", ".join(uncertainty.VARIANTS) +
                         ", and the --controller-fmu given)")
-    p.add_argument("--test", action="append", choices=list(S.TESTS),
+    p.add_argument("--test", action="append", choices=list(uncertainty.TESTS),
                    help="test (repeatable; default the six DOFs alone and 'all')")
     p.add_argument("--out", type=pathlib.Path, default=OUT_DIR / "study", help="folder (default out/study)")
-    p.add_argument("--duration", type=float, default=X.PAPER_DURATION,
-                   help=f"simulated time of each run in s (default {X.PAPER_DURATION:g})")
+    p.add_argument("--duration", type=float, default=protocol.PAPER_DURATION,
+                   help=f"simulated time of each run in s (default {protocol.PAPER_DURATION:g})")
     p.add_argument("--fresh", action="store_true", help="discard the stored results first (default: resume)")
     p.add_argument("--rerun", type=int, metavar="SEED", help="rerun one case: plant SEED, --variant, --test")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="a controller parameter, checked against the FMU's declared range (repeatable; with "
                         "--rerun, or with one --variant)")
-    U.add_options(p)
+    user_controllers.add_options(p)
     _cluster_options(p)
     args = p.parse_args(argv)
     return _with_user_controllers(p, args)
@@ -61,9 +60,9 @@ def _study_args(argv):
 
 def _with_user_controllers(p, args):
     """Register the user's controllers of the options; check --variant names."""
-    args.user_controllers = U.apply_options(args)
+    args.user_controllers = user_controllers.apply_options(args)
     if args.variant:
-        known = S.variants()
+        known = uncertainty.variants()
         for v in args.variant:
             if v not in known:
                 p.error(f"--variant {v}: no such variant (known: {', '.join(known)}; your own: --controller-fmu PATH)")
@@ -73,36 +72,36 @@ def _with_user_controllers(p, args):
 def checked_sets(items, variant: str) -> dict:
     """--set NAME=VALUE items of `variant`'s controller, checked against its FMU: every
     problem at once, as a SystemExit."""
-    from . import interface_check
+    from ..system import interface_check
 
     try:
-        values = U.parse_sets(items)
-    except U.ControllerError as e:
+        values = user_controllers.parse_sets(items)
+    except user_controllers.ControllerError as e:
         raise SystemExit(f"stewart-cosim: {e}") from None
     if not values:
         return {}
-    fmu, _ = S.variant(variant)
-    user = U.get(fmu)
-    path = S.fmu_file(fmu)
+    fmu, _ = uncertainty.variant(variant)
+    user = user_controllers.get(fmu)
+    path = uncertainty.fmu_file(fmu)
     if user is None and not path.is_file():  # not packaged yet: its checked-in description
-        from .paths import MODEL_DESCRIPTIONS
+        from ..system.paths import MODEL_DESCRIPTIONS
 
         path = MODEL_DESCRIPTIONS / f"{fmu}.xml"
     itf = user.interface if user is not None else interface_check.check(path)
-    problems = U.parameter_problems(values, itf, f"{variant} ({S.fmu_file(fmu).name})")
+    problems = user_controllers.parameter_problems(values, itf, f"{variant} ({uncertainty.fmu_file(fmu).name})")
     if problems:
         raise SystemExit("stewart-cosim: " + "\n".join(problems))
     return values
 
 
 def record_case(seed: int, variant: str, test: str, csv: pathlib.Path, controller_params: dict | None = None,
-                duration: float = X.PAPER_DURATION) -> pathlib.Path:
+                duration: float = protocol.PAPER_DURATION) -> pathlib.Path:
     """Run one case here and write every recorded signal (1 ms) to `csv`, the form the
     protocol's runs/*.csv have, so the report's tools and the 3D view read it."""
-    run = S.case_run(seed, variant, test, controller_params, duration=duration)
+    run = uncertainty.case_run(seed, variant, test, controller_params, duration=duration)
     run.keep = True
     csv.parent.mkdir(parents=True, exist_ok=True)
-    return X.write_table(X.run_one(run, table=True)["table"], csv)
+    return protocol.write_table(protocol.run_one(run, table=True)["table"], csv)
 
 
 def worst_case_csvs(study_dir: pathlib.Path) -> list[pathlib.Path]:
@@ -113,7 +112,7 @@ def worst_case_csvs(study_dir: pathlib.Path) -> list[pathlib.Path]:
     import pyarrow.parquet as pq
 
     rows = [r for r in pq.read_table(study_dir / "study.parquet").to_pylist()
-            if r["seed"] != S.NOMINAL_SEED and r["steady"] and not math.isnan(r["lag_deg"])]
+            if r["seed"] != uncertainty.NOMINAL_SEED and r["steady"] and not math.isnan(r["lag_deg"])]
     worst: dict = {}
     for r in rows:
         if r["variant"] not in worst or r["lag_deg"] > worst[r["variant"]]["lag_deg"]:
@@ -125,19 +124,19 @@ def worst_case_csvs(study_dir: pathlib.Path) -> list[pathlib.Path]:
 def rerun(args) -> int:
     if not args.variant or not args.test or len(args.variant) != 1 or len(args.test) != 1:
         raise SystemExit("--rerun needs exactly one --variant and one --test")
-    from .master import Master  # noqa: F401 (fail early if fmpy is missing)
-    from .ssp import build_ssp
+    from ..cosim.master import Master  # noqa: F401 (fail early if fmpy is missing)
+    from ..system.ssp_writer import build_ssp
 
     variant, test = args.variant[0], args.test[0]
     ctrl = checked_sets(args.set, variant)
-    fmu, _ = S.variant(variant)
-    if U.get(fmu) is None:
+    fmu, _ = uncertainty.variant(variant)
+    if user_controllers.get(fmu) is None:
         build_ssp(fmu)
     csv = record_case(args.rerun, variant, test, args.out / f"rerun_{variant}_{test}_{args.rerun}.csv", ctrl,
                       duration=args.duration)
-    rows = S.run_case(args.rerun, variant, test, ctrl or None, args.duration, S.nominal(), None, None,
-                      S.variant(variant))
-    plant, drawn = S.draw(args.rerun)
+    rows = uncertainty.run_case(args.rerun, variant, test, ctrl or None, args.duration, uncertainty.nominal(), None, None,
+                      uncertainty.variant(variant))
+    plant, drawn = uncertainty.draw(args.rerun)
     print(f"plant {args.rerun}: " + ", ".join(f"{k} = {v:.6g}" for k, v in plant.items()) if plant else
           "nominal plant")
     for r in rows:
@@ -150,27 +149,27 @@ def rerun(args) -> int:
 
 def study_section(out: pathlib.Path, plants: int, first_seed: int = FIRST_SEED, variants=None, tests=None,
                   scheduler=None, workers=None, progress=True, heading="##", fresh=False,
-                  duration=X.PAPER_DURATION, controller_params=None, engine="master") -> tuple[str, dict]:
+                  duration=protocol.PAPER_DURATION, controller_params=None, engine="master") -> tuple[str, dict]:
     """Run (or resume) the study in `out` and return its markdown section."""
-    from . import study_report as SR
+    from . import report
 
     if fresh and (out / "runs").is_dir():
         shutil.rmtree(out / "runs")
-    seeds = [S.NOMINAL_SEED] + list(range(first_seed, first_seed + plants))
-    variants = variants or list(S.variants())
-    tests = tests or list(S.TESTS)
+    seeds = [uncertainty.NOMINAL_SEED] + list(range(first_seed, first_seed + plants))
+    variants = variants or list(uncertainty.variants())
+    tests = tests or list(uncertainty.TESTS)
     t0 = time.perf_counter()
-    summary = S.run_study(out, seeds, variants, tests, scheduler=scheduler, workers=workers, progress=progress,
+    summary = uncertainty.run_study(out, seeds, variants, tests, scheduler=scheduler, workers=workers, progress=progress,
                           duration=duration, controller_params=controller_params, engine=engine)
-    store = S.Store(out)
-    key = S.keys(variants, duration, controller_params)
-    wanted = {(v, t, s, key[v]) for s, v, t in S.cases(seeds, variants, tests)}
+    store = uncertainty.Store(out)
+    key = uncertainty.keys(variants, duration, controller_params)
+    wanted = {(v, t, s, key[v]) for s, v, t in uncertainty.cases(seeds, variants, tests)}
     rows = [r for r in store.rows() if (r["variant"], r["test"], r["seed"], r.get("key", "")) in wanted]
     import pyarrow as pa
     import pyarrow.parquet as pq
 
     pq.write_table(pa.Table.from_pylist(rows), out / "study.parquet")
-    md = SR.section(rows, out, heading)
+    md = report.section(rows, out, heading)
     where = f"the Dask cluster at {scheduler}" if scheduler else f"a LocalCluster of {workers or os.cpu_count()} workers"
     md += (f"\nThis study: {summary['ran']} runs now, {summary['skipped']} resumed from the store, on {where}, "
            f"{time.perf_counter() - t0:.0f} s. Table: `study.parquet`.\n")
@@ -202,13 +201,13 @@ def main_study(argv) -> int:
 
 
 def _tune_args(argv):
-    from . import tuning as T
+    from . import tuning
 
     p = argparse.ArgumentParser(
         prog="stewart-cosim tune",
         description="Robust tuning: for each controller, scipy's bounded Nelder-Mead over its gains minimizing the "
                     "worst lag over a training sample of plants (seeds 1…N and the nominal plant, the six "
-                    f"single-DOF tests) with |gain| <= {T.GAIN_LIMIT} dB and stability as penalties; the gains found "
+                    f"single-DOF tests) with |gain| <= {tuning.GAIN_LIMIT} dB and stability as penalties; the gains found "
                     "and the defaults are then checked on held-out plants (the study's seeds) and the nominal plant. "
                     "Writes OUT/tune.md and OUT/tune.json.",
     )
@@ -222,34 +221,33 @@ def _tune_args(argv):
     p.add_argument("--evaluations", type=int, default=40, help="objective evaluations per controller (default 40)")
     p.add_argument("--holdout", type=int, default=20,
                    help=f"held-out plants: seeds {FIRST_SEED}… (default 20)")
-    p.add_argument("--duration", type=float, default=X.PAPER_DURATION,
-                   help=f"simulated time of each training run in s (default {X.PAPER_DURATION:g})")
+    p.add_argument("--duration", type=float, default=protocol.PAPER_DURATION,
+                   help=f"simulated time of each training run in s (default {protocol.PAPER_DURATION:g})")
     p.add_argument("--out", type=pathlib.Path, default=OUT_DIR / "tune", help="folder (default out/tune)")
-    U.add_options(p)
+    user_controllers.add_options(p)
     _cluster_options(p)
     args = p.parse_args(argv)
     return _with_user_controllers(p, args)
 
 
 def main_tune(argv) -> int:
-    from . import cluster
-    from . import tuning as T
-    from .ssp import build_ssp
+    from ..system.ssp_writer import build_ssp
+    from . import cluster, tuning
 
     args = _tune_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
-    from . import controllers as C
+    from ..system import controllers
 
-    variants = args.variant or args.user_controllers or list(C.names())
+    variants = args.variant or args.user_controllers or list(controllers.names())
     if args.gain and len(variants) != 1:
         raise SystemExit("stewart-cosim tune: --gain goes with one controller (one --variant)")
     for v in variants:
         try:
-            T.space_for(v, args.gain)
-        except T.SpaceError as e:
+            tuning.space_for(v, args.gain)
+        except tuning.SpaceError as e:
             raise SystemExit(f"stewart-cosim tune: {e}") from None
-        fmu, _ = S.variant(v)
-        if U.get(fmu) is None:
+        fmu, _ = uncertainty.variant(v)
+        if user_controllers.get(fmu) is None:
             build_ssp(fmu)
     held = list(range(FIRST_SEED, FIRST_SEED + args.holdout))
     results = {}
@@ -257,12 +255,12 @@ def main_tune(argv) -> int:
     with cluster.connect(args.scheduler, args.workers) as client:
         for v in variants:
             print(f"tune {v}: {args.evaluations} evaluations on {args.train} + nominal plants", flush=True)
-            r = T.tune(client, v, args.train, args.evaluations, progress=not args.no_progress,
+            r = tuning.tune(client, v, args.train, args.evaluations, progress=not args.no_progress,
                        log=lambda s: print(s, flush=True), duration=args.duration, engine=args.engine)
-            r["check_default"] = T.check(client, v, r["default"], held, engine=args.engine)
-            r["check_best"] = T.check(client, v, r["best"], held, engine=args.engine)
+            r["check_default"] = tuning.check(client, v, r["default"], held, engine=args.engine)
+            r["check_best"] = tuning.check(client, v, r["best"], held, engine=args.engine)
             results[v] = r
-            T.save(args.out / "tune.json", results)
+            tuning.save(args.out / "tune.json", results)
     md = tune_section(results, held, time.perf_counter() - t0)
     cmd = " ".join(["stewart-cosim tune"] + list(argv))
     (args.out / "tune.md").write_text(f"Generated by `{cmd}`.\n\n" + md)
@@ -279,13 +277,13 @@ def peak_cell(check: dict) -> str:
 
 
 def tune_section(results: dict, held, wall: float) -> str:
-    from . import tuning as T
+    from . import tuning
 
     lines = ["# Robust tuning", "",
-             f"Objective over the training plants (nominal + seeds {T.TRAIN_SEED}…) on the six single-DOF tests: "
-             f"J = worst lag + {T.GAIN_PENALTY:g}°/dB × (worst |gain| − {T.GAIN_LIMIT} dB)⁺ + "
-             f"{T.UNSTABLE_PENALTY:g}° × (cases not steady) + {T.PEAK_PENALTY:g}°/dB × (peak − {T.PEAK_LIMIT:g} dB)⁺, "
-             f"the peak being the largest gain of the nominal and the softest training plant (least bulk modulus) at {', '.join(f'{f:g}' for f in T.PEAK_FREQUENCIES)} Hz "
+             f"Objective over the training plants (nominal + seeds {tuning.TRAIN_SEED}…) on the six single-DOF tests: "
+             f"J = worst lag + {tuning.GAIN_PENALTY:g}°/dB × (worst |gain| − {tuning.GAIN_LIMIT} dB)⁺ + "
+             f"{tuning.UNSTABLE_PENALTY:g}° × (cases not steady) + {tuning.PEAK_PENALTY:g}°/dB × (peak − {tuning.PEAK_LIMIT:g} dB)⁺, "
+             f"the peak being the largest gain of the nominal and the softest training plant (least bulk modulus) at {', '.join(f'{f:g}' for f in tuning.PEAK_FREQUENCIES)} Hz "
              "(every DOF); scipy.optimize.minimize(method='Nelder-Mead', bounds) "
              "in normalized gains, started at the defaults. Checked on the held-out plants "
              f"(seeds {held[0]}…{held[-1]}, all seven tests), on the nominal plant, and on its whole frequency sweep "
@@ -300,7 +298,7 @@ def tune_section(results: dict, held, wall: float) -> str:
             ch = r[f"check_{which}"]
             cell = lambda x: "–" if x is None else f"{x['lag']:.2f}° / {x['gain']:.2f} dB"  # noqa: E731
             h = ch["held_out"]
-            lines.append(f"| {v} ({'defaults' if which == 'default' else 'tuned'}) | {T.fmt(r[which])} | "
+            lines.append(f"| {v} ({'defaults' if which == 'default' else 'tuned'}) | {tuning.fmt(r[which])} | "
                          f"{sc['lag']:.2f}° / {sc['gain']:.2f} dB / {sc['unsteady']} | "
                          f"{h['cases'] - h['unsteady']}/{h['cases']} | {cell(ch.get('held_out_single'))} | "
                          f"{cell(ch.get('held_out_all'))} | {cell(ch['nominal_single'])} | "

@@ -2,26 +2,26 @@
 
 A `Run` is one simulation: a controller and the six sinusoids of the Trajectory (and, for
 the uncertainty study, parameters of the plant or the controller). It is run by
-`run_one` in this process or on a Dask worker (`run_many`, through `cluster`: a
-LocalCluster over the machine's cores or an existing cluster); the SSP of each
-controller is read once per process.
+`run_one` in this process or on a Dask worker (`study.cluster.run_many`: a LocalCluster
+over the machine's cores or an existing cluster); the SSP of each controller is read
+once per process.
 """
 
 from __future__ import annotations
 
 import math
-import os
 import pathlib
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from . import health
-from . import metrics as M
-from .master import Master
-from .ssp import SSP_DIR, load_system
+from . import metrics
+from ..cosim.master import Master
+from ..cosim.ssp import load_system
+from ..system.paths import SSP_DIR
 
-DOFS = M.DOF_NAMES
+DOFS = metrics.DOF_NAMES
 # MODEL.md section 6: (amplitude in m or rad, frequency in Hz) per DOF.
 PAPER = {
     "surge": (0.010, 2.5),
@@ -61,7 +61,7 @@ class Run:
     order: str = "gauss-seidel"
     # {component: {name: value}} set after the SSP's bindings (e.g. a drawn plant).
     parameters: dict | None = None
-    # "master": the three FMUs of the SSP through stewart_cosim.master; "loop": the
+    # "master": the three FMUs of the SSP through stewart_cosim.cosim.master; "loop": the
     # controller's one-FMU loop StewartLoop_<CTRL>.fmu through the same master (one
     # doStep and one read per 1 ms; Gauss-Seidel inside, bit for bit the same run).
     engine: str = "master"
@@ -143,7 +143,7 @@ _SYSTEMS: dict = {}
 def ssp_file(controller: str, ssp_dir=SSP_DIR) -> pathlib.Path:
     """The SSP of `controller`: a user's registered controller (user_controllers.py)
     has its own, packed from its FMU's path; else ssp_dir/stewart_<controller>.ssp."""
-    from . import user_controllers
+    from ..system import user_controllers
 
     if pathlib.Path(ssp_dir) == pathlib.Path(SSP_DIR) and user_controllers.get(controller) is not None:
         return user_controllers.ssp_path(controller)
@@ -174,11 +174,11 @@ def analyse(run: Run, res, u_max: float, l0: float | None = None, stroke: float 
     lref = res.block("controller", "length_ref")
     length = res.block("platform", "length")
     h = float(t[1] - t[0])
-    sat_total, sat_legs = M.saturation_time(spool, u, h, u_max)
+    sat_total, sat_legs = metrics.saturation_time(spool, u, h, u_max)
     rows = []
     t_start = run.ramp_time + run.settle
     slowest = min(run.frequency[j] for j in run.driven)
-    w_all = M.whole_period_window(t, slowest, t_start)
+    w_all = metrics.whole_period_window(t, slowest, t_start)
     p_a = res.block("platform", "pA") if "platform.pA[1]" in res.index else None
     p_b = res.block("platform", "pB") if "platform.pB[1]" in res.index else None
     fig = health.figures(
@@ -187,12 +187,12 @@ def analyse(run: Run, res, u_max: float, l0: float | None = None, stroke: float 
         u=u[w_all], spool=spool[w_all], u_max=u_max, length=length[w_all], l0=l0, stroke=stroke)
     for j in run.driven:
         f = run.frequency[j]
-        w = M.whole_period_window(t, f, t_start)
-        db, lag = M.gain_phase(ref[:, j], pose[:, j], t, f, w)
-        rms, peak = M.tracking_error(ref[:, j], pose[:, j], w)
+        w = metrics.whole_period_window(t, f, t_start)
+        db, lag = metrics.gain_phase(ref[:, j], pose[:, j], t, f, w)
+        rms, peak = metrics.tracking_error(ref[:, j], pose[:, j], w)
         leg_rms = float(np.sqrt(np.mean((lref[w] - length[w]) ** 2, axis=0)).max())
         # Growth of the joint-space error over the window (all six legs, one scale).
-        grow = M.growth(lref - length, t, f, w)
+        grow = metrics.growth(lref - length, t, f, w)
         row = dict(
             controller=run.controller, test=run.test, kind=run.kind, dof=DOFS[j], frequency=f,
             amplitude=run.amplitude[j], gain_db=db, lag_deg=lag, err_rms=rms, err_peak=peak,
@@ -200,10 +200,10 @@ def analyse(run: Run, res, u_max: float, l0: float | None = None, stroke: float 
             window_s=(w.stop - w.start) * h, duration=run.duration, growth=grow, **fig,
         )
         if len(run.driven) == 1:
-            c = M.coupling(pose, j, run.amplitude[j], w)
+            c = metrics.coupling(pose, j, run.amplitude[j], w)
             k = int(np.nanargmax(c))
             row.update(coupling_max=float(c[k]), coupling_dof=DOFS[k])
-            rms_all = M.rms_coupling(pose, w)
+            rms_all = metrics.rms_coupling(pose, w)
             for i in range(6):
                 row[f"rms_{DOFS[i]}"] = float(rms_all[i])
         else:
@@ -216,13 +216,13 @@ def analyse(run: Run, res, u_max: float, l0: float | None = None, stroke: float 
 
 def _to_si(res, system):
     """The recorded signals in SI units: a controller's declared in another unit of the
-    same base unit (mm) are converted, as on its connections (ssp.Connection)."""
-    from .ssp import _unit
+    same base unit (mm) are converted, as on its connections (cosim/ssp.py, Connection)."""
+    from ..cosim.ssp import unit
 
     for column, i in res.index.items():
         comp, _, var = column.partition(".")
         c = system.components.get(comp)
-        u = _unit(c, var) if c is not None and var in c.variables else None
+        u = unit(c, var) if c is not None and var in c.variables else None
         if u is not None and u[1] is not None and (u[2], u[3]) != (1.0, 0.0):
             res.data[:, i] = u[2] * res.data[:, i] + u[3]
 
@@ -253,14 +253,14 @@ def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False, table
     for comp, values in (run.parameters or {}).items():
         params.setdefault(comp, {}).update(values)
     if run.engine == "loop":
-        from . import loop_fmu as L
+        from ..system import loop_fmu
 
         if run.order != "gauss-seidel":
             raise ValueError(f"the loop FMU steps Gauss-Seidel inside, not {run.order!r}")
-        system = L.loop_system(run.controller)
-        record = {"loop": [f"{s}[{i}]" for s in L.LOOP_SIGNALS for i in range(1, 7)]}
-        master = Master(system, 1e-3, record=record, parameters={"loop": L.loop_parameters(run.controller, params)})
-        res = L.loop_result(master.run(run.duration))
+        system = loop_fmu.loop_system(run.controller)
+        record = {"loop": [f"{s}[{i}]" for s in loop_fmu.LOOP_SIGNALS for i in range(1, 7)]}
+        master = Master(system, 1e-3, record=record, parameters={"loop": loop_fmu.loop_parameters(run.controller, params)})
+        res = loop_fmu.loop_result(master.run(run.duration))
         limits = plant_limits(system, run, "loop", "stewartplatform.")
     elif run.engine == "master":
         system = system_for(run.controller, ssp_dir)
@@ -290,28 +290,7 @@ def run_one(run: Run, ssp_dir=SSP_DIR, csv_dir=None, timing: bool = False, table
 def write_table(table: dict, csv: pathlib.Path) -> pathlib.Path:
     """Write the CSV of a run from the `table` that `run_one(..., table=True)` returned
     (a run made on a worker, written where the client is)."""
-    from .master import Result
+    from ..cosim.bus import Result
 
     Result(table["time"], table["data"], table["columns"]).to_csv(csv)
     return csv
-
-
-def run_many(runs, ssp_dir=SSP_DIR, csv_dir=None, processes=None, progress=True, scheduler=None):
-    """Run every `Run`; returns the results in run order. On Dask: a LocalCluster of
-    `processes` workers (default: the cores), or the cluster at `scheduler`
-    (tcp://HOST:PORT); `processes=1` without a scheduler runs here, in this process."""
-    from tqdm import tqdm
-
-    if scheduler is None and (processes or os.cpu_count() or 1) <= 1:
-        bar = tqdm(total=sum(r.steps for r in runs), unit="step", unit_scale=True, desc=f"{len(runs)} runs",
-                   disable=not progress, mininterval=5.0)
-        results = []
-        for r in runs:
-            results.append(run_one(r, ssp_dir, csv_dir))
-            bar.update(r.steps)
-        bar.close()
-        return results
-    from . import cluster
-
-    with cluster.connect(scheduler, min(processes or os.cpu_count() or 1, len(runs))) as client:
-        return cluster.run_runs(client, runs, ssp_dir, csv_dir, progress)

@@ -1,4 +1,4 @@
-"""An FMI 3.0 Co-Simulation FMU in the FMI 2.0 master (master.py), e.g. a user's controller.
+"""An FMI 3.0 Co-Simulation FMU in the FMI 2.0 master (master.py, instance.py), e.g. a user's controller.
 
 The master and the SSP files address every signal by its FMI 2.0 structured name
 (``u[3]``) and one value reference per scalar. An FMI 3.0 FMU has arrays instead
@@ -21,6 +21,9 @@ from ctypes import byref, c_double, c_uint
 from dataclasses import dataclass
 
 import numpy as np
+
+from .errors import SimulationError, SSPError
+from .unzip import unzipped
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal"]
 
@@ -89,12 +92,11 @@ def element_variables(model) -> dict:
 
 
 class Instance3:
-    """master.Instance for an FMI 3.0 Co-Simulation FMU (see the module's doc)."""
+    """instance.Instance for an FMI 3.0 Co-Simulation FMU (see the module's doc)."""
 
     def __init__(self, comp, instance_name: str):
         from fmpy.fmi3 import FMU3Slave
 
-        from .master import unzipped
 
         self.comp = comp
         self.name = instance_name
@@ -191,8 +193,6 @@ class Instance3:
         return _status(self.slave.fmi3ExitInitializationMode, self.slave.component)
 
     def set_value(self, name: str, value):
-        from .ssp import SSPError
-
         if name not in self._v:
             raise SSPError(f"component {self.comp.name!r} ({self.comp.fmu.name}) has no variable {name!r}")
         e = self._v[name]
@@ -220,8 +220,6 @@ class Instance3:
         return "; ".join(f"[{STATUS[s] if s < 5 else s}] {m}" for s, c, m in self.log if s >= min_status)
 
     def fail(self, what: str, status: int | None = None):
-        from .master import SimulationError
-
         st = f" returned {STATUS[status] if status is not None and status < 5 else status}" if status is not None else ""
         msgs = self.messages()
         raise SimulationError(f"{self.comp.name} ({self.comp.fmu.name}): {what}{st}" + (f": {msgs}" if msgs else ""))

@@ -1,7 +1,7 @@
 """The report's figures beyond the tables: captions, the paper's maxima beside the
 measured ones with a discussion of each gap, the header and the Bode plot's axes.
 
-Kept apart from report.py (its tables) so that the two grow independently.
+Kept apart from tables.py so that the two grow independently.
 """
 
 from __future__ import annotations
@@ -20,8 +20,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import FuncFormatter, LogLocator  # noqa: E402
 
-from .experiments import DOFS, PAPER_MAXIMA  # noqa: E402
-from .metrics import LINEAR  # noqa: E402
+from ..experiments.metrics import LINEAR  # noqa: E402
+from ..experiments.protocol import DOFS, PAPER_MAXIMA  # noqa: E402
 
 METRICS = (("lag_lin", "phase lag, linear DOFs", "deg"), ("lag_ang", "phase lag, angular DOFs", "deg"),
            ("fade_lin", "fading, linear DOFs", "dB"), ("fade_ang", "fading, angular DOFs", "dB"))
@@ -145,8 +145,8 @@ def gap_checks(rows: list[dict], maxima: dict) -> dict:
     faster (nearly eq 21's ideal valve); where it does less, the same run through a
     Jacobi master (one more step, 1 ms, of delay on the controller's path).
     {(controller, metric): the check's row}."""
-    from . import experiments as X
-    from .ssp import build_ssp
+    from ..experiments import protocol
+    from ..system.ssp_writer import build_ssp
 
     done, out = {}, {}
     for ctrl, m in maxima.items():
@@ -162,8 +162,8 @@ def gap_checks(rows: list[dict], maxima: dict) -> dict:
                 build_ssp(ctrl)
                 extra = ({"parameters": {"platform": {"omega_v": 2 * math.pi * 80 * VALVE_FACTOR}}} if kind == "valve"
                          else {"order": "jacobi"})
-                run = X.single(ctrl, r["dof"], duration=r["duration"], keep=False, **extra)
-                done[(ctrl, r["dof"], kind)] = X.run_one(run)["rows"][0]
+                run = protocol.single(ctrl, r["dof"], duration=r["duration"], keep=False, **extra)
+                done[(ctrl, r["dof"], kind)] = protocol.run_one(run)["rows"][0]
             out[(ctrl, key)] = (kind, done[(ctrl, r["dof"], kind)])
     return out
 
