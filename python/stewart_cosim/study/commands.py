@@ -235,6 +235,11 @@ def main_tune(argv) -> int:
     from . import cluster, tuning
 
     args = _tune_args(argv)
+    import importlib.util
+
+    if importlib.util.find_spec("scipy") is None:  # an optional extra of the package
+        raise SystemExit("stewart-cosim tune needs scipy: pip install 'stewart-cosim[tune]' "
+                         "(bash scripts/setup.sh installs it)")
     args.out.mkdir(parents=True, exist_ok=True)
     from ..system import controllers
 
