@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AFLC" guid="{49fb7c26-4e05-51fb-9350-e41a964ba487}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AFLC" guid="{e0f960af-1f24-56f5-9c76-8fec4ab3d7b1}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AFLC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -73,6 +73,16 @@
     <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="4" stepSize="0.001"/>
+  <VendorAnnotations>
+    <Tool name="org.stewart-cosim.tuning">
+      <SearchSpace>
+        <Gain variable="K_p1" min="5" max="80" scale="log"/>
+        <Gain variable="h_filter" min="5" max="80" scale="log"/>
+        <Gain variable="K_pf" min="2e-8" max="5e-7" scale="log"/>
+        <Gain variable="damping_filter" min="1" max="30" scale="log"/>
+      </SearchSpace>
+    </Tool>
+  </VendorAnnotations>
   <ModelVariables>
     <ScalarVariable name="pose_ref[1]" valueReference="0" description="Reference pose, surge x" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PDFC" guid="{3dd6dbc9-4fca-5f51-a9d3-a0dd1cba3d5b}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PDFC" guid="{6168fbe0-537b-55ba-b60c-f52744184221}" description="PD controller with friction compensation (the paper's baseline), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PDFC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -77,6 +77,14 @@
     <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="4" stepSize="0.001"/>
+  <VendorAnnotations>
+    <Tool name="org.stewart-cosim.tuning">
+      <SearchSpace>
+        <Gain variable="K_p" min="5" max="40" scale="log"/>
+        <Gain variable="K_d" min="0" max="0.2" scale="linear"/>
+      </SearchSpace>
+    </Tool>
+  </VendorAnnotations>
   <ModelVariables>
     <ScalarVariable name="pose_ref[1]" valueReference="0" description="Reference pose, surge x" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{8cddc2fb-7c0b-5832-a233-8650f8c43544}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{59e38f52-1631-54fb-ad49-926575afd522}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -86,6 +86,17 @@
     <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="4" stepSize="0.001"/>
+  <VendorAnnotations>
+    <Tool name="org.stewart-cosim.tuning">
+      <SearchSpace>
+        <Coordinate name="omega_n" min="40" max="200" start="120" scale="log" description="Natural frequency of the pose loop (rad/s): K_p = omega_n^2, K_d = 1.5 omega_n">
+          <Sets variable="K_p" factor="1" power="2"/>
+          <Sets variable="K_d" factor="1.5" power="1"/>
+        </Coordinate>
+        <Gain variable="K_f" min="80" max="600" scale="log"/>
+      </SearchSpace>
+    </Tool>
+  </VendorAnnotations>
   <ModelVariables>
     <ScalarVariable name="pose_ref[1]" valueReference="0" description="Reference pose, surge x" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" min="-100" max="100" start="0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="AFLC" instantiationToken="{9b6f886d-0d2b-5b6d-9200-403cf6e432e8}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="AFLC" instantiationToken="{85f8680f-1508-5ad1-bfa2-97a34bad61c6}" description="Approximate feedback linearization controller (the paper's), joint space, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="AFLC" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -166,4 +166,14 @@
     <InitialUnknown valueReference="76" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 24 30 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 88 89 90 91 92 93 94 95 96 97"/>
     <InitialUnknown valueReference="82" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 24 30 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 88 89 90 91 92 93 94 95 96 97"/>
   </ModelStructure>
+  <Annotations>
+    <Annotation type="org.stewart-cosim.tuning">
+      <SearchSpace>
+        <Gain variable="K_p1" min="5" max="80" scale="log"/>
+        <Gain variable="h_filter" min="5" max="80" scale="log"/>
+        <Gain variable="K_pf" min="2e-8" max="5e-7" scale="log"/>
+        <Gain variable="damping_filter" min="1" max="30" scale="log"/>
+      </SearchSpace>
+    </Annotation>
+  </Annotations>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TFL" instantiationToken="{c0a8b420-ec74-5cb2-b395-67a0b2891630}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TFL" instantiationToken="{c2301069-11b5-5828-8b5a-5589888fd08a}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TFL" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -205,4 +205,15 @@
     <InitialUnknown valueReference="86" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 24 30 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 88 89 90 91 92 93 94 97 98 99 101 102 103 105 106 107 108"/>
     <InitialUnknown valueReference="87" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 24 30 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 88 89 90 91 92 93 94 97 98 99 101 102 103 105 106 107 108"/>
   </ModelStructure>
+  <Annotations>
+    <Annotation type="org.stewart-cosim.tuning">
+      <SearchSpace>
+        <Coordinate name="omega_n" min="40" max="200" start="120" scale="log" description="Natural frequency of the pose loop (rad/s): K_p = omega_n^2, K_d = 1.5 omega_n">
+          <Sets variable="K_p" factor="1" power="2"/>
+          <Sets variable="K_d" factor="1.5" power="1"/>
+        </Coordinate>
+        <Gain variable="K_f" min="80" max="600" scale="log"/>
+      </SearchSpace>
+    </Annotation>
+  </Annotations>
 </fmiModelDescription>

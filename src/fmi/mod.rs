@@ -41,7 +41,7 @@ pub mod xml;
 use serde::{de::DeserializeOwned, Serialize};
 
 pub use logging::{Category, Logger};
-pub use variables::{Declarations, RealArray, RealVar, Spec, Values, Variable};
+pub use variables::{Coordinate, Declarations, RealArray, RealVar, Scale, Search, Spec, Values, Variable};
 
 /// Status codes, in order of severity: FMI 2.0's, which FMI 3.0 keeps except
 /// `Pending` (FMI 2.0's asynchronous step, which no FMU here uses).

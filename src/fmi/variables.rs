@@ -79,6 +79,52 @@ pub struct Variable {
     pub nominal: Option<f64>,
     /// For the derivative of a continuous state: the state's value reference.
     pub derivative_of: Option<u32>,
+    /// Where a robust tuning searches this parameter (the description's search space).
+    pub search: Option<Search>,
+}
+
+/// The scale a tuning searches a range on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scale {
+    Linear,
+    Log,
+}
+
+/// A search coordinate that is not a variable: it sets parameters through
+/// `parameter = factor · coordinate^power` (TFL's ω_n: K_p = ω_n², K_d = 1.5 ω_n).
+#[derive(Debug, PartialEq)]
+pub struct Coordinate {
+    pub name: &'static str,
+    pub min: f64,
+    pub max: f64,
+    pub start: f64,
+    pub scale: Scale,
+    pub description: &'static str,
+}
+
+/// Where a robust tuning searches a parameter. The declared `min`/`max` say what the
+/// model accepts; this says where a search is worth making, so it is declared apart
+/// (written into the description as a tool annotation, `fmi::xml::SearchSpaceXml`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Search {
+    /// The parameter itself, from `min` to `max`, starting at its start value.
+    Range { min: f64, max: f64, scale: Scale },
+    /// The parameter is `factor · coordinate^power`.
+    Through { coordinate: &'static Coordinate, factor: f64, power: i32 },
+}
+
+impl Search {
+    pub const fn log(min: f64, max: f64) -> Self {
+        Search::Range { min, max, scale: Scale::Log }
+    }
+
+    pub const fn linear(min: f64, max: f64) -> Self {
+        Search::Range { min, max, scale: Scale::Linear }
+    }
+
+    pub const fn through(coordinate: &'static Coordinate, factor: f64, power: i32) -> Self {
+        Search::Through { coordinate, factor, power }
+    }
 }
 
 impl Variable {
@@ -130,6 +176,7 @@ pub struct Spec {
     initial_depends_on: Vec<u32>,
     nominal: Option<f64>,
     derivative_of: Option<u32>,
+    search: Option<Search>,
 }
 
 impl Spec {
@@ -147,6 +194,7 @@ impl Spec {
             initial_depends_on: Vec::new(),
             nominal: None,
             derivative_of: None,
+            search: None,
         }
     }
 
@@ -215,6 +263,12 @@ impl Spec {
 
     pub fn range(self, min: f64, max: f64) -> Self {
         self.min(min).max(max)
+    }
+
+    /// Where a robust tuning searches this parameter.
+    pub fn search(mut self, search: Search) -> Self {
+        self.search = Some(search);
+        self
     }
 
     pub fn describe(mut self, description: impl Into<String>) -> Self {
@@ -316,6 +370,7 @@ impl Declarations {
             initial_depends_on: spec.initial_depends_on,
             nominal: spec.nominal,
             derivative_of: spec.derivative_of,
+            search: spec.search,
         });
         (slot, value_reference)
     }
@@ -378,6 +433,8 @@ impl Declarations {
             initial_depends_on: Vec::new(),
             nominal: variable.nominal,
             derivative_of: None,
+            // The component's search space is its own FMU's, under the component's names.
+            search: None,
         };
         self.push(name.to_string(), variable.var_type, variable.start.clone(), spec)
     }

@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use super::logging::Category;
 use super::units::Unit;
-use super::variables::{Causality, Initial, Start, Variability, Variable};
+use super::variables::{Causality, Coordinate, Initial, Scale, Search, Start, Variability, Variable};
 use super::{DefaultExperiment, Model};
 
 /// Numbers as the XML shows them: shortest round-trip form, exponent for the
@@ -110,6 +110,118 @@ pub(crate) struct DefaultExperimentXml {
 impl DefaultExperimentXml {
     pub(crate) fn of(e: &DefaultExperiment) -> Self {
         DefaultExperimentXml { start_time: real(e.start_time), stop_time: real(e.stop_time), step_size: real(e.step_size) }
+    }
+}
+
+/// The tool annotation that carries the search space: FMI 2.0's
+/// `<VendorAnnotations><Tool name=…>` and FMI 3.0's `<Annotations><Annotation type=…>`
+/// hold one `<SearchSpace>` under this name.
+pub const SEARCH_SPACE_TOOL: &str = "org.stewart-cosim.tuning";
+
+/// `<SearchSpace>`: where a robust tuning searches the parameters, in declaration order
+/// (a coordinate at the place of the first parameter it sets). Top-level, not per
+/// variable: FMI 2.0 allows no annotation inside a ScalarVariable.
+#[derive(Serialize)]
+pub(crate) struct SearchSpaceXml {
+    #[serde(rename = "$value")]
+    entries: Vec<SearchEntry>,
+}
+
+#[derive(Serialize)]
+enum SearchEntry {
+    /// One parameter searched over its own range.
+    Gain(GainXml),
+    /// A coordinate that sets parameters (`Sets`).
+    Coordinate(CoordinateXml),
+}
+
+#[derive(Serialize)]
+struct GainXml {
+    #[serde(rename = "@variable")]
+    variable: String,
+    #[serde(rename = "@min")]
+    min: String,
+    #[serde(rename = "@max")]
+    max: String,
+    #[serde(rename = "@scale")]
+    scale: &'static str,
+}
+
+#[derive(Serialize)]
+struct CoordinateXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@min")]
+    min: String,
+    #[serde(rename = "@max")]
+    max: String,
+    #[serde(rename = "@start")]
+    start: String,
+    #[serde(rename = "@scale")]
+    scale: &'static str,
+    #[serde(rename = "@description")]
+    description: &'static str,
+    #[serde(rename = "Sets")]
+    sets: Vec<SetsXml>,
+}
+
+/// `variable = factor · coordinate^power`.
+#[derive(Serialize)]
+struct SetsXml {
+    #[serde(rename = "@variable")]
+    variable: String,
+    #[serde(rename = "@factor")]
+    factor: String,
+    #[serde(rename = "@power")]
+    power: i32,
+}
+
+fn scale_name(scale: Scale) -> &'static str {
+    match scale {
+        Scale::Linear => "linear",
+        Scale::Log => "log",
+    }
+}
+
+impl SearchSpaceXml {
+    /// The search space the variables declare (`Spec::search`); `None` if they declare none.
+    pub(crate) fn of(variables: &[Variable]) -> Option<Self> {
+        let mut entries: Vec<SearchEntry> = Vec::new();
+        for v in variables {
+            match v.search {
+                None => {}
+                Some(Search::Range { min, max, scale }) => entries.push(SearchEntry::Gain(GainXml {
+                    variable: v.name.clone(),
+                    min: real(min),
+                    max: real(max),
+                    scale: scale_name(scale),
+                })),
+                Some(Search::Through { coordinate, factor, power }) => {
+                    let sets = SetsXml { variable: v.name.clone(), factor: real(factor), power };
+                    let known = entries.iter_mut().find_map(|e| match e {
+                        SearchEntry::Coordinate(c) if c.name == coordinate.name => Some(c),
+                        _ => None,
+                    });
+                    match known {
+                        Some(c) => c.sets.push(sets),
+                        None => entries.push(SearchEntry::Coordinate(coordinate_xml(coordinate, sets))),
+                    }
+                }
+            }
+        }
+        (!entries.is_empty()).then_some(SearchSpaceXml { entries })
+    }
+}
+
+fn coordinate_xml(c: &Coordinate, first: SetsXml) -> CoordinateXml {
+    CoordinateXml {
+        name: c.name,
+        min: real(c.min),
+        max: real(c.max),
+        start: real(c.start),
+        scale: scale_name(c.scale),
+        description: c.description,
+        sets: vec![first],
     }
 }
 

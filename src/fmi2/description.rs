@@ -10,7 +10,7 @@ use serde::Serialize;
 use crate::fmi::variables::{Causality, Initial, Start, VarType, Variable};
 use crate::fmi::xml::{
     self, causality_name, initial_name, real, units_used, variability_name, DefaultExperimentXml, LogCategories,
-    UnitDefinitions,
+    SearchSpaceXml, UnitDefinitions, SEARCH_SPACE_TOOL,
 };
 use crate::fmi::Model;
 
@@ -48,10 +48,28 @@ struct FmiModelDescription {
     log_categories: LogCategories,
     #[serde(rename = "DefaultExperiment")]
     default_experiment: DefaultExperimentXml,
+    #[serde(rename = "VendorAnnotations", skip_serializing_if = "Option::is_none")]
+    vendor_annotations: Option<VendorAnnotations>,
     #[serde(rename = "ModelVariables")]
     model_variables: ModelVariables,
     #[serde(rename = "ModelStructure")]
     model_structure: ModelStructure,
+}
+
+/// `<VendorAnnotations>`: the search space of a robust tuning, as one tool's annotation
+/// (the schema allows a Tool one element, so the space is one `<SearchSpace>`).
+#[derive(Serialize)]
+struct VendorAnnotations {
+    #[serde(rename = "Tool")]
+    tool: Tool,
+}
+
+#[derive(Serialize)]
+struct Tool {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "SearchSpace")]
+    search_space: SearchSpaceXml,
 }
 
 /// The capability flags: only what the layer really honours.
@@ -364,6 +382,8 @@ fn description_without_guid<M: Model>(variables: &[Variable]) -> FmiModelDescrip
         unit_definitions: UnitDefinitions::of(units_used(variables)),
         log_categories: LogCategories::all(),
         default_experiment: DefaultExperimentXml::of(&info.default_experiment),
+        vendor_annotations: SearchSpaceXml::of(variables)
+            .map(|search_space| VendorAnnotations { tool: Tool { name: SEARCH_SPACE_TOOL, search_space } }),
         model_variables: ModelVariables {
             variables: variables
                 .iter()

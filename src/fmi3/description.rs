@@ -10,7 +10,7 @@ use super::Layout;
 use crate::fmi::variables::{Causality, Initial, Start, VarType, Variable};
 use crate::fmi::xml::{
     causality_name, initial_name, real, units_used, variability_name, DefaultExperimentXml, LogCategories,
-    UnitDefinitions,
+    SearchSpaceXml, UnitDefinitions, SEARCH_SPACE_TOOL,
 };
 use crate::fmi::Model;
 
@@ -50,6 +50,23 @@ struct FmiModelDescription {
     model_variables: ModelVariables,
     #[serde(rename = "ModelStructure")]
     model_structure: ModelStructure,
+    #[serde(rename = "Annotations", skip_serializing_if = "Option::is_none")]
+    annotations: Option<Annotations>,
+}
+
+/// `<Annotations>`: the search space of a robust tuning, as one tool's annotation.
+#[derive(Serialize)]
+struct Annotations {
+    #[serde(rename = "Annotation")]
+    annotation: Annotation,
+}
+
+#[derive(Serialize)]
+struct Annotation {
+    #[serde(rename = "@type")]
+    kind: &'static str,
+    #[serde(rename = "SearchSpace")]
+    search_space: SearchSpaceXml,
 }
 
 /// The capability flags: only what the layer honours (no event mode, no
@@ -378,6 +395,8 @@ fn description_without_token<M: Model>(variables: &[Variable], layout: &Layout) 
         default_experiment: DefaultExperimentXml::of(&info.default_experiment),
         model_variables: ModelVariables { variables: model_variables },
         model_structure: model_structure(variables, layout),
+        annotations: SearchSpaceXml::of(variables)
+            .map(|search_space| Annotations { annotation: Annotation { kind: SEARCH_SPACE_TOOL, search_space } }),
     }
 }
 

@@ -7,7 +7,7 @@ use crate::fmi::units::{Unit, HZ, M, M_PER_S, ONE, PER_S};
 /// (m/s)/Pa, the unit of the damping gain.
 const M_PER_S_PA: Unit = Unit { name: "m/(s.Pa)", base: crate::fmi::units::BaseExponents { kg: -1, m: 2, s: 1, a: 0, rad: 0 }, display: &[] };
 use crate::fmi::variables::IntegerVar;
-use crate::fmi::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+use crate::fmi::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Search, Spec, Values};
 
 use super::controller::{CommonIo, CommonParams, Controller, ControllerModel};
 use super::parameters::positive;
@@ -82,7 +82,7 @@ tracking and h fades out in large transients.</p>
             Spec::discrete_output().unit(ONE).depends_on(&inputs).describe(format!("Switch factor k of leg {}", k + 1))
         });
         AflcIo {
-            k_p1: d.real("K_p1", Spec::tunable(aflc::DEFAULT_K_P1).unit(PER_S).min(0.0).describe("Leg error gain K_p1")),
+            k_p1: d.real("K_p1", Spec::tunable(aflc::DEFAULT_K_P1).unit(PER_S).min(0.0).search(Search::log(5.0, 80.0)).describe("Leg error gain K_p1")),
             e_max: d.real(
                 "e_max",
                 Spec::tunable(aflc::DEFAULT_E_MAX).unit(M).min(0.0).describe("Error scale of the continuous switch (29)"),
@@ -104,6 +104,7 @@ tracking and h fades out in large transients.</p>
                 Spec::tunable(aflc::DEFAULT_H_FILTER_CORNER)
                     .unit(HZ)
                     .min(0.0)
+                    .search(Search::log(5.0, 80.0))
                     .describe("Corner of the low-pass on the estimate H(t - dt); 0 = none (the paper's exact form)"),
             ),
             pressure_damping: d.real(
@@ -111,6 +112,7 @@ tracking and h fades out in large transients.</p>
                 Spec::tunable(aflc::DEFAULT_PRESSURE_DAMPING)
                     .unit(M_PER_S_PA)
                     .min(0.0)
+                    .search(Search::log(2e-8, 5e-7))
                     .describe("Active damping: -K_pf (p_L - lowpass(p_L)) in the bracket of eq (23); 0 = off (the paper's law)"),
             ),
             damping_filter: d.real(
@@ -118,6 +120,7 @@ tracking and h fades out in large transients.</p>
                 Spec::tunable(aflc::DEFAULT_DAMPING_FILTER_CORNER)
                     .unit(HZ)
                     .min(0.0)
+                    .search(Search::log(1.0, 30.0))
                     .describe("Corner of the low-pass whose output the damping term subtracts from p_L"),
             ),
             switch: d.integer(

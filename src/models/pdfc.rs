@@ -2,7 +2,7 @@
 
 use crate::control::pdfc::{self, Pdfc as PdfcLaw, PdfcParams};
 use crate::fmi::units::{ONE, PER_S};
-use crate::fmi::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealVar, Spec, Values};
+use crate::fmi::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealVar, Search, Spec, Values};
 
 use super::controller::{CommonIo, CommonParams, Controller, ControllerModel, FrictionIo};
 
@@ -52,10 +52,14 @@ K_p = 15 (velocity feedback excites the hydraulic mode), hence 0.</p>
     fn declare(d: &mut Declarations, _common: &CommonIo) -> PdfcIo {
         PdfcIo {
             friction: FrictionIo::declare(d),
-            k_p: d.real("K_p", Spec::tunable(pdfc::DEFAULT_K_P).unit(PER_S).min(0.0).describe("Proportional gain on the leg error")),
+            k_p: d.real("K_p", Spec::tunable(pdfc::DEFAULT_K_P).unit(PER_S).min(0.0).search(Search::log(5.0, 40.0)).describe("Proportional gain on the leg error")),
             k_d: d.real(
                 "K_d",
-                Spec::tunable(pdfc::DEFAULT_K_D).unit(ONE).min(0.0).describe("Derivative gain on the leg error rate"),
+                Spec::tunable(pdfc::DEFAULT_K_D)
+                    .unit(ONE)
+                    .min(0.0)
+                    .search(Search::linear(0.0, 0.2))
+                    .describe("Derivative gain on the leg error rate"),
             ),
             velocity_feedforward: d.real(
                 "velocity_feedforward",

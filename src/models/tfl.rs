@@ -2,7 +2,9 @@
 
 use crate::control::tfl::{self, Tfl as TflLaw, TflCommand, TflParams};
 use crate::fmi::units::{self, PER_S, PER_S2};
-use crate::fmi::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
+use crate::fmi::{
+    Coordinate, Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Scale, Search, Spec, Values,
+};
 use crate::physics::mechanics::Mechanics;
 
 use super::controller::{CommonIo, CommonParams, Controller, ControllerModel, FrictionIo, DOF};
@@ -10,6 +12,17 @@ use super::parameters::{hydraulic_error, mechanics_error, MassIo};
 
 /// The TFL FMU's model.
 pub type Tfl = Controller<TflLaw>;
+
+/// The tuning searches TFL's pose loop by its natural frequency: K_p = ω_n², K_d = 1.5 ω_n
+/// (ζ = 0.75, as the defaults), so one coordinate moves both without changing the damping.
+pub const OMEGA_N: Coordinate = Coordinate {
+    name: "omega_n",
+    min: 40.0,
+    max: 200.0,
+    start: 120.0,
+    scale: Scale::Log,
+    description: "Natural frequency of the pose loop (rad/s): K_p = omega_n^2, K_d = 1.5 omega_n",
+};
 
 pub struct TflIo {
     friction: FrictionIo,
@@ -66,9 +79,30 @@ to 31&deg; on heave and pitch: the pressure loop does not realize F_Ld exactly, 
         TflIo {
             friction: FrictionIo::declare(d),
             mass: MassIo::declare(d),
-            k_p: d.real("K_p", Spec::tunable(tfl::DEFAULT_K_P).unit(PER_S2).min(0.0).describe("Pose error gain of eq (19)")),
-            k_d: d.real("K_d", Spec::tunable(tfl::DEFAULT_K_D).unit(PER_S).min(0.0).describe("Pose error-rate gain of eq (19)")),
-            k_f: d.real("K_f", Spec::tunable(tfl::DEFAULT_K_F).unit(PER_S).min(0.0).describe("Pressure-loop gain")),
+            k_p: d.real(
+                "K_p",
+                Spec::tunable(tfl::DEFAULT_K_P)
+                    .unit(PER_S2)
+                    .min(0.0)
+                    .search(Search::through(&OMEGA_N, 1.0, 2))
+                    .describe("Pose error gain of eq (19)"),
+            ),
+            k_d: d.real(
+                "K_d",
+                Spec::tunable(tfl::DEFAULT_K_D)
+                    .unit(PER_S)
+                    .min(0.0)
+                    .search(Search::through(&OMEGA_N, 1.5, 1))
+                    .describe("Pose error-rate gain of eq (19)"),
+            ),
+            k_f: d.real(
+                "K_f",
+                Spec::tunable(tfl::DEFAULT_K_F)
+                    .unit(PER_S)
+                    .min(0.0)
+                    .search(Search::log(80.0, 600.0))
+                    .describe("Pressure-loop gain"),
+            ),
             force_ref,
             pose_est,
         }
