@@ -15,7 +15,7 @@ the peak bounded on the nominal plant alone, a soft held-out plant still oscilla
 stability constraints are penalties (a constrained optimizer
 would need gradients the simulations do not give). The search is scipy.optimize's
 bounded Nelder–Mead in normalized coordinates (each gain mapped onto [0, 1], on a log
-scale where its range spans decades), started at the FMU's defaults: derivative-free,
+scale where its range spans decades or the FMU says so), started at the FMU's defaults: derivative-free,
 it needs no smooth objective (J is a maximum over cases), and a budget of a few dozen
 evaluations of dozens of runs each is what a 2-core machine affords; started at the
 defaults, it cannot end worse than them on the training sample. Each evaluation sends its
@@ -32,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..experiments import health, protocol
+from ..system import search_space
 from . import cluster, uncertainty
 
 TRAIN_SEED = 1  # training plants are seeds 1, 2, …; the study's (held-out) plants start at 1000
@@ -48,37 +49,69 @@ PEAK_FREQUENCIES = (4.0, 6.0, 8.0, 10.0)  # Hz; `check` then looks at the whole 
 
 @dataclass(frozen=True)
 class Gain:
-    name: str  # a controller parameter, or a derived one (TFL's omega_n)
+    name: str  # a controller parameter, or a coordinate that sets some (TFL's omega_n)
     low: float
     high: float
     default: float
     log: bool = True
+    # A coordinate's parameters, ((name, factor, power), ...): each = factor · value^power.
+    sets: tuple = ()
 
 
-# The project's own controllers: the ranges searched for gains whose declared range is
-# open (the FMUs declare min = 0 and no max: a search needs both ends). TFL: K_p = ω_n²,
-# K_d = 1.5 ω_n (ζ = 0.75, as its defaults), with K_f. Any other controller's space is read
-# from its FMU (`fmu_space`), or given as --gain NAME=LO:HI[:log] (`parse_gain`).
-SPACES = {
-    "AFLC": (Gain("K_p1", 5.0, 80.0, 20.0), Gain("h_filter", 5.0, 80.0, 20.0), Gain("K_pf", 2e-8, 5e-7, 1e-7),
-             Gain("damping_filter", 1.0, 30.0, 5.0)),
-    "PDFC": (Gain("K_p", 5.0, 40.0, 20.0), Gain("K_d", 0.0, 0.2, 0.0, log=False)),
-    "TFL": (Gain("omega_n", 40.0, 200.0, 120.0), Gain("K_f", 80.0, 600.0, 200.0)),
-}
-SPACES["AFLC_TD"] = SPACES["AFLC"]
-# A range spanning this ratio or more (and above 0) is searched on a log scale.
+# Every controller's space comes from its FMU (`fmu_space`): the search space it declares
+# (search_space.py; the project's FMUs declare theirs with their variables, since their
+# gains' declared ranges are open), else its tunable Real parameters with a finite min and
+# max; or it is given as --gain NAME=LO:HI[:log] (`parse_gain`).
+# A range spanning this ratio or more (and above 0) is searched on a log scale, unless
+# the FMU says which scale.
 LOG_RATIO = 10.0
-# The variant each search runs (Evaluator, tune): set by `space_for`/`tune`.
-_USER_SPACES: dict = {}
+# The space of each variant searched in this process (Evaluator, tune): `space_for`.
+_SPACES: dict = {}
 
 
 class SpaceError(ValueError):
     """No search space, or a --gain the FMU would refuse: the message says why."""
 
 
+def _settable(interface, name: str, where: str):
+    """The FMU's Real parameter `name` that a tuning may set, or SpaceError."""
+    p = interface.parameters.get(name)
+    if p is None or p.type != "Real" or p.causality != "parameter" or p.variability not in ("tunable", "fixed"):
+        raise SpaceError(f"{where}: {name!r} is not a Real parameter of the FMU that can be set")
+    return p
+
+
+def _declared(entry, interface) -> Gain:
+    """The Gain of one entry of an FMU's declared search space (search_space.py)."""
+    where = f"{interface.path.name}: search space"
+    if isinstance(entry, search_space.Coordinate):
+        for name, _, _ in entry.sets:
+            _settable(interface, name, where)
+        name, start = entry.name, entry.start
+    else:
+        p = _settable(interface, entry.variable, where)
+        if (p.min is not None and entry.min < p.min) or (p.max is not None and entry.max > p.max):
+            raise SpaceError(f"{where}: {entry.variable} {entry.min:g}..{entry.max:g} leaves its declared range")
+        name, start = entry.variable, float(p.start) if p.start is not None else entry.min
+    if not (math.isfinite(entry.min) and math.isfinite(entry.max) and entry.max > entry.min):
+        raise SpaceError(f"{where}: {name} needs finite min < max")
+    log = entry.scale == "log" if entry.scale else (entry.min > 0 and entry.max / entry.min >= LOG_RATIO)
+    if log and entry.min <= 0:
+        raise SpaceError(f"{where}: {name}: a log scale needs min > 0")
+    sets = getattr(entry, "sets", ())
+    return Gain(name, entry.min, entry.max, min(max(start, entry.min), entry.max), log, sets)
+
+
 def fmu_space(interface) -> tuple:
-    """The search space an FMU declares: each tunable Real parameter with a finite min
-    and max (log scale where max/min >= LOG_RATIO and min > 0), started at its start value."""
+    """The search space of an FMU: the one it declares (search_space.py), else each
+    tunable Real parameter with a finite min and max (log scale where max/min >=
+    LOG_RATIO and min > 0); each gain started at its start value."""
+    try:
+        declared = search_space.read(interface.path)
+    except search_space.SearchSpaceError as e:
+        raise SpaceError(str(e)) from None
+    if declared is not None:
+        return tuple(_declared(entry, interface) for entry in declared)
     out = []
     for p in interface.parameters.values():
         if p.type != "Real" or p.variability != "tunable" or p.min is None or p.max is None:
@@ -129,38 +162,49 @@ def parse_gain(text: str, interface=None) -> Gain:
 
 
 def space_for(variant: str, gains=None) -> tuple:
-    """The search space of `variant`: the --gain texts given, else the FMU's declared
-    space (`fmu_space`), else the project's ranges (SPACES). Remembered for `tune`."""
+    """The search space of `variant`: the --gain texts given, else the FMU's (`fmu_space`),
+    the same for the project's controllers as for a user's. Remembered for `tune`."""
     from ..system import user_controllers
 
     fmu, _ = uncertainty.variant(variant)
     user = user_controllers.get(fmu)
+    itf = user.interface if user is not None else _interface(fmu)
     if gains:
-        itf = user.interface if user is not None else _interface(fmu)
         space = tuple(parse_gain(g, itf) for g in gains)
-    elif user is not None:
-        space = fmu_space(user.interface)
-        if not space:
-            raise SpaceError(f"{variant} ({user.path.name}) declares no tunable Real parameter with a finite min "
-                             "and max: give the search space with --gain NAME=LO:HI[:log]")
-    elif variant in SPACES:
-        space = SPACES[variant]
     else:
-        space = fmu_space(_interface(fmu))
+        space = fmu_space(itf)
         if not space:
-            raise SpaceError(f"{variant}: no search space: give one with --gain NAME=LO:HI[:log]")
-    _USER_SPACES[variant] = space
+            raise SpaceError(f"{variant} ({itf.path.name}) declares no search space (no {search_space.TOOL} "
+                             "annotation) and no tunable Real parameter with a finite min and max: give the search "
+                             "space with --gain NAME=LO:HI[:log]")
+    _SPACES[variant] = space
     return space
 
 
 def _interface(fmu: str):
+    """The interface of the project's controller `fmu`: its packaged FMU, or where it is
+    not packaged yet, its checked-in description."""
     from ..system import interface_check
+    from ..system.paths import MODEL_DESCRIPTIONS
 
-    return interface_check.check(uncertainty.fmu_file(fmu))
+    path = uncertainty.fmu_file(fmu)
+    return interface_check.check(path if path.is_file() else MODEL_DESCRIPTIONS / f"{fmu}.xml")
 
 
 def _space(variant: str) -> tuple:
-    return _USER_SPACES.get(variant) or SPACES[variant]
+    if variant not in _SPACES:
+        space_for(variant)
+    return _SPACES[variant]
+
+
+def _power(x: float, n: int) -> float:
+    """x^n by repeated products (x·x: pow() need not round alike)."""
+    if n < 0:
+        return 1.0 / _power(x, -n)
+    out = 1.0
+    for _ in range(n):
+        out *= x
+    return out
 
 
 def to_unit(g: Gain, v: float) -> float:
@@ -173,11 +217,18 @@ def from_unit(g: Gain, z: float) -> float:
 
 
 def controller_params(variant: str, values: dict) -> dict:
-    """The FMU parameters of a point of the search space."""
-    if variant == "TFL" and "omega_n" in values:
-        w = values["omega_n"]
-        return {"K_p": w * w, "K_d": 1.5 * w, "K_f": values["K_f"]}
-    return dict(values)
+    """The FMU parameters of a point of the search space: a coordinate sets the parameters
+    it declares (factor · value^power), any other value is a parameter itself."""
+    gains = {g.name: g for g in _space(variant)}
+    out = {}
+    for name, value in values.items():
+        g = gains.get(name)
+        if g is None or not g.sets:
+            out[name] = value
+            continue
+        for parameter, factor, power in g.sets:
+            out[parameter] = factor * _power(value, power)
+    return out
 
 
 def defaults(variant: str) -> dict:
