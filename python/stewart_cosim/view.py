@@ -171,12 +171,7 @@ def known_controllers() -> dict[str, str]:
     from .system import controllers
 
     colors = dict(controllers.colors())
-    try:
-        from .study.uncertainty import VARIANT_COLORS
-
-        colors.update(VARIANT_COLORS)
-    except Exception:  # the study's registry needs fmpy; the view does not
-        colors.setdefault("AFLC_TD", "tab:purple")
+    colors.update(controllers.variant_colors(strict=False))
     return {name: to_hex(c) for name, c in colors.items()} | {"plant": "#2fa84f"}
 
 

@@ -11,7 +11,7 @@ import sys
 import time
 
 from ..experiments import protocol
-from ..system import user_controllers
+from ..system import controllers, user_controllers
 from ..system.paths import OUT_DIR
 from . import uncertainty
 
@@ -212,8 +212,8 @@ def _tune_args(argv):
                     "Writes OUT/tune.md and OUT/tune.json.",
     )
     p.add_argument("--variant", action="append", metavar="VARIANT",
-                   help="controller variant (repeatable; default: the project's AFLC, PDFC, TFL, or the "
-                        "--controller-fmu given)")
+                   help="controller variant (repeatable; default: the project's "
+                        f"{', '.join(controllers.names(strict=False))}, or the --controller-fmu given)")
     p.add_argument("--gain", action="append", default=[], metavar="NAME=LO:HI[:log]",
                    help="a gain to search and its range (repeatable; default: the FMU's tunable Real parameters "
                         "with a finite declared min and max, log scale where the range spans a decade or more)")
@@ -241,8 +241,6 @@ def main_tune(argv) -> int:
         raise SystemExit("stewart-cosim tune needs scipy: pip install 'stewart-cosim[tune]' "
                          "(bash scripts/setup.sh installs it)")
     args.out.mkdir(parents=True, exist_ok=True)
-    from ..system import controllers
-
     variants = args.variant or args.user_controllers or list(controllers.names())
     if args.gain and len(variants) != 1:
         raise SystemExit("stewart-cosim tune: --gain goes with one controller (one --variant)")

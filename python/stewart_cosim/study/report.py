@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..experiments.protocol import DOFS  # noqa: E402
+from ..system import controllers  # noqa: E402
 from . import uncertainty  # noqa: E402
 
 # Every variant of the study, in its order, with its colour.
@@ -128,8 +129,8 @@ def section(rows: list[dict], out: pathlib.Path, heading: str = "##") -> str:
              f"({rows[0]['duration']:g} s, the analysis window from 1 s on); "
              "*steady* is the report's health verdict (`health.py`: error growth, narrow pressure and valve-command "
              "oscillation, valve saturation over 5 % of the window, an end stop, peak error; the report states the "
-             "bounds), and a run the FMUs could not finish counts as not steady. AFLC_TD is AFLC with the time-delay estimate of H "
-             "(`H_form = 1`).", "", distributions_table(), "" if drawn else ""]
+             "bounds), and a run the FMUs could not finish counts as not steady. "
+             + " ".join(f"{v.name} is {v.text}." for v in controllers.VARIANTS), "", distributions_table(), "" if drawn else ""]
     if not drawn:
         return "\n".join(lines + ["No drawn plant in the results.", ""])
     lines += [f"{heading}# Stable fraction and worst values over the drawn plants", "",

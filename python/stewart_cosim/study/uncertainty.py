@@ -33,20 +33,15 @@ from ..system import controllers
 NOMINAL_SEED = -1
 
 # Controller variants: (FMU, parameters set on it): every controller as packaged
-# (controllers.py finds them), and after AFLC, AFLC_TD: AFLC with the time-delay
-# estimate of H (H_form = 1) instead of eq (25).
+# (controllers.py finds them), each followed by its variants (controllers.VARIANTS:
+# AFLC_TD, AFLC with the time-delay estimate of H instead of eq (25)).
 # A user's controller (user_controllers.py) is a variant of its own for the run that
 # registers it (`variant`, `variants`), never one of these defaults. On a Dask worker or
 # scheduler started outside a checkout this is empty: tasks carry their FMU and
 # parameters (`run_case`), nothing is looked up by name there.
-VARIANTS = {}
-for _c in controllers.names(strict=False):
-    VARIANTS[_c] = (_c, {})
-    if _c == "AFLC":
-        VARIANTS["AFLC_TD"] = ("AFLC", {"H_form": 1})
-# The colour of each variant in the study's figures: a controller's own, AFLC_TD purple.
-VARIANT_COLORS = {v: {**controllers.colors(controllers.names(strict=False)), "AFLC_TD": "tab:purple"}[v]
-                  for v in VARIANTS}
+VARIANTS = controllers.variants(strict=False)
+# The colour of each variant in the study's figures: a controller's own, a variant's its table's.
+VARIANT_COLORS = controllers.variant_colors(strict=False)
 
 
 def variants() -> dict:

@@ -13,8 +13,10 @@ added here: user_controllers.py adds it to one run.
 Order and colours (presentation only, the same on every machine): the three of the
 paper's comparison first, as the report always listed them (the baseline PDFC red, AFLC
 blue, the model-based TFL green), then any other controller by name, each with the next
-colour of a fixed palette. Variants of a controller (the study's AFLC_TD) are
-the study's business: ``study.uncertainty.VARIANTS`` and its colours.
+colour of a fixed palette.
+
+Variants: a controller run with some parameters fixed, beside it as packaged (the
+study's AFLC_TD), one line each in `VARIANTS`; `variants()` is what the study runs.
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ import functools
 import itertools
 import pathlib
 import sys
+from dataclasses import dataclass, field
 
 from . import interface_check, paths
 
@@ -33,6 +36,22 @@ from .interface_check import COMMAND_SIGNALS, DOF_COUNT, FEEDBACK_SIGNALS, REF_S
 KNOWN_COLORS = {"PDFC": "tab:red", "AFLC": "tab:blue", "TFL": "tab:green"}  # and their order
 # matplotlib's tab10 less the colours above and purple (the study's AFLC_TD).
 PALETTE = ("tab:orange", "tab:brown", "tab:pink", "tab:olive", "tab:cyan", "tab:gray")
+
+
+@dataclass(frozen=True)
+class Variant:
+    """A controller run with some of its parameters fixed, listed after it."""
+
+    name: str
+    controller: str
+    parameters: dict = field(default_factory=dict)
+    color: str = "tab:gray"
+    text: str = ""  # what it is, as the study's report says it
+
+
+VARIANTS = (
+    Variant("AFLC_TD", "AFLC", {"H_form": 1}, "tab:purple", "AFLC with the time-delay estimate of H (`H_form = 1`)"),
+)
 
 
 def is_controller(model_description: pathlib.Path) -> bool:
@@ -74,6 +93,23 @@ def names(folder: pathlib.Path | None = None, strict: bool = True) -> tuple[str,
         if strict:
             raise
         return ()
+
+
+def variants(strict: bool = True) -> dict[str, tuple]:
+    """{variant: (FMU name, fixed parameters)}: every controller as packaged, each
+    followed by its `VARIANTS`, in the order of `names()`."""
+    out = {}
+    for c in names(strict=strict):
+        out[c] = (c, {})
+        out.update((v.name, (c, dict(v.parameters))) for v in VARIANTS if v.controller == c)
+    return out
+
+
+def variant_colors(strict: bool = True) -> dict[str, str]:
+    """{variant: matplotlib colour}: a controller's own, a variant's from `VARIANTS`."""
+    own = colors(names(strict=strict))
+    fixed = {v.name: v.color for v in VARIANTS}
+    return {v: own[v] if v in own else fixed[v] for v in variants(strict)}
 
 
 def colors(controllers=None) -> dict[str, str]:

@@ -101,7 +101,7 @@ def register(ctrl: ControllerFMU) -> ControllerFMU:
     """Add `ctrl` to this process's run (not to the project's registry)."""
     from . import controllers
 
-    if ctrl.name in controllers.names(strict=False) or ctrl.name in ("AFLC_TD",):
+    if ctrl.name in controllers.names(strict=False) or ctrl.name in {v.name for v in controllers.VARIANTS}:
         raise ControllerError(f"{ctrl.path}: the name {ctrl.name!r} is one of the project's controllers: "
                               "give another with --name")
     old = _REGISTERED.get(ctrl.name)
