@@ -1,6 +1,7 @@
 """The controller registry (stewart_cosim/controllers.py): the controllers are the FMUs
 of modelDescription/ with the controllers' interface, not a list of names."""
 
+import re
 import shutil
 
 import pytest
@@ -15,6 +16,24 @@ def test_the_controllers_are_the_model_descriptions_with_the_controller_interfac
     folder = repo / "modelDescription"
     assert not controllers.is_controller(folder / "Trajectory.xml")  # outputs pose_ref, reads nothing
     assert not controllers.is_controller(folder / "StewartPlatform.xml")  # reads u, outputs lengths
+
+
+def test_the_repositorys_own_fmus_are_read_without_a_warning(repo, tmp_path, capsys):
+    """The loop FMUs output `u` and `length` but read nothing: they are not controllers
+    that failed the check, and a scan of modelDescription/ says nothing about them. A
+    controller that does fail (a `length` it outputs) is still named with its reasons."""
+    for xml in (repo / "modelDescription").glob("*.xml"):
+        shutil.copy(xml, tmp_path)
+    assert any(tmp_path.glob("StewartLoop_*.xml"))
+    assert controllers.names(tmp_path) == ("PDFC", "AFLC", "TFL")
+    assert capsys.readouterr().err == ""
+    text = (repo / "modelDescription" / "PDFC.xml").read_text()
+    wrong = text.replace('modelIdentifier="PDFC"', 'modelIdentifier="Wrong"')
+    wrong = re.sub(r'(name="length\[1\]"[^>]*)causality="input"', r'\1causality="output"', wrong)
+    (tmp_path / "Wrong.xml").write_text(wrong)
+    controllers._names.cache_clear()
+    assert controllers.names(tmp_path) == ("PDFC", "AFLC", "TFL")
+    assert "skipped as a controller" in capsys.readouterr().err
 
 
 def test_a_new_fmu_with_the_interface_is_a_controller_with_a_colour_of_its_own(repo, tmp_path):

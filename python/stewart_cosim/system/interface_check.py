@@ -312,7 +312,10 @@ def _file_problems(path: pathlib.Path) -> list[str]:
 
 def looks_like_controller(model) -> bool:
     """Whether a description tries to be a controller (so a failed check deserves a
-    warning): it outputs a `u` or a `length_ref`, or has one as a parameter/local."""
+    warning): it outputs a `u` or a `length_ref`, or has one as a parameter/local. A model
+    without inputs (the one-FMU loops, a source) reads nothing from a plant: it is not one."""
+    if not any(v.causality == "input" for v in model.modelVariables):
+        return False
     for v in model.modelVariables:
         base = v.name.split("[")[0]
         if base == "length_ref" or (base == "u" and v.causality != "input"):
