@@ -10,9 +10,11 @@ LocalCluster (or --scheduler), and prints: runs, wall time, runs/s; CPU seconds 
 included); each worker's RSS at the start, after the first tenth of the runs, at its
 largest and at the end, and its growth per 100 runs over the last half (a leak shows as a
 steady climb); the machine's load average (wall figures scale with it, CPU ones do not).
-`--engine both` runs the same study twice on the same cluster, through the SSP's three
+`--engine both` runs the same study twice, through the SSP's three
 FMUs (the master) and through the one-FMU loops (StewartLoop_<CTRL>.fmu), and ends with
-the two side by side.
+the two side by side. On a shared machine the load drifts over minutes, so `--rounds R`
+(default 4 with both engines) cuts the plants into R slices and runs each slice on both
+engines, alternating which goes first (ABBA): the drift then falls on both alike.
 """
 
 from __future__ import annotations
@@ -47,22 +49,33 @@ def main(argv=None) -> int:
     p.add_argument("--keep", metavar="DIR", help="keep the results in DIR (default: a temporary folder)")
     p.add_argument("--engine", choices=("master", "loop", "both"), default="master",
                    help="the master on the SSP's three FMUs, the one-FMU loops, or both in turn (default master)")
+    p.add_argument("--rounds", type=int, help="slices of the plants run on both engines in turn, ABBA "
+                   "(default 4 with --engine both, else 1)")
     args = p.parse_args(argv)
     engines = ("master", "loop") if args.engine == "both" else (args.engine,)
-    figures = {e: bench(args, e) for e in engines}
-    if len(figures) > 1:
-        print("side by side (same cluster, one after the other):")
-        for e, (n, wall, cpu_run) in figures.items():
-            print(f"  {e:>6}: {n} runs in {wall:.1f} s = {n / wall:.2f} runs/s, CPU {1e3 * cpu_run:.1f} ms per run")
+    per_plant = len(uncertainty.VARIANTS) * len(uncertainty.TESTS)
+    seeds = list(range(5000, 5000 + math.ceil(args.runs / per_plant)))
+    rounds = max(1, min(len(seeds), args.rounds or (4 if len(engines) > 1 else 1)))
+    slices = [list(a) for a in np.array_split(seeds, rounds)]
+    totals = {e: [0, 0.0, 0.0] for e in engines}  # runs, wall, task CPU summed
+    for k, part in enumerate(slices):
+        for e in (engines if k % 2 == 0 else engines[::-1]):
+            n, wall, cpu_run = bench(args, e, part, f"{e}-{k}")
+            totals[e][0] += n
+            totals[e][1] += wall
+            totals[e][2] += n * cpu_run
+    if len(engines) > 1 or rounds > 1:
+        print(f"side by side ({rounds} slices of the plants, each on a fresh LocalCluster, {'ABBA' if len(engines) > 1 else 'in turn'}):")
+        for e, (n, wall, cpu) in totals.items():
+            print(f"  {e:>6}: {n} runs in {wall:.1f} s = {n / wall:.2f} runs/s, CPU {1e3 * cpu / n:.1f} ms per run")
     return 0
 
 
-def bench(args, engine):
-    print(f"engine: {engine}")
+def bench(args, engine, seeds, name):
+    print(f"engine: {engine}, plants {seeds[0]}..{seeds[-1]}")
     per_plant = len(uncertainty.VARIANTS) * len(uncertainty.TESTS)
-    plants = math.ceil(args.runs / per_plant)
-    seeds = list(range(5000, 5000 + plants))
-    folder = os.path.join(args.keep, engine) if args.keep else tempfile.mkdtemp(prefix="stewart_bench_")
+    plants = len(seeds)
+    folder = os.path.join(args.keep, name) if args.keep else tempfile.mkdtemp(prefix="stewart_bench_")
     load0 = os.getloadavg()
     try:
         with cluster.connect(args.scheduler, args.workers) as client:
