@@ -215,6 +215,10 @@ fn instantiate_refuses_a_wrong_guid_model_exchange_or_no_name() {
     assert!(make(&name, fmi2Type_fmi2ModelExchange, &good).is_null());
     assert!(logged("Model Exchange is not provided"));
     assert!(make(&empty, fmi2Type_fmi2CoSimulation, &good).is_null());
+    // FMI 2.0 asks for a character that is not white space, as FMI 3.0 does.
+    let blank = CString::new(" \t ").unwrap();
+    assert!(make(&blank, fmi2Type_fmi2CoSimulation, &good).is_null());
+    assert!(logged("instanceName \" \\t \" is missing or white space only"));
     let c = make(&name, fmi2Type_fmi2CoSimulation, &good);
     assert!(!c.is_null());
     // SAFETY: live.

@@ -121,13 +121,16 @@ pub unsafe fn instantiate<M: Model>(
             Some(f) => Box::new(HostSink {
                 callback: f.logger,
                 environment: f.componentEnvironment,
-                instance_name: c_text(if name.is_empty() { M::INFO.model_identifier } else { &name }),
+                instance_name: c_text(if name.trim().is_empty() { M::INFO.model_identifier } else { &name }),
             }),
             None => Box::new(NoSink),
         };
         let logger = Logger::new(sink, logging_on != 0);
-        if name.is_empty() {
-            logger.error("fmi2Instantiate: instanceName is missing or empty");
+        // FMI 2.0, fmi2Instantiate: "must have at least one character that is no white space".
+        if !core::valid_instance_name(&name) {
+            logger.error(&format!(
+                "fmi2Instantiate: instanceName {name:?} is missing or white space only: it needs a character that is not white space"
+            ));
             return std::ptr::null_mut();
         }
         if callbacks.is_none() {
@@ -141,6 +144,11 @@ pub unsafe fn instantiate<M: Model>(
             InterfaceType::CoSimulation
         } else if fmu_type == fmi2Type_fmi2ModelExchange && M::continuous_states(&definition.io).is_some() {
             InterfaceType::ModelExchange
+        } else if fmu_type != fmi2Type_fmi2ModelExchange {
+            logger.error(&format!(
+                "fmi2Instantiate: fmuType {fmu_type} is neither fmi2ModelExchange ({fmi2Type_fmi2ModelExchange}) nor fmi2CoSimulation ({fmi2Type_fmi2CoSimulation})"
+            ));
+            return std::ptr::null_mut();
         } else {
             logger.error(&format!(
                 "fmi2Instantiate: fmuType {fmu_type}: {} is a Co-Simulation FMU only; Model Exchange is not provided",
