@@ -365,7 +365,7 @@ fn messages_name_fmi3_functions_states_and_types() {
     // SAFETY: one value reference, one writable value.
     assert_eq!(unsafe { b::get_int32::<StewartPlatform>(fmu.c, &vr, 1, out.as_mut_ptr(), 1) }, ERROR);
     let m = fmu.last();
-    assert!(m.starts_with("fmi3GetInt32: ") && m.contains("is a Float64, not a Int32"), "{m}");
+    assert!(m.starts_with("fmi3GetInt32: ") && m.contains("is a Float64, not an Int32"), "{m}");
     assert_eq!(fmu.reset(), OK);
     fmu.init(None);
     assert_eq!(fmu.enter_init(None), ERROR);
@@ -416,4 +416,20 @@ fn the_shipped_fmi3_descriptions_name_fmi3_functions_only() {
     let plant = stewart::models::describe_fmi3::<StewartPlatform>();
     assert!(plant.model_description_xml.contains("Work budget of fmi3DoStep"));
     assert!(plant.documentation_html.contains("fmi3Reset") && !plant.documentation_html.contains("fmi2"));
+}
+
+#[test]
+fn the_documentation_of_both_versions_states_the_after_error_and_stop_time_rules() {
+    let three = stewart::models::describe_fmi3::<StewartPlatform>().documentation_html;
+    assert!(three.contains("FMI 3.0 calling rules") && three.contains("the simulation cannot be"), "{three}");
+    assert!(three.contains("<code>fmi3SetFMUState</code> (restoring a state taken before), <code>fmi3Reset</code>"));
+    assert!(three.contains("accepts a time past the stop time") && three.contains("<code>fmi3DoStep</code>, is refused"));
+    let two = stewart::models::describe::<StewartPlatform>().documentation_html;
+    assert!(two.contains("FMI 2.0 calling rules") && two.contains("the simulation cannot be continued"), "{two}");
+    assert!(two.contains("<code>fmi2SetFMUstate</code> (restoring a") && two.contains("<code>fmi2Reset</code>"));
+    assert!(two.contains("accepts a time past the stop time") && two.contains("<code>fmi2DoStep</code>, is refused"));
+    // A Co-Simulation-only FMU states the rules, and no Model Exchange paragraph.
+    for doc in [stewart::models::describe::<Aflc>().documentation_html, stewart::models::describe_fmi3::<Aflc>().documentation_html] {
+        assert!(doc.contains("calling rules") && doc.contains("cannot be") && !doc.contains("SetTime"), "{doc}");
+    }
 }

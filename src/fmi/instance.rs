@@ -199,6 +199,12 @@ pub struct Instance<M: Model> {
     trial_values: Values,
 }
 
+/// "a Real", "an Int32": a type name with its indefinite article, for messages.
+fn with_article(type_name: &str) -> String {
+    let vowel = type_name.starts_with(['A', 'E', 'I', 'O', 'U']);
+    format!("{} {type_name}", if vowel { "an" } else { "a" })
+}
+
 /// Communication points may differ from the FMU's time by rounding (fmpy's steps
 /// drift by an ulp); anything larger is a master bug.
 fn time_tolerance(time: f64) -> f64 {
@@ -338,7 +344,8 @@ impl<M: Model> Instance<M> {
     /// On failure nothing changes and the master may correct a parameter and retry.
     ///
     /// Parameters are refused in one place for every FMU: leaving initialization.
-    /// A get in Initialization Mode (`call` = `Get`) that finds them invalid leaves the
+    /// A read in Initialization Mode (any `call` but the exit: a get, or a Model Exchange
+    /// getter) that finds them invalid leaves the
     /// outputs at their present values and answers `Warning`, saying that the exit
     /// will refuse them: whether a master reads outputs before exiting does not move the
     /// error to another call.
@@ -349,7 +356,7 @@ impl<M: Model> Instance<M> {
                 self.state.outputs_current = true;
                 Ok(())
             }
-            Err(e) if matches!(call, Op::Get(_)) => {
+            Err(e) if call != Op::ExitInitializationMode => {
                 self.logger.warning(&format!(
                     "{}: outputs not computed: {}; {} will refuse them",
                     self.name(call),
@@ -433,10 +440,10 @@ impl<M: Model> Instance<M> {
             Some(v) => self.reject(
                 call,
                 format!(
-                    "value reference {value_reference} ({}) is a {}, not a {}",
+                    "value reference {value_reference} ({}) is {}, not {}",
                     v.name,
-                    (self.rules.type_name)(v.var_type),
-                    (self.rules.type_name)(var_type)
+                    with_article((self.rules.type_name)(v.var_type)),
+                    with_article((self.rules.type_name)(var_type))
                 ),
             ),
             None => self.reject(call, format!("unknown value reference {value_reference}")),
@@ -782,7 +789,7 @@ impl<M: Model> Instance<M> {
     fn initialized_for(&mut self, call: Op) -> Result<(), Status> {
         self.check_phase(call)?;
         if self.state.phase == Phase::Initialization && !self.state.outputs_current {
-            self.initialize_model(Op::Get(VarType::Real))?;
+            self.initialize_model(call)?;
         }
         if self.state.model.is_none() {
             return Err(self.reject(call, "the model was not initialized (its parameters were refused)"));

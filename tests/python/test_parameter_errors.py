@@ -67,5 +67,5 @@ def test_a_refused_tunable_parameter_gets_the_same_form_from_set_real(all_fmus, 
         mark = s.mark()
         assert s.set_real(fmu.vrs(["k_q"]), [0.0]) == ERROR
         errors = [r.message for r in s.since(mark) if r.status == ERROR]
-        assert errors == [f"fmi2SetXXX: {fmu.model_identifier}: invalid parameters: k_q = 0 is invalid: it must be > 0; nothing was set"], errors
+        assert errors == [f"fmi2SetReal: {fmu.model_identifier}: invalid parameters: k_q = 0 is invalid: it must be > 0; nothing was set"], errors
         s.step(fmu.step)
