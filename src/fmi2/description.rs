@@ -382,9 +382,30 @@ fn description_without_guid<M: Model>(variables: &[Variable]) -> FmiModelDescrip
     }
 }
 
-/// `documentation/index.html`: the variables with their units, and the equations.
+/// What the FMU documentation says of FMI 2.0's calling rules.
+const RULES_HTML: &str = r#"<h2>FMI 2.0 calling rules</h2>
+<p>A call that is illegal in the instance's state, or whose arguments or values are refused, answers
+<code>fmi2Error</code> with the reason through the logger and changes nothing: the instance stays where it was
+(FMI 2.0, section 2.1.3, leaves what follows to the master). A step the model cannot complete answers
+<code>fmi2Discard</code> (the instance keeps its last good time and outputs; <code>fmi2GetBooleanStatus</code>
+(<code>fmi2Terminated</code>) says true) or <code>fmi2Error</code>: then the simulation cannot be continued, and
+the instance accepts only <code>fmi2GetXXX</code> (to inquire values), <code>fmi2SetFMUstate</code> (restoring a
+state taken before), <code>fmi2Reset</code> and <code>fmi2FreeInstance</code> (and the other FMU-state
+functions and <code>fmi2SetDebugLogging</code>); any other call answers <code>fmi2Error</code>.</p>
+"#;
+
+/// What the documentation of an FMU with Model Exchange adds: `fmi2SetTime` and the stop time.
+const SET_TIME_HTML: &str = r#"<p>In Model Exchange, <code>fmi2SetTime</code> accepts a time past the stop time: CVode as fmusim and fmpy run it
+integrates past the end and interpolates back, and both stop at an error. On this plant, stop time 1 s,
+fmusim's CVode (no tstop, no maximum step) set the time up to 1.016 s with a valve open and 3.81 s at rest,
+fmpy's (maximum step (stop &minus; start)/50) up to 1.004 s. What would advance the FMU past the stop time,
+<code>fmi2DoStep</code>, is refused.</p>
+"#;
+
+/// `documentation/index.html`: the variables with their units, the equations, and FMI 2.0's calling rules.
 pub fn documentation_html<M: Model>(variables: &[Variable], guid: &str) -> String {
-    let interfaces = if variables.iter().any(|v| v.derivative_of.is_some()) {
+    let has_me = variables.iter().any(|v| v.derivative_of.is_some());
+    let interfaces = if has_me {
         "Co-Simulation and Model Exchange (no events; sensor noise only in CS)"
     } else {
         "Co-Simulation"
@@ -395,7 +416,7 @@ pub fn documentation_html<M: Model>(variables: &[Variable], guid: &str) -> Strin
             prefix: "fmi2",
             interface_line: format!("FMI 2.0 {interfaces}, GUID <code>{guid}</code>"),
             platforms: "<code>binaries/linux64</code> (Linux x86_64) and, where present, <code>binaries/win64</code>",
-            rules: "",
+            rules: if has_me { format!("{RULES_HTML}{SET_TIME_HTML}") } else { RULES_HTML.to_string() },
             tool: GENERATION_TOOL,
         },
     )

@@ -391,14 +391,22 @@ continued (FMI 3.0, section 2.2.3): the instance answers <code>fmi3Error</code> 
 <code>fmi3FreeInstance</code> (and <code>fmi3FreeFMUState</code>, <code>fmi3DeserializeFMUState</code>, which only hand
 back memory or prepare the restore). A discarded <code>fmi3DoStep</code> (<code>fmi3Discard</code>,
 terminateSimulation = true) is not an error: the instance keeps its last good state, and an FMU state restored
-then lets the importer retry with a shorter step. In Model Exchange, <code>fmi3SetTime</code> refuses a time past
-the stop time (when one was given) and a time before the last event (initialization counts as one).</p>
+then lets the importer retry with a shorter step.</p>
+"#;
+
+/// What the documentation of an FMU with Model Exchange adds: `fmi3SetTime` and the stop time.
+const SET_TIME_HTML: &str = r#"<p>In Model Exchange, <code>fmi3SetTime</code> refuses a time before the last event (initialization counts as
+one) and accepts a time past the stop time: CVode as fmusim and fmpy run it integrates past the end and
+interpolates back, and both stop at an error. On this plant, stop time 1 s, fmusim's CVode (no tstop, no maximum
+step) set the time up to 1.016 s with a valve open and 3.81 s at rest, fmpy's (maximum step (stop &minus;
+start)/50) up to 1.004 s. What would advance the FMU past the stop time, <code>fmi3DoStep</code>, is refused.</p>
 "#;
 
 /// `documentation/index.html` of the FMI 3.0 FMU: the variables with their units, the
 /// equations, and FMI 3.0's calling rules.
 pub fn documentation_html<M: Model>(variables: &[Variable], token: &str) -> String {
-    let interfaces = if variables.iter().any(|v| v.derivative_of.is_some()) {
+    let has_me = variables.iter().any(|v| v.derivative_of.is_some());
+    let interfaces = if has_me {
         "Co-Simulation and Model Exchange"
     } else {
         "Co-Simulation"
@@ -411,7 +419,7 @@ pub fn documentation_html<M: Model>(variables: &[Variable], token: &str) -> Stri
                 "FMI 3.0 {interfaces} (groups x[1..n] of one unit and range are arrays x), instantiation token <code>{token}</code>"
             ),
             platforms: "<code>binaries/x86_64-linux</code> (Linux x86_64) and, where present, <code>binaries/x86_64-windows</code>",
-            rules: RULES_HTML,
+            rules: if has_me { format!("{RULES_HTML}{SET_TIME_HTML}") } else { RULES_HTML.to_string() },
             tool: GENERATION_TOOL,
         },
     )
