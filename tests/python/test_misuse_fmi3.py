@@ -136,12 +136,27 @@ ILLEGAL = {
 }
 
 
+PHASE_NAMES = {"Instantiated": "Instantiated", "Initialization": "Initialization Mode", "Step": "Step Mode",
+               "Event": "Event Mode", "ContinuousTime": "Continuous-Time Mode", "Terminated": "Terminated"}
+
+
+def _why(kind, function, phase):
+    """What the refusal must say: the other interface's function, or the state by FMI 3.0's name."""
+    if kind == "cs" and function in ME_ONLY:
+        return "not a function of Co-Simulation"
+    if kind == "me" and function in ("fmi3DoStep", "fmi3EnterStepMode"):
+        return "not a function of Model Exchange"
+    if function == "fmi3EnterStepMode":
+        return "in Step Mode after fmi3ExitInitializationMode"
+    return f"illegal call in state {PHASE_NAMES[phase]}"
+
+
 def _illegal_call(lib, kind, function, phase):
     fmu = Fmu3(lib, kind)
     go_to(fmu, phase)
     mark = len(fmu.log)
     status = fmu.call(function, *_calls()[function](fmu))
-    expect_refused(fmu, status, mark, function + ":")
+    expect_refused(fmu, status, mark, function + ":", _why(kind, function, phase))
     # FMI 3.0, 2.2.3: after the fmi3Error the simulation cannot be continued.
     vr = first(lib, "output", scalar=False).valueReference
     out = (c_double * fmu._count(vr))()
@@ -203,6 +218,7 @@ def test_null_pointers_are_refused_with_a_message(target):
         "fmi3GetFMUState NULL": ("fmi3GetFMUState", None),
         "fmi3SetFMUState NULL": ("fmi3SetFMUState", None),
         "fmi3SerializedFMUStateSize state NULL": ("fmi3SerializedFMUStateSize", None, byref(c_size_t())),
+        "fmi3SerializedFMUStateSize size NULL": ("fmi3SerializedFMUStateSize", None, None),
         "fmi3SerializeFMUState state NULL": ("fmi3SerializeFMUState", None, (c_uint8 * 8)(), 8),
         "fmi3DeserializeFMUState bytes NULL": ("fmi3DeserializeFMUState", None, 16, byref(c_void_p())),
         "fmi3DeserializeFMUState state NULL": ("fmi3DeserializeFMUState", (c_uint8 * 16)(), 16, None),
@@ -412,6 +428,21 @@ def test_non_finite_and_out_of_range_values_are_refused_and_store_nothing(target
         cases["SetTime NaN"] = lambda: bad_time(math.nan, ("not finite",))
         cases["SetTime inf"] = lambda: bad_time(math.inf, ("not finite",))
         cases["SetTime before the start"] = lambda: bad_time(-1.0, ("before the last event",))
+
+        def time_and_events():
+            fmu = Fmu3(lib, kind)
+            fmu.initialize(stop=0.5)
+            # Past the stop time is accepted (CVode overshoots and interpolates, docs/INTEROP.md).
+            for t in (0.3, 0.9, 0.2):
+                assert fmu.call("fmi3SetTime", t) == OK, fmu.log[-2:]
+            assert fmu.call("fmi3EnterEventMode") == OK
+            assert fmu.call("fmi3EnterContinuousTimeMode") == OK
+            mark = len(fmu.log)
+            expect_refused(fmu, fmu.call("fmi3SetTime", 0.1), mark, "fmi3SetTime", "before the last event at 0.2")
+            works_again(fmu)
+            fmu.free()
+
+        cases["SetTime past the stop time, then before the last event"] = time_and_events
 
         def bad_states(k, x):
             fmu = Fmu3(lib, kind)
