@@ -49,6 +49,9 @@ impl Model for Probe {
         if x == 7.0 {
             return Err(ModelError::discard("probe refuses x = 7"));
         }
+        if x == 5.0 {
+            return Err(ModelError::error("probe fails at x = 5"));
+        }
         v.set(io.y, x);
         Ok(())
     }
@@ -167,6 +170,37 @@ fn a_discarded_step_keeps_the_last_good_outputs_and_reports_terminated() {
         let mut terminated = 0;
         let status = b::get_status::<Probe, fmi2Boolean>(c, "fmi2GetBooleanStatus", fmi2StatusKind_fmi2Terminated, &mut terminated, b::boolean_status);
         assert_eq!((status, terminated), (fmi2Status_fmi2OK, 1));
+        b::free_instance::<Probe>(c);
+    }
+}
+
+/// FMI 2.0's after-error rule, as the FMU documentation states it: after a step that
+/// failed with fmi2Error only getters, the FMU-state functions, fmi2SetDebugLogging,
+/// fmi2Reset and fmi2FreeInstance are accepted; a state restored goes on.
+#[test]
+fn after_a_step_failed_with_an_error_only_getters_a_restore_or_a_reset_go_on() {
+    let c = ready("failing");
+    let y = [DEFINITION.io.y.value_reference];
+    let mut out = [0.0];
+    // SAFETY: `c` is live; arrays of one element; the state handle is written by the FMU.
+    unsafe {
+        set_x(c, 2.0);
+        assert_eq!(b::do_step::<Probe>(c, 0.0, 1e-3, 0), fmi2Status_fmi2OK);
+        let mut saved: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(b::get_fmu_state::<Probe>(c, &mut saved), fmi2Status_fmi2OK);
+        set_x(c, 5.0);
+        assert_eq!(b::do_step::<Probe>(c, 1e-3, 1e-3, 0), fmi2Status_fmi2Error);
+        assert!(logged("probe fails at x = 5"));
+        assert_eq!(b::get_real::<Probe>(c, y.as_ptr(), 1, out.as_mut_ptr()), fmi2Status_fmi2OK, "values can be inquired");
+        assert_eq!(out[0], 2.0, "the failed step changed the outputs");
+        assert_eq!(b::do_step::<Probe>(c, 1e-3, 1e-3, 0), fmi2Status_fmi2Error);
+        assert!(logged("fmi2DoStep: illegal call in state Error"));
+        assert_eq!(set_x(c, 1.0), fmi2Status_fmi2Error);
+        assert_eq!(b::simple_call::<Probe>(c, stewart::fmi::instance::Op::Terminate), fmi2Status_fmi2Error);
+        assert_eq!(b::set_fmu_state::<Probe>(c, saved), fmi2Status_fmi2OK);
+        set_x(c, 3.0);
+        assert_eq!(b::do_step::<Probe>(c, 1e-3, 1e-3, 0), fmi2Status_fmi2OK, "a step after the restore");
+        assert_eq!(b::free_fmu_state::<Probe>(c, &mut saved), fmi2Status_fmi2OK);
         b::free_instance::<Probe>(c);
     }
 }
