@@ -133,6 +133,30 @@ def test_illegal_calls_are_refused_and_the_instance_goes_on(lib):
     run_all({f"{f} in {p}": (lambda f=f, p=p: case(f, p)) for f, p in ILLEGAL})
 
 
+def test_a_co_simulation_instance_refuses_every_model_exchange_function(lib):
+    def case():
+        cs = Me2(lib, name=b"cs", fmu_type=1)
+        assert cs.setup() == OK and cs.call("fmi2EnterInitializationMode") == OK
+        assert cs.call("fmi2ExitInitializationMode") <= WARNING
+        nx = lib.md.numberOfContinuousStates
+        flags = [c_int(), c_int()]
+        for function, args in (("fmi2SetTime", (0.0,)), ("fmi2EnterEventMode", ()), ("fmi2EnterContinuousTimeMode", ()),
+                               ("fmi2NewDiscreteStates", (byref(EventInfo2()),)),
+                               ("fmi2CompletedIntegratorStep", (1, byref(flags[0]), byref(flags[1]))),
+                               ("fmi2SetContinuousStates", (doubles([0.0] * nx), nx)),
+                               ("fmi2GetDerivatives", ((c_double * nx)(), nx)),
+                               ("fmi2GetContinuousStates", ((c_double * nx)(), nx)),
+                               ("fmi2GetNominalsOfContinuousStates", ((c_double * nx)(), nx)),
+                               ("fmi2GetEventIndicators", (None, 0))):
+            mark = len(cs.log)
+            cs.refused(cs.call(function, *args), mark, function + ":", "not a function of Co-Simulation")
+        # The refusals changed nothing: the instance steps.
+        assert cs.call("fmi2DoStep", 0.0, 1e-3, 1) == OK
+        cs.free()
+
+    isolated(case)
+
+
 def test_null_pointers_are_refused_with_a_message(lib):
     nx = lib.md.numberOfContinuousStates
     u = vrs([lib.vr("u[1]")])
