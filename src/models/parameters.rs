@@ -3,8 +3,8 @@
 //! geometry, the mass properties and the hydraulic parameters (these from the physics'
 //! own table, [`HydraulicParams::SPECS`]: symbol, default, range, unit, description).
 
-use crate::fmi::units::{self, Unit, KG, KG_M2, M, M_PER_S2, RAD};
-use crate::fmi::{Declarations, RealArray, RealVar, Spec, Values};
+use crate::fmi::units::{self, Unit};
+use crate::fmi::{Declarations, RealVar, Spec, Values};
 use crate::fmi::ModelError;
 use crate::physics::hydraulics::{HydraulicParamError, HydraulicParams, HydraulicSpecs};
 use crate::physics::params::{ParamSpec, SiUnit};
@@ -42,107 +42,50 @@ fn parameter(start: f64, unit: Unit, min: f64, max: f64, text: &str) -> Spec {
     Spec::parameter(start).unit(unit).range(min, max).describe(text)
 }
 
-/// `R_u R_d alpha_u alpha_d z_a l0 stroke`.
-pub struct GeometryIo([RealVar; 7]);
+/// The geometric parameters, one FMI parameter per row of [`Geometry::TABLE`], then
+/// `stroke` from the hydraulic parameters' spec (the cylinder's too).
+pub struct GeometryIo([RealVar; Geometry::COUNT]);
 
 impl GeometryIo {
     pub fn declare(d: &mut Declarations) -> Self {
-        let g = Geometry::default();
-        let third = std::f64::consts::FRAC_PI_3;
-        GeometryIo([
-            d.real("R_u", parameter(g.r_u, M, 1e-3, 100.0, "Upper joint radius")),
-            d.real("R_d", parameter(g.r_d, M, 1e-3, 100.0, "Lower joint radius")),
-            d.real("alpha_u", parameter(g.alpha_u, RAD, 0.0, third, "Upper joint pair half-spacing")),
-            d.real("alpha_d", parameter(g.alpha_d, RAD, 0.0, third, "Lower joint pair half-spacing")),
-            d.real("z_a", parameter(g.z_a, M, -10.0, 10.0, "Upper joint plane above the platform COM")),
-            d.real("l0", parameter(g.l0, M, 1e-3, 100.0, "Joint-to-joint leg length at home (mid-stroke)")),
-            declare_spec(d, &HYDRAULIC.stroke, HYDRAULIC.stroke.description.to_string()),
-        ])
+        let defaults = Geometry::default();
+        let mut vars = Geometry::TABLE
+            .iter()
+            .map(|spec| d.real(spec.symbol, parameter((spec.get)(&defaults), unit(spec.unit), spec.min, spec.max, spec.description)))
+            .collect::<Vec<_>>();
+        vars.push(declare_spec(d, &HYDRAULIC.stroke, HYDRAULIC.stroke.description.to_string()));
+        GeometryIo(vars.try_into().expect("one variable per geometric parameter"))
     }
 
-    /// The values in [`Geometry`]'s field order.
-    pub fn values(&self, values: &Values) -> [f64; 7] {
+    /// The values in [`Geometry::values`]' order.
+    pub fn values(&self, values: &Values) -> [f64; Geometry::COUNT] {
         self.0.map(|v| values.get(v))
     }
 
     pub fn read(&self, values: &Values) -> Geometry {
-        let [r_u, r_d, alpha_u, alpha_d, z_a, l0, stroke] = self.values(values);
-        Geometry { r_u, r_d, alpha_u, alpha_d, z_a, l0, stroke }
+        Geometry::from_values(&self.values(values))
     }
 }
 
-/// `m_p I_p[1..3] m_a e_a I_a[1..2] m_b e_b I_b[1..2] g` (`I_x[1]` axial, `I_x[2]` transverse).
-pub struct MassIo {
-    m_p: RealVar,
-    i_p: RealArray,
-    m_a: RealVar,
-    e_a: RealVar,
-    i_a: RealArray,
-    m_b: RealVar,
-    e_b: RealVar,
-    i_b: RealArray,
-    g: RealVar,
-}
+/// The mass parameters, one FMI parameter per row of [`MassProperties::TABLE`] (start:
+/// the default's value; `I_p[1..3]` and the like are consecutive, an array in FMI 3.0).
+pub struct MassIo([RealVar; MassProperties::COUNT]);
 
 impl MassIo {
     pub fn declare(d: &mut Declarations) -> Self {
-        let m = MassProperties::default();
-        let axes = ["Platform principal inertia about U x", "Platform principal inertia about U y", "Platform principal inertia about U z"];
-        MassIo {
-            m_p: d.real("m_p", parameter(m.m_p, KG, 1e-3, 1e6, "Platform mass with payload")),
-            i_p: d.real_array("I_p", 3, |k| parameter(m.i_p[k], KG_M2, 1e-6, 1e6, axes[k])),
-            m_a: d.real("m_a", parameter(m.m_a, KG, 0.0, 1e5, "Rod + piston mass")),
-            e_a: d.real("e_a", parameter(m.e_a, M, 0.0, 100.0, "Rod COM distance from the upper joint")),
-            i_a: d.real_array("I_a", 2, |k| {
-                parameter(m.i_a[k], KG_M2, 0.0, 1e5, ["Rod inertia, axial", "Rod inertia, transverse"][k])
-            }),
-            m_b: d.real("m_b", parameter(m.m_b, KG, 0.0, 1e5, "Cylinder (barrel + valve) mass")),
-            e_b: d.real("e_b", parameter(m.e_b, M, 0.0, 100.0, "Cylinder COM distance from the lower joint")),
-            i_b: d.real_array("I_b", 2, |k| {
-                parameter(m.i_b[k], KG_M2, 0.0, 1e5, ["Cylinder inertia, axial", "Cylinder inertia, transverse"][k])
-            }),
-            g: d.real("g", parameter(-m.gravity.z, M_PER_S2, 0.0, 100.0, "Gravitational acceleration, acting along −z of L")),
-        }
+        let defaults = MassProperties::default();
+        MassIo(MassProperties::TABLE.map(|spec| {
+            d.real(spec.symbol, parameter((spec.get)(&defaults), unit(spec.unit), spec.min, spec.max, spec.description))
+        }))
     }
 
-    /// The values in declaration order.
-    pub fn values(&self, values: &Values) -> [f64; 13] {
-        let v = |r: RealVar| values.get(r);
-        let a = |r: RealArray, k: usize| values.get(r.at(k));
-        [
-            v(self.m_p),
-            a(self.i_p, 0),
-            a(self.i_p, 1),
-            a(self.i_p, 2),
-            v(self.m_a),
-            v(self.e_a),
-            a(self.i_a, 0),
-            a(self.i_a, 1),
-            v(self.m_b),
-            v(self.e_b),
-            a(self.i_b, 0),
-            a(self.i_b, 1),
-            v(self.g),
-        ]
+    /// The values in [`MassProperties::TABLE`]'s order.
+    pub fn values(&self, values: &Values) -> [f64; MassProperties::COUNT] {
+        self.0.map(|v| values.get(v))
     }
 
     pub fn read(&self, values: &Values) -> MassProperties {
-        mass_properties(&self.values(values))
-    }
-}
-
-/// [`MassProperties`] from [`MassIo::values`].
-pub fn mass_properties(m: &[f64; 13]) -> MassProperties {
-    MassProperties {
-        m_p: m[0],
-        i_p: [m[1], m[2], m[3]],
-        m_a: m[4],
-        e_a: m[5],
-        i_a: [m[6], m[7]],
-        m_b: m[8],
-        e_b: m[9],
-        i_b: [m[10], m[11]],
-        gravity: nalgebra::Vector3::new(0.0, 0.0, -m[12]),
+        MassProperties::from_values(&self.values(values))
     }
 }
 
@@ -164,6 +107,10 @@ pub fn unit(u: SiUnit) -> Unit {
         SiUnit::MetrePerSecond => units::M_PER_S,
         SiUnit::NewtonSecondPerMetre => units::N_S_PER_M,
         SiUnit::NewtonPerMetre => units::N_PER_M,
+        SiUnit::Radian => units::RAD,
+        SiUnit::Kilogram => units::KG,
+        SiUnit::KilogramSquareMetre => units::KG_M2,
+        SiUnit::MetrePerSecondSquared => units::M_PER_S2,
     }
 }
 

@@ -8,9 +8,9 @@ use crate::fmi::units;
 use crate::fmi::variables::IntegerVar;
 use crate::fmi::{ContinuousStates, Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
 use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
-use crate::physics::mechanics::{Geometry, PoseState};
+use crate::physics::mechanics::{Geometry, MassProperties, PoseState};
 
-use super::parameters::{hydraulic_error, mechanics_error, parameter_error, plant_hydraulics, largest_leg_force, mass_properties, GeometryIo, HydraulicIo, MassIo, HYDRAULIC};
+use super::parameters::{hydraulic_error, mechanics_error, parameter_error, plant_hydraulics, largest_leg_force, GeometryIo, HydraulicIo, MassIo, HYDRAULIC};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
 use crate::physics::hydraulics::LegState;
 use crate::physics::plant::{self, component_name, Actuation, Flat, Inputs, Observation, Plant, PlantError, PlantParamError, PlantParams, PlantState, N_LEGS, N_STATE, RIGID};
@@ -104,18 +104,18 @@ fn declare_continuous_states(d: &mut Declarations, held: &[RealArray], inputs: &
 /// Plain-number copy of the parameters: serializable, rebuilds the [`Plant`].
 #[derive(Clone, Debug, Serialize, Deserialize)]
 struct Config {
-    geometry: [f64; 7],
-    /// m_p, I_p[1..3], m_a, e_a, I_a[1..2], m_b, e_b, I_b[1..2], g.
-    mass: [f64; 13],
+    /// In `Geometry::values`' order.
+    geometry: [f64; Geometry::COUNT],
+    /// In `MassProperties::TABLE`'s order.
+    mass: [f64; MassProperties::COUNT],
     hydraulics: HydraulicParams,
 }
 
 impl Config {
     fn params(&self) -> PlantParams {
-        let [r_u, r_d, alpha_u, alpha_d, z_a, l0, stroke] = self.geometry;
         PlantParams {
-            geometry: Geometry { r_u, r_d, alpha_u, alpha_d, z_a, l0, stroke },
-            mass: mass_properties(&self.mass),
+            geometry: Geometry::from_values(&self.geometry),
+            mass: MassProperties::from_values(&self.mass),
             hydraulics: self.hydraulics,
         }
     }

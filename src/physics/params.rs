@@ -47,6 +47,10 @@ pub enum SiUnit {
     MetrePerSecond,
     NewtonSecondPerMetre,
     NewtonPerMetre,
+    Radian,
+    Kilogram,
+    KilogramSquareMetre,
+    MetrePerSecondSquared,
 }
 
 /// One parameter of the struct `T`.

@@ -17,6 +17,7 @@ use super::kinematics::Leg;
 use super::pose::PoseRate;
 use super::pose::PoseState;
 use super::{MechanicsError, Result};
+use crate::physics::params::{ParamSpec, Rule, SiUnit};
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 #[cfg(test)]
 use nalgebra::Matrix3x6;
@@ -60,34 +61,78 @@ impl Default for MassProperties {
     }
 }
 
+/// One row of [`MassProperties::TABLE`]: an FMI name, unit, rule, accepted range and
+/// description, read and written through `get`/`set`.
+#[allow(clippy::too_many_arguments)]
+const fn mass(
+    symbol: &'static str,
+    field: &'static str,
+    unit: SiUnit,
+    rule: Rule,
+    [min, max]: [f64; 2],
+    description: &'static str,
+    get: fn(&MassProperties) -> f64,
+    set: fn(&mut MassProperties, f64),
+) -> ParamSpec<MassProperties> {
+    ParamSpec { symbol, field, default: f64::NAN, rule, min, max, unit, description, get, set }
+}
+
 impl MassProperties {
+    /// Number of scalar mass parameters (array elements counted one by one).
+    pub const COUNT: usize = 13;
+
+    /// Every mass parameter, one row per scalar, in the order the FMUs declare them (an
+    /// array's elements `I_p[1..3]` consecutive): the one list the declarations, the
+    /// validation and the FMU state's copy read. `default` is NaN here: the defaults are
+    /// [`MassProperties::default`]'s (read through `get`).
+    pub const TABLE: [ParamSpec<MassProperties>; Self::COUNT] = {
+        use Rule::*;
+        use SiUnit::*;
+        [
+            mass("m_p", "m_p", Kilogram, Positive, [1e-3, 1e6], "Platform mass with payload", |m| m.m_p, |m, v| m.m_p = v),
+            mass("I_p[1]", "i_p", KilogramSquareMetre, Positive, [1e-6, 1e6], "Platform principal inertia about U x", |m| m.i_p[0], |m, v| m.i_p[0] = v),
+            mass("I_p[2]", "i_p", KilogramSquareMetre, Positive, [1e-6, 1e6], "Platform principal inertia about U y", |m| m.i_p[1], |m, v| m.i_p[1] = v),
+            mass("I_p[3]", "i_p", KilogramSquareMetre, Positive, [1e-6, 1e6], "Platform principal inertia about U z", |m| m.i_p[2], |m, v| m.i_p[2] = v),
+            mass("m_a", "m_a", Kilogram, NonNegative, [0.0, 1e5], "Rod + piston mass", |m| m.m_a, |m, v| m.m_a = v),
+            mass("e_a", "e_a", Metre, NonNegative, [0.0, 100.0], "Rod COM distance from the upper joint", |m| m.e_a, |m, v| m.e_a = v),
+            mass("I_a[1]", "i_a", KilogramSquareMetre, NonNegative, [0.0, 1e5], "Rod inertia, axial", |m| m.i_a[0], |m, v| m.i_a[0] = v),
+            mass("I_a[2]", "i_a", KilogramSquareMetre, NonNegative, [0.0, 1e5], "Rod inertia, transverse", |m| m.i_a[1], |m, v| m.i_a[1] = v),
+            mass("m_b", "m_b", Kilogram, NonNegative, [0.0, 1e5], "Cylinder (barrel + valve) mass", |m| m.m_b, |m, v| m.m_b = v),
+            mass("e_b", "e_b", Metre, NonNegative, [0.0, 100.0], "Cylinder COM distance from the lower joint", |m| m.e_b, |m, v| m.e_b = v),
+            mass("I_b[1]", "i_b", KilogramSquareMetre, NonNegative, [0.0, 1e5], "Cylinder inertia, axial", |m| m.i_b[0], |m, v| m.i_b[0] = v),
+            mass("I_b[2]", "i_b", KilogramSquareMetre, NonNegative, [0.0, 1e5], "Cylinder inertia, transverse", |m| m.i_b[1], |m, v| m.i_b[1] = v),
+            // Gravity acts along −z of L; its magnitude is the parameter.
+            mass("g", "gravity", MetrePerSecondSquared, Finite, [0.0, 100.0], "Gravitational acceleration, acting along −z of L", |m| -m.gravity.z, |m, v| m.gravity = Vector3::new(0.0, 0.0, -v)),
+        ]
+    };
+
+    /// The parameters in [`Self::TABLE`]'s order.
+    pub fn values(&self) -> [f64; Self::COUNT] {
+        Self::TABLE.map(|spec| (spec.get)(self))
+    }
+
+    /// Inverse of [`Self::values`] (over the defaults, so every field is set).
+    pub fn from_values(values: &[f64; Self::COUNT]) -> Self {
+        let mut m = Self::default();
+        for (spec, v) in Self::TABLE.iter().zip(values) {
+            (spec.set)(&mut m, *v);
+        }
+        m
+    }
+
+    /// Each parameter against its rule (the platform must have mass and inertia, or `M`
+    /// is singular; legs may be massless), and the gravity vector finite.
     pub fn validate(&self) -> Result<()> {
-        // The platform must have mass and inertia, or M is singular; legs may be massless.
-        check("m_p", self.m_p, self.m_p > 0.0, "must be positive")?;
-        for (name, i) in [
-            ("I_p[1]", self.i_p[0]),
-            ("I_p[2]", self.i_p[1]),
-            ("I_p[3]", self.i_p[2]),
-        ] {
-            check(name, i, i > 0.0, "must be positive")?;
+        for spec in &Self::TABLE {
+            let value = (spec.get)(self);
+            let reason = match spec.rule {
+                Rule::Positive => "must be positive",
+                Rule::NonNegative => "must be non-negative",
+                Rule::Finite => "must be finite",
+            };
+            check(spec.symbol, value, spec.rule.violated_by(value).is_none(), reason)?;
         }
-        check("m_a", self.m_a, self.m_a >= 0.0, "must be non-negative")?;
-        check("m_b", self.m_b, self.m_b >= 0.0, "must be non-negative")?;
-        check("e_a", self.e_a, self.e_a >= 0.0, "must be non-negative")?;
-        check("e_b", self.e_b, self.e_b >= 0.0, "must be non-negative")?;
-        for (name, i) in [
-            ("I_a[1]", self.i_a[0]),
-            ("I_a[2]", self.i_a[1]),
-            ("I_b[1]", self.i_b[0]),
-            ("I_b[2]", self.i_b[1]),
-        ] {
-            check(name, i, i >= 0.0, "must be non-negative")?;
-        }
-        for (name, g) in [
-            ("g[1]", self.gravity.x),
-            ("g[2]", self.gravity.y),
-            ("g[3]", self.gravity.z),
-        ] {
+        for (name, g) in [("g[1]", self.gravity.x), ("g[2]", self.gravity.y), ("g[3]", self.gravity.z)] {
             check(name, g, true, "must be finite")?;
         }
         Ok(())

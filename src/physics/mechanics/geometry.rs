@@ -1,6 +1,7 @@
 //! Platform geometry (MODEL.md section 1): joint positions and the home height `H`.
 
 use super::{MechanicsError, Result};
+use crate::physics::params::{ParamSpec, Rule, SiUnit};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
@@ -35,6 +36,61 @@ impl Default for Geometry {
             stroke: 0.74,
         }
     }
+}
+
+impl Geometry {
+    /// Number of geometric parameters, `stroke` last.
+    pub const COUNT: usize = 7;
+
+    /// Every geometric parameter but `stroke`, in the order the FMUs declare them: FMI
+    /// name, unit, rule, the range an interface accepts, description (`default` NaN: the
+    /// defaults are [`Geometry::default`]'s, read through `get`). `stroke` is also the
+    /// cylinder's and is declared from the hydraulic parameters' table, after these.
+    pub const TABLE: [ParamSpec<Geometry>; Self::COUNT - 1] = {
+        use Rule::*;
+        use SiUnit::*;
+        let third = std::f64::consts::FRAC_PI_3;
+        [
+            geometry("R_u", "r_u", Metre, Positive, [1e-3, 100.0], "Upper joint radius", |g| g.r_u, |g, v| g.r_u = v),
+            geometry("R_d", "r_d", Metre, Positive, [1e-3, 100.0], "Lower joint radius", |g| g.r_d, |g, v| g.r_d = v),
+            geometry("alpha_u", "alpha_u", Radian, NonNegative, [0.0, third], "Upper joint pair half-spacing", |g| g.alpha_u, |g, v| g.alpha_u = v),
+            geometry("alpha_d", "alpha_d", Radian, NonNegative, [0.0, third], "Lower joint pair half-spacing", |g| g.alpha_d, |g, v| g.alpha_d = v),
+            geometry("z_a", "z_a", Metre, Finite, [-10.0, 10.0], "Upper joint plane above the platform COM", |g| g.z_a, |g, v| g.z_a = v),
+            geometry("l0", "l0", Metre, Positive, [1e-3, 100.0], "Joint-to-joint leg length at home (mid-stroke)", |g| g.l0, |g, v| g.l0 = v),
+        ]
+    };
+
+    /// The parameters in [`Self::TABLE`]'s order, then `stroke`.
+    pub fn values(&self) -> [f64; Self::COUNT] {
+        let mut v = [self.stroke; Self::COUNT];
+        for (v, spec) in v.iter_mut().zip(&Self::TABLE) {
+            *v = (spec.get)(self);
+        }
+        v
+    }
+
+    /// Inverse of [`Self::values`].
+    pub fn from_values(values: &[f64; Self::COUNT]) -> Self {
+        let mut g = Self { stroke: values[Self::COUNT - 1], ..Self::default() };
+        for (spec, v) in Self::TABLE.iter().zip(values) {
+            (spec.set)(&mut g, *v);
+        }
+        g
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+const fn geometry(
+    symbol: &'static str,
+    field: &'static str,
+    unit: SiUnit,
+    rule: Rule,
+    [min, max]: [f64; 2],
+    description: &'static str,
+    get: fn(&Geometry) -> f64,
+    set: fn(&mut Geometry, f64),
+) -> ParamSpec<Geometry> {
+    ParamSpec { symbol, field, default: f64::NAN, rule, min, max, unit, description, get, set }
 }
 
 /// `Ok` if `value` is finite and `ok`, else the error naming the parameter.

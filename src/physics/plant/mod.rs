@@ -62,8 +62,8 @@ use super::mechanics::{Geometry, JointLanes, MassProperties, Mechanics, PoseStat
 /// explicit stability limit (≤ 3.3/rate = 33 ns): ≥ 2·10⁵ right-hand sides per simulated
 /// ms, 20× the default work budget. Such a plant could not make or hold an end-stop
 /// contact, so it is refused at initialization with the reason instead of discarding its
-/// first such step. (At the defaults the rate is 2.5·10⁴ 1/s; the issue-8 case,
-/// V_0B = 1.6e-7 m³ with a 3.8 mm stroke, is 1.5·10⁷ 1/s: accepted, and within the
+/// first such step. (At the defaults the rate is 2.5·10⁴ 1/s; a needlessly stiff
+/// case, V_0B = 1.6e-7 m³ with a 3.8 mm stroke, is 1.5·10⁷ 1/s: accepted, and within the
 /// default budget since the W-step: ≈ 74 right-hand sides per ms, tests/work_budget.rs.)
 pub const MAX_STIFFEST_RATE: f64 = 1e8;
 

@@ -21,7 +21,7 @@ use multiversion::multiversion;
 /// `integrator::tests::every_vector_unit_integrates_bit_for_bit_alike`).
 ///
 /// `STEWART_VECTOR_PATH=baseline` in the environment (read at the first call) keeps
-/// to the baseline path: for tools that emulate the CPU, where valgrind 3.19 stops at
+/// to the baseline path: for tools that emulate the CPU, where valgrind stops at
 /// an AVX encoding LLVM emits in the AVX2 copy (`tests/memory/run.sh` sets it; the
 /// results are the same).
 pub fn advance(

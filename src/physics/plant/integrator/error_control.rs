@@ -57,17 +57,14 @@ pub(super) fn worst_component(err: &Flat, inv_tolerance: &Flat) -> usize {
 /// bit for bit the same on Linux and Windows for the same inputs (a last-bit difference in
 /// a sub-step grows to ~1e-9 of the force where a leg's velocity crosses the friction's
 /// steep zero, see tests/windows).
+#[inline]
 pub(super) fn step_factor(worst: f64, exponent: f64) -> f64 {
     libm::pow(worst, -exponent)
 }
 
 /// After a rejected sub-step, this many accepted ones keep (or shrink) the step instead of
-/// growing it. Where the step is bounded by stability rather than accuracy (the slam: a
-/// wide-open valve against a blocked piston), the error estimate jumps from ≪ 1 to > 1
-/// across the stability limit, so the plain controller grows the step straight back over
-/// it and every third or fourth trial was rejected. Holding it three steps (Hairer's
-/// DOPRI5 holds one) cut the slam's rejections from 1385 to 680 per second and its cost
-/// from 34.2 to 29.3 evaluations per ms; at friction reversals, where the steps are
-/// accuracy-limited, the roll test and the sines cost the same (8.36 and 9.00 per ms) and
-/// their errors are unchanged or smaller (`tests::every_cost_scenario_*` prints them).
+/// growing it. Where the step is bounded by stability (the slam), the error estimate jumps
+/// from ≪ 1 to > 1 across the stability limit, and the plain controller would grow the step
+/// straight back over it; at friction reversals (accuracy-limited) it costs nothing
+/// (figures: docs/PERFORMANCE.md).
 pub const HOLD_AFTER_REJECTION: u8 = 3;

@@ -46,6 +46,7 @@ pub struct Settings {
 }
 
 impl Settings {
+    #[inline]
     pub(super) fn method_for(&self, actuation: Actuation) -> Method {
         match actuation {
             Actuation::Hydraulic => self.hydraulic_method,
@@ -71,10 +72,10 @@ impl Default for Settings {
     }
 }
 
-/// Default work budget per simulated millisecond. Normal operation needs 4–9 (see the
-/// module doc, "Cost"), a tolerance of 1e-10 about 60; 10⁴ is ≈ 5 ms of one core per
+/// Default work budget per simulated millisecond. Normal operation needs 4–9 (the costs
+/// in docs/PERFORMANCE.md), a tolerance of 1e-10 about 60; 10⁴ is ≈ 5 ms of one core per
 /// simulated ms, 1000× the worst normal case, and 50× below what a needlessly stiff
-/// plant would spend (issue 8: ≈ 5·10⁵ per ms against an end stop).
+/// plant (a tiny dead volume against an end stop) would spend explicitly, ≈ 5·10⁵ per ms.
 pub const DEFAULT_MAX_RHS_PER_MS: u64 = 10_000;
 
 /// Default local tolerance: the value at which the roll test meets 1 µm / 0.1 % with

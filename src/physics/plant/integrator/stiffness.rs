@@ -46,15 +46,8 @@ pub(super) const STIFF_DETECTIONS: u32 = 2;
 ///
 /// Why: valves wide open against blocked pistons (the slam) put a pressure eigenvalue of
 /// ≈ 2.5e4 1/s on a chamber and the pressed legs' damping ≈ 1e4 1/s on the platform, so
-/// explicit sub-steps are set by stability for as long as the legs stay pressed.
-/// Measured (`tests::every_cost_scenario_*`, evaluations per ms): slam out 29.3 → 21.8
-/// with Bogacki–Shampine 3(2) (1.5× further per evaluation) → 5.68 with ROS34PW2
-/// (rejections 1137 → 25 per s), slam in 23.1 → 18.4 → 5.59 (878 → 15), errors unchanged;
-/// the roll test 8.36 → 8.12 with Bogacki–Shampine at its friction reversals (ROS34PW2
-/// never chosen there: the stiffness is not its part), the sines unchanged (never stiff).
-/// The count hardly matters any more: 2, 5, 10 or 30 give slam costs within 1 %, and
-/// longer Bogacki–Shampine stretches cost the roll test accuracy (30 with one detection:
-/// 5.6e-4 pressure error against 6.2e-5).
+/// explicit sub-steps are set by stability for as long as the legs stay pressed (the
+/// measured costs: docs/PERFORMANCE.md).
 pub const STIFF_MACRO_STEPS: u8 = 10;
 
 /// The method of a macro step of `big_h` from `y`: the hydraulic or force pair; in a stiff
