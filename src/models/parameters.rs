@@ -111,6 +111,7 @@ pub fn unit(u: SiUnit) -> Unit {
         SiUnit::Kilogram => units::KG,
         SiUnit::KilogramSquareMetre => units::KG_M2,
         SiUnit::MetrePerSecondSquared => units::M_PER_S2,
+        SiUnit::PascalPerSecond => units::PA_PER_S,
     }
 }
 

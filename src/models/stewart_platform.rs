@@ -10,7 +10,7 @@ use crate::fmi::{ContinuousStates, Declarations, DefaultExperiment, Logger, Mode
 use crate::physics::hydraulics::{GaussianNoise, HydraulicParams};
 use crate::physics::mechanics::{Geometry, MassProperties, PoseState};
 
-use super::parameters::{hydraulic_error, mechanics_error, parameter_error, plant_hydraulics, largest_leg_force, GeometryIo, HydraulicIo, MassIo, HYDRAULIC};
+use super::parameters::{self, hydraulic_error, mechanics_error, parameter_error, plant_hydraulics, largest_leg_force, GeometryIo, HydraulicIo, MassIo, HYDRAULIC};
 use crate::physics::plant::integrator::{self, Settings, Stepper};
 use crate::physics::hydraulics::LegState;
 use crate::physics::plant::{self, component_name, Actuation, Flat, Inputs, Observation, Plant, PlantError, PlantParamError, PlantParams, PlantState, N_LEGS, N_STATE, RIGID};
@@ -49,7 +49,7 @@ pub struct Io {
 
 /// Name, unit, rate unit and nominal size of each of the plant's continuous states: the
 /// one place that reads the plant's flat state layout (`physics::plant`: pose,
-/// twist, four states per leg) for the FMI table. Nominals are the integrator's
+/// twist, each leg's states as `LegState::TABLE` names them) for the FMI table. Nominals are the integrator's
 /// error scales at the default parameters (1 m, 1, 1 m/s, 1 rad/s, x_v,max,
 /// ω_v x_v,max, p_s).
 fn state_layout() -> Vec<(String, units::Unit, units::Unit, f64)> {
@@ -67,9 +67,8 @@ fn state_layout() -> Vec<(String, units::Unit, units::Unit, f64)> {
                 (format!("omega[{}]", k - plant::TWIST.start - 2), RAD_PER_S, RAD_PER_S2)
             } else {
                 let (leg, j) = ((k - plant::LEGS.start) / LegState::LEN + 1, (k - plant::LEGS.start) % LegState::LEN);
-                // LegState's order: x_v, ẋ_v, p_A, p_B.
-                let (what, unit, rate) = [("x_v", M, M_PER_S), ("v_v", M_PER_S, M_PER_S2), ("pA", PA, PA_PER_S), ("pB", PA, PA_PER_S)][j];
-                (format!("leg[{leg}].{what}"), unit, rate)
+                let spec = LegState::TABLE[j];
+                (format!("leg[{leg}].{}", spec.fmi_name), parameters::unit(spec.unit), parameters::unit(spec.rate_unit))
             };
             (format!("state.{name}"), unit, rate, nominal[k])
         })

@@ -51,6 +51,7 @@ pub enum SiUnit {
     Kilogram,
     KilogramSquareMetre,
     MetrePerSecondSquared,
+    PascalPerSecond,
 }
 
 /// One parameter of the struct `T`.

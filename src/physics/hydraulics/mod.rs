@@ -34,7 +34,7 @@ pub use valve::ServoValve;
 
 use std::fmt;
 
-use crate::physics::params::{parameter_table, ParamSpec};
+use crate::physics::params::{parameter_table, ParamSpec, SiUnit};
 
 /// `ω_v` of MODEL.md section 5, 80 Hz (rad/s); the spool's limit spring is 10 ω_v.
 const SPOOL_NATURAL_FREQUENCY: f64 = 2.0 * std::f64::consts::PI * 80.0;
@@ -220,8 +220,27 @@ impl LegState {
     /// Number of states, the length of [`Self::to_array`]: every flat layout of legs
     /// (the plant's state vector, the FMU state) takes its size from here.
     pub const LEN: usize = 4;
-    /// What each entry of [`Self::to_array`] is (for messages).
-    pub const NAMES: [&'static str; Self::LEN] = ["spool position x_v", "spool velocity", "pressure pA", "pressure pB"];
+    /// Each entry of [`Self::to_array`]: the one list of the leg's states that the messages,
+    /// the FMUs' state variables and the integrator's error scales read.
+    pub const TABLE: [LegStateSpec; Self::LEN] = {
+        use SiUnit::*;
+        [
+            LegStateSpec { name: "spool position x_v", fmi_name: "x_v", unit: Metre, rate_unit: MetrePerSecond, error_scale: |v| v.xv_max },
+            LegStateSpec { name: "spool velocity", fmi_name: "v_v", unit: MetrePerSecond, rate_unit: MetrePerSecondSquared, error_scale: |v| v.xv_max * v.omega },
+            LegStateSpec { name: "pressure pA", fmi_name: "pA", unit: Pascal, rate_unit: PascalPerSecond, error_scale: |v| v.p_s.max(1e5) },
+            LegStateSpec { name: "pressure pB", fmi_name: "pB", unit: Pascal, rate_unit: PascalPerSecond, error_scale: |v| v.p_s.max(1e5) },
+        ]
+    };
+    /// What each entry of [`Self::to_array`] is (for messages), from [`Self::TABLE`].
+    pub const NAMES: [&'static str; Self::LEN] = {
+        let mut names = [""; Self::LEN];
+        let mut k = 0;
+        while k < Self::LEN {
+            names[k] = Self::TABLE[k].name;
+            k += 1;
+        }
+        names
+    };
 
     /// `[x_v, ẋ_v, p_A, p_B]`, for integrators that work on flat arrays.
     pub fn to_array(self) -> [f64; Self::LEN] {
@@ -233,6 +252,18 @@ impl LegState {
         let [x_v, v_v, p_a, p_b] = a;
         Self { x_v, v_v, p_a, p_b }
     }
+}
+
+/// One of a leg's states ([`LegState::TABLE`]): its name in messages and in the FMUs
+/// (`state.leg[i].<fmi_name>`), its SI unit and its rate's, and the integrator's error
+/// scale for it (an error of `tolerance · scale` is acceptable per step).
+#[derive(Clone, Copy, Debug)]
+pub struct LegStateSpec {
+    pub name: &'static str,
+    pub fmi_name: &'static str,
+    pub unit: SiUnit,
+    pub rate_unit: SiUnit,
+    pub error_scale: fn(&ServoValve) -> f64,
 }
 
 /// Everything one right-hand-side evaluation of a leg yields.

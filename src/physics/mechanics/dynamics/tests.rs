@@ -577,3 +577,31 @@ fn bad_inputs_are_errors() {
         )
         .is_err());
 }
+
+/// The mass table reads and writes every field, each row its own (distinct values come
+/// back in their places), and validation names the row that breaks its rule.
+#[test]
+fn the_mass_table_covers_every_field_and_names_a_refused_element() {
+    let values: [f64; MassProperties::COUNT] = std::array::from_fn(|k| 1.0 + k as f64);
+    let m = MassProperties::from_values(&values);
+    assert_eq!(m.values(), values);
+    assert_eq!((m.m_p, m.i_p, m.i_b, m.gravity), (1.0, [2.0, 3.0, 4.0], [11.0, 12.0], Vector3::new(0.0, 0.0, -13.0)));
+    assert_eq!(MassProperties::default().values()[MassProperties::COUNT - 1], 9.81);
+    let mut bad = MassProperties::default();
+    bad.i_p[1] = 0.0;
+    match bad.validate() {
+        Err(MechanicsError::InvalidParameter { name, reason, .. }) => assert_eq!((name, reason), ("I_p[2]", "must be positive")),
+        other => panic!("{other:?}"),
+    }
+    bad = MassProperties { m_b: -1.0, ..MassProperties::default() };
+    assert!(matches!(bad.validate(), Err(MechanicsError::InvalidParameter { name: "m_b", .. })));
+}
+
+/// The geometry table and `stroke` after it: every field in its place.
+#[test]
+fn the_geometry_table_covers_every_field() {
+    let values: [f64; Geometry::COUNT] = std::array::from_fn(|k| 0.1 * (1.0 + k as f64));
+    let g = Geometry::from_values(&values);
+    assert_eq!(g.values(), values);
+    assert_eq!((g.r_u, g.alpha_d, g.l0, g.stroke), (values[0], values[3], values[5], values[6]));
+}

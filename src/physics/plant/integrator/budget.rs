@@ -18,7 +18,6 @@ pub(super) struct Budget {
 impl Budget {
     /// `Err` if one more trial step (6 right-hand sides) would exceed the budget.
     /// `limiter`: the last error estimate of this macro step, and the error weights.
-    #[inline]
     pub(super) fn check(&self, stats: &Stats, t: f64, h: f64, limiter: Option<(&Flat, &Flat)>) -> Result<(), PlantError> {
         let spent = stats.rhs - self.start;
         if spent + 6 <= self.limit {

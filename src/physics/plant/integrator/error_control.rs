@@ -5,12 +5,12 @@ use super::super::{set_leg_state, Flat, Plant, N_LEGS, N_STATE};
 use crate::physics::hydraulics::LegState;
 
 /// Error scale of each component: an error of `tolerance · scale` is acceptable per step.
-/// Positions 1 m, quaternion 1, velocities 1 m/s or rad/s, spool `x_v,max` and
-/// `ω_v x_v,max`, pressures `p_s`.
+/// Positions 1 m, quaternion 1, velocities 1 m/s or rad/s; each leg state its
+/// [`LegState::TABLE`] scale (spool `x_v,max` and `ω_v x_v,max`, pressures `p_s`).
 pub fn scales(plant: &Plant) -> Flat {
     let mut w = [1.0; N_STATE];
     let v = &plant.leg.valve;
-    let leg = LegState { x_v: v.xv_max, v_v: v.xv_max * v.omega, p_a: v.p_s.max(1e5), p_b: v.p_s.max(1e5) };
+    let leg = LegState::from_array(LegState::TABLE.map(|s| (s.error_scale)(v)));
     for i in 0..N_LEGS {
         set_leg_state(&mut w, i, &leg);
     }
@@ -57,7 +57,6 @@ pub(super) fn worst_component(err: &Flat, inv_tolerance: &Flat) -> usize {
 /// bit for bit the same on Linux and Windows for the same inputs (a last-bit difference in
 /// a sub-step grows to ~1e-9 of the force where a leg's velocity crosses the friction's
 /// steep zero, see tests/windows).
-#[inline]
 pub(super) fn step_factor(worst: f64, exponent: f64) -> f64 {
     libm::pow(worst, -exponent)
 }

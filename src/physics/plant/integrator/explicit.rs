@@ -115,7 +115,6 @@ pub(super) fn erk_step(
     unreachable!("the loop returns at its last stage")
 }
 
-#[inline]
 pub(super) fn normalize_quaternion(y: &mut Flat) {
     let q = &mut y[QUATERNION];
     let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();

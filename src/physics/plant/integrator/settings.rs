@@ -46,7 +46,6 @@ pub struct Settings {
 }
 
 impl Settings {
-    #[inline]
     pub(super) fn method_for(&self, actuation: Actuation) -> Method {
         match actuation {
             Actuation::Hydraulic => self.hydraulic_method,

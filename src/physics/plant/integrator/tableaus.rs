@@ -57,7 +57,6 @@ pub(super) enum Scheme {
 }
 
 impl Method {
-    #[inline]
     pub(super) fn scheme(self) -> Scheme {
         match self {
             Method::Dp5 => Scheme::Explicit(&DP5),
@@ -68,7 +67,6 @@ impl Method {
 }
 
 impl Scheme {
-    #[inline]
     pub(super) fn exponent(&self) -> f64 {
         match self {
             Scheme::Explicit(tab) => tab.exponent,
