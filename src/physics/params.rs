@@ -47,6 +47,11 @@ pub enum SiUnit {
     MetrePerSecond,
     NewtonSecondPerMetre,
     NewtonPerMetre,
+    Radian,
+    Kilogram,
+    KilogramSquareMetre,
+    MetrePerSecondSquared,
+    PascalPerSecond,
 }
 
 /// One parameter of the struct `T`.
