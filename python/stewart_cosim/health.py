@@ -14,7 +14,13 @@ view, takes its verdict from `verdict` here:
   of friction reversals (twice a period, every controller) are short and spread their
   power over the whole band, so their narrow RMS stays small although their broad RMS
   (everything above the floor, also reported) does not. The floor stays above the drive's
-  low harmonics (the load pressure follows the drive and its distortion);
+  low harmonics (the load pressure follows the drive and its distortion). The drive's
+  harmonics up to the `FORCED_HARMONICS`th are fitted out (least squares) first: a run is
+  periodic with its drive, and where a harmonic meets a lightly damped oil-column mode
+  (roll's ≈ 16–22 Hz: the 7th harmonic of a 3 Hz roll) the friction reversals ring it
+  into one narrow harmonic line, the forced response of every law, not a limit cycle of
+  one. Their largest line is reported beside (`osc_harmonic_bar`, `osc_harmonic_hz`), not
+  bounded; a limit cycle is not locked to a low harmonic and stays;
 - saturation: the fraction of the analysis window with any valve saturated (`|spool| ≥
   0.99` or `|u| ≥ u_max`, as `metrics.saturation_time` counts it);
 - end stop: the fraction of the analysis window with any piston in an end stop (`x = l −
@@ -35,6 +41,9 @@ import numpy as np
 FLOOR_HZ = 15.0  # the oscillation band starts at max(FLOOR_HZ, DRIVE_MULTIPLE × drive)
 DRIVE_MULTIPLE = 5.0
 HALF_BAND_HZ = 2.0  # the narrow band: ± this around the largest peak
+# The drive's harmonics up to this order are its forced response, not an oscillation of the
+# loop: they are fitted out before the narrow line is sought (and reported on their own).
+FORCED_HARMONICS = 10
 BAR = 1e5  # Pa
 
 # The bounds of a healthy run, and why (the report prints them with `bounds_text`).
@@ -90,6 +99,19 @@ def spectrum(x: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
     return np.fft.rfftfreq(n, h), p
 
 
+def forced_part(x: np.ndarray, h: float, drive: float, orders: int = FORCED_HARMONICS) -> np.ndarray:
+    """The least-squares fit to x of the drive's harmonics 1..`orders` (and a constant):
+    the run's periodic, forced response at those harmonics."""
+    x = np.asarray(x, float)
+    if not drive > 0 or len(x) < 2 * orders + 2:
+        return np.zeros_like(x)
+    w = 2 * math.pi * drive * np.arange(len(x)) * h
+    k = np.arange(1, orders + 1)
+    basis = np.column_stack([np.ones_like(w), np.cos(np.outer(w, k)), np.sin(np.outer(w, k))])
+    coef, *_ = np.linalg.lstsq(basis, x, rcond=None)
+    return basis @ coef - coef[0]
+
+
 def narrow_line(x: np.ndarray, h: float, floor: float, half_band: float = HALF_BAND_HZ) -> tuple[float, float, float]:
     """(narrow RMS, its peak's frequency, broad RMS) of x above `floor` Hz."""
     f, p = spectrum(x, h)
@@ -104,16 +126,25 @@ def narrow_line(x: np.ndarray, h: float, floor: float, half_band: float = HALF_B
     return math.sqrt(float(p[band].sum())), float(f[k]), broad
 
 
-def worst_line(channels: dict[str, np.ndarray], h: float, floor: float) -> Line:
-    """The worst narrow line over named channels (each (n, 6): one column per leg)."""
-    best = Line(0.0, math.nan, 0.0, "")
+def worst_line(channels: dict[str, np.ndarray], h: float, floor: float, drive: float = 0.0) -> tuple[Line, Line]:
+    """The worst narrow line over named channels (each (n, 6): one column per leg) once the
+    drive's low harmonics are fitted out, and the worst narrow line of those harmonics;
+    the broad RMS of both is the worst channel's, of the whole signal above the floor."""
+    best, forced = Line(0.0, math.nan, 0.0, ""), Line(0.0, math.nan, 0.0, "")
+    broadest = 0.0
     for name, block in channels.items():
         block = np.asarray(block)
         for i in range(block.shape[1]):
-            rms, fk, broad = narrow_line(block[:, i], h, floor)
+            harmonic = forced_part(block[:, i], h, drive)
+            rms, fk, _ = narrow_line(block[:, i] - harmonic, h, floor)
+            broadest = max(broadest, narrow_line(block[:, i], h, floor)[2])
             if rms > best.rms:
-                best = Line(rms, fk, broad, f"{name}[{i + 1}]")
-    return best
+                best = Line(rms, fk, 0.0, f"{name}[{i + 1}]")
+            rms, fk, _ = narrow_line(harmonic, h, floor)
+            if rms > forced.rms:
+                forced = Line(rms, fk, 0.0, f"{name}[{i + 1}]")
+    best.broad = forced.broad = broadest
+    return best, forced
 
 
 def in_end_stop(length: np.ndarray, l0: float, stroke: float) -> np.ndarray:
@@ -142,12 +173,14 @@ def figures(*, h: float, drive: float, p_a=None, p_b=None, u=None, spool=None, u
     floor = floor_frequency(drive)
     out = {"osc_floor_hz": floor}
     if p_a is not None and p_b is not None:
-        line = worst_line({"pA": np.asarray(p_a) / BAR, "pB": np.asarray(p_b) / BAR}, h, floor)
-        out.update(osc_bar=line.rms, osc_hz=line.frequency, osc_broad_bar=line.broad, osc_channel=line.channel)
+        line, forced = worst_line({"pA": np.asarray(p_a) / BAR, "pB": np.asarray(p_b) / BAR}, h, floor, drive)
+        out.update(osc_bar=line.rms, osc_hz=line.frequency, osc_broad_bar=line.broad,
+                   osc_channel=line.channel, osc_harmonic_bar=forced.rms, osc_harmonic_hz=forced.frequency)
     else:
-        out.update(osc_bar=math.nan, osc_hz=math.nan, osc_broad_bar=math.nan, osc_channel="")
+        out.update(osc_bar=math.nan, osc_hz=math.nan, osc_broad_bar=math.nan, osc_channel="",
+                   osc_harmonic_bar=math.nan, osc_harmonic_hz=math.nan)
     if u is not None:
-        line = worst_line({"u": u}, h, floor)
+        line, _ = worst_line({"u": u}, h, floor, drive)
         out.update(osc_V=line.rms, osc_V_hz=line.frequency, osc_broad_V=line.broad)
     else:
         out.update(osc_V=math.nan, osc_V_hz=math.nan, osc_broad_V=math.nan)
@@ -236,7 +269,8 @@ def bounds_text() -> str:
         f"A run is *healthy* when: the joint-space error's growth over the window is ≤ {b['growth']:g} and its "
         f"RMS ≤ the amplitude; the narrow oscillation of the chamber pressures (RMS within ±{HALF_BAND_HZ:g} Hz "
         f"of the largest spectral peak above max({FLOOR_HZ:g} Hz, {DRIVE_MULTIPLE:g} × the drive frequency), "
-        f"worst leg and chamber, cubic trend removed, Hann window) is ≤ {b['oscillation_bar']:g} bar RMS "
+        f"worst leg and chamber, cubic trend removed, the drive's harmonics up to the {FORCED_HARMONICS}th fitted "
+        f"out first as its forced response, Hann window) is ≤ {b['oscillation_bar']:g} bar RMS "
         f"(≈ 1 % of the supply pressure; the friction-reversal transients every law has spread over the band "
         f"and stay below it) and that of the valve command ≤ {b['oscillation_V']:g} V RMS (5 % of full "
         f"command); a valve is saturated ≤ {100 * b['saturation']:g} % of the analysis window (beyond, the "

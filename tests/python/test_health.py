@@ -83,6 +83,31 @@ def test_a_ripple_below_the_floor_is_the_drive_not_an_oscillation():
     assert r["osc_floor_hz"] == 50.0 and r["osc_bar"] < 0.1
 
 
+def test_a_drive_harmonic_on_a_resonance_is_the_forced_response_not_an_oscillation():
+    # A 3 Hz roll rings the ≈ 21 Hz oil-column mode at its 7th harmonic: a narrow line,
+    # locked to the drive; it is reported as the forced ripple, and the run stays healthy.
+    p_a, p_b = clean_pressures(3.0)
+    p_a = p_a + 1.5e5 * np.sin(2 * math.pi * 21.0 * T + 0.3)[:, None]
+    r = H.figures(h=DT, drive=3.0, p_a=p_a, p_b=p_b)
+    assert r["osc_bar"] < 0.05, r
+    assert r["osc_harmonic_hz"] == pytest.approx(21.0, abs=0.6)
+    assert r["osc_harmonic_bar"] == pytest.approx(1.5 / math.sqrt(2), rel=0.05)
+    assert r["osc_broad_bar"] > 1.0  # still in the broad figure
+
+
+@pytest.mark.parametrize("drive, line", [(1.0, 43.0), (1.0, 43.5), (2.5, 43.0), (3.0, 22.5)])
+def test_a_limit_cycle_off_the_low_harmonics_is_still_caught(drive, line):
+    # TFL's old limit cycle: 43 Hz on a 1 Hz pitch (the 43rd harmonic: above the orders
+    # fitted out), 43.5 Hz on a 1 Hz sway, 43 Hz on a 2.5 Hz surge; and a line between
+    # two low harmonics (22.5 Hz on a 3 Hz drive).
+    p_a, p_b = clean_pressures(drive)
+    p_a = p_a + 2e5 * np.sin(2 * math.pi * line * T)[:, None]
+    r = H.figures(h=DT, drive=drive, p_a=p_a, p_b=p_b)
+    assert r["osc_hz"] == pytest.approx(line, abs=0.6)
+    assert r["osc_bar"] == pytest.approx(2.0 / math.sqrt(2), rel=0.1)
+    assert H.failures(r)[0].startswith(f"oscillation 1.4 bar RMS at {line:.0f} Hz"), H.failures(r)
+
+
 def test_a_buzzing_valve_command_is_caught():
     u = np.column_stack([2.0 * np.cos(2 * math.pi * F_DRIVE * T) + (1.0 if k == 0 else 0.0) * np.sin(2 * math.pi * 43 * T)
                          for k in range(6)])
