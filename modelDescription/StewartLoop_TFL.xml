@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="StewartLoop_TFL" guid="{be70ef72-40d3-5a1f-a0e5-12564afa27a9}" description="The closed loop Trajectory -&gt; TFL (traditional feedback linearization) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="StewartLoop_TFL" guid="{7e0c4bf4-9847-56c8-929d-bacf28dd3fd1}" description="The closed loop Trajectory -&gt; TFL (traditional feedback linearization) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="StewartLoop_TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -394,7 +394,7 @@
       <Real unit="m3/(s.V)" min="0" start="0.00022842438719948284"/>
     </ScalarVariable>
     <ScalarVariable name="tfl.rate_filter_corner" valueReference="101" description="Corner of the first-order low-pass on the differences of measured lengths and pressures" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="Hz" min="0" start="100"/>
+      <Real unit="Hz" min="0" start="200"/>
     </ScalarVariable>
     <ScalarVariable name="tfl.F_c" valueReference="102" description="Nominal Coulomb friction" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" displayUnit="kN" min="0" max="100000" start="150"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{8cddc2fb-7c0b-5832-a233-8650f8c43544}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{74bd8349-ad93-56a8-bd01-40e41449a1a7}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -313,7 +313,7 @@
       <Real unit="m3/(s.V)" min="0" start="0.00022842438719948284"/>
     </ScalarVariable>
     <ScalarVariable name="rate_filter_corner" valueReference="75" description="Corner of the first-order low-pass on the differences of measured lengths and pressures" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="Hz" min="0" start="100"/>
+      <Real unit="Hz" min="0" start="200"/>
     </ScalarVariable>
     <ScalarVariable name="force_ref[1]" valueReference="76" description="Desired actuator force F_Ld of leg 1" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" displayUnit="kN"/>

@@ -31,6 +31,19 @@
 //! bar on a 3 Hz pitch sweep), the pressure loop against the valve. `K_f` = 200, `K_d` = 180
 //! keeps both under 0.7 bar on the six tests and costs little tracking: the worst
 //! first-harmonic error `|1 − G e^{−jφ}|` goes from 0.048 to 0.066 (heave; AFLC 0.118).
+//!
+//! Why the length-rate filter's corner is 200 Hz here, not the 100 Hz of AFLC and PDFC: at
+//! 100 Hz, slow motion (a 0.5 Hz pitch sweep, leg rates around the Stribeck velocity
+//! `v_s`) held bursts of a 96 Hz line, 1.3 bar RMS in the chambers and 0.42 V on the
+//! valves, the pressure loop against the valve through the friction compensation's steep
+//! slope near zero speed (`F_s / v_eps`) and the filter's lag; and roll at 5 Hz, whose
+//! gain peaks at +2.8 dB, saturated a valve 14 % of the window. Measured (the fmpy sweep
+//! point, worst leg): the 96 Hz line is 1.3 bar at 100 Hz, 0.54 at 150, 0.09 at 200, 0.05
+//! at 300; it also goes with the compensation off (0.37) or a 10× smoother sign (0.12), it
+//! does not with `K_d` or `K_p` (1.2–1.3), and grows with `K_f` (250 /s: 1.4). At 200 Hz
+//! roll at 5 Hz peaks +2.4 dB without saturating. The price is twice the noise gain of
+//! the rate; tracking does not suffer: on the six tests the lag moves by ≤ 0.2° and the
+//! gain by ≤ 0.11 dB (heave's overshoot falls, +0.53 → +0.42 dB).
 
 use nalgebra::Vector6;
 use serde::{Deserialize, Serialize};
@@ -60,10 +73,11 @@ pub struct TflParams {
 }
 
 /// Defaults from the closed-loop scan (see the TFL FMU's documentation and the module's
-/// doc): ω_n = 120 rad/s, ζ = 0.75, pressure loop 200 /s.
+/// doc): ω_n = 120 rad/s, ζ = 0.75, pressure loop 200 /s, length-rate filter at 200 Hz.
 pub const DEFAULT_K_P: f64 = 14400.0;
 pub const DEFAULT_K_D: f64 = 180.0;
 pub const DEFAULT_K_F: f64 = 200.0;
+pub const DEFAULT_FILTER_CORNER: f64 = 200.0;
 
 impl TflParams {
     pub fn new(mechanics: Mechanics, nominal: NominalHydraulics, friction: Friction) -> Self {
@@ -75,7 +89,7 @@ impl TflParams {
             k_p: DEFAULT_K_P,
             k_d: DEFAULT_K_D,
             k_f: DEFAULT_K_F,
-            length_filter: RateFilter { corner: super::aflc::DEFAULT_FILTER_CORNER },
+            length_filter: RateFilter { corner: DEFAULT_FILTER_CORNER },
             fk_tolerance: 1e-10,
             fk_max_iterations: 12,
         }

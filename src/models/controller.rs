@@ -75,8 +75,9 @@ pub fn home_inputs() -> Measurement {
 }
 
 impl CommonIo {
-    /// Declares the interface: inputs, then `u`, `length_ref`, `e`, then the common parameters.
-    pub fn declare(d: &mut Declarations) -> Self {
+    /// Declares the interface: inputs, then `u`, `length_ref`, `e`, then the common parameters
+    /// (`rate_filter_corner`: the law's default corner, Hz).
+    pub fn declare(d: &mut Declarations, rate_filter_corner: f64) -> Self {
         let home = home_inputs();
         // Input ranges: bounds no parameter set makes physical, so a master gets a
         // refusal with a reason for a wrong value (a unit slip, garbage) instead of a
@@ -148,7 +149,7 @@ impl CommonIo {
         );
         let rate_filter_corner = d.real(
             "rate_filter_corner",
-            Spec::tunable(crate::control::aflc::DEFAULT_FILTER_CORNER)
+            Spec::tunable(rate_filter_corner)
                 .unit(HZ)
                 .min(0.0)
                 .describe("Corner of the first-order low-pass on the differences of measured lengths and pressures"),
@@ -239,6 +240,8 @@ pub trait ControllerModel: ControlLaw + Clone + Send + Sized + 'static {
     /// The law's own parameters and diagnostic outputs.
     type Io: Send + Sync + 'static;
     const INFO: ModelInfo;
+    /// The default corner of the rate filter on the measured lengths and pressures (Hz).
+    const RATE_FILTER_CORNER: f64 = crate::control::aflc::DEFAULT_FILTER_CORNER;
 
     /// Declared after the common interface.
     fn declare(d: &mut Declarations, common: &CommonIo) -> Self::Io;
@@ -328,7 +331,7 @@ impl<L: ControllerModel> Model for Controller<L> {
     const INFO: ModelInfo = L::INFO;
 
     fn declare(d: &mut Declarations) -> Self::Io {
-        let common = CommonIo::declare(d);
+        let common = CommonIo::declare(d, L::RATE_FILTER_CORNER);
         let law = L::declare(d, &common);
         ControllerIo { common, law }
     }
@@ -408,7 +411,7 @@ A Gauss&ndash;Seidel master (set inputs &rarr; get u &rarr; step) sees no extra 
 <h3>Rates from measurements</h3>
 <p>l&#775; and p&#775;<sub>L</sub> are the backward differences of the measured lengths and load pressures
 p<sub>L</sub> = p<sub>A</sub> &minus; n p<sub>B</sub> (n = A2/A1) through a first-order low-pass with corner
-<code>rate_filter_corner</code> (default 100 Hz), discretized exactly for a difference held over the sample:
+<code>rate_filter_corner</code> (default 100 Hz; TFL 200 Hz), discretized exactly for a difference held over the sample:
 y<sub>k</sub> = a y<sub>k&minus;1</sub> + (1&minus;a)(x<sub>k</sub> &minus; x<sub>k&minus;1</sub>)/&Delta;t, a = exp(&minus;2&pi; f<sub>c</sub> &Delta;t).
 It limits the noise gain of the bare difference and the hydraulic resonance in p&#775;<sub>L</sub>, at a cost
 of &asymp;1.7&deg; + half a sample at 3 Hz. Before the first sample the controller assumes rest (rates 0).

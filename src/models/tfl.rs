@@ -24,6 +24,7 @@ pub struct TflIo {
 impl ControllerModel for TflLaw {
     type Io = TflIo;
 
+    const RATE_FILTER_CORNER: f64 = tfl::DEFAULT_FILTER_CORNER;
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "TFL",
         description: "Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled",
@@ -45,7 +46,9 @@ k_q scales it. If forward kinematics fails the step is discarded.</p>
 closed-loop scan and probe): K_f = 200 /s, K_p = 14400 /s&sup2;, K_d = 180 /s (&omega;_n = 120 rad/s, &zeta; = 0.75). K_f = 250 /s with
 K_d = 240 /s (&zeta; = 1) held a 43&ndash;44 Hz limit cycle of 15&ndash;18 bar RMS in the chambers on surge, sway and pitch: the velocity
 loop M K_d e&#775; closed through the pressure loop, whose crossover (&asymp;K_f) sits under the valve (80 Hz) and the 1 ms hold;
-K_f &ge; 225 /s with a lower K_d moves it to a 97 Hz line of the pressure loop against the valve. A slow outer loop (&omega;_n = 30) lags up
+K_f &ge; 225 /s with a lower K_d moves it to a 97 Hz line of the pressure loop against the valve. The rate filter's corner is 200 Hz (AFLC, PDFC: 100 Hz):
+at 100 Hz a slow 0.5 Hz pitch held bursts of a 96 Hz line (1.3 bar RMS), the pressure loop against the valve through the friction
+compensation's steep slope near zero speed and the filter's lag, and a 5 Hz roll saturated its valves 14 % of the time. A slow outer loop (&omega;_n = 30) lags up
 to 31&deg; on heave and pitch: the pressure loop does not realize F_Ld exactly, and only a stiff outer loop corrects the force error.</p>
 "#,
             crate::controller_timing_html!()
