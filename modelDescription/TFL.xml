@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{59e38f52-1631-54fb-ad49-926575afd522}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TFL" guid="{2c429f6b-1ed0-56ce-abcf-3c89cf8f3135}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -324,7 +324,7 @@
       <Real unit="m3/(s.V)" min="0" start="0.00022842438719948284"/>
     </ScalarVariable>
     <ScalarVariable name="rate_filter_corner" valueReference="75" description="Corner of the first-order low-pass on the differences of measured lengths and pressures" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="Hz" min="0" start="100"/>
+      <Real unit="Hz" min="0" start="200"/>
     </ScalarVariable>
     <ScalarVariable name="force_ref[1]" valueReference="76" description="Desired actuator force F_Ld of leg 1" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" displayUnit="kN"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TFL" instantiationToken="{c2301069-11b5-5828-8b5a-5589888fd08a}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TFL" instantiationToken="{a5363366-d473-55f6-9065-5fd965e3c190}" description="Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TFL" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -149,7 +149,7 @@
     <Float64 name="C_ip" valueReference="72" description="Controller's nominal value: Internal (cross-piston) leakage coefficient" causality="parameter" variability="fixed" initial="exact" start="2e-13" unit="m3/(s.Pa)" min="0" max="1e-6"/>
     <Float64 name="C_ep" valueReference="73" description="Controller's nominal value: External leakage coefficient per chamber" causality="parameter" variability="fixed" initial="exact" start="0" unit="m3/(s.Pa)" min="0" max="1e-6"/>
     <Float64 name="k_q" valueReference="74" description="Nominal valve flow gain of eqs (21)-(23); default: the nominal valve's extending gain at p_L = 0, k_0 C_d w sqrt(2 p_s/(rho (1+n^3))); change it with C_d, w, k_0, p_s, or on purpose to mis-tune" causality="parameter" variability="tunable" initial="exact" start="0.00022842438719948284" unit="m3/(s.V)" min="0"/>
-    <Float64 name="rate_filter_corner" valueReference="75" description="Corner of the first-order low-pass on the differences of measured lengths and pressures" causality="parameter" variability="tunable" initial="exact" start="100" unit="Hz" min="0"/>
+    <Float64 name="rate_filter_corner" valueReference="75" description="Corner of the first-order low-pass on the differences of measured lengths and pressures" causality="parameter" variability="tunable" initial="exact" start="200" unit="Hz" min="0"/>
     <Float64 name="force_ref" valueReference="76" description="Desired actuator force F_Ld of leg 1" causality="output" variability="discrete" initial="calculated" unit="N" displayUnit="kN">
       <Dimension start="6"/>
     </Float64>
