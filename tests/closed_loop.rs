@@ -289,50 +289,60 @@ fn all_three_stay_stable_and_aflc_fades_less_than_the_papers_maximum() {
     }
 }
 
-/// One number of the README's results table: the value before any "(paper …)".
-fn readme_number(cell: &str) -> (f64, usize) {
-    let text = cell.split('(').next().unwrap().trim().replace('−', "-");
-    let decimals = text.split('.').nth(1).map_or(0, str::len);
-    (text.parse().unwrap_or_else(|_| panic!("README cell {cell:?} is not a number")), decimals)
+/// The checked-in reference results, `tests/reference/results.json`.
+const RESULTS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference/results.json");
+/// The reference keeps three decimals of each figure (degrees, dB).
+const RESULTS_DECIMALS: i32 = 3;
+
+fn rounded(x: f64) -> f64 {
+    let scale = 10f64.powi(RESULTS_DECIMALS);
+    (x * scale).round() / scale
 }
 
-/// The README's results table (maxima over the six single-DOF tests of lag and fading, per
-/// controller) is the experiment this file runs: the main job's fmpy master runs the same
-/// FMUs in the same Gauss–Seidel order on the same protocol, so the figures agree to the
-/// README's rounding plus the masters' difference (its DFT window is whole periods after
-/// 1 s of its run; here [1 s, 3 s)). A change of the physics or a law that moves a figure
-/// fails here until the README (from `out/report.md`) is updated.
+/// The reference results are this experiment: lag and gain of the driven DOF per test and
+/// registered controller (at its defaults; AFLC in the paper's pressure form), to the
+/// file's three decimals, so a single changed digit fails. The README's and
+/// docs/RESULTS.md's results tables are rendered from that file (`python3
+/// scripts/results.py`; `--check` fails when they are stale), not parsed here. The main
+/// job's fmpy master runs the same FMUs in the same order and agrees with these figures to
+/// about 0.02° and 0.002 dB (its DFT window is whole periods after 1 s of its run). After
+/// a change that moves a figure: `STEWART_WRITE_RESULTS=1 cargo test --release --test
+/// closed_loop reference`, then `python3 scripts/results.py`.
 #[test]
-fn the_readme_results_table_is_this_experiment() {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
-    let section = readme.split("## Results").nth(1).expect("README has a Results section");
+fn the_reference_results_are_this_experiment() {
+    let text = std::fs::read_to_string(RESULTS).unwrap_or_else(|e| panic!("{RESULTS}: {e}"));
+    let mut reference: serde_json::Value = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{RESULTS}: {e}"));
     let t = table();
-    // A row per registered controller, at its defaults (AFLC: the paper's pressure form).
+    let figures = |name: &str, f: &dyn Fn(&Response) -> f64| -> Vec<f64> { t.iter().map(|row| rounded(f(&row[col(name)].0))).collect() };
+    if std::env::var_os("STEWART_WRITE_RESULTS").is_some() {
+        let experiment = &mut reference["experiment"];
+        experiment["tests"] = serde_json::json!(CASES.iter().map(|c| c.0).collect::<Vec<_>>());
+        for name in CONTROLLERS.iter().map(|c| c.name) {
+            experiment["lag_deg"][name] = serde_json::json!(figures(name, &|r| r.lag_deg));
+            experiment["gain_db"][name] = serde_json::json!(figures(name, &|r| r.gain_db));
+        }
+        std::fs::write(RESULTS, serde_json::to_string_pretty(&reference).unwrap() + "\n").unwrap();
+        println!("wrote {RESULTS}: now run python3 scripts/results.py");
+    }
+    let experiment = &reference["experiment"];
+    let tests: Vec<&str> = experiment["tests"].as_array().expect("experiment.tests").iter().map(|v| v.as_str().unwrap()).collect();
+    assert_eq!(tests, CASES.iter().map(|c| c.0).collect::<Vec<_>>(), "{RESULTS}: the tests are not this file's");
+    let half_unit = 0.5 * 10f64.powi(-RESULTS_DECIMALS) + 1e-12;
     for name in CONTROLLERS.iter().map(|c| c.name) {
-        let line = section
-            .lines()
-            .find(|l| l.starts_with(&format!("| {name} |")))
-            .unwrap_or_else(|| panic!("README results table has no {name} row"));
-        let cells: Vec<&str> = line.split('|').map(str::trim).filter(|c| !c.is_empty()).collect();
-        let responses: Vec<Response> = t.iter().map(|row| row[col(name)].0).collect();
-        let max = |dofs: std::ops::Range<usize>, f: &dyn Fn(&Response) -> f64| dofs.map(|j| f(&responses[j])).fold(f64::MIN, f64::max);
-        let computed = [
-            max(0..3, &|r| r.lag_deg),
-            max(3..6, &|r| r.lag_deg),
-            max(0..3, &|r| -r.gain_db),
-            max(3..6, &|r| -r.gain_db),
-        ];
-        for (k, (what, tol_master)) in
-            [("lag linear", 0.02), ("lag angular", 0.02), ("fading linear", 0.002), ("fading angular", 0.002)].iter().enumerate()
-        {
-            let (shown, decimals) = readme_number(cells[1 + k]);
-            let rounding = 0.5 * 10f64.powi(-(decimals as i32));
-            println!("README {name} {what}: {shown} vs {:.3} computed here", computed[k]);
-            assert!(
-                (shown - computed[k]).abs() <= rounding + tol_master,
-                "README {name} {what} says {shown}, this experiment gives {:.3}: regenerate the table from out/report.md",
-                computed[k]
-            );
+        for (what, f) in [("lag_deg", &(|r: &Response| r.lag_deg) as &dyn Fn(&Response) -> f64), ("gain_db", &|r: &Response| r.gain_db)] {
+            let shown = experiment[what][name].as_array().unwrap_or_else(|| panic!("{RESULTS}: no experiment.{what}.{name}"));
+            assert_eq!(shown.len(), CASES.len(), "{RESULTS}: experiment.{what}.{name} needs one figure per test");
+            for (c, row) in t.iter().enumerate() {
+                let computed = f(&row[col(name)].0);
+                let shown = shown[c].as_f64().unwrap();
+                println!("{name} {} {what}: reference {shown}, computed {computed:.4}", CASES[c].0);
+                assert!(
+                    (shown - computed).abs() <= half_unit,
+                    "{name} {} {what}: the reference says {shown}, this experiment gives {computed:.4}: \
+                     STEWART_WRITE_RESULTS=1 cargo test --release --test closed_loop reference, then python3 scripts/results.py",
+                    CASES[c].0
+                );
+            }
         }
     }
 }
