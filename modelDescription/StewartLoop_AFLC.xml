@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="StewartLoop_AFLC" guid="{974aff5c-37e6-5833-a178-38e4aa0154df}" description="The closed loop Trajectory -&gt; AFLC (approximate feedback linearization) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="StewartLoop_AFLC" guid="{35b69172-a0bd-5335-aa87-ba98f5f94302}" description="The closed loop Trajectory -&gt; AFLC (approximate feedback linearization) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="StewartLoop_AFLC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -609,13 +609,13 @@
     <ScalarVariable name="stewartplatform.noise_seed" valueReference="172" description="Seed of the sensor noise: same seed, same noise" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="stewartplatform.tolerance" valueReference="173" description="Integrator local error tolerance, relative to 1 m, 1 m/s, xv_max, p_s (1e-6 meets 1 µm / 0.1 % on the roll test with ≈ 30× margin)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stewartplatform.tolerance" valueReference="173" description="Integrator local error tolerance, relative to 1 m, 1 m/s, xv_max, p_s (1e-6 meets 1 µm / 0.1 % on the roll test with margins ≈ 17× / 16×)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1e-12" max="0.01" start="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="stewartplatform.macro_step" valueReference="174" description="Longest interval over which the 13-body mass matrix, Coriolis and gravity terms are held (hydraulic mode)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="1e-5" max="0.01" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="stewartplatform.max_rhs_per_ms" valueReference="175" description="Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stewartplatform.max_rhs_per_ms" valueReference="175" description="Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (the project's scenarios need 4-20, the valves slammed into the end stops 5.7); past it the step is discarded with a message naming what limited it" causality="parameter" variability="fixed" initial="exact">
       <Integer min="100" max="2147483647" start="10000"/>
     </ScalarVariable>
     <ScalarVariable name="stewartplatform.integrator" valueReference="176" description="0: adaptive (error-controlled, fastest on average, cost varies with the motion); 1: fixed, the real-time mode (ROS34PW2 at fixed steps h_fixed, no rejection: 4 right-hand sides per step whatever the motion; tolerance and max_rhs_per_ms then do not apply; accuracy in docs/PERFORMANCE.md)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="StewartLoop_PDFC" guid="{921f67c1-1fb4-55c4-ad4a-07eb84d9c6ad}" description="The closed loop Trajectory -&gt; PDFC (PD with friction compensation) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="StewartLoop_PDFC" guid="{ac7c96a2-e9bd-5950-8d7c-361cf6a559b2}" description="The closed loop Trajectory -&gt; PDFC (PD with friction compensation) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="StewartLoop_PDFC" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -600,13 +600,13 @@
     <ScalarVariable name="stewartplatform.noise_seed" valueReference="170" description="Seed of the sensor noise: same seed, same noise" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="stewartplatform.tolerance" valueReference="171" description="Integrator local error tolerance, relative to 1 m, 1 m/s, xv_max, p_s (1e-6 meets 1 µm / 0.1 % on the roll test with ≈ 30× margin)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stewartplatform.tolerance" valueReference="171" description="Integrator local error tolerance, relative to 1 m, 1 m/s, xv_max, p_s (1e-6 meets 1 µm / 0.1 % on the roll test with margins ≈ 17× / 16×)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1e-12" max="0.01" start="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="stewartplatform.macro_step" valueReference="172" description="Longest interval over which the 13-body mass matrix, Coriolis and gravity terms are held (hydraulic mode)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="1e-5" max="0.01" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="stewartplatform.max_rhs_per_ms" valueReference="173" description="Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stewartplatform.max_rhs_per_ms" valueReference="173" description="Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (the project's scenarios need 4-20, the valves slammed into the end stops 5.7); past it the step is discarded with a message naming what limited it" causality="parameter" variability="fixed" initial="exact">
       <Integer min="100" max="2147483647" start="10000"/>
     </ScalarVariable>
     <ScalarVariable name="stewartplatform.integrator" valueReference="174" description="0: adaptive (error-controlled, fastest on average, cost varies with the motion); 1: fixed, the real-time mode (ROS34PW2 at fixed steps h_fixed, no rejection: 4 right-hand sides per step whatever the motion; tolerance and max_rhs_per_ms then do not apply; accuracy in docs/PERFORMANCE.md)" causality="parameter" variability="fixed" initial="exact">

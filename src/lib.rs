@@ -1,5 +1,6 @@
-//! Hydraulic 6-DOF Stewart platform and its controllers, exported as FMI 2.0
-//! Co-Simulation FMUs.
+//! Hydraulic 6-DOF Stewart platform and its controllers, exported as FMI 2.0 and FMI 3.0
+//! FMUs: Co-Simulation for all, Model Exchange too for the plant, from one library per
+//! FMU that exports both versions' functions.
 //!
 //! - [`fmi`]: the version-neutral FMI engine every FMU shares: the variable table, the
 //!   `Model` trait, units, logging, the FMU-state format, the instance and its phases,

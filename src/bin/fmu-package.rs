@@ -14,7 +14,9 @@
 //!   (default `target/fmu3`), with the same library in `binaries/<arch>-<os>/` (one
 //!   library exports both APIs); `--binaries DIR` with an FMI 3.0 folder name
 //!   (`.../aarch64-linux/<id>.so`) adds to the FMI 3.0 FMUs;
-//! - `--check` writes nothing and fails if a checked-in description is stale.
+//! - the variable lists of `docs/INTERFACE.md`, between its `<!-- begin generated:NAME -->`
+//!   and `<!-- end generated:NAME -->` markers, from the same variable tables;
+//! - `--check` writes nothing and fails if a checked-in description or list is stale.
 
 use std::fs;
 use std::io::Write;
@@ -90,6 +92,48 @@ fn package(
     Ok(path)
 }
 
+/// The generated blocks of docs/INTERFACE.md: (marker name, Markdown), from the FMI 2.0
+/// descriptions' variable tables.
+fn interface_blocks(fmus: &[stewart::models::FmuDescription]) -> Result<Vec<(String, String)>, String> {
+    use stewart::fmi::interface_doc::variable_table;
+    use stewart::fmi::variables::Causality;
+    let by_id = |id: &str| fmus.iter().find(|f| f.model_identifier == id).ok_or(format!("no FMU {id}"));
+    let mut blocks = Vec::new();
+    let plant = by_id("StewartPlatform")?;
+    blocks.push(("StewartPlatform".into(), variable_table(&plant.variables, |v| v.causality != Causality::Local)));
+    blocks.push(("StewartPlatform-states".into(), variable_table(&plant.variables, |v| v.causality == Causality::Local)));
+    let loops: Vec<_> = fmus.iter().filter(|f| f.model_identifier.starts_with("StewartLoop_")).collect();
+    for fmu in fmus.iter().filter(|f| !f.model_identifier.starts_with("StewartLoop_") && f.model_identifier != "StewartPlatform") {
+        blocks.push((fmu.model_identifier.to_string(), variable_table(&fmu.variables, |_| true)));
+    }
+    // The loops' own variables (every one without a `<model>.` prefix) are alike; their
+    // parameters `<model>.<name>` are the three models' above.
+    let own = |f: &stewart::models::FmuDescription| variable_table(&f.variables, |v| !v.name.contains('.'));
+    let first = loops.first().ok_or("no StewartLoop_* FMU")?;
+    if let Some(other) = loops.iter().find(|f| own(f) != own(first)) {
+        return Err(format!("{} and {} differ in their own variables: give each its block", first.model_identifier, other.model_identifier));
+    }
+    let mut text = own(first);
+    for f in &loops {
+        let prefixed = f.variables.iter().filter(|v| v.name.contains('.')).count();
+        text += &format!("\n`{}`: {prefixed} more parameters, `<model>.<name>` of its three models.\n", f.model_identifier);
+    }
+    blocks.push(("StewartLoop".into(), text));
+    Ok(blocks)
+}
+
+/// `page` with each block's text between its markers; an error names a missing marker.
+fn with_blocks(page: &str, blocks: &[(String, String)]) -> Result<String, String> {
+    let mut out = page.to_string();
+    for (name, text) in blocks {
+        let (begin, end) = (format!("<!-- begin generated:{name} -->\n"), format!("<!-- end generated:{name} -->"));
+        let a = out.find(&begin).ok_or(format!("docs/INTERFACE.md: no {begin:?} marker"))? + begin.len();
+        let b = a + out[a..].find(&end).ok_or(format!("docs/INTERFACE.md: no {end:?} marker"))?;
+        out.replace_range(a..b, text);
+    }
+    Ok(out)
+}
+
 fn main() -> ExitCode {
     let mut lib_dir = PathBuf::from("target/release");
     let mut out_dir = PathBuf::from("target/fmu");
@@ -155,6 +199,28 @@ fn main() -> ExitCode {
             }
         }
     }
+    }
+    let interface_path = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/INTERFACE.md");
+    let interface = fs::read_to_string(&interface_path)
+        .map_err(|e| format!("{}: {e}", interface_path.display()))
+        .and_then(|page| Ok((with_blocks(&page, &interface_blocks(&stewart::models::all())?)?, page)));
+    match interface {
+        Err(e) => {
+            eprintln!("fmu-package: {e}");
+            failed = true;
+        }
+        Ok((new, old)) if new != old => {
+            if check {
+                eprintln!("stale: {} (run fmu-package to regenerate its variable lists)", interface_path.display());
+                failed = true;
+            } else if let Err(e) = fs::write(&interface_path, new) {
+                eprintln!("fmu-package: {}: {e}", interface_path.display());
+                failed = true;
+            } else {
+                println!("{} (variable lists)", interface_path.display());
+            }
+        }
+        Ok(_) => {}
     }
     if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
 }

@@ -37,6 +37,7 @@ pub mod logging;
 pub mod units;
 pub mod variables;
 pub mod xml;
+pub mod interface_doc;
 
 use serde::{de::DeserializeOwned, Serialize};
 

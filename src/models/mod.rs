@@ -29,6 +29,8 @@ pub struct FmuDescription {
     pub guid: String,
     pub model_description_xml: String,
     pub documentation_html: String,
+    /// Its variable table (docs/INTERFACE.md's lists are generated from it).
+    pub variables: Vec<Variable>,
 }
 
 pub fn describe<M: Model>() -> FmuDescription {
@@ -39,6 +41,7 @@ pub fn describe<M: Model>() -> FmuDescription {
         documentation_html: crate::fmi2::description::documentation_html::<M>(&definition.variables, &guid),
         guid,
         model_description_xml,
+        variables: definition.variables,
     }
 }
 
@@ -52,6 +55,7 @@ pub fn describe_fmi3<M: Model>() -> FmuDescription {
         documentation_html: crate::fmi3::description::documentation_html::<M>(&definition.variables, &token),
         guid: token,
         model_description_xml,
+        variables: definition.variables,
     }
 }
 

@@ -450,7 +450,7 @@ noise if its standard deviation is set).</p>"#,
             ),
             tolerance: d.real(
                 "tolerance",
-                p(integrator::DEFAULT_TOLERANCE, ONE, 1e-12, 1e-2, "Integrator local error tolerance, relative to 1 m, 1 m/s, xv_max, p_s (1e-6 meets 1 µm / 0.1 % on the roll test with ≈ 30× margin)"),
+                p(integrator::DEFAULT_TOLERANCE, ONE, 1e-12, 1e-2, "Integrator local error tolerance, relative to 1 m, 1 m/s, xv_max, p_s (1e-6 meets 1 µm / 0.1 % on the roll test with margins ≈ 17× / 16×)"),
             ),
             macro_step: d.real(
                 "macro_step",
@@ -458,7 +458,7 @@ noise if its standard deviation is set).</p>"#,
             ),
             max_rhs_per_ms: d.integer(
                 "max_rhs_per_ms",
-                Spec::parameter(integrator::DEFAULT_MAX_RHS_PER_MS as f64).range(100.0, i32::MAX as f64).describe("Work budget of {fmi}DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it"),
+                Spec::parameter(integrator::DEFAULT_MAX_RHS_PER_MS as f64).range(100.0, i32::MAX as f64).describe("Work budget of {fmi}DoStep: right-hand-side evaluations per ms of communication step (the project's scenarios need 4-20, the valves slammed into the end stops 5.7); past it the step is discarded with a message naming what limited it"),
             ),
             integrator: d.integer(
                 "integrator",
@@ -701,7 +701,7 @@ mod tests {
     }
 
     /// `ATOMIC_DO_STEP`, which lets the instance skip its trial copies: a step the
-    /// integrator gives up on (issue 8's stiff plant, a small work budget, valves wide
+    /// integrator gives up on (a needlessly stiff plant, a small work budget, valves wide
     /// open into the end stops) leaves the model and every variable as they were, and
     /// from there the model steps on exactly as its copy taken before the failed step.
     #[test]
