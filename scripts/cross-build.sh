@@ -46,8 +46,9 @@ for crate in "${crates[@]}"; do package_args+=(-p "$crate"); done
 echo "cross-build: ${crates[*]} for $triple (binaries/$platform)"
 # Debian's toolchain by path, for this one command. RUSTC_BOOTSTRAP lets its stable
 # compiler take -Zbuild-std, which compiles std for the target from rust-web-src.
+# No debug line tables: the staged libraries are stripped of them anyway.
 env RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTC_BOOTSTRAP=1 \
-    CARGO_TARGET_DIR="$target_dir" \
+    CARGO_TARGET_DIR="$target_dir" CARGO_PROFILE_RELEASE_DEBUG=false \
     "CARGO_TARGET_${triple_env}_LINKER=${CROSS_CC_PREFIX}-gcc" \
     "CARGO_TARGET_${triple_env}_AR=${CROSS_CC_PREFIX}-ar" \
     "BINDGEN_EXTRA_CLANG_ARGS_${triple//-/_}=$CROSS_BINDGEN_ARGS" \
