@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="StewartLoop_TFL" guid="{7e0c4bf4-9847-56c8-929d-bacf28dd3fd1}" description="The closed loop Trajectory -&gt; TFL (traditional feedback linearization) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="StewartLoop_TFL" guid="{e8068e52-271b-51e4-9dfe-17b2347714db}" description="The closed loop Trajectory -&gt; TFL (traditional feedback linearization) -&gt; StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 2.0 CS layer)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="StewartLoop_TFL" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -642,13 +642,13 @@
     <ScalarVariable name="stewartplatform.noise_seed" valueReference="183" description="Seed of the sensor noise: same seed, same noise" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="stewartplatform.tolerance" valueReference="184" description="Integrator local error tolerance, relative to 1 m, 1 m/s, xv_max, p_s (1e-6 meets 1 µm / 0.1 % on the roll test with ≈ 30× margin)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stewartplatform.tolerance" valueReference="184" description="Integrator local error tolerance, relative to 1 m, 1 m/s, xv_max, p_s (1e-6 meets 1 µm / 0.1 % on the roll test with margins ≈ 17× / 16×)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1e-12" max="0.01" start="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="stewartplatform.macro_step" valueReference="185" description="Longest interval over which the 13-body mass matrix, Coriolis and gravity terms are held (hydraulic mode)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" displayUnit="ms" min="1e-5" max="0.01" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="stewartplatform.max_rhs_per_ms" valueReference="186" description="Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (normal operation needs 8-40); past it the step is discarded with a message naming what limited it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stewartplatform.max_rhs_per_ms" valueReference="186" description="Work budget of fmi2DoStep: right-hand-side evaluations per ms of communication step (the project's scenarios need 4-20, the valves slammed into the end stops 5.7); past it the step is discarded with a message naming what limited it" causality="parameter" variability="fixed" initial="exact">
       <Integer min="100" max="2147483647" start="10000"/>
     </ScalarVariable>
     <ScalarVariable name="stewartplatform.integrator" valueReference="187" description="0: adaptive (error-controlled, fastest on average, cost varies with the motion); 1: fixed, the real-time mode (ROS34PW2 at fixed steps h_fixed, no rejection: 4 right-hand sides per step whatever the motion; tolerance and max_rhs_per_ms then do not apply; accuracy in docs/PERFORMANCE.md)" causality="parameter" variability="fixed" initial="exact">
