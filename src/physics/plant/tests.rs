@@ -506,7 +506,7 @@ fn drive_run(plant: &Plant, settings: &Settings, drive: Drive, duration: f64) ->
     run
 }
 
-/// The bounds of the roll test in the other scenarios of the cost benchmark (issue 14),
+/// The bounds of the roll test in the other scenarios of the cost benchmark (benches/scenarios.rs),
 /// with the work each costs. One exception, stated: slammed in, the pistons hit their
 /// retracted stops at ≈ 0.5 m/s and a cap-side pressure falls from 31 to 4 bar within
 /// 1 ms; 0.4 µs of timing there is a 0.3 % pressure difference at that sample (the
@@ -574,7 +574,7 @@ fn the_stiff_pair_takes_over_where_stability_bounds_the_step() {
     assert_eq!(roll.final_state, roll_explicit.final_state, "the roll test's stiffness is not the implicit part's");
 }
 
-/// The plant of issue 8 (a 3.8 mm stroke, a 0.16 cm³ dead volume B) slammed into its
+/// A short-stroke plant (a 3.8 mm stroke, a 0.16 cm³ dead volume B) slammed into its
 /// end stops: with explicit sub-steps alone it needs ≈ 0.04 µs ones and exhausts the work
 /// budget within a few ms; with the pressures and the pressed legs' damping implicit
 /// (ROS34PW2) it runs, inside the budget.
@@ -598,7 +598,7 @@ fn the_implicit_method_integrates_the_issue_8_plant_inside_the_work_budget() {
         Ok((y, costliest, stepper.stats))
     };
     let (y, costliest, stats) = run(Settings::default()).expect("the implicit method integrates it");
-    println!("issue-8 plant, 100 ms: {:.1} RHS per ms, costliest ms {costliest}; {stats:?}", stats.rhs as f64 / 100.0);
+    println!("short-stroke plant, 100 ms: {:.1} RHS per ms, costliest ms {costliest}; {stats:?}", stats.rhs as f64 / 100.0);
     assert!(costliest < DEFAULT_MAX_RHS_PER_MS, "{costliest}");
     let pistons = plant.observe(&y, &Inputs::hydraulic([10.0; 6])).unwrap().pistons;
     assert!(pistons.iter().all(|&x| x > stroke), "not in the extended end stops: {pistons:?}");
@@ -607,7 +607,7 @@ fn the_implicit_method_integrates_the_issue_8_plant_inside_the_work_budget() {
             println!("explicit only: {e} (ms {k})");
             assert!(matches!(e, PlantError::WorkBudget { .. }), "{e}");
         }
-        Ok(_) => panic!("the explicit pairs alone integrated the issue-8 plant: it is no test of the implicit method"),
+        Ok(_) => panic!("the explicit pairs alone integrated the short-stroke plant: it is no test of the implicit method"),
     }
 }
 
