@@ -175,3 +175,19 @@ def test_a_tiny_search_ends_no_worse_than_the_defaults():
     assert r["default_score"]["cases"] == 2  # nominal + one training plant, heave
     assert {h["J"] for h in r["history"]} != {r["default_score"]["J"]}, "the search never moved"
     assert math.isfinite(r["default_score"]["peak"]), "the sweep run at 10 Hz gave no gain"
+
+
+def test_the_tuning_table_says_none_steady_rather_than_an_infinite_lag():
+    """A check with no steady case has no worst lag: the table says so, not "inf°"."""
+    from stewart_cosim.study import commands
+
+    steady = {"lag": 6.17, "gain": 0.47}
+    none = {"lag": math.inf, "gain": math.inf}
+    check = {"held_out": {"cases": 140, "unsteady": 40}, "held_out_single": steady, "held_out_all": none,
+             "nominal_single": steady, "nominal_all": none}
+    score = {"lag": 5.05, "gain": 0.65, "unsteady": 12}
+    results = {"TFL": {"default": {"K_f": 200.0}, "best": {"K_f": 227.0}, "default_score": score, "best_score": score,
+                       "check_default": check, "check_best": check, "evaluations": 3}}
+    table = commands.tune_section(results, [1000, 1019], 1.0)
+    assert "inf" not in table
+    assert table.count("– (none steady)") == 4 and "6.17° / 0.47 dB" in table

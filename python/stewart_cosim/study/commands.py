@@ -299,7 +299,8 @@ def tune_section(results: dict, held, wall: float) -> str:
         for which in ("default", "best"):
             sc = r[f"{which}_score"]
             ch = r[f"check_{which}"]
-            cell = lambda x: "–" if x is None else f"{x['lag']:.2f}° / {x['gain']:.2f} dB"  # noqa: E731
+            cell = lambda x: ("–" if x is None else "– (none steady)" if not math.isfinite(x["lag"])  # noqa: E731
+                              else f"{x['lag']:.2f}° / {x['gain']:.2f} dB")
             h = ch["held_out"]
             lines.append(f"| {v} ({'defaults' if which == 'default' else 'tuned'}) | {tuning.fmt(r[which])} | "
                          f"{sc['lag']:.2f}° / {sc['gain']:.2f} dB / {sc['unsteady']} | "
