@@ -73,6 +73,24 @@ pub struct ParamSpec<T> {
     pub set: fn(&mut T, f64),
 }
 
+impl<T> ParamSpec<T> {
+    /// A row of a hand-written table (the mass and geometry tables, whose array elements
+    /// each get a row): the default is read through `get` from `T::default()`, so NaN here.
+    #[allow(clippy::too_many_arguments)]
+    pub const fn row(
+        symbol: &'static str,
+        field: &'static str,
+        unit: SiUnit,
+        rule: Rule,
+        [min, max]: [f64; 2],
+        description: &'static str,
+        get: fn(&T) -> f64,
+        set: fn(&mut T, f64),
+    ) -> Self {
+        ParamSpec { symbol, field, default: f64::NAN, rule, min, max, unit, description, get, set }
+    }
+}
+
 /// Defines a struct of `f64` parameters from one table (see the module docs):
 ///
 /// ```text

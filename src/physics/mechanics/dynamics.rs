@@ -61,22 +61,6 @@ impl Default for MassProperties {
     }
 }
 
-/// One row of [`MassProperties::TABLE`]: an FMI name, unit, rule, accepted range and
-/// description, read and written through `get`/`set`.
-#[allow(clippy::too_many_arguments)]
-const fn mass(
-    symbol: &'static str,
-    field: &'static str,
-    unit: SiUnit,
-    rule: Rule,
-    [min, max]: [f64; 2],
-    description: &'static str,
-    get: fn(&MassProperties) -> f64,
-    set: fn(&mut MassProperties, f64),
-) -> ParamSpec<MassProperties> {
-    ParamSpec { symbol, field, default: f64::NAN, rule, min, max, unit, description, get, set }
-}
-
 impl MassProperties {
     /// Number of scalar mass parameters (array elements counted one by one).
     pub const COUNT: usize = 13;
@@ -89,20 +73,20 @@ impl MassProperties {
         use Rule::*;
         use SiUnit::*;
         [
-            mass("m_p", "m_p", Kilogram, Positive, [1e-3, 1e6], "Platform mass with payload", |m| m.m_p, |m, v| m.m_p = v),
-            mass("I_p[1]", "i_p", KilogramSquareMetre, Positive, [1e-6, 1e6], "Platform principal inertia about U x", |m| m.i_p[0], |m, v| m.i_p[0] = v),
-            mass("I_p[2]", "i_p", KilogramSquareMetre, Positive, [1e-6, 1e6], "Platform principal inertia about U y", |m| m.i_p[1], |m, v| m.i_p[1] = v),
-            mass("I_p[3]", "i_p", KilogramSquareMetre, Positive, [1e-6, 1e6], "Platform principal inertia about U z", |m| m.i_p[2], |m, v| m.i_p[2] = v),
-            mass("m_a", "m_a", Kilogram, NonNegative, [0.0, 1e5], "Rod + piston mass", |m| m.m_a, |m, v| m.m_a = v),
-            mass("e_a", "e_a", Metre, NonNegative, [0.0, 100.0], "Rod COM distance from the upper joint", |m| m.e_a, |m, v| m.e_a = v),
-            mass("I_a[1]", "i_a", KilogramSquareMetre, NonNegative, [0.0, 1e5], "Rod inertia, axial", |m| m.i_a[0], |m, v| m.i_a[0] = v),
-            mass("I_a[2]", "i_a", KilogramSquareMetre, NonNegative, [0.0, 1e5], "Rod inertia, transverse", |m| m.i_a[1], |m, v| m.i_a[1] = v),
-            mass("m_b", "m_b", Kilogram, NonNegative, [0.0, 1e5], "Cylinder (barrel + valve) mass", |m| m.m_b, |m, v| m.m_b = v),
-            mass("e_b", "e_b", Metre, NonNegative, [0.0, 100.0], "Cylinder COM distance from the lower joint", |m| m.e_b, |m, v| m.e_b = v),
-            mass("I_b[1]", "i_b", KilogramSquareMetre, NonNegative, [0.0, 1e5], "Cylinder inertia, axial", |m| m.i_b[0], |m, v| m.i_b[0] = v),
-            mass("I_b[2]", "i_b", KilogramSquareMetre, NonNegative, [0.0, 1e5], "Cylinder inertia, transverse", |m| m.i_b[1], |m, v| m.i_b[1] = v),
+            ParamSpec::row("m_p", "m_p", Kilogram, Positive, [1e-3, 1e6], "Platform mass with payload", |m| m.m_p, |m, v| m.m_p = v),
+            ParamSpec::row("I_p[1]", "i_p", KilogramSquareMetre, Positive, [1e-6, 1e6], "Platform principal inertia about U x", |m| m.i_p[0], |m, v| m.i_p[0] = v),
+            ParamSpec::row("I_p[2]", "i_p", KilogramSquareMetre, Positive, [1e-6, 1e6], "Platform principal inertia about U y", |m| m.i_p[1], |m, v| m.i_p[1] = v),
+            ParamSpec::row("I_p[3]", "i_p", KilogramSquareMetre, Positive, [1e-6, 1e6], "Platform principal inertia about U z", |m| m.i_p[2], |m, v| m.i_p[2] = v),
+            ParamSpec::row("m_a", "m_a", Kilogram, NonNegative, [0.0, 1e5], "Rod + piston mass", |m| m.m_a, |m, v| m.m_a = v),
+            ParamSpec::row("e_a", "e_a", Metre, NonNegative, [0.0, 100.0], "Rod COM distance from the upper joint", |m| m.e_a, |m, v| m.e_a = v),
+            ParamSpec::row("I_a[1]", "i_a", KilogramSquareMetre, NonNegative, [0.0, 1e5], "Rod inertia, axial", |m| m.i_a[0], |m, v| m.i_a[0] = v),
+            ParamSpec::row("I_a[2]", "i_a", KilogramSquareMetre, NonNegative, [0.0, 1e5], "Rod inertia, transverse", |m| m.i_a[1], |m, v| m.i_a[1] = v),
+            ParamSpec::row("m_b", "m_b", Kilogram, NonNegative, [0.0, 1e5], "Cylinder (barrel + valve) mass", |m| m.m_b, |m, v| m.m_b = v),
+            ParamSpec::row("e_b", "e_b", Metre, NonNegative, [0.0, 100.0], "Cylinder COM distance from the lower joint", |m| m.e_b, |m, v| m.e_b = v),
+            ParamSpec::row("I_b[1]", "i_b", KilogramSquareMetre, NonNegative, [0.0, 1e5], "Cylinder inertia, axial", |m| m.i_b[0], |m, v| m.i_b[0] = v),
+            ParamSpec::row("I_b[2]", "i_b", KilogramSquareMetre, NonNegative, [0.0, 1e5], "Cylinder inertia, transverse", |m| m.i_b[1], |m, v| m.i_b[1] = v),
             // Gravity acts along −z of L; its magnitude is the parameter.
-            mass("g", "gravity", MetrePerSecondSquared, Finite, [0.0, 100.0], "Gravitational acceleration, acting along −z of L", |m| -m.gravity.z, |m, v| m.gravity = Vector3::new(0.0, 0.0, -v)),
+            ParamSpec::row("g", "gravity", MetrePerSecondSquared, Finite, [0.0, 100.0], "Gravitational acceleration, acting along −z of L", |m| -m.gravity.z, |m, v| m.gravity = Vector3::new(0.0, 0.0, -v)),
         ]
     };
 

@@ -51,12 +51,12 @@ impl Geometry {
         use SiUnit::*;
         let third = std::f64::consts::FRAC_PI_3;
         [
-            geometry("R_u", "r_u", Metre, Positive, [1e-3, 100.0], "Upper joint radius", |g| g.r_u, |g, v| g.r_u = v),
-            geometry("R_d", "r_d", Metre, Positive, [1e-3, 100.0], "Lower joint radius", |g| g.r_d, |g, v| g.r_d = v),
-            geometry("alpha_u", "alpha_u", Radian, NonNegative, [0.0, third], "Upper joint pair half-spacing", |g| g.alpha_u, |g, v| g.alpha_u = v),
-            geometry("alpha_d", "alpha_d", Radian, NonNegative, [0.0, third], "Lower joint pair half-spacing", |g| g.alpha_d, |g, v| g.alpha_d = v),
-            geometry("z_a", "z_a", Metre, Finite, [-10.0, 10.0], "Upper joint plane above the platform COM", |g| g.z_a, |g, v| g.z_a = v),
-            geometry("l0", "l0", Metre, Positive, [1e-3, 100.0], "Joint-to-joint leg length at home (mid-stroke)", |g| g.l0, |g, v| g.l0 = v),
+            ParamSpec::row("R_u", "r_u", Metre, Positive, [1e-3, 100.0], "Upper joint radius", |g| g.r_u, |g, v| g.r_u = v),
+            ParamSpec::row("R_d", "r_d", Metre, Positive, [1e-3, 100.0], "Lower joint radius", |g| g.r_d, |g, v| g.r_d = v),
+            ParamSpec::row("alpha_u", "alpha_u", Radian, NonNegative, [0.0, third], "Upper joint pair half-spacing", |g| g.alpha_u, |g, v| g.alpha_u = v),
+            ParamSpec::row("alpha_d", "alpha_d", Radian, NonNegative, [0.0, third], "Lower joint pair half-spacing", |g| g.alpha_d, |g, v| g.alpha_d = v),
+            ParamSpec::row("z_a", "z_a", Metre, Finite, [-10.0, 10.0], "Upper joint plane above the platform COM", |g| g.z_a, |g, v| g.z_a = v),
+            ParamSpec::row("l0", "l0", Metre, Positive, [1e-3, 100.0], "Joint-to-joint leg length at home (mid-stroke)", |g| g.l0, |g, v| g.l0 = v),
         ]
     };
 
@@ -77,20 +77,6 @@ impl Geometry {
         }
         g
     }
-}
-
-#[allow(clippy::too_many_arguments)]
-const fn geometry(
-    symbol: &'static str,
-    field: &'static str,
-    unit: SiUnit,
-    rule: Rule,
-    [min, max]: [f64; 2],
-    description: &'static str,
-    get: fn(&Geometry) -> f64,
-    set: fn(&mut Geometry, f64),
-) -> ParamSpec<Geometry> {
-    ParamSpec { symbol, field, default: f64::NAN, rule, min, max, unit, description, get, set }
 }
 
 /// `Ok` if `value` is finite and `ok`, else the error naming the parameter.
