@@ -88,7 +88,7 @@ def test_a_drive_harmonic_on_a_resonance_is_the_forced_response_not_an_oscillati
     # locked to the drive; it is reported as the forced ripple, and the run stays healthy.
     p_a, p_b = clean_pressures(3.0)
     p_a = p_a + 1.5e5 * np.sin(2 * math.pi * 21.0 * T + 0.3)[:, None]
-    r = H.figures(h=DT, drive=3.0, p_a=p_a, p_b=p_b)
+    r = health.figures(h=DT, drive=3.0, p_a=p_a, p_b=p_b)
     assert r["osc_bar"] < 0.05, r
     assert r["osc_harmonic_hz"] == pytest.approx(21.0, abs=0.6)
     assert r["osc_harmonic_bar"] == pytest.approx(1.5 / math.sqrt(2), rel=0.05)
@@ -102,10 +102,10 @@ def test_a_limit_cycle_off_the_low_harmonics_is_still_caught(drive, line):
     # two low harmonics (22.5 Hz on a 3 Hz drive).
     p_a, p_b = clean_pressures(drive)
     p_a = p_a + 2e5 * np.sin(2 * math.pi * line * T)[:, None]
-    r = H.figures(h=DT, drive=drive, p_a=p_a, p_b=p_b)
+    r = health.figures(h=DT, drive=drive, p_a=p_a, p_b=p_b)
     assert r["osc_hz"] == pytest.approx(line, abs=0.6)
     assert r["osc_bar"] == pytest.approx(2.0 / math.sqrt(2), rel=0.1)
-    assert H.failures(r)[0].startswith(f"oscillation 1.4 bar RMS at {line:.0f} Hz"), H.failures(r)
+    assert health.failures(r)[0].startswith(f"oscillation 1.4 bar RMS at {line:.0f} Hz"), health.failures(r)
 
 
 def test_a_buzzing_valve_command_is_caught():
