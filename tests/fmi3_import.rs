@@ -78,8 +78,13 @@ impl Fmu3 {
         let mut xml = String::new();
         std::io::Read::read_to_string(&mut zip.by_name("modelDescription.xml").expect("has a description"), &mut xml).unwrap();
         let token = xml.split("instantiationToken=\"").nth(1).and_then(|t| t.split('"').next()).expect("a token").to_string();
-        // Under target/ (cargo's folder for integration tests' files), not the system's.
-        let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("fmi3-import-{}-{id}", std::process::id()));
+        // Under target/ (cargo's folder for integration tests' files), not the system's; one
+        // folder per load, since the tests run in parallel threads of one process and each
+        // removes its folder when it drops the FMU.
+        static LOADS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let load = LOADS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+            .join(format!("fmi3-import-{}-{load}-{id}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let library = dir.join(format!("{id}.so"));
         let mut bytes = Vec::new();
