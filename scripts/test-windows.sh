@@ -83,6 +83,11 @@ if [ ! -f "$WINEPREFIX/system.reg" ]; then
     /usr/lib/wine/wineserver -w
     [ -f "$WINEPREFIX/system.reg" ] || { echo "FAIL: wineboot did not create $WINEPREFIX"; exit 1; }
 fi
+# One persistent server for the whole run: by default wineserver exits 3 s after its last
+# client, and a wine started in that moment loses its connection ("wine client error:0:
+# recvmsg: Connection reset by peer"), which failed a CI run between two harness calls.
+/usr/lib/wine/wineserver -p || true # one already running serves as well
+trap '/usr/lib/wine/wineserver -k 2>/dev/null || true' EXIT
 $cc-gcc -O2 -shared -Wall -Werror tests/windows/bcryptprimitives.c -o "$WINEPREFIX/drive_c/windows/system32/bcryptprimitives.dll" -lbcrypt
 
 python3 tests/windows/plan.py "$work/fmus" "$work/out"
@@ -104,5 +109,4 @@ python3 ../../tests/windows/compare.py 1e-9 "${pairs[@]}"
 cd - >/dev/null
 
 bash tests/windows/ecos.sh "$work"
-/usr/lib/wine/wineserver -k || true # this prefix's server only: leave nothing running
 echo "test-windows: passed"

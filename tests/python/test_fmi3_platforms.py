@@ -32,6 +32,20 @@ SYSROOT = pathlib.Path("/usr/aarch64-linux-gnu")
 
 WINE = pathlib.Path("/usr/lib/wine/wine64")
 WINE_PREFIX = h.REPO / "target" / "wine-test" / "prefix"  # scripts/test-windows.sh makes it
+WINE_ENV = dict(os.environ, WINEPREFIX=str(WINE_PREFIX), WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=")
+
+
+@pytest.fixture(scope="module")
+def wine_env():
+    """The prefix's environment, with one persistent wineserver for the module: a wine started
+    while the default server times out (3 s after its last client) loses its connection."""
+    server = WINE.parent / "wineserver"
+    if server.is_file() and (WINE_PREFIX / "system.reg").is_file():
+        subprocess.run([str(server), "-p"], env=WINE_ENV, check=False)  # a running server stays
+        yield WINE_ENV
+        subprocess.run([str(server), "-k"], env=WINE_ENV, check=False)
+    else:
+        yield WINE_ENV
 
 
 def extract(tmp: pathlib.Path, platform: str, names=LOOP) -> dict[str, tuple[str, str, dict]]:
@@ -171,17 +185,16 @@ def test_the_fmi3_fmus_carry_the_windows_dll():
         assert f"binaries/x86_64-linux/{name}.so" in names
 
 
-def test_the_x86_64_windows_dlls_under_wine_equal_linux_to_1e_9(native, tmp_path):
+def test_the_x86_64_windows_dlls_under_wine_equal_linux_to_1e_9(native, tmp_path, wine_env):
     cc = shutil.which("x86_64-w64-mingw32-gcc")
     if cc is None or not WINE.is_file() or not (WINE_PREFIX / "system.reg").is_file():
         pytest.skip("mingw-w64, wine64 or the test's wine prefix (target/wine-test/prefix) is absent: "
                     "scripts/test-windows.sh installs and makes them")
     fmus = extract(tmp_path, "x86_64-windows")
     harness = compile_harness(cc, tmp_path / "harness3.exe")
-    env = dict(os.environ, WINEPREFIX=str(WINE_PREFIX), WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=")
     out = tmp_path / "rows.csv"
     plan_path = plan(fmus, tmp_path / "loop.plan")
-    rows = run([str(WINE), str(harness)], plan_path, out, env=env)
+    rows = run([str(WINE), str(harness)], plan_path, out, env=wine_env)
     assert rows.shape == native.shape
     scale = np.maximum(np.abs(native).max(axis=0), 1e-300)
     worst = float((np.abs(rows - native) / scale).max())
@@ -209,7 +222,7 @@ def test_the_one_fmu_loop_is_the_three_fmus_run(native, tmp_path):
     assert relative(rows, native) <= 1e-12
 
 
-def test_the_one_fmu_loop_under_qemu_and_wine_equals_its_linux_run(tmp_path):
+def test_the_one_fmu_loop_under_qemu_and_wine_equals_its_linux_run(tmp_path, wine_env):
     """The loop's aarch64-linux library under qemu: bit for bit its x86_64-linux run; its
     x86_64-windows DLL under wine: to 1e-9 of each quantity's size."""
     h.require_fmus()
@@ -224,8 +237,7 @@ def test_the_one_fmu_loop_under_qemu_and_wine_equals_its_linux_run(tmp_path):
     mingw = shutil.which("x86_64-w64-mingw32-gcc")
     if mingw is not None and WINE.is_file() and (WINE_PREFIX / "system.reg").is_file():
         harness = compile_harness(mingw, tmp_path / "harness3.exe")
-        env = dict(os.environ, WINEPREFIX=str(WINE_PREFIX), WINEDEBUG="-all", WINEDLLOVERRIDES="mscoree,mshtml=")
-        rows = one_fmu_rows(tmp_path / "w", "x86_64-windows", [str(WINE), str(harness)], env=env)
+        rows = one_fmu_rows(tmp_path / "w", "x86_64-windows", [str(WINE), str(harness)], env=wine_env)
         assert relative(rows, reference) <= 1e-9
         ran.append("wine")
     if not ran:
