@@ -247,3 +247,104 @@ fn only_the_plant_offers_model_exchange() {
     assert!(stewart::models::describe::<StewartPlatform>().model_description_xml.contains("<ModelExchange "));
     assert!(!stewart::models::describe::<Trajectory>().model_description_xml.contains("<ModelExchange"));
 }
+
+/// Two instances in Continuous-Time Mode at the rest point, one to be set through
+/// `fmi2SetReal`, the other through `fmi2SetContinuousStates`.
+fn twins() -> ((Instance<StewartPlatform>, Recorder), (Instance<StewartPlatform>, Recorder)) {
+    (continuous_time(&[]), continuous_time(&[]))
+}
+
+fn bits(x: &[f64]) -> Vec<u64> {
+    x.iter().map(|v| v.to_bits()).collect()
+}
+
+/// A displaced state: a leg's pressures, the heave velocity, a spool position, a rate
+/// of roll, each in the units of its variable.
+const DISPLACED: [(&str, usize, f64); 5] = [
+    ("state.leg[3].pA", 13 + 2 * 4 + 2, 1.5e6),
+    ("state.leg[3].pB", 13 + 2 * 4 + 3, -0.7e6),
+    ("state.velocity[3]", 9, 0.02),
+    ("state.leg[5].x_v", 13 + 4 * 4, 1e-4),
+    ("state.omega[1]", 10, -0.05),
+];
+
+#[test]
+fn a_state_set_through_set_real_is_a_state_set_through_set_continuous_states() {
+    let ((mut by_name, _), (mut by_vector, _)) = twins();
+    // Read first, so an evaluation is cached that the set must invalidate.
+    let rest = derivatives(&mut by_name);
+    assert_eq!(bits(&rest), bits(&derivatives(&mut by_vector)));
+    let mut x = states(&mut by_vector);
+    let (mut vrs, mut values) = (Vec::new(), Vec::new());
+    for (name, k, change) in DISPLACED {
+        x[k] += change;
+        vrs.push(vr(name));
+        values.push(x[k]);
+    }
+    assert_eq!(by_name.set_real(&vrs, &values), Status::Ok);
+    assert_eq!(by_vector.set_continuous_states(&x), Status::Ok);
+    assert_eq!(bits(&states(&mut by_name)), bits(&x), "the states set by name are not the states");
+    let moved = derivatives(&mut by_name);
+    assert_eq!(bits(&moved), bits(&derivatives(&mut by_vector)), "derivatives differ between the two ways of setting");
+    assert_ne!(bits(&moved), bits(&rest), "the cached derivatives of the rest point were read back");
+    // The heave velocity set reaches the position rate at once.
+    assert_eq!(moved[2], x[9]);
+    // The outputs follow too: the state variables read the states, the lengths move.
+    let mut read = [0.0; 2];
+    assert_eq!(by_name.get_real(&[vr("state.leg[3].pA"), vr("der(state.position[3])")], &mut read), Status::Ok);
+    assert_eq!(read, [x[13 + 2 * 4 + 2], x[9]]);
+}
+
+#[test]
+fn a_state_set_in_event_mode_holds_into_continuous_time_mode() {
+    let (mut by_name, r) = instance(InterfaceType::ModelExchange);
+    assert_eq!(by_name.setup_experiment(None, 0.0, None), Status::Ok);
+    assert_eq!(by_name.enter_initialization_mode(), Status::Ok);
+    assert!(by_name.exit_initialization_mode() <= Status::Warning, "{:?}", r.0.borrow());
+    assert_eq!(by_name.phase(), Phase::Event);
+    let (name, k, change) = DISPLACED[0];
+    let mut x = states(&mut by_name);
+    x[k] += change;
+    assert_eq!(by_name.set_real(&[vr(name)], &[x[k]]), Status::Ok, "{}", r.last(Status::Error));
+    assert_eq!(by_name.new_discrete_states(), Status::Ok);
+    assert_eq!(by_name.enter_continuous_time_mode(), Status::Ok);
+    let (mut by_vector, _) = continuous_time(&[]);
+    assert_eq!(by_vector.set_continuous_states(&x), Status::Ok);
+    assert_eq!(bits(&states(&mut by_name)), bits(&x));
+    assert_eq!(bits(&derivatives(&mut by_name)), bits(&derivatives(&mut by_vector)));
+}
+
+#[test]
+fn only_the_states_among_the_locals_are_settable_and_only_in_model_exchange() {
+    let (mut i, r) = continuous_time(&[]);
+    let before = derivatives(&mut i);
+    for name in ["der(state.position[3])", "der(state.leg[1].pA)"] {
+        assert_eq!(i.set_real(&[vr(name)], &[1.0]), Status::Error, "{name} was settable");
+        let message = r.last(Status::Error);
+        assert!(message.contains(name) && message.contains("cannot be set"), "{message}");
+    }
+    // A state beside a refused variable: nothing of the call is stored.
+    assert_eq!(i.set_real(&[vr("state.velocity[3]"), vr("der(state.velocity[3])")], &[0.5, 0.0]), Status::Error);
+    assert_eq!(bits(&derivatives(&mut i)), bits(&before), "a refused call stored its state");
+    // A state the model cannot be evaluated at (no pose: a quaternion of zero norm).
+    let q: Vec<u32> = (1..=4).map(|k| vr(&format!("state.quaternion[{k}]"))).collect();
+    assert_eq!(i.set_real(&q, &[0.0; 4]), Status::Error);
+    assert!(r.last(Status::Error).contains("nothing was set"), "{}", r.last(Status::Error));
+    assert_eq!(i.set_real(&[vr("state.leg[2].pA")], &[f64::NAN]), Status::Error);
+    assert!(r.last(Status::Error).contains("finite"), "{}", r.last(Status::Error));
+    assert_eq!(bits(&derivatives(&mut i)), bits(&before));
+
+    // In Co-Simulation the state is the FMU's integrator's: a local as the table says.
+    let (mut cs, r) = instance(InterfaceType::CoSimulation);
+    assert_eq!(cs.setup_experiment(None, 0.0, None), Status::Ok);
+    assert_eq!(cs.enter_initialization_mode(), Status::Ok);
+    assert!(cs.exit_initialization_mode() <= Status::Warning);
+    assert_eq!(cs.set_real(&[vr("state.velocity[3]")], &[0.5]), Status::Error);
+    assert!(r.last(Status::Error).contains("cannot be set in state StepComplete"), "{}", r.last(Status::Error));
+    // Nor before Model Exchange's modes: in Initialization Mode the states are calculated.
+    let (mut me, r) = instance(InterfaceType::ModelExchange);
+    assert_eq!(me.setup_experiment(None, 0.0, None), Status::Ok);
+    assert_eq!(me.enter_initialization_mode(), Status::Ok);
+    assert_eq!(me.set_real(&[vr("state.velocity[3]")], &[0.5]), Status::Error);
+    assert!(r.last(Status::Error).contains("cannot be set in state InitializationMode"), "{}", r.last(Status::Error));
+}

@@ -71,6 +71,16 @@ pub fn settable_in(variable: &Variable, phase: SetPhase) -> bool {
     }
 }
 
+/// May a continuous-time state be set through a setter (`fmi2SetReal`, `fmi3SetFloat64`),
+/// as `SetContinuousStates` sets it? In Model Exchange, in Continuous-Time Mode (FMI 3.0.2,
+/// section 3.2.1; FMI 2.0's mathematical description, section 3.1) and in Event Mode (FMI
+/// 3.0.2, section 2.3.5, for states with `reinit = false`, which every state here is; FMI
+/// 2.0, section 3.1 again). Never in Co-Simulation: there the state is the FMU's own
+/// integrator's, and the variable reports it.
+pub fn states_settable_in(kind: InterfaceType, phase: SetPhase) -> bool {
+    kind == InterfaceType::ModelExchange && matches!(phase, SetPhase::Stepping | SetPhase::ContinuousTime)
+}
+
 /// The phases of an instance, in neutral terms (a version names them its own way in
 /// [`Rules::phase_name`]). Co-Simulation: `Step` between steps, `StepDiscarded` after a
 /// discarded step (a synchronous FMU is never pending). Model Exchange: `Event` and
@@ -538,6 +548,8 @@ impl<M: Model> Instance<M> {
     }
 
     /// Check every value first, then store them all: a rejected call stores nothing.
+    /// `as_state` gives a value as a continuous state's (Reals only), for the states a
+    /// Model Exchange instance lets a setter set ([`states_settable_in`]).
     fn set<T: Copy>(
         &mut self,
         value_references: &[u32],
@@ -545,11 +557,19 @@ impl<M: Model> Instance<M> {
         var_type: VarType,
         check: fn(&Variable, T) -> Result<(), String>,
         storage: fn(&mut Values) -> &mut [T],
+        as_state: fn(T) -> Option<f64>,
     ) -> Status {
         let phase = match self.set_phase(Op::Set(var_type)) {
             Ok(phase) => phase,
             Err(status) => return status,
         };
+        let settable_states = if states_settable_in(self.state.kind, phase) {
+            M::continuous_states(&self.definition.io).map(|c| c.states)
+        } else {
+            None
+        };
+        // The model's states with the ones set here, when a state is set.
+        let mut new_states: Option<Vec<f64>> = None;
         let mut tunable_changed = false;
         let mut input_changed = false;
         for (&vr, &value) in value_references.iter().zip(values_in) {
@@ -557,6 +577,22 @@ impl<M: Model> Instance<M> {
                 Ok(v) => v,
                 Err(status) => return status,
             };
+            let state_index = settable_states.and_then(|states| {
+                let k = vr.wrapping_sub(states.first_value_reference) as usize;
+                (k < states.len).then_some(k)
+            });
+            if let (Some(k), Some(x), Some(model)) = (state_index, as_state(value), self.state.model.as_ref()) {
+                if let Err(why) = check(v, value) {
+                    return self.reject(Op::Set(var_type), format!("{why}; nothing was set"));
+                }
+                let x_all = new_states.get_or_insert_with(|| {
+                    let mut x_all = vec![0.0; settable_states.map_or(0, |states| states.len)];
+                    model.get_continuous_states(&mut x_all);
+                    x_all
+                });
+                x_all[k] = x;
+                continue;
+            }
             if !settable_in(v, phase) {
                 return self.reject(
                     Op::Set(var_type),
@@ -575,6 +611,16 @@ impl<M: Model> Instance<M> {
             tunable_changed |= v.causality == Causality::Parameter;
             input_changed |= v.causality == Causality::Input;
         }
+        // States go to the model as SetContinuousStates would, on a copy: it may refuse
+        // them (a quaternion of zero norm describes no pose).
+        let mut trial_model = None;
+        if let (Some(x), Some(model)) = (&new_states, self.state.model.as_ref()) {
+            let mut trial = model.clone();
+            if let Err(e) = trial.set_continuous_states(x) {
+                return self.reject(Op::Set(var_type), format!("{}; nothing was set", e.message));
+            }
+            trial_model = Some(trial);
+        }
         let store = |values: &mut Values| {
             for (&vr, &value) in value_references.iter().zip(values_in) {
                 let slot = self.definition.variables[vr as usize].slot;
@@ -583,7 +629,7 @@ impl<M: Model> Instance<M> {
         };
         if matches!(phase, SetPhase::Stepping | SetPhase::ContinuousTime) && tunable_changed {
             // The model may refuse the new parameters: try them on copies first.
-            if let Some(model) = self.state.model.as_mut() {
+            if let Some(model) = trial_model.as_mut().or(self.state.model.as_mut()) {
                 let changed =
                     instance_core::change_parameters(&self.definition.io, model, &mut self.state.values, store, &self.logger);
                 if let Err(e) = changed {
@@ -592,6 +638,9 @@ impl<M: Model> Instance<M> {
             }
         } else {
             store(&mut self.state.values);
+        }
+        if let Some(trial) = trial_model {
+            self.state.model = Some(trial);
         }
         // CS outputs change between steps only by direct feedthrough; ME's are
         // re-evaluated after any change.
@@ -602,7 +651,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> Status {
-        self.set(value_references, values, VarType::Real, Variable::check_real, |v| &mut v.real)
+        self.set(value_references, values, VarType::Real, Variable::check_real, |v| &mut v.real, Some)
     }
 
     pub fn set_integer(&mut self, value_references: &[u32], values: &[i32]) -> Status {
@@ -612,11 +661,12 @@ impl<M: Model> Instance<M> {
             VarType::Integer,
             |v, x| v.check_range(f64::from(x)),
             |v| &mut v.integer,
+            |_| None,
         )
     }
 
     pub fn set_boolean(&mut self, value_references: &[u32], values: &[bool]) -> Status {
-        self.set(value_references, values, VarType::Boolean, |_, _| Ok(()), |v| &mut v.boolean)
+        self.set(value_references, values, VarType::Boolean, |_, _| Ok(()), |v| &mut v.boolean, |_| None)
     }
 
     pub fn set_string(&mut self, value_references: &[u32], values: &[String]) -> Status {
