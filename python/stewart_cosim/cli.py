@@ -12,7 +12,8 @@ uncertainty study (`--study-plants` drawn plants, stored in OUT/study/).
 
 Subcommands (each with --help): `view RUN.csv [...]` (writes, with `--open` opens, the 3D
 view of the runs given), `study` (the uncertainty study, or one case again with --rerun),
-`tune` (robust tuning of the controllers' gains). Every sweep runs on Dask: a LocalCluster
+`tune` (robust tuning of the controllers' gains), `linearize` (the plant's state-space model
+at an operating point, as .npz and .mat, and its modes). Every sweep runs on Dask: a LocalCluster
 of --processes workers, or an existing cluster with --scheduler.
 
 """
@@ -178,6 +179,10 @@ def run(argv=None) -> int:
         from .view import main as view_main
 
         return view_main(argv[1:])
+    if argv[:1] == ["linearize"]:
+        from .experiments.linear_plant import main as linearize_main
+
+        return linearize_main(argv[1:])
 
     from .study.commands import dispatch
 
