@@ -318,6 +318,12 @@ def run(argv=None) -> int:
                          "### Motion-platform figures (from the healthy sweep points)", "",
                          tables.motion_table(sweep_rows), ""]
             tables.write_rows(out / "motion_figures.csv", tables.motion_figures(sweep_rows))
+        from .report.linear_plant import linear_section
+
+        try:
+            sections += [linear_section(out, figure, dofs=[d for d in tests if d in protocol.DOFS] or protocol.DOFS), ""]
+        except FileNotFoundError as e:
+            sections += ["## The linearized plant", "", f"Not computed: {e}.", ""]
         timing_md, timing = _timing_section(ssps)
         total_steps = sum(r["steps"] for r in all_results)
         where = f"Dask cluster at {args.scheduler}" if args.scheduler else f"{args.processes} worker processes"

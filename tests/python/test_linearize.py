@@ -122,3 +122,21 @@ def test_exact_and_finite_difference_jacobians_agree(md):
     for name in "ABCD":
         a, b = getattr(exact, name), getattr(fd, name)
         assert np.max(np.abs(a - b)) <= 1e-6 * max(np.max(np.abs(a)), 1e-300), name
+
+
+def test_the_nonlinear_plant_follows_the_linear_one_at_small_amplitude_and_parts_at_large():
+    """Open loop, heave's valve pattern as a 10 Hz sinusoid: at 2 mV (leg speeds far below
+    the friction's v_eps) the first harmonic is the linear model's; at 200 mV the friction's
+    Coulomb sign saturates and the plant moves more than the linearized damper lets it."""
+    from stewart_cosim.report import linear_plant as report
+
+    rest = lp.plant_linear()
+    heave = lp.DOF_NAMES.index("heave")
+    pattern = report.dof_input(rest, heave)[[rest.inputs.index(f"u[{i}]") for i in range(1, 7)]]
+    linear_gain = report.dof_response(rest, heave, [10.0])[0]
+    small = lp.nonlinear_response(pattern, heave, 10.0, 0.002)
+    large = lp.nonlinear_response(pattern, heave, 10.0, 0.2)
+    ratio = small / linear_gain
+    assert abs(20 * np.log10(abs(ratio))) < 0.5, f"{20 * np.log10(abs(ratio)):.2f} dB"
+    assert abs(np.degrees(np.angle(ratio))) < 2.0
+    assert 20 * np.log10(abs(large / linear_gain)) > 3.0

@@ -162,6 +162,55 @@ def format_modes(lm: linear.LinearModel, title: str) -> str:
     return "\n".join(rows)
 
 
+def nonlinear_response(pattern, dof: int, frequency: float, amplitude: float, parameters: dict | None = None,
+                       fmu: pathlib.Path | None = None, settle_periods: int = 2, periods: int = 4) -> complex:
+    """pose[dof] per volt of the nonlinear plant (Co-Simulation, its own integrator) driven
+    open-loop from rest by amplitude · pattern · sin(2πft) on the six valves: the first
+    harmonic over the last whole `periods`, a linear trend (the valves' integrator drifting
+    on the orifice's asymmetry) removed first. The command is held over each step at its
+    mid-step value, so the hold adds no lag."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    fmu = pathlib.Path(fmu or PLANT_FMU)
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    step = min(1e-3, 1.0 / (50.0 * frequency))
+    n_settle = int(round(settle_periods / (frequency * step)))
+    n = int(round(periods / (frequency * step)))
+    folder = extract(str(fmu))
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=folder, modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName="nonlinear_response")
+    try:
+        slave.instantiate()
+        slave.setupExperiment(startTime=0.0)
+        for name, value in (parameters or {}).items():
+            slave.setReal([vr[name]], [float(value)])
+        slave.enterInitializationMode()
+        slave.exitInitializationMode()
+        valves = [vr[f"u[{i}]"] for i in range(1, 7)]
+        pose = vr[f"pose[{dof + 1}]"]
+        omega = 2 * math.pi * frequency
+        ys = np.empty(n)
+        for k in range(n_settle + n):
+            t = k * step
+            command = amplitude * math.sin(omega * (t + 0.5 * step))
+            slave.setReal(valves, [command * w for w in pattern])
+            slave.doStep(t, step)
+            if k >= n_settle:
+                ys[k - n_settle] = slave.getReal([pose])[0]
+        slave.terminate()
+    finally:
+        slave.freeInstance()
+        import shutil
+
+        shutil.rmtree(folder, ignore_errors=True)
+    t = (n_settle + 1 + np.arange(n)) * step
+    trend = np.polyval(np.polyfit(t, ys, 1), t)
+    harmonic = 2.0 / n * np.sum((ys - trend) * np.exp(-1j * omega * t))
+    return complex(harmonic / (amplitude * -1j))
+
+
 def _floats(text: str, n: int, what: str) -> tuple:
     values = tuple(float(x) for x in text.split(","))
     if len(values) != n:
