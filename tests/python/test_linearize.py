@@ -140,3 +140,15 @@ def test_the_nonlinear_plant_follows_the_linear_one_at_small_amplitude_and_parts
     assert abs(20 * np.log10(abs(ratio))) < 0.5, f"{20 * np.log10(abs(ratio)):.2f} dB"
     assert abs(np.degrees(np.angle(ratio))) < 2.0
     assert 20 * np.log10(abs(large / linear_gain)) > 3.0
+
+
+def test_the_richardson_difference_is_fourth_order_on_a_smooth_function():
+    """The fallback's difference on f(z) = (sin z0 · z1², exp(z0 / 2)) against its analytic
+    Jacobian: with the error O(h⁴), halving the step cuts it ≈ 16×."""
+    def f(z):
+        return np.array([np.sin(z[0]) * z[1] ** 2, np.exp(z[0] / 2)])
+
+    z0 = np.array([0.7, -1.3])
+    exact = np.array([[np.cos(0.7) * 1.69, 2 * np.sin(0.7) * -1.3], [0.5 * np.exp(0.35), 0.0]])
+    errors = [np.max(np.abs(linear.richardson_jacobian(f, z0, np.array([h, h])) - exact)) for h in (0.08, 0.04)]
+    assert errors[1] < 1e-6 and 10 < errors[0] / errors[1] < 24, errors
