@@ -115,10 +115,19 @@ def test_friction_at_rest_overdamps_the_oil_columns(md):
 
 
 def test_exact_and_finite_difference_jacobians_agree(md):
+    """Away from the valves' kink (every spool open, at its static opening k_0 u): there the
+    central difference and the derivative of the branch in force are the same derivative."""
     if not md.modelExchange.providesDirectionalDerivative:
         pytest.skip("StewartPlatform.fmu declares no directional derivatives: only the finite differences exist")
-    point = lp.OperatingPoint(valves=(0.5, -0.3, 0.2, 0.1, -0.4, 0.6))
-    exact, fd = lp.plant_linear(point, method="exact"), lp.plant_linear(point, method="fd")
+    valves = (0.5, -0.3, 0.2, 0.1, -0.4, 0.6)
+    k_0 = float(starts(md)["k_0"])
+    with linear.ModelExchange(PLANT, inputs={f"u[{i + 1}]": u for i, u in enumerate(valves)}) as me:
+        x = me.states()
+        names = [v.name for v in me.state_vars]
+        for i, u in enumerate(valves):
+            x[names.index(f"state.leg[{i + 1}].x_v")] = k_0 * u
+        me.set_states(x)
+        exact, fd = linear.linearize(me, method="exact"), linear.linearize(me, method="fd")
     for name in "ABCD":
         a, b = getattr(exact, name), getattr(fd, name)
         assert np.max(np.abs(a - b)) <= 1e-6 * max(np.max(np.abs(a)), 1e-300), name
