@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Trajectory" instantiationToken="{b555b59c-d3d4-5a15-a347-753c6c27d603}" description="Reference pose for the Stewart platform: one sinusoid per DOF with a smooth fade-in" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
-  <CoSimulation modelIdentifier="Trajectory" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="Trajectory" instantiationToken="{1177dd43-246d-51d1-b599-ec70391c5db6}" description="Reference pose for the Stewart platform: one sinusoid per DOF with a smooth fade-in" version="0.1.0" generationTool="stewart 0.1.0 (Rust FMI 3.0 layer)" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="Trajectory" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -81,41 +81,41 @@
     <Float64 name="ramp_time" valueReference="42" description="Duration of the smooth fade-in of the amplitude" causality="parameter" variability="fixed" initial="exact" start="0.5" unit="s" displayUnit="ms" min="0" max="1000"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="0" dependencies=""/>
-    <Output valueReference="1" dependencies=""/>
-    <Output valueReference="2" dependencies=""/>
-    <Output valueReference="3" dependencies=""/>
-    <Output valueReference="4" dependencies=""/>
-    <Output valueReference="5" dependencies=""/>
-    <Output valueReference="6" dependencies=""/>
-    <Output valueReference="7" dependencies=""/>
-    <Output valueReference="8" dependencies=""/>
-    <Output valueReference="9" dependencies=""/>
-    <Output valueReference="10" dependencies=""/>
-    <Output valueReference="11" dependencies=""/>
-    <Output valueReference="12" dependencies=""/>
-    <Output valueReference="13" dependencies=""/>
-    <Output valueReference="14" dependencies=""/>
-    <Output valueReference="15" dependencies=""/>
-    <Output valueReference="16" dependencies=""/>
-    <Output valueReference="17" dependencies=""/>
-    <InitialUnknown valueReference="0" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="1" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="2" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="3" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="4" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="5" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="6" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="7" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="8" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="9" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="10" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="11" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="12" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="13" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="14" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="15" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="16" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
-    <InitialUnknown valueReference="17" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42"/>
+    <Output valueReference="0" dependencies="" dependenciesKind=""/>
+    <Output valueReference="1" dependencies="" dependenciesKind=""/>
+    <Output valueReference="2" dependencies="" dependenciesKind=""/>
+    <Output valueReference="3" dependencies="" dependenciesKind=""/>
+    <Output valueReference="4" dependencies="" dependenciesKind=""/>
+    <Output valueReference="5" dependencies="" dependenciesKind=""/>
+    <Output valueReference="6" dependencies="" dependenciesKind=""/>
+    <Output valueReference="7" dependencies="" dependenciesKind=""/>
+    <Output valueReference="8" dependencies="" dependenciesKind=""/>
+    <Output valueReference="9" dependencies="" dependenciesKind=""/>
+    <Output valueReference="10" dependencies="" dependenciesKind=""/>
+    <Output valueReference="11" dependencies="" dependenciesKind=""/>
+    <Output valueReference="12" dependencies="" dependenciesKind=""/>
+    <Output valueReference="13" dependencies="" dependenciesKind=""/>
+    <Output valueReference="14" dependencies="" dependenciesKind=""/>
+    <Output valueReference="15" dependencies="" dependenciesKind=""/>
+    <Output valueReference="16" dependencies="" dependenciesKind=""/>
+    <Output valueReference="17" dependencies="" dependenciesKind=""/>
+    <InitialUnknown valueReference="0" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="1" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="2" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="3" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="4" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="5" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="6" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="7" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="8" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="9" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="10" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="11" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="12" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="13" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="14" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="15" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="16" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <InitialUnknown valueReference="17" dependencies="18 19 20 21 22 23 24 30 36 37 38 39 40 41 42" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -139,6 +139,10 @@ pub enum Op {
     GetNominalsOfContinuousStates,
     GetNumberOfContinuousStates,
     GetNumberOfEventIndicators,
+    /// The Jacobian times a seed (`fmi2GetDirectionalDerivative`, `fmi3GetDirectionalDerivative`).
+    GetDirectionalDerivative,
+    /// A seed times the Jacobian (`fmi3GetAdjointDerivative`; FMI 2.0 has none).
+    GetAdjointDerivative,
 }
 
 /// One FMI version's state machine and vocabulary: the only table a call is checked
@@ -514,6 +518,136 @@ impl<M: Model> Instance<M> {
 
     pub fn get_boolean(&mut self, value_references: &[u32], out: &mut [bool]) -> Status {
         self.get(value_references, out, VarType::Boolean, |v| &v.boolean)
+    }
+
+    /// `sensitivity = J · seed`: the exact directional derivative of the `unknowns`
+    /// (outputs, or state derivatives) with respect to the `knowns` (inputs, or
+    /// continuous states) along `seed`, at the values a getter would read now.
+    pub fn directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], sensitivity: &mut [f64]) -> Status {
+        let op = Op::GetDirectionalDerivative;
+        let (unknown_slots, known_slots, status) = match self.derivative_arguments(op, unknowns, knowns) {
+            Ok(found) => found,
+            Err(status) => return status,
+        };
+        if seed.len() != known_slots.len() || sensitivity.len() != unknown_slots.len() {
+            return self.reject(
+                op,
+                format!(
+                    "{} seed values for {} knowns and {} sensitivities for {} unknowns: the sizes must match",
+                    seed.len(),
+                    known_slots.len(),
+                    sensitivity.len(),
+                    unknown_slots.len()
+                ),
+            );
+        }
+        match self.jacobian_times(op, &known_slots, seed, &unknown_slots, sensitivity) {
+            Ok(()) => status,
+            Err(status) => status,
+        }
+    }
+
+    /// `sensitivity = seedᵀ · J` (FMI 3.0's adjoint): `seed` over the unknowns,
+    /// `sensitivity` over the knowns, from one exact directional derivative per known
+    /// (a column of `J`), so it is the transpose of what
+    /// [`Self::directional_derivative`] gives, to rounding.
+    pub fn adjoint_derivative(&mut self, unknowns: &[u32], knowns: &[u32], seed: &[f64], sensitivity: &mut [f64]) -> Status {
+        let op = Op::GetAdjointDerivative;
+        let (unknown_slots, known_slots, status) = match self.derivative_arguments(op, unknowns, knowns) {
+            Ok(found) => found,
+            Err(status) => return status,
+        };
+        if seed.len() != unknown_slots.len() || sensitivity.len() != known_slots.len() {
+            return self.reject(
+                op,
+                format!(
+                    "{} seed values for {} unknowns and {} sensitivities for {} knowns: the sizes must match",
+                    seed.len(),
+                    unknown_slots.len(),
+                    sensitivity.len(),
+                    known_slots.len()
+                ),
+            );
+        }
+        let mut unit = vec![0.0; known_slots.len()];
+        let mut column = vec![0.0; unknown_slots.len()];
+        let mut result = vec![0.0; known_slots.len()];
+        for j in 0..known_slots.len() {
+            unit.iter_mut().for_each(|u| *u = 0.0);
+            unit[j] = 1.0;
+            if let Err(status) = self.jacobian_times(op, &known_slots, &unit, &unknown_slots, &mut column) {
+                return status;
+            }
+            result[j] = seed.iter().zip(&column).map(|(s, c)| s * c).sum();
+        }
+        sensitivity.copy_from_slice(&result);
+        status
+    }
+
+    /// The slots of the unknowns and knowns of a derivative call, checked: the model
+    /// provides derivatives, the phase allows the call, every unknown is a Real output
+    /// or state derivative, every known a Real input or continuous state, named once.
+    fn derivative_arguments(&mut self, op: Op, unknowns: &[u32], knowns: &[u32]) -> Result<(Vec<usize>, Vec<usize>, Status), Status> {
+        if !M::PROVIDES_DIRECTIONAL_DERIVATIVE {
+            self.check_phase(op)?;
+            return Err(self.reject(op, "not provided by this model (its modelDescription.xml declares no directional derivatives)"));
+        }
+        let status = self.prepare_get(op)?;
+        if self.state.model.is_none() {
+            return Err(self.reject(op, "the model could not be built from its parameters (see the earlier message)"));
+        }
+        let is_state = |vr: u32| self.definition.variables.iter().any(|v| v.derivative_of == Some(vr));
+        let mut unknown_slots = Vec::with_capacity(unknowns.len());
+        for &vr in unknowns {
+            let v = self.variable(op, vr, VarType::Real)?;
+            if !(v.causality == Causality::Output || v.derivative_of.is_some()) {
+                let name = v.name.clone();
+                return Err(self.reject(op, format!("unknown {vr} ({name}) is neither an output nor a state derivative")));
+            }
+            unknown_slots.push(v.slot);
+        }
+        let mut known_slots = Vec::with_capacity(knowns.len());
+        for &vr in knowns {
+            let v = self.variable(op, vr, VarType::Real)?;
+            let (name, slot, causality) = (v.name.clone(), v.slot, v.causality);
+            if !(causality == Causality::Input || is_state(vr)) {
+                return Err(self.reject(op, format!("known {vr} ({name}) is neither an input nor a continuous state")));
+            }
+            if known_slots.contains(&slot) {
+                return Err(self.reject(op, format!("known {vr} ({name}) is named twice")));
+            }
+            known_slots.push(slot);
+        }
+        Ok((unknown_slots, known_slots, status))
+    }
+
+    /// `J · seed` at the unknowns' slots, through the model.
+    fn jacobian_times(&self, op: Op, known_slots: &[usize], seed: &[f64], unknown_slots: &[usize], out: &mut [f64]) -> Result<(), Status> {
+        let n = self.state.values.real.len();
+        let mut full_seed = vec![0.0; n];
+        for (&slot, &s) in known_slots.iter().zip(seed) {
+            if !s.is_finite() {
+                return Err(self.reject(op, format!("seed value {s}: the seed must be finite")));
+            }
+            full_seed[slot] = s;
+        }
+        let mut full_sensitivity = vec![0.0; n];
+        let model = self.state.model.as_ref().expect("checked by derivative_arguments");
+        let evaluated = model.directional_derivative(
+            &self.definition.io,
+            &self.state.values,
+            self.state.time,
+            &full_seed,
+            &mut full_sensitivity,
+            &self.logger,
+        );
+        if let Err(e) = evaluated {
+            return Err(self.reject(op, e.message));
+        }
+        for (o, &slot) in out.iter_mut().zip(unknown_slots) {
+            *o = full_sensitivity[slot];
+        }
+        Ok(())
     }
 
     /// The strings, and `Warning` or `Ok` as for the other getters.

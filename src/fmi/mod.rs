@@ -142,6 +142,33 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
         Ok(())
     }
 
+    /// Whether [`Model::directional_derivative`] is implemented: the description's
+    /// `providesDirectionalDerivative` (FMI 2.0) and `providesDirectionalDerivatives` /
+    /// `providesAdjointDerivatives` (FMI 3.0; the engine builds the adjoint from it).
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = false;
+
+    /// The exact directional derivative of the outputs (and, in Model Exchange, of the
+    /// state derivatives) with respect to the inputs, at the current values: `seed` and
+    /// `sensitivity` are indexed like `values.real` (by slot); `seed` is zero except at
+    /// the knowns the host named, and the model writes `sensitivity` at every output it
+    /// declared dependencies for (the engine reads the unknowns the host asked for and
+    /// has zeroed the rest). The model's state is not changed. Exact: analytic or
+    /// automatic differentiation of the code that computes the values, never a
+    /// difference; at a non-smooth point (a saturation, a switch) the derivative of
+    /// the branch in force. The pattern must match the declared dependencies
+    /// ([`Spec::depends_on`]): an entry not declared is zero.
+    fn directional_derivative(
+        &self,
+        _io: &Self::Io,
+        _values: &Values,
+        _time: f64,
+        _seed: &[f64],
+        _sensitivity: &mut [f64],
+        _log: &Logger,
+    ) -> Result<(), ModelError> {
+        Err(ModelError::error("directional derivatives are not provided by this model"))
+    }
+
     // Model Exchange: a model that lets the host's solver integrate it implements the
     // rest. The defaults are a Co-Simulation-only model's: no continuous states.
 

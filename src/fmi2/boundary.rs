@@ -282,6 +282,38 @@ getter!(get_integer, fmi2Integer, i32, VarType::Integer, get_integer, |x| x);
 getter!(get_boolean, fmi2Boolean, bool, VarType::Boolean, get_boolean, |x: bool| x as fmi2Boolean);
 
 /// # Safety
+/// `c` is null or a live component of `M`; `unknowns` and `dv_unknown` are null or point
+/// to `n_unknowns` elements (`dv_unknown` writable), `knowns` and `dv_known` to `n_knowns`.
+pub unsafe fn directional_derivative<M: Model>(
+    c: fmi2Component,
+    unknowns: *const fmi2ValueReference,
+    n_unknowns: usize,
+    knowns: *const fmi2ValueReference,
+    n_knowns: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    guarded(component, "fmi2GetDirectionalDerivative", |comp| {
+        let instance = &mut comp.instance;
+        // SAFETY: the four arrays have the sizes the contract names.
+        let arrays = unsafe {
+            (slice(unknowns, n_unknowns), slice(knowns, n_knowns), slice(dv_known, n_knowns), slice_mut(dv_unknown, n_unknowns))
+        };
+        let (Some(unknowns), Some(knowns), Some(seed), Some(out)) = arrays else {
+            return null_argument(instance, Op::GetDirectionalDerivative, "vUnknown_ref, vKnown_ref, dvKnown or dvUnknown");
+        };
+        let mut buffer = vec![0.0; out.len()];
+        let status = instance.directional_derivative(unknowns, knowns, seed, &mut buffer);
+        if status <= Status::Warning {
+            out.copy_from_slice(&buffer);
+        }
+        status
+    })
+}
+
+/// # Safety
 /// As for the other getters; the strings returned stay valid until the next call
 /// on this instance.
 pub unsafe fn get_string<M: Model>(
@@ -680,11 +712,11 @@ macro_rules! __fmi2_exports {
                     checked by fmi2DeSerializeFMUstateTYPE => b::deserialize_fmu_state::<M>(c, bytes, size, state);
 
                 unsafe fn fmi2GetDirectionalDerivative(
-                    c: fmi2Component, _unknowns: VRs, _n_unknowns: usize, _knowns: VRs, _n_knowns: usize,
-                    _dv_known: *const fmi2Real, _dv_unknown: *mut fmi2Real,
+                    c: fmi2Component, unknowns: VRs, n_unknowns: usize, knowns: VRs, n_knowns: usize,
+                    dv_known: *const fmi2Real, dv_unknown: *mut fmi2Real,
                 ) -> fmi2Status,
                     checked by fmi2GetDirectionalDerivativeTYPE
-                    => b::unsupported::<M>(c, "fmi2GetDirectionalDerivative", "not provided (providesDirectionalDerivative=\"false\")");
+                    => b::directional_derivative::<M>(c, unknowns, n_unknowns, knowns, n_knowns, dv_known, dv_unknown);
                 unsafe fn fmi2SetRealInputDerivatives(
                     c: fmi2Component, _vr: VRs, _n: usize, _order: *const fmi2Integer, _value: *const fmi2Real,
                 ) -> fmi2Status,

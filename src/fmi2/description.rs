@@ -217,6 +217,10 @@ struct UnknownXml {
     index: usize,
     #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
     dependencies: Option<String>,
+    /// One kind per dependency: `dependent`, the general (nonlinear) one, which is what
+    /// the models' equations are (FMI 2.0 allows it everywhere).
+    #[serde(rename = "@dependenciesKind", skip_serializing_if = "Option::is_none")]
+    dependencies_kind: Option<String>,
 }
 
 fn type_element(v: &Variable) -> TypeElement {
@@ -261,6 +265,11 @@ fn model_structure(variables: &[Variable]) -> ModelStructure {
     // value reference plus one (see `Declarations`).
     let index = |vr: u32| vr as usize + 1;
     let index_list = |vrs: &[u32]| Some(vrs.iter().map(|&d| index(d).to_string()).collect::<Vec<_>>().join(" "));
+    let unknown = |vr: u32, knowns: &[u32]| UnknownXml {
+        index: index(vr),
+        dependencies: index_list(knowns),
+        dependencies_kind: Some(vec!["dependent"; knowns.len()].join(" ")),
+    };
     // Model Exchange: the continuous states are knowns too, and every output is a
     // function of them (a superset again: not every output reads every state).
     let states: Vec<u32> = variables.iter().filter_map(|v| v.derivative_of).collect();
@@ -270,14 +279,14 @@ fn model_structure(variables: &[Variable]) -> ModelStructure {
         .map(|v| {
             let mut knowns: Vec<u32> = v.depends_on.iter().chain(&states).copied().collect();
             knowns.sort_unstable();
-            UnknownXml { index: index(v.value_reference), dependencies: index_list(&knowns) }
+            unknown(v.value_reference, &knowns)
         })
         .collect();
     // A derivative may depend on every state and input: no dependencies attribute.
     let derivatives = variables
         .iter()
         .filter(|v| v.derivative_of.is_some())
-        .map(|v| UnknownXml { index: index(v.value_reference), dependencies: None })
+        .map(|v| UnknownXml { index: index(v.value_reference), dependencies: None, dependencies_kind: None })
         .collect();
     // Initial unknowns depend on the knowns of Initialization Mode (FMI 2.0, 2.2.8):
     // inputs (those of direct feedthrough and those read only at initialization) and
@@ -305,10 +314,7 @@ fn model_structure(variables: &[Variable]) -> ModelStructure {
                 v.depends_on.iter().chain(&v.initial_depends_on).chain(&parameters).copied().collect();
             knowns.sort_unstable();
             knowns.dedup();
-            UnknownXml {
-                index: index(v.value_reference),
-                dependencies: index_list(&knowns),
-            }
+            unknown(v.value_reference, &knowns)
         })
         .collect();
     ModelStructure {
@@ -363,7 +369,7 @@ fn description_without_guid<M: Model>(variables: &[Variable]) -> FmiModelDescrip
             can_not_use_memory_management_functions: true,
             can_get_and_set_fmu_state: true,
             can_serialize_fmu_state: true,
-            provides_directional_derivative: false,
+            provides_directional_derivative: M::PROVIDES_DIRECTIONAL_DERIVATIVE,
         }),
         co_simulation: CoSimulation {
             model_identifier: info.model_identifier,
@@ -377,7 +383,7 @@ fn description_without_guid<M: Model>(variables: &[Variable]) -> FmiModelDescrip
             can_not_use_memory_management_functions: true,
             can_get_and_set_fmu_state: true,
             can_serialize_fmu_state: true,
-            provides_directional_derivative: false,
+            provides_directional_derivative: M::PROVIDES_DIRECTIONAL_DERIVATIVE,
         },
         unit_definitions: UnitDefinitions::of(units_used(variables)),
         log_categories: LogCategories::all(),

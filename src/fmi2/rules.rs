@@ -46,6 +46,11 @@ pub fn allowed(op: Op, kind: InterfaceType, phase: Phase) -> bool {
         Op::GetNominalsOfContinuousStates => me && matches!(phase, Instantiated | Event | ContinuousTime | Terminated | Error),
         // FMI 2.0 has no such functions (the counts are in modelDescription.xml).
         Op::GetNumberOfContinuousStates | Op::GetNumberOfEventIndicators => false,
+        // Section 3.2.3 and 4.2.4: wherever the getters are (the Jacobian at the values they read).
+        Op::GetDirectionalDerivative => {
+            matches!(phase, Initialization | Step | StepDiscarded | Event | ContinuousTime | Terminated | Error)
+        }
+        Op::GetAdjointDerivative => false,
     }
 }
 
@@ -83,7 +88,10 @@ pub fn name(op: Op) -> &'static str {
         Op::GetEventIndicators => "fmi2GetEventIndicators",
         Op::GetContinuousStates => "fmi2GetContinuousStates",
         Op::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
-        Op::GetNumberOfContinuousStates | Op::GetNumberOfEventIndicators => "(not an FMI 2.0 function)",
+        Op::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+        Op::GetNumberOfContinuousStates | Op::GetNumberOfEventIndicators | Op::GetAdjointDerivative => {
+            "(not an FMI 2.0 function)"
+        }
     }
 }
 

@@ -459,6 +459,45 @@ macro_rules! accessor {
     };
 }
 
+/// # Safety
+/// `c` is null or a live instance of `M`; `unknowns` points to `n_unknowns` value
+/// references, `knowns` to `n_knowns`, `seed` to `n_seed` values and `sensitivity` to
+/// `n_sensitivity` writable ones.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn derivative<M: Model>(
+    c: fmi3Instance,
+    adjoint: bool,
+    unknowns: *const fmi3ValueReference,
+    n_unknowns: usize,
+    knowns: *const fmi3ValueReference,
+    n_knowns: usize,
+    seed: *const fmi3Float64,
+    n_seed: usize,
+    sensitivity: *mut fmi3Float64,
+    n_sensitivity: usize,
+) -> fmi3Status {
+    let function = if adjoint { "fmi3GetAdjointDerivative" } else { "fmi3GetDirectionalDerivative" };
+    let op = if adjoint { Op::GetAdjointDerivative } else { Op::GetDirectionalDerivative };
+    // SAFETY: `c`'s contract.
+    let component = unsafe { component::<M>(c) };
+    with(component, function, |comp| {
+        // SAFETY: the arrays' lengths are the contract's.
+        let arrays = unsafe {
+            (slice(unknowns, n_unknowns), slice(knowns, n_knowns), slice(seed, n_seed), slice_mut(sensitivity, n_sensitivity))
+        };
+        let (Some(unknowns), Some(knowns), Some(seed), Some(sensitivity)) = arrays else {
+            return comp.instance.reject(op, "unknowns, knowns, seed or sensitivity is a null pointer");
+        };
+        let layout = layout(comp);
+        let mut buffer = vec![0.0; sensitivity.len()];
+        let status = i3::derivative(&mut comp.instance, &layout, adjoint, unknowns, knowns, seed, &mut buffer);
+        if status <= Status::Warning {
+            sensitivity.copy_from_slice(&buffer);
+        }
+        status
+    })
+}
+
 accessor!(get get_float64, fmi3Float64, f64, VarType::Real, i3::get_float64, |x| x);
 accessor!(set set_float64, fmi3Float64, VarType::Real, i3::set_float64, |x| x);
 accessor!(get get_int32, fmi3Int32, i32, VarType::Integer, i3::get_int32, |x| x);
@@ -775,15 +814,15 @@ macro_rules! __fmi3_exports {
                     checked by fmi3DeserializeFMUStateTYPE => b::fmu_state::<M>(c, StateOp::Deserialize(bytes, size, state));
 
                 unsafe fn fmi3GetDirectionalDerivative(
-                    c: I, _u: VRs, _nu: usize, _k: VRs, _nk: usize, _seed: *const F64, _ns: usize, _s: *mut F64, _nsens: usize,
+                    c: I, u: VRs, nu: usize, k: VRs, nk: usize, seed: *const F64, ns: usize, s: *mut F64, nsens: usize,
                 ) -> fmi3Status,
                     checked by fmi3GetDirectionalDerivativeTYPE
-                    => b::unsupported::<M>(c, "fmi3GetDirectionalDerivative", "not provided (providesDirectionalDerivatives=\"false\")");
+                    => b::derivative::<M>(c, false, u, nu, k, nk, seed, ns, s, nsens);
                 unsafe fn fmi3GetAdjointDerivative(
-                    c: I, _u: VRs, _nu: usize, _k: VRs, _nk: usize, _seed: *const F64, _ns: usize, _s: *mut F64, _nsens: usize,
+                    c: I, u: VRs, nu: usize, k: VRs, nk: usize, seed: *const F64, ns: usize, s: *mut F64, nsens: usize,
                 ) -> fmi3Status,
                     checked by fmi3GetAdjointDerivativeTYPE
-                    => b::unsupported::<M>(c, "fmi3GetAdjointDerivative", "not provided (providesAdjointDerivatives=\"false\")");
+                    => b::derivative::<M>(c, true, u, nu, k, nk, seed, ns, s, nsens);
 
                 unsafe fn fmi3EnterConfigurationMode(c: I) -> fmi3Status,
                     checked by fmi3EnterConfigurationModeTYPE => b::unsupported::<M>(c, "fmi3EnterConfigurationMode", "the FMU has no structural parameters");

@@ -83,6 +83,8 @@ struct CoSimulation {
     can_serialize_fmu_state: bool,
     #[serde(rename = "@providesDirectionalDerivatives")]
     provides_directional_derivatives: bool,
+    #[serde(rename = "@providesAdjointDerivatives")]
+    provides_adjoint_derivatives: bool,
     #[serde(rename = "@canHandleVariableCommunicationStepSize")]
     can_handle_variable_communication_step_size: bool,
     #[serde(rename = "@maxOutputDerivativeOrder")]
@@ -108,6 +110,8 @@ struct ModelExchange {
     can_serialize_fmu_state: bool,
     #[serde(rename = "@providesDirectionalDerivatives")]
     provides_directional_derivatives: bool,
+    #[serde(rename = "@providesAdjointDerivatives")]
+    provides_adjoint_derivatives: bool,
     /// Needed: it is where the model warns about a leg reaching its end stop.
     #[serde(rename = "@needsCompletedIntegratorStep")]
     needs_completed_integrator_step: bool,
@@ -202,6 +206,18 @@ struct Unknown {
     value_reference: u32,
     #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
     dependencies: Option<String>,
+    /// One kind per dependency: `dependent`, the general (nonlinear) one.
+    #[serde(rename = "@dependenciesKind", skip_serializing_if = "Option::is_none")]
+    dependencies_kind: Option<String>,
+}
+
+impl Unknown {
+    /// With `dependenciesKind` of the same length as `dependencies`, every one `dependent`.
+    fn new(value_reference: u32, dependencies: Option<String>) -> Self {
+        let dependencies_kind =
+            dependencies.as_ref().map(|d| vec!["dependent"; d.split_whitespace().count()].join(" "));
+        Unknown { value_reference, dependencies, dependencies_kind }
+    }
 }
 
 /// The description of an array: the elements' common text before their last ", "
@@ -281,14 +297,14 @@ fn model_structure(variables: &[Variable], layout: &Layout) -> ModelStructure {
     let mut unknowns = Vec::new();
     for v3 in layout.variables.iter().filter(|v| variables[v.value_reference as usize].causality == Causality::Output) {
         let v = &variables[v3.value_reference as usize];
-        unknowns.push(UnknownXml::Output(Unknown {
-            value_reference: v3.value_reference,
-            dependencies: knowns(&mut v.depends_on.iter().chain(&states).copied()),
-        }));
+        unknowns.push(UnknownXml::Output(Unknown::new(
+            v3.value_reference,
+            knowns(&mut v.depends_on.iter().chain(&states).copied()),
+        )));
     }
     // A derivative may depend on every state and input: no dependencies attribute.
     for v3 in layout.variables.iter().filter(|v| variables[v.value_reference as usize].derivative_of.is_some()) {
-        unknowns.push(UnknownXml::ContinuousStateDerivative(Unknown { value_reference: v3.value_reference, dependencies: None }));
+        unknowns.push(UnknownXml::ContinuousStateDerivative(Unknown::new(v3.value_reference, None)));
     }
     for v3 in &layout.variables {
         let v = &variables[v3.value_reference as usize];
@@ -297,10 +313,10 @@ fn model_structure(variables: &[Variable], layout: &Layout) -> ModelStructure {
             || v.causality == Causality::CalculatedParameter
             || continuous;
         if unknown {
-            unknowns.push(UnknownXml::InitialUnknown(Unknown {
-                value_reference: v3.value_reference,
-                dependencies: knowns(&mut v.depends_on.iter().chain(&v.initial_depends_on).chain(&parameters).copied()),
-            }));
+            unknowns.push(UnknownXml::InitialUnknown(Unknown::new(
+                v3.value_reference,
+                knowns(&mut v.depends_on.iter().chain(&v.initial_depends_on).chain(&parameters).copied()),
+            )));
         }
     }
     ModelStructure { unknowns }
@@ -375,7 +391,8 @@ fn description_without_token<M: Model>(variables: &[Variable], layout: &Layout) 
             can_be_instantiated_only_once_per_process: false,
             can_get_and_set_fmu_state: true,
             can_serialize_fmu_state: true,
-            provides_directional_derivatives: false,
+            provides_directional_derivatives: M::PROVIDES_DIRECTIONAL_DERIVATIVE,
+            provides_adjoint_derivatives: M::PROVIDES_DIRECTIONAL_DERIVATIVE,
             needs_completed_integrator_step: true,
         }),
         co_simulation: CoSimulation {
@@ -383,7 +400,8 @@ fn description_without_token<M: Model>(variables: &[Variable], layout: &Layout) 
             can_be_instantiated_only_once_per_process: false,
             can_get_and_set_fmu_state: true,
             can_serialize_fmu_state: true,
-            provides_directional_derivatives: false,
+            provides_directional_derivatives: M::PROVIDES_DIRECTIONAL_DERIVATIVE,
+            provides_adjoint_derivatives: M::PROVIDES_DIRECTIONAL_DERIVATIVE,
             can_handle_variable_communication_step_size: true,
             max_output_derivative_order: 0,
             provides_intermediate_update: false,

@@ -86,6 +86,36 @@ pub fn get_float64<M: Model>(instance: &mut Instance<M>, layout: &Layout, vrs: &
     worst
 }
 
+/// `fmi3GetDirectionalDerivative` (`adjoint` false) and `fmi3GetAdjointDerivative`
+/// (`adjoint` true): the value references expanded to their elements (an array is
+/// all of its elements, in order), the sizes and the rest checked by the engine.
+pub fn derivative<M: Model>(
+    instance: &mut Instance<M>,
+    layout: &Layout,
+    adjoint: bool,
+    unknowns: &[u32],
+    knowns: &[u32],
+    seed: &[f64],
+    sensitivity: &mut [f64],
+) -> Status {
+    let op = if adjoint { Op::GetAdjointDerivative } else { Op::GetDirectionalDerivative };
+    let count = |vrs: &[u32]| vrs.iter().map(|&vr| layout.variable(vr).map_or(0, |v| v.elements.len())).sum();
+    let (n_unknowns, n_knowns) = (count(unknowns), count(knowns));
+    let unknowns = match expand(instance, layout, op, unknowns, n_unknowns) {
+        Ok(e) => e,
+        Err(status) => return status,
+    };
+    let knowns = match expand(instance, layout, op, knowns, n_knowns) {
+        Ok(e) => e,
+        Err(status) => return status,
+    };
+    if adjoint {
+        instance.adjoint_derivative(&unknowns, &knowns, seed, sensitivity)
+    } else {
+        instance.directional_derivative(&unknowns, &knowns, seed, sensitivity)
+    }
+}
+
 fn too_few<M: Model>(instance: &Instance<M>, n_values: usize) -> Status {
     instance.reject(Op::Get(VarType::Real), format!("nValues = {n_values} does not match the variables' element count"))
 }

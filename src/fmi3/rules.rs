@@ -57,6 +57,11 @@ pub fn allowed(op: Op, kind: InterfaceType, phase: Phase) -> bool {
         }
         Op::GetNominalsOfContinuousStates => me && matches!(phase, Instantiated | Event | ContinuousTime | Terminated),
         Op::GetNumberOfContinuousStates | Op::GetNumberOfEventIndicators => me && usable,
+        // Section 3.2 / 4.2 tables: Initialization, Event, Continuous-Time and Step Mode,
+        // and Terminated; not Instantiated (no model yet) nor after an error.
+        Op::GetDirectionalDerivative | Op::GetAdjointDerivative => {
+            matches!(phase, Initialization | Terminated) || (cs && step_mode) || (me && me_mode)
+        }
     }
 }
 
@@ -95,6 +100,8 @@ pub fn name(op: Op) -> &'static str {
         Op::GetNominalsOfContinuousStates => "fmi3GetNominalsOfContinuousStates",
         Op::GetNumberOfContinuousStates => "fmi3GetNumberOfContinuousStates",
         Op::GetNumberOfEventIndicators => "fmi3GetNumberOfEventIndicators",
+        Op::GetDirectionalDerivative => "fmi3GetDirectionalDerivative",
+        Op::GetAdjointDerivative => "fmi3GetAdjointDerivative",
     }
 }
 
