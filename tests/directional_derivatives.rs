@@ -387,28 +387,27 @@ fn fmi3_misuse_is_an_error_with_a_message_never_a_panic() {
 }
 
 #[test]
-fn what_each_shipped_model_declares_it_answers() {
-    // Trajectory has no inputs: its Jacobian is empty and answered (no knowns, zeros
-    // for any output); a parameter is not a known of a Step-Mode derivative.
+fn a_shipped_model_that_declares_none_says_so_and_its_description_agrees() {
+    let refused = Fmu3::<Pdfc>::new();
+    refused.init();
+    // pose_ref mixes metres and radians, so its elements are FMI 3.0 scalars.
+    let (status, _) = refused.derivative(false, &[36], &[0], &[1.0], 1);
+    assert_eq!(status, fmi3Status_fmi3Error);
+    assert!(refused.last().contains("not provided by this model"), "{}", refused.last());
     let trajectory = Fmu3::<Trajectory>::new();
     trajectory.init();
-    // (pose_ref mixes metres and radians, so its elements are FMI 3.0 scalars.)
-    let (status, out) = trajectory.derivative(false, &[0, 1, 2], &[], &[], 3);
-    assert_eq!(status, fmi3Status_fmi3OK, "{}", trajectory.last());
-    assert_eq!(out, vec![0.0; 3]);
-    let amplitude = 18;
-    let (status, _) = trajectory.derivative(false, &[0], &[amplitude], &[1.0], 1);
+    let (status, _) = trajectory.derivative(true, &[0], &[], &[1.0], 0);
     assert_eq!(status, fmi3Status_fmi3Error);
-    assert!(trajectory.last().contains("is neither an input nor a continuous state"), "{}", trajectory.last());
-    // A model that declares no derivatives says so.
-    let pdfc = Fmu3::<Pdfc>::new();
-    pdfc.init();
-    let (status, _) = pdfc.derivative(false, &[36], &[0], &[1.0], 1);
-    assert_eq!(status, fmi3Status_fmi3Error);
-    assert!(pdfc.last().contains("not provided by this model"), "{}", pdfc.last());
-    let (_, xml2) = stewart::fmi2::description::model_description::<Trajectory>(&Definition::<Trajectory>::table().variables);
-    assert!(xml2.contains(r#"providesDirectionalDerivative="true""#));
-    let (_, xml2) = stewart::fmi2::description::model_description::<Pdfc>(&Definition::<Pdfc>::table().variables);
-    assert!(xml2.contains(r#"providesDirectionalDerivative="false""#));
-    assert!(xml2.contains("dependenciesKind=\"dependent dependent"));
+    assert!(trajectory.last().contains("fmi3GetAdjointDerivative: not provided"), "{}", trajectory.last());
+    for xml in [
+        stewart::fmi2::description::model_description::<Trajectory>(&Definition::<Trajectory>::table().variables).1,
+        stewart::fmi2::description::model_description::<Pdfc>(&Definition::<Pdfc>::table().variables).1,
+    ] {
+        assert!(xml.contains(r#"providesDirectionalDerivative="false""#));
+    }
+    let (_, pdfc) = stewart::fmi2::description::model_description::<Pdfc>(&Definition::<Pdfc>::table().variables);
+    assert!(pdfc.contains("dependenciesKind=\"dependent dependent"));
+    // The probe declares them, so the flag follows the model.
+    let (_, smooth) = stewart::fmi2::description::model_description::<Smooth>(&Definition::<Smooth>::table().variables);
+    assert!(smooth.contains(r#"providesDirectionalDerivative="true""#));
 }

@@ -59,14 +59,6 @@ experiment's start time. The fade-in has zero first and second derivatives at bo
 ends, so the reference starts at rest.</p>"#,
     };
 
-    /// No inputs: the outputs depend on none, the Jacobian a host can ask for is empty
-    /// (the engine answers zeros for any output it names, with no knowns).
-    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
-
-    fn directional_derivative(&self, _: &Io, _: &Values, _: f64, _: &[f64], _: &mut [f64], _: &Logger) -> Result<(), ModelError> {
-        Ok(())
-    }
-
     fn declare(d: &mut Declarations) -> Io {
         let out = |what: &'static str, unit: fn(usize) -> units::Unit| {
             move |k: usize| Spec::output().unit(unit(k)).describe(format!("{what}, {}", DOF[k]))

@@ -50,7 +50,9 @@ def _close(fmu, unzipped):
 
 @pytest.mark.parametrize("version", [2, 3])
 def test_the_declared_flag_is_what_the_binary_does(version):
-    for name, declared in [("Trajectory", True), ("PDFC", False)]:
+    # None of the shipped FMUs declares them yet (the engine and both boundaries do, tested
+    # in tests/directional_derivatives.rs): each one's refusal matches its description.
+    for name, declared in [("Trajectory", False), ("PDFC", False)]:
         md, fmu, unzipped = _open(name, version)
         try:
             if version == 2:
@@ -74,7 +76,7 @@ def test_the_declared_flag_is_what_the_binary_does(version):
                     assert list(fmu.getAdjointDerivative(outputs[:3], [], [1.0, 2.0, 3.0], nSensitivity=0)) == []
             else:
                 with pytest.raises(FMICallException):
-                    fmu.getDirectionalDerivative(outputs[:1], inputs[:1], [1.0])
+                    fmu.getDirectionalDerivative(outputs[:1], inputs[:1], [1.0] * len(inputs[:1]))
                 # The instance goes on (FMI 2.0; FMI 3.0's error ends the simulation).
                 if version == 2:
                     fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=1e-3)
