@@ -18,7 +18,8 @@
  * Prints one line: scenario, mode, median, mean, p99, p99.9, p99.99 and max of the
  * per-call time (us), first over all calls of all repeats, then over the per-step minimum
  * across repeats (the same deterministic work, with the machine's interruptions filtered
- * out where another repeat ran that step undisturbed). Exits 1 if a call fails.
+ * out where another repeat ran that step undisturbed); on stderr, the three slowest
+ * per-step minima and when they were. Exits 1 if a call fails.
  */
 #include <dlfcn.h>
 #include <math.h>
@@ -234,6 +235,20 @@ int main(int argc, char **argv) {
         }
         fmi2Terminate(c);
         fmi2FreeInstance(c);
+    }
+    /* Where the worst per-step minima lie (stderr): the same work every repeat, so a step
+     * that stays slow in all of them does more work (a first step, a logged message). */
+    if (repeats > 1) {
+        fprintf(stderr, "%s %s slowest steps (per-step minimum):", scenario, integrator ? "fixed" : "adaptive");
+        for (int j = 0; j < 3; j++) {
+            size_t at = 0;
+            for (size_t k = 0; k < steps; k++)
+                if (best[k] > best[at]) at = k;
+            fprintf(stderr, " t = %.3f s %.2f us;", at * dt, 1e6 * best[at]);
+            best[at] = -best[at];
+        }
+        fprintf(stderr, "\n");
+        for (size_t k = 0; k < steps; k++) best[k] = fabs(best[k]);
     }
     printf("| %s | %s", scenario, integrator ? "fixed" : "adaptive");
     summary(all, steps * repeats);
