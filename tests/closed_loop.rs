@@ -15,7 +15,7 @@ use stewart::analysis::{response, Response};
 use stewart::control::{Measurement, Reference, Sampled};
 use stewart::models::{controller, ControllerEntry, CONTROLLERS};
 use stewart::physics::mechanics::PoseState;
-use stewart::physics::plant::integrator::{advance, Settings, Stepper};
+use stewart::physics::plant::integrator::{advance, Settings, Stepper, DEFAULT_FIXED_STEP};
 use stewart::physics::plant::{leg_state, Flat, Inputs, Plant, PlantParams, PlantState};
 use stewart::signals::FadedSinusoid;
 
@@ -88,12 +88,16 @@ fn measure(plant: &Plant, y: &Flat) -> Measurement {
 /// One closed-loop run: the response of the driven DOF, the largest leg error in the
 /// window, and the largest desired leg rate `|l̇_d|` in the window (for the derived bound).
 fn run(case: usize, variant: Variant) -> (Response, f64, f64) {
+    run_integrated(case, variant, Settings::default())
+}
+
+/// [`run`] with the plant integrated by `settings` (the real-time mode, say).
+fn run_integrated(case: usize, variant: Variant, settings: Settings) -> (Response, f64, f64) {
     let (_, dof, amplitude, frequency) = CASES[case];
     let plant = Plant::new(&PlantParams::default()).unwrap();
     let mut y = plant.holding_state(&PoseState::home(), &Vector6::zeros()).unwrap().to_flat();
     let mut law = variant.law();
     let signal = FadedSinusoid { amplitude, frequency, phase: 0.0, offset: 0.0, ramp_time: RAMP };
-    let settings = Settings::default();
     let mut stepper = Stepper::default();
     let n = ((WINDOW_START + WINDOW) / DT).round() as usize;
     let first = (WINDOW_START / DT).round() as usize;
@@ -166,6 +170,38 @@ fn table() -> &'static Vec<Vec<(Response, f64, f64)>> {
 
 fn col(label: &str) -> usize {
     variants().iter().position(|v| v.label == label).unwrap_or_else(|| panic!("no variant {label}"))
+}
+
+/// The real-time mode (fixed ROS34PW2 steps of `DEFAULT_FIXED_STEP`) on the paper's six
+/// tests, every registered controller at its defaults: lag and fading of the driven DOF
+/// within 0.1° and 0.02 dB of the adaptive integration's (the real-time mode's accuracy
+/// target; the table is in docs/PERFORMANCE.md).
+#[test]
+fn the_real_time_mode_keeps_the_protocols_lag_and_fading() {
+    let adaptive = table();
+    let fixed = Settings { fixed_step: Some(DEFAULT_FIXED_STEP), ..Settings::default() };
+    let rows: Vec<Vec<(Response, f64, f64)>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..CASES.len())
+            .map(|c| s.spawn(move || CONTROLLERS.iter().map(|e| run_integrated(c, Variant::defaults(e), fixed)).collect::<Vec<_>>()))
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    println!("real-time mode (h_fixed = {} ms) minus adaptive: lag (deg) / gain (dB) / max leg error (mm)", DEFAULT_FIXED_STEP * 1e3);
+    let (mut worst_lag, mut worst_gain) = (0.0f64, 0.0f64);
+    for (c, row) in rows.iter().enumerate() {
+        let mut cells = String::new();
+        for (e, (r, err, _)) in CONTROLLERS.iter().zip(row) {
+            let (a, a_err, _) = &adaptive[c][col(e.name)];
+            let (d_lag, d_gain) = (r.lag_deg - a.lag_deg, r.gain_db - a.gain_db);
+            worst_lag = worst_lag.max(d_lag.abs());
+            worst_gain = worst_gain.max(d_gain.abs());
+            cells += &format!("  {}: {:+.4}° {:+.5}dB {:+.4}mm", e.name, d_lag, d_gain, (err - a_err) * 1e3);
+        }
+        println!("{:<20}{cells}", CASES[c].0);
+    }
+    println!("worst: {worst_lag:.4}° {worst_gain:.5} dB");
+    assert!(worst_lag <= 0.1, "lag differs by {worst_lag}° (bound 0.1°)");
+    assert!(worst_gain <= 0.02, "gain differs by {worst_gain} dB (bound 0.02 dB)");
 }
 
 #[test]
