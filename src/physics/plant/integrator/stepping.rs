@@ -38,8 +38,12 @@ pub fn advance_baseline(
     let n = macro_steps(duration, settings.macro_step);
     let big_h = duration / n as f64;
     // The error norm multiplies by 1/(tolerance · scale) (a division per component
-    // cost more than the rest of the norm).
-    let inv_tolerance = scales(plant).map(|w| 1.0 / (settings.tolerance * w));
+    // cost more than the rest of the norm); in place, not through `map` (a copy of the
+    // state-sized array per step).
+    let mut inv_tolerance = scales(plant);
+    for w in inv_tolerance.iter_mut() {
+        *w = 1.0 / (settings.tolerance * *w);
+    }
     let multirate = settings.multirate && inputs.actuation == Actuation::Hydraulic;
     let mut budget = Budget {
         limit: settings.max_rhs_per_ms.saturating_mul(macro_steps(duration, 1e-3) as u64),
