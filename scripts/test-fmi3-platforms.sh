@@ -5,7 +5,7 @@
 #   binaries/aarch64-linux: cross-built by scripts/cross-build.sh (apt: the aarch64 gcc and
 #     libc, and qemu-user to run it; installed if missing).
 # Then every FMU is packaged again with them (target/fmu3/*.fmu; target/fmu/*.fmu keep
-# linux64 + win64). tests/python/test_fmi3_platforms.py, in the pytest run, runs the FMI 3.0
+# linux64 + win64). tests/python/interop/test_fmi3_platforms.py, in the pytest run, runs the FMI 3.0
 # C harness on x86_64, under qemu-aarch64 (bit for bit) and under wine (to 1e-9; the wine
 # prefix is test-windows.sh's).
 set -euo pipefail

@@ -92,7 +92,7 @@ mod tests {
     }
 
     /// The window is the last whole periods: a start transient before them changes
-    /// nothing. The same signal is checked in tests/python/test_cosim_metrics.py
+    /// nothing. The same signal is checked in tests/python/package/test_cosim_metrics.py
     /// (`test_the_window_is_the_last_whole_periods_as_in_rust`), so the two sides cannot
     /// drift apart: 2 Hz at 1 ms, 2300 samples from t0 = 0.5 s (4.6 periods: the last 4
     /// are the last 2000 samples); the output is 0.8 times the reference, 27° behind, with

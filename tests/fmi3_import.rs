@@ -2,7 +2,7 @@
 //! StewartPlatform through the packaged `target/fmu3/*.fmu`, and the same loop through
 //! the FMI 2.0 FMUs with the `fmi` crate's FMI 2.0 import: the results must agree to
 //! relative 1e-12 (the same library, the same engine: in fact bit for bit). fmpy's
-//! FMI 3.0 runs are `tests/python/test_fmi3.py`.
+//! FMI 3.0 runs are `tests/python/fmu/test_fmi3.py`.
 //!
 //! The importer is the `fmi` crate's FMI 3.0 loader (`fmi_sys::fmi3::Fmi3Binding`, the
 //! library opened and every function resolved as the crate's import does) driven

@@ -2,7 +2,7 @@
 //! table, the guarantees of the CS layer (illegal call → Error with a message that
 //! changes nothing, a rejected set stores nothing), the states and derivatives against
 //! the physics, and FMU states. fmpy's CVode against the CS integrator is
-//! `tests/python/test_model_exchange.py`.
+//! `tests/python/fmu/test_model_exchange.py`.
 
 use std::cell::RefCell;
 use std::rc::Rc;

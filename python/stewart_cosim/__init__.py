@@ -2,7 +2,7 @@
 uncertainty study, the tuning and the report.
 
 The package is in layers along the data's way; a module imports only from its own layer
-or from the layers before it (tests/python/test_layers.py walks the imports and fails on
+or from the layers before it (tests/python/package/test_layers.py walks the imports and fails on
 an upward import or a cycle):
 
 1. ``cosim``: a generic co-simulation core (SSP reader, FMI master), nothing of this project;

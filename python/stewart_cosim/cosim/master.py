@@ -28,7 +28,7 @@ then still reflects its inputs of t_{k-1}, so the command that reaches the plant
 [t_k, t_k+h] comes from the measurement and reference at t_{k-1}: one step (1 ms) of
 extra delay on the loop. Component order does not matter in Jacobi. On the same time
 grid this is bit for bit the plain loop (read every output at t_k, set every input, step
-every FMU; tests/python/test_third_party_masters.py). TFL under Jacobi stepping is
+every FMU; tests/python/interop/test_third_party_masters.py). TFL under Jacobi stepping is
 ill-conditioned (the extra delay drives its loop into valve saturation): masters whose
 time grids differ by an ulp (k·h in double, t += h) part by tenths of a millimetre on
 TFL; PDFC by 1e-16 m; AFLC by a blip of 4e-11 m (0.145 s into the heave test) that decays

@@ -37,7 +37,9 @@ import zipfile
 import numpy as np
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
+import fmu_harness
+
+REPO = fmu_harness.REPO
 EXAMPLE = REPO / "examples" / "controllers" / "JointPD.py"
 PYTHONFMU = pathlib.Path(sys.executable).with_name("pythonfmu")
 NEEDS = pytest.mark.needs_fmus("Trajectory", "StewartPlatform", "PDFC")

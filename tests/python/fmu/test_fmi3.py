@@ -251,7 +251,7 @@ def test_a_wrong_instantiation_token_is_refused_with_a_message():
 
 def test_fmi3_model_exchange_of_the_plant_equals_its_fmi2_model_exchange_and_co_simulation():
     """FMI 3.0 Model Exchange: fmpy's CVode on the plant's 37 states, as for FMI 2.0
-    (tests/python/test_model_exchange.py): equal to the FMI 2.0 ME run to 1e-12, and
+    (tests/python/fmu/test_model_exchange.py): equal to the FMI 2.0 ME run to 1e-12, and
     within 1 um / 0.1 % of the FMU's own integrator (FMI 3.0 CS)."""
     need3("StewartPlatform")
     h.require_fmus("StewartPlatform")

@@ -15,13 +15,12 @@ Also, through fmpy's FMI API, the loops' start values in each window the standar
 parameter in Step Mode.
 
 Skipped, saying so, where ``../shared/tools/fmusim`` is absent. ``python
-tests/python/test_fmusim.py`` prints the table of these runs.
+tests/python/interop/test_fmusim.py`` (from the repository) prints the table of these runs.
 """
 
 from __future__ import annotations
 
 import csv
-import os
 import pathlib
 import re
 import subprocess
@@ -31,7 +30,11 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-REPO = pathlib.Path(os.environ.get("STEWART_ROOT") or pathlib.Path(__file__).resolve().parents[2]).resolve()
+if __name__ == "__main__":  # run as a script: the suite's helpers are one folder up
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+import fmu_harness  # noqa: E402
+
+REPO = fmu_harness.REPO
 FMUSIM = REPO.parent / "shared" / "tools" / "fmusim" / "fmusim"
 STOP, STEP = 1.0, 1e-3
 # Both differ from the loops' defaults (10 mm, 0.5 s): lost start values show.

@@ -75,7 +75,7 @@ def _assert_refused(fmu, c, log, free, *words):
 
 def test_instantiate_as_model_exchange_is_refused(fmu):
     c, log, free = _try_instantiate(fmu, b"me", h.fmi2ModelExchange, fmu.guid.encode())
-    if fmu.md.modelExchange is not None:  # the plant (tests/python/test_model_exchange.py)
+    if fmu.md.modelExchange is not None:  # the plant (tests/python/fmu/test_model_exchange.py)
         assert c, f"fmi2Instantiate as Model Exchange returned NULL: {log}"
         free(c)
         return

@@ -14,7 +14,7 @@ from its zeros either (before: a full-open valve for the first step).
 Both orders are tested at 1 ms on the paper's heave test for 1 s, the transient's span:
 Gauss-Seidel as the project's master (read plant -> set controller inputs -> read u ->
 set plant -> step all) and plain Jacobi (all outputs at t_k, then all inputs, then all
-steps). `python tests/python/test_startup.py [FMU dir]` prints the figures (before the
+steps). `python tests/python/fmu/test_startup.py [FMU dir]` prints the figures (before the
 change, from the FMUs of the parent commit: AFLC 173 µm Gauss-Seidel / 969 µm Jacobi with
 zeros, PDFC 0 / 1165 µm, TFL refused the zeros with fmi2Error).
 """

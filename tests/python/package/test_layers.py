@@ -9,7 +9,9 @@ import pathlib
 
 import pytest
 
-PACKAGE_DIR = pathlib.Path(__file__).resolve().parents[2] / "python" / "stewart_cosim"
+import fmu_harness
+
+PACKAGE_DIR = fmu_harness.REPO / "python" / "stewart_cosim"
 
 
 def modules(package_dir: pathlib.Path) -> dict[str, pathlib.Path]:
