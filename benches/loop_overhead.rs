@@ -17,7 +17,11 @@ use criterion::Criterion;
 use stewart::fmi::logging::NoSink;
 use stewart::fmi::{Logger, Model, RealArray, Values, Variable};
 use stewart::fmi::Definition;
-use stewart::models::{Aflc, LoopAflc, LoopPdfc, LoopTfl, Pdfc, StewartPlatform, Tfl, Trajectory};
+use stewart::models::{Aflc, Pdfc, StewartLoop, StewartPlatform, Tfl, Trajectory};
+
+type LoopAflc = StewartLoop<stewart::control::Aflc>;
+type LoopPdfc = StewartLoop<stewart::control::Pdfc>;
+type LoopTfl = StewartLoop<stewart::control::Tfl>;
 
 const STOP: f64 = 3.0;
 const H_NS: i64 = 1_000_000;

@@ -32,13 +32,16 @@
 //! unstable for `2π f_c Δt > 2`). Before the first sample the controller assumes it was at
 //! rest at the first inputs it sees (all rates zero).
 
-pub mod aflc;
-pub mod pdfc;
-pub mod tfl;
+// One module per law, declared with its `pub use` by its row of the controllers'
+// registry (`crate::controllers!`, in src/models/mod.rs).
+macro_rules! law_modules {
+    ($($module:ident: $Type:ident,)*) => { $( pub mod $module; pub use $module::$Type; )* };
+}
+crate::controllers!(law_modules);
 
-pub use aflc::{Aflc, AflcParams, HForm, Switch};
-pub use pdfc::{Pdfc, PdfcParams};
-pub use tfl::{Tfl, TflMemory, TflParams};
+pub use aflc::{AflcParams, HForm, Switch};
+pub use pdfc::PdfcParams;
+pub use tfl::{TflMemory, TflParams};
 
 use std::f64::consts::TAU;
 use std::fmt;

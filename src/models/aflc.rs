@@ -33,6 +33,7 @@ pub struct AflcIo {
 impl ControllerModel for AflcLaw {
     type Io = AflcIo;
 
+    const LAW_NAME: &'static str = "approximate feedback linearization";
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "AFLC",
         description: "Approximate feedback linearization controller (the paper's), joint space, sampled",

@@ -240,6 +240,8 @@ pub trait ControllerModel: ControlLaw + Clone + Send + Sized + 'static {
     /// The law's own parameters and diagnostic outputs.
     type Io: Send + Sync + 'static;
     const INFO: ModelInfo;
+    /// What the law is, in a few words: its loop FMU's description names it.
+    const LAW_NAME: &'static str = Self::INFO.description;
     /// The default corner of the rate filter on the measured lengths and pressures (Hz).
     const RATE_FILTER_CORNER: f64 = crate::control::aflc::DEFAULT_FILTER_CORNER;
 

@@ -1,21 +1,46 @@
 //! The FMUs' models: each declares its variables once and maps them onto the
 //! physics. One cdylib crate under `fmus/<Name>` exports each.
 
-pub mod aflc;
 pub mod controller;
 pub mod parameters;
-pub mod pdfc;
 pub mod stewart_loop;
 pub mod stewart_platform;
-pub mod tfl;
 pub mod trajectory;
 
-pub use aflc::Aflc;
-pub use pdfc::Pdfc;
-pub use stewart_loop::{LoopAflc, LoopPdfc, LoopTfl};
+pub use stewart_loop::StewartLoop;
 pub use stewart_platform::StewartPlatform;
-pub use tfl::Tfl;
 pub use trajectory::Trajectory;
+
+/// The controllers, once: a row `module: Type` is the law `crate::control::module::Type`
+/// (`src/control/module.rs`) and its model (`src/models/module.rs`, which defines
+/// `models::Type`). The row declares both modules and their `pub use`, the registry
+/// entry in [`CONTROLLERS`] and with it the loop FMU `StewartLoop_<ID>`; `fmu-package`
+/// writes the loop's crate. `crate::controllers!(m)` calls the macro `m` with the rows.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! controllers {
+    ($then:ident) => {
+        $then! {
+            aflc: Aflc,
+            pdfc: Pdfc,
+            tfl: Tfl,
+        }
+    };
+}
+
+macro_rules! controller_models {
+    ($($module:ident: $Type:ident,)*) => {
+        $( pub mod $module; pub use $module::$Type; )*
+
+        /// Every controller FMU, in the order the packager builds them (the rows of
+        /// [`controllers!`](crate::controllers)). SSP files and the report (Python) find
+        /// the controllers from the generated `modelDescription/*.xml`.
+        pub const CONTROLLERS: &[ControllerEntry] = &[
+            $( ControllerEntry::of::<crate::control::$module::$Type>(stringify!($Type)), )*
+        ];
+    };
+}
+crate::controllers!(controller_models);
 
 use crate::control::{Loop, Sampled};
 use crate::fmi::variables::{Start, VarType};
@@ -61,10 +86,18 @@ pub fn describe_fmi3<M: Model>() -> FmuDescription {
 
 /// One controller FMU, as the packager, the tests and tools see it without its type.
 /// A new controller is its law (`src/control/`), its model (a [`ControllerModel`]
-/// impl in `src/models/`), one line in [`CONTROLLERS`] and its crate under `fmus/`.
+/// impl in `src/models/`), one row in [`controllers!`](crate::controllers) and its
+/// crate under `fmus/`.
 pub struct ControllerEntry {
     /// The modelIdentifier: the FMU's name, its crate under `fmus/` and its library.
     pub name: &'static str,
+    /// The law's type as `crate::control` exports it (the loop crate names it).
+    pub law_type: &'static str,
+    /// The modelIdentifier of its closed loop as one FMU, `StewartLoop_<name>`.
+    pub loop_name: &'static str,
+    /// The loop FMU's descriptions, FMI 2.0 and 3.0.
+    pub describe_loop: fn() -> FmuDescription,
+    pub describe_loop_fmi3: fn() -> FmuDescription,
     /// One line on what the law is (the modelDescription's `description`).
     pub description: &'static str,
     /// Its model description and documentation (for `fmu-package`).
@@ -84,9 +117,13 @@ pub struct ControllerEntry {
 }
 
 impl ControllerEntry {
-    pub const fn of<L: ControllerModel>() -> Self {
+    pub const fn of<L: ControllerModel>(law_type: &'static str) -> Self {
         ControllerEntry {
             name: L::INFO.model_identifier,
+            law_type,
+            loop_name: <StewartLoop<L> as Model>::INFO.model_identifier,
+            describe_loop: describe::<StewartLoop<L>>,
+            describe_loop_fmi3: describe_fmi3::<StewartLoop<L>>,
             description: L::INFO.description,
             describe: describe::<Controller<L>>,
             describe_fmi3: describe_fmi3::<Controller<L>>,
@@ -106,14 +143,6 @@ impl ControllerEntry {
         })
     }
 }
-
-/// Every controller FMU, in the order the packager builds them. SSP files and the
-/// report (Python) find the controllers from the generated `modelDescription/*.xml`.
-pub const CONTROLLERS: &[ControllerEntry] = &[
-    ControllerEntry::of::<crate::control::Aflc>(),
-    ControllerEntry::of::<crate::control::Pdfc>(),
-    ControllerEntry::of::<crate::control::Tfl>(),
-];
 
 /// The registry entry of the controller `name`.
 pub fn controller(name: &str) -> Option<&'static ControllerEntry> {
@@ -146,7 +175,7 @@ fn law<L: ControllerModel>(set: &[(&str, f64)]) -> Result<Box<dyn Sampled>, Mode
 pub fn all() -> Vec<FmuDescription> {
     let mut all = vec![describe::<Trajectory>(), describe::<StewartPlatform>()];
     all.extend(CONTROLLERS.iter().map(|c| (c.describe)()));
-    all.extend([describe::<LoopAflc>(), describe::<LoopPdfc>(), describe::<LoopTfl>()]);
+    all.extend(CONTROLLERS.iter().map(|c| (c.describe_loop)()));
     all
 }
 
@@ -154,7 +183,7 @@ pub fn all() -> Vec<FmuDescription> {
 pub fn all_fmi3() -> Vec<FmuDescription> {
     let mut all = vec![describe_fmi3::<Trajectory>(), describe_fmi3::<StewartPlatform>()];
     all.extend(CONTROLLERS.iter().map(|c| (c.describe_fmi3)()));
-    all.extend([describe_fmi3::<LoopAflc>(), describe_fmi3::<LoopPdfc>(), describe_fmi3::<LoopTfl>()]);
+    all.extend(CONTROLLERS.iter().map(|c| (c.describe_loop_fmi3)()));
     all
 }
 
@@ -179,6 +208,9 @@ mod tests {
             let xml = std::fs::read_to_string(root.join("modelDescription").join(format!("{}.xml", c.name))).unwrap_or_default();
             assert!(xml.contains(&format!("modelName=\"{}\"", c.name)), "modelDescription/{}.xml missing", c.name);
             assert!(all().iter().any(|f| f.model_identifier == c.name));
+            let loop_lib = std::fs::read_to_string(root.join("fmus").join(c.loop_name).join("src/lib.rs")).unwrap_or_default();
+            assert!(loop_lib.contains(&format!("StewartLoop<stewart::control::{}>", c.law_type)), "fmus/{}: run fmu-package to write the loop's crate", c.loop_name);
+            assert!(all().iter().any(|f| f.model_identifier == c.loop_name));
             let home = controller::home_inputs();
             let mut law = (c.law)(&[]).unwrap_or_else(|e| panic!("{}: {}", c.name, e.message));
             let u = law.sample(0.0, &crate::control::Reference::home(), &home).unwrap().u;

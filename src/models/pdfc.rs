@@ -19,6 +19,7 @@ pub struct PdfcIo {
 impl ControllerModel for PdfcLaw {
     type Io = PdfcIo;
 
+    const LAW_NAME: &'static str = "PD with friction compensation";
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "PDFC",
         description: "PD controller with friction compensation (the paper's baseline), joint space, sampled",

@@ -27,7 +27,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::control::{Aflc as AflcLaw, Pdfc as PdfcLaw, Tfl as TflLaw};
 use crate::fmi::units::S;
 use crate::fmi::variables::{Causality, Start, VarType, Variable};
 use crate::fmi::{Declarations, DefaultExperiment, Logger, Model, ModelError, ModelInfo, RealArray, RealVar, Spec, Values};
@@ -39,36 +38,57 @@ use super::{StewartPlatform, Trajectory};
 /// default experiment (`stewart_cosim.ssp.DEFAULT_TRAJECTORY`).
 const TRAJECTORY_START: [(&str, f64); 3] = [("amplitude[3]", 0.010), ("frequency[3]", 3.0), ("ramp_time", 0.5)];
 
-/// A controller the loop can hold: its law and the loop FMU's name.
-pub trait LoopController: ControllerModel {
-    const LOOP_INFO: ModelInfo;
-    /// The prefix of its parameters in the loop (its modelIdentifier, lower-cased).
-    const PREFIX: &'static str;
+/// Text built at compile time from other constants (the loop's modelIdentifier, its
+/// prefix and description come from the controller's), at most `N` bytes.
+struct ConstText<const N: usize> {
+    bytes: [u8; N],
+    len: usize,
 }
 
-macro_rules! loop_of {
-    ($law:ty, $id:literal, $prefix:literal, $what:literal) => {
-        impl LoopController for $law {
-            const PREFIX: &'static str = $prefix;
-            const LOOP_INFO: ModelInfo = ModelInfo {
-                model_identifier: concat!("StewartLoop_", $id),
-                description: concat!(
-                    "The closed loop Trajectory -> ",
-                    $id,
-                    " (",
-                    $what,
-                    ") -> StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner"
-                ),
-                default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 3.0, step_size: 1e-3 },
-                equations_html: LOOP_HTML,
-            };
+impl<const N: usize> ConstText<N> {
+    /// `parts` one after the other, lower-cased if `lower`.
+    const fn of(parts: &[&str], lower: bool) -> Self {
+        let (mut bytes, mut len, mut p) = ([0u8; N], 0, 0);
+        while p < parts.len() {
+            let part = parts[p].as_bytes();
+            let mut i = 0;
+            while i < part.len() {
+                assert!(len < N, "loop FMU text too long");
+                bytes[len] = if lower { part[i].to_ascii_lowercase() } else { part[i] };
+                (len, i) = (len + 1, i + 1);
+            }
+            p += 1;
         }
-    };
+        ConstText { bytes, len }
+    }
+
+    const fn as_str(&'static self) -> &'static str {
+        match std::str::from_utf8(self.bytes.split_at(self.len).0) {
+            Ok(text) => text,
+            Err(_) => panic!("loop FMU text is not UTF-8"),
+        }
+    }
 }
 
-loop_of!(AflcLaw, "AFLC", "aflc", "approximate feedback linearization");
-loop_of!(PdfcLaw, "PDFC", "pdfc", "PD with friction compensation");
-loop_of!(TflLaw, "TFL", "tfl", "traditional feedback linearization");
+impl<L: ControllerModel> StewartLoop<L> {
+    /// The prefix of the controller's parameters in the loop: its modelIdentifier, lower-cased.
+    const PREFIX: &'static ConstText<64> = &ConstText::of(&[L::INFO.model_identifier], true);
+    const IDENTIFIER: &'static ConstText<64> = &ConstText::of(&["StewartLoop_", L::INFO.model_identifier], false);
+    const DESCRIPTION: &'static ConstText<512> = &ConstText::of(
+        &[
+            "The closed loop Trajectory -> ",
+            L::INFO.model_identifier,
+            " (",
+            L::LAW_NAME,
+            ") -> StewartPlatform as one Co-Simulation FMU, Gauss-Seidel at h_inner",
+        ],
+        false,
+    );
+
+    fn prefix() -> &'static str {
+        Self::PREFIX.as_str()
+    }
+}
 
 const LOOP_HTML: &str = r#"<p>Three models in one FMU, the same code as the separate FMUs
 <code>Trajectory</code>, the controller and <code>StewartPlatform</code> (see their documentation for the
@@ -208,7 +228,7 @@ impl Wire {
 }
 
 /// Where the loop's variables live.
-pub struct LoopIo<L: LoopController> {
+pub struct LoopIo<L: ControllerModel> {
     trajectory: Part<Trajectory>,
     controller: Part<Controller<L>>,
     plant: Part<StewartPlatform>,
@@ -227,7 +247,7 @@ pub struct LoopIo<L: LoopController> {
 /// The loop's state: the three models with their values, and the inner time grid.
 #[derive(Clone, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct StewartLoop<L: LoopController> {
+pub struct StewartLoop<L: ControllerModel> {
     trajectory: Trajectory,
     controller: Controller<L>,
     plant: StewartPlatform,
@@ -256,7 +276,7 @@ fn in_part(part: &str) -> impl Fn(ModelError) -> ModelError + '_ {
     move |e| ModelError { status: e.status, message: format!("{part}: {}", e.message) }
 }
 
-impl<L: LoopController> StewartLoop<L> {
+impl<L: ControllerModel> StewartLoop<L> {
     /// t_k of the inner grid, as the master computes it.
     #[inline]
     fn time(&self, k: i64) -> f64 {
@@ -284,10 +304,10 @@ impl<L: LoopController> StewartLoop<L> {
     #[inline]
     fn feed_controller(io: &LoopIo<L>, trajectory: &Values, plant: &Values, controller: &mut Values, time: f64) -> Result<(), ModelError> {
         for wire in &io.reference {
-            wire.pass(trajectory, controller, L::PREFIX, time)?;
+            wire.pass(trajectory, controller, Self::prefix(), time)?;
         }
         for wire in &io.measurement {
-            wire.pass(plant, controller, L::PREFIX, time)?;
+            wire.pass(plant, controller, Self::prefix(), time)?;
         }
         Ok(())
     }
@@ -305,9 +325,14 @@ impl<L: LoopController> StewartLoop<L> {
     }
 }
 
-impl<L: LoopController> Model for StewartLoop<L> {
+impl<L: ControllerModel> Model for StewartLoop<L> {
     type Io = LoopIo<L>;
-    const INFO: ModelInfo = L::LOOP_INFO;
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: Self::IDENTIFIER.as_str(),
+        description: Self::DESCRIPTION.as_str(),
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 3.0, step_size: 1e-3 },
+        equations_html: LOOP_HTML,
+    };
 
     fn declare(d: &mut Declarations) -> LoopIo<L> {
         let trajectory = Part::<Trajectory>::new();
@@ -330,7 +355,7 @@ impl<L: LoopController> Model for StewartLoop<L> {
                 .describe("Inner step: the controller's sample time and the plant's step; communication steps are whole multiples of it"),
         );
         let trajectory = trajectory.expose(d, "trajectory", &TRAJECTORY_START);
-        let controller = controller.expose(d, L::PREFIX, &[]);
+        let controller = controller.expose(d, Self::prefix(), &[]);
         let plant = plant.expose(d, "stewartplatform", &[]);
         let reference = ["pose_ref", "pose_ref_dot", "pose_ref_ddot"].map(|n| Wire::new(&trajectory, &controller, n));
         let measurement = ["length", "pA", "pB"].map(|n| Wire::new(&plant, &controller, n));
@@ -402,15 +427,14 @@ impl<L: LoopController> Model for StewartLoop<L> {
     }
 }
 
-pub type LoopAflc = StewartLoop<AflcLaw>;
-pub type LoopPdfc = StewartLoop<PdfcLaw>;
-pub type LoopTfl = StewartLoop<TflLaw>;
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::fmi::logging::NoSink;
     use crate::fmi::Definition;
+
+    type LoopAflc = StewartLoop<crate::control::Aflc>;
 
     fn log() -> Logger {
         Logger::new(Box::new(NoSink), false)
@@ -454,6 +478,21 @@ mod tests {
         let values = Values::from_start(&def.variables);
         assert_eq!(values.real[slot(&def, "trajectory.amplitude[3]")], 0.010);
         assert_eq!(values.real[slot(&def, "trajectory.frequency[3]")], 3.0);
+    }
+
+    /// The loop's name, prefix and description come from its controller's, built at
+    /// compile time (the descriptions and so the GUIDs are the checked-in ones).
+    #[test]
+    fn each_registered_controller_has_its_loop_named_after_it() {
+        for c in crate::models::CONTROLLERS {
+            assert_eq!(c.loop_name, format!("StewartLoop_{}", c.name));
+            let fmu = (c.describe_loop)();
+            assert_eq!(fmu.model_identifier, c.loop_name);
+            let prefixed = format!("{}.", c.name.to_lowercase());
+            assert!(fmu.variables.iter().any(|v| v.name.starts_with(&prefixed)), "{}: no {prefixed}* parameter", c.loop_name);
+        }
+        assert_eq!(LoopAflc::prefix(), "aflc");
+        assert!(LoopAflc::INFO.description.starts_with("The closed loop Trajectory -> AFLC (approximate feedback linearization) -> "));
     }
 
     #[test]

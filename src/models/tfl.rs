@@ -38,6 +38,7 @@ impl ControllerModel for TflLaw {
     type Io = TflIo;
 
     const RATE_FILTER_CORNER: f64 = tfl::DEFAULT_FILTER_CORNER;
+    const LAW_NAME: &'static str = "traditional feedback linearization";
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "TFL",
         description: "Traditional feedback linearization (computed force, model-based) with a pressure loop, sampled",
