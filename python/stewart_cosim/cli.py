@@ -173,6 +173,7 @@ def main(argv=None) -> int:
 
 
 def run(argv=None) -> int:
+    """The command: a subcommand, or the paper's experiment in the steps below."""
     argv = sys.argv[1:] if argv is None else list(argv)
     if argv[:1] == ["view"]:
         from .view import main as view_main
@@ -190,158 +191,36 @@ def run(argv=None) -> int:
     wall0 = time.perf_counter()
     # The user's controllers are the run's; the project's join them only when named.
     chosen = args.controller or args.user_controllers or list(controllers.names())
-    ctrl_params = {}
-    if args.set:
-        from .study.commands import checked_sets
-
-        ctrl_params = {c: checked_sets(args.set, c) for c in chosen}
+    ctrl_params = _controller_parameters(args, chosen)
     tests = args.dof or (list(protocol.DOFS) + ["all"])
-    slowest = min(protocol.PAPER[d][1] for d in (protocol.DOFS if "all" in tests else tests))
-    need = protocol.RAMP_TIME + protocol.SETTLE + 1.0 / slowest
-    if args.duration < need - 1e-9:
-        raise SystemExit(f"--duration {args.duration:g} s is too short: the analysis needs {protocol.RAMP_TIME:g} s fade-in "
-                         f"+ {protocol.SETTLE:g} s settling + one whole period of {slowest:g} Hz = {need:g} s")
+    _check_duration(args.duration, tests)
 
     sections = ["# The paper's experiment through fmpy", "", figures.header(argv), ""]
-    figure = figures.Figures()
-    ssps, waiting = {}, []
-    for ctrl in chosen:
-        try:
-            ssps[ctrl] = protocol.ssp_file(ctrl) if user_controllers.get(ctrl) is not None else build_ssp(ctrl)
-        except FileNotFoundError as e:
-            if user_controllers.get(ctrl) is not None:  # the user asked for this one: no report without it
-                raise SystemExit(f"stewart-cosim: {ctrl} cannot run: {e} (run `bash scripts/setup.sh`)") from None
-            waiting.append(f"- {ctrl}: {e} (run `bash scripts/setup.sh`)")
-    # The whole loop as one FMU per controller, for tools that import a single FMU (a
-    # user's: under OUT/fmu/, nothing written into target/).
-    from .system.loop_fmu import build_loop_fmu
-    loops = [build_loop_fmu(ctrl) for ctrl in ssps if user_controllers.get(ctrl) is None]
-    for ctrl in [c for c in ssps if user_controllers.get(c) is not None]:
-        try:
-            loops.append(user_controllers.loop_fmu(ctrl, out / "fmu"))
-        except (RuntimeError, FileNotFoundError) as e:
-            print(f"stewart-cosim: no one-FMU loop of {ctrl}: {e}", file=sys.stderr)
-    if loops:
-        print(f"one-FMU loops: {', '.join(os.path.relpath(p, ROOT) for p in loops)}")
-    if args.set:
-        sections += ["Controller parameters set (`--set`): " + ", ".join(f"`{k} = {v!r}`" for k, v in
-                     user_controllers.parse_sets(args.set).items()) + ".", ""]
-    if waiting:
-        sections += ["## Waiting", "",
-                     "The closed loop needs `StewartPlatform.fmu` and each controller's FMU in `target/fmu/`; "
-                     "these are not packaged yet, so their runs are skipped:", ""] + waiting + [""]
-
-    results, sweep_rows, rows = [], [], []
-    n_runs = 0
+    ssps, waiting = _systems(chosen)
+    _loop_fmus(ssps, out)
+    sections += _settings_sections(args, waiting)
     if ssps:
-        for ctrl in ssps:
-            try:
-                load_system(ssps[ctrl])  # fail early, with the SSP's own message
-            except SSPError as e:
-                print(f"stewart-cosim: {ctrl}: {e}", file=sys.stderr)
-                return 1
+        if not _systems_load(ssps):
+            return 1
         csv_dir = out / "runs"
         csv_dir.mkdir(exist_ok=True)
-        runs = []
-        for ctrl in ssps:
-            runs += [protocol.single(ctrl, d, duration=args.duration) for d in tests if d != "all"]
-            if "all" in tests:
-                runs.append(protocol.all_six(ctrl, duration=args.duration))
-        sweep_dofs = [d for d in tests if d != "all"] or list(protocol.DOFS)
-        sweep_runs = [] if args.no_sweep else protocol.sweep(list(ssps), sweep_dofs, args.frequencies, args.sweep_scale)
-        for r in runs + sweep_runs:
-            if ctrl_params.get(r.controller):
-                r.parameters = {"controller": dict(ctrl_params[r.controller])}
-        n_runs = len(runs) + len(sweep_runs)
+        runs, sweep_runs = _protocol_runs(args, ssps, tests, ctrl_params)
         try:
             all_results = cluster.run_many(runs + sweep_runs, csv_dir=csv_dir, processes=args.processes,
-                                     progress=not args.no_progress, scheduler=args.scheduler)
+                                           progress=not args.no_progress, scheduler=args.scheduler)
         except (SimulationError, SSPError) as e:  # a controller FMU that will not run: its message
             print(f"stewart-cosim: {e}", file=sys.stderr)
             return 1
+        n_runs = len(runs) + len(sweep_runs)
         results = all_results[: len(runs)]
-        for r in results:
-            rows += r["rows"]
-        for r in all_results[len(runs):]:
-            sweep_rows += r["rows"]
+        rows = [row for r in results for row in r["rows"]]
+        sweep_rows = [row for r in all_results[len(runs):] for row in r["rows"]]
         sim_time = time.perf_counter() - wall0
-        tables.write_rows(out / "protocol.csv", rows)
-        if sweep_rows:
-            tables.write_rows(out / "sweep.csv", sweep_rows)
-        figs = []
-        if any(r["run"]["test"] != "all" for r in results):
-            figs.append(tables.fig4(results, out, "single"))
-        if any(r["run"]["test"] == "all" for r in results):
-            figs.append(tables.fig4(results, out, "all"))
-        if sweep_rows:
-            figs.append(tables.bode(sweep_rows, out))
-        sections += ["## The paper's protocol", "",
-                     "Master: `stewart_cosim.cosim.master` on fmpy's `FMU2Slave`, fixed 1 ms communication step, "
-                     "Gauss–Seidel order (Trajectory and plant outputs at t_k → controller inputs → controller "
-                     "`u(t_k)` → plant input → every component steps): no delay on the loop beyond the "
-                     "zero-order hold of `u`. A Jacobi master (fmpy's `simulate_ssp`, libcosim) adds one "
-                     "step (1 ms) of delay on the controller path.", "",
-                     f"Each run: {protocol.RAMP_TIME:g} s fade-in of the reference (`ramp_time`), {protocol.SETTLE:g} s "
-                     f"settling, then a DFT at the drive frequency over whole periods to the end of the run "
-                     f"(duration {args.duration:g} s).", "",
-                     tables.protocol_tables(rows)]
-        maxima = tables.maxima(rows)
-        if maxima:
-            fig = figures.paper_vs_measured(maxima, tables.COLORS, out)
-            checks = figures.gap_checks(rows, maxima)
-            sections += [figure(fig, "The paper's maxima beside the measured ones: for each controller the largest "
-                                "phase lag and fading over the single-DOF tests, linear (surge, sway, heave) and "
-                                "angular (roll, pitch, yaw); solid: measured here, hatched: the paper's (which has no TFL)."),
-                         "Each gap to the paper, its likely cause and, where a run can test the cause, that run:", "",
-                         figures.gap_discussion(rows, maxima, checks), ""]
-        for f in figs:
-            if f.name.startswith("fig4"):
-                what = "each DOF driven alone (panel: the run that drives it)" if f.stem.endswith("single") \
-                    else "all six DOFs driven at once (one run per controller)"
-                sections += [figure(f, f"Reference (dashed) and each controller's response, {what}, over the last "
-                                       "second of the run."), ""]
-        if sweep_rows:
-            sections += ["## Frequency response", "",
-                         f"Each DOF alone at {', '.join(f'{f:g}' for f in args.frequencies)} Hz; amplitude = the "
-                         f"paper's amplitude of that DOF × {args.sweep_scale:g} up to the paper's frequency, then "
-                         "falling as 1/f (the peak velocity stays at most that of the paper's test). "
-                         "Saturated points are marked in the plot and listed below.", "",
-                         tables.sweep_summary(sweep_rows), "",
-                         figure(out / "bode.png", "Amplitude ratio (top) and phase (bottom) of pose over reference of "
-                                "each DOF driven alone, per controller. Dashed line: −3 dB; x: a valve saturated in "
-                                "that run; open circle: no steady state (gain and phase not meaningful)."), "",
-                         "### Motion-platform figures (from the healthy sweep points)", "",
-                         tables.motion_table(sweep_rows), ""]
-            tables.write_rows(out / "motion_figures.csv", tables.motion_figures(sweep_rows))
-        timing_md, timing = _timing_section(ssps)
-        total_steps = sum(r["steps"] for r in all_results)
-        where = f"Dask cluster at {args.scheduler}" if args.scheduler else f"{args.processes} worker processes"
-        sections += ["## Runtime", "",
-                     f"{n_runs} runs, {total_steps} communication steps in {sim_time:.1f} s of wall time "
-                     f"({where}); the whole command (with figures, CSV, the study and the 3D view) "
-                     f"{TOTAL}.", ""]
-        if timing_md:
-            sections += ["Where one step's time goes (heave, 2 s, one process, medians of 3 runs):", "",
-                         timing_md, ""]
-        sections += ["Data: `protocol.csv` (the table), `sweep.csv`, `runs/<controller>_<test>.csv` "
-                     "(every signal of every protocol run, 1 ms).", ""]
-        if args.study_plants > 0:
-            from .study.commands import study_section
-            from .study.uncertainty import VARIANTS
-
-            variants = [v for v, (fmu, _) in VARIANTS.items() if fmu in ssps] + [c for c in ssps if user_controllers.get(c)]
-            md, _ = study_section(out / "study", args.study_plants, variants=variants, tests=tests,
-                                  scheduler=args.scheduler, workers=args.processes, progress=not args.no_progress,
-                                  controller_params={v: p for v, p in ctrl_params.items() if v in variants})
-            for a, b in (("](study_", "](study/study_"), ("`runs/", "`study/runs/"),
-                         ("`study.parquet`", "`study/study.parquet`")):
-                md = md.replace(a, b)
-            sections += [md, ""]
-            from .study.commands import worst_case_csvs
-
-            worst = worst_case_csvs(out / "study")
-        else:
-            worst = []
+        figure = figures.Figures()
+        sections += _protocol_sections(args, out, figure, results, rows, sweep_rows)
+        sections += _runtime_sections(args, ssps, all_results, n_runs, sim_time)
+        study_md, worst = _study_sections(args, out, ssps, tests, ctrl_params)
+        sections += study_md
         from .experiments.health import run_verdict
 
         verdicts = {r["name"]: run_verdict(r["rows"]) for r in results}
@@ -355,3 +234,175 @@ def run(argv=None) -> int:
     protocol.forget_systems()  # their unpacked folders are gone: a later run in this process reloads
     print(f"report: {report} ({time.perf_counter() - wall0:.1f} s)")
     return 0
+
+
+def _controller_parameters(args, chosen: list) -> dict:
+    """{controller: the --set values, checked against its FMU}."""
+    if not args.set:
+        return {}
+    from .study.commands import checked_sets
+
+    return {c: checked_sets(args.set, c) for c in chosen}
+
+
+def _check_duration(duration: float, tests: list) -> None:
+    """A run must hold the fade-in, the settling and one whole period of its slowest test."""
+    slowest = min(protocol.PAPER[d][1] for d in (protocol.DOFS if "all" in tests else tests))
+    need = protocol.RAMP_TIME + protocol.SETTLE + 1.0 / slowest
+    if duration < need - 1e-9:
+        raise SystemExit(f"--duration {duration:g} s is too short: the analysis needs {protocol.RAMP_TIME:g} s fade-in "
+                         f"+ {protocol.SETTLE:g} s settling + one whole period of {slowest:g} Hz = {need:g} s")
+
+
+def _systems(chosen: list) -> tuple[dict, list]:
+    """The SSP file of each controller that can run, and a line for each that waits."""
+    ssps, waiting = {}, []
+    for ctrl in chosen:
+        try:
+            ssps[ctrl] = protocol.ssp_file(ctrl) if user_controllers.get(ctrl) is not None else build_ssp(ctrl)
+        except FileNotFoundError as e:
+            if user_controllers.get(ctrl) is not None:  # the user asked for this one: no report without it
+                raise SystemExit(f"stewart-cosim: {ctrl} cannot run: {e} (run `bash scripts/setup.sh`)") from None
+            waiting.append(f"- {ctrl}: {e} (run `bash scripts/setup.sh`)")
+    return ssps, waiting
+
+
+def _loop_fmus(ssps: dict, out: pathlib.Path) -> None:
+    """The whole loop as one FMU per controller, for tools that import a single FMU (a
+    user's: under OUT/fmu/, nothing written into target/)."""
+    from .system.loop_fmu import build_loop_fmu
+    loops = [build_loop_fmu(ctrl) for ctrl in ssps if user_controllers.get(ctrl) is None]
+    for ctrl in [c for c in ssps if user_controllers.get(c) is not None]:
+        try:
+            loops.append(user_controllers.loop_fmu(ctrl, out / "fmu"))
+        except (RuntimeError, FileNotFoundError) as e:
+            print(f"stewart-cosim: no one-FMU loop of {ctrl}: {e}", file=sys.stderr)
+    if loops:
+        print(f"one-FMU loops: {', '.join(os.path.relpath(p, ROOT) for p in loops)}")
+
+
+def _settings_sections(args, waiting: list) -> list:
+    """The report's lines on the parameters set and the controllers that wait."""
+    sections = []
+    if args.set:
+        sections += ["Controller parameters set (`--set`): " + ", ".join(f"`{k} = {v!r}`" for k, v in
+                     user_controllers.parse_sets(args.set).items()) + ".", ""]
+    if waiting:
+        sections += ["## Waiting", "",
+                     "The closed loop needs `StewartPlatform.fmu` and each controller's FMU in `target/fmu/`; "
+                     "these are not packaged yet, so their runs are skipped:", ""] + waiting + [""]
+    return sections
+
+
+def _systems_load(ssps: dict) -> bool:
+    """Every SSP loads (fail early, with the SSP's own message)."""
+    for ctrl in ssps:
+        try:
+            load_system(ssps[ctrl])
+        except SSPError as e:
+            print(f"stewart-cosim: {ctrl}: {e}", file=sys.stderr)
+            return False
+    return True
+
+
+def _protocol_runs(args, ssps: dict, tests: list, ctrl_params: dict) -> tuple[list, list]:
+    """The protocol's runs and the sweep's, each with the --set parameters of its controller."""
+    runs = []
+    for ctrl in ssps:
+        runs += [protocol.single(ctrl, d, duration=args.duration) for d in tests if d != "all"]
+        if "all" in tests:
+            runs.append(protocol.all_six(ctrl, duration=args.duration))
+    sweep_dofs = [d for d in tests if d != "all"] or list(protocol.DOFS)
+    sweep_runs = [] if args.no_sweep else protocol.sweep(list(ssps), sweep_dofs, args.frequencies, args.sweep_scale)
+    for r in runs + sweep_runs:
+        if ctrl_params.get(r.controller):
+            r.parameters = {"controller": dict(ctrl_params[r.controller])}
+    return runs, sweep_runs
+
+
+def _protocol_sections(args, out: pathlib.Path, figure, results: list, rows: list, sweep_rows: list) -> list:
+    """The CSV files, figures and report sections of the protocol and the sweep."""
+    tables.write_rows(out / "protocol.csv", rows)
+    if sweep_rows:
+        tables.write_rows(out / "sweep.csv", sweep_rows)
+    figs = []
+    if any(r["run"]["test"] != "all" for r in results):
+        figs.append(tables.fig4(results, out, "single"))
+    if any(r["run"]["test"] == "all" for r in results):
+        figs.append(tables.fig4(results, out, "all"))
+    if sweep_rows:
+        figs.append(tables.bode(sweep_rows, out))
+    sections = ["## The paper's protocol", "",
+                "Master: `stewart_cosim.cosim.master` on fmpy's `FMU2Slave`, fixed 1 ms communication step, "
+                "Gauss–Seidel order (Trajectory and plant outputs at t_k → controller inputs → controller "
+                "`u(t_k)` → plant input → every component steps): no delay on the loop beyond the "
+                "zero-order hold of `u`. A Jacobi master (fmpy's `simulate_ssp`, libcosim) adds one "
+                "step (1 ms) of delay on the controller path.", "",
+                f"Each run: {protocol.RAMP_TIME:g} s fade-in of the reference (`ramp_time`), {protocol.SETTLE:g} s "
+                f"settling, then a DFT at the drive frequency over whole periods to the end of the run "
+                f"(duration {args.duration:g} s).", "",
+                tables.protocol_tables(rows)]
+    maxima = tables.maxima(rows)
+    if maxima:
+        fig = figures.paper_vs_measured(maxima, tables.COLORS, out)
+        checks = figures.gap_checks(rows, maxima)
+        sections += [figure(fig, "The paper's maxima beside the measured ones: for each controller the largest "
+                            "phase lag and fading over the single-DOF tests, linear (surge, sway, heave) and "
+                            "angular (roll, pitch, yaw); solid: measured here, hatched: the paper's (which has no TFL)."),
+                     "Each gap to the paper, its likely cause and, where a run can test the cause, that run:", "",
+                     figures.gap_discussion(rows, maxima, checks), ""]
+    for f in figs:
+        if f.name.startswith("fig4"):
+            what = "each DOF driven alone (panel: the run that drives it)" if f.stem.endswith("single") \
+                else "all six DOFs driven at once (one run per controller)"
+            sections += [figure(f, f"Reference (dashed) and each controller's response, {what}, over the last "
+                                   "second of the run."), ""]
+    if sweep_rows:
+        sections += ["## Frequency response", "",
+                     f"Each DOF alone at {', '.join(f'{f:g}' for f in args.frequencies)} Hz; amplitude = the "
+                     f"paper's amplitude of that DOF × {args.sweep_scale:g} up to the paper's frequency, then "
+                     "falling as 1/f (the peak velocity stays at most that of the paper's test). "
+                     "Saturated points are marked in the plot and listed below.", "",
+                     tables.sweep_summary(sweep_rows), "",
+                     figure(out / "bode.png", "Amplitude ratio (top) and phase (bottom) of pose over reference of "
+                            "each DOF driven alone, per controller. Dashed line: −3 dB; x: a valve saturated in "
+                            "that run; open circle: no steady state (gain and phase not meaningful)."), "",
+                     "### Motion-platform figures (from the healthy sweep points)", "",
+                     tables.motion_table(sweep_rows), ""]
+        tables.write_rows(out / "motion_figures.csv", tables.motion_figures(sweep_rows))
+    return sections
+
+
+def _runtime_sections(args, ssps: dict, all_results: list, n_runs: int, sim_time: float) -> list:
+    """The runs' wall time, where one step's time goes, and the data files."""
+    timing_md, _ = _timing_section(ssps)
+    total_steps = sum(r["steps"] for r in all_results)
+    where = f"Dask cluster at {args.scheduler}" if args.scheduler else f"{args.processes} worker processes"
+    sections = ["## Runtime", "",
+                f"{n_runs} runs, {total_steps} communication steps in {sim_time:.1f} s of wall time "
+                f"({where}); the whole command (with figures, CSV, the study and the 3D view) "
+                f"{TOTAL}.", ""]
+    if timing_md:
+        sections += ["Where one step's time goes (heave, 2 s, one process, medians of 3 runs):", "",
+                     timing_md, ""]
+    sections += ["Data: `protocol.csv` (the table), `sweep.csv`, `runs/<controller>_<test>.csv` "
+                 "(every signal of every protocol run, 1 ms).", ""]
+    return sections
+
+
+def _study_sections(args, out: pathlib.Path, ssps: dict, tests: list, ctrl_params: dict) -> tuple[list, list]:
+    """The small uncertainty study (none with --study-plants 0): its sections and the
+    CSV files of its worst cases."""
+    if args.study_plants <= 0:
+        return [], []
+    from .study.commands import study_section, worst_case_csvs
+    from .study.uncertainty import VARIANTS
+
+    variants = [v for v, (fmu, _) in VARIANTS.items() if fmu in ssps] + [c for c in ssps if user_controllers.get(c)]
+    md, _ = study_section(out / "study", args.study_plants, variants=variants, tests=tests,
+                          scheduler=args.scheduler, workers=args.processes, progress=not args.no_progress,
+                          controller_params={v: p for v, p in ctrl_params.items() if v in variants})
+    for a, b in (("](study_", "](study/study_"), ("`runs/", "`study/runs/"),
+                 ("`study.parquet`", "`study/study.parquet`")):
+        md = md.replace(a, b)
+    return [md, ""], worst_case_csvs(out / "study")
