@@ -8,4 +8,4 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/setup.sh
 bash scripts/cross-build.sh x86_64-pc-windows-gnu win64
 echo "release: packaging linux64 + win64"
-cargo run --release --quiet --bin fmu-package -- --binaries target/cross/binaries/win64
+bash scripts/fmu-package.sh --binaries target/cross/binaries/win64

@@ -34,6 +34,7 @@ source scripts/masters.sh
 # The 3D view's script: three.js from npm, bundled at build time (out/view.html is offline).
 source scripts/setup-view.sh bundle
 
-echo "setup: building the FMUs (release)"
-cargo build --release --workspace --quiet
-cargo run --release --quiet --bin fmu-package
+source scripts/build-args.sh
+echo "setup: building the FMUs (release)${STEWART_BUILD_ARGS[*]:+, with the test binaries}"
+cargo build --release --workspace --quiet "${STEWART_BUILD_ARGS[@]}"
+bash scripts/fmu-package.sh

@@ -45,5 +45,5 @@ cross_target aarch64-unknown-linux-gnu
 cross_install $CROSS_RUN_PACKAGES
 
 echo "test-fmi3-platforms: packaging x86_64-windows and aarch64-linux into target/fmu3"
-cargo run --release --quiet --bin fmu-package -- --binaries target/cross/binaries/win64 \
+bash scripts/fmu-package.sh --binaries target/cross/binaries/win64 \
     --binaries target/cross/binaries/x86_64-windows --binaries target/cross/binaries/aarch64-linux

@@ -8,7 +8,9 @@
 #
 # Each suite runs alone: setup.sh (sourced first) installs and builds what every suite
 # needs; a suite installs its own extras (valgrind, chromium, wine, qemu) when missing.
-# At the end it prints each suite's wall time.
+# The cross builds of windows and fmi3-platforms start in the background before setup.sh
+# (they need nothing it makes), so they use the cores the suites before them leave idle.
+# At the end it prints each suite's wall time and the background builds'.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -30,7 +32,7 @@ if [ "${1:-}" = "--list" ]; then
     exit 0
 fi
 if [ "${1:-}" = "-h" ] || [ "${1:-}" = "--help" ]; then
-    sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+    sed -n '2,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
     exit 0
 fi
 selected=("$@")
@@ -39,7 +41,62 @@ for s in "${selected[@]}"; do
     names | grep -qx -- "$s" || { echo "test: no suite '$s'; the suites: $(names | tr '\n' ' ')" >&2; exit 2; }
 done
 
+# cpu_seconds: the CPU time (user + system) of this shell's finished child processes so far.
+cpu_seconds() {
+    times | sed -n 2p | awk '{ t = 0; for (i = 1; i <= 2; i++) { split($i, a, /[ms]/); t += a[1] * 60 + a[2] }; printf "%d", t }'
+}
+# cross_job LOGDIR "TRIPLE PLATFORM"...: the background job, one build after the other; for
+# each PLATFORM it writes its log, wall and CPU seconds, then its exit status; at its end its
+# whole CPU time (job.cpu), for the summary.
+cross_job() {
+    local logs=$1 b platform start cpu rc
+    shift
+    for b in "$@"; do
+        platform=${b#* } start=$SECONDS cpu=$(cpu_seconds) rc=0
+        bash scripts/cross-build.sh $b >"$logs/$platform.log" 2>&1 </dev/null || rc=$?
+        echo "$((SECONDS - start)) s (CPU $(($(cpu_seconds) - cpu)) s)" >"$logs/$platform.time"
+        echo "$rc" >"$logs/$platform.status"
+    done
+    cpu_seconds >"$logs/job.cpu"
+}
+selected_has() { printf '%s\n' "${selected[@]}" | grep -qx -- "$1"; }
+
+# The cross builds, in the background from here on: windows needs the win64 DLLs, fmi3-platforms
+# those and aarch64-linux. One job builds them one after the other (both share the cargo lock of
+# target/cross); each writes its log and, when done, its exit status to target/cross/logs/. Their
+# Debian packages, and libclang for bindgen, are installed first, in the foreground: apt takes
+# one process at a time, and the suites' own installs do not wait for its lock.
+source scripts/cross-env.sh
+cross_builds=()
+if selected_has windows || selected_has fmi3-platforms; then cross_builds+=("x86_64-pc-windows-gnu win64"); fi
+if selected_has fmi3-platforms; then cross_builds+=("aarch64-unknown-linux-gnu aarch64-linux"); fi
+cross_logs="$PWD/target/cross/logs"
+cross_pid=""
+if [ ${#cross_builds[@]} -gt 0 ]; then
+    cross_packages="libclang-dev $CROSS_RUST_PACKAGES"
+    for b in "${cross_builds[@]}"; do cross_target "${b% *}"; cross_packages+=" $CROSS_BUILD_PACKAGES"; done
+    cross_install $cross_packages
+    rm -rf "$cross_logs" && mkdir -p "$cross_logs"
+    # Its own process group (setsid), so that a failing run stops the whole build with it.
+    setsid bash -c "$(declare -f cpu_seconds cross_job); cross_job \"\$@\"" cross-builds "$cross_logs" "${cross_builds[@]}" &
+    cross_pid=$!
+    trap '[ -z "$cross_pid" ] || kill -- -"$cross_pid" 2>/dev/null || true' EXIT
+fi
+# cross_wait PLATFORM: waits for its background build, prints its log, fails as it failed.
+cross_wait() {
+    local platform=$1
+    [ -n "$cross_pid" ] || { echo "test: no background cross build for $platform" >&2; return 1; }
+    while [ ! -f "$cross_logs/$platform.status" ]; do sleep 2; done
+    cat "$cross_logs/$platform.log"
+    [ "$(cat "$cross_logs/$platform.status")" = 0 ] || { echo "test: the cross build for $platform failed" >&2; return 1; }
+}
+
+# Every setup.sh of this run (release.sh's too) builds the test binaries with the FMUs: one
+# build of the library for the FMUs and `cargo test` (scripts/build-args.sh says why).
+export STEWART_BUILD_TESTS=1
+setup_start=$SECONDS setup_cpu=$(cpu_seconds)
 source scripts/setup.sh
+times=("setup $((SECONDS - setup_start)) s (CPU $(($(cpu_seconds) - setup_cpu)) s)")
 
 suite_cargo() {
     # The packaged-FMU tests skip on a fresh clone; here (FMUs packaged by setup.sh) they must run.
@@ -47,7 +104,7 @@ suite_cargo() {
     STEWART_REQUIRE_FMUS=1 cargo test --release --workspace
 }
 suite_package() {
-    cargo run --release --quiet --bin fmu-package -- --check
+    bash scripts/fmu-package.sh --check
     python3 scripts/results.py --check
 }
 suite_view() {
@@ -58,18 +115,31 @@ suite_memory() {
     source scripts/install_valgrind.sh
     bash tests/memory/run.sh
 }
-suite_windows() { bash scripts/test-windows.sh; }
-suite_fmi3-platforms() { bash scripts/test-fmi3-platforms.sh; }
+# The scripts run cross-build.sh themselves: after the background build it only strips and stages again.
+suite_windows() { cross_wait win64 && bash scripts/test-windows.sh; }
+suite_fmi3-platforms() { cross_wait aarch64-linux && bash scripts/test-fmi3-platforms.sh; }
 suite_pytest() {
     # -rs: say why a test skipped (e.g. ../shared/tools absent, or a platform not built).
     .venv/bin/python -m pytest tests/python -q -rs
 }
 
-times=()
 for s in "${selected[@]}"; do
     echo "test: $s: $(names_line=$(printf '%s\n' "${SUITES[@]}" | grep "^$s|"); echo "${names_line#*|}")"
-    start=$SECONDS
+    start=$SECONDS cpu_start=$(cpu_seconds)
     "suite_$s"
-    times+=("$s $((SECONDS - start)) s")
+    cpu=$(($(cpu_seconds) - cpu_start))
+    # The background job's CPU joins this shell's children's when it ends: not this suite's.
+    if [ -n "$cross_pid" ] && [ -f "$cross_logs/job.cpu" ] && [ -z "${cross_cpu_counted:-}" ]; then
+        wait "$cross_pid" || true
+        cpu=$(($(cpu_seconds) - cpu_start - $(cat "$cross_logs/job.cpu")))
+        cross_cpu_counted=1
+    fi
+    times+=("$s $((SECONDS - start)) s (CPU $cpu s)")
 done
+for b in "${cross_builds[@]}"; do
+    platform=${b#* }
+    times+=("cross build $platform (background) $(cat "$cross_logs/$platform.time")")
+done
+cross_pid=""
+times+=("whole run $SECONDS s (CPU $(cpu_seconds) s)")
 echo "test: passed: $(IFS=,; echo "${times[*]}" | sed 's/,/, /g')"
