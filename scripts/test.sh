@@ -41,9 +41,10 @@ for s in "${selected[@]}"; do
     names | grep -qx -- "$s" || { echo "test: no suite '$s'; the suites: $(names | tr '\n' ' ')" >&2; exit 2; }
 done
 
-# cpu_seconds: the CPU time (user + system) of this shell's finished child processes so far.
+# cpu_seconds: the CPU time (user + system) of this shell's finished child processes so far:
+# cutime + cstime of /proc/PID/stat, in clock ticks ($$ is this shell in a subshell too).
 cpu_seconds() {
-    times | sed -n 2p | awk '{ t = 0; for (i = 1; i <= 2; i++) { split($i, a, /[ms]/); t += a[1] * 60 + a[2] }; printf "%d", t }'
+    awk -v hz="$(getconf CLK_TCK)" '{ sub(/^.*\) /, ""); printf "%d", ($14 + $15) / hz }' "/proc/$$/stat"
 }
 # cross_job LOGDIR "TRIPLE PLATFORM"...: the background job, one build after the other; for
 # each PLATFORM it writes its log, wall and CPU seconds, then its exit status; at its end its
