@@ -133,9 +133,17 @@ def compile_harness(cc: str, out: pathlib.Path) -> pathlib.Path:
 
 
 def run(command: list[str], plan_path: pathlib.Path, out: pathlib.Path, env: dict | None = None) -> np.ndarray:
-    done = subprocess.run([*command, str(plan_path), str(out)], capture_output=True, text=True, timeout=600, env=env)
-    assert done.returncode == 0, done.stdout + done.stderr
-    assert "0 failures" in done.stdout, done.stdout
+    # The harness's output to files, not pipes: the services wine starts with its first program
+    # (winedevice.exe) inherit them and live as long as the persistent wineserver, so reading a
+    # pipe to its end waited for the timeout.
+    with open(out.with_suffix(".stdout"), "w+") as stdout, open(out.with_suffix(".stderr"), "w+") as stderr:
+        done = subprocess.run([*command, str(plan_path), str(out)], stdout=stdout, stderr=stderr,
+                              stdin=subprocess.DEVNULL, timeout=600, env=env)
+        stdout.seek(0)
+        stderr.seek(0)
+        printed, errors = stdout.read(), stderr.read()
+    assert done.returncode == 0, printed + errors
+    assert "0 failures" in printed, printed
     return np.loadtxt(out, delimiter=",")
 
 
