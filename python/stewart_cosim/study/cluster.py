@@ -133,6 +133,8 @@ def map_tasks(client, func, items, on_result, progress=True, total=None, unit="r
     """Submit func(*item) for every item (a tuple), call on_result(index, result) as each
     completes, in completion order. `weight(i)`: progress units of item i (default 1).
     Returns {"wall_s", "rss": [(done, {worker: rss})]} when sample_rss_every > 0."""
+    from concurrent.futures import CancelledError  # distributed's FutureCancelledError is one
+
     from distributed import as_completed
     from tqdm import tqdm
 
@@ -144,15 +146,24 @@ def map_tasks(client, func, items, on_result, progress=True, total=None, unit="r
     t0 = time.perf_counter()
     futures = [client.submit(func, *item, pure=False) for item in items]
     index = {f.key: i for i, f in enumerate(futures)}
-    pending = as_completed(futures, with_results=True)
+    pending = as_completed(futures)
     futures = None  # as_completed holds them; each is dropped once its result is kept
     rss = []
     if sample_rss_every:
         rss.append((0, worker_rss(client)))
     done = 0
     try:
-        for fut, result in pending:
+        for fut in pending:
             i = index.pop(fut.key)
+            try:
+                result = fut.result()
+            except CancelledError:
+                # Its worker died as the result was fetched (the scheduler reschedules
+                # only what is still running): run it again, so that no result is lost.
+                again = client.submit(func, *items[i], pure=False)
+                index[again.key] = i
+                pending.add(again)
+                continue
             on_result(i, result)
             bar.update(weight(i))
             done += 1
