@@ -95,9 +95,22 @@ cross_wait() {
 # Every setup.sh of this run (release.sh's too) builds the test binaries with the FMUs: one
 # build of the library for the FMUs and `cargo test` (scripts/build-args.sh says why).
 export STEWART_BUILD_TESTS=1
-setup_start=$SECONDS setup_cpu=$(cpu_seconds)
+# own_cpu START ENDED: sets $cpu, the CPU seconds of this shell's children since START
+# (a cpu_seconds), without the background cross builds': their CPU joins this shell's
+# children's when their job ends, in whichever interval that is (ENDED: 1 if it had
+# ended before START).
+cross_ended() { [ -n "$cross_pid" ] && [ -f "$cross_logs/job.cpu" ] && echo 1 || echo 0; }
+own_cpu() {
+    cpu=$(($(cpu_seconds) - $1))
+    if [ -n "$cross_pid" ] && [ "$2" = 0 ] && [ -f "$cross_logs/job.cpu" ]; then
+        wait "$cross_pid" || true
+        cpu=$(($(cpu_seconds) - $1 - $(cat "$cross_logs/job.cpu")))
+    fi
+}
+setup_start=$SECONDS setup_cpu=$(cpu_seconds) setup_ended=$(cross_ended)
 source scripts/setup.sh
-times=("setup $((SECONDS - setup_start)) s (CPU $(($(cpu_seconds) - setup_cpu)) s)")
+own_cpu "$setup_cpu" "$setup_ended"
+times=("setup $((SECONDS - setup_start)) s (CPU $cpu s)")
 
 suite_cargo() {
     # The packaged-FMU tests skip on a fresh clone; here (FMUs packaged by setup.sh) they must run.
@@ -126,15 +139,9 @@ suite_pytest() {
 
 for s in "${selected[@]}"; do
     echo "test: $s: $(names_line=$(printf '%s\n' "${SUITES[@]}" | grep "^$s|"); echo "${names_line#*|}")"
-    start=$SECONDS cpu_start=$(cpu_seconds)
+    start=$SECONDS cpu_start=$(cpu_seconds) ended=$(cross_ended)
     "suite_$s"
-    cpu=$(($(cpu_seconds) - cpu_start))
-    # The background job's CPU joins this shell's children's when it ends: not this suite's.
-    if [ -n "$cross_pid" ] && [ -f "$cross_logs/job.cpu" ] && [ -z "${cross_cpu_counted:-}" ]; then
-        wait "$cross_pid" || true
-        cpu=$(($(cpu_seconds) - cpu_start - $(cat "$cross_logs/job.cpu")))
-        cross_cpu_counted=1
-    fi
+    own_cpu "$cpu_start" "$ended"
     times+=("$s $((SECONDS - start)) s (CPU $cpu s)")
 done
 for b in "${cross_builds[@]}"; do
