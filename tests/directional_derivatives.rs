@@ -8,6 +8,9 @@
 //!
 //! `unsafe` here only calls the boundary's functions with the pointers a host would pass.
 
+#[path = "common/log_recorder.rs"]
+mod log_recorder;
+
 use std::ffi::{c_void, CStr, CString};
 use std::sync::{LazyLock, Mutex};
 
@@ -82,26 +85,9 @@ impl Model for Smooth {
 
 static DEFINITION2: LazyLock<Definition<Smooth>> = LazyLock::new(stewart::fmi2::definition);
 static GUID2: TokenCache = TokenCache::new();
-static MESSAGES2: Mutex<Vec<String>> = Mutex::new(Vec::new());
-
-struct Recorder;
-
-impl log::Log for Recorder {
-    fn enabled(&self, _: &log::Metadata) -> bool {
-        true
-    }
-    fn log(&self, record: &log::Record) {
-        MESSAGES2.lock().unwrap().push(format!("{}", record.args()));
-    }
-    fn flush(&self) {}
-}
-
-fn logged2(fragment: &str) -> bool {
-    MESSAGES2.lock().unwrap().iter().any(|m| m.contains(fragment))
-}
 
 fn fmi2_ready(name: &str) -> fmi2Component {
-    let _ = log::set_logger(&Recorder).map(|()| log::set_max_level(log::LevelFilter::Trace));
+    log_recorder::install();
     let functions = fmi2CallbackFunctions {
         logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
         allocateMemory: None,
@@ -207,24 +193,24 @@ fn fmi2_misuse_is_an_error_with_a_message_never_a_panic() {
         let bad = [999u32];
         let s = b2::directional_derivative::<Smooth>(c, bad.as_ptr(), 1, x.as_ptr(), 3, seed.as_ptr(), out.as_mut_ptr());
         assert_eq!(s, fmi2Status_fmi2Error);
-        assert!(logged2("fmi2GetDirectionalDerivative: unknown value reference 999"));
+        assert!(log_recorder::logged("fmi2GetDirectionalDerivative: unknown value reference 999"));
         // An output is no known; an input is no unknown.
         let s = b2::directional_derivative::<Smooth>(c, y.as_ptr(), 2, y.as_ptr(), 2, seed.as_ptr(), out.as_mut_ptr());
         assert_eq!(s, fmi2Status_fmi2Error);
-        assert!(logged2("is neither an input nor a continuous state"));
+        assert!(log_recorder::logged("is neither an input nor a continuous state"));
         let s = b2::directional_derivative::<Smooth>(c, x.as_ptr(), 2, x.as_ptr(), 3, seed.as_ptr(), out.as_mut_ptr());
         assert_eq!(s, fmi2Status_fmi2Error);
-        assert!(logged2("is neither an output nor a state derivative"));
+        assert!(log_recorder::logged("is neither an output nor a state derivative"));
         let twice = [x[0], x[0]];
         let s = b2::directional_derivative::<Smooth>(c, y.as_ptr(), 2, twice.as_ptr(), 2, seed.as_ptr(), out.as_mut_ptr());
         assert_eq!(s, fmi2Status_fmi2Error);
-        assert!(logged2("is named twice"));
+        assert!(log_recorder::logged("is named twice"));
         let s = b2::directional_derivative::<Smooth>(c, y.as_ptr(), 2, x.as_ptr(), 3, std::ptr::null(), out.as_mut_ptr());
         assert_eq!(s, fmi2Status_fmi2Error);
         let nan = [f64::NAN, 0.0, 0.0];
         let s = b2::directional_derivative::<Smooth>(c, y.as_ptr(), 2, x.as_ptr(), 3, nan.as_ptr(), out.as_mut_ptr());
         assert_eq!(s, fmi2Status_fmi2Error);
-        assert!(logged2("the seed must be finite"));
+        assert!(log_recorder::logged("the seed must be finite"));
         // The instance goes on: a good call still answers.
         let s = b2::directional_derivative::<Smooth>(c, y.as_ptr(), 2, x.as_ptr(), 3, seed.as_ptr(), out.as_mut_ptr());
         assert_eq!(s, fmi2Status_fmi2OK);

@@ -5,8 +5,11 @@
 //! `unsafe` here only calls the boundary's `extern "C"`-style functions with the
 //! pointers a host would pass.
 
+#[path = "common/log_recorder.rs"]
+mod log_recorder;
+
 use std::ffi::CString;
-use std::sync::{LazyLock, Mutex};
+use std::sync::LazyLock;
 
 use fmi_sys::fmi2::*;
 use serde::{Deserialize, Serialize};
@@ -61,28 +64,9 @@ static DEFINITION: LazyLock<Definition<Probe>> = LazyLock::new(stewart::fmi2::de
 /// The GUID cache a cdylib keeps in a static (`export_fmu!`).
 static GUID: TokenCache = TokenCache::new();
 
-/// Messages that reached the host's logger (through fmi-sys's C logger and `log`).
-static MESSAGES: Mutex<Vec<String>> = Mutex::new(Vec::new());
-
-struct Recorder;
-
-impl log::Log for Recorder {
-    fn enabled(&self, _: &log::Metadata) -> bool {
-        true
-    }
-    fn log(&self, record: &log::Record) {
-        MESSAGES.lock().unwrap().push(format!("{}", record.args()));
-    }
-    fn flush(&self) {}
-}
-
-fn logged(fragment: &str) -> bool {
-    MESSAGES.lock().unwrap().iter().any(|m| m.contains(fragment))
-}
-
 /// The host's callbacks: fmi-sys's C logger, which forwards to `log` (recorded here).
 fn callbacks() -> fmi2CallbackFunctions {
-    let _ = log::set_logger(&Recorder).map(|()| log::set_max_level(log::LevelFilter::Trace));
+    log_recorder::install();
     fmi2CallbackFunctions {
         logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
         allocateMemory: None,
@@ -135,7 +119,7 @@ fn a_panic_becomes_fmi2_fatal_with_a_message_and_the_process_lives_on() {
     // SAFETY: `c` is live.
     let status = unsafe { b::do_step::<Probe>(c, 0.0, 1e-3, 0) };
     assert_eq!(status, fmi2Status_fmi2Fatal);
-    assert!(logged("internal error") && logged("probe asked to panic"));
+    assert!(log_recorder::logged("internal error") && log_recorder::logged("probe asked to panic"));
     // Fatal: nothing but freeing is allowed any more.
     assert_eq!(set_x(c, 1.0), fmi2Status_fmi2Error);
     // SAFETY: `c` is live until freed here.
@@ -161,7 +145,7 @@ fn a_discarded_step_keeps_the_last_good_outputs_and_reports_terminated() {
         assert_eq!(b::do_step::<Probe>(c, 0.0, 1e-3, 0), fmi2Status_fmi2OK);
         set_x(c, 7.0);
         assert_eq!(b::do_step::<Probe>(c, 1e-3, 1e-3, 0), fmi2Status_fmi2Discard);
-        assert!(logged("probe refuses x = 7"));
+        assert!(log_recorder::logged("probe refuses x = 7"));
         assert_eq!(b::get_real::<Probe>(c, y.as_ptr(), 1, out.as_mut_ptr()), fmi2Status_fmi2OK);
         assert_eq!(out[0], 2.0, "a discarded step changed the outputs");
         let mut time = 0.0;
@@ -190,11 +174,11 @@ fn after_a_step_failed_with_an_error_only_getters_a_restore_or_a_reset_go_on() {
         assert_eq!(b::get_fmu_state::<Probe>(c, &mut saved), fmi2Status_fmi2OK);
         set_x(c, 5.0);
         assert_eq!(b::do_step::<Probe>(c, 1e-3, 1e-3, 0), fmi2Status_fmi2Error);
-        assert!(logged("probe fails at x = 5"));
+        assert!(log_recorder::logged("probe fails at x = 5"));
         assert_eq!(b::get_real::<Probe>(c, y.as_ptr(), 1, out.as_mut_ptr()), fmi2Status_fmi2OK, "values can be inquired");
         assert_eq!(out[0], 2.0, "the failed step changed the outputs");
         assert_eq!(b::do_step::<Probe>(c, 1e-3, 1e-3, 0), fmi2Status_fmi2Error);
-        assert!(logged("fmi2DoStep: illegal call in state Error"));
+        assert!(log_recorder::logged("fmi2DoStep: illegal call in state Error"));
         assert_eq!(set_x(c, 1.0), fmi2Status_fmi2Error);
         assert_eq!(b::simple_call::<Probe>(c, stewart::fmi::instance::Op::Terminate), fmi2Status_fmi2Error);
         assert_eq!(b::set_fmu_state::<Probe>(c, saved), fmi2Status_fmi2OK);
@@ -211,14 +195,14 @@ fn null_pointers_and_foreign_handles_are_refused() {
     // SAFETY: deliberately null pointers where the standard wants arrays.
     unsafe {
         assert_eq!(b::get_real::<Probe>(c, std::ptr::null(), 1, std::ptr::null_mut()), fmi2Status_fmi2Error);
-        assert!(logged("null pointer"));
+        assert!(log_recorder::logged("null pointer"));
         assert_eq!(b::do_step::<Probe>(std::ptr::null_mut(), 0.0, 1e-3, 0), fmi2Status_fmi2Error);
         assert_eq!(b::set_fmu_state::<Probe>(c, std::ptr::null_mut()), fmi2Status_fmi2Error);
         // A "state" that is some other object is not among the instance's states:
         // refused without being read.
         let mut not_a_state: [*const (); 4] = [std::ptr::null(); 4];
         assert_eq!(b::set_fmu_state::<Probe>(c, not_a_state.as_mut_ptr() as fmi2FMUstate), fmi2Status_fmi2Error);
-        assert!(logged("not made by this instance"));
+        assert!(log_recorder::logged("not made by this instance"));
         // Nor is a state of another instance of the same model, or one already freed.
         let other = ready("nulls, other");
         let mut state: fmi2FMUstate = std::ptr::null_mut();
@@ -245,14 +229,14 @@ fn instantiate_refuses_a_wrong_guid_model_exchange_or_no_name() {
         unsafe { b::instantiate::<Probe>(name.as_ptr(), kind, guid.as_ptr(), std::ptr::null(), &functions, 0, 0, &GUID) }
     };
     assert!(make(&name, fmi2Type_fmi2CoSimulation, &bad).is_null());
-    assert!(logged("does not match"));
+    assert!(log_recorder::logged("does not match"));
     assert!(make(&name, fmi2Type_fmi2ModelExchange, &good).is_null());
-    assert!(logged("Model Exchange is not provided"));
+    assert!(log_recorder::logged("Model Exchange is not provided"));
     assert!(make(&empty, fmi2Type_fmi2CoSimulation, &good).is_null());
     // FMI 2.0 asks for a character that is not white space, as FMI 3.0 does.
     let blank = CString::new(" \t ").unwrap();
     assert!(make(&blank, fmi2Type_fmi2CoSimulation, &good).is_null());
-    assert!(logged("instanceName \" \\t \" is missing or white space only"));
+    assert!(log_recorder::logged("instanceName \" \\t \" is missing or white space only"));
     let c = make(&name, fmi2Type_fmi2CoSimulation, &good);
     assert!(!c.is_null());
     // SAFETY: live.
@@ -269,7 +253,7 @@ fn log_messages_with_percent_signs_arrive_verbatim() {
     // SAFETY: one valid category string.
     let status = unsafe { b::set_debug_logging::<Probe>(c, 1, 1, categories.as_ptr()) };
     assert_eq!(status, fmi2Status_fmi2Error);
-    assert!(logged("unknown log category \"log%s%n%d\""));
+    assert!(log_recorder::logged("unknown log category \"log%s%n%d\""));
     // SAFETY: live.
     unsafe { b::free_instance::<Probe>(c) };
 }
