@@ -163,7 +163,8 @@ fn stewart_platform_model_names_the_retracted_end_stop() {
         assert!(matches!(inst.do_step(k as f64 * h, h), Status::Ok | Status::Warning));
         for (status, message) in &log.borrow()[before..] {
             if *status == Status::Warning {
-                stamped.push((k as f64 * h, message.clone()));
+                // The legs that reach their stops in the same macro step share one message.
+                stamped.extend(message.split("; ").map(|clause| (k as f64 * h, clause.to_string())));
             }
         }
     }

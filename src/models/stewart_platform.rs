@@ -327,19 +327,71 @@ fn sensed(noise: &mut GaussianNoise, value: f64) -> f64 {
 }
 
 /// Warn once per leg the first time its piston leaves `[0, S]` (`warned`: the legs that
-/// have).
+/// have). The legs that reach a stop in the same macro step share one message (one call of
+/// the host's logger, clauses joined by "; "), rendered by integer arithmetic
+/// ([`push_fixed`]): the warning is logged inside the `doStep` that returns fmi2Warning,
+/// and in the real-time mode that step must not cost much more than any other.
 fn warn_at_end_stops(plant: &Plant, obs: &Observation, warned: &mut [bool; 6], time: f64, log: &Logger) {
     let stroke = plant.leg.cylinder.stroke;
+    let mut message: Option<String> = None;
     for i in 0..6 {
         let x = obs.pistons[i];
         if !warned[i] && !(0.0..=stroke).contains(&x) {
             warned[i] = true;
-            let which = if x < 0.0 { "retracted" } else { "extended" };
-            log.warning(&format!(
-                "leg {} reached its {which} end stop at t = {time:.4} s (piston at {x:.5} m, stroke {stroke} m)",
-                i + 1
-            ));
+            let text = message.get_or_insert_with(|| String::with_capacity(6 * 100));
+            if !text.is_empty() {
+                text.push_str("; ");
+            }
+            text.push_str("leg ");
+            text.push(char::from(b'1' + i as u8));
+            text.push_str(if x < 0.0 { " reached its retracted end stop at t = " } else { " reached its extended end stop at t = " });
+            push_fixed(text, time, 4);
+            text.push_str(" s (piston at ");
+            push_fixed(text, x, 5);
+            text.push_str(" m, stroke ");
+            push_fixed(text, stroke, 9);
+            let trimmed = text.trim_end_matches('0').trim_end_matches('.').len();
+            text.truncate(trimmed);
+            text.push_str(" m)");
         }
+    }
+    if let Some(text) = message {
+        log.warning(&text);
+    }
+}
+
+/// `x` with `decimals` digits after the point, as `format!("{x:.decimals$}")` writes it
+/// (up to the rounding of `x · 10^decimals` at an exact tie), without the float
+/// formatting machinery (Grisu with a Dragon fallback: thousands of instructions, cold in
+/// the one step that warns); non-finite and huge values take that machinery.
+fn push_fixed(text: &mut String, x: f64, decimals: u32) {
+    let scale = 10u64.pow(decimals);
+    if !(x.abs() < 1e18 / scale as f64) {
+        text.push_str(&format!("{x:.*}", decimals as usize));
+        return;
+    }
+    let n = (x.abs() * scale as f64).round() as u64;
+    if x.is_sign_negative() {
+        text.push('-');
+    }
+    push_digits(text, n / scale, 1);
+    if decimals > 0 {
+        text.push('.');
+        push_digits(text, n % scale, decimals as usize);
+    }
+}
+
+/// The decimal digits of `n`, zero-padded to `width`.
+fn push_digits(text: &mut String, mut n: u64, width: usize) {
+    let mut digits = [b'0'; 20];
+    let mut start = digits.len();
+    while n > 0 || digits.len() - start < width {
+        start -= 1;
+        digits[start] = b'0' + (n % 10) as u8;
+        n /= 10;
+    }
+    for &d in &digits[start..] {
+        text.push(char::from(d));
     }
 }
 
@@ -777,6 +829,32 @@ mod tests {
         let readings: Vec<f64> = (1..=6).map(|i| get(&mut ideal, &format!("pA[{i}]"))).collect();
         assert_eq!(states, readings);
         assert!(moved > 1e4, "the valves moved nothing: a test of constant readings ({moved} Pa)");
+    }
+
+    /// The warning's integer rendering writes what the float formatting would, over the
+    /// values it shows (times, piston positions either side of a stop, strokes), with
+    /// the signs, the zero padding and the carries of the rounding.
+    #[test]
+    fn the_warnings_fixed_point_rendering_matches_rusts_float_formatting() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut uniform = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut values = vec![0.0, -0.0, 1.0, 0.99999, 0.999996, -0.000004, 9.99995e-3, 123.45678, 0.2, 0.37, f64::NAN, f64::INFINITY, 1e300];
+        for _ in 0..20_000 {
+            let scale = 10f64.powi((uniform() * 8.0) as i32 - 5);
+            values.push((uniform() - 0.3) * scale);
+        }
+        for x in values {
+            for decimals in [0usize, 4, 5, 9] {
+                let mut text = String::new();
+                push_fixed(&mut text, x, decimals as u32);
+                assert_eq!(text, format!("{x:.decimals$}"), "{x:e} with {decimals} decimals");
+            }
+        }
     }
 
     #[test]
