@@ -426,7 +426,7 @@ Dormand–Prince 5(4) with the 13-body terms refreshed every <code>macro_step</c
 (any communication step works). Real-time mode: <code>integrator = 1</code> integrates with
 the L-stable Rosenbrock-W method ROS34PW2 at fixed steps <code>h_fixed</code> (default 0.5 ms),
 a constant cost per step (4 right-hand sides) and no rejection, for hardware-in-the-loop
-rigs; it costs accuracy at friction reversals (docs/PERFORMANCE.md). Starts at rest at <code>pose_start</code> with chamber
+rigs; against the adaptive mode it keeps leg lengths within 10 µm and pressures within 1 % of p_s in closed loop and smooth motion, not where a leg hits its end stop at speed (0.1–1 mm: take a shorter h_fixed there; docs/PERFORMANCE.md). Starts at rest at <code>pose_start</code> with chamber
 pressures that hold it there. Outputs length, pA, pB are sensor values (seeded Gaussian
 noise if its standard deviation is set).</p>"#,
     };

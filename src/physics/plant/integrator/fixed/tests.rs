@@ -93,9 +93,23 @@ fn the_real_time_mode_costs_the_same_every_step_and_meets_10_um_and_1_percent_of
         (Drive::SlamOut, false),
     ] {
         let reference = run(&plant, &adaptive, drive, steps);
+        // How far the reference itself is from converged: the adaptive mode at a 100×
+        // tighter tolerance. Where the two differ by as much as the fixed mode does, the
+        // fixed mode's "error" is the reference's own.
+        let tight = run(&plant, &Settings { tolerance: adaptive.tolerance * 1e-2, ..adaptive }, drive, steps);
+        let (dl, dp) = errors(&reference, &tight, p_s);
+        println!("{drive:?}, adaptive at its tolerance against 1/100 of it: max |Δl| {dl:.2e} m, max |Δp|/p_s {dp:.2e}");
+        // Converged wherever feedback or the stops hold the platform, so there the errors
+        // below are the fixed mode's own; not with open-loop forces, where two adaptive
+        // runs drift ≈ 0.7 mm apart over 2 s (no sample-by-sample target can hold there).
+        if !matches!(drive, Drive::Forces) {
+            assert!(dl < 1e-6 && dp < 1e-3, "{drive:?}: the reference is not converged ({dl:e} m, {dp:e} of p_s)");
+        }
         for h in [1e-3, DEFAULT_FIXED_STEP, 0.25e-3] {
             let fixed = run(&plant, &Settings { fixed_step: Some(h), ..adaptive }, drive, steps);
             let (dl, dp) = errors(&fixed, &reference, p_s);
+            let (dl_tight, dp_tight) = errors(&fixed, &tight, p_s);
+            println!("{drive:?}, h = {h:e} against the tight reference: max |Δl| {dl_tight:.2e} m, max |Δp|/p_s {dp_tight:.2e}");
             println!(
                 "{drive:?}, h = {h:e}: max |Δl| {dl:.2e} m, max |Δp|/p_s {dp:.2e}; RHS/ms fixed {:.2}, adaptive {:.2}",
                 fixed.rhs as f64 / steps as f64,
