@@ -64,9 +64,14 @@ struct StateBox<M: Model> {
     serialized: Option<Vec<u8>>,
 }
 
-/// A C string of `text`, NULs replaced.
+/// A C string of `text`, NULs replaced. Text without a NUL (every message the models
+/// write) is copied once, not through `replace`'s copy and a reallocation: a warning is
+/// logged inside the `doStep` that returns it, where the real-time mode's latency counts.
 pub fn c_text(text: &str) -> CString {
-    CString::new(text.replace('\0', " ")).expect("NULs were replaced")
+    match CString::new(text) {
+        Ok(c) => c,
+        Err(_) => CString::new(text.replace('\0', " ")).expect("NULs were replaced"),
+    }
 }
 
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
@@ -440,4 +445,16 @@ macro_rules! __export_rows {
         }
         const _: $check = Some($name);
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::c_text;
+
+    #[test]
+    fn a_c_text_keeps_the_text_and_replaces_nuls_by_spaces() {
+        assert_eq!(c_text("leg 1 reached its extended end stop").to_str(), Ok("leg 1 reached its extended end stop"));
+        assert_eq!(c_text("a\0b\0").to_bytes_with_nul(), b"a b \0");
+        assert_eq!(c_text("").to_bytes_with_nul(), b"\0");
+    }
 }
