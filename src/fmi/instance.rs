@@ -155,6 +155,98 @@ pub enum Op {
     GetAdjointDerivative,
 }
 
+impl Op {
+    /// Every call, each once: what [`Legal`] expands a version's table over.
+    pub const ALL: [Op; 36] = {
+        use Op::*;
+        use VarType::*;
+        [
+            SetDebugLogging, SetupExperiment, EnterInitializationMode, ExitInitializationMode, Terminate, Reset,
+            Get(Real), Get(Integer), Get(Boolean), Get(VarType::String),
+            Set(Real), Set(Integer), Set(Boolean), Set(VarType::String),
+            GetFmuState, SetFmuState, FreeFmuState, SerializedFmuStateSize, SerializeFmuState, DeserializeFmuState,
+            DoStep, GetStatus, EnterEventMode, UpdateDiscreteStates, EnterContinuousTimeMode, CompletedIntegratorStep,
+            SetTime, SetContinuousStates, GetDerivatives, GetEventIndicators, GetContinuousStates,
+            GetNominalsOfContinuousStates, GetNumberOfContinuousStates, GetNumberOfEventIndicators,
+            GetDirectionalDerivative, GetAdjointDerivative,
+        ]
+    };
+
+    /// The call's bit in a [`Legal`] mask: its position in [`Op::ALL`]. (A match, not a
+    /// search: at a call site `op` is a constant, and so is its bit.)
+    #[inline]
+    fn bit(self) -> u64 {
+        use Op::*;
+        let type_offset = |t: VarType| match t {
+            VarType::Real => 0,
+            VarType::Integer => 1,
+            VarType::Boolean => 2,
+            VarType::String => 3,
+        };
+        let index = match self {
+            SetDebugLogging => 0,
+            SetupExperiment => 1,
+            EnterInitializationMode => 2,
+            ExitInitializationMode => 3,
+            Terminate => 4,
+            Reset => 5,
+            Get(t) => 6 + type_offset(t),
+            Set(t) => 10 + type_offset(t),
+            GetFmuState => 14,
+            SetFmuState => 15,
+            FreeFmuState => 16,
+            SerializedFmuStateSize => 17,
+            SerializeFmuState => 18,
+            DeserializeFmuState => 19,
+            DoStep => 20,
+            GetStatus => 21,
+            EnterEventMode => 22,
+            UpdateDiscreteStates => 23,
+            EnterContinuousTimeMode => 24,
+            CompletedIntegratorStep => 25,
+            SetTime => 26,
+            SetContinuousStates => 27,
+            GetDerivatives => 28,
+            GetEventIndicators => 29,
+            GetContinuousStates => 30,
+            GetNominalsOfContinuousStates => 31,
+            GetNumberOfContinuousStates => 32,
+            GetNumberOfEventIndicators => 33,
+            GetDirectionalDerivative => 34,
+            GetAdjointDerivative => 35,
+        };
+        1 << index
+    }
+}
+
+/// A version's [`Rules::allowed`] expanded into one bit mask of the legal calls per
+/// interface type and phase, when an instance is made: every call checks its phase,
+/// the getters and setters once per call, and a bit test costs less than the table's
+/// call through a function pointer.
+#[derive(Clone, Copy, Debug)]
+struct Legal([[u64; Phase::ALL.len()]; 2]);
+
+impl Legal {
+    fn of(rules: &Rules) -> Self {
+        let mut masks = [[0; Phase::ALL.len()]; 2];
+        for kind in [InterfaceType::CoSimulation, InterfaceType::ModelExchange] {
+            for phase in Phase::ALL {
+                for op in Op::ALL {
+                    if (rules.allowed)(op, kind, phase) {
+                        masks[kind as usize][phase as usize] |= op.bit();
+                    }
+                }
+            }
+        }
+        Legal(masks)
+    }
+
+    #[inline]
+    fn allows(&self, op: Op, kind: InterfaceType, phase: Phase) -> bool {
+        self.0[kind as usize][phase as usize] & op.bit() != 0
+    }
+}
+
 /// One FMI version's state machine and vocabulary: the only table a call is checked
 /// against, and the names its messages use.
 pub struct Rules {
@@ -206,6 +298,8 @@ pub struct Instance<M: Model> {
     /// last instance freed frees it, so unloading the library leaves nothing behind.
     definition: Arc<Definition<M>>,
     rules: &'static Rules,
+    /// `rules.allowed`, as bit masks.
+    legal: Legal,
     pub logger: Logger,
     state: Snapshot<M>,
     /// Reused buffers for the trial step, so a failed step loses nothing and a
@@ -238,6 +332,7 @@ impl<M: Model> Instance<M> {
         Instance {
             definition: Arc::clone(definition),
             rules,
+            legal: Legal::of(rules),
             logger,
             trial_values: values.clone(),
             state: Snapshot {
@@ -299,17 +394,26 @@ impl<M: Model> Instance<M> {
     }
 
     /// `Ok(())` if `op` is legal now, else the logged `Error`.
+    #[inline]
     pub fn check_phase(&self, op: Op) -> Result<(), Status> {
-        let (kind, phase) = (self.state.kind, self.state.phase);
-        if (self.rules.allowed)(op, kind, phase) {
+        if self.legal.allows(op, self.state.kind, self.state.phase) {
             Ok(())
-        } else if !self.rules.exists_in(op, kind) {
-            let kind = kind.name();
-            Err(self.reject(op, format!("not a function of {kind}, and this instance was instantiated as {kind}")))
-        } else if phase == Phase::Error && self.rules.error_is_final {
-            Err(self.reject(op, self.rules.after_error))
         } else {
-            Err(self.reject(op, format!("illegal call in state {}", (self.rules.phase_name)(phase))))
+            Err(self.refuse_phase(op))
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn refuse_phase(&self, op: Op) -> Status {
+        let (kind, phase) = (self.state.kind, self.state.phase);
+        if !self.rules.exists_in(op, kind) {
+            let kind = kind.name();
+            self.reject(op, format!("not a function of {kind}, and this instance was instantiated as {kind}"))
+        } else if phase == Phase::Error && self.rules.error_is_final {
+            self.reject(op, self.rules.after_error)
+        } else {
+            self.reject(op, format!("illegal call in state {}", (self.rules.phase_name)(phase)))
         }
     }
 
@@ -503,7 +607,7 @@ impl<M: Model> Instance<M> {
         value_references: &[u32],
         out: &mut [T],
         var_type: VarType,
-        storage: fn(&Values) -> &[T],
+        storage: impl Fn(&Values) -> &[T],
     ) -> Status {
         let status = match self.prepare_get(Op::Get(var_type)) {
             Ok(status) => status,
@@ -689,9 +793,9 @@ impl<M: Model> Instance<M> {
         value_references: &[u32],
         values_in: &[T],
         var_type: VarType,
-        check: fn(&Variable, T) -> Result<(), String>,
-        storage: fn(&mut Values) -> &mut [T],
-        as_state: fn(T) -> Option<f64>,
+        check: impl Fn(&Variable, T) -> Result<(), String>,
+        storage: impl Fn(&mut Values) -> &mut [T],
+        as_state: impl Fn(T) -> Option<f64>,
     ) -> Status {
         let phase = match self.set_phase(Op::Set(var_type)) {
             Ok(phase) => phase,
@@ -1149,5 +1253,35 @@ impl<M: Model> Instance<M> {
             return self.reject(call, e.message);
         }
         self.warned_status()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_call_has_its_own_bit() {
+        let bits: Vec<u64> = Op::ALL.iter().map(|op| op.bit()).collect();
+        for (k, bit) in bits.iter().enumerate() {
+            assert_eq!(bit.count_ones(), 1, "{:?}", Op::ALL[k]);
+            assert!(!bits[..k].contains(bit), "{:?} shares its bit", Op::ALL[k]);
+        }
+        // The bits are the positions in Op::ALL: no call left out between them.
+        assert_eq!(bits.iter().fold(0, |all, bit| all | bit), (1u64 << Op::ALL.len()) - 1);
+    }
+
+    #[test]
+    fn the_masks_say_what_each_versions_table_says() {
+        for rules in [&crate::fmi2::rules::RULES, &crate::fmi3::rules::RULES] {
+            let legal = Legal::of(rules);
+            for kind in [InterfaceType::CoSimulation, InterfaceType::ModelExchange] {
+                for phase in Phase::ALL {
+                    for op in Op::ALL {
+                        assert_eq!(legal.allows(op, kind, phase), (rules.allowed)(op, kind, phase), "{op:?} in {phase:?} of {kind:?}");
+                    }
+                }
+            }
+        }
     }
 }

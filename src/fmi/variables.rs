@@ -132,9 +132,15 @@ impl Variable {
     #[inline]
     pub fn check_real(&self, value: f64) -> Result<(), String> {
         if !value.is_finite() {
-            return Err(format!("{} = {value}: the value must be finite", self.name));
+            return Err(self.not_finite(value));
         }
         self.check_range(value)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn not_finite(&self, value: f64) -> String {
+        format!("{} = {value}: the value must be finite", self.name)
     }
 
     /// (Inline: it runs for every value a master sets; the messages are built out of line.)
