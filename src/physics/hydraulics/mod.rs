@@ -225,10 +225,10 @@ impl LegState {
     pub const TABLE: [LegStateSpec; Self::LEN] = {
         use SiUnit::*;
         [
-            LegStateSpec { name: "spool position x_v", fmi_name: "x_v", unit: Metre, rate_unit: MetrePerSecond, error_scale: |v| v.xv_max },
-            LegStateSpec { name: "spool velocity", fmi_name: "v_v", unit: MetrePerSecond, rate_unit: MetrePerSecondSquared, error_scale: |v| v.xv_max * v.omega },
-            LegStateSpec { name: "pressure pA", fmi_name: "pA", unit: Pascal, rate_unit: PascalPerSecond, error_scale: |v| v.p_s.max(1e5) },
-            LegStateSpec { name: "pressure pB", fmi_name: "pB", unit: Pascal, rate_unit: PascalPerSecond, error_scale: |v| v.p_s.max(1e5) },
+            LegStateSpec { name: "spool position x_v", fmi_name: "x_v", unit: Metre, rate_unit: MetrePerSecond, error_scale: ErrorScale::SpoolStroke },
+            LegStateSpec { name: "spool velocity", fmi_name: "v_v", unit: MetrePerSecond, rate_unit: MetrePerSecondSquared, error_scale: ErrorScale::SpoolSpeed },
+            LegStateSpec { name: "pressure pA", fmi_name: "pA", unit: Pascal, rate_unit: PascalPerSecond, error_scale: ErrorScale::Supply },
+            LegStateSpec { name: "pressure pB", fmi_name: "pB", unit: Pascal, rate_unit: PascalPerSecond, error_scale: ErrorScale::Supply },
         ]
     };
     /// What each entry of [`Self::to_array`] is (for messages), from [`Self::TABLE`].
@@ -241,6 +241,12 @@ impl LegState {
         }
         names
     };
+
+    /// Each state's [`LegStateSpec::error_scale`] for `valve`, from [`Self::TABLE`].
+    #[inline]
+    pub fn error_scales(valve: &ServoValve) -> Self {
+        Self::from_array(std::array::from_fn(|k| Self::TABLE[k].error_scale.of(valve)))
+    }
 
     /// `[x_v, ẋ_v, p_A, p_B]`, for integrators that work on flat arrays.
     pub fn to_array(self) -> [f64; Self::LEN] {
@@ -263,7 +269,31 @@ pub struct LegStateSpec {
     pub fmi_name: &'static str,
     pub unit: SiUnit,
     pub rate_unit: SiUnit,
-    pub error_scale: fn(&ServoValve) -> f64,
+    pub error_scale: ErrorScale,
+}
+
+/// A leg state's error scale, named rather than a function: the integrator reads the
+/// table once per step, and a match on a constant folds into the step where a call
+/// through a function pointer stays a call.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ErrorScale {
+    /// The spool's stroke `x_v,max`.
+    SpoolStroke,
+    /// The spool's speed at its bandwidth, `ω_v x_v,max`.
+    SpoolSpeed,
+    /// The supply pressure `p_s` (at least 1 bar).
+    Supply,
+}
+
+impl ErrorScale {
+    #[inline]
+    pub fn of(self, valve: &ServoValve) -> f64 {
+        match self {
+            ErrorScale::SpoolStroke => valve.xv_max,
+            ErrorScale::SpoolSpeed => valve.xv_max * valve.omega,
+            ErrorScale::Supply => valve.p_s.max(1e5),
+        }
+    }
 }
 
 /// Everything one right-hand-side evaluation of a leg yields.

@@ -10,7 +10,7 @@ use crate::physics::hydraulics::LegState;
 pub fn scales(plant: &Plant) -> Flat {
     let mut w = [1.0; N_STATE];
     let v = &plant.leg.valve;
-    let leg = LegState::from_array(LegState::TABLE.map(|s| (s.error_scale)(v)));
+    let leg = LegState::error_scales(v);
     for i in 0..N_LEGS {
         set_leg_state(&mut w, i, &leg);
     }
