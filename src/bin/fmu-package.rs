@@ -74,8 +74,7 @@ fn package(
         .map_err(|e| format!("{}: {e} (build it first: cargo build --release --workspace)", library.display()))?;
     let others = staged.iter().map(|folder| staged_binary(id, folder)).collect::<Result<Vec<_>, _>>()?;
     let path = out_dir.join(format!("{id}.fmu"));
-    let file = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
+    let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     let options = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default())
@@ -91,8 +90,25 @@ fn package(
         zip.start_file(name.as_str(), options).map_err(|e| format!("{name}: {e}"))?;
         zip.write_all(bytes).map_err(|e| format!("{name}: {e}"))?;
     }
-    zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
+    let bytes = zip.finish().map_err(|e| format!("{}: {e}", path.display()))?.into_inner();
+    write_if_changed(&path, &bytes)?;
     Ok(path)
+}
+
+/// Writes `bytes` to `path` unless it holds them already, through a file beside it
+/// renamed over it: packaging the same FMUs again changes no file and no modification
+/// time, and a test reading an FMU or a description while another suite packages
+/// (scripts/test.sh runs suites side by side) sees the old file or the new one, whole.
+/// (The archives are reproducible: fixed entry times and order.)
+fn write_if_changed(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    if fs::read(path).is_ok_and(|old| old == bytes) {
+        return Ok(());
+    }
+    let name = path.file_name().and_then(|n| n.to_str()).ok_or(format!("{}: not a file name", path.display()))?;
+    let partial = path.with_file_name(format!(".{name}.partial"));
+    fs::write(&partial, bytes)
+        .and_then(|()| fs::rename(&partial, path))
+        .map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// The generated blocks of docs/INTERFACE.md: (marker name, Markdown), from the FMI 2.0
@@ -262,8 +278,8 @@ fn main() -> ExitCode {
             }
             continue;
         }
-        if let Err(e) = fs::write(&xml_path, &fmu.model_description_xml) {
-            eprintln!("fmu-package: {}: {e}", xml_path.display());
+        if let Err(e) = write_if_changed(&xml_path, fmu.model_description_xml.as_bytes()) {
+            eprintln!("fmu-package: {e}");
             failed = true;
             continue;
         }
@@ -289,8 +305,8 @@ fn main() -> ExitCode {
             if check {
                 eprintln!("stale: {} (run fmu-package to regenerate its variable lists)", interface_path.display());
                 failed = true;
-            } else if let Err(e) = fs::write(&interface_path, new) {
-                eprintln!("fmu-package: {}: {e}", interface_path.display());
+            } else if let Err(e) = write_if_changed(&interface_path, new.as_bytes()) {
+                eprintln!("fmu-package: {e}");
                 failed = true;
             } else {
                 println!("{} (variable lists)", interface_path.display());
