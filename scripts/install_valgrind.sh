@@ -4,6 +4,6 @@
 if ! command -v valgrind >/dev/null 2>&1; then
     echo "setup: installing valgrind"
     export DEBIAN_FRONTEND=noninteractive
-    apt-get update -qq
-    apt-get install -y -qq valgrind >/dev/null
+    apt-get update -qq -o DPkg::Lock::Timeout=600
+    apt-get install -y -qq -o DPkg::Lock::Timeout=600 valgrind >/dev/null
 fi

@@ -12,8 +12,8 @@ _view_apt() {  # apt-get install the missing ones of "$@", one apt-get update fi
     if [ ${#missing[@]} -gt 0 ]; then
         echo "setup-view: installing ${missing[*]}"
         export DEBIAN_FRONTEND=noninteractive
-        apt-get update -qq
-        apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+        apt-get update -qq -o DPkg::Lock::Timeout=600
+        apt-get install -y -qq -o DPkg::Lock::Timeout=600 --no-install-recommends "${missing[@]}" >/dev/null
     fi
 }
 
