@@ -18,7 +18,14 @@ source scripts/cross-env.sh
 cross_target x86_64-pc-windows-gnu
 cc=$CROSS_CC_PREFIX
 
-bash scripts/release.sh
+# Under test.sh the release is packaged already, from its background cross build
+# (STEWART_RELEASE_PACKAGED=1): release.sh again would wait for that build's cargo lock on
+# target/cross, held by the aarch64 build, to find nothing to do.
+if [ "${STEWART_RELEASE_PACKAGED:-}" = 1 ]; then
+    echo "test-windows: the release (linux64 + win64) as test.sh packaged it"
+else
+    bash scripts/release.sh
+fi
 cross_install $CROSS_RUN_PACKAGES
 
 work="$PWD/target/wine-test"

@@ -138,6 +138,8 @@ if [ -n "$cross_pid" ]; then
         echo "test: packaging linux64 + win64 into target/fmu"
         export STEWART_PACKAGE_BINARIES=target/cross/binaries/win64
         bash scripts/fmu-package.sh --binaries "$STEWART_PACKAGE_BINARIES" >/dev/null
+        # What release.sh makes: test-windows.sh tests it as it is.
+        export STEWART_RELEASE_PACKAGED=1
     fi
 fi
 own_cpu "$setup_cpu" "$setup_ended"
