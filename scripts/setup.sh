@@ -39,7 +39,7 @@ echo "setup: building the FMUs (release)${STEWART_BUILD_ARGS[*]:+, with the test
 cargo build --release --workspace --quiet "${STEWART_BUILD_ARGS[@]}"
 # STEWART_PACKAGE_BINARIES: other platforms' staged libraries (folders, space-separated) to
 # package too; test.sh sets it once the win64 DLLs are packaged, so that a later setup.sh
-# of its run (release.sh's) packages the same FMUs and changes no file.
+# of its run packages the same FMUs and changes no file.
 package_args=()
 for dir in ${STEWART_PACKAGE_BINARIES:-}; do package_args+=(--binaries "$dir"); done
 bash scripts/fmu-package.sh "${package_args[@]}"
