@@ -1,10 +1,18 @@
 //! Inverse kinematics (closed form), the leg Jacobian `J_l`, and Newton–Raphson
 //! forward kinematics (MODEL.md sections 1-2).
+//!
+//! Two forms of the same closed-form inverse kinematics: over lanes in `f64`
+//! ([`JointLanes`], the plant's hot path, laid out so it vectorizes), and for any scalar
+//! `T: RealField + Copy` ([`Joints::legs`], [`Legs`]) so that a controller's exact
+//! derivatives with respect to the reference pose come from forward-mode automatic
+//! differentiation of the very code that computes its values (a dual number for `T`).
+//! At `f64` the generic form does the lanes' operations in their order, so it gives the
+//! same numbers bit for bit (tested).
 
 use super::geometry::Joints;
-use super::pose::PoseState;
+use super::pose::{rotation_from_euler, PoseState};
 use super::{MechanicsError, Result};
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, RealField, Vector3, Vector6};
 
 /// Shorter legs than this have no usable direction.
 const MIN_LEG_LENGTH: f64 = 1e-9;
@@ -196,6 +204,95 @@ impl JointLanes {
     }
 }
 
+/// The closed-form inverse kinematics of one pose for any scalar ([`Joints::legs`]):
+/// what [`LegKinematics`] holds, leg by leg.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Legs<T: RealField + Copy> {
+    /// Platform rotation `R` (U → L).
+    pub rotation: Matrix3<T>,
+    /// `R a_i`, the upper joints relative to the COM.
+    pub upper_joint: [Vector3<T>; 6],
+    /// `L_i = c + R a_i − b_i`.
+    pub vector: [Vector3<T>; 6],
+    /// `l_i = |L_i|`.
+    pub lengths: [T; 6],
+    /// `J_l`, rows `[n_iᵀ, ((R a_i) × n_i)ᵀ]`: `l̇ = J_l (ċ, ω)`.
+    pub jacobian: Matrix6<T>,
+}
+
+impl<T: RealField + Copy> Legs<T> {
+    /// `l̇ = J_l q̄̇`, as [`LegKinematics::length_rates`].
+    pub fn length_rates(&self, twist: &Vector6<T>) -> [T; 6] {
+        let rates = self.jacobian * twist;
+        rates.into()
+    }
+}
+
+impl Legs<f64> {
+    /// The same numbers as a [`LegKinematics`].
+    pub fn kinematics(&self) -> LegKinematics {
+        let legs = std::array::from_fn(|i| Leg {
+            upper_joint: self.upper_joint[i],
+            vector: self.vector[i],
+            length: self.lengths[i],
+            unit: self.jacobian.fixed_view::<1, 3>(i, 0).transpose(),
+        });
+        LegKinematics { rotation: self.rotation, legs, jacobian: self.jacobian }
+    }
+}
+
+impl Joints {
+    /// The closed-form inverse kinematics at COM position `position` and rotation
+    /// `rotation`, for any scalar: the lanes' arithmetic ([`JointLanes`]) leg by leg, so at
+    /// `f64` bit for bit [`Joints::inverse_kinematics`] of that pose. The same errors.
+    pub fn legs<T: RealField + Copy>(&self, position: &Vector3<T>, rotation: &Matrix3<T>) -> Result<Legs<T>> {
+        if !position.iter().chain(rotation.iter()).all(|v| v.is_finite()) {
+            return Err(MechanicsError::NonFiniteInput { what: "pose" });
+        }
+        let scalar = |v: f64| T::from_f64(v).expect("every RealField holds an f64");
+        let mut upper_joint = [Vector3::zeros(); 6];
+        let mut vector = [Vector3::zeros(); 6];
+        for i in 0..6 {
+            let (a, b) = (self.upper[i].map(scalar), self.lower[i].map(scalar));
+            for row in 0..3 {
+                let (r0, r1, r2) = (rotation[(row, 0)], rotation[(row, 1)], rotation[(row, 2)]);
+                upper_joint[i][row] = r0 * a[0] + r1 * a[1] + r2 * a[2];
+                vector[i][row] = position[row] + upper_joint[i][row] - b[row];
+            }
+        }
+        let mut lengths = [T::zero(); 6];
+        let mut jacobian = Matrix6::zeros();
+        for i in 0..6 {
+            let (l, u) = (&vector[i], &upper_joint[i]);
+            lengths[i] = (l[0] * l[0] + l[1] * l[1] + l[2] * l[2]).sqrt();
+            let inv = T::one() / lengths[i];
+            let n = [l[0] * inv, l[1] * inv, l[2] * inv];
+            let m = [u[1] * n[2] - u[2] * n[1], u[2] * n[0] - u[0] * n[2], u[0] * n[1] - u[1] * n[0]];
+            for k in 0..3 {
+                jacobian[(i, k)] = n[k];
+                jacobian[(i, 3 + k)] = m[k];
+            }
+        }
+        let min = scalar(MIN_LEG_LENGTH);
+        if let Some(i) = lengths.iter().position(|&length| !(length > min)) {
+            let length = lengths[i].to_subset().unwrap_or(f64::NAN);
+            return Err(MechanicsError::DegenerateLeg { leg: i + 1, length });
+        }
+        Ok(Legs { rotation: *rotation, upper_joint, vector, lengths, jacobian })
+    }
+
+    /// [`Self::legs`] at the pose 6-vector `(x, y, z, φ, θ, ψ)` (`R = Rz(ψ)·Ry(θ)·Rx(φ)`
+    /// through the quaternion, as [`PoseState::from_pose`]).
+    pub fn legs_at_pose<T: RealField + Copy>(&self, pose: &Vector6<T>) -> Result<Legs<T>> {
+        if !pose.iter().all(|v| v.is_finite()) {
+            return Err(MechanicsError::NonFiniteInput { what: "pose" });
+        }
+        let position: Vector3<T> = pose.fixed_rows::<3>(0).into();
+        let euler: Vector3<T> = pose.fixed_rows::<3>(3).into();
+        self.legs(&position, &rotation_from_euler(&euler))
+    }
+}
+
 /// Result of [`Joints::forward_kinematics`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ForwardKinematics {
@@ -356,6 +453,64 @@ mod tests {
             }
         }
         assert!(worst < 1e-8, "worst Jacobian error {worst:e}");
+    }
+
+    #[test]
+    fn scalar_generic_legs_are_the_lanes_bit_for_bit() {
+        let j = joints();
+        let mut rng = Prng::new(17);
+        for _ in 0..200 {
+            let pose = rng.pose_near_home();
+            let lanes = j.inverse_kinematics(&pose).unwrap();
+            let generic = j.legs_at_pose(&pose.pose()).unwrap();
+            // The 6-vector round trip is not exact, so compare at the state itself too.
+            let at_state = j.legs(&pose.position, &pose.rotation()).unwrap().kinematics();
+            assert_eq!(at_state, lanes);
+            let again = PoseState::from_pose(&pose.pose()).unwrap();
+            assert_eq!(generic.kinematics(), j.inverse_kinematics(&again).unwrap());
+            let twist = rng.vector6(0.5);
+            let bits = |r: [f64; 6]| r.map(f64::to_bits);
+            assert_eq!(bits(generic.length_rates(&twist)), bits(j.inverse_kinematics(&again).unwrap().length_rates(&twist)));
+        }
+        let bad = Vector6::new(f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0);
+        assert_eq!(j.legs_at_pose(&bad).unwrap_err(), MechanicsError::NonFiniteInput { what: "pose" });
+        // A pose that puts the upper joint of leg 1 on its lower joint.
+        let a1 = j.upper[0];
+        let b1 = j.lower[0];
+        let degenerate = j.legs(&(b1 - a1), &Matrix3::identity());
+        assert!(matches!(degenerate, Err(MechanicsError::DegenerateLeg { leg: 1, .. })), "{degenerate:?}");
+    }
+
+    #[test]
+    fn dual_numbers_give_the_exact_derivative_of_lengths_and_rates() {
+        use num_dual::Dual64;
+        let j = joints();
+        let mut rng = Prng::new(23);
+        for _ in 0..50 {
+            let (pose, pose_dot) = (rng.pose_near_home().pose(), rng.vector6(0.5));
+            let (d_pose, d_pose_dot) = (rng.vector6(1.0), rng.vector6(1.0));
+            let dual = |x: &Vector6<f64>, dx: &Vector6<f64>| Vector6::from_fn(|k, _| Dual64::new(x[k], dx[k]));
+            let (p, pd) = (dual(&pose, &d_pose), dual(&pose_dot, &d_pose_dot));
+            let legs = j.legs_at_pose(&p).unwrap();
+            let rates = legs.length_rates(&crate::physics::mechanics::twist_from_pose_dot(&p, &pd));
+            let at = |s: f64| {
+                let (q, qd) = (pose + s * d_pose, pose_dot + s * d_pose_dot);
+                let legs = j.legs_at_pose(&q).unwrap();
+                (legs.lengths, legs.length_rates(&crate::physics::mechanics::twist_from_pose_dot(&q, &qd)))
+            };
+            // Richardson-extrapolated central differences, error O(h⁴).
+            let central = |h: f64| {
+                let ((lp, rp), (lm, rm)) = (at(h), at(-h));
+                (std::array::from_fn::<f64, 6, _>(|i| (lp[i] - lm[i]) / (2.0 * h)), std::array::from_fn::<f64, 6, _>(|i| (rp[i] - rm[i]) / (2.0 * h)))
+            };
+            let ((lc, rc), (lf, rf)) = (central(1e-3), central(5e-4));
+            for i in 0..6 {
+                let (fd_l, fd_r) = ((4.0 * lf[i] - lc[i]) / 3.0, (4.0 * rf[i] - rc[i]) / 3.0);
+                assert!((legs.lengths[i].eps - fd_l).abs() <= 1e-9 * fd_l.abs().max(1.0), "{} vs {fd_l}", legs.lengths[i].eps);
+                assert!((rates[i].eps - fd_r).abs() <= 1e-9 * fd_r.abs().max(1.0), "{} vs {fd_r}", rates[i].eps);
+                assert_eq!(legs.lengths[i].re, at(0.0).0[i]);
+            }
+        }
     }
 
     #[test]

@@ -23,12 +23,12 @@ pub mod pose;
 
 pub use dynamics::{DynamicsTerms, MassProperties, Mechanics};
 pub use geometry::{Geometry, Joints};
-pub use kinematics::{ForwardKinematics, JointLanes, Leg, LegJacobian, LegKinematics, LegVectors};
+pub use kinematics::{ForwardKinematics, JointLanes, Leg, LegJacobian, LegKinematics, LegVectors, Legs};
 pub use ldl::Ldl6;
 pub use pose::{
     angular_acceleration_from_euler, angular_velocity_from_euler_rates,
-    euler_rates_from_angular_velocity, pose_dot, twist_from_pose_dot, twist_rate_from_pose_ddot,
-    PoseRate, PoseState,
+    euler_rates_from_angular_velocity, pose_dot, rotation_from_euler, twist_from_pose_dot,
+    twist_rate_from_pose_ddot, PoseRate, PoseState,
 };
 
 /// Everything that can go wrong in this module; no function here panics on bad input.

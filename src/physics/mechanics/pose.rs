@@ -1,8 +1,15 @@
 //! Pose `q = (x, y, z, φ, θ, ψ)` with `R = Rz(ψ)·Ry(θ)·Rx(φ)` (MODEL.md section 1),
 //! its singularity-free state (COM position + unit quaternion), and Euler-rate conversions.
 
+//!
+//! The conversions a controller differentiates (Euler rates to the twist and its rate,
+//! the rotation of a pose 6-vector) are generic over the scalar `T: RealField + Copy`:
+//! `f64` for the values, a dual number (`num_dual::Dual64`) for their exact derivatives
+//! by forward-mode automatic differentiation of the same code. At `f64` they are the
+//! same operations in the same order as before, so bit for bit the old results.
+
 use super::{MechanicsError, Result};
-use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Matrix3, Quaternion, RealField, UnitQuaternion, Vector3, Vector6};
 
 /// The platform's configuration without Euler singularities: COM position `c` in L
 /// (relative to home) and orientation `R` (U → L) as a unit quaternion.
@@ -154,27 +161,28 @@ impl PoseState {
 
 /// `E(φ, θ, ψ)` with `ω = E · (φ̇, θ̇, ψ̇)` for `R = Rz(ψ)Ry(θ)Rx(φ)`:
 /// `ω = ψ̇ e_z + θ̇ Rz e_y + φ̇ Rz Ry e_x`.
-fn euler_rate_matrix(euler: &Vector3<f64>) -> Matrix3<f64> {
+fn euler_rate_matrix<T: RealField + Copy>(euler: &Vector3<T>) -> Matrix3<T> {
     let (sp, cp) = euler[1].sin_cos();
     let (sy, cy) = euler[2].sin_cos();
+    let (zero, one) = (T::zero(), T::one());
     Matrix3::new(
         cy * cp,
         -sy,
-        0.0, //
+        zero, //
         sy * cp,
         cy,
-        0.0, //
+        zero, //
         -sp,
-        0.0,
-        1.0,
+        zero,
+        one,
     )
 }
 
 /// Angular velocity `ω` in L from Euler angles `(φ, θ, ψ)` and their rates.
-pub fn angular_velocity_from_euler_rates(
-    euler: &Vector3<f64>,
-    euler_rates: &Vector3<f64>,
-) -> Vector3<f64> {
+pub fn angular_velocity_from_euler_rates<T: RealField + Copy>(
+    euler: &Vector3<T>,
+    euler_rates: &Vector3<T>,
+) -> Vector3<T> {
     euler_rate_matrix(euler) * euler_rates
 }
 
@@ -197,24 +205,25 @@ pub fn euler_rates_from_angular_velocity(
 
 /// Angular acceleration `ω̇ = E ë + Ė ė` in L from Euler angles and their first two
 /// derivatives (e.g. for a computed-force controller's `q̄̈_d`).
-pub fn angular_acceleration_from_euler(
-    euler: &Vector3<f64>,
-    euler_rates: &Vector3<f64>,
-    euler_accelerations: &Vector3<f64>,
-) -> Vector3<f64> {
+pub fn angular_acceleration_from_euler<T: RealField + Copy>(
+    euler: &Vector3<T>,
+    euler_rates: &Vector3<T>,
+    euler_accelerations: &Vector3<T>,
+) -> Vector3<T> {
     let (sp, cp) = euler[1].sin_cos();
     let (sy, cy) = euler[2].sin_cos();
     let (pitch_rate, yaw_rate) = (euler_rates[1], euler_rates[2]);
+    let zero = T::zero();
     let e_dot = Matrix3::new(
         -sy * cp * yaw_rate - cy * sp * pitch_rate,
         -cy * yaw_rate,
-        0.0, //
+        zero, //
         cy * cp * yaw_rate - sy * sp * pitch_rate,
         -sy * yaw_rate,
-        0.0, //
+        zero, //
         -cp * pitch_rate,
-        0.0,
-        0.0,
+        zero,
+        zero,
     );
     euler_rate_matrix(euler) * euler_accelerations + e_dot * euler_rates
 }
@@ -234,9 +243,9 @@ fn pose_dot_at(euler: &Vector3<f64>, twist: &Vector6<f64>) -> Result<Vector6<f64
 }
 
 /// Twist `(ċ, ω)` from the pose 6-vector and its derivative `(ċ, φ̇, θ̇, ψ̇)`.
-pub fn twist_from_pose_dot(pose: &Vector6<f64>, pose_dot: &Vector6<f64>) -> Vector6<f64> {
-    let euler: Vector3<f64> = pose.fixed_rows::<3>(3).into();
-    let rates: Vector3<f64> = pose_dot.fixed_rows::<3>(3).into();
+pub fn twist_from_pose_dot<T: RealField + Copy>(pose: &Vector6<T>, pose_dot: &Vector6<T>) -> Vector6<T> {
+    let euler: Vector3<T> = pose.fixed_rows::<3>(3).into();
+    let rates: Vector3<T> = pose_dot.fixed_rows::<3>(3).into();
     let omega = angular_velocity_from_euler_rates(&euler, &rates);
     Vector6::new(
         pose_dot[0],
@@ -249,14 +258,14 @@ pub fn twist_from_pose_dot(pose: &Vector6<f64>, pose_dot: &Vector6<f64>) -> Vect
 }
 
 /// Twist rate `(c̈, ω̇)` from the pose 6-vector and its first two derivatives.
-pub fn twist_rate_from_pose_ddot(
-    pose: &Vector6<f64>,
-    pose_dot: &Vector6<f64>,
-    pose_ddot: &Vector6<f64>,
-) -> Vector6<f64> {
-    let euler: Vector3<f64> = pose.fixed_rows::<3>(3).into();
-    let rates: Vector3<f64> = pose_dot.fixed_rows::<3>(3).into();
-    let accelerations: Vector3<f64> = pose_ddot.fixed_rows::<3>(3).into();
+pub fn twist_rate_from_pose_ddot<T: RealField + Copy>(
+    pose: &Vector6<T>,
+    pose_dot: &Vector6<T>,
+    pose_ddot: &Vector6<T>,
+) -> Vector6<T> {
+    let euler: Vector3<T> = pose.fixed_rows::<3>(3).into();
+    let rates: Vector3<T> = pose_dot.fixed_rows::<3>(3).into();
+    let accelerations: Vector3<T> = pose_ddot.fixed_rows::<3>(3).into();
     let alpha = angular_acceleration_from_euler(&euler, &rates, &accelerations);
     Vector6::new(
         pose_ddot[0],
@@ -266,6 +275,13 @@ pub fn twist_rate_from_pose_ddot(
         alpha.y,
         alpha.z,
     )
+}
+
+/// The rotation `R = Rz(ψ)·Ry(θ)·Rx(φ)` of the Euler angles `(φ, θ, ψ)`, through the unit
+/// quaternion as [`PoseState::from_pose`] and [`PoseState::rotation`] compute it (at `f64`
+/// bit for bit the same matrix), for any scalar.
+pub fn rotation_from_euler<T: RealField + Copy>(euler: &Vector3<T>) -> Matrix3<T> {
+    UnitQuaternion::from_euler_angles(euler[0], euler[1], euler[2]).to_rotation_matrix().into_inner()
 }
 
 #[cfg(test)]
@@ -339,6 +355,25 @@ mod tests {
         }
         let locked = PoseState::from_pose(&Vector6::new(0.0, 0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0)).unwrap();
         assert!(locked.pose_and_rate(&Vector6::new(0.0, 0.0, 0.0, 1.0, 0.0, 0.0)).is_err());
+    }
+
+    #[test]
+    fn rotation_from_euler_is_the_states_rotation_bit_for_bit_and_differentiates() {
+        use num_dual::Dual64;
+        let mut rng = Prng::new(19);
+        for _ in 0..200 {
+            let q = rng.vector6(1.0);
+            let euler: Vector3<f64> = q.fixed_rows::<3>(3).into();
+            assert_eq!(rotation_from_euler(&euler), PoseState::from_pose(&q).unwrap().rotation());
+            // Along a direction d: the dual part is dR/ds, and Ṙ Rᵀ = [ω]× with ω = E d.
+            let d = rng.vector6(1.0).fixed_rows::<3>(3).into_owned();
+            let dual = Vector3::from_fn(|k, _| Dual64::new(euler[k], d[k]));
+            let r = rotation_from_euler(&dual);
+            let (value, slope) = (r.map(|x| x.re), r.map(|x| x.eps));
+            let skew = slope * value.transpose();
+            let omega = angular_velocity_from_euler_rates(&euler, &d);
+            assert!((Vector3::new(skew[(2, 1)], skew[(0, 2)], skew[(1, 0)]) - omega).norm() < 1e-13);
+        }
     }
 
     #[test]
