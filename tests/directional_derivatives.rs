@@ -21,7 +21,7 @@ use stewart::fmi::instance::Op;
 use stewart::fmi::{Declarations, DefaultExperiment, Definition, Logger, Model, ModelError, ModelInfo, RealArray, Spec, TokenCache, Values};
 use stewart::fmi2::boundary as b2;
 use stewart::fmi3::boundary as b3;
-use stewart::models::{Pdfc, Trajectory};
+use stewart::models::{Pdfc, Tfl, Trajectory};
 
 /// `y1 = sin(x1)·x2`, `y2 = x3³ + exp(x1)`, `z = 2·x2` (an output that does not read
 /// `x1` or `x3`), all with direct feedthrough; the Jacobian by hand.
@@ -374,7 +374,7 @@ fn fmi3_misuse_is_an_error_with_a_message_never_a_panic() {
 
 #[test]
 fn a_shipped_model_that_declares_none_says_so_and_its_description_agrees() {
-    let refused = Fmu3::<Pdfc>::new();
+    let refused = Fmu3::<Tfl>::new();
     refused.init();
     // pose_ref mixes metres and radians, so its elements are FMI 3.0 scalars.
     let (status, _) = refused.derivative(false, &[36], &[0], &[1.0], 1);
@@ -387,11 +387,13 @@ fn a_shipped_model_that_declares_none_says_so_and_its_description_agrees() {
     assert!(trajectory.last().contains("fmi3GetAdjointDerivative: not provided"), "{}", trajectory.last());
     for xml in [
         stewart::fmi2::description::model_description::<Trajectory>(&Definition::<Trajectory>::table().variables).1,
-        stewart::fmi2::description::model_description::<Pdfc>(&Definition::<Pdfc>::table().variables).1,
+        stewart::fmi2::description::model_description::<Tfl>(&Definition::<Tfl>::table().variables).1,
     ] {
         assert!(xml.contains(r#"providesDirectionalDerivative="false""#));
     }
+    // The controllers whose laws are differentiated declare them (tests/controller_derivatives.rs).
     let (_, pdfc) = stewart::fmi2::description::model_description::<Pdfc>(&Definition::<Pdfc>::table().variables);
+    assert!(pdfc.contains(r#"providesDirectionalDerivative="true""#));
     assert!(pdfc.contains("dependenciesKind=\"dependent dependent"));
     // The probe declares them, so the flag follows the model.
     let (_, smooth) = stewart::fmi2::description::model_description::<Smooth>(&Definition::<Smooth>::table().variables);

@@ -47,9 +47,20 @@
 //! the lag by 6.5°). With the damping, 20 Hz is stable on all six tests in both forms and
 //! the time-delay form keeps its lag within 2° under a ±20 % `k_q` error.
 
+//!
+//! # Exact derivatives
+//!
+//! The law is generic over the scalar ([`LawScalar`]): at `f64` the command, in dual
+//! numbers its directional derivative with respect to the inputs of this sample, the
+//! memory (the previous sample) held fixed, or, before the first sample, the memory at
+//! rest at these same inputs differentiated with them (what the FMU's outputs follow
+//! there). See [`super::scalar`] for the branches at the non-smooth points.
+
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
-use super::{saturate, Command, ControlError, ControlLaw, DesiredLegs, LawOutput, Measurement, RateFilter, Reference, SensorMemory};
+use super::scalar::{self, constants, load_pressure, LawScalar};
+use super::{Command, ControlError, ControlLaw, DesiredLengths, LawOutput, Measurement, RateFilter, Reference, SensorMemory};
 use crate::physics::hydraulics::NominalHydraulics;
 use crate::physics::mechanics::Joints;
 
@@ -64,14 +75,14 @@ pub enum Switch {
 
 impl Switch {
     #[inline]
-    pub fn factor(&self, e: f64, e_dot: f64) -> f64 {
+    pub fn factor<S: LawScalar>(&self, e: S, e_dot: S) -> S {
         match *self {
             Switch::Continuous { e_max, e_dot_max } => (-(e.abs() / e_max + e_dot.abs() / e_dot_max)).exp(),
             Switch::Hard { eps, eps_dot } => {
-                if e.abs() < eps && e_dot.abs() < eps_dot {
-                    1.0
+                if e.value().abs() < eps && e_dot.value().abs() < eps_dot {
+                    S::constant(1.0)
                 } else {
-                    0.0
+                    S::constant(0.0)
                 }
             }
         }
@@ -142,24 +153,37 @@ impl AflcParams {
 
 /// AFLC's memory: the shared sensor memory and eq (25)'s `H` at the previous sample.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct AflcMemory {
-    pub sensors: SensorMemory,
+#[serde(bound(serialize = "S: Serialize", deserialize = "S: DeserializeOwned"))]
+pub struct AflcMemory<S: LawScalar = f64> {
+    pub sensors: SensorMemory<S>,
     /// `H` of eq (25) evaluated at the previous sample (m/s).
-    pub h_pressure: [f64; 6],
+    pub h_pressure: [S; 6],
     /// The low-passed estimate of `H` used at the previous sample (m/s).
-    pub h_filtered: [f64; 6],
+    pub h_filtered: [S; 6],
     /// Low-passed load pressure `p̄_L` of the optional damping term (Pa).
-    pub p_l_slow: [f64; 6],
+    pub p_l_slow: [S; 6],
+}
+
+impl AflcMemory {
+    /// This memory as constants in `S` (a derivative holds the previous sample fixed).
+    pub fn constant<S: LawScalar>(&self) -> AflcMemory<S> {
+        AflcMemory {
+            sensors: self.sensors.constant(),
+            h_pressure: constants(&self.h_pressure),
+            h_filtered: constants(&self.h_filtered),
+            p_l_slow: constants(&self.p_l_slow),
+        }
+    }
 }
 
 /// One AFLC sample: the command and its diagnostics.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct AflcCommand {
-    pub command: Command,
+pub struct AflcCommand<S: LawScalar = f64> {
+    pub command: Command<S>,
     /// `h = k H(t − Δt)` (m/s).
-    pub h: [f64; 6],
+    pub h: [S; 6],
     /// Switch factor `k` (–).
-    pub k: [f64; 6],
+    pub k: [S; 6],
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -175,43 +199,43 @@ impl Aflc {
     /// Eq (25) at one leg: `[(k_c + c_lc) p_L + c_lic p_s + C_v ṗ_L] / A1`, with `k_c` and the
     /// `c_lic` branch at the command `u` the valve was given, `C_v` at piston position `x`.
     #[inline]
-    pub fn h_eq25(&self, u: f64, p_l: f64, p_l_rate: f64, x: f64) -> f64 {
+    pub fn h_eq25<S: LawScalar>(&self, u: S, p_l: S, p_l_rate: S, x: S) -> S {
         let nh = &self.params.nominal;
-        let k_c = nh.linearize(u, p_l).k_c;
-        ((k_c + nh.c_lc) * p_l + nh.c_lic(u >= 0.0) * nh.p_s + nh.c_v(x) * p_l_rate) / nh.a1
+        let k_c = scalar::k_c(nh, u, p_l);
+        ((k_c + nh.c_lc) * p_l + S::constant(nh.c_lic(u.value() >= 0.0) * nh.p_s) + scalar::c_v(nh, x) * p_l_rate) / nh.a1
     }
 
     /// The memory before the first sample: at rest with these measurements (no command yet).
-    pub fn memory_at_rest(&self, m: &Measurement) -> AflcMemory {
+    pub fn memory_at_rest<S: LawScalar>(&self, m: &Measurement<S>) -> AflcMemory<S> {
         let nh = &self.params.nominal;
-        let p_l: [f64; 6] = std::array::from_fn(|i| nh.load_pressure(m.p_a[i], m.p_b[i]));
+        let p_l: [S; 6] = std::array::from_fn(|i| load_pressure(nh, m.p_a[i], m.p_b[i]));
         let x0 = self.params.joints.min_length();
-        let h_pressure = std::array::from_fn(|i| self.h_eq25(0.0, p_l[i], 0.0, m.length[i] - x0));
+        let h_pressure = std::array::from_fn(|i| self.h_eq25(S::zero(), p_l[i], S::zero(), m.length[i] - x0));
         let h_filtered = match self.params.h_form {
             HForm::Pressure => h_pressure,
-            HForm::TimeDelay => [0.0; 6],
+            HForm::TimeDelay => [S::zero(); 6],
         };
         AflcMemory { sensors: SensorMemory::at_rest(m.length, p_l), h_pressure, h_filtered, p_l_slow: p_l }
     }
 
     /// The command for the inputs at `time` and the memory after this sample.
-    pub fn compute(
+    pub fn compute<S: LawScalar>(
         &self,
-        memory: &AflcMemory,
+        memory: &AflcMemory<S>,
         time: f64,
-        reference: &Reference,
-        m: &Measurement,
-    ) -> Result<(AflcCommand, AflcMemory), ControlError> {
+        reference: &Reference<S>,
+        m: &Measurement<S>,
+    ) -> Result<(AflcCommand<S>, AflcMemory<S>), ControlError> {
         let p = &self.params;
         let nh = &p.nominal;
-        let desired = DesiredLegs::new(&p.joints, reference)?;
-        let p_l: [f64; 6] = std::array::from_fn(|i| nh.load_pressure(m.p_a[i], m.p_b[i]));
+        let desired = DesiredLengths::new(&p.joints, reference)?;
+        let p_l: [S; 6] = std::array::from_fn(|i| load_pressure(nh, m.p_a[i], m.p_b[i]));
         let (l_rate, p_l_rate) = memory.sensors.rates(time, &m.length, &p_l, p.length_filter, p.pressure_filter);
         let to_volts = nh.a1 / p.k_q;
         let x0 = p.joints.min_length();
-        let mut out = AflcCommand::default();
-        let mut h_pressure = [0.0; 6];
-        let mut h_filtered = [0.0; 6];
+        let mut out = AflcCommand { command: Command::zeros(), h: [S::zero(); 6], k: [S::zero(); 6] };
+        let mut h_pressure = [S::zero(); 6];
+        let mut h_filtered = [S::zero(); 6];
         // The H filter's pole for this sample; before the first sample the estimate is
         // taken as steady (the filter state equals it).
         let h_pole = match memory.sensors.time {
@@ -222,21 +246,21 @@ impl Aflc {
             Some(t) if time > t => p.damping_filter.pole(time - t),
             _ => 1.0,
         };
-        let mut p_l_slow = [0.0; 6];
+        let mut p_l_slow = [S::zero(); 6];
         for i in 0..6 {
             let e = desired.length[i] - m.length[i];
             let e_dot = desired.rate[i] - l_rate[i];
             let u_prev = memory.sensors.u[i];
-            p_l_slow[i] = d_pole * memory.p_l_slow[i] + (1.0 - d_pole) * p_l[i];
-            let damping = p.pressure_damping * (p_l[i] - p_l_slow[i]);
+            p_l_slow[i] = memory.p_l_slow[i] * d_pole + p_l[i] * (1.0 - d_pole);
+            let damping = (p_l[i] - p_l_slow[i]) * p.pressure_damping;
             let h_raw = match p.h_form {
                 HForm::Pressure => memory.h_pressure[i],
                 HForm::TimeDelay => u_prev / to_volts - l_rate[i],
             };
-            h_filtered[i] = h_pole * memory.h_filtered[i] + (1.0 - h_pole) * h_raw;
+            h_filtered[i] = memory.h_filtered[i] * h_pole + h_raw * (1.0 - h_pole);
             let k = p.switch.factor(e, e_dot);
             let h = k * h_filtered[i];
-            let u = saturate(to_volts * (desired.rate[i] + p.k_p1 * e + h - damping), nh.u_max);
+            let u = ((desired.rate[i] + e * p.k_p1 + h - damping) * to_volts).saturate(nh.u_max);
             h_pressure[i] = self.h_eq25(u_prev, p_l[i], p_l_rate[i], m.length[i] - x0);
             out.command.u[i] = u;
             out.command.e[i] = e;
@@ -254,7 +278,7 @@ impl ControlLaw for Aflc {
     type Output = AflcCommand;
 
     fn memory_at_rest(&self, m: &Measurement) -> Result<AflcMemory, ControlError> {
-        Ok(Aflc::memory_at_rest(self, m))
+        Ok(Aflc::memory_at_rest::<f64>(self, m))
     }
 
     fn compute(&self, memory: &AflcMemory, time: f64, reference: &Reference, m: &Measurement) -> Result<(AflcCommand, AflcMemory), ControlError> {
@@ -271,6 +295,7 @@ impl LawOutput for AflcCommand {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::control::DesiredLegs;
     use crate::physics::hydraulics::HydraulicParams;
     use crate::physics::mechanics::Geometry;
     use nalgebra::Vector6;

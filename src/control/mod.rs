@@ -39,6 +39,9 @@ macro_rules! law_modules {
 }
 crate::controllers!(law_modules);
 
+pub mod scalar;
+pub use scalar::LawScalar;
+
 pub use aflc::{AflcParams, HForm, Switch};
 pub use pdfc::PdfcParams;
 pub use tfl::{TflMemory, TflParams};
@@ -50,14 +53,16 @@ use nalgebra::Vector6;
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
 use crate::physics::mechanics::{twist_from_pose_dot, Joints, LegKinematics, MechanicsError, PoseState};
+use scalar::constants;
 
 /// What a controller is told about the desired motion: the reference pose
-/// `(x, y, z, φ, θ, ψ)` and its first two time derivatives.
+/// `(x, y, z, φ, θ, ψ)` and its first two time derivatives. In `f64`, or in dual numbers
+/// for the derivatives ([`scalar`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Reference {
-    pub pose: Vector6<f64>,
-    pub pose_dot: Vector6<f64>,
-    pub pose_ddot: Vector6<f64>,
+pub struct Reference<S: LawScalar = f64> {
+    pub pose: Vector6<S>,
+    pub pose_dot: Vector6<S>,
+    pub pose_ddot: Vector6<S>,
 }
 
 impl Reference {
@@ -69,21 +74,28 @@ impl Reference {
 
 /// What a controller measures: leg lengths (m) and the two chamber pressures (Pa) per leg.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Measurement {
-    pub length: [f64; 6],
-    pub p_a: [f64; 6],
-    pub p_b: [f64; 6],
+pub struct Measurement<S: LawScalar = f64> {
+    pub length: [S; 6],
+    pub p_a: [S; 6],
+    pub p_b: [S; 6],
 }
 
 /// One sample's result: the saturated valve commands and the diagnostics every law has.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Command {
+pub struct Command<S: LawScalar = f64> {
     /// Valve commands (V), saturated at `±u_max`.
-    pub u: [f64; 6],
+    pub u: [S; 6],
     /// Desired leg lengths `l_d` from the inverse kinematics of the reference (m).
-    pub length_ref: [f64; 6],
+    pub length_ref: [S; 6],
     /// Leg errors `e = l_d − l` (m).
-    pub e: [f64; 6],
+    pub e: [S; 6],
+}
+
+impl<S: LawScalar> Command<S> {
+    /// All zero (in any scalar; `Default` is `f64`'s).
+    pub fn zeros() -> Self {
+        Self { u: [S::zero(); 6], length_ref: [S::zero(); 6], e: [S::zero(); 6] }
+    }
 }
 
 /// A joint-space control law: a pure function of its memory and one sample's inputs
@@ -204,6 +216,23 @@ impl DesiredLegs {
     }
 }
 
+/// `l_d` and `l̇_d` alone, in any [`LawScalar`]: the scalar-generic inverse kinematics
+/// ([`Joints::legs_at_pose`]); at `f64` bit for bit [`DesiredLegs`]' (tested), in dual
+/// numbers their exact derivatives along the reference's seed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DesiredLengths<S: LawScalar> {
+    pub length: [S; 6],
+    pub rate: [S; 6],
+}
+
+impl<S: LawScalar> DesiredLengths<S> {
+    pub fn new(joints: &Joints, reference: &Reference<S>) -> Result<Self, ControlError> {
+        let legs = joints.legs_at_pose(&reference.pose).map_err(ControlError::Reference)?;
+        let twist = twist_from_pose_dot(&reference.pose, &reference.pose_dot);
+        Ok(Self { length: legs.lengths, rate: legs.length_rates(&twist) })
+    }
+}
+
 /// First-order low-pass of a backward difference, discretized exactly (module docs).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RateFilter {
@@ -220,32 +249,49 @@ impl RateFilter {
 
     /// The filtered rate after a sample: `a r_prev + (1 − a)(y − y_prev)/Δt`.
     #[inline]
-    pub fn next(pole: f64, dt: f64, rate_prev: f64, value_prev: f64, value: f64) -> f64 {
-        pole * rate_prev + (1.0 - pole) * (value - value_prev) / dt
+    pub fn next<S: LawScalar>(pole: f64, dt: f64, rate_prev: S, value_prev: S, value: S) -> S {
+        rate_prev * pole + (value - value_prev) * (1.0 - pole) / dt
     }
 }
 
 /// The previous sample as every law remembers it: measured lengths and load pressures with
-/// their filtered rates, and the command that was sent.
+/// their filtered rates, and the command that was sent. In `f64` (the FMU state), or in
+/// dual numbers while a derivative is taken ([`Self::constant`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct SensorMemory {
+#[serde(bound(serialize = "S: Serialize", deserialize = "S: DeserializeOwned"))]
+pub struct SensorMemory<S: LawScalar = f64> {
     /// Time of the previous sample; `None` before the first one.
     pub time: Option<f64>,
-    pub length: [f64; 6],
+    pub length: [S; 6],
     /// Filtered `l̇` (m/s).
-    pub length_rate: [f64; 6],
+    pub length_rate: [S; 6],
     /// Load pressure `p_L = p_A − n p_B` (Pa).
-    pub p_l: [f64; 6],
+    pub p_l: [S; 6],
     /// Filtered `ṗ_L` (Pa/s).
-    pub p_l_rate: [f64; 6],
+    pub p_l_rate: [S; 6],
     /// Saturated command sent at the previous sample (V).
-    pub u: [f64; 6],
+    pub u: [S; 6],
 }
 
 impl SensorMemory {
+    /// This memory in the scalar `S`, as constants: a derivative holds the previous sample
+    /// fixed.
+    pub fn constant<S: LawScalar>(&self) -> SensorMemory<S> {
+        SensorMemory {
+            time: self.time,
+            length: constants(&self.length),
+            length_rate: constants(&self.length_rate),
+            p_l: constants(&self.p_l),
+            p_l_rate: constants(&self.p_l_rate),
+            u: constants(&self.u),
+        }
+    }
+}
+
+impl<S: LawScalar> SensorMemory<S> {
     /// At rest at the home pose (the state before any sample).
-    pub fn at_rest(length: [f64; 6], p_l: [f64; 6]) -> Self {
-        Self { time: None, length, length_rate: [0.0; 6], p_l, p_l_rate: [0.0; 6], u: [0.0; 6] }
+    pub fn at_rest(length: [S; 6], p_l: [S; 6]) -> Self {
+        Self { time: None, length, length_rate: [S::zero(); 6], p_l, p_l_rate: [S::zero(); 6], u: [S::zero(); 6] }
     }
 
     /// The filtered rates at a new sample taken at `time` with lengths `length` and load
@@ -254,18 +300,18 @@ impl SensorMemory {
     pub fn rates(
         &self,
         time: f64,
-        length: &[f64; 6],
-        p_l: &[f64; 6],
+        length: &[S; 6],
+        p_l: &[S; 6],
         length_filter: RateFilter,
         pressure_filter: RateFilter,
-    ) -> ([f64; 6], [f64; 6]) {
+    ) -> ([S; 6], [S; 6]) {
         let dt = match self.time {
             Some(t) if time > t => time - t,
-            _ => return ([0.0; 6], [0.0; 6]),
+            _ => return ([S::zero(); 6], [S::zero(); 6]),
         };
         let (a_l, a_p) = (length_filter.pole(dt), pressure_filter.pole(dt));
-        let mut l_rate = [0.0; 6];
-        let mut p_rate = [0.0; 6];
+        let mut l_rate = [S::zero(); 6];
+        let mut p_rate = [S::zero(); 6];
         for i in 0..6 {
             l_rate[i] = RateFilter::next(a_l, dt, self.length_rate[i], self.length[i], length[i]);
             p_rate[i] = RateFilter::next(a_p, dt, self.p_l_rate[i], self.p_l[i], p_l[i]);
@@ -274,7 +320,7 @@ impl SensorMemory {
     }
 
     /// The memory after a sample.
-    pub fn after(time: f64, length: [f64; 6], length_rate: [f64; 6], p_l: [f64; 6], p_l_rate: [f64; 6], u: [f64; 6]) -> Self {
+    pub fn after(time: f64, length: [S; 6], length_rate: [S; 6], p_l: [S; 6], p_l_rate: [S; 6], u: [S; 6]) -> Self {
         Self { time: Some(time), length, length_rate, p_l, p_l_rate, u }
     }
 }
@@ -315,6 +361,20 @@ mod tests {
         assert_eq!((lr, pr), ([0.0; 6], [0.0; 6]));
         let m = SensorMemory { time: Some(0.3), ..m };
         assert_eq!(m.rates(0.3, &[1.9; 6], &[2e5; 6], f, f), ([0.0; 6], [0.0; 6]));
+    }
+
+    #[test]
+    fn desired_lengths_are_desired_legs_bit_for_bit() {
+        let joints = Geometry::default().joints().unwrap();
+        let mut rng = crate::physics::mechanics::test_util::Prng::new(29);
+        for _ in 0..200 {
+            let r = Reference { pose: rng.pose_near_home().pose(), pose_dot: rng.vector6(0.5), pose_ddot: rng.vector6(5.0) };
+            let (old, new) = (DesiredLegs::new(&joints, &r).unwrap(), DesiredLengths::new(&joints, &r).unwrap());
+            assert_eq!(old.length.map(f64::to_bits), new.length.map(f64::to_bits));
+            assert_eq!(old.rate.map(f64::to_bits), new.rate.map(f64::to_bits));
+        }
+        let bad = Reference { pose: Vector6::repeat(f64::NAN), ..Reference::home() };
+        assert_eq!(DesiredLegs::new(&joints, &bad).unwrap_err(), DesiredLengths::new(&joints, &bad).unwrap_err());
     }
 
     #[test]

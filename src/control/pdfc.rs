@@ -17,9 +17,18 @@
 //! reference, so it needs no filter. `F̂_f` is the controller's nominal Stribeck model,
 //! evaluated at the desired rate (the measured one would chatter at reversals).
 
+//!
+//! # Exact derivatives
+//!
+//! Generic over the scalar as AFLC ([`LawScalar`]): at `f64` the command, in dual numbers
+//! its directional derivative with respect to this sample's inputs, the previous sample
+//! held fixed; `F̂_f`, `k_c` and `C_v` enter with their analytic slopes ([`super::scalar`]).
+
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
-use super::{saturate, Command, ControlError, ControlLaw, DesiredLegs, Measurement, RateFilter, Reference, SensorMemory};
+use super::scalar::{self, constants, load_pressure, LawScalar};
+use super::{Command, ControlError, ControlLaw, DesiredLengths, Measurement, RateFilter, Reference, SensorMemory};
 use crate::physics::hydraulics::{Friction, NominalHydraulics};
 use crate::physics::mechanics::Joints;
 
@@ -62,10 +71,18 @@ impl PdfcParams {
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct PdfcMemory {
-    pub sensors: SensorMemory,
+#[serde(bound(serialize = "S: Serialize", deserialize = "S: DeserializeOwned"))]
+pub struct PdfcMemory<S: LawScalar = f64> {
+    pub sensors: SensorMemory<S>,
     /// `Δp_f = F̂_f(l̇_d)/A1` at the previous sample (Pa).
-    pub friction_pressure: [f64; 6],
+    pub friction_pressure: [S; 6],
+}
+
+impl PdfcMemory {
+    /// This memory as constants in `S` (a derivative holds the previous sample fixed).
+    pub fn constant<S: LawScalar>(&self) -> PdfcMemory<S> {
+        PdfcMemory { sensors: self.sensors.constant(), friction_pressure: constants(&self.friction_pressure) }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -79,47 +96,47 @@ impl Pdfc {
     }
 
     /// At rest: no friction before the first sample.
-    pub fn memory_at_rest(&self, m: &Measurement) -> PdfcMemory {
+    pub fn memory_at_rest<S: LawScalar>(&self, m: &Measurement<S>) -> PdfcMemory<S> {
         let nh = &self.params.nominal;
-        let p_l = std::array::from_fn(|i| nh.load_pressure(m.p_a[i], m.p_b[i]));
-        PdfcMemory { sensors: SensorMemory::at_rest(m.length, p_l), friction_pressure: [0.0; 6] }
+        let p_l = std::array::from_fn(|i| load_pressure(nh, m.p_a[i], m.p_b[i]));
+        PdfcMemory { sensors: SensorMemory::at_rest(m.length, p_l), friction_pressure: [S::zero(); 6] }
     }
 
-    pub fn compute(
+    pub fn compute<S: LawScalar>(
         &self,
-        memory: &PdfcMemory,
+        memory: &PdfcMemory<S>,
         time: f64,
-        reference: &Reference,
-        m: &Measurement,
-    ) -> Result<(Command, PdfcMemory), ControlError> {
+        reference: &Reference<S>,
+        m: &Measurement<S>,
+    ) -> Result<(Command<S>, PdfcMemory<S>), ControlError> {
         let p = &self.params;
         let nh = &p.nominal;
-        let desired = DesiredLegs::new(&p.joints, reference)?;
-        let p_l: [f64; 6] = std::array::from_fn(|i| nh.load_pressure(m.p_a[i], m.p_b[i]));
+        let desired = DesiredLengths::new(&p.joints, reference)?;
+        let p_l: [S; 6] = std::array::from_fn(|i| load_pressure(nh, m.p_a[i], m.p_b[i]));
         // The pressure rate is not used; the length filter serves for both.
         let (l_rate, _) = memory.sensors.rates(time, &m.length, &p_l, p.length_filter, p.length_filter);
         let dt = memory.sensors.time.filter(|&t| time > t).map(|t| time - t);
         let to_volts = nh.a1 / p.k_q;
         let x0 = p.joints.min_length();
-        let mut out = Command { length_ref: desired.length, ..Command::default() };
-        let mut friction_pressure = [0.0; 6];
+        let mut out = Command { length_ref: desired.length, ..Command::zeros() };
+        let mut friction_pressure = [S::zero(); 6];
         for i in 0..6 {
             let e = desired.length[i] - m.length[i];
             let e_dot = desired.rate[i] - l_rate[i];
-            let dp_f = p.friction.force(desired.rate[i]) / nh.a1;
+            let dp_f = scalar::friction_force(&p.friction, desired.rate[i]) / nh.a1;
             let u_prev = memory.sensors.u[i];
-            let k_c = nh.linearize(u_prev, p_l[i]).k_c;
+            let k_c = scalar::k_c(nh, u_prev, p_l[i]);
             let build = match dt {
-                Some(dt) => nh.c_v(m.length[i] - x0) * (dp_f - memory.friction_pressure[i]) / dt,
-                None => 0.0,
+                Some(dt) => scalar::c_v(nh, m.length[i] - x0) * (dp_f - memory.friction_pressure[i]) / dt,
+                None => S::zero(),
             };
             let q_f = (k_c + nh.c_lc) * dp_f + build;
-            let v = p.k_p * e + p.k_d * e_dot + p.velocity_feedforward * desired.rate[i] + q_f / nh.a1;
-            out.u[i] = saturate(to_volts * v, nh.u_max);
+            let v = e * p.k_p + e_dot * p.k_d + desired.rate[i] * p.velocity_feedforward + q_f / nh.a1;
+            out.u[i] = (v * to_volts).saturate(nh.u_max);
             out.e[i] = e;
             friction_pressure[i] = dp_f;
         }
-        let sensors = SensorMemory::after(time, m.length, l_rate, p_l, [0.0; 6], out.u);
+        let sensors = SensorMemory::after(time, m.length, l_rate, p_l, [S::zero(); 6], out.u);
         Ok((out, PdfcMemory { sensors, friction_pressure }))
     }
 }
@@ -129,7 +146,7 @@ impl ControlLaw for Pdfc {
     type Output = Command;
 
     fn memory_at_rest(&self, m: &Measurement) -> Result<PdfcMemory, ControlError> {
-        Ok(Pdfc::memory_at_rest(self, m))
+        Ok(Pdfc::memory_at_rest::<f64>(self, m))
     }
 
     fn compute(&self, memory: &PdfcMemory, time: f64, reference: &Reference, m: &Measurement) -> Result<(Command, PdfcMemory), ControlError> {
@@ -140,6 +157,7 @@ impl ControlLaw for Pdfc {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::control::DesiredLegs;
     use crate::physics::hydraulics::HydraulicParams;
     use crate::physics::mechanics::Geometry;
     use nalgebra::Vector6;

@@ -6,7 +6,7 @@
 
 use serde::Serialize;
 
-use super::Layout;
+use super::{Layout, Variable3};
 use crate::fmi::variables::{Causality, Initial, Start, VarType, Variable};
 use crate::fmi::xml::{
     causality_name, initial_name, real, units_used, variability_name, DefaultExperimentXml, LogCategories,
@@ -295,11 +295,14 @@ fn model_structure(variables: &[Variable], layout: &Layout) -> ModelStructure {
     // Model Exchange: the states are knowns of the outputs (a superset, as for FMI 2.0).
     let states: Vec<u32> = variables.iter().filter_map(|v| v.derivative_of).collect();
     let mut unknowns = Vec::new();
+    // An array's dependencies: the union of its elements'.
+    let depends_on = |v3: &Variable3| v3.elements.iter().flat_map(|&e| variables[e as usize].depends_on.iter().copied()).collect::<Vec<u32>>();
+    let initial_depends_on =
+        |v3: &Variable3| v3.elements.iter().flat_map(|&e| variables[e as usize].initial_depends_on.iter().copied()).collect::<Vec<u32>>();
     for v3 in layout.variables.iter().filter(|v| variables[v.value_reference as usize].causality == Causality::Output) {
-        let v = &variables[v3.value_reference as usize];
         unknowns.push(UnknownXml::Output(Unknown::new(
             v3.value_reference,
-            knowns(&mut v.depends_on.iter().chain(&states).copied()),
+            knowns(&mut depends_on(v3).into_iter().chain(states.iter().copied())),
         )));
     }
     // A derivative may depend on every state and input: no dependencies attribute.
@@ -315,7 +318,7 @@ fn model_structure(variables: &[Variable], layout: &Layout) -> ModelStructure {
         if unknown {
             unknowns.push(UnknownXml::InitialUnknown(Unknown::new(
                 v3.value_reference,
-                knowns(&mut v.depends_on.iter().chain(&v.initial_depends_on).chain(&parameters).copied()),
+                knowns(&mut depends_on(v3).into_iter().chain(initial_depends_on(v3)).chain(parameters.iter().copied())),
             )));
         }
     }

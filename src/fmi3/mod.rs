@@ -61,8 +61,9 @@ fn array_element(name: &str) -> Option<(&str, usize)> {
     Some((&name[..open], inner.parse().ok()?))
 }
 
-/// May `a` and `b` be elements of one FMI 3.0 array (all attributes but start and
-/// description equal)?
+/// May `a` and `b` be elements of one FMI 3.0 array (all attributes but start,
+/// description and dependencies equal; an array's dependencies are its elements' union,
+/// FMI 3.0's dependencies being between whole variables)?
 fn same_but_start(a: &Variable, b: &Variable) -> bool {
     a.var_type == b.var_type
         && a.causality == b.causality
@@ -74,8 +75,6 @@ fn same_but_start(a: &Variable, b: &Variable) -> bool {
         && a.nominal == b.nominal
         && a.derivative_of.is_none()
         && b.derivative_of.is_none()
-        && a.depends_on == b.depends_on
-        && a.initial_depends_on == b.initial_depends_on
         && matches!((&a.start, &b.start), (None, None) | (Some(Start::Real(_)), Some(Start::Real(_))))
 }
 

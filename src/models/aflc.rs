@@ -1,7 +1,9 @@
 //! `AFLC`: the paper's approximate feedback linearization controller as an FMU.
 
-use crate::control::aflc::{self, Aflc as AflcLaw, AflcCommand, AflcParams, HForm, Switch};
-use crate::control::RateFilter;
+use num_dual::Dual64;
+
+use crate::control::aflc::{self, Aflc as AflcLaw, AflcCommand, AflcMemory, AflcParams, HForm, Switch};
+use crate::control::{Command, ControlError, Measurement, RateFilter, Reference};
 use crate::fmi::units::{Unit, HZ, M, M_PER_S, ONE, PER_S};
 
 /// (m/s)/Pa, the unit of the damping gain.
@@ -9,7 +11,7 @@ const M_PER_S_PA: Unit = Unit { name: "m/(s.Pa)", base: crate::fmi::units::BaseE
 use crate::fmi::variables::IntegerVar;
 use crate::fmi::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealArray, RealVar, Search, Spec, Values};
 
-use super::controller::{CommonIo, CommonParams, Controller, ControllerModel};
+use super::controller::{element, CommonIo, CommonParams, Controller, ControllerModel, Feedthrough};
 use super::parameters::positive;
 
 /// The AFLC FMU's model.
@@ -34,6 +36,8 @@ impl ControllerModel for AflcLaw {
     type Io = AflcIo;
 
     const LAW_NAME: &'static str = "approximate feedback linearization";
+    const FEEDTHROUGH: Feedthrough = Feedthrough::PerLeg;
+    const DIFFERENTIABLE: bool = true;
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "AFLC",
         description: "Approximate feedback linearization controller (the paper's), joint space, sampled",
@@ -75,12 +79,20 @@ tracking and h fades out in large transients.</p>
     };
 
     fn declare(d: &mut Declarations, common: &CommonIo) -> AflcIo {
-        let inputs = common.inputs();
+        // Leg by leg: k on e and ė; h = k H also on the pressures, through the estimate
+        // at rest before the first sample (and the time-delay form's rate).
+        let c = common;
         let h = d.real_array("h", 6, |k| {
-            Spec::discrete_output().unit(M_PER_S).depends_on(&inputs).describe(format!("h = k H(t - dt) of leg {}", k + 1))
+            Spec::discrete_output()
+                .unit(M_PER_S)
+                .depends_on(&[c.pose_ref, c.pose_ref_dot, element(c.length, k), element(c.p_a, k), element(c.p_b, k)])
+                .describe(format!("h = k H(t - dt) of leg {}", k + 1))
         });
         let k = d.real_array("k", 6, |k| {
-            Spec::discrete_output().unit(ONE).depends_on(&inputs).describe(format!("Switch factor k of leg {}", k + 1))
+            Spec::discrete_output()
+                .unit(ONE)
+                .depends_on(&[c.pose_ref, c.pose_ref_dot, element(c.length, k)])
+                .describe(format!("Switch factor k of leg {}", k + 1))
         });
         AflcIo {
             k_p1: d.real("K_p1", Spec::tunable(aflc::DEFAULT_K_P1).unit(PER_S).min(0.0).search(Search::log(5.0, 80.0)).describe("Leg error gain K_p1")),
@@ -158,6 +170,27 @@ tracking and h fades out in large transients.</p>
             h_filter: RateFilter { corner: if values.get(io.h_filter) > 0.0 { values.get(io.h_filter) } else { f64::INFINITY } },
             ..AflcParams::new(c.joints, c.nominal)
         }))
+    }
+
+    fn derivative(
+        &self,
+        io: &AflcIo,
+        memory: Option<&AflcMemory>,
+        time: f64,
+        reference: &Reference<Dual64>,
+        m: &Measurement<Dual64>,
+        sensitivity: &mut [f64],
+    ) -> Result<Command<Dual64>, ControlError> {
+        let memory = match memory {
+            Some(memory) => memory.constant(),
+            None => self.memory_at_rest(m),
+        };
+        let (out, _) = self.compute(&memory, time, reference, m)?;
+        for k in 0..6 {
+            sensitivity[io.h.at(k).slot] = out.h[k].eps;
+            sensitivity[io.k.at(k).slot] = out.k[k].eps;
+        }
+        Ok(out.command)
     }
 
     fn write_diagnostics(io: &AflcIo, values: &mut Values, out: &AflcCommand) {

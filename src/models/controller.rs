@@ -13,6 +13,10 @@
 //! writes the outputs. A Gauss–Seidel master (set inputs → get `u` → step) therefore sees no
 //! extra delay; a Jacobi master sees one step.
 
+use std::cell::Cell;
+
+use nalgebra::Vector6;
+use num_dual::Dual64;
 use serde::{Deserialize, Serialize};
 
 use crate::control::{Command, ControlLaw, LawOutput, Measurement, RateFilter, Reference};
@@ -31,6 +35,24 @@ pub const DOF: [&str; 6] = ["surge x", "sway y", "heave z", "roll", "pitch", "ya
 /// the parameters accept (100 m), angles within ±2π, rates and accelerations far above
 /// any the Trajectory source makes at its 1 kHz frequency limit.
 pub const REFERENCE_LIMIT: [[f64; 3]; 2] = [[100.0, 1e3, 1e6], [std::f64::consts::TAU, 1e3, 1e6]];
+
+/// Which inputs a law's outputs depend on within a sample, for the description's
+/// dependencies (which must match the directional derivatives where a law declares them).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Feedthrough {
+    /// Every output on every input (a law whose legs are coupled through the dynamics).
+    All,
+    /// Leg by leg: the command of leg `i` on the whole reference pose and its rate and on
+    /// leg `i`'s own length and pressures; `length_ref` on the pose alone; `e` on the pose
+    /// and leg `i`'s length. The reference acceleration enters no output.
+    PerLeg,
+}
+
+/// Element `k` of `a` as a one-element array, for the dependencies of one element.
+pub fn element(a: RealArray, k: usize) -> RealArray {
+    let v = a.at(k);
+    RealArray { first_slot: v.slot, first_value_reference: v.value_reference, len: 1 }
+}
 
 /// The controller interface of INTERFACE.md plus the parameters every law has.
 pub struct CommonIo {
@@ -77,7 +99,7 @@ pub fn home_inputs() -> Measurement {
 impl CommonIo {
     /// Declares the interface: inputs, then `u`, `length_ref`, `e`, then the common parameters
     /// (`rate_filter_corner`: the law's default corner, Hz).
-    pub fn declare(d: &mut Declarations, rate_filter_corner: f64) -> Self {
+    pub fn declare(d: &mut Declarations, rate_filter_corner: f64, feedthrough: Feedthrough) -> Self {
         let home = home_inputs();
         // Input ranges: bounds no parameter set makes physical, so a master gets a
         // refusal with a reason for a wrong value (a unit slip, garbage) instead of a
@@ -111,24 +133,31 @@ impl CommonIo {
                 .describe(format!("Measured rod-side pressure of leg {}", k + 1))
         });
         let inputs = [pose_ref, pose_ref_dot, pose_ref_ddot, length, p_a, p_b];
+        let per_leg = feedthrough == Feedthrough::PerLeg;
+        let depends = |spec: Spec, per_leg_inputs: &[RealArray]| {
+            if per_leg {
+                spec.depends_on(per_leg_inputs)
+            } else {
+                spec.depends_on(&inputs)
+            }
+        };
         // Saturated at the controller's own u_max, at most the largest u_max accepted:
         // the same range as the plant's input `u`.
         let u_limit = HYDRAULIC.u_max.max;
         let u = d.real_array("u", 6, |k| {
-            Spec::discrete_output()
-                .unit(V)
-                .range(-u_limit, u_limit)
-                .depends_on(&inputs)
-                .describe(format!("Valve command of leg {}", k + 1))
+            depends(
+                Spec::discrete_output().unit(V).range(-u_limit, u_limit),
+                &[pose_ref, pose_ref_dot, element(length, k), element(p_a, k), element(p_b, k)],
+            )
+            .describe(format!("Valve command of leg {}", k + 1))
         });
         let length_ref = d.real_array("length_ref", 6, |k| {
-            Spec::discrete_output()
-                .unit(M)
-                .depends_on(&inputs)
+            depends(Spec::discrete_output().unit(M), &[pose_ref])
                 .describe(format!("Desired length of leg {} (inverse kinematics of the reference)", k + 1))
         });
         let e = d.real_array("e", 6, |k| {
-            Spec::discrete_output().unit(M).depends_on(&inputs).describe(format!("Leg error l_d - l of leg {}", k + 1))
+            depends(Spec::discrete_output().unit(M), &[pose_ref, element(length, k)])
+                .describe(format!("Leg error l_d - l of leg {}", k + 1))
         });
 
         let geometry = GeometryIo::declare(d);
@@ -240,6 +269,28 @@ pub trait ControllerModel: ControlLaw + Clone + Send + Sized + 'static {
     /// The law's own parameters and diagnostic outputs.
     type Io: Send + Sync + 'static;
     const INFO: ModelInfo;
+    /// Which inputs the outputs depend on (the description's dependencies).
+    const FEEDTHROUGH: Feedthrough = Feedthrough::All;
+    /// Whether [`Self::derivative`] is implemented: the FMU then declares directional
+    /// (and, FMI 3.0, adjoint) derivatives.
+    const DIFFERENTIABLE: bool = false;
+
+    /// The exact directional derivative of one sample's outputs: `reference` and `m` in
+    /// dual numbers, their dual parts the seed; `memory` the previous sample, held fixed,
+    /// or `None` before the first sample (then the memory at rest at these inputs, as the
+    /// outputs follow it there). Writes the law's diagnostics' derivatives into
+    /// `sensitivity` (by slot) and returns the command in dual numbers.
+    fn derivative(
+        &self,
+        _io: &Self::Io,
+        _memory: Option<&Self::Memory>,
+        _time: f64,
+        _reference: &Reference<Dual64>,
+        _m: &Measurement<Dual64>,
+        _sensitivity: &mut [f64],
+    ) -> Result<Command<Dual64>, crate::control::ControlError> {
+        unreachable!("called only where DIFFERENTIABLE")
+    }
     /// What the law is, in a few words: its loop FMU's description names it.
     const LAW_NAME: &'static str = Self::INFO.description;
     /// The default corner of the rate filter on the measured lengths and pressures (Hz).
@@ -281,12 +332,25 @@ pub struct ControllerIo<L: ControllerModel> {
 /// valve for the first step, ≈ 1 mm of heave) would reach the plant; `u = 0` is what
 /// every master gets there, whatever it set. `length_ref`, `e` and the law's
 /// diagnostics are computed from the inputs held, as after any sample.
+///
+/// # Directional derivatives
+///
+/// Where the law provides them ([`ControllerModel::DIFFERENTIABLE`]) they are those of the
+/// outputs a getter reads: of the sample `update_outputs` computes, the memory held fixed.
+/// Before the first sample `u` is the constant 0 (derivative 0) until the outputs first
+/// follow inputs set in Step Mode; from then on the command of the memory at rest at
+/// those inputs is differentiated with that memory.
 #[derive(Clone, Serialize, Deserialize)]
 #[serde(bound = "")]
 pub struct Controller<L: ControllerModel> {
     memory: Option<L::Memory>,
     #[serde(skip)]
     law: Option<L>,
+    /// Whether the outputs have followed the inputs in Step Mode (`update_outputs` or
+    /// `do_step` ran): before that `u` is the initial 0. Not in the FMU state: a state is
+    /// taken of a stepping instance, whose outputs follow its inputs.
+    #[serde(skip)]
+    follows_inputs: Cell<bool>,
 }
 
 fn build<L: ControllerModel>(io: &ControllerIo<L>, values: &Values) -> Result<L, ModelError> {
@@ -333,7 +397,7 @@ impl<L: ControllerModel> Model for Controller<L> {
     const INFO: ModelInfo = L::INFO;
 
     fn declare(d: &mut Declarations) -> Self::Io {
-        let common = CommonIo::declare(d, L::RATE_FILTER_CORNER);
+        let common = CommonIo::declare(d, L::RATE_FILTER_CORNER, L::FEEDTHROUGH);
         let law = L::declare(d, &common);
         ControllerIo { common, law }
     }
@@ -363,7 +427,7 @@ impl<L: ControllerModel> Model for Controller<L> {
                 ));
             }
         }
-        Ok(Controller { memory: None, law: Some(law) })
+        Ok(Controller { memory: None, law: Some(law), follows_inputs: Cell::new(false) })
     }
 
     fn do_step(&mut self, io: &Self::Io, values: &mut Values, time: f64, _step: f64, _log: &Logger) -> Result<(), ModelError> {
@@ -373,6 +437,7 @@ impl<L: ControllerModel> Model for Controller<L> {
         let law = self.law.as_ref().expect("just built");
         let memory = self.memory_or_rest(law, io, values)?;
         self.memory = Some(Self::sample(law, io, values, &memory, time)?);
+        self.follows_inputs.set(true);
         Ok(())
     }
 
@@ -386,7 +451,51 @@ impl<L: ControllerModel> Model for Controller<L> {
             }
         };
         let memory = self.memory_or_rest(law, io, values)?;
-        Self::sample(law, io, values, &memory, time).map(|_| ())
+        Self::sample(law, io, values, &memory, time)?;
+        self.follows_inputs.set(true);
+        Ok(())
+    }
+
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = L::DIFFERENTIABLE;
+
+    fn directional_derivative(
+        &self,
+        io: &Self::Io,
+        values: &Values,
+        time: f64,
+        seed: &[f64],
+        sensitivity: &mut [f64],
+        _log: &Logger,
+    ) -> Result<(), ModelError> {
+        let rebuilt;
+        let law = match &self.law {
+            Some(law) => law,
+            None => {
+                rebuilt = build(io, values)?;
+                &rebuilt
+            }
+        };
+        let c = &io.common;
+        let dual = |a: RealArray| -> [Dual64; 6] { std::array::from_fn(|k| Dual64::new(values.get(a.at(k)), seed[a.at(k).slot])) };
+        let reference = Reference {
+            pose: Vector6::from(dual(c.pose_ref)),
+            pose_dot: Vector6::from(dual(c.pose_ref_dot)),
+            pose_ddot: Vector6::from(dual(c.pose_ref_ddot)),
+        };
+        let m = Measurement { length: dual(c.length), p_a: dual(c.p_a), p_b: dual(c.p_b) };
+        let command = law
+            .derivative(&io.law, self.memory.as_ref(), time, &reference, &m, sensitivity)
+            .map_err(|e| ModelError::error(format!("{} at t = {time} s: {e}", L::INFO.model_identifier)))?;
+        let write = |sensitivity: &mut [f64], a: RealArray, x: &[Dual64; 6]| {
+            for (k, x) in x.iter().enumerate() {
+                sensitivity[a.at(k).slot] = x.eps;
+            }
+        };
+        let initial_zero = self.memory.is_none() && !self.follows_inputs.get();
+        write(sensitivity, c.u, &if initial_zero { [Dual64::from_re(0.0); 6] } else { command.u });
+        write(sensitivity, c.length_ref, &command.length_ref);
+        write(sensitivity, c.e, &command.e);
+        Ok(())
     }
 
     fn parameters_changed(&mut self, io: &Self::Io, values: &mut Values, _log: &Logger) -> Result<(), ModelError> {

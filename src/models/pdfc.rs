@@ -1,10 +1,13 @@
 //! `PDFC`: the paper's baseline, joint-space PD with friction compensation, as an FMU.
 
-use crate::control::pdfc::{self, Pdfc as PdfcLaw, PdfcParams};
+use num_dual::Dual64;
+
+use crate::control::pdfc::{self, Pdfc as PdfcLaw, PdfcMemory, PdfcParams};
+use crate::control::{Command, ControlError, Measurement, Reference};
 use crate::fmi::units::{ONE, PER_S};
 use crate::fmi::{Declarations, DefaultExperiment, ModelError, ModelInfo, RealVar, Search, Spec, Values};
 
-use super::controller::{CommonIo, CommonParams, Controller, ControllerModel, FrictionIo};
+use super::controller::{CommonIo, CommonParams, Controller, ControllerModel, Feedthrough, FrictionIo};
 
 /// The PDFC FMU's model.
 pub type Pdfc = Controller<PdfcLaw>;
@@ -20,6 +23,8 @@ impl ControllerModel for PdfcLaw {
     type Io = PdfcIo;
 
     const LAW_NAME: &'static str = "PD with friction compensation";
+    const FEEDTHROUGH: Feedthrough = Feedthrough::PerLeg;
+    const DIFFERENTIABLE: bool = true;
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "PDFC",
         description: "PD controller with friction compensation (the paper's baseline), joint space, sampled",
@@ -67,6 +72,22 @@ K_p = 15 (velocity feedback excites the hydraulic mode), hence 0.</p>
                 Spec::tunable(0.0).unit(ONE).range(0.0, 1.0).describe("Weight of the desired leg rate fed forward (0: none)"),
             ),
         }
+    }
+
+    fn derivative(
+        &self,
+        _io: &PdfcIo,
+        memory: Option<&PdfcMemory>,
+        time: f64,
+        reference: &Reference<Dual64>,
+        m: &Measurement<Dual64>,
+        _sensitivity: &mut [f64],
+    ) -> Result<Command<Dual64>, ControlError> {
+        let memory = match memory {
+            Some(memory) => memory.constant(),
+            None => self.memory_at_rest(m),
+        };
+        Ok(self.compute(&memory, time, reference, m)?.0)
     }
 
     fn build(io: &PdfcIo, c: CommonParams, values: &Values) -> Result<Self, ModelError> {

@@ -288,7 +288,7 @@ def test_status_queries(fmu, slaves):
 
 def test_functions_without_capability_are_refused(fmu, slaves):
     cs = fmu.md.coSimulation
-    assert not cs.providesDirectionalDerivative and not cs.canInterpolateInputs
+    assert not cs.canInterpolateInputs
     assert not cs.maxOutputDerivativeOrder and not cs.canRunAsynchronuously
     s = slaves(fmu)
     s.initialize()
@@ -296,11 +296,14 @@ def test_functions_without_capability_are_refused(fmu, slaves):
     order = (ctypes.c_int * 1)(1)
     value = (ctypes.c_double * 1)(0.0)
     calls = {
-        "fmi2GetDirectionalDerivative": (vr, 1, vr, 1, value, value),
         "fmi2SetRealInputDerivatives": (vr, 1, order, value),
         "fmi2GetRealOutputDerivatives": (vr, 1, order, value),
         "fmi2CancelStep": (),
     }
+    # The directional derivatives where the FMU does not declare them (AFLC and PDFC do:
+    # tests/python/fmu/test_directional_derivatives.py, tests/controller_derivatives.rs).
+    if not cs.providesDirectionalDerivative:
+        calls["fmi2GetDirectionalDerivative"] = (vr, 1, vr, 1, value, value)
     for fname, args in calls.items():
         m = s.mark()
         expect_rejected(s, s.call(fname, *args), m, fname)
