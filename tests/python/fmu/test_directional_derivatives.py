@@ -85,18 +85,19 @@ def test_the_declared_flag_is_what_the_binary_does(name, declared, version):
             heave = _vr(md, "pose_ref[3]")
             if version == 2:
                 u1 = _vr(md, "u[1]")
+                fmu.setReal([heave], [0.001])
                 exact = fmu.getDirectionalDerivative([u1], [heave], [1.0])[0]
                 read = lambda: fmu.getReal([u1])[0]  # noqa: E731
                 set_heave = lambda z: fmu.setReal([heave], [z])  # noqa: E731
             else:
                 u = _vr(md, "u")
+                fmu.setFloat64([heave], [0.001])
                 exact = fmu.getDirectionalDerivative([u], [heave], [1.0], nSensitivity=6)[0]
                 # The adjoint of e_1 is row 1 of the same Jacobian.
                 row = fmu.getAdjointDerivative([u], [heave], [1.0, 0, 0, 0, 0, 0], nSensitivity=1)
                 assert abs(row[0] - exact) <= 1e-12 * abs(exact)
                 read = lambda: fmu.getFloat64([u], nValues=6)[0]  # noqa: E731
                 set_heave = lambda z: fmu.setFloat64([heave], [z])  # noqa: E731
-            set_heave(0.001)
 
             def at(z):
                 set_heave(z)
