@@ -140,11 +140,23 @@ fn initial_unknowns_name_their_knowns_so_the_loop_has_no_initialization_cycle() 
                 "Trajectory" => assert!(inputs.is_empty()),
                 // The loop as one FMU has no inputs: its outputs start from parameters only.
                 _ if id.starts_with("StewartLoop_") => assert!(inputs.is_empty()),
-                // The controllers' command follows every input of INTERFACE.md.
-                _ if name(*index).starts_with("u[") => {
+                // TFL's command follows every input of INTERFACE.md (its legs are coupled
+                // through the dynamics); AFLC's and PDFC's, leg by leg, the reference pose
+                // and rate and the leg's own measurements, exactly what their directional
+                // derivatives are (tests/controller_derivatives.rs).
+                "TFL" if name(*index).starts_with("u[") => {
                     for s in ["pose_ref[1]", "pose_ref_dot[3]", "pose_ref_ddot[6]", "length[2]", "pA[4]", "pB[5]"] {
                         assert!(inputs.contains(&s), "{id}: {} does not depend on {s}", name(*index));
                     }
+                }
+                _ if name(*index).starts_with("u[") => {
+                    let leg = &name(*index)[2..];
+                    let mut expected: Vec<String> = ["pose_ref", "pose_ref_dot"].iter().flat_map(|a| (1..=6).map(move |k| format!("{a}[{k}]"))).collect();
+                    expected.extend(["length", "pA", "pB"].iter().map(|a| format!("{a}[{leg}")));
+                    let mut got: Vec<String> = inputs.iter().map(|s| s.to_string()).collect();
+                    expected.sort();
+                    got.sort();
+                    assert_eq!(got, expected, "{id}: {}", name(*index));
                 }
                 _ => {}
             }
