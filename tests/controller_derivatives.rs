@@ -10,6 +10,8 @@
 //!
 //! `unsafe` here only calls the boundary's functions with the pointers a host would pass.
 
+// Only its recorder is needed here (the FMU's messages go to `log` in this binary too).
+#[allow(dead_code)]
 #[path = "common/log_recorder.rs"]
 mod log_recorder;
 

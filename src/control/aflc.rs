@@ -395,6 +395,66 @@ mod tests {
         assert_eq!(out.command.u, [10.0; 6]);
     }
 
+    /// Every form and switch in dual numbers against Richardson differences of the `f64`
+    /// law, after a sample (the memory held fixed), along a random direction of all inputs.
+    #[test]
+    fn dual_numbers_give_the_derivative_in_every_form_and_switch() {
+        use num_dual::Dual64;
+        let m0 = Measurement { length: [1.830; 6], p_a: [3.0e6; 6], p_b: [4.0e6; 6] };
+        let r0 = Reference { pose_dot: Vector6::new(0.0, 0.0, 0.05, 0.1, 0.0, 0.0), ..Reference::home() };
+        let dir: Vec<f64> = (0..36).map(|k| ((k * 7919) % 13) as f64 / 6.0 - 1.0).collect();
+        let scale = |k: usize| match k / 6 {
+            0 | 1 => 1e-3,
+            2 => 1.0,
+            3 => 1e-5,
+            _ => 1e3,
+        };
+        let at = |x: &[f64]| {
+            let v = |i: usize| Vector6::from_fn(|k, _| x[6 * i + k]);
+            let a = |i: usize| std::array::from_fn::<f64, 6, _>(|k| x[6 * i + k]);
+            (Reference { pose: v(0), pose_dot: v(1), pose_ddot: v(2) }, Measurement { length: a(3), p_a: a(4), p_b: a(5) })
+        };
+        let mut x0 = vec![0.0; 36];
+        for i in 0..6 {
+            x0[i] = [0.004, -0.003, 0.006, 0.01, -0.02, 0.015][i];
+            x0[6 + i] = 0.05 * (i as f64 - 2.5);
+            x0[18 + i] = 1.830 + 1e-3 * (i as f64 - 2.5) + 2e-3;
+            x0[24 + i] = 3.0e6 + 1e5 * i as f64;
+            x0[30 + i] = 4.0e6 - 1e5 * i as f64;
+        }
+        for (form, switch) in [
+            (HForm::Pressure, Switch::Continuous { e_max: 0.02, e_dot_max: 0.2 }),
+            (HForm::TimeDelay, Switch::Continuous { e_max: 0.02, e_dot_max: 0.2 }),
+            (HForm::TimeDelay, Switch::Hard { eps: 0.05, eps_dot: 5.0 }),
+        ] {
+            let mut c = aflc(form);
+            c.params.switch = switch;
+            let (_, memory) = c.compute(&c.memory_at_rest(&m0), 0.0, &r0, &m0).unwrap();
+            let outputs = |x: &[f64]| {
+                let (r, m) = at(x);
+                let out = c.compute(&memory, 1e-3, &r, &m).unwrap().0;
+                [out.command.u, out.command.e, out.h, out.k].concat()
+            };
+            let (r, m) = at(&x0);
+            let dual = |v: &Vector6<f64>, i: usize| Vector6::from_fn(|k, _| Dual64::new(v[k], dir[6 * i + k] * scale(6 * i + k)));
+            let dual6 = |v: &[f64; 6], i: usize| std::array::from_fn(|k| Dual64::new(v[k], dir[6 * i + k] * scale(6 * i + k)));
+            let rd = Reference { pose: dual(&r.pose, 0), pose_dot: dual(&r.pose_dot, 1), pose_ddot: dual(&r.pose_ddot, 2) };
+            let md = Measurement { length: dual6(&m.length, 3), p_a: dual6(&m.p_a, 4), p_b: dual6(&m.p_b, 5) };
+            let out = c.compute(&memory.constant(), 1e-3, &rd, &md).unwrap().0;
+            let exact: Vec<f64> = [out.command.u, out.command.e, out.h, out.k].concat().iter().map(|d| d.eps).collect();
+            let along = |s: f64| outputs(&x0.iter().enumerate().map(|(k, x)| x + s * dir[k] * scale(k)).collect::<Vec<_>>());
+            let central = |h: f64| along(h).iter().zip(along(-h)).map(|(p, m)| (p - m) / (2.0 * h)).collect::<Vec<_>>();
+            let (coarse, fine) = (central(1e-2), central(5e-3));
+            let fd: Vec<f64> = fine.iter().zip(&coarse).map(|(f, c)| (4.0 * f - c) / 3.0).collect();
+            let worst = exact.iter().zip(&fd).map(|(e, f)| (e - f).abs()).fold(0.0, f64::max);
+            let size = exact.iter().fold(1e-8_f64, |m, e| m.max(e.abs()));
+            assert!(worst <= 1e-6 * size, "{form:?} {switch:?}: {exact:?} vs {fd:?}");
+            if let Switch::Hard { .. } = switch {
+                assert!(out.k.iter().all(|k| k.eps == 0.0 && k.re == 1.0));
+            }
+        }
+    }
+
     #[test]
     fn compute_is_pure_the_same_inputs_give_the_same_command() {
         let c = aflc(HForm::TimeDelay);
