@@ -4,3 +4,4 @@ pub mod hydraulics;
 pub mod mechanics;
 pub mod params;
 pub mod plant;
+pub mod scalar;

@@ -2,6 +2,7 @@
 //! port relief, piston force and the cushioned end stops (MODEL.md section 3).
 
 use super::HydraulicParams;
+use crate::physics::scalar::{c, Scalar};
 
 /// Effective bulk modulus at gauge pressure `p`: `E` above `p_cav + band`, `E ξ(2 − ξ)`
 /// with `ξ = (p − p_cav)/band` inside the band, 0 at and below `p_cav`.
@@ -13,15 +14,15 @@ use super::HydraulicParams;
 /// Runge–Kutta step keeps it above too (the stability polynomial of RK4 is positive on the
 /// real axis). C¹ at the top of the band, so normal operation is unaffected.
 #[inline]
-pub fn effective_bulk_modulus(e: f64, p: f64, p_cav: f64, band: f64) -> f64 {
+pub fn effective_bulk_modulus<T: Scalar>(e: f64, p: T, p_cav: f64, band: f64) -> T {
     // Times the reciprocal, as the six-lane evaluation does with it precomputed.
     let xi = (p - p_cav) * (1.0 / band);
-    if xi >= 1.0 {
-        e
-    } else if xi > 0.0 {
-        e * xi * (2.0 - xi)
+    if xi.value() >= 1.0 {
+        c(e)
+    } else if xi.value() > 0.0 {
+        xi * e * (c::<T>(2.0) - xi)
     } else {
-        0.0
+        c(0.0)
     }
 }
 
@@ -39,28 +40,28 @@ pub const REFILL_FLOW: f64 = 1e-6;
 /// with: [`effective_bulk_modulus`] while it expands or holds (`net ≤ 0`), blending to
 /// the full `E` as the inflow reaches [`REFILL_FLOW`] (a C¹ smoothstep in `net`).
 #[inline]
-pub fn chamber_bulk_modulus(e: f64, p: f64, net: f64, p_cav: f64, band: f64) -> f64 {
+pub fn chamber_bulk_modulus<T: Scalar>(e: f64, p: T, net: T, p_cav: f64, band: f64) -> T {
     let softened = effective_bulk_modulus(e, p, p_cav, band);
-    if net <= 0.0 {
+    if net.value() <= 0.0 {
         return softened;
     }
-    let s = (net * (1.0 / REFILL_FLOW)).min(1.0);
-    let refill = s * s * (3.0 - 2.0 * s);
-    softened + (e - softened) * refill
+    let s = (net * (1.0 / REFILL_FLOW)).min_c(1.0);
+    let refill = s * s * (c::<T>(3.0) - s * 2.0);
+    softened + (c::<T>(e) - softened) * refill
 }
 
 /// Flow (m³/s) through a port relief valve to tank at chamber pressure `p`:
 /// `gain · (p − p_crack)` above cracking, with a quadratic fade-in of width `width`, so
 /// the flow is C¹ in `p`.
 #[inline]
-pub fn relief_flow(p: f64, p_crack: f64, gain: f64, width: f64) -> f64 {
+pub fn relief_flow<T: Scalar>(p: T, p_crack: f64, gain: f64, width: f64) -> T {
     let z = p - p_crack;
-    if z <= 0.0 {
-        0.0
-    } else if z < width {
-        gain * z * z * (0.5 / width)
+    if z.value() <= 0.0 {
+        c(0.0)
+    } else if z.value() < width {
+        z * gain * z * (0.5 / width)
     } else {
-        gain * (z - 0.5 * width)
+        (z - 0.5 * width) * gain
     }
 }
 
@@ -68,12 +69,12 @@ pub fn relief_flow(p: f64, p_crack: f64, gain: f64, width: f64) -> f64 {
 /// and its rate (m/s, > 0 going deeper): `k δ + c δ̇ min(δ/depth, 1)`, never pulling.
 /// The damping fades in over `depth` so the force is continuous at first contact.
 #[inline]
-pub fn cushion_force(penetration: f64, rate: f64, k: f64, c: f64, depth: f64) -> f64 {
-    if penetration <= 0.0 {
-        return 0.0;
+pub fn cushion_force<T: Scalar>(penetration: T, rate: T, k: f64, damping: f64, depth: f64) -> T {
+    if penetration.value() <= 0.0 {
+        return c(0.0);
     }
-    let fade = (penetration * (1.0 / depth)).min(1.0);
-    (k * penetration + c * rate * fade).max(0.0)
+    let fade = (penetration * (1.0 / depth)).min_c(1.0);
+    (penetration * k + rate * damping * fade).max_c(0.0)
 }
 
 /// The cylinder and its chambers, precomputed from [`HydraulicParams`].
@@ -125,9 +126,9 @@ impl Cylinder {
     /// tenth of the dead volume: only reachable centimetres deep into an end stop, it
     /// keeps `E/V` finite for any finite `x`.
     #[inline]
-    pub fn volumes(&self, x: f64) -> (f64, f64) {
-        let v_a = (self.v_0a + self.a1 * x).max(0.1 * self.v_0a);
-        let v_b = (self.v_0b + self.a2 * (self.stroke - x)).max(0.1 * self.v_0b);
+    pub fn volumes<T: Scalar>(&self, x: T) -> (T, T) {
+        let v_a = (c::<T>(self.v_0a) + x * self.a1).max_c(0.1 * self.v_0a);
+        let v_b = (c::<T>(self.v_0b) + (c::<T>(self.stroke) - x) * self.a2).max_c(0.1 * self.v_0b);
         (v_a, v_b)
     }
 
@@ -135,32 +136,32 @@ impl Cylinder {
     /// `ṗ_A = E_eff(p_A)/V_A · (Q_A − A1 ẋ − C_ip (p_A − p_B) − C_ep p_A − Q_relief(p_A))`,
     /// `ṗ_B = E_eff(p_B)/V_B · (Q_B + A2 ẋ + C_ip (p_A − p_B) − C_ep p_B − Q_relief(p_B))`.
     #[inline]
-    pub fn pressure_rates(&self, q_a: f64, q_b: f64, p_a: f64, p_b: f64, x: f64, x_dot: f64) -> (f64, f64) {
+    pub fn pressure_rates<T: Scalar>(&self, q_a: T, q_b: T, p_a: T, p_b: T, x: T, x_dot: T) -> (T, T) {
         let (v_a, v_b) = self.volumes(x);
-        let internal = self.c_ip * (p_a - p_b);
-        let relief = |p| relief_flow(p, self.p_relief, self.relief_gain, self.relief_width);
-        let net_a = q_a - self.a1 * x_dot - internal - self.c_ep * p_a - relief(p_a);
-        let net_b = q_b + self.a2 * x_dot + internal - self.c_ep * p_b - relief(p_b);
-        let e = |p, net| chamber_bulk_modulus(self.bulk_modulus, p, net, self.p_cav, self.cavitation_band);
+        let internal = (p_a - p_b) * self.c_ip;
+        let relief = |p: T| relief_flow(p, self.p_relief, self.relief_gain, self.relief_width);
+        let net_a = q_a - x_dot * self.a1 - internal - p_a * self.c_ep - relief(p_a);
+        let net_b = q_b + x_dot * self.a2 + internal - p_b * self.c_ep - relief(p_b);
+        let e = |p: T, net: T| chamber_bulk_modulus(self.bulk_modulus, p, net, self.p_cav, self.cavitation_band);
         (e(p_a, net_a) / v_a * net_a, e(p_b, net_b) / v_b * net_b)
     }
 
     /// Net pressure force on the piston `A1 p_A − A2 p_B` (N).
     #[inline]
-    pub fn pressure_force(&self, p_a: f64, p_b: f64) -> f64 {
-        self.a1 * p_a - self.a2 * p_b
+    pub fn pressure_force<T: Scalar>(&self, p_a: T, p_b: T) -> T {
+        p_a * self.a1 - p_b * self.a2
     }
 
     /// End-stop cushion force `F_stop(x, ẋ)` (N): outward below `x = 0`, inward beyond `S`.
     #[inline]
-    pub fn stop_force(&self, x: f64, x_dot: f64) -> f64 {
-        let cushion = |depth, rate| cushion_force(depth, rate, self.k_stop, self.c_stop, self.stop_damping_depth);
-        if x < 0.0 {
+    pub fn stop_force<T: Scalar>(&self, x: T, x_dot: T) -> T {
+        let cushion = |depth: T, rate: T| cushion_force(depth, rate, self.k_stop, self.c_stop, self.stop_damping_depth);
+        if x.value() < 0.0 {
             cushion(-x, -x_dot)
-        } else if x > self.stroke {
+        } else if x.value() > self.stroke {
             -cushion(x - self.stroke, x_dot)
         } else {
-            0.0
+            c(0.0)
         }
     }
 

@@ -1,6 +1,7 @@
 //! Smooth Stribeck friction of the piston and rod seals (MODEL.md section 3).
 
-use super::{lane_math, HydraulicParams};
+use super::HydraulicParams;
+use crate::physics::scalar::{c, Scalar};
 
 /// `F_f(v) = [F_c + (F_s − F_c) exp(−(v/v_s)²)] tanh(v/v_ε) + b v`: Coulomb level `F_c`,
 /// breakaway peak towards `F_s` at low speed, viscous `b v`; the `tanh` replaces the sign
@@ -23,13 +24,13 @@ impl Friction {
     }
 
     /// Friction force (N) at piston velocity `v` (m/s); it opposes motion, so the
-    /// actuator force is `… − F_f(ẋ)`. `exp` and `tanh` are [`lane_math`]'s (within 1
+    /// actuator force is `… − F_f(ẋ)`. `exp` and `tanh` are [`super::lane_math`]'s (within 1
     /// and 3 ulp of libm), so this is bit for bit the six-lane legs' friction and the same
     /// on every platform (the plant and the controllers' friction compensation alike).
     #[inline]
-    pub fn force(&self, v: f64) -> f64 {
+    pub fn force<T: Scalar>(&self, v: T) -> T {
         let r = v * self.inv_v_s;
-        (self.f_c + (self.f_s - self.f_c) * lane_math::exp_nonpositive(-r * r)) * lane_math::tanh(v * self.inv_v_eps) + self.b * v
+        (c::<T>(self.f_c) + (-r * r).exp_nonpositive() * (self.f_s - self.f_c)) * (v * self.inv_v_eps).lane_tanh() + v * self.b
     }
 }
 

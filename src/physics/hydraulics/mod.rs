@@ -35,6 +35,7 @@ pub use valve::ServoValve;
 use std::fmt;
 
 use crate::physics::params::{parameter_table, ParamSpec, SiUnit};
+use crate::physics::scalar::Scalar;
 
 /// `ω_v` of MODEL.md section 5, 80 Hz (rad/s); the spool's limit spring is 10 ω_v.
 const SPOOL_NATURAL_FREQUENCY: f64 = 2.0 * std::f64::consts::PI * 80.0;
@@ -301,15 +302,22 @@ impl LegModel {
     /// Time derivative of the leg state and the actuator force, for valve command `u` (V),
     /// piston position `x` (m, 0 = retracted end) and velocity `x_dot` (m/s).
     pub fn evaluate(&self, s: &LegState, u: f64, x: f64, x_dot: f64) -> LegRates {
-        let a_v = self.valve.spool_acceleration(u, s.x_v, s.v_v);
-        let (q_a, q_b) = self.valve.flows(s.x_v, s.p_a, s.p_b);
-        let (dp_a, dp_b) = self.cylinder.pressure_rates(q_a, q_b, s.p_a, s.p_b, x, x_dot);
-        LegRates {
-            d_state: LegState { x_v: s.v_v, v_v: a_v, p_a: dp_a, p_b: dp_b },
-            force: self.actuator_force(s, x, x_dot),
-            q_a,
-            q_b,
-        }
+        let (rate, force, (q_a, q_b)) = self.evaluate_in(s.to_array(), u, x, x_dot);
+        LegRates { d_state: LegState::from_array(rate), force, q_a, q_b }
+    }
+
+    /// [`Self::evaluate`] in any [`Scalar`]: the leg-state rate `[ẋ_v, ẍ_v, ṗ_A, ṗ_B]`,
+    /// the actuator force and the orifice flows `(Q_A, Q_B)`, from the leg state
+    /// `[x_v, ẋ_v, p_A, p_B]`. In dual numbers it gives their exact derivatives with
+    /// respect to whatever the inputs were seeded with (at a branch point, the branch's).
+    #[inline]
+    pub fn evaluate_in<T: Scalar>(&self, s: [T; LegState::LEN], u: T, x: T, x_dot: T) -> ([T; LegState::LEN], T, (T, T)) {
+        let [x_v, v_v, p_a, p_b] = s;
+        let a_v = self.valve.spool_acceleration(u, x_v, v_v);
+        let (q_a, q_b) = self.valve.flows(x_v, p_a, p_b);
+        let (dp_a, dp_b) = self.cylinder.pressure_rates(q_a, q_b, p_a, p_b, x, x_dot);
+        let force = self.actuator_force_in(p_a, p_b, x, x_dot);
+        ([v_v, a_v, dp_a, dp_b], force, (q_a, q_b))
     }
 
     /// Time derivative of the leg state only.
@@ -320,7 +328,13 @@ impl LegModel {
 
     /// Actuator force (18): `A1 p_A − A2 p_B − F_f(ẋ) + F_stop(x, ẋ)` (N).
     pub fn actuator_force(&self, s: &LegState, x: f64, x_dot: f64) -> f64 {
-        self.cylinder.pressure_force(s.p_a, s.p_b) - self.friction.force(x_dot) + self.cylinder.stop_force(x, x_dot)
+        self.actuator_force_in(s.p_a, s.p_b, x, x_dot)
+    }
+
+    /// [`Self::actuator_force`] in any [`Scalar`].
+    #[inline]
+    pub fn actuator_force_in<T: Scalar>(&self, p_a: T, p_b: T, x: T, x_dot: T) -> T {
+        self.cylinder.pressure_force(p_a, p_b) - self.friction.force(x_dot) + self.cylinder.stop_force(x, x_dot)
     }
 
     /// The state at rest, valve centred, that this model itself settles in while
@@ -381,3 +395,5 @@ impl LegModel {
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod derivative_tests;

@@ -2,6 +2,7 @@
 //! bridge (MODEL.md section 3).
 
 use super::HydraulicParams;
+use crate::physics::scalar::{c, Scalar};
 
 /// `sign(Δp) √|Δp|`, with the root near zero drop replaced by the odd cubic
 /// `√p_tr (5r − r³)/4`, `r = Δp/p_tr`, for `|Δp| < p_tr` (laminar transition).
@@ -27,13 +28,18 @@ impl RegularizedRoot {
 
     /// The regularized `sign(Δp) √|Δp|` (Pa^½).
     #[inline]
-    pub fn eval(&self, dp: f64) -> f64 {
+    pub fn eval<T: Scalar>(&self, dp: T) -> T {
         let a = dp.abs();
-        if a >= self.p_tr {
-            dp.signum() * a.sqrt()
+        if a.value() >= self.p_tr {
+            // `signum(Δp) √|Δp|` as a choice of sign (the same bits for f64).
+            if dp.value() >= 0.0 {
+                a.sqrt()
+            } else {
+                -a.sqrt()
+            }
         } else {
             let r = dp * self.inv_p_tr;
-            self.sqrt_p_tr * (1.25 * r - 0.25 * r * r * r)
+            (r * 1.25 - r * 0.25 * r * r) * self.sqrt_p_tr
         }
     }
 }
@@ -83,18 +89,18 @@ impl ServoValve {
     /// the limit — continuous and piecewise linear in the state, so any ODE integrator
     /// handles it, with no state projection the integrator would have to know about.
     #[inline]
-    pub fn spool_acceleration(&self, u: f64, x_v: f64, v_v: f64) -> f64 {
+    pub fn spool_acceleration<T: Scalar>(&self, u: T, x_v: T, v_v: T) -> T {
         // `clamp` would propagate NaN anyway; max/min keep a NaN command from panicking.
-        let u_sat = u.max(-self.u_max).min(self.u_max);
-        let drive = self.omega * self.omega * (self.k_0 * u_sat - x_v) - 2.0 * self.zeta * self.omega * v_v;
-        let over = if x_v > self.xv_max {
+        let u_sat = u.max_c(-self.u_max).min_c(self.u_max);
+        let drive = (u_sat * self.k_0 - x_v) * (self.omega * self.omega) - v_v * (2.0 * self.zeta * self.omega);
+        let over = if x_v.value() > self.xv_max {
             x_v - self.xv_max
-        } else if x_v < -self.xv_max {
+        } else if x_v.value() < -self.xv_max {
             x_v + self.xv_max
         } else {
-            0.0
+            c(0.0)
         };
-        drive - self.omega_stop * self.omega_stop * over
+        drive - over * (self.omega_stop * self.omega_stop)
     }
 
     /// Orifice flows `(Q_A, Q_B)` into chambers A and B (m³/s), MODEL.md section 3:
@@ -105,14 +111,14 @@ impl ServoValve {
     /// uncovered there), and the regularized signed root, so a negative drop reverses
     /// the flow. Both branches vanish at `x_v = 0`: continuous and Lipschitz in `x_v`.
     #[inline]
-    pub fn flows(&self, x_v: f64, p_a: f64, p_b: f64) -> (f64, f64) {
-        let opening = x_v.max(-self.xv_max).min(self.xv_max);
-        let k = self.flow_gain * opening;
-        let root = |dp: f64| self.root.eval(dp);
-        if opening >= 0.0 {
-            (k * root(self.p_s - p_a), -k * root(p_b - self.p_t))
+    pub fn flows<T: Scalar>(&self, x_v: T, p_a: T, p_b: T) -> (T, T) {
+        let opening = x_v.max_c(-self.xv_max).min_c(self.xv_max);
+        let k = opening * self.flow_gain;
+        let root = |dp: T| self.root.eval(dp);
+        if opening.value() >= 0.0 {
+            (k * root(c::<T>(self.p_s) - p_a), -k * root(p_b - self.p_t))
         } else {
-            (k * root(p_a - self.p_t), -k * root(self.p_s - p_b))
+            (k * root(p_a - self.p_t), -k * root(c::<T>(self.p_s) - p_b))
         }
     }
 }
