@@ -10,7 +10,7 @@
 //! is each body's bias acceleration, derived analytically below.
 
 use super::geometry::{check, Geometry, Joints};
-use super::kinematics::{LegJacobian, LegKinematics};
+use super::kinematics::{LegJacobian, LegKinematics, Legs};
 #[cfg(test)]
 use super::kinematics::Leg;
 #[cfg(test)]
@@ -18,7 +18,13 @@ use super::pose::PoseRate;
 use super::pose::PoseState;
 use super::{MechanicsError, Result};
 use crate::physics::params::{ParamSpec, Rule, SiUnit};
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, RealField, Vector3, Vector6};
+
+/// `v` as a `T` (a constant of the generic pass).
+#[inline(always)]
+fn constant<T: RealField + Copy>(v: f64) -> T {
+    nalgebra::convert(v)
+}
 #[cfg(test)]
 use nalgebra::Matrix3x6;
 
@@ -125,10 +131,10 @@ impl MassProperties {
 
 /// `M(q)`, `C(q, q̄̇) q̄̇` and `G(q)` at one state, from one pass over the bodies.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct DynamicsTerms {
-    pub mass_matrix: Matrix6<f64>,
-    pub velocity_product: Vector6<f64>,
-    pub gravity: Vector6<f64>,
+pub struct DynamicsTerms<T: nalgebra::Scalar = f64> {
+    pub mass_matrix: Matrix6<T>,
+    pub velocity_product: Vector6<T>,
+    pub gravity: Vector6<T>,
 }
 
 /// The platform's mechanics: joints plus mass properties.
@@ -175,28 +181,32 @@ fn at_upper_joint(upper_joint: &Vector3<f64>, force: &Vector3<f64>) -> Vector6<f
 /// What the six legs add to the 13-body terms: `Σ a`, `Σ a r`, `Σ a |r|²`, `Σ c n nᵀ`,
 /// `Σ c n mᵀ`, `Σ (a r rᵀ + c m mᵀ)`, their weights' force and moment and the velocity
 /// product's force and moment.
-struct LegSums {
-    sum_a: f64,
-    sum_a_r: Vector3<f64>,
-    sum_a_r2: f64,
-    translational: Symmetric3,
-    coupling: Matrix3<f64>,
-    rotational: Symmetric3,
-    weight_sum: Vector3<f64>,
-    weight_moment: Vector3<f64>,
-    bias_sum: Vector3<f64>,
-    bias_moment: Vector3<f64>,
+struct LegSums<T: nalgebra::Scalar = f64> {
+    sum_a: T,
+    sum_a_r: Vector3<T>,
+    sum_a_r2: T,
+    translational: Symmetric3<T>,
+    coupling: Matrix3<T>,
+    rotational: Symmetric3<T>,
+    weight_sum: Vector3<T>,
+    weight_moment: Vector3<T>,
+    bias_sum: Vector3<T>,
+    bias_moment: Vector3<T>,
 }
 
 /// A symmetric 3×3 matrix by its upper triangle (`xx, xy, xz, yy, yz, zz`): sums of
 /// outer products at six products each, exactly symmetric.
-#[derive(Debug, Clone, Copy, Default)]
-struct Symmetric3([f64; 6]);
+#[derive(Debug, Clone, Copy)]
+struct Symmetric3<T = f64>([T; 6]);
 
-impl Symmetric3 {
+impl<T: RealField + Copy> Symmetric3<T> {
+    fn zeros() -> Self {
+        Self([T::zero(); 6])
+    }
+
     /// `self += u vᵀ` for `u` a multiple of `v` (so the product is symmetric).
     #[inline]
-    fn add_outer(&mut self, u: &Vector3<f64>, v: &Vector3<f64>) {
+    fn add_outer(&mut self, u: &Vector3<T>, v: &Vector3<T>) {
         let e = &mut self.0;
         e[0] += u.x * v.x;
         e[1] += u.x * v.y;
@@ -207,12 +217,12 @@ impl Symmetric3 {
     }
 
     #[inline]
-    fn get(&self, i: usize, j: usize) -> f64 {
+    fn get(&self, i: usize, j: usize) -> T {
         const INDEX: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
         self.0[INDEX[i][j]]
     }
 
-    fn mul(&self, v: &Vector3<f64>) -> Vector3<f64> {
+    fn mul(&self, v: &Vector3<T>) -> Vector3<T> {
         let e = &self.0;
         Vector3::new(
             e[0] * v.x + e[1] * v.y + e[2] * v.z,
@@ -222,7 +232,7 @@ impl Symmetric3 {
     }
 }
 
-fn twist_parts(twist: &Vector6<f64>) -> (Vector3<f64>, Vector3<f64>) {
+fn twist_parts<T: RealField + Copy>(twist: &Vector6<T>) -> (Vector3<T>, Vector3<T>) {
     (
         twist.fixed_rows::<3>(0).into(),
         twist.fixed_rows::<3>(3).into(),
@@ -325,21 +335,22 @@ impl Mechanics {
     /// platform's own share (`m_p`, `I_p = R I_p^U Rᵀ`, its gyroscopic torque) added and
     /// `M` assembled in its blocks.
     #[inline(always)]
-    fn with_platform(&self, rotation: &Matrix3<f64>, omega: &Vector3<f64>, legs: LegSums) -> DynamicsTerms {
+    fn with_platform<T: RealField + Copy>(&self, rotation: &Matrix3<T>, omega: &Vector3<T>, legs: LegSums<T>) -> DynamicsTerms<T> {
         let m = &self.mass;
+        let k = constant::<T>;
         let LegSums { sum_a, sum_a_r, sum_a_r2, translational, coupling, rotational, weight_sum, weight_moment, bias_sum, bias_moment } = legs;
-        let mut platform_inertia = Symmetric3::default();
+        let mut platform_inertia = Symmetric3::zeros();
         for (column, i_k) in rotation.column_iter().zip(m.i_p) {
-            platform_inertia.add_outer(&(column * i_k), &column.into_owned());
+            platform_inertia.add_outer(&(column * k(i_k)), &column.into_owned());
         }
         let gyroscopic = omega.cross(&platform_inertia.mul(&omega));
 
-        let translational_diagonal = m.m_p + sum_a;
+        let translational_diagonal = k(m.m_p) + sum_a;
         let cross = sum_a_r.cross_matrix();
         let mut mass_matrix = Matrix6::zeros();
         for i in 0..3 {
             for j in 0..3 {
-                let identity = if i == j { 1.0 } else { 0.0 };
+                let identity = if i == j { T::one() } else { T::zero() };
                 mass_matrix[(i, j)] = translational_diagonal * identity - translational.get(i, j);
                 let upper_right = -cross[(i, j)] - coupling[(i, j)];
                 mass_matrix[(i, j + 3)] = upper_right;
@@ -347,11 +358,11 @@ impl Mechanics {
                 mass_matrix[(i + 3, j + 3)] = platform_inertia.get(i, j) + sum_a_r2 * identity - rotational.get(i, j);
             }
         }
-        let stack = |f: Vector3<f64>, t: Vector3<f64>| Vector6::new(f.x, f.y, f.z, t.x, t.y, t.z);
+        let stack = |f: Vector3<T>, t: Vector3<T>| Vector6::new(f.x, f.y, f.z, t.x, t.y, t.z);
         DynamicsTerms {
             mass_matrix,
             velocity_product: stack(bias_sum, bias_moment + gyroscopic),
-            gravity: stack(weight_sum + m.gravity * m.m_p, weight_moment),
+            gravity: stack(weight_sum + m.gravity.map(k) * k(m.m_p), weight_moment),
         }
     }
 
@@ -445,31 +456,46 @@ impl Mechanics {
     }
 
     /// [`Self::dynamics_terms`] leg by leg over [`LegKinematics`] (the form it had before
-    /// the lanes): the oracle the lanes are tested against, bit for bit.
+    /// the lanes): the oracle the lanes are tested against, bit for bit; through
+    /// [`Self::dynamics_terms_in`], so that is the generic pass at `f64`.
     #[cfg(test)]
     fn dynamics_terms_leg_by_leg(&self, legs: &LegKinematics, twist: &Vector6<f64>) -> DynamicsTerms {
+        let legs = Legs { rotation: legs.rotation, upper_joint: legs.legs.map(|l| l.upper_joint), vector: legs.legs.map(|l| l.vector), lengths: legs.lengths(), jacobian: legs.jacobian };
+        self.dynamics_terms_in(&legs, twist)
+    }
+
+    /// `M`, `C q̄̇` and `G` ([`Self::dynamics_terms`]) leg by leg, for any scalar: in a
+    /// dual number, their exact derivatives by forward-mode AD (the plant's directional
+    /// derivatives). At `f64` the same operations in the same order as the lanes
+    /// ([`Self::dynamics_terms_lanes`]), so the same numbers bit for bit (tested). `n_i`
+    /// is read from `J_l`'s rows.
+    pub fn dynamics_terms_in<T: RealField + Copy>(&self, legs: &Legs<T>, twist: &Vector6<T>) -> DynamicsTerms<T> {
         let m = &self.mass;
+        let k = constant::<T>;
         let (velocity, omega) = twist_parts(twist);
-        let transverse = m.i_a[1] + m.i_b[1];
-        let (unbalance, rod_moment) = (m.m_b * m.e_b - m.m_a * m.e_a, m.m_a * m.e_a);
+        let gravity = m.gravity.map(k);
+        let transverse = k(m.i_a[1] + m.i_b[1]);
+        let (unbalance, rod_moment) = (k(m.m_b * m.e_b - m.m_a * m.e_a), k(m.m_a * m.e_a));
+        let (m_a, m_b, e_a, e_b, two) = (k(m.m_a), k(m.m_b), k(m.e_a), k(m.e_b), k(2.0));
 
         // The sums over the legs of the blocks of M ...
-        let mut sum_a = 0.0; // Σ a
+        let mut sum_a = T::zero(); // Σ a
         let mut sum_a_r = Vector3::zeros(); // Σ a r
-        let mut sum_a_r2 = 0.0; // Σ a |r|²
-        let mut translational = Symmetric3::default(); // Σ c n nᵀ
+        let mut sum_a_r2 = T::zero(); // Σ a |r|²
+        let mut translational = Symmetric3::zeros(); // Σ c n nᵀ
         let mut coupling = Matrix3::zeros(); // Σ c n mᵀ
-        let mut rotational = Symmetric3::default(); // Σ (a r rᵀ + c m mᵀ)
+        let mut rotational = Symmetric3::zeros(); // Σ (a r rᵀ + c m mᵀ)
         // ... and of the forces at the upper joints, with their moments about the COM.
         let (mut weight_sum, mut weight_moment) = (Vector3::zeros(), Vector3::zeros());
         let (mut bias_sum, mut bias_moment) = (Vector3::zeros(), Vector3::zeros());
 
-        for leg in &legs.legs {
-            let (n, l, r) = (leg.unit, leg.length, leg.upper_joint);
-            let inv_l = 1.0 / l;
-            let (k_a, k_b) = (m.e_a * inv_l, m.e_b * inv_l);
-            let c = m.m_a * (k_a * k_a - 2.0 * k_a) + m.m_b * k_b * k_b + transverse * inv_l * inv_l;
-            let a = m.m_a + c;
+        for i in 0..6 {
+            let n: Vector3<T> = legs.jacobian.fixed_view::<1, 3>(i, 0).transpose();
+            let (l, r) = (legs.lengths[i], legs.upper_joint[i]);
+            let inv_l = T::one() / l;
+            let (k_a, k_b) = (e_a * inv_l, e_b * inv_l);
+            let c = m_a * (k_a * k_a - two * k_a) + m_b * k_b * k_b + transverse * inv_l * inv_l;
+            let a = m_a + c;
             let moment = r.cross(&n);
 
             // Eq (13).
@@ -484,7 +510,7 @@ impl Mechanics {
 
             // Eq (11) with the sum over legs.
             let s = unbalance * inv_l;
-            let weight = m.gravity * (m.m_a + s) - n * (s * n.dot(&m.gravity));
+            let weight = gravity * (m_a + s) - n * (s * n.dot(&gravity));
             weight_sum += weight;
             weight_moment += r.cross(&weight);
 
@@ -494,9 +520,9 @@ impl Mechanics {
             let bias_joint = omega.cross(&omega_r);
             let length_rate = n.dot(&v_a);
             let n_dot_squared = (v_a.norm_squared() - length_rate * length_rate) * inv_l * inv_l;
-            let d = (c + m.m_a * k_a) * inv_l;
-            let along = rod_moment * n_dot_squared + 2.0 * length_rate * length_rate * d - c * n.dot(&bias_joint);
-            let force = bias_joint * a - v_a * (2.0 * length_rate * d) + n * along;
+            let d = (c + m_a * k_a) * inv_l;
+            let along = rod_moment * n_dot_squared + two * length_rate * length_rate * d - c * n.dot(&bias_joint);
+            let force = bias_joint * a - v_a * (two * length_rate * d) + n * along;
             bias_sum += force;
             bias_moment += r.cross(&force);
         }

@@ -605,3 +605,37 @@ fn the_geometry_table_covers_every_field() {
     assert_eq!(g.values(), values);
     assert_eq!((g.r_u, g.alpha_d, g.l0, g.stroke), (values[0], values[3], values[5], values[6]));
 }
+
+#[test]
+fn dual_numbers_give_the_exact_derivatives_of_the_terms() {
+    use crate::physics::scalar::finite_difference::richardson;
+    use num_dual::Dual64;
+    // The terms as a function of (pose 6-vector, twist): M, C q̄̇, G flattened.
+    fn terms_at<T: RealField + Copy>(mech: &Mechanics, z: &[T; 12]) -> Vec<T> {
+        let pose = Vector6::from_fn(|k, _| z[k]);
+        let twist = Vector6::from_fn(|k, _| z[6 + k]);
+        let t = mech.dynamics_terms_in(&mech.joints.legs_at_pose(&pose).unwrap(), &twist);
+        t.mass_matrix.iter().chain(t.velocity_product.iter()).chain(t.gravity.iter()).copied().collect()
+    }
+    let mut rng = Prng::new(29);
+    let mut worst: f64 = 0.0;
+    for mech in [default_mechanics(), variant_mechanics()] {
+        for _ in 0..30 {
+            let (pose, twist) = (rng.pose_near_home().pose(), rng.vector6(1.0));
+            let z: [f64; 12] = std::array::from_fn(|k| if k < 6 { pose[k] } else { twist[k - 6] });
+            for seed in 0..12 {
+                let direction: [f64; 12] = std::array::from_fn(|k| if k == seed { 1.0 } else { 0.0 });
+                let dual: [Dual64; 12] = std::array::from_fn(|k| Dual64::new(z[k], direction[k]));
+                let exact: Vec<f64> = terms_at(&mech, &dual).iter().map(|v| v.eps).collect();
+                let fd: [f64; 48] = richardson(|z| terms_at(&mech, z).try_into().unwrap(), &z, &direction, 1e-3);
+                let scale = exact.iter().fold(0.0f64, |s, v| s.max(v.abs())).max(1e-300);
+                for (e, f) in exact.iter().zip(fd) {
+                    let err = (e - f).abs() / e.abs().max(1e-3 * scale);
+                    assert!(err <= 1e-6, "seed {seed}: exact {e:e}, difference {f:e}");
+                    worst = worst.max(err);
+                }
+            }
+        }
+    }
+    eprintln!("13-body terms, worst relative error {worst:e}");
+}
