@@ -29,6 +29,7 @@
 pub mod integrator;
 
 mod checks;
+mod derivative;
 mod error;
 mod evaluation;
 mod inputs;
@@ -38,6 +39,7 @@ mod observation;
 mod state_derivative;
 
 pub use checks::first_non_finite;
+pub use derivative::{EvaluatedIn, InputsIn};
 pub use error::{PlantError, PlantParamError};
 pub use inputs::{Actuation, Inputs};
 pub use layout::{component_name, leg, leg_lanes, leg_state, set_leg_lanes, set_leg_state, Flat, PlantState, LEGS, N_LEGS, N_STATE, POSE, QUATERNION, RIGID, TWIST};
