@@ -14,7 +14,7 @@ use common::{Driver, FmuRun, Scenario};
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector6;
 use stewart::physics::mechanics::PoseState;
-use stewart::physics::plant::{Inputs, Plant, PlantParams};
+use stewart::physics::plant::{Inputs, InputsIn, Plant, PlantParams};
 
 fn mechanics(c: &mut Criterion) {
     let plant = Plant::new(&PlantParams::default()).unwrap();
@@ -36,6 +36,15 @@ fn mechanics(c: &mut Criterion) {
         b.iter(|| plant.derivative(black_box(&y), &inputs, None).unwrap())
     });
     c.bench_function("13-body terms (M^-1, G - C qdot)", |b| b.iter(|| plant.mechanics_terms_at(black_box(&y)).unwrap()));
+    // The exact directional derivative of all 37 rates and the outputs for one seed (one
+    // Dual64 pass of the scalar reference path), against the RHS above and that path in f64.
+    let seed: [f64; 37] = std::array::from_fn(|k| 1.0 / (1.0 + k as f64));
+    c.bench_function("plant directional derivative, one seed (Dual64, rates + outputs)", |b| {
+        b.iter(|| plant.directional_derivative(black_box(&y), &inputs, black_box(&seed), &[0.1; 6], &[0.0; 6], &Vector6::zeros()).unwrap())
+    });
+    c.bench_function("plant RHS, scalar reference path in f64 (evaluate_in)", |b| {
+        b.iter(|| plant.evaluate_in(black_box(&y), &InputsIn::constant(&inputs)).unwrap())
+    });
 }
 
 fn do_step(c: &mut Criterion) {
