@@ -14,6 +14,7 @@ use common::{Driver, FmuRun, Scenario};
 use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Vector6;
 use stewart::physics::mechanics::PoseState;
+use num_dual::DualSVec64;
 use stewart::physics::plant::{Inputs, InputsIn, Plant, PlantParams};
 
 fn mechanics(c: &mut Criterion) {
@@ -41,6 +42,11 @@ fn mechanics(c: &mut Criterion) {
     let seed: [f64; 37] = std::array::from_fn(|k| 1.0 / (1.0 + k as f64));
     c.bench_function("plant directional derivative, one seed (Dual64, rates + outputs)", |b| {
         b.iter(|| plant.directional_derivative(black_box(&y), &inputs, black_box(&seed), &[0.1; 6], &[0.0; 6], &Vector6::zeros()).unwrap())
+    });
+    // Eight seeds in one pass (DualSVec64<8>): the Jacobian's cost per seed in bulk.
+    let y8: [DualSVec64<8>; 37] = std::array::from_fn(|k| DualSVec64::from_re(y[k]).derivative(k % 8));
+    c.bench_function("plant directional derivatives, eight seeds in one pass (DualSVec64<8>)", |b| {
+        b.iter(|| plant.evaluate_in(black_box(&y8), &InputsIn::constant(&inputs)).unwrap())
     });
     c.bench_function("plant RHS, scalar reference path in f64 (evaluate_in)", |b| {
         b.iter(|| plant.evaluate_in(black_box(&y), &InputsIn::constant(&inputs)).unwrap())
