@@ -358,6 +358,15 @@ fn build<L: ControllerModel>(io: &ControllerIo<L>, values: &Values) -> Result<L,
 }
 
 impl<L: ControllerModel> Controller<L> {
+    /// The law kept, or, where none is kept yet, one built from the values now (into
+    /// `rebuilt`, which the caller holds for as long as it uses it).
+    fn law_or_rebuilt<'a>(&'a self, io: &ControllerIo<L>, values: &Values, rebuilt: &'a mut Option<L>) -> Result<&'a L, ModelError> {
+        match &self.law {
+            Some(law) => Ok(law),
+            None => Ok(rebuilt.insert(build(io, values)?)),
+        }
+    }
+
     /// The memory of the previous sample, or, before the first one, the memory at rest
     /// at the inputs held now (see the type's docs).
     fn memory_or_rest(&self, law: &L, io: &ControllerIo<L>, values: &Values) -> Result<L::Memory, ModelError> {
@@ -442,14 +451,8 @@ impl<L: ControllerModel> Model for Controller<L> {
     }
 
     fn update_outputs(&self, io: &Self::Io, values: &mut Values, time: f64, _log: &Logger) -> Result<(), ModelError> {
-        let rebuilt;
-        let law = match &self.law {
-            Some(law) => law,
-            None => {
-                rebuilt = build(io, values)?;
-                &rebuilt
-            }
-        };
+        let mut rebuilt = None;
+        let law = self.law_or_rebuilt(io, values, &mut rebuilt)?;
         let memory = self.memory_or_rest(law, io, values)?;
         Self::sample(law, io, values, &memory, time)?;
         self.follows_inputs.set(true);
@@ -467,14 +470,8 @@ impl<L: ControllerModel> Model for Controller<L> {
         sensitivity: &mut [f64],
         _log: &Logger,
     ) -> Result<(), ModelError> {
-        let rebuilt;
-        let law = match &self.law {
-            Some(law) => law,
-            None => {
-                rebuilt = build(io, values)?;
-                &rebuilt
-            }
-        };
+        let mut rebuilt = None;
+        let law = self.law_or_rebuilt(io, values, &mut rebuilt)?;
         let c = &io.common;
         let dual = |a: RealArray| -> [Dual64; 6] { std::array::from_fn(|k| Dual64::new(values.get(a.at(k)), seed[a.at(k).slot])) };
         let reference = Reference {

@@ -85,40 +85,34 @@ macro_rules! clamps_on_value {
     };
 }
 
+/// A dual number's `Scalar`: branches on the value, `lane_math`'s functions with their
+/// chain rule (`exp' = exp`, `tanh' = 1 − tanh²`).
+macro_rules! dual_scalar {
+    () => {
+        #[inline(always)]
+        fn value(&self) -> f64 {
+            self.re
+        }
+        clamps_on_value!();
+        #[inline(always)]
+        fn exp_nonpositive(self) -> Self {
+            let e = lane_math::exp_nonpositive(self.re);
+            Self::new(e, self.eps * e)
+        }
+        #[inline(always)]
+        fn lane_tanh(self) -> Self {
+            let t = lane_math::tanh(self.re);
+            Self::new(t, self.eps * (1.0 - t * t))
+        }
+    };
+}
+
 impl Scalar for Dual64 {
-    #[inline(always)]
-    fn value(&self) -> f64 {
-        self.re
-    }
-    clamps_on_value!();
-    #[inline(always)]
-    fn exp_nonpositive(self) -> Self {
-        let e = lane_math::exp_nonpositive(self.re);
-        Dual64::new(e, self.eps * e)
-    }
-    #[inline(always)]
-    fn lane_tanh(self) -> Self {
-        let t = lane_math::tanh(self.re);
-        Dual64::new(t, self.eps * (1.0 - t * t))
-    }
+    dual_scalar!();
 }
 
 impl<const N: usize> Scalar for DualSVec64<N> {
-    #[inline(always)]
-    fn value(&self) -> f64 {
-        self.re
-    }
-    clamps_on_value!();
-    #[inline(always)]
-    fn exp_nonpositive(self) -> Self {
-        let e = lane_math::exp_nonpositive(self.re);
-        DualSVec64::new(e, self.eps * e)
-    }
-    #[inline(always)]
-    fn lane_tanh(self) -> Self {
-        let t = lane_math::tanh(self.re);
-        DualSVec64::new(t, self.eps * (1.0 - t * t))
-    }
+    dual_scalar!();
 }
 
 /// `c` as a `T` (a constant: no derivative).
