@@ -51,15 +51,8 @@ struct Fmi2<M: Model> {
 
 impl<M: Model> Fmi2<M> {
     fn new(cache: &'static TokenCache) -> Self {
-        log_recorder::install();
         let definition = stewart::fmi2::definition::<M>();
-        let functions = fmi2CallbackFunctions {
-            logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: std::ptr::null_mut(),
-        };
+        let functions = log_recorder::callbacks();
         let name = CString::new("derivatives").unwrap();
         let guid = CString::new(definition.token.as_str()).unwrap();
         // SAFETY: valid strings and callbacks, as a host passes them; then a live component.

@@ -87,14 +87,7 @@ static DEFINITION2: LazyLock<Definition<Smooth>> = LazyLock::new(stewart::fmi2::
 static GUID2: TokenCache = TokenCache::new();
 
 fn fmi2_ready(name: &str) -> fmi2Component {
-    log_recorder::install();
-    let functions = fmi2CallbackFunctions {
-        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let functions = log_recorder::callbacks();
     let name = CString::new(name).unwrap();
     let guid = CString::new(DEFINITION2.token.as_str()).unwrap();
     // SAFETY: valid strings and callbacks, as a host passes them; then a live component.

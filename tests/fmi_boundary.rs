@@ -64,20 +64,8 @@ static DEFINITION: LazyLock<Definition<Probe>> = LazyLock::new(stewart::fmi2::de
 /// The GUID cache a cdylib keeps in a static (`export_fmu!`).
 static GUID: TokenCache = TokenCache::new();
 
-/// The host's callbacks: fmi-sys's C logger, which forwards to `log` (recorded here).
-fn callbacks() -> fmi2CallbackFunctions {
-    log_recorder::install();
-    fmi2CallbackFunctions {
-        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    }
-}
-
 fn instantiate(name: &str) -> fmi2Component {
-    let functions = callbacks();
+    let functions = log_recorder::callbacks();
     let name = CString::new(name).unwrap();
     let guid = CString::new(DEFINITION.token.as_str()).unwrap();
     // SAFETY: valid strings and callbacks, as a host passes them.
@@ -219,7 +207,7 @@ fn null_pointers_and_foreign_handles_are_refused() {
 
 #[test]
 fn instantiate_refuses_a_wrong_guid_model_exchange_or_no_name() {
-    let functions = callbacks();
+    let functions = log_recorder::callbacks();
     let name = CString::new("x").unwrap();
     let good = CString::new(DEFINITION.token.as_str()).unwrap();
     let bad = CString::new("{not-the-guid}").unwrap();

@@ -24,6 +24,19 @@ pub fn install() {
     let _ = log::set_logger(&Recorder).map(|()| log::set_max_level(log::LevelFilter::Trace));
 }
 
+/// The host's callbacks: fmi-sys's C logger, which forwards to `log`, recorded here
+/// (installed by this call).
+pub fn callbacks() -> fmi_sys::fmi2::fmi2CallbackFunctions {
+    install();
+    fmi_sys::fmi2::fmi2CallbackFunctions {
+        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
+}
+
 /// Has any recorded message contained `fragment`?
 pub fn logged(fragment: &str) -> bool {
     MESSAGES.lock().unwrap().iter().any(|m| m.contains(fragment))
